@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.18)
+# C is enabled because ITK's config probes HDF5 in C.
+project(TFAD VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TFAD_BUILD_TESTING "Build the GoogleTest suites" ON)
+option(TFAD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(TFAD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
+find_package(DCMTK REQUIRED CONFIG)
+find_package(CLI11 CONFIG QUIET)
+find_package(Threads REQUIRED)
+
+# The data shipped beside the checkout (read-only); tests skip when it is absent.
+set(TFAD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real CT test data")
+
+include(CMake/TFADModule.cmake)
+
+if(TFAD_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+
+add_subdirectory(Modules/Core/Common)
+add_subdirectory(Modules/Core/Phantoms)
+add_subdirectory(Modules/IO/DICOM)
+add_subdirectory(Applications/tfad)

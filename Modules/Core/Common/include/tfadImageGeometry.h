@@ -1,0 +1,40 @@
+#ifndef tfadImageGeometry_h
+#define tfadImageGeometry_h
+
+#include "tfadVector3.h"
+
+#include <array>
+#include <cstddef>
+
+namespace tfad
+{
+/** \brief Where a regular voxel grid lies in physical space, as ITK defines it.
+ *
+ * The physical point of index (i, j, k) is origin + D * diag(spacing) * (i, j, k),
+ * with the columns of D (`axes`) the unit directions of the three index axes.
+ */
+struct ImageGeometry
+{
+  std::array<std::size_t, 3> size{ 0, 0, 0 };
+  Vector3                    spacing{ 1.0, 1.0, 1.0 };
+  Vector3                    origin{ 0.0, 0.0, 0.0 };
+  std::array<Vector3, 3>     axes{ Vector3{ 1, 0, 0 }, Vector3{ 0, 1, 0 }, Vector3{ 0, 0, 1 } };
+
+  std::size_t VoxelCount() const { return size[0] * size[1] * size[2]; }
+
+  Vector3 PhysicalPoint(double i, double j, double k) const
+  {
+    return origin + (i * spacing[0]) * axes[0] + (j * spacing[1]) * axes[1] + (k * spacing[2]) * axes[2];
+  }
+
+  /** Continuous index of a physical point; exact inverse of PhysicalPoint for orthonormal axes. */
+  Vector3 ContinuousIndex(const Vector3 & point) const
+  {
+    const Vector3 d = point - origin;
+    return { Dot(d, axes[0]) / spacing[0], Dot(d, axes[1]) / spacing[1], Dot(d, axes[2]) / spacing[2] };
+  }
+};
+
+} // namespace tfad
+
+#endif

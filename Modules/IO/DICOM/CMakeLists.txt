@@ -1,1 +1,21 @@
-# placeholder
+tfad_module(tfadIODICOM
+  SOURCES
+    src/tfadStoredValueEncoding.cxx
+    src/tfadDicomSeriesWriter.cxx
+    src/tfadDicomDirectoryScan.cxx
+    src/tfadSliceStack.cxx
+    src/tfadItkImageAdapters.cxx
+    src/tfadDicomSeriesReader.cxx
+    src/tfadPhantomSeriesWriter.cxx
+  DEPENDS tfadCore tfadPhantoms tfadITK DCMTK::dcmdata)
+# GDCM (under ITK's GDCMImageIO) only to quieten its warnings about private tags.
+find_package(GDCM REQUIRED CONFIG)
+target_include_directories(tfadIODICOM SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
+target_link_libraries(tfadIODICOM PRIVATE gdcmCommon)
+
+tfad_module_test(tfadIODICOMTests
+  SOURCES
+    test/tfadSliceStackTest.cxx
+    test/tfadDicomSeriesTest.cxx
+    test/tfadSharedDataTest.cxx
+  DEPENDS tfadIODICOM)

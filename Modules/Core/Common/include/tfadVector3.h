@@ -6,8 +6,10 @@
 
 namespace tfad
 {
-/** Three doubles in physical space (millimetres, DICOM patient LPS axes). */
-using Vector3 = std::array<double, 3>;
+/** Three doubles in physical space (millimetres, DICOM patient LPS axes).
+ *  A type of our own, so that its operators are found from any namespace. */
+struct Vector3 : std::array<double, 3>
+{};
 
 inline Vector3 operator+(const Vector3 & a, const Vector3 & b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
 inline Vector3 operator-(const Vector3 & a, const Vector3 & b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }

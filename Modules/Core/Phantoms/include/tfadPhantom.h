@@ -2,6 +2,7 @@
 #define tfadPhantom_h
 
 #include "tfadShapes.h"
+#include "tfadSliceGrid.h"
 
 #include <array>
 #include <cstdint>
@@ -11,22 +12,6 @@
 
 namespace tfad
 {
-/** \brief The pixel grid of one slice in physical space.
- *
- * Pixel (i, j) has its centre at origin + i * columnSpacing * rowAxis + j * rowSpacing * columnAxis,
- * as DICOM's ImagePositionPatient, ImageOrientationPatient and PixelSpacing define it.
- */
-struct SliceGrid
-{
-  Vector3     origin{ 0, 0, 0 };
-  Vector3     rowAxis{ 1, 0, 0 };
-  Vector3     columnAxis{ 0, 1, 0 };
-  double      columnSpacing = 1; ///< between neighbouring pixels of a row
-  double      rowSpacing = 1;    ///< between neighbouring rows
-  std::size_t columns = 0;
-  std::size_t rows = 0;
-};
-
 /** \brief An analytic CT phantom in Hounsfield units, defined in physical space.
  *
  * A phantom is a stack of solids painted in order, each with its HU value; a voxel on an

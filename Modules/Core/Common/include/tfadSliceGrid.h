@@ -1,0 +1,33 @@
+#ifndef tfadSliceGrid_h
+#define tfadSliceGrid_h
+
+#include "tfadVector3.h"
+
+#include <cstddef>
+
+namespace tfad
+{
+/** \brief The pixel grid of one slice in physical space.
+ *
+ * Pixel (i, j) has its centre at origin + i * columnSpacing * rowAxis + j * rowSpacing * columnAxis,
+ * as DICOM's ImagePositionPatient, ImageOrientationPatient and PixelSpacing define it.
+ */
+struct SliceGrid
+{
+  Vector3     origin{ 0, 0, 0 };
+  Vector3     rowAxis{ 1, 0, 0 };
+  Vector3     columnAxis{ 0, 1, 0 };
+  double      columnSpacing = 1; ///< between neighbouring pixels of a row
+  double      rowSpacing = 1;    ///< between neighbouring rows
+  std::size_t columns = 0;
+  std::size_t rows = 0;
+
+  Vector3 PixelCentre(double i, double j) const
+  {
+    return origin + (i * columnSpacing) * rowAxis + (j * rowSpacing) * columnAxis;
+  }
+};
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,25 @@
+#ifndef tfadItkImageAdapters_h
+#define tfadItkImageAdapters_h
+
+#include "tfadVolume.h"
+
+#include <itkImage.h>
+
+#include <cstdint>
+
+namespace tfad
+{
+using StoredImage = itk::Image<std::int16_t, 3>;
+
+/** The geometry of an ITK image in plain terms (largest possible region). */
+ImageGeometry GeometryOf(const itk::ImageBase<3> & image);
+
+/** A new, allocated ITK image with this geometry. */
+StoredImage::Pointer MakeStoredImage(const ImageGeometry & geometry);
+
+/** An ITK image holding a copy of a plain volume. */
+StoredImage::Pointer ToStoredImage(const Volume<std::int16_t> & volume);
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,39 @@
+#ifndef tfadStoredValueEncoding_h
+#define tfadStoredValueEncoding_h
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace tfad
+{
+/** \brief How a series stores its pixel values: the DICOM Image Pixel and rescale attributes.
+ *
+ * Stored values are what TFAD keeps losslessly; modality values (HU for CT) are
+ * slope * stored + intercept.
+ */
+struct StoredValueEncoding
+{
+  int                 bitsAllocated = 16;
+  int                 bitsStored = 12;
+  int                 highBit = 11;
+  bool                isSigned = false; ///< PixelRepresentation 1
+  double              rescaleSlope = 1.0;
+  double              rescaleIntercept = -1024.0;
+  std::optional<int>  paddingValue;     ///< PixelPaddingValue, a stored value
+  std::string         rescaleType = "HU";
+
+  /** 12 bits stored, unsigned, intercept -1024: the usual CT encoding. */
+  static StoredValueEncoding UnsignedCT12();
+  /** 16 bits signed, intercept 0, padding -2000 outside the field of view. */
+  static StoredValueEncoding SignedCT16WithPadding();
+
+  int  SmallestStoredValue() const { return isSigned ? -(1 << (bitsStored - 1)) : 0; }
+  int  LargestStoredValue() const { return isSigned ? (1 << (bitsStored - 1)) - 1 : (1 << bitsStored) - 1; }
+  /** The stored value nearest to a modality value, clamped to what bitsStored can hold. */
+  std::int16_t StoredFromModality(double value) const;
+};
+
+} // namespace tfad
+
+#endif

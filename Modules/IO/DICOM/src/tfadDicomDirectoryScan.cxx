@@ -1,0 +1,248 @@
+#include "tfadDicomDirectoryScan.h"
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcmetinf.h>
+#include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/oflog/oflog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace tfad
+{
+namespace
+{
+std::string
+String(DcmItem & ds, const DcmTagKey & tag)
+{
+  OFString value;
+  return ds.findAndGetOFStringArray(tag, value).good() ? std::string(value.c_str()) : std::string();
+}
+
+/** A DS or IS value (both are decimal strings). */
+std::optional<double>
+Decimal(DcmDataset & ds, const DcmTagKey & tag, unsigned long position = 0)
+{
+  OFString text;
+  if (ds.findAndGetOFString(tag, text, position).bad() || text.empty())
+  {
+    return std::nullopt;
+  }
+  char *       end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
+}
+
+bool
+HasDicomMagic(const fs::path & file)
+{
+  char          magic[4] = {};
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(128);
+  return in.read(magic, 4) && std::string(magic, 4) == "DICM";
+}
+
+int
+UnsignedShort(DcmDataset & ds, const DcmTagKey & tag, int fallback)
+{
+  Uint16 value = 0;
+  return ds.findAndGetUint16(tag, value).good() ? int(value) : fallback;
+}
+
+template <std::size_t N>
+std::optional<std::array<double, N>>
+Decimals(DcmDataset & ds, const DcmTagKey & tag)
+{
+  std::array<double, N> values{};
+  for (std::size_t n = 0; n < N; ++n)
+  {
+    const auto value = Decimal(ds, tag, n);
+    if (!value)
+    {
+      return std::nullopt;
+    }
+    values[n] = *value;
+  }
+  return values;
+}
+
+/** Reads one file's header; returns a note instead when it is not an image we can use. */
+std::optional<SliceHeader>
+ReadHeader(const fs::path & file, std::string & note)
+{
+  const std::string name = file.filename().string();
+  DcmFileFormat     format;
+  // Values over 4 KiB (the pixel data) are left on disk: the scan reads headers only.
+  const OFCondition loaded = format.loadFile(file.string().c_str(), EXS_Unknown, EGL_noChange, 4096, ERM_autoDetect);
+  if (loaded.bad())
+  {
+    if (HasDicomMagic(file))
+    {
+      throw std::runtime_error(file.string() + ": truncated or damaged DICOM file (" + loaded.text() + ")");
+    }
+    note = "skipped " + name + ": not a readable DICOM file (" + loaded.text() + ")";
+    return std::nullopt;
+  }
+  DcmDataset &      ds = *format.getDataset();
+  const std::string mediaClass = String(*format.getMetaInfo(), DCM_MediaStorageSOPClassUID);
+  if (mediaClass == UID_MediaStorageDirectoryStorage)
+  {
+    note = "skipped " + name + ": a DICOMDIR (media storage directory), not an image";
+    return std::nullopt;
+  }
+  DcmElement * pixelData = nullptr;
+  if (ds.findAndGetElement(DCM_PixelData, pixelData).bad() || pixelData == nullptr)
+  {
+    const std::string sopClass = String(ds, DCM_SOPClassUID);
+    note = "skipped " + name + ": DICOM without pixel data" + (sopClass.empty() ? "" : " (SOP class " + sopClass + ")");
+    return std::nullopt;
+  }
+
+  SliceHeader h;
+  h.path = file.string();
+  h.hasPixelData = true;
+  h.sopInstanceUID = String(ds, DCM_SOPInstanceUID);
+  h.studyInstanceUID = String(ds, DCM_StudyInstanceUID);
+  h.seriesInstanceUID = String(ds, DCM_SeriesInstanceUID);
+  h.seriesDescription = String(ds, DCM_SeriesDescription);
+  h.modality = String(ds, DCM_Modality);
+  h.photometricInterpretation = String(ds, DCM_PhotometricInterpretation);
+  h.instanceNumber = static_cast<int>(Decimal(ds, DCM_InstanceNumber).value_or(0));
+  h.rows = static_cast<std::size_t>(UnsignedShort(ds, DCM_Rows, 0));
+  h.columns = static_cast<std::size_t>(UnsignedShort(ds, DCM_Columns, 0));
+  h.samplesPerPixel = UnsignedShort(ds, DCM_SamplesPerPixel, 1);
+  h.numberOfFrames = static_cast<int>(Decimal(ds, DCM_NumberOfFrames).value_or(1));
+  if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient))
+  {
+    h.imagePosition = Vector3{ (*p)[0], (*p)[1], (*p)[2] };
+  }
+  h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient);
+  h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing);
+  h.sliceThickness = Decimal(ds, DCM_SliceThickness).value_or(0);
+  h.windowCenter = Decimal(ds, DCM_WindowCenter);
+  h.windowWidth = Decimal(ds, DCM_WindowWidth);
+  h.gantryTiltTag = Decimal(ds, DCM_GantryDetectorTilt);
+
+  StoredValueEncoding & e = h.encoding;
+  e.bitsAllocated = UnsignedShort(ds, DCM_BitsAllocated, 0);
+  e.bitsStored = UnsignedShort(ds, DCM_BitsStored, e.bitsAllocated);
+  e.highBit = UnsignedShort(ds, DCM_HighBit, e.bitsStored - 1);
+  e.isSigned = UnsignedShort(ds, DCM_PixelRepresentation, 0) == 1;
+  e.rescaleSlope = Decimal(ds, DCM_RescaleSlope).value_or(1.0);
+  e.rescaleIntercept = Decimal(ds, DCM_RescaleIntercept).value_or(0.0);
+  e.rescaleType = String(ds, DCM_RescaleType);
+  if (Uint16 raw = 0; ds.findAndGetUint16(DCM_PixelPaddingValue, raw).good())
+  {
+    e.paddingValue = e.isSigned ? int(static_cast<Sint16>(raw)) : int(raw);
+  }
+  else if (Sint16 signedRaw = 0; ds.findAndGetSint16(DCM_PixelPaddingValue, signedRaw).good())
+  {
+    e.paddingValue = int(signedRaw);
+  }
+
+  return h;
+}
+} // namespace
+
+DirectoryScan
+ScanDicomPath(const std::string & path)
+{
+  // Problems are reported as exceptions and notes; DCMTK's own log would only repeat them.
+  OFLog::configure(OFLogger::FATAL_LOG_LEVEL);
+  DirectoryScan scan;
+  scan.path = path;
+  std::error_code error;
+  const auto      status = fs::status(path, error);
+  if (error || !fs::exists(status))
+  {
+    throw std::runtime_error(path + ": no such file or folder");
+  }
+  std::vector<fs::path> files;
+  if (fs::is_directory(status))
+  {
+    for (const auto & entry : fs::directory_iterator(path, error))
+    {
+      if (entry.is_regular_file())
+      {
+        files.push_back(entry.path());
+      }
+    }
+    if (error)
+    {
+      throw std::runtime_error(path + ": cannot list the folder (" + error.message() + ")");
+    }
+    std::sort(files.begin(), files.end());
+  }
+  else
+  {
+    files.push_back(path);
+  }
+
+  std::map<std::string, SeriesEntry> bySeries;
+  for (const fs::path & file : files)
+  {
+    ++scan.filesSeen;
+    std::string note;
+    if (auto header = ReadHeader(file, note))
+    {
+      SeriesEntry & entry = bySeries[header->seriesInstanceUID];
+      entry.seriesInstanceUID = header->seriesInstanceUID;
+      entry.slices.push_back(std::move(*header));
+    }
+    else
+    {
+      scan.notes.push_back(note);
+    }
+  }
+  for (auto & [uid, entry] : bySeries)
+  {
+    scan.series.push_back(std::move(entry));
+  }
+  std::stable_sort(scan.series.begin(), scan.series.end(), [](const SeriesEntry & a, const SeriesEntry & b) {
+    return a.slices.size() > b.slices.size();
+  });
+  return scan;
+}
+
+const SeriesEntry &
+SelectSeries(const DirectoryScan & scan, const std::string & seriesUID, std::string & choiceNote)
+{
+  choiceNote.clear();
+  if (scan.filesSeen == 0)
+  {
+    throw std::runtime_error(scan.path + ": the folder is empty");
+  }
+  if (scan.series.empty())
+  {
+    throw std::runtime_error(scan.path + ": no DICOM images among " + std::to_string(scan.filesSeen) + " file(s)" +
+                             (scan.notes.empty() ? "" : " (" + scan.notes.front() + ")"));
+  }
+  if (!seriesUID.empty())
+  {
+    for (const SeriesEntry & entry : scan.series)
+    {
+      if (entry.seriesInstanceUID == seriesUID)
+      {
+        return entry;
+      }
+    }
+    throw std::runtime_error(scan.path + ": no series with UID " + seriesUID);
+  }
+  if (scan.series.size() > 1)
+  {
+    choiceNote = std::to_string(scan.series.size()) + " series in " + scan.path + "; reading " +
+                 scan.series.front().seriesInstanceUID + ", the one with the most slices (" +
+                 std::to_string(scan.series.front().slices.size()) + "); choose another with --series UID";
+  }
+  return scan.series.front();
+}
+
+} // namespace tfad

@@ -1,0 +1,232 @@
+#include "tfadDicomSeriesWriter.h"
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcuid.h>
+#include <dcmtk/dcmdata/dcvrss.h>
+#include <dcmtk/dcmdata/dcvrus.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace tfad
+{
+namespace
+{
+std::string
+NewUID()
+{
+  char buffer[100];
+  dcmGenerateUniqueIdentifier(buffer, SITE_INSTANCE_UID_ROOT);
+  return buffer;
+}
+
+std::string
+DecimalString(std::initializer_list<double> values)
+{
+  std::ostringstream text;
+  text.precision(10);
+  bool first = true;
+  for (double v : values)
+  {
+    text << (first ? "" : "\\") << (std::abs(v) < 1e-12 ? 0.0 : v);
+    first = false;
+  }
+  return text.str();
+}
+
+void
+Put(DcmDataset & dataset, const DcmTagKey & tag, const std::string & value)
+{
+  const OFCondition status = dataset.putAndInsertString(tag, value.c_str());
+  if (status.bad())
+  {
+    throw std::runtime_error(std::string("cannot set DICOM attribute ") + DcmTag(tag).getTagName() + ": " +
+                             status.text());
+  }
+}
+
+void
+PutXS(DcmDataset & dataset, const DcmTagKey & tag, bool isSigned, int value)
+{
+  if (isSigned)
+  {
+    auto * element = new DcmSignedShort(DcmTag(tag, EVR_SS));
+    element->putSint16(static_cast<Sint16>(value));
+    dataset.insert(element, true);
+  }
+  else
+  {
+    auto * element = new DcmUnsignedShort(DcmTag(tag, EVR_US));
+    element->putUint16(static_cast<Uint16>(value));
+    dataset.insert(element, true);
+  }
+}
+} // namespace
+
+DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes attributes)
+  : m_Directory(std::move(directory))
+  , m_Attributes(std::move(attributes))
+  , m_FrameOfReferenceUID(NewUID())
+{
+  std::error_code error;
+  fs::create_directories(m_Directory, error);
+  if (error || !fs::is_directory(m_Directory))
+  {
+    throw std::runtime_error(m_Directory + ": cannot create the output folder" +
+                             (error ? " (" + error.message() + ")" : std::string()));
+  }
+  if (m_Attributes.studyInstanceUID.empty())
+  {
+    m_Attributes.studyInstanceUID = NewUID();
+  }
+  if (m_Attributes.seriesInstanceUID.empty())
+  {
+    m_Attributes.seriesInstanceUID = NewUID();
+  }
+}
+
+DicomSeriesWriter::~DicomSeriesWriter()
+{
+  if (!m_Committed)
+  {
+    for (const std::string & path : m_Written)
+    {
+      std::error_code ignored;
+      fs::remove(path, ignored);
+    }
+  }
+}
+
+void
+DicomSeriesWriter::Commit()
+{
+  m_Committed = true;
+}
+
+void
+DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const std::int16_t * stored)
+{
+  const StoredValueEncoding & encoding = m_Attributes.encoding;
+  const std::size_t           count = grid.columns * grid.rows;
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    const bool isPadding = encoding.paddingValue && stored[n] == *encoding.paddingValue;
+    if (!isPadding && (stored[n] < encoding.SmallestStoredValue() || stored[n] > encoding.LargestStoredValue()))
+    {
+      throw std::runtime_error("slice " + std::to_string(instanceNumber) + ": stored value " +
+                               std::to_string(stored[n]) + " does not fit in " +
+                               std::to_string(encoding.bitsStored) + " bits stored");
+    }
+  }
+
+  std::string sopInstanceUID;
+  {
+    std::lock_guard<std::mutex> lock(m_Mutex); // UID generation is not guaranteed thread-safe
+    sopInstanceUID = NewUID();
+  }
+
+  DcmFileFormat file;
+  DcmDataset &  ds = *file.getDataset();
+  char          date[16], time[16];
+  std::time_t   now = std::time(nullptr);
+  std::tm       utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(date, sizeof date, "%Y%m%d", &utc);
+  std::strftime(time, sizeof time, "%H%M%S", &utc);
+
+  Put(ds, DCM_SOPClassUID, UID_CTImageStorage);
+  Put(ds, DCM_SOPInstanceUID, sopInstanceUID);
+  Put(ds, DCM_ImageType, "ORIGINAL\\PRIMARY\\AXIAL");
+  Put(ds, DCM_SpecificCharacterSet, "ISO_IR 100");
+  // Patient and study
+  Put(ds, DCM_PatientName, m_Attributes.patientName);
+  Put(ds, DCM_PatientID, m_Attributes.patientID);
+  Put(ds, DCM_PatientBirthDate, "");
+  Put(ds, DCM_PatientSex, "O");
+  Put(ds, DCM_StudyInstanceUID, m_Attributes.studyInstanceUID);
+  Put(ds, DCM_StudyDate, date);
+  Put(ds, DCM_StudyTime, time);
+  Put(ds, DCM_StudyID, "1");
+  Put(ds, DCM_AccessionNumber, "");
+  Put(ds, DCM_ReferringPhysicianName, "");
+  Put(ds, DCM_StudyDescription, m_Attributes.studyDescription);
+  // Series and equipment
+  Put(ds, DCM_Modality, m_Attributes.modality);
+  Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
+  Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
+  Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);
+  Put(ds, DCM_SeriesDate, date);
+  Put(ds, DCM_Manufacturer, "TFAD");
+  Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
+  Put(ds, DCM_PositionReferenceIndicator, "");
+  // Image plane
+  Put(ds, DCM_InstanceNumber, std::to_string(instanceNumber));
+  Put(ds, DCM_ImagePositionPatient, DecimalString({ grid.origin[0], grid.origin[1], grid.origin[2] }));
+  Put(ds, DCM_ImageOrientationPatient,
+      DecimalString({ grid.rowAxis[0], grid.rowAxis[1], grid.rowAxis[2], grid.columnAxis[0], grid.columnAxis[1],
+                      grid.columnAxis[2] }));
+  Put(ds, DCM_PixelSpacing, DecimalString({ grid.rowSpacing, grid.columnSpacing }));
+  Put(ds, DCM_SliceThickness, DecimalString({ m_Attributes.sliceThickness }));
+  Put(ds, DCM_SliceLocation, DecimalString({ grid.origin[2] }));
+  if (m_Attributes.gantryTiltTag)
+  {
+    Put(ds, DCM_GantryDetectorTilt, DecimalString({ *m_Attributes.gantryTiltTag }));
+  }
+  // Image pixel and rescale
+  ds.putAndInsertUint16(DCM_SamplesPerPixel, 1);
+  Put(ds, DCM_PhotometricInterpretation, "MONOCHROME2");
+  ds.putAndInsertUint16(DCM_Rows, static_cast<Uint16>(grid.rows));
+  ds.putAndInsertUint16(DCM_Columns, static_cast<Uint16>(grid.columns));
+  ds.putAndInsertUint16(DCM_BitsAllocated, static_cast<Uint16>(encoding.bitsAllocated));
+  ds.putAndInsertUint16(DCM_BitsStored, static_cast<Uint16>(encoding.bitsStored));
+  ds.putAndInsertUint16(DCM_HighBit, static_cast<Uint16>(encoding.highBit));
+  ds.putAndInsertUint16(DCM_PixelRepresentation, encoding.isSigned ? 1 : 0);
+  Put(ds, DCM_RescaleIntercept, DecimalString({ encoding.rescaleIntercept }));
+  Put(ds, DCM_RescaleSlope, DecimalString({ encoding.rescaleSlope }));
+  Put(ds, DCM_RescaleType, encoding.rescaleType);
+  if (encoding.paddingValue)
+  {
+    PutXS(ds, DCM_PixelPaddingValue, encoding.isSigned, *encoding.paddingValue);
+  }
+  if (m_Attributes.windowCenter && m_Attributes.windowWidth)
+  {
+    Put(ds, DCM_WindowCenter, DecimalString({ *m_Attributes.windowCenter }));
+    Put(ds, DCM_WindowWidth, DecimalString({ *m_Attributes.windowWidth }));
+  }
+  // Same bits for signed and unsigned storage: OW carries the 16-bit pattern.
+  const OFCondition pixels =
+    ds.putAndInsertUint16Array(DCM_PixelData, reinterpret_cast<const Uint16 *>(stored), static_cast<unsigned long>(count));
+  if (pixels.bad())
+  {
+    throw std::runtime_error(std::string("cannot set pixel data: ") + pixels.text());
+  }
+
+  char name[32];
+  std::snprintf(name, sizeof name, "IM%05d.dcm", instanceNumber);
+  const std::string path = (fs::path(m_Directory) / name).string();
+  const std::string temporary = path + ".part";
+  {
+    std::lock_guard<std::mutex> lock(m_Mutex);
+    m_Written.push_back(temporary);
+    m_Written.push_back(path);
+  }
+  const OFCondition saved = file.saveFile(temporary.c_str(), EXS_LittleEndianExplicit);
+  if (saved.bad())
+  {
+    throw std::runtime_error(temporary + ": cannot write (" + saved.text() + ")");
+  }
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if (error)
+  {
+    throw std::runtime_error(path + ": cannot rename into place (" + error.message() + ")");
+  }
+}
+
+} // namespace tfad

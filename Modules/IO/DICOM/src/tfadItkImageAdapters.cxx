@@ -1,0 +1,59 @@
+#include "tfadItkImageAdapters.h"
+
+#include <algorithm>
+
+namespace tfad
+{
+ImageGeometry
+GeometryOf(const itk::ImageBase<3> & image)
+{
+  ImageGeometry g;
+  const auto    size = image.GetLargestPossibleRegion().GetSize();
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    g.size[a] = size[a];
+    g.spacing[a] = image.GetSpacing()[a];
+    g.origin[a] = image.GetOrigin()[a];
+    for (unsigned w = 0; w < 3; ++w)
+    {
+      g.axes[a][w] = image.GetDirection()[w][a];
+    }
+  }
+  return g;
+}
+
+StoredImage::Pointer
+MakeStoredImage(const ImageGeometry & geometry)
+{
+  auto                 image = StoredImage::New();
+  StoredImage::SizeType size;
+  StoredImage::SpacingType spacing;
+  StoredImage::PointType   origin;
+  StoredImage::DirectionType direction;
+  for (unsigned a = 0; a < 3; ++a)
+  {
+    size[a] = geometry.size[a];
+    spacing[a] = geometry.spacing[a];
+    origin[a] = geometry.origin[a];
+    for (unsigned w = 0; w < 3; ++w)
+    {
+      direction[w][a] = geometry.axes[a][w];
+    }
+  }
+  image->SetRegions(StoredImage::RegionType(size));
+  image->SetSpacing(spacing);
+  image->SetOrigin(origin);
+  image->SetDirection(direction);
+  image->Allocate();
+  return image;
+}
+
+StoredImage::Pointer
+ToStoredImage(const Volume<std::int16_t> & volume)
+{
+  auto image = MakeStoredImage(volume.geometry);
+  std::copy(volume.voxels.begin(), volume.voxels.end(), image->GetBufferPointer());
+  return image;
+}
+
+} // namespace tfad

@@ -1,0 +1,227 @@
+#include "tfadSliceStack.h"
+
+#include "tfadParallel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+// Positions come as decimal strings with a few digits; below these they are the same.
+constexpr double kPositionTolerance = 0.01;   // mm
+constexpr double kRelativeSpacingTolerance = 0.01;
+
+/** Bilinear sample of one slice at continuous pixel (x, y); false outside it. */
+bool
+SampleSlice(const std::int16_t * slice, std::size_t columns, std::size_t rows, double x, double y, double & value)
+{
+  constexpr double edge = 1e-6;
+  if (x < -edge || y < -edge || x > double(columns - 1) + edge || y > double(rows - 1) + edge)
+  {
+    return false;
+  }
+  x = std::clamp(x, 0.0, double(columns - 1));
+  y = std::clamp(y, 0.0, double(rows - 1));
+  const auto   i = std::min(static_cast<std::size_t>(x), columns > 1 ? columns - 2 : 0);
+  const auto   j = std::min(static_cast<std::size_t>(y), rows > 1 ? rows - 2 : 0);
+  const double fx = columns > 1 ? x - double(i) : 0, fy = rows > 1 ? y - double(j) : 0;
+  const std::size_t i1 = columns > 1 ? i + 1 : i, j1 = rows > 1 ? j + 1 : j;
+  const double top = (1 - fx) * slice[j * columns + i] + fx * slice[j * columns + i1];
+  const double bottom = (1 - fx) * slice[j1 * columns + i] + fx * slice[j1 * columns + i1];
+  value = (1 - fy) * top + fy * bottom;
+  return true;
+}
+} // namespace
+
+bool
+SliceStackGeometry::IsTilted() const
+{
+  for (const auto & offset : offsets)
+  {
+    if (std::hypot(offset[0], offset[1]) > kPositionTolerance)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool
+SliceStackGeometry::IsUniform() const
+{
+  return largestDeviation <= std::max(kPositionTolerance, kRelativeSpacingTolerance * sliceSpacing);
+}
+
+ImageGeometry
+SliceStackGeometry::NativeGeometry() const
+{
+  ImageGeometry geometry;
+  geometry.size = { columns, rows, order.size() };
+  geometry.spacing = { columnSpacing, rowSpacing, sliceSpacing };
+  geometry.origin = firstPosition;
+  geometry.axes = { rowAxis, columnAxis, normal };
+  return geometry;
+}
+
+std::string
+SliceStackGeometry::DescribeSpacing() const
+{
+  std::ostringstream text;
+  text.precision(4);
+  const double step = heights[deviationAt] - heights[deviationAt - 1];
+  text << "slice spacing is not uniform: median " << sliceSpacing << " mm, largest deviation " << largestDeviation
+       << " mm (a step of " << step << " mm between slices " << deviationAt - 1 << " and " << deviationAt;
+  const long missing = std::lround(step / sliceSpacing) - 1;
+  if (missing > 0)
+  {
+    text << ", about " << missing << " missing slice" << (missing > 1 ? "s" : "");
+  }
+  text << ")";
+  return text.str();
+}
+
+SliceStackGeometry
+AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxis, const Vector3 & columnAxis,
+                  double columnSpacing, double rowSpacing, std::size_t columns, std::size_t rows)
+{
+  if (positions.empty())
+  {
+    throw std::runtime_error("no slices");
+  }
+  const Vector3 normal = Cross(rowAxis, columnAxis);
+  if (std::abs(Norm(rowAxis) - 1) > 1e-3 || std::abs(Norm(columnAxis) - 1) > 1e-3 ||
+      std::abs(Dot(rowAxis, columnAxis)) > 1e-3)
+  {
+    throw std::runtime_error("ImageOrientationPatient does not hold two orthogonal unit vectors");
+  }
+  if (!(columnSpacing > 0) || !(rowSpacing > 0))
+  {
+    throw std::runtime_error("PixelSpacing must be positive");
+  }
+  SliceStackGeometry stack;
+  stack.rowAxis = Normalized(rowAxis);
+  stack.columnAxis = Normalized(columnAxis);
+  stack.normal = Normalized(normal);
+  stack.columnSpacing = columnSpacing;
+  stack.rowSpacing = rowSpacing;
+  stack.columns = columns;
+  stack.rows = rows;
+  stack.order.resize(positions.size());
+  std::iota(stack.order.begin(), stack.order.end(), std::size_t{ 0 });
+  std::stable_sort(stack.order.begin(), stack.order.end(), [&](std::size_t a, std::size_t b) {
+    return Dot(positions[a], stack.normal) < Dot(positions[b], stack.normal);
+  });
+  stack.firstPosition = positions[stack.order.front()];
+  for (std::size_t k : stack.order)
+  {
+    const Vector3 d = positions[k] - stack.firstPosition;
+    stack.heights.push_back(Dot(d, stack.normal));
+    stack.offsets.push_back({ Dot(d, stack.rowAxis), Dot(d, stack.columnAxis) });
+  }
+  if (positions.size() == 1)
+  {
+    stack.sliceSpacing = 1.0; // nothing to measure; a conventional 1 mm
+    return stack;
+  }
+
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < stack.heights.size(); ++k)
+  {
+    const double step = stack.heights[k] - stack.heights[k - 1];
+    if (step < kPositionTolerance)
+    {
+      throw std::runtime_error("two slices lie at the same position (ordered slices " + std::to_string(k - 1) +
+                               " and " + std::to_string(k) + ")");
+    }
+    steps.push_back(step);
+  }
+  std::vector<double> sorted = steps;
+  // The lower median: with a gap among few slices, the regular step wins.
+  const auto median = sorted.begin() + (sorted.size() - 1) / 2;
+  std::nth_element(sorted.begin(), median, sorted.end());
+  stack.sliceSpacing = *median;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    const double deviation = std::abs(steps[k] - stack.sliceSpacing);
+    if (deviation > stack.largestDeviation)
+    {
+      stack.largestDeviation = deviation;
+      stack.deviationAt = k + 1;
+    }
+  }
+  const auto & last = stack.offsets.back();
+  stack.tiltDegrees = std::atan2(std::hypot(last[0], last[1]), stack.heights.back()) * 180.0 / 3.14159265358979323846;
+  return stack;
+}
+
+Volume<std::int16_t>
+ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
+                   std::int16_t fill, unsigned threads)
+{
+  double lowRow = 0, highRow = 0, lowColumn = 0, highColumn = 0;
+  for (const auto & offset : stack.offsets)
+  {
+    lowRow = std::min(lowRow, offset[0]);
+    highRow = std::max(highRow, offset[0]);
+    lowColumn = std::min(lowColumn, offset[1]);
+    highColumn = std::max(highColumn, offset[1]);
+  }
+  const auto extra = [](double span, double spacing) {
+    return static_cast<std::size_t>(std::ceil(span / spacing - 1e-6));
+  };
+  Volume<std::int16_t> out;
+  ImageGeometry &      g = out.geometry;
+  const std::size_t    planes = static_cast<std::size_t>(std::lround(stack.heights.back() / stack.sliceSpacing)) + 1;
+  g.size = { stack.columns + extra(highRow - lowRow, stack.columnSpacing),
+             stack.rows + extra(highColumn - lowColumn, stack.rowSpacing), planes };
+  g.spacing = { stack.columnSpacing, stack.rowSpacing, stack.sliceSpacing };
+  g.axes = { stack.rowAxis, stack.columnAxis, stack.normal };
+  g.origin = stack.firstPosition + lowRow * stack.rowAxis + lowColumn * stack.columnAxis;
+  out.voxels.assign(g.VoxelCount(), fill);
+
+  const std::size_t planeSize = g.size[0] * g.size[1];
+  ParallelFor(0, planes, threads, [&](std::size_t w) {
+    const double height = double(w) * stack.sliceSpacing;
+    // The ordered slices k0 <= k1 whose heights bracket this plane.
+    const auto   above = std::lower_bound(stack.heights.begin(), stack.heights.end(), height - 1e-6);
+    std::size_t  k1 = std::min<std::size_t>(above - stack.heights.begin(), stack.heights.size() - 1);
+    std::size_t  k0 = (stack.heights[k1] > height + 1e-6 && k1 > 0) ? k1 - 1 : k1;
+    const double span = stack.heights[k1] - stack.heights[k0];
+    const double t = span > 0 ? std::clamp((height - stack.heights[k0]) / span, 0.0, 1.0) : 0.0;
+    std::int16_t * plane = out.voxels.data() + w * planeSize;
+    for (std::size_t v = 0; v < g.size[1]; ++v)
+    {
+      for (std::size_t u = 0; u < g.size[0]; ++u)
+      {
+        double sum = 0, weight = 0;
+        for (const auto & [k, share] : { std::pair{ k0, 1 - t }, std::pair{ k1, t } })
+        {
+          double value = 0;
+          if (share <= 0)
+          {
+            continue;
+          }
+          const double x = double(u) + (lowRow - stack.offsets[k][0]) / stack.columnSpacing;
+          const double y = double(v) + (lowColumn - stack.offsets[k][1]) / stack.rowSpacing;
+          if (SampleSlice(slices[k], stack.columns, stack.rows, x, y, value))
+          {
+            sum += share * value;
+            weight += share;
+          }
+        }
+        if (weight > 0.5)
+        {
+          plane[v * g.size[0] + u] = static_cast<std::int16_t>(std::lround(sum / weight));
+        }
+      }
+    }
+  });
+  return out;
+}
+
+} // namespace tfad

@@ -1,0 +1,33 @@
+#include "tfadStoredValueEncoding.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfad
+{
+StoredValueEncoding
+StoredValueEncoding::UnsignedCT12()
+{
+  return StoredValueEncoding{};
+}
+
+StoredValueEncoding
+StoredValueEncoding::SignedCT16WithPadding()
+{
+  StoredValueEncoding encoding;
+  encoding.bitsStored = 16;
+  encoding.highBit = 15;
+  encoding.isSigned = true;
+  encoding.rescaleIntercept = 0.0;
+  encoding.paddingValue = -2000;
+  return encoding;
+}
+
+std::int16_t
+StoredValueEncoding::StoredFromModality(double value) const
+{
+  const double stored = std::round((value - rescaleIntercept) / rescaleSlope);
+  return static_cast<std::int16_t>(std::clamp(stored, double(SmallestStoredValue()), double(LargestStoredValue())));
+}
+
+} // namespace tfad

@@ -1,0 +1,344 @@
+#include "tfadDicomSeriesReader.h"
+#include "tfadDicomTestSupport.h"
+#include "tfadPhantomSeriesWriter.h"
+
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+using tfad::test::FreshFolder;
+
+tfad::PhantomSeriesOptions
+SmallScan(std::size_t x, std::size_t y, std::size_t z)
+{
+  tfad::PhantomSeriesOptions options;
+  options.size = { x, y, z };
+  options.seed = 11;
+  options.threads = 2;
+  return options;
+}
+
+std::string
+ReadError(const std::string & path, tfad::DicomReadOptions options = {})
+{
+  try
+  {
+    tfad::ReadDicomSeries(path, options);
+  }
+  catch (const std::runtime_error & e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+void
+EditDicom(const fs::path & file, const std::function<void(DcmDataset &)> & edit)
+{
+  DcmFileFormat format;
+  ASSERT_TRUE(format.loadFile(file.string().c_str()).good());
+  edit(*format.getDataset());
+  ASSERT_TRUE(format.saveFile(file.string().c_str(), EXS_LittleEndianExplicit).good());
+}
+
+/** Every voxel of a read series against the scan that wrote it. */
+void
+ExpectSameVoxels(const tfad::DicomSeries & series, const tfad::PhantomScan & scan)
+{
+  const auto size = series.image->GetLargestPossibleRegion().GetSize();
+  ASSERT_EQ(size[2], scan.SliceCount());
+  const std::int16_t * voxels = series.image->GetBufferPointer();
+  for (std::size_t k = 0; k < scan.SliceCount(); ++k)
+  {
+    const std::vector<std::int16_t> expected = scan.RenderSlice(k);
+    ASSERT_TRUE(std::equal(expected.begin(), expected.end(), voxels + k * expected.size())) << "slice " << k;
+  }
+}
+} // namespace
+
+TEST(DicomSeries, PhantomRoundTripKeepsEveryVoxelAndTheGeometry)
+{
+  const auto           folder = FreshFolder("abdomen");
+  const tfad::Phantom  phantom = tfad::Phantom::Create("abdomen", 11);
+  const auto           options = SmallScan(17, 33, 5);
+  const tfad::PhantomScan scan(phantom, options);
+  const auto           attributes = tfad::WritePhantomSeries(phantom, options, folder.string());
+
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  ExpectSameVoxels(series, scan);
+  EXPECT_FALSE(series.resampled);
+  EXPECT_TRUE(series.warnings.empty());
+  EXPECT_TRUE(series.notes.empty());
+  const tfad::ImageGeometry g = tfad::GeometryOf(*series.image);
+  EXPECT_EQ(g.size, (std::array<std::size_t, 3>{ 17, 33, 5 }));
+  EXPECT_NEAR(g.spacing[0], 360.0 / 17, 1e-6);
+  EXPECT_NEAR(g.spacing[1], 360.0 / 33, 1e-6);
+  EXPECT_NEAR(g.spacing[2], 300.0 / 5, 1e-6);
+  for (int a = 0; a < 3; ++a)
+  {
+    EXPECT_NEAR(g.origin[a], scan.Grid(0).origin[a], 1e-6);
+    EXPECT_NEAR(g.axes[a][a], 1.0, 1e-12);
+  }
+  EXPECT_EQ(series.metadata.seriesInstanceUID, attributes.seriesInstanceUID);
+  EXPECT_EQ(series.metadata.modality, "CT");
+  EXPECT_EQ(series.metadata.encoding.bitsStored, 12);
+  EXPECT_FALSE(series.metadata.encoding.isSigned);
+  EXPECT_DOUBLE_EQ(series.metadata.encoding.rescaleIntercept, -1024);
+  EXPECT_DOUBLE_EQ(series.metadata.encoding.rescaleSlope, 1);
+  EXPECT_GE(series.minimumValue, 0);
+  EXPECT_LE(series.maximumValue, 4095);
+}
+
+TEST(DicomSeries, SignedSeriesWithPaddingSurvivesUnchanged)
+{
+  const auto          folder = FreshFolder("signed");
+  const tfad::Phantom phantom = tfad::Phantom::Create("chest", 3);
+  auto                options = SmallScan(24, 20, 6);
+  options.signedPadding = true;
+  const tfad::PhantomScan scan(phantom, options);
+  tfad::WritePhantomSeries(phantom, options, folder.string());
+
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  ExpectSameVoxels(series, scan);
+  EXPECT_TRUE(series.metadata.encoding.isSigned);
+  EXPECT_EQ(series.metadata.encoding.bitsStored, 16);
+  ASSERT_TRUE(series.metadata.encoding.paddingValue.has_value());
+  EXPECT_EQ(*series.metadata.encoding.paddingValue, -2000);
+  EXPECT_EQ(series.minimumValue, -2000);
+  EXPECT_EQ(series.image->GetBufferPointer()[0], -2000); // a corner lies outside the circular field of view
+}
+
+TEST(DicomSeries, TiltedSlicesLandWhereTheirPositionsSay)
+{
+  // One bright pixel at the centre of each slice of a tilted stack: after resampling, its
+  // centroid must sit where ImagePositionPatient puts it.
+  const auto               folder = FreshFolder("tilted");
+  tfad::SeriesAttributes   attributes;
+  attributes.gantryTiltTag = 16.5;
+  const double             tilt = 16.5 * 3.14159265358979323846 / 180;
+  const std::size_t        n = 41, slices = 9;
+  std::vector<tfad::Vector3> expected;
+  {
+    tfad::DicomSeriesWriter writer(folder.string(), attributes);
+    for (std::size_t k = 0; k < slices; ++k)
+    {
+      tfad::SliceGrid grid;
+      grid.columns = grid.rows = n;
+      grid.columnSpacing = 0.5;
+      grid.rowSpacing = 0.6;
+      grid.columnAxis = { 0, std::cos(tilt), std::sin(tilt) };
+      grid.origin = { -10, -12, 2.5 * double(k) };
+      std::vector<std::int16_t> pixels(n * n, 0);
+      pixels[20 * n + 20] = 3000;
+      writer.WriteSlice(int(k) + 1, grid, pixels.data());
+      expected.push_back(grid.PixelCentre(20, 20));
+    }
+    writer.Commit();
+  }
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  ASSERT_TRUE(series.resampled);
+  ASSERT_EQ(series.warnings.size(), 1u);
+  EXPECT_NE(series.warnings[0].find("gantry tilt of 16.5"), std::string::npos) << series.warnings[0];
+  EXPECT_NEAR(series.stack.tiltDegrees, 16.5, 1e-3);
+
+  const tfad::ImageGeometry g = tfad::GeometryOf(*series.image);
+  ASSERT_EQ(g.size[2], slices);
+  for (std::size_t k = 0; k < slices; ++k)
+  {
+    double       sum = 0, x = 0, y = 0;
+    const auto * plane = series.image->GetBufferPointer() + k * g.size[0] * g.size[1];
+    for (std::size_t v = 0; v < g.size[1]; ++v)
+    {
+      for (std::size_t u = 0; u < g.size[0]; ++u)
+      {
+        const double w = plane[v * g.size[0] + u];
+        sum += w;
+        x += w * double(u);
+        y += w * double(v);
+      }
+    }
+    ASSERT_GT(sum, 0) << "slice " << k;
+    const tfad::Vector3 centroid = g.PhysicalPoint(x / sum, y / sum, double(k));
+    EXPECT_LT(tfad::Norm(centroid - expected[k]), 0.05) << "slice " << k;
+  }
+}
+
+TEST(DicomSeries, TiltedPhantomIsDetectedAndResampled)
+{
+  const auto          folder = FreshFolder("tilted-phantom");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  auto                options = SmallScan(32, 32, 12);
+  options.tiltDegrees = 20;
+  const tfad::PhantomScan scan(phantom, options);
+  tfad::WritePhantomSeries(phantom, options, folder.string());
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  EXPECT_TRUE(series.resampled);
+  EXPECT_NEAR(series.stack.tiltDegrees, 20, 1e-3);
+  // Each slice's centre pixel is found again at its own physical position.
+  const tfad::ImageGeometry g = tfad::GeometryOf(*series.image);
+  for (std::size_t k = 0; k < scan.SliceCount(); ++k)
+  {
+    const tfad::Vector3 index = g.ContinuousIndex(scan.Grid(k).PixelCentre(16, 16));
+    EXPECT_NEAR(index[2], double(k), 0.05 / g.spacing[2]);
+    const auto u = static_cast<std::size_t>(std::lround(index[0]));
+    const auto v = static_cast<std::size_t>(std::lround(index[1]));
+    EXPECT_NEAR(index[0], double(u), 1e-6);
+    EXPECT_NEAR(index[1], double(v), 0.5);
+  }
+}
+
+TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
+{
+  const auto          folder = FreshFolder("gap");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  auto                options = SmallScan(16, 16, 8);
+  options.gapSlice = 3;
+  tfad::WritePhantomSeries(phantom, options, folder.string());
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  EXPECT_TRUE(series.resampled);
+  EXPECT_EQ(series.image->GetLargestPossibleRegion().GetSize()[2], 8u);
+  ASSERT_EQ(series.warnings.size(), 1u);
+  EXPECT_NE(series.warnings[0].find("about 1 missing slice"), std::string::npos) << series.warnings[0];
+
+  tfad::DicomReadOptions strict;
+  strict.strict = true;
+  const std::string error = ReadError(folder.string(), strict);
+  EXPECT_NE(error.find("slice spacing is not uniform"), std::string::npos) << error;
+  EXPECT_NE(error.find("refused (--strict)"), std::string::npos) << error;
+}
+
+TEST(DicomSeries, FolderErrorsSayWhatIsWrong)
+{
+  const auto empty = FreshFolder("empty");
+  EXPECT_EQ(ReadError(empty.string()), empty.string() + ": the folder is empty");
+  EXPECT_EQ(ReadError((empty / "nothing").string()), (empty / "nothing").string() + ": no such file or folder");
+
+  const auto text = FreshFolder("text");
+  std::ofstream(text / "notes.txt") << "not a DICOM file\n";
+  std::ofstream(text / "b.bin") << std::string(300, '\x7f');
+  const std::string error = ReadError(text.string());
+  EXPECT_EQ(error.rfind(text.string() + ": no DICOM images among 2 file(s)", 0), 0u) << error;
+}
+
+TEST(DicomSeries, NonImageFilesAreSkippedWithANote)
+{
+  const auto          folder = FreshFolder("mixed");
+  const tfad::Phantom phantom = tfad::Phantom::Create("heart", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(12, 10, 3), folder.string());
+  std::ofstream(folder / "README.txt") << "scan notes\n";
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  ASSERT_EQ(series.notes.size(), 1u);
+  EXPECT_EQ(series.notes[0].rfind("skipped README.txt: not a readable DICOM file", 0), 0u) << series.notes[0];
+}
+
+TEST(DicomSeries, TruncatedSliceIsNamed)
+{
+  const auto          folder = FreshFolder("truncated");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(20, 20, 4), folder.string());
+  const fs::path victim = folder / "IM00003.dcm";
+  fs::resize_file(victim, fs::file_size(victim) - 100);
+  const std::string error = ReadError(folder.string());
+  EXPECT_NE(error.find("IM00003.dcm"), std::string::npos) << error;
+  EXPECT_NE(error.find("truncated"), std::string::npos) << error;
+}
+
+TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
+{
+  const auto          folder = FreshFolder("two");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto small = tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), (folder / "a").string());
+  const auto large = tfad::WritePhantomSeries(phantom, SmallScan(10, 12, 5), (folder / "b").string());
+  for (const char * sub : { "a", "b" })
+  {
+    for (const auto & file : fs::directory_iterator(folder / sub))
+    {
+      fs::rename(file.path(), folder / (std::string(sub) + file.path().filename().string()));
+    }
+    fs::remove(folder / sub);
+  }
+  const tfad::DicomSeries chosen = tfad::ReadDicomSeries(folder.string(), {});
+  EXPECT_EQ(chosen.metadata.seriesInstanceUID, large.seriesInstanceUID);
+  ASSERT_EQ(chosen.notes.size(), 1u);
+  EXPECT_NE(chosen.notes[0].find("the one with the most slices (5)"), std::string::npos) << chosen.notes[0];
+
+  tfad::DicomReadOptions pick;
+  pick.seriesUID = small.seriesInstanceUID;
+  EXPECT_EQ(tfad::ReadDicomSeries(folder.string(), pick).image->GetLargestPossibleRegion().GetSize()[0], 8u);
+  pick.seriesUID = "1.2.3";
+  EXPECT_EQ(ReadError(folder.string(), pick), folder.string() + ": no series with UID 1.2.3");
+}
+
+TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
+{
+  const auto          folder = FreshFolder("conflict");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto first = tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
+  const auto other = FreshFolder("other");
+  tfad::WritePhantomSeries(phantom, SmallScan(9, 8, 3), other.string());
+  fs::rename(other / "IM00002.dcm", folder / "X00002.dcm");
+  EditDicom(folder / "X00002.dcm", [&](DcmDataset & ds) {
+    ds.putAndInsertString(DCM_SeriesInstanceUID, first.seriesInstanceUID.c_str());
+  });
+  const std::string error = ReadError(folder.string());
+  EXPECT_NE(error.find("slices of conflicting sizes"), std::string::npos) << error;
+  EXPECT_NE(error.find("8x8 in IM00001.dcm, 9x8 in X00002.dcm"), std::string::npos) << error;
+}
+
+TEST(DicomSeries, UnsupportedImagesGetClearErrors)
+{
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto          edited = [&](const char * name, const std::function<void(DcmDataset &)> & edit) {
+    const auto folder = FreshFolder(name);
+    tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
+    for (const char * file : { "IM00001.dcm", "IM00002.dcm", "IM00003.dcm" })
+    {
+      EditDicom(folder / file, edit);
+    }
+    return ReadError(folder.string());
+  };
+  EXPECT_NE(edited("colour", [](DcmDataset & ds) {
+              ds.putAndInsertUint16(DCM_SamplesPerPixel, 3);
+              ds.putAndInsertString(DCM_PhotometricInterpretation, "RGB");
+            }).find("colour images are not supported (SamplesPerPixel 3, RGB)"),
+            std::string::npos);
+  EXPECT_NE(edited("frames", [](DcmDataset & ds) { ds.putAndInsertString(DCM_NumberOfFrames, "2"); })
+              .find("multi-frame images are not supported (2 frames)"),
+            std::string::npos);
+  const std::string wide = edited("wide", [](DcmDataset & ds) {
+    ds.putAndInsertUint16(DCM_BitsStored, 16);
+    ds.putAndInsertUint16(DCM_HighBit, 15);
+    ds.putAndInsertString(DCM_RescaleIntercept, "0");
+    std::vector<Uint16> pixels(64, 40000);
+    pixels[0] = 0;
+    ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), 64);
+  });
+  EXPECT_NE(wide.find("stored values range from 0 to 40000, which int16 cannot hold"), std::string::npos) << wide;
+
+  const auto single = FreshFolder("single");
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 1), single.string());
+  EXPECT_NE(ReadError(single.string()).find("has 1 slice(s); a volume needs at least 2"), std::string::npos);
+  tfad::DicomReadOptions one;
+  one.minimumSlices = 1;
+  EXPECT_EQ(tfad::ReadDicomSeries(single.string(), one).image->GetLargestPossibleRegion().GetSize()[2], 1u);
+
+  const auto noPixels = FreshFolder("nopixels");
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 2), noPixels.string());
+  for (const char * name : { "IM00001.dcm", "IM00002.dcm" })
+  {
+    EditDicom(noPixels / name, [](DcmDataset & ds) { delete ds.remove(DCM_PixelData); });
+  }
+  const std::string error = ReadError(noPixels.string());
+  EXPECT_NE(error.find("no DICOM images among 2 file(s) (skipped IM00001.dcm: DICOM without pixel data"),
+            std::string::npos)
+    << error;
+}

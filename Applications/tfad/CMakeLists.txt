@@ -1,1 +1,16 @@
-# placeholder
+add_executable(tfad
+  tfad.cxx
+  tfadProgressBar.cxx
+  tfadCommandPhantom.cxx
+  tfadCommandInfo.cxx
+  tfadCommandConvert.cxx)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadPhantoms tfadCore)
+target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
+# CLI11 is header-only; Debian's package may or may not ship its CMake config.
+if(TARGET CLI11::CLI11)
+  target_link_libraries(tfad PRIVATE CLI11::CLI11)
+endif()
+
+if(TFAD_BUILD_TESTING)
+  add_subdirectory(test)
+endif()

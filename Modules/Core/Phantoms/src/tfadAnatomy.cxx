@@ -207,10 +207,11 @@ MakeChestPhantom(std::uint64_t seed)
     const double side = n == 0 ? -1.0 : 1.0;
     AddTree(p, random, *lungs[n], { 0, -5, 55 }, Normalized({ side, 0.2, -0.6 }), 7.0, 38, 6, 40, HU::Air, 1.5);
     // Pulmonary vessels: from the hilum outwards in several main directions.
-    for (const Vector3 & direction : { Vector3{ side, 0.3, 0.9 }, Vector3{ side, -0.2, -0.8 }, Vector3{ side, 0.8, -0.2 },
-                                       Vector3{ side, -0.6, 0.2 } })
+    for (const Vector3 & direction :
+         { Vector3{ side * 0.4, 0.2, 1.0 }, Vector3{ side, 0.3, 0.9 }, Vector3{ side, -0.2, -0.8 },
+           Vector3{ side * 0.4, 0.1, -1.0 }, Vector3{ side, 0.8, -0.2 }, Vector3{ side, -0.6, 0.2 } })
     {
-      AddTree(p, random, *lungs[n], { side * 45, 0, 20 }, Normalized(direction), 5.0, 30, 7, 150);
+      AddTree(p, random, *lungs[n], { side * 45, 0, 20 }, Normalized(direction), 5.5, 34, 9, 150);
     }
   }
   p.Add(MakeCapsule({ 0, -112, 120 }, { 0, -112, -70 }, 8), HU::Cortical); // sternum

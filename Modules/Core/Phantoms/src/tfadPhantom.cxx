@@ -133,7 +133,9 @@ Phantom::AddCorrelatedNoise(float * hu, std::size_t columns, std::size_t rows, d
   // separable filter keeps sum(w^2) = (6/16)^2 of the variance, so scale by 16/6.
   const std::size_t  paddedColumns = columns + 2, paddedRows = rows + 2;
   std::vector<float> white(paddedColumns * paddedRows);
-  Random             random(seed * 0x2545F4914F6CDD1Dull + sliceIndex * 0x9E3779B97F4A7C15ull + 1);
+  // Mix the slice into the seed: states a multiple of the generator's own increment apart
+  // would give neighbouring slices the same stream shifted by one.
+  Random             random(Random(seed).Next() ^ (sliceIndex * 0xD1B54A32D192ED03ull));
   const double       scale = sigma * 16.0 / 6.0;
   for (std::size_t n = 0; n + 1 < white.size(); n += 2)
   {

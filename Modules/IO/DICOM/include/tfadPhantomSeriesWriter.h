@@ -44,8 +44,16 @@ private:
   Vector3                m_Spacing;
 };
 
-/** Writes the scan as a DICOM series into `directory` (the gap slice left out); returns its attributes. */
-SeriesAttributes WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options,
+/** What WritePhantomSeries wrote. */
+struct WrittenPhantomSeries
+{
+  SeriesAttributes           attributes;
+  std::array<std::size_t, 3> size{ 0, 0, 0 }; ///< of the scan, the gap slice included
+  std::size_t                slicesWritten = 0;
+};
+
+/** Writes the scan as a DICOM series into `directory` (the gap slice left out). */
+WrittenPhantomSeries WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options,
                                     const std::string & directory);
 
 } // namespace tfad

@@ -99,7 +99,7 @@ PhantomScan::Attributes() const
   return attributes;
 }
 
-SeriesAttributes
+WrittenPhantomSeries
 WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options, const std::string & directory)
 {
   const PhantomScan scan(phantom, options);
@@ -122,7 +122,9 @@ WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options
     }
   });
   writer.Commit();
-  return writer.Attributes();
+  const SliceGrid & grid = scan.Grid(0);
+  return { writer.Attributes(), { grid.columns, grid.rows, scan.SliceCount() },
+           scan.SliceCount() - (options.gapSlice ? 1 : 0) };
 }
 
 } // namespace tfad

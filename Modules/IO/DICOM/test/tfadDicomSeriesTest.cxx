@@ -88,7 +88,7 @@ TEST(DicomSeries, PhantomRoundTripKeepsEveryVoxelAndTheGeometry)
     EXPECT_NEAR(g.origin[a], scan.Grid(0).origin[a], 1e-6);
     EXPECT_NEAR(g.axes[a][a], 1.0, 1e-12);
   }
-  EXPECT_EQ(series.metadata.seriesInstanceUID, attributes.seriesInstanceUID);
+  EXPECT_EQ(series.metadata.seriesInstanceUID, attributes.attributes.seriesInstanceUID);
   EXPECT_EQ(series.metadata.modality, "CT");
   EXPECT_EQ(series.metadata.encoding.bitsStored, 12);
   EXPECT_FALSE(series.metadata.encoding.isSigned);
@@ -267,12 +267,12 @@ TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
     fs::remove(folder / sub);
   }
   const tfad::DicomSeries chosen = tfad::ReadDicomSeries(folder.string(), {});
-  EXPECT_EQ(chosen.metadata.seriesInstanceUID, large.seriesInstanceUID);
+  EXPECT_EQ(chosen.metadata.seriesInstanceUID, large.attributes.seriesInstanceUID);
   ASSERT_EQ(chosen.notes.size(), 1u);
   EXPECT_NE(chosen.notes[0].find("the one with the most slices (5)"), std::string::npos) << chosen.notes[0];
 
   tfad::DicomReadOptions pick;
-  pick.seriesUID = small.seriesInstanceUID;
+  pick.seriesUID = small.attributes.seriesInstanceUID;
   EXPECT_EQ(tfad::ReadDicomSeries(folder.string(), pick).image->GetLargestPossibleRegion().GetSize()[0], 8u);
   pick.seriesUID = "1.2.3";
   EXPECT_EQ(ReadError(folder.string(), pick), folder.string() + ": no series with UID 1.2.3");
@@ -287,7 +287,7 @@ TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
   tfad::WritePhantomSeries(phantom, SmallScan(9, 8, 3), other.string());
   fs::rename(other / "IM00002.dcm", folder / "X00002.dcm");
   EditDicom(folder / "X00002.dcm", [&](DcmDataset & ds) {
-    ds.putAndInsertString(DCM_SeriesInstanceUID, first.seriesInstanceUID.c_str());
+    ds.putAndInsertString(DCM_SeriesInstanceUID, first.attributes.seriesInstanceUID.c_str());
   });
   const std::string error = ReadError(folder.string());
   EXPECT_NE(error.find("slices of conflicting sizes"), std::string::npos) << error;

@@ -1,0 +1,196 @@
+#include "tfadImageIOFactories.h"
+
+#include <itkImage.h>
+#include <itkImageFileReader.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+struct Result
+{
+  int         exitCode = -1;
+  std::string out;
+  std::string err;
+};
+
+fs::path
+Folder()
+{
+  const auto * info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path folder =
+    fs::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+std::string
+Slurp(const fs::path & path)
+{
+  std::ifstream      in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/** Runs `tfad <arguments>` with stdin closed; stdout and stderr kept apart. */
+Result
+Tfad(const std::string & arguments)
+{
+  // One stderr file per test: ctest runs tests in parallel processes.
+  const auto *   info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path errors =
+    fs::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name() + ".stderr");
+  const std::string command = std::string(TFAD_EXECUTABLE) + " " + arguments + " 2>" + errors.string() + " </dev/null";
+  Result       result;
+  FILE *       pipe = ::popen(command.c_str(), "r");
+  char         buffer[4096];
+  std::size_t  n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
+  {
+    result.out.append(buffer, n);
+  }
+  const int status = ::pclose(pipe);
+  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = Slurp(errors);
+  return result;
+}
+
+bool
+Contains(const std::string & text, const std::string & part)
+{
+  return text.find(part) != std::string::npos;
+}
+} // namespace
+
+TEST(CommandLine, HelpListsTheSubcommands)
+{
+  const Result help = Tfad("--help");
+  EXPECT_EQ(help.exitCode, 0);
+  for (const char * command : { "phantom", "info", "convert" })
+  {
+    EXPECT_TRUE(Contains(help.out, command)) << command;
+  }
+  const Result phantomHelp = Tfad("phantom --help");
+  EXPECT_EQ(phantomHelp.exitCode, 0);
+  EXPECT_TRUE(Contains(phantomHelp.out, "--threads"));
+  EXPECT_TRUE(Contains(phantomHelp.out, "--signed-padding"));
+  EXPECT_NE(Tfad("").exitCode, 0);
+}
+
+TEST(CommandLine, PhantomThenInfoDescribesTheSeries)
+{
+  const fs::path dicom = Folder() / "abdomen";
+  const Result   written = Tfad("phantom abdomen -o " + dicom.string() + " --size 20 18 6 --seed 3 --threads 2");
+  ASSERT_EQ(written.exitCode, 0) << written.err;
+  EXPECT_TRUE(Contains(written.out, "wrote 6 slices of 20x18 (abdomen phantom, seed 3)")) << written.out;
+
+  const Result info = Tfad("info " + dicom.string());
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  for (const char * line : { "6 file(s), 1 image series", "Dimensions:           20 x 18 x 6",
+                             "Spacing (mm):         18, 20, 50", "Slice normal:         0, 0, 1",
+                             "Gantry tilt:          0.00 deg measured from positions (GantryDetectorTilt tag: none)",
+                             "Slice spacing:        uniform, 50 mm", "Bits stored:          12 (allocated 16, high bit 11)",
+                             "Pixel representation: unsigned (0)", "Rescale:              slope 1, intercept -1024 (HU)",
+                             "Padding value:        none", "Modality:             CT", "Window:               centre 40, width 400" })
+  {
+    EXPECT_TRUE(Contains(info.out, line)) << "missing: " << line << "\n" << info.out;
+  }
+}
+
+TEST(CommandLine, TiltGapAndPaddingVariantsAreReported)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom chest -o " + (folder / "tilt").string() + " --size 16 16 8 --tilt 12").exitCode, 0);
+  const Result tilt = Tfad("info " + (folder / "tilt").string());
+  EXPECT_TRUE(Contains(tilt.out, "Gantry tilt:          12.00 deg measured from positions (GantryDetectorTilt tag: 12 deg)"))
+    << tilt.out;
+  EXPECT_TRUE(Contains(tilt.out, "warning: gantry tilt of 12")) << tilt.out;
+
+  ASSERT_EQ(Tfad("phantom heart -o " + (folder / "gap").string() + " --size 16 16 8 --gap 4").exitCode, 0);
+  const Result gap = Tfad("info " + (folder / "gap").string());
+  EXPECT_TRUE(Contains(gap.out, "about 1 missing slice")) << gap.out;
+  const Result strict = Tfad("info --strict " + (folder / "gap").string());
+  EXPECT_EQ(strict.exitCode, 1);
+  EXPECT_TRUE(Contains(strict.err, "tfad info: error: " + (folder / "gap").string() + ": slice spacing is not uniform"))
+    << strict.err;
+
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "signed").string() + " --size 16 16 4 --signed-padding").exitCode, 0);
+  const Result padded = Tfad("info " + (folder / "signed").string());
+  EXPECT_TRUE(Contains(padded.out, "Padding value:        -2000 (stored)")) << padded.out;
+  EXPECT_TRUE(Contains(padded.out, "Pixel representation: signed (1)")) << padded.out;
+}
+
+TEST(CommandLine, ConvertWritesModalityValuesThroughItk)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 12 10 4").exitCode, 0);
+  const Result stored = Tfad("convert " + (folder / "dicom").string() + " --values stored -o " + (folder / "s.nrrd").string());
+  ASSERT_EQ(stored.exitCode, 0) << stored.err;
+  const Result hu = Tfad("convert " + (folder / "dicom").string() + " -o " + (folder / "hu.nii.gz").string());
+  ASSERT_EQ(hu.exitCode, 0) << hu.err;
+
+  tfad::RegisterImageIOFactories();
+  using Image = itk::Image<std::int16_t, 3>;
+  const auto read = [](const fs::path & path) {
+    auto reader = itk::ImageFileReader<Image>::New();
+    reader->SetFileName(path.string());
+    reader->Update();
+    return Image::Pointer(reader->GetOutput());
+  };
+  const Image::Pointer a = read(folder / "s.nrrd"), b = read(folder / "hu.nii.gz");
+  ASSERT_EQ(a->GetLargestPossibleRegion().GetSize()[2], 4u);
+  ASSERT_EQ(b->GetLargestPossibleRegion().GetNumberOfPixels(), 480u);
+  for (std::size_t n = 0; n < 480; ++n)
+  {
+    ASSERT_EQ(b->GetBufferPointer()[n], a->GetBufferPointer()[n] - 1024) << n;
+  }
+  EXPECT_NEAR(b->GetSpacing()[0], 30.0, 1e-4);
+}
+
+TEST(CommandLine, ErrorsNameTheFileAndLeaveNothingBehind)
+{
+  const fs::path folder = Folder();
+  const Result   missing = Tfad("info " + (folder / "none").string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_EQ(missing.err, "tfad info: error: " + (folder / "none").string() + ": no such file or folder\n");
+
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 8 8 2").exitCode, 0);
+  const Result format = Tfad("convert " + (folder / "dicom").string() + " -o " + (folder / "out.png").string());
+  EXPECT_EQ(format.exitCode, 1);
+  EXPECT_TRUE(Contains(format.err, "out.png: unsupported output format")) << format.err;
+  EXPECT_FALSE(fs::exists(folder / "out.png"));
+
+  const Result again = Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 8 8 2");
+  EXPECT_EQ(again.exitCode, 1);
+  EXPECT_TRUE(Contains(again.err, "exists and is not an empty folder")) << again.err;
+
+  EXPECT_NE(Tfad("phantom pelvis -o " + (folder / "p").string()).exitCode, 0);
+  EXPECT_FALSE(fs::exists(folder / "p"));
+  const Result gap = Tfad("phantom abdomen -o " + (folder / "g").string() + " --size 8 8 2 --gap 5");
+  EXPECT_EQ(gap.exitCode, 1);
+  EXPECT_TRUE(Contains(gap.err, "gap slice 5 is outside the 2 slices")) << gap.err;
+  EXPECT_TRUE(!fs::exists(folder / "g") || fs::is_empty(folder / "g"));
+}
+
+TEST(CommandLine, RealSeriesInfo)
+{
+  const fs::path series = fs::path(TFAD_SHARED_DATA_DIR) / "dcm_qa_ct/philips-s2010";
+  if (!fs::exists(series))
+  {
+    GTEST_SKIP() << "shared test data dcm_qa_ct is absent";
+  }
+  const Result info = Tfad("info " + series.string());
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_TRUE(Contains(info.out, "note: skipped DIRFILE: a DICOMDIR")) << info.out;
+  EXPECT_TRUE(Contains(info.out, "Dimensions:           512 x 512 x 28")) << info.out;
+}

@@ -1,0 +1,55 @@
+// tfad: transfer-function based adaptive decompression, from the command line.
+#include "tfadCommands.h"
+
+#include <itkMultiThreaderBase.h>
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+namespace tfad::cli
+{
+void
+AddThreadsOption(CLI::App & command, unsigned & threads)
+{
+  command.add_option("--threads", threads, "Worker threads (default: ITK's, which honours "
+                                            "ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS)")
+    ->check(CLI::Range(1u, 1024u));
+}
+
+unsigned
+UseThreads(unsigned requested)
+{
+  if (requested > 0)
+  {
+    itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(requested);
+  }
+  return itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+}
+} // namespace tfad::cli
+
+int
+main(int argc, char ** argv)
+{
+  CLI::App app{ "TFAD: lossless blocked wavelet storage of CT series and transfer-function based adaptive "
+                "decompression for volume rendering." };
+  app.require_subcommand(1);
+  tfad::cli::RegisterPhantomCommand(app);
+  tfad::cli::RegisterInfoCommand(app);
+  tfad::cli::RegisterConvertCommand(app);
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch (const CLI::ParseError & e)
+  {
+    return app.exit(e);
+  }
+  catch (const std::exception & e)
+  {
+    const std::string command = app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
+    std::cerr << "tfad" << command << ": error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,145 @@
+#include "tfadCommands.h"
+#include "tfadDicomSeriesReader.h"
+#include "tfadProgressBar.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace tfad::cli
+{
+namespace
+{
+struct InfoArguments
+{
+  std::string input;
+  std::string series;
+  bool        strict = false;
+  unsigned    threads = 0;
+};
+
+std::string
+Triple(const Vector3 & v, int precision = 4)
+{
+  std::ostringstream text;
+  text << std::setprecision(precision) << v[0] << ", " << v[1] << ", " << v[2];
+  return text.str();
+}
+
+std::string
+Optional(const std::optional<double> & value, const std::string & unit = "")
+{
+  if (!value)
+  {
+    return "none";
+  }
+  std::ostringstream text;
+  text << *value << unit;
+  return text.str();
+}
+
+void
+PrintDicomInfo(const InfoArguments & args)
+{
+  const DirectoryScan scan = ScanDicomPath(args.input);
+  std::cout << args.input << ": " << scan.filesSeen << " file(s), " << scan.series.size() << " image series\n";
+  for (const std::string & note : scan.notes)
+  {
+    std::cout << "  note: " << note << '\n';
+  }
+  for (const SeriesEntry & entry : scan.series)
+  {
+    const SliceHeader & first = entry.slices.front();
+    std::cout << "  series " << entry.seriesInstanceUID << ": " << entry.slices.size() << " slice(s) of "
+              << first.columns << "x" << first.rows << ", " << (first.modality.empty() ? "?" : first.modality)
+              << (first.seriesDescription.empty() ? "" : ", \"" + first.seriesDescription + "\"") << '\n';
+  }
+
+  DicomReadOptions options;
+  options.seriesUID = args.series;
+  options.strict = args.strict;
+  options.minimumSlices = 1;
+  options.threads = UseThreads(args.threads);
+  ProgressBar progress("reading series");
+  options.progress = progress.Callback();
+  const DicomSeries        series = ReadDicomSeries(args.input, options);
+  const SeriesMetadata &   meta = series.metadata;
+  const StoredValueEncoding & e = meta.encoding;
+  const SliceStackGeometry & stack = series.stack;
+  const ImageGeometry      g = GeometryOf(*series.image);
+  for (const std::string & note : series.notes)
+  {
+    if (note.find("choose another with --series") != std::string::npos)
+    {
+      std::cout << "note: " << note << '\n';
+    }
+  }
+  for (const std::string & warning : series.warnings)
+  {
+    std::cout << "warning: " << warning << '\n';
+  }
+
+  std::cout << "Series " << meta.seriesInstanceUID << '\n'
+            << "  Study UID:            " << meta.studyInstanceUID << '\n'
+            << "  Modality:             " << meta.modality << '\n'
+            << "  Description:          " << meta.seriesDescription << '\n'
+            << "  Files:                " << meta.fileCount << '\n'
+            << "  Dimensions:           " << g.size[0] << " x " << g.size[1] << " x " << g.size[2]
+            << (series.resampled ? " (after resampling)" : "") << '\n'
+            << "  Spacing (mm):         " << Triple(g.spacing) << '\n'
+            << "  Origin (mm):          " << Triple(g.origin) << '\n'
+            << "  Row direction:        " << Triple(g.axes[0]) << '\n'
+            << "  Column direction:     " << Triple(g.axes[1]) << '\n'
+            << "  Slice normal:         " << Triple(g.axes[2]) << '\n'
+            << "  Gantry tilt:          " << std::fixed << std::setprecision(2) << stack.tiltDegrees
+            << " deg measured from positions (GantryDetectorTilt tag: " << Optional(meta.gantryTiltTag, " deg") << ")\n"
+            << std::defaultfloat << std::setprecision(6);
+  if (stack.order.size() < 2)
+  {
+    std::cout << "  Slice spacing:        single slice\n";
+  }
+  else if (stack.IsUniform())
+  {
+    std::cout << "  Slice spacing:        uniform, " << stack.sliceSpacing << " mm (largest deviation "
+              << stack.largestDeviation << " mm)\n";
+  }
+  else
+  {
+    std::cout << "  Slice spacing:        " << stack.DescribeSpacing() << '\n';
+  }
+  std::cout << "  Bits stored:          " << e.bitsStored << " (allocated " << e.bitsAllocated << ", high bit "
+            << e.highBit << ")\n"
+            << "  Pixel representation: " << (e.isSigned ? "signed (1)" : "unsigned (0)") << '\n'
+            << "  Rescale:              slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept
+            << (e.rescaleType.empty() ? "" : " (" + e.rescaleType + ")") << '\n'
+            << "  Padding value:        "
+            << (e.paddingValue ? std::to_string(*e.paddingValue) + " (stored)" : std::string("none")) << '\n'
+            << "  Stored value range:   " << series.minimumValue << " .. " << series.maximumValue << " (modality "
+            << e.rescaleSlope * series.minimumValue + e.rescaleIntercept << " .. "
+            << e.rescaleSlope * series.maximumValue + e.rescaleIntercept << ")\n"
+            << "  Window:               centre " << Optional(meta.windowCenter) << ", width "
+            << Optional(meta.windowWidth) << '\n';
+}
+
+void
+RunInfo(const InfoArguments & args)
+{
+  PrintDicomInfo(args);
+}
+} // namespace
+
+void
+RegisterInfoCommand(CLI::App & app)
+{
+  auto   args = std::make_shared<InfoArguments>();
+  auto * command = app.add_subcommand("info", "Describe a DICOM series folder (or file)");
+  command->add_option("input", args->input, "DICOM folder or file")->required();
+  command->add_option("--series", args->series, "SeriesInstanceUID to describe (default: the most slices)");
+  command->add_flag("--strict", args->strict, "Refuse non-uniform slice spacing instead of resampling");
+  AddThreadsOption(*command, args->threads);
+  command->callback([args] { RunInfo(*args); });
+}
+
+} // namespace tfad::cli

@@ -1,0 +1,21 @@
+#ifndef tfadCommands_h
+#define tfadCommands_h
+
+#include <CLI/App.hpp>
+
+#include <string>
+
+namespace tfad::cli
+{
+/** Adds `--threads N` to a subcommand; the default (0) keeps ITK's global default. */
+void AddThreadsOption(CLI::App & command, unsigned & threads);
+/** Applies a `--threads` value to ITK and returns the thread count to use. */
+unsigned UseThreads(unsigned requested);
+
+void RegisterPhantomCommand(CLI::App & app);
+void RegisterInfoCommand(CLI::App & app);
+void RegisterConvertCommand(CLI::App & app);
+
+} // namespace tfad::cli
+
+#endif

@@ -1,0 +1,72 @@
+#include "tfadAtomicFile.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+fs::path
+Folder()
+{
+  const fs::path folder = fs::path(TFAD_TEST_OUTPUT_DIR) /
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
+}
+
+std::string
+Contents(const fs::path & path)
+{
+  std::ifstream      in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+} // namespace
+
+TEST(AtomicFile, CommitReplacesTheFinalFile)
+{
+  const fs::path target = Folder() / "volume.nii.gz";
+  std::ofstream(target) << "old";
+  {
+    tfad::AtomicFile file(target.string());
+    EXPECT_NE(file.TemporaryPath(), target.string());
+    EXPECT_EQ(fs::path(file.TemporaryPath()).parent_path(), target.parent_path());
+    EXPECT_EQ(file.TemporaryPath().substr(file.TemporaryPath().size() - 7), ".nii.gz");
+    std::ofstream(file.TemporaryPath()) << "new";
+    EXPECT_EQ(Contents(target), "old");
+    file.Commit();
+  }
+  EXPECT_EQ(Contents(target), "new");
+  EXPECT_EQ(std::distance(fs::directory_iterator(target.parent_path()), fs::directory_iterator()), 1);
+}
+
+TEST(AtomicFile, AbandonedWriteLeavesNothingAndKeepsTheOldFile)
+{
+  const fs::path folder = Folder();
+  const fs::path target = folder / "volume.tfad";
+  std::ofstream(target) << "old";
+  {
+    tfad::AtomicFile file(target.string());
+    std::ofstream(file.TemporaryPath()) << "half";
+  }
+  EXPECT_EQ(Contents(target), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);
+  {
+    tfad::AtomicFile file((folder / "fresh.tfad").string());
+    std::ofstream(file.TemporaryPath()) << "half";
+  }
+  EXPECT_FALSE(fs::exists(folder / "fresh.tfad"));
+}
+
+TEST(AtomicFile, CommitWithoutDataIsAnError)
+{
+  tfad::AtomicFile file((Folder() / "empty.nrrd").string());
+  EXPECT_THROW(file.Commit(), std::runtime_error);
+}

@@ -35,5 +35,7 @@ endif()
 
 add_subdirectory(Modules/Core/Common)
 add_subdirectory(Modules/Core/Phantoms)
+add_subdirectory(Modules/Codec/Wavelet)
+add_subdirectory(Modules/Codec/Entropy)
 add_subdirectory(Modules/IO/DICOM)
 add_subdirectory(Applications/tfad)

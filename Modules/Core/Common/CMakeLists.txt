@@ -1,7 +1,7 @@
 tfad_module(tfadCore
-  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx
+  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx
   DEPENDS Threads::Threads)
 
 tfad_module_test(tfadCoreTests
-  SOURCES test/tfadParallelTest.cxx test/tfadImageGeometryTest.cxx test/tfadAtomicFileTest.cxx
+  SOURCES test/tfadParallelTest.cxx test/tfadImageGeometryTest.cxx test/tfadAtomicFileTest.cxx test/tfadCrc32cTest.cxx test/tfadBlockGridTest.cxx
   DEPENDS tfadCore)

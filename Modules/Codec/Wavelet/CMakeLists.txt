@@ -1,0 +1,6 @@
+tfad_module(tfadWavelet
+  SOURCES src/tfadLifting53.cxx)
+
+tfad_module_test(tfadWaveletTests
+  SOURCES test/tfadLifting53Test.cxx
+  DEPENDS tfadWavelet)

@@ -1,0 +1,45 @@
+#ifndef tfadLifting53_h
+#define tfadLifting53_h
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tfad
+{
+/** \brief The reversible integer LeGall 5/3 wavelet of JPEG 2000 on one 16^3 block.
+ *
+ * Separable lifting along x, then y, then z, four decomposition levels (16 -> 8 -> 4 -> 2
+ * -> 1), whole-sample symmetric extension at the block border, Mallat layout: after the
+ * forward transform the n^3 corner of the block (n = 1, 2, 4, 8, 16) holds level Ln.
+ * Inverse53(Forward53(x)) == x bit for bit for any int16 input (coefficients need int32).
+ */
+namespace wavelet
+{
+constexpr std::size_t kSide = 16;
+constexpr std::size_t kBlockVoxels = kSide * kSide * kSide;
+/** Block parts in stream order: L1, then the details raising L1->L2, L2->L4, L4->L8, L8->L16. */
+constexpr std::size_t                 kPartCount = 5;
+constexpr std::array<std::size_t, 5> kPartLevel{ 1, 2, 4, 8, 16 };
+
+/** The part that completes level `level` (1, 2, 4, 8, 16); throws std::invalid_argument otherwise. */
+std::size_t PartOfLevel(std::size_t level);
+
+/** Forward transform in place. */
+void Forward53(std::int32_t * block);
+
+/** \brief Inverse transform in place, reconstructing level `level` at 16^3.
+ *
+ * Coefficients outside the level^3 corner are taken as zero (and set to zero), which makes
+ * the finer levels interpolate linearly inside the block and repeat at its border.
+ */
+void Inverse53(std::int32_t * block, std::size_t level = kSide);
+
+/** Block positions of the coefficients of a part, in coding order (subband by subband, raster in each). */
+const std::vector<std::uint16_t> & PartScan(std::size_t part);
+
+} // namespace wavelet
+} // namespace tfad
+
+#endif

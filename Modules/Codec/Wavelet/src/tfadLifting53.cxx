@@ -1,0 +1,193 @@
+#include "tfadLifting53.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tfad::wavelet
+{
+namespace
+{
+constexpr std::size_t kHalf = kSide / 2;
+
+/** Forward lifting of `n` rows, `stride` apart, each `width` contiguous values (vectorisable). */
+void
+ForwardRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+{
+  std::int32_t      s[kHalf][kSide], d[kHalf][kSide];
+  const std::size_t half = n / 2;
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t * even = p + 2 * i * stride;
+    const std::int32_t * odd = even + stride;
+    const std::int32_t * next = (2 * i + 2 < n) ? odd + stride : even; // x[n] mirrors to x[n-2]
+    for (std::size_t w = 0; w < width; ++w)
+    {
+      d[i][w] = odd[w] - ((even[w] + next[w]) >> 1);
+    }
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t * even = p + 2 * i * stride;
+    const std::int32_t * left = d[i > 0 ? i - 1 : 0]; // d[-1] mirrors to d[0]
+    for (std::size_t w = 0; w < width; ++w)
+    {
+      s[i][w] = even[w] + ((left[w] + d[i][w] + 2) >> 2);
+    }
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    std::copy(s[i], s[i] + width, p + i * stride);
+    std::copy(d[i], d[i] + width, p + (half + i) * stride);
+  }
+}
+
+/** Inverse of ForwardRows. */
+void
+InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+{
+  std::int32_t      s[kHalf][kSide], d[kHalf][kSide];
+  const std::size_t half = n / 2;
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    std::copy(p + i * stride, p + i * stride + width, s[i]);
+    std::copy(p + (half + i) * stride, p + (half + i) * stride + width, d[i]);
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t * left = d[i > 0 ? i - 1 : 0];
+    std::int32_t *       even = p + 2 * i * stride;
+    for (std::size_t w = 0; w < width; ++w)
+    {
+      even[w] = s[i][w] - ((left[w] + d[i][w] + 2) >> 2);
+    }
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t * even = p + 2 * i * stride;
+    const std::int32_t * next = (2 * i + 2 < n) ? even + 2 * stride : even;
+    std::int32_t *       odd = p + (2 * i + 1) * stride;
+    for (std::size_t w = 0; w < width; ++w)
+    {
+      odd[w] = d[i][w] + ((even[w] + next[w]) >> 1);
+    }
+  }
+}
+
+constexpr std::size_t kRow = kSide, kPlane = kSide * kSide;
+
+/** One decomposition level on the n^3 corner: x, then y, then z. */
+void
+ForwardLevel(std::int32_t * block, std::size_t n)
+{
+  for (std::size_t z = 0; z < n; ++z)
+  {
+    for (std::size_t y = 0; y < n; ++y)
+    {
+      // Along x the n values of a row are the line; treat each as a row of width 1.
+      ForwardRows(block + z * kPlane + y * kRow, 1, n, 1);
+    }
+    ForwardRows(block + z * kPlane, kRow, n, n);
+  }
+  for (std::size_t y = 0; y < n; ++y)
+  {
+    ForwardRows(block + y * kRow, kPlane, n, n);
+  }
+}
+
+void
+InverseLevel(std::int32_t * block, std::size_t n)
+{
+  for (std::size_t y = 0; y < n; ++y)
+  {
+    InverseRows(block + y * kRow, kPlane, n, n);
+  }
+  for (std::size_t z = 0; z < n; ++z)
+  {
+    InverseRows(block + z * kPlane, kRow, n, n);
+    for (std::size_t y = 0; y < n; ++y)
+    {
+      InverseRows(block + z * kPlane + y * kRow, 1, n, 1);
+    }
+  }
+}
+
+std::vector<std::uint16_t>
+MakePartScan(std::size_t part)
+{
+  if (part == 0)
+  {
+    return { 0 };
+  }
+  const std::size_t          m = kPartLevel[part], k = m / 2;
+  std::vector<std::uint16_t> scan;
+  for (std::size_t subband = 1; subband < 8; ++subband)
+  {
+    const std::size_t x0 = (subband & 1) ? k : 0, y0 = (subband & 2) ? k : 0, z0 = (subband & 4) ? k : 0;
+    for (std::size_t z = z0; z < z0 + k; ++z)
+    {
+      for (std::size_t y = y0; y < y0 + k; ++y)
+      {
+        for (std::size_t x = x0; x < x0 + k; ++x)
+        {
+          scan.push_back(static_cast<std::uint16_t>(z * kPlane + y * kRow + x));
+        }
+      }
+    }
+  }
+  return scan;
+}
+} // namespace
+
+std::size_t
+PartOfLevel(std::size_t level)
+{
+  for (std::size_t part = 0; part < kPartCount; ++part)
+  {
+    if (kPartLevel[part] == level)
+    {
+      return part;
+    }
+  }
+  throw std::invalid_argument("level must be 1, 2, 4, 8 or 16, not " + std::to_string(level));
+}
+
+void
+Forward53(std::int32_t * block)
+{
+  for (std::size_t n = kSide; n >= 2; n /= 2)
+  {
+    ForwardLevel(block, n);
+  }
+}
+
+void
+Inverse53(std::int32_t * block, std::size_t level)
+{
+  PartOfLevel(level);
+  if (level < kSide)
+  {
+    for (std::size_t z = 0; z < kSide; ++z)
+    {
+      for (std::size_t y = 0; y < kSide; ++y)
+      {
+        std::int32_t * row = block + z * kPlane + y * kRow;
+        std::fill(row + ((z < level && y < level) ? level : 0), row + kSide, 0);
+      }
+    }
+  }
+  for (std::size_t n = 2; n <= kSide; n *= 2)
+  {
+    InverseLevel(block, n);
+  }
+}
+
+const std::vector<std::uint16_t> &
+PartScan(std::size_t part)
+{
+  static const std::array<std::vector<std::uint16_t>, kPartCount> scans{ MakePartScan(0), MakePartScan(1),
+                                                                         MakePartScan(2), MakePartScan(3),
+                                                                         MakePartScan(4) };
+  return scans.at(part);
+}
+
+} // namespace tfad::wavelet

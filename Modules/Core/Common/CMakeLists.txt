@@ -1,5 +1,5 @@
 tfad_module(tfadCore
-  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx
+  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx
   DEPENDS Threads::Threads)
 
 tfad_module_test(tfadCoreTests

@@ -1,6 +1,5 @@
 tfad_module(tfadIODICOM
   SOURCES
-    src/tfadStoredValueEncoding.cxx
     src/tfadDicomSeriesWriter.cxx
     src/tfadDicomDirectoryScan.cxx
     src/tfadSliceStack.cxx

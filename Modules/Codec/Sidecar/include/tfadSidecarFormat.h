@@ -1,0 +1,81 @@
+#ifndef tfadSidecarFormat_h
+#define tfadSidecarFormat_h
+
+#include "tfadBlockMetadata.h"
+#include "tfadImageGeometry.h"
+#include "tfadStoredValueEncoding.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tfad
+{
+/** \brief The `.tfad` sidecar format, version 1: layout constants and (de)serialisation.
+ *
+ * docs/SidecarFormat.md specifies every byte; this header is its implementation.
+ * All integers and floats are little endian.
+ */
+namespace sidecar
+{
+constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x1A, '\n' };
+constexpr std::uint32_t               kVersion = 1;
+constexpr std::size_t                 kHeaderSize = 416;
+constexpr std::size_t                 kIndexRecordSize = 10;    ///< five u16 part lengths
+constexpr std::size_t                 kMetadataRecordSize = 76;
+constexpr std::size_t                 kMaxDimension = 65535;
+constexpr std::size_t                 kMaxTableClasses = 16;
+
+enum Section : std::size_t
+{
+  Tables = 0,
+  Index = 1,
+  Metadata = 2,
+  Data = 3,
+  SectionCount = 4
+};
+const char * SectionName(std::size_t section);
+
+struct SectionEntry
+{
+  std::uint64_t offset = 0;
+  std::uint64_t storedLength = 0; ///< bytes in the file, its CRC included
+  std::uint64_t rawLength = 0;    ///< bytes once inflated (index, metadata); else storedLength
+};
+
+/** Everything the header holds. */
+struct Header
+{
+  std::uint32_t                      version = kVersion;
+  ImageGeometry                      geometry;
+  StoredValueEncoding                encoding;
+  std::string                        modality;
+  std::string                        seriesInstanceUID;
+  std::uint32_t                      fingerprint = 0;               ///< CRC-32C of the source voxels
+  std::array<std::uint16_t, 5>       quantization{ 1, 1, 1, 1, 1 }; ///< step per part; [0] (L1) always 1
+  std::uint32_t                      tableClasses = 4;              ///< Huffman tables per detail band
+  std::uint64_t                      blockCount = 0;
+  std::array<SectionEntry, SectionCount> sections{};
+
+  bool IsLossless() const;
+};
+
+/** The 416 header bytes, with their CRC. */
+std::vector<std::uint8_t> SerializeHeader(const Header & header);
+/** Parses and validates the header; throws CodecError naming `file` and the "header" section. */
+Header ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file);
+
+void          WriteMetadataRecord(const BlockMetadata & metadata, std::uint8_t * record);
+/** Parses one record; throws CodecError if it cannot be a block's meta-data. */
+BlockMetadata ReadMetadataRecord(const std::uint8_t * record, std::size_t block, const std::string & file);
+
+/** zlib deflate / inflate; Inflate throws CodecError unless exactly `rawLength` bytes come out. */
+std::vector<std::uint8_t> Deflate(const std::vector<std::uint8_t> & raw);
+std::vector<std::uint8_t> Inflate(const std::uint8_t * bytes, std::size_t size, std::size_t rawLength,
+                                  const std::string & file, const std::string & section);
+
+} // namespace sidecar
+} // namespace tfad
+
+#endif

@@ -1,0 +1,72 @@
+#ifndef tfadSidecarReader_h
+#define tfadSidecarReader_h
+
+#include "tfadBlockCoder.h"
+#include "tfadBlockGrid.h"
+#include "tfadBlockMetadata.h"
+#include "tfadProgress.h"
+#include "tfadSidecarFormat.h"
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tfad
+{
+/** \brief Random access to a `.tfad` sidecar.
+ *
+ * Opening reads and checks the header, the tables, the block index and the block
+ * meta-data (nothing of the block data). Decoding reads only the prefixes of the blocks it
+ * is asked for, each checked against its CRC. Every byte read is counted. All failures
+ * throw CodecError naming the file and the section. Decoding is thread-safe.
+ */
+class SidecarReader
+{
+public:
+  explicit SidecarReader(const std::string & path);
+  ~SidecarReader();
+  SidecarReader(const SidecarReader &) = delete;
+  SidecarReader & operator=(const SidecarReader &) = delete;
+
+  const std::string &                Path() const { return m_Path; }
+  const sidecar::Header &            Header() const { return m_Header; }
+  const BlockGrid &                  Grid() const { return m_Grid; }
+  const std::vector<BlockMetadata> & Metadata() const { return m_Metadata; }
+
+  /** Stored bytes of one part (0 = every coefficient of it is zero). */
+  std::uint32_t PartLength(std::size_t block, std::size_t part) const { return m_PartLengths[block * 5 + part]; }
+  /** Bytes a block at `level` reads: its parts up to that level; 0 for level 0 (discarded). */
+  std::uint64_t PrefixLength(std::size_t block, std::size_t level) const;
+  /** Header, tables, index and meta-data as stored: what any selection reads. */
+  std::uint64_t MetadataBytes() const { return m_Header.sections[sidecar::Data].offset; }
+  std::uint64_t DataBytes() const { return m_Header.sections[sidecar::Data].storedLength; }
+  std::uint64_t BytesRead() const { return m_BytesRead; }
+
+  /** One block at level 1, 2, 4, 8 or 16, expanded to 16^3 stored values (clamped to int16). */
+  void DecodeBlock(std::size_t block, std::size_t level, std::int16_t * out) const;
+
+  /** \brief The whole volume (x fastest) with block b at levels[b]; level 0 is not read and
+   *  its voxels get `fill`. Returns the bytes read for the blocks. */
+  std::uint64_t DecodeVolume(const std::vector<std::uint8_t> & levels, std::int16_t * volume, std::int16_t fill,
+                             unsigned threads, const ProgressCallback & progress = {}) const;
+
+private:
+  void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
+  /** Decodes a block's prefix, already in memory, into 16^3 values. */
+  void DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const;
+
+  std::string                  m_Path;
+  int                          m_File = -1;
+  sidecar::Header              m_Header;
+  BlockGrid                    m_Grid;
+  CodeBook                     m_Book;
+  std::vector<std::uint32_t>   m_PartLengths;
+  std::vector<std::uint64_t>   m_BlockOffsets; ///< from the start of the file
+  std::vector<BlockMetadata>   m_Metadata;
+  mutable std::atomic<std::uint64_t> m_BytesRead{ 0 };
+};
+
+} // namespace tfad
+
+#endif

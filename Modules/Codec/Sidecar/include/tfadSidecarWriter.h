@@ -1,0 +1,53 @@
+#ifndef tfadSidecarWriter_h
+#define tfadSidecarWriter_h
+
+#include "tfadImageGeometry.h"
+#include "tfadProgress.h"
+#include "tfadStoredValueEncoding.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+namespace tfad
+{
+/** What a sidecar records about its source besides the voxels. */
+struct VolumeDescription
+{
+  ImageGeometry       geometry;
+  StoredValueEncoding encoding;
+  std::string         modality = "CT";
+  std::string         seriesInstanceUID;
+};
+
+struct CompressionOptions
+{
+  /** Quantisation steps for the parts L2, L4, L8, L16 (WQ); all 1 is lossless. */
+  std::array<std::uint16_t, 4> quantization{ 1, 1, 1, 1 };
+  unsigned                     tableClasses = 4;
+  unsigned                     threads = 1;
+  ProgressCallback             progress;
+};
+
+/** Sizes of a written sidecar, in bytes. */
+struct CompressionResult
+{
+  std::uint64_t                fileBytes = 0;
+  std::uint64_t                dataBytes = 0;     ///< all block parts
+  std::uint64_t                metadataBytes = 0; ///< header, tables, index and block meta-data
+  std::array<std::uint64_t, 5> partBytes{};       ///< summed over blocks, per part (L1, L2, ..., L16)
+  std::size_t                  blockCount = 0;
+  std::size_t                  constantBlocks = 0;
+};
+
+/** \brief Compresses stored values (x fastest) into a `.tfad` sidecar, atomically.
+ *
+ * Throws std::invalid_argument for a volume the format cannot hold, CodecError (Io) when
+ * the file cannot be written; either way no file is left at `path` (an existing one stays).
+ */
+CompressionResult CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume,
+                                 const CompressionOptions & options, const std::string & path);
+
+} // namespace tfad
+
+#endif

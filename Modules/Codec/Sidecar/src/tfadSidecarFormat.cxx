@@ -1,0 +1,349 @@
+#include "tfadSidecarFormat.h"
+
+#include "tfadBlockGrid.h"
+#include "tfadCodecError.h"
+#include "tfadCrc32c.h"
+
+#include <zlib.h>
+
+#include <cmath>
+#include <cstring>
+
+namespace tfad::sidecar
+{
+namespace
+{
+/** Little-endian writes at fixed offsets. */
+class Bytes
+{
+public:
+  explicit Bytes(std::uint8_t * p)
+    : m_P(p)
+  {}
+  template <typename T>
+  void Put(std::size_t offset, T value) const
+  {
+    std::memcpy(m_P + offset, &value, sizeof(T)); // the format is little endian, as is every target
+  }
+  void PutText(std::size_t offset, std::size_t width, const std::string & text) const
+  {
+    std::memset(m_P + offset, 0, width);
+    std::memcpy(m_P + offset, text.data(), std::min(width, text.size()));
+  }
+
+private:
+  std::uint8_t * m_P;
+};
+
+class ConstBytes
+{
+public:
+  explicit ConstBytes(const std::uint8_t * p)
+    : m_P(p)
+  {}
+  template <typename T>
+  T Get(std::size_t offset) const
+  {
+    T value;
+    std::memcpy(&value, m_P + offset, sizeof(T));
+    return value;
+  }
+  std::string Text(std::size_t offset, std::size_t width) const
+  {
+    const char * begin = reinterpret_cast<const char *>(m_P + offset);
+    return std::string(begin, strnlen(begin, width));
+  }
+
+private:
+  const std::uint8_t * m_P;
+};
+
+static_assert(sizeof(double) == 8 && sizeof(float) == 4, "IEEE 754 binary64/binary32 expected");
+
+constexpr std::size_t kSectionTable = 288;
+constexpr std::size_t kHeaderCrc = kHeaderSize - 4;
+} // namespace
+
+const char *
+SectionName(std::size_t section)
+{
+  static const char * names[] = { "tables", "index", "metadata", "data" };
+  return section < SectionCount ? names[section] : "header";
+}
+
+bool
+Header::IsLossless() const
+{
+  for (std::uint16_t step : quantization)
+  {
+    if (step != 1)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::vector<std::uint8_t>
+SerializeHeader(const Header & h)
+{
+  std::vector<std::uint8_t> bytes(kHeaderSize, 0);
+  const Bytes               out(bytes.data());
+  std::memcpy(bytes.data(), kMagic.data(), kMagic.size());
+  out.Put<std::uint32_t>(8, h.version);
+  out.Put<std::uint32_t>(12, std::uint32_t(kHeaderSize));
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    out.Put<std::uint32_t>(16 + 4 * a, std::uint32_t(h.geometry.size[a]));
+    out.Put<double>(28 + 8 * a, h.geometry.spacing[a]);
+    out.Put<double>(52 + 8 * a, h.geometry.origin[a]);
+    for (std::size_t w = 0; w < 3; ++w)
+    {
+      out.Put<double>(76 + 24 * a + 8 * w, h.geometry.axes[a][w]);
+    }
+  }
+  const StoredValueEncoding & e = h.encoding;
+  out.Put<std::uint8_t>(148, 1); // stored value type: int16
+  out.Put<std::uint8_t>(149, std::uint8_t(e.bitsAllocated));
+  out.Put<std::uint8_t>(150, std::uint8_t(e.bitsStored));
+  out.Put<std::uint8_t>(151, std::uint8_t(e.highBit));
+  out.Put<std::uint8_t>(152, e.isSigned ? 1 : 0);
+  out.Put<std::uint8_t>(153, e.paddingValue ? 1 : 0);
+  out.Put<std::int16_t>(154, std::int16_t(e.paddingValue.value_or(0)));
+  out.Put<double>(156, e.rescaleSlope);
+  out.Put<double>(164, e.rescaleIntercept);
+  out.PutText(172, 16, e.rescaleType);
+  out.PutText(188, 16, h.modality);
+  out.PutText(204, 64, h.seriesInstanceUID);
+  out.Put<std::uint32_t>(268, h.fingerprint);
+  for (std::size_t p = 1; p < 5; ++p)
+  {
+    out.Put<std::uint16_t>(272 + 2 * (p - 1), h.quantization[p]);
+  }
+  out.Put<std::uint32_t>(280, h.tableClasses);
+  out.Put<std::uint32_t>(284, std::uint32_t(h.blockCount));
+  for (std::size_t s = 0; s < SectionCount; ++s)
+  {
+    out.Put<std::uint64_t>(kSectionTable + 24 * s, h.sections[s].offset);
+    out.Put<std::uint64_t>(kSectionTable + 24 * s + 8, h.sections[s].storedLength);
+    out.Put<std::uint64_t>(kSectionTable + 24 * s + 16, h.sections[s].rawLength);
+  }
+  out.Put<std::uint32_t>(kHeaderCrc, Crc32c(bytes.data(), kHeaderCrc));
+  return bytes;
+}
+
+Header
+ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file)
+{
+  const auto fail = [&](CodecErrorCode code, const std::string & problem) {
+    throw CodecError(code, file, "header", problem);
+  };
+  if (size < kMagic.size() || std::memcmp(bytes, kMagic.data(), kMagic.size()) != 0)
+  {
+    fail(CodecErrorCode::BadMagic, "bad magic: not a .tfad file");
+  }
+  if (size < 16)
+  {
+    fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
+  }
+  const ConstBytes in(bytes);
+  Header           h;
+  h.version = in.Get<std::uint32_t>(8);
+  if (h.version > kVersion)
+  {
+    fail(CodecErrorCode::UnsupportedVersion, "format version " + std::to_string(h.version) +
+                                               " is newer than this reader (" + std::to_string(kVersion) + ")");
+  }
+  if (h.version == 0 || in.Get<std::uint32_t>(12) != kHeaderSize)
+  {
+    fail(CodecErrorCode::Corrupt, "unknown version 0 or header size");
+  }
+  if (size < kHeaderSize)
+  {
+    fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
+  }
+  if (in.Get<std::uint32_t>(kHeaderCrc) != Crc32c(bytes, kHeaderCrc))
+  {
+    fail(CodecErrorCode::Checksum, "checksum mismatch");
+  }
+
+  std::uint64_t voxels = 1;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    h.geometry.size[a] = in.Get<std::uint32_t>(16 + 4 * a);
+    h.geometry.spacing[a] = in.Get<double>(28 + 8 * a);
+    h.geometry.origin[a] = in.Get<double>(52 + 8 * a);
+    for (std::size_t w = 0; w < 3; ++w)
+    {
+      h.geometry.axes[a][w] = in.Get<double>(76 + 24 * a + 8 * w);
+    }
+    if (h.geometry.size[a] == 0 || h.geometry.size[a] > kMaxDimension)
+    {
+      fail(CodecErrorCode::Corrupt, "absurd dimensions " + std::to_string(h.geometry.size[0]) + "x" +
+                                      std::to_string(in.Get<std::uint32_t>(20)) + "x" +
+                                      std::to_string(in.Get<std::uint32_t>(24)));
+    }
+    if (!(h.geometry.spacing[a] > 0) || !std::isfinite(h.geometry.spacing[a]) || !std::isfinite(h.geometry.origin[a]))
+    {
+      fail(CodecErrorCode::Corrupt, "spacing must be positive and finite, origin finite");
+    }
+    voxels *= h.geometry.size[a];
+  }
+  StoredValueEncoding & e = h.encoding;
+  if (in.Get<std::uint8_t>(148) != 1)
+  {
+    fail(CodecErrorCode::Corrupt, "unknown stored value type " + std::to_string(in.Get<std::uint8_t>(148)));
+  }
+  e.bitsAllocated = in.Get<std::uint8_t>(149);
+  e.bitsStored = in.Get<std::uint8_t>(150);
+  e.highBit = in.Get<std::uint8_t>(151);
+  e.isSigned = in.Get<std::uint8_t>(152) != 0;
+  if (in.Get<std::uint8_t>(153) != 0)
+  {
+    e.paddingValue = in.Get<std::int16_t>(154);
+  }
+  e.rescaleSlope = in.Get<double>(156);
+  e.rescaleIntercept = in.Get<double>(164);
+  e.rescaleType = in.Text(172, 16);
+  h.modality = in.Text(188, 16);
+  h.seriesInstanceUID = in.Text(204, 64);
+  h.fingerprint = in.Get<std::uint32_t>(268);
+  for (std::size_t p = 1; p < 5; ++p)
+  {
+    h.quantization[p] = in.Get<std::uint16_t>(272 + 2 * (p - 1));
+    if (h.quantization[p] == 0)
+    {
+      fail(CodecErrorCode::Corrupt, "quantization step 0");
+    }
+  }
+  h.tableClasses = in.Get<std::uint32_t>(280);
+  h.blockCount = in.Get<std::uint32_t>(284);
+  if (h.tableClasses == 0 || h.tableClasses > kMaxTableClasses)
+  {
+    fail(CodecErrorCode::Corrupt, "table class count " + std::to_string(h.tableClasses));
+  }
+  if (h.blockCount != BlockGrid(h.geometry.size).BlockCount() || voxels == 0)
+  {
+    fail(CodecErrorCode::Corrupt, "block count does not match the dimensions");
+  }
+  std::uint64_t expectedOffset = kHeaderSize;
+  for (std::size_t s = 0; s < SectionCount; ++s)
+  {
+    SectionEntry & entry = h.sections[s];
+    entry.offset = in.Get<std::uint64_t>(kSectionTable + 24 * s);
+    entry.storedLength = in.Get<std::uint64_t>(kSectionTable + 24 * s + 8);
+    entry.rawLength = in.Get<std::uint64_t>(kSectionTable + 24 * s + 16);
+    if (entry.offset != expectedOffset || entry.storedLength > fileSize || entry.offset > fileSize - entry.storedLength)
+    {
+      throw CodecError(entry.offset + entry.storedLength > fileSize ? CodecErrorCode::Truncated : CodecErrorCode::Corrupt,
+                       file, SectionName(s),
+                       entry.offset + entry.storedLength > fileSize ? "section extends past the end of the file (truncated)"
+                                                                    : "section is not where the header says");
+    }
+    expectedOffset += entry.storedLength;
+  }
+  if (expectedOffset != fileSize)
+  {
+    fail(CodecErrorCode::Corrupt, "the sections do not add up to the file size");
+  }
+  return h;
+}
+
+void
+WriteMetadataRecord(const BlockMetadata & m, std::uint8_t * record)
+{
+  std::memset(record, 0, kMetadataRecordSize);
+  const Bytes out(record);
+  out.Put<std::int16_t>(0, m.minimum);
+  out.Put<std::int16_t>(2, m.maximum);
+  out.Put<float>(4, m.average);
+  for (std::size_t part = 4; part >= 1; --part)
+  {
+    out.Put<float>(8 + 4 * (4 - part), m.rms[part]); // C_RMS(16), (8), (4), (2)
+  }
+  out.Put<std::uint8_t>(24, m.segmentCount);
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    out.Put<std::uint16_t>(26 + 4 * k, std::uint16_t(m.segments[k].high - m.minimum));
+    out.Put<std::uint16_t>(28 + 4 * k, std::uint16_t(m.segments[k].count));
+  }
+}
+
+BlockMetadata
+ReadMetadataRecord(const std::uint8_t * record, std::size_t block, const std::string & file)
+{
+  const ConstBytes in(record);
+  BlockMetadata    m;
+  const auto       fail = [&](const std::string & problem) {
+    throw CodecError(CodecErrorCode::Corrupt, file, "metadata", "block " + std::to_string(block) + ": " + problem);
+  };
+  m.minimum = in.Get<std::int16_t>(0);
+  m.maximum = in.Get<std::int16_t>(2);
+  m.average = in.Get<float>(4);
+  for (std::size_t part = 4; part >= 1; --part)
+  {
+    m.rms[part] = in.Get<float>(8 + 4 * (4 - part));
+    if (!(m.rms[part] >= 0) || !std::isfinite(m.rms[part]))
+    {
+      fail("C_RMS must be finite and non-negative");
+    }
+  }
+  m.segmentCount = in.Get<std::uint8_t>(24);
+  if (m.minimum > m.maximum || !(m.average >= m.minimum && m.average <= m.maximum))
+  {
+    fail("minimum, average and maximum out of order");
+  }
+  if (m.segmentCount == 0 || m.segmentCount > BlockMetadata::kSegments)
+  {
+    fail("histogram with " + std::to_string(m.segmentCount) + " segments");
+  }
+  std::int32_t  low = m.minimum;
+  std::uint32_t total = 0;
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    HistogramSegment & s = m.segments[k];
+    s.low = low;
+    s.high = m.minimum + in.Get<std::uint16_t>(26 + 4 * k);
+    s.count = in.Get<std::uint16_t>(28 + 4 * k);
+    if (s.high < s.low || s.high > m.maximum)
+    {
+      fail("histogram segments out of order");
+    }
+    low = s.high + 1;
+    total += s.count;
+  }
+  if (m.segments[m.segmentCount - 1].high != m.maximum || total == 0 || total > BlockGrid::kVoxels)
+  {
+    fail("histogram does not cover the block's values");
+  }
+  return m;
+}
+
+std::vector<std::uint8_t>
+Deflate(const std::vector<std::uint8_t> & raw)
+{
+  uLongf                    length = compressBound(static_cast<uLong>(raw.size()));
+  std::vector<std::uint8_t> out(length);
+  if (compress2(out.data(), &length, raw.data(), static_cast<uLong>(raw.size()), 6) != Z_OK)
+  {
+    throw std::runtime_error("zlib could not compress");
+  }
+  out.resize(length);
+  return out;
+}
+
+std::vector<std::uint8_t>
+Inflate(const std::uint8_t * bytes, std::size_t size, std::size_t rawLength, const std::string & file,
+        const std::string & section)
+{
+  std::vector<std::uint8_t> out(rawLength);
+  uLongf                    length = static_cast<uLongf>(rawLength);
+  const int status = uncompress(out.data(), &length, bytes, static_cast<uLong>(size));
+  if (status != Z_OK || length != rawLength)
+  {
+    throw CodecError(CodecErrorCode::Corrupt, file, section, "the compressed section does not inflate to its length");
+  }
+  return out;
+}
+
+} // namespace tfad::sidecar

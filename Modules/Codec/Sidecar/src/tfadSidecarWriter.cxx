@@ -1,0 +1,314 @@
+#include "tfadSidecarWriter.h"
+
+#include "tfadAtomicFile.h"
+#include "tfadBlockCoder.h"
+#include "tfadBlockGrid.h"
+#include "tfadCodecError.h"
+#include "tfadCrc32c.h"
+#include "tfadParallel.h"
+#include "tfadSidecarFormat.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+using coefficients::Histogram;
+constexpr std::size_t kParts = wavelet::kPartCount;
+
+/** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
+BlockMetadata
+TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
+               const std::array<std::uint16_t, 5> & steps, std::int32_t * coefficients)
+{
+  grid.Extract(voxels, block, coefficients);
+  const auto                valid = grid.ValidExtent(block);
+  std::vector<std::int16_t> inside;
+  inside.reserve(valid[0] * valid[1] * valid[2]);
+  for (std::size_t z = 0; z < valid[2]; ++z)
+    for (std::size_t y = 0; y < valid[1]; ++y)
+      for (std::size_t x = 0; x < valid[0]; ++x)
+        inside.push_back(static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]));
+  BlockMetadata metadata = DescribeValues(inside.data(), inside.size());
+
+  wavelet::Forward53(coefficients);
+  Quantize(coefficients, steps);
+  // C_RMS of what the decoder will reproduce: the dequantised coefficients.
+  std::int32_t restored[wavelet::kBlockVoxels];
+  std::copy(coefficients, coefficients + wavelet::kBlockVoxels, restored);
+  Dequantize(restored, steps, kParts - 1);
+  for (std::size_t part = 1; part < kParts; ++part)
+  {
+    double sum = 0;
+    for (std::uint16_t position : wavelet::PartScan(part))
+    {
+      sum += double(restored[position]) * double(restored[position]);
+    }
+    metadata.rms[part] = static_cast<float>(std::sqrt(sum / double(wavelet::PartScan(part).size())));
+  }
+  return metadata;
+}
+
+/** Chooses a table class for every non-empty detail part and builds the tables (a few k-means rounds). */
+CodeBook
+BuildCodeBook(const std::vector<Histogram> & histograms, const std::vector<std::uint8_t> & present, std::size_t blocks,
+              unsigned classes, std::vector<std::uint8_t> & classOf)
+{
+  std::vector<std::vector<std::uint8_t>> tables(CodeBook::TableCount(classes));
+  classOf.assign(blocks * kParts, 0);
+  for (std::size_t part = 0; part < kParts; ++part)
+  {
+    std::vector<std::size_t> members;
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      if (present[b * kParts + part])
+      {
+        members.push_back(b * kParts + part);
+      }
+    }
+    const unsigned partClasses = part == 0 ? 1 : classes;
+    // Start from classes of equal size by symbol count (a proxy for activity).
+    const auto symbolsOf = [&](std::size_t m) {
+      std::uint64_t n = 0;
+      for (std::uint32_t c : histograms[m])
+      {
+        n += c;
+      }
+      return n;
+    };
+    std::vector<std::size_t> byActivity = members;
+    std::stable_sort(byActivity.begin(), byActivity.end(),
+                     [&](std::size_t a, std::size_t b) { return symbolsOf(a) < symbolsOf(b); });
+    for (std::size_t n = 0; n < byActivity.size(); ++n)
+    {
+      classOf[byActivity[n]] = static_cast<std::uint8_t>(n * partClasses / byActivity.size());
+    }
+    std::vector<std::vector<std::uint8_t>> lengths(partClasses);
+    for (int round = 0; round < 5; ++round)
+    {
+      std::vector<std::vector<std::uint64_t>> frequencies(partClasses,
+                                                          std::vector<std::uint64_t>(coefficients::kSymbolCount, 0));
+      for (std::size_t m : members)
+      {
+        for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
+        {
+          frequencies[classOf[m]][s] += histograms[m][s];
+        }
+      }
+      for (unsigned c = 0; c < partClasses; ++c)
+      {
+        lengths[c] = huffman::BuildLengths(frequencies[c]);
+      }
+      if (round == 4)
+      {
+        break; // the tables now match the final assignment
+      }
+      for (std::size_t m : members)
+      {
+        std::uint64_t best = huffman::CodedBits(lengths[classOf[m]], histograms[m].data());
+        for (unsigned c = 0; c < partClasses; ++c)
+        {
+          const std::uint64_t bits = huffman::CodedBits(lengths[c], histograms[m].data());
+          if (bits < best)
+          {
+            best = bits;
+            classOf[m] = static_cast<std::uint8_t>(c);
+          }
+        }
+      }
+    }
+    for (unsigned c = 0; c < partClasses; ++c)
+    {
+      lengths[c].resize(coefficients::kSymbolCount, 0);
+      tables[part == 0 ? 0 : 1 + (part - 1) * classes + c] = std::move(lengths[c]);
+    }
+  }
+  return CodeBook(classes, std::move(tables));
+}
+
+void
+AppendWithCrc(std::vector<std::uint8_t> & out, const std::vector<std::uint8_t> & section)
+{
+  out.insert(out.end(), section.begin(), section.end());
+  const std::uint32_t crc = Crc32c(section.data(), section.size());
+  const auto *        bytes = reinterpret_cast<const std::uint8_t *>(&crc);
+  out.insert(out.end(), bytes, bytes + 4);
+}
+
+void
+Validate(const VolumeDescription & volume, const CompressionOptions & options)
+{
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    if (volume.geometry.size[a] == 0 || volume.geometry.size[a] > sidecar::kMaxDimension)
+    {
+      throw std::invalid_argument("volume dimensions must be 1.." + std::to_string(sidecar::kMaxDimension));
+    }
+    if (!(volume.geometry.spacing[a] > 0))
+    {
+      throw std::invalid_argument("voxel spacing must be positive");
+    }
+  }
+  if (options.tableClasses == 0 || options.tableClasses > sidecar::kMaxTableClasses)
+  {
+    throw std::invalid_argument("table classes must be 1.." + std::to_string(sidecar::kMaxTableClasses));
+  }
+  for (std::uint16_t step : options.quantization)
+  {
+    if (step == 0)
+    {
+      throw std::invalid_argument("quantization steps must be at least 1");
+    }
+  }
+}
+} // namespace
+
+CompressionResult
+CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options,
+               const std::string & path)
+{
+  Validate(volume, options);
+  const BlockGrid             grid(volume.geometry.size);
+  const std::size_t           blocks = grid.BlockCount();
+  std::array<std::uint16_t, 5> steps{ 1, options.quantization[0], options.quantization[1], options.quantization[2],
+                                      options.quantization[3] };
+  std::atomic<std::size_t> done{ 0 };
+  const auto               report = [&](double start, double span) {
+    if (options.progress)
+    {
+      options.progress(start + span * double(++done) / double(blocks));
+    }
+  };
+
+  // Pass 1: statistics, meta-data, which parts are empty, symbol histograms.
+  std::vector<BlockMetadata> metadata(blocks);
+  std::vector<Histogram>     histograms(blocks * kParts);
+  std::vector<std::uint8_t>  present(blocks * kParts, 0);
+  ParallelFor(0, blocks, options.threads, [&](std::size_t b) {
+    std::int32_t coefficients[wavelet::kBlockVoxels];
+    std::int32_t values[wavelet::kBlockVoxels];
+    metadata[b] = TransformBlock(grid, voxels, b, steps, coefficients);
+    for (std::size_t part = 0; part < kParts; ++part)
+    {
+      if (GatherPart(coefficients, part, values))
+      {
+        present[b * kParts + part] = 1;
+        coefficients::CountSymbols(values, wavelet::PartScan(part).size(), histograms[b * kParts + part]);
+      }
+    }
+    report(0.0, 0.45);
+  });
+
+  std::vector<std::uint8_t> classOf;
+  const CodeBook            book = BuildCodeBook(histograms, present, blocks, options.tableClasses, classOf);
+  histograms = {};
+
+  // Pass 2: code every block's parts.
+  std::vector<std::vector<std::uint8_t>> coded(blocks);
+  std::vector<std::uint8_t>              index(blocks * sidecar::kIndexRecordSize, 0);
+  done = 0;
+  ParallelFor(0, blocks, options.threads, [&](std::size_t b) {
+    std::int32_t coefficients[wavelet::kBlockVoxels];
+    std::int32_t values[wavelet::kBlockVoxels];
+    grid.Extract(voxels, b, coefficients);
+    wavelet::Forward53(coefficients);
+    Quantize(coefficients, steps);
+    for (std::size_t part = 0; part < kParts; ++part)
+    {
+      const std::size_t before = coded[b].size();
+      if (present[b * kParts + part])
+      {
+        GatherPart(coefficients, part, values);
+        EncodePart(values, part, classOf[b * kParts + part], book, coded[b]);
+      }
+      const auto length = static_cast<std::uint16_t>(coded[b].size() - before);
+      std::memcpy(&index[b * sidecar::kIndexRecordSize + 2 * part], &length, 2);
+    }
+    report(0.45, 0.45);
+  });
+
+  CompressionResult result;
+  result.blockCount = blocks;
+  std::vector<std::uint8_t> metadataBytes(blocks * sidecar::kMetadataRecordSize);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    sidecar::WriteMetadataRecord(metadata[b], metadataBytes.data() + b * sidecar::kMetadataRecordSize);
+    result.constantBlocks += metadata[b].IsConstant() ? 1 : 0;
+    for (std::size_t part = 0; part < kParts; ++part)
+    {
+      std::uint16_t length;
+      std::memcpy(&length, &index[b * sidecar::kIndexRecordSize + 2 * part], 2);
+      result.partBytes[part] += length;
+    }
+  }
+
+  sidecar::Header header;
+  header.geometry = volume.geometry;
+  header.encoding = volume.encoding;
+  header.modality = volume.modality;
+  header.seriesInstanceUID = volume.seriesInstanceUID;
+  header.fingerprint = Crc32c(voxels, volume.geometry.VoxelCount() * sizeof(std::int16_t));
+  header.quantization = steps;
+  header.tableClasses = options.tableClasses;
+  header.blockCount = blocks;
+
+  std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
+  AppendWithCrc(sections[sidecar::Tables], book.Serialize());
+  AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index));
+  AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes));
+  const std::array<std::size_t, sidecar::SectionCount> rawLengths{ sections[0].size(), index.size(),
+                                                                    metadataBytes.size(), 0 };
+  std::uint64_t offset = sidecar::kHeaderSize;
+  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  {
+    header.sections[s] = { offset, sections[s].size(), rawLengths[s] };
+    offset += sections[s].size();
+  }
+  for (const auto & block : coded)
+  {
+    result.dataBytes += block.size();
+  }
+  header.sections[sidecar::Data] = { offset, result.dataBytes, result.dataBytes };
+  result.metadataBytes = offset;
+  result.fileBytes = offset + result.dataBytes;
+
+  AtomicFile file(path);
+  FILE *     out = std::fopen(file.TemporaryPath().c_str(), "wb");
+  if (out == nullptr)
+  {
+    throw CodecError(CodecErrorCode::Io, path, "file", "cannot create the file");
+  }
+  bool       ok = true;
+  const auto write = [&](const std::vector<std::uint8_t> & bytes) {
+    ok = ok && std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+  };
+  write(sidecar::SerializeHeader(header));
+  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  {
+    write(sections[s]);
+  }
+  for (const auto & block : coded)
+  {
+    write(block);
+  }
+  ok = (std::fclose(out) == 0) && ok;
+  if (!ok)
+  {
+    throw CodecError(CodecErrorCode::Io, path, "file", "cannot write (disk full?)");
+  }
+  file.Commit();
+  if (options.progress)
+  {
+    options.progress(1.0);
+  }
+  return result;
+}
+
+} // namespace tfad

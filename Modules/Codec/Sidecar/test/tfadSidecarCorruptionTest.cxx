@@ -1,0 +1,171 @@
+// Damaged files: each must give a clear error naming the section, never a crash or a read
+// out of bounds (CI runs these under AddressSanitizer and UBSan).
+#include "tfadCodecError.h"
+#include "tfadCrc32c.h"
+#include "tfadSidecarReader.h"
+#include "tfadSidecarTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace
+{
+using Bytes = std::vector<std::uint8_t>;
+
+Bytes
+ReadFile(const std::filesystem::path & path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return Bytes(std::istreambuf_iterator<char>(in), {});
+}
+
+void
+WriteFile(const std::filesystem::path & path, const Bytes & bytes)
+{
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char *>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+/** Opens the file and decodes every block fully; returns the error message, or "ok". */
+std::string
+OpenAndDecode(const std::filesystem::path & path)
+{
+  try
+  {
+    const tfad::SidecarReader reader(path.string());
+    const auto &              size = reader.Header().geometry.size;
+    std::vector<std::int16_t> out(size[0] * size[1] * size[2]);
+    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), out.data(), 0, 2);
+    return "ok";
+  }
+  catch (const tfad::CodecError & e)
+  {
+    return e.what();
+  }
+}
+
+class SidecarCorruption : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    folder = tfad::test::TestFolder();
+    original = folder / "good.tfad";
+    damaged = folder / "damaged.tfad";
+    const auto voxels = tfad::test::SmoothWithNoise({ 40, 24, 20 }, 11);
+    tfad::CompressVolume(voxels.data(), tfad::test::Describe(40, 24, 20), {}, original.string());
+    bytes = ReadFile(original);
+    const tfad::SidecarReader reader(original.string());
+    header = reader.Header();
+    partLength = reader.PartLength(0, 0);
+  }
+
+  std::string With(const Bytes & content)
+  {
+    WriteFile(damaged, content);
+    return OpenAndDecode(damaged);
+  }
+
+  /** Changes a header field and repairs the header CRC, so only the field is wrong. */
+  template <typename T>
+  std::string WithHeaderField(std::size_t offset, T value)
+  {
+    Bytes copy = bytes;
+    std::memcpy(copy.data() + offset, &value, sizeof(T));
+    const std::uint32_t crc = tfad::Crc32c(copy.data(), tfad::sidecar::kHeaderSize - 4);
+    std::memcpy(copy.data() + tfad::sidecar::kHeaderSize - 4, &crc, 4);
+    return With(copy);
+  }
+
+  std::filesystem::path  folder, original, damaged;
+  Bytes                  bytes;
+  tfad::sidecar::Header  header;
+  std::uint32_t          partLength = 0;
+};
+
+bool
+Has(const std::string & text, const std::string & part)
+{
+  return text.find(part) != std::string::npos;
+}
+} // namespace
+
+TEST_F(SidecarCorruption, TheUndamagedFileDecodes)
+{
+  EXPECT_EQ(OpenAndDecode(original), "ok");
+}
+
+TEST_F(SidecarCorruption, TruncationAtEverySectionBoundaryNamesTheSection)
+{
+  const std::string file = damaged.string();
+  EXPECT_EQ(With(Bytes(bytes.begin(), bytes.begin() + 4)), file + ": header: bad magic: not a .tfad file");
+  EXPECT_EQ(With(Bytes(bytes.begin(), bytes.begin() + 100)), file + ": header: the file ends inside the header (truncated)");
+  const char * expected[] = { "tables", "index", "metadata", "data" };
+  for (std::size_t s = 0; s < tfad::sidecar::SectionCount; ++s)
+  {
+    const auto & entry = header.sections[s];
+    for (std::uint64_t cut : { entry.offset, entry.offset + entry.storedLength / 2, entry.offset + entry.storedLength - 1 })
+    {
+      const std::string error = With(Bytes(bytes.begin(), bytes.begin() + std::ptrdiff_t(cut)));
+      EXPECT_EQ(error, file + ": " + expected[s] + ": section extends past the end of the file (truncated)")
+        << "cut at " << cut;
+    }
+  }
+  Bytes longer = bytes;
+  longer.push_back(0);
+  EXPECT_EQ(With(longer), file + ": header: the sections do not add up to the file size");
+}
+
+TEST_F(SidecarCorruption, AFlippedBitInEachSectionIsCaught)
+{
+  const std::string file = damaged.string();
+  const auto        flipped = [&](std::uint64_t offset) {
+    Bytes copy = bytes;
+    copy[offset] ^= 0x10;
+    return With(copy);
+  };
+  EXPECT_EQ(flipped(200), file + ": header: checksum mismatch");
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Tables].offset + 7), file + ": tables: checksum mismatch");
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Index].offset + 3), file + ": index: checksum mismatch");
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Metadata].offset + 5), file + ": metadata: checksum mismatch");
+  const std::uint64_t data = header.sections[tfad::sidecar::Data].offset;
+  EXPECT_EQ(flipped(data), file + ": data: block 0 part L1: checksum mismatch");
+  EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 0 part L2: checksum mismatch");
+  EXPECT_EQ(flipped(bytes.size() - 1), file + ": data: block 11 part L16: checksum mismatch");
+}
+
+TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
+{
+  const std::string file = damaged.string();
+  Bytes             magic = bytes;
+  magic[1] = 'X';
+  EXPECT_EQ(With(magic), file + ": header: bad magic: not a .tfad file");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 2), file + ": header: format version 2 is newer than this reader (1)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
+  EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: spacing must be positive and finite, origin finite");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: table class count 0");
+  EXPECT_EQ(WithHeaderField<std::uint64_t>(288, 417), file + ": tables: section is not where the header says");
+  EXPECT_EQ(With(Bytes{}), file + ": header: bad magic: not a .tfad file");
+  EXPECT_EQ(OpenAndDecode(folder / "missing.tfad"), (folder / "missing.tfad").string() + ": file: cannot open (No such file or directory)");
+}
+
+TEST_F(SidecarCorruption, EveryTruncationAndEveryByteFlipIsAnErrorNotACrash)
+{
+  // Exhaustive over the small file: no outcome but "ok" (a flip the format cannot see,
+  // e.g. in padding bits) or a CodecError is acceptable.
+  for (std::size_t cut = 0; cut < bytes.size(); cut += 41)
+  {
+    const std::string error = With(Bytes(bytes.begin(), bytes.begin() + std::ptrdiff_t(cut)));
+    EXPECT_TRUE(Has(error, damaged.string())) << cut;
+  }
+  std::size_t undetected = 0;
+  for (std::size_t offset = 0; offset < bytes.size(); offset += 13)
+  {
+    Bytes copy = bytes;
+    copy[offset] ^= 0xFF;
+    undetected += With(copy) == "ok" ? 1 : 0;
+  }
+  EXPECT_EQ(undetected, 0u);
+}

@@ -1,0 +1,232 @@
+#include "tfadCodecError.h"
+#include "tfadCrc32c.h"
+#include "tfadSidecarReader.h"
+#include "tfadSidecarTestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+
+namespace
+{
+using tfad::test::Describe;
+using tfad::test::TestFolder;
+
+std::vector<std::int16_t>
+DecodeAll(const tfad::SidecarReader & reader, unsigned threads = 2)
+{
+  const auto &              size = reader.Header().geometry.size;
+  std::vector<std::int16_t> out(size[0] * size[1] * size[2], 12345);
+  reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), out.data(), 0, threads);
+  return out;
+}
+
+void
+ExpectLossless(const std::vector<std::int16_t> & voxels, const tfad::VolumeDescription & description,
+               const std::string & path)
+{
+  tfad::CompressionOptions options;
+  options.threads = 2;
+  tfad::CompressVolume(voxels.data(), description, options, path);
+  const tfad::SidecarReader reader(path);
+  EXPECT_EQ(DecodeAll(reader), voxels);
+  EXPECT_TRUE(reader.Header().IsLossless());
+}
+} // namespace
+
+TEST(SidecarRoundTrip, OddSizedVolumeIsBitExactWithItsGeometry)
+{
+  const auto path = (TestFolder() / "odd.tfad").string();
+  auto       description = Describe(17, 33, 5);
+  description.geometry.axes = { tfad::Vector3{ 0, 1, 0 }, tfad::Vector3{ -1, 0, 0 }, tfad::Vector3{ 0, 0, 1 } };
+  description.encoding.paddingValue = -1024;
+  const auto voxels = tfad::test::SmoothWithNoise({ 17, 33, 5 }, 1);
+  ExpectLossless(voxels, description, path);
+  const tfad::SidecarReader reader(path);
+  const auto &              h = reader.Header();
+  EXPECT_EQ(h.geometry.size, description.geometry.size);
+  EXPECT_EQ(h.geometry.spacing, description.geometry.spacing);
+  EXPECT_EQ(h.geometry.origin, description.geometry.origin);
+  EXPECT_EQ(h.geometry.axes, description.geometry.axes);
+  EXPECT_EQ(h.seriesInstanceUID, description.seriesInstanceUID);
+  EXPECT_EQ(h.modality, "CT");
+  EXPECT_EQ(h.encoding.bitsStored, 12);
+  EXPECT_EQ(h.encoding.paddingValue, std::optional<int>(-1024));
+  EXPECT_DOUBLE_EQ(h.encoding.rescaleIntercept, -1024);
+  EXPECT_EQ(h.fingerprint, tfad::Crc32c(voxels.data(), voxels.size() * 2));
+  EXPECT_EQ(reader.Grid().BlockCount(), 6u);
+}
+
+TEST(SidecarRoundTrip, HardVolumesAreBitExact)
+{
+  const auto folder = TestFolder();
+  ExpectLossless(std::vector<std::int16_t>(40 * 20 * 18, 731), Describe(40, 20, 18), (folder / "constant.tfad").string());
+
+  std::mt19937                                 random(9);
+  std::uniform_int_distribution<std::int32_t> any(-32768, 32767);
+  std::vector<std::int16_t>                    noise(33 * 31 * 17);
+  for (auto & v : noise)
+  {
+    v = static_cast<std::int16_t>(any(random));
+  }
+  ExpectLossless(noise, Describe(33, 31, 17), (folder / "noise.tfad").string());
+
+  std::vector<std::int16_t> extremes(32 * 32 * 16);
+  for (std::size_t n = 0; n < extremes.size(); ++n)
+  {
+    extremes[n] = ((n + n / 32 + n / 1024) % 2) ? 32767 : -32768;
+  }
+  ExpectLossless(extremes, Describe(32, 32, 16), (folder / "extremes.tfad").string());
+  ExpectLossless(tfad::test::SmoothWithNoise({ 37, 29, 1 }, 4), Describe(37, 29, 1), (folder / "slice.tfad").string());
+  ExpectLossless(std::vector<std::int16_t>{ -7 }, Describe(1, 1, 1), (folder / "voxel.tfad").string());
+}
+
+TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
+{
+  const auto path = (TestFolder() / "levels.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 32, 16, 16 }, 2);
+  tfad::CompressVolume(voxels.data(), Describe(32, 16, 16), {}, path);
+  const tfad::SidecarReader reader(path);
+  const tfad::BlockGrid &   grid = reader.Grid();
+  for (std::size_t level : { 1, 2, 4, 8, 16 })
+  {
+    std::int32_t expected[4096];
+    grid.Extract(voxels.data(), 1, expected);
+    tfad::wavelet::Forward53(expected);
+    tfad::wavelet::Inverse53(expected, level);
+    std::int16_t decoded[4096];
+    reader.DecodeBlock(1, level, decoded);
+    for (std::size_t n = 0; n < 4096; ++n)
+    {
+      ASSERT_EQ(decoded[n], expected[n]) << "L" << level << " voxel " << n;
+    }
+  }
+}
+
+TEST(SidecarRoundTrip, MetadataIsReadWithoutTouchingBlockData)
+{
+  const auto path = (TestFolder() / "meta.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 40, 35, 20 }, 3);
+  tfad::CompressionOptions options;
+  const auto result = tfad::CompressVolume(voxels.data(), Describe(40, 35, 20), options, path);
+  const tfad::SidecarReader reader(path);
+  EXPECT_EQ(reader.BytesRead(), reader.MetadataBytes());
+  EXPECT_EQ(reader.MetadataBytes(), result.metadataBytes);
+  EXPECT_EQ(reader.DataBytes(), result.dataBytes);
+  EXPECT_EQ(result.fileBytes, std::filesystem::file_size(path));
+  // Block 5 (x 2, y 1, z 0) covers x 32..39, y 16..31, z 0..15: statistics from there only.
+  const tfad::BlockMetadata & m = reader.Metadata()[5];
+  std::int16_t                low = std::numeric_limits<std::int16_t>::max(), high = std::numeric_limits<std::int16_t>::min();
+  double                      sum = 0;
+  std::size_t                 count = 0;
+  for (std::size_t z = 0; z < 16; ++z)
+    for (std::size_t y = 16; y < 32; ++y)
+      for (std::size_t x = 32; x < 40; ++x)
+      {
+        const std::int16_t v = voxels[(z * 35 + y) * 40 + x];
+        low = std::min(low, v);
+        high = std::max(high, v);
+        sum += v;
+        ++count;
+      }
+  EXPECT_EQ(m.minimum, low);
+  EXPECT_EQ(m.maximum, high);
+  EXPECT_NEAR(m.average, sum / double(count), 1e-3);
+  std::uint32_t total = 0;
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    total += m.segments[k].count;
+  }
+  EXPECT_EQ(total, count); // padding never reaches the histogram
+  EXPECT_GT(m.rms[4], 0.0f);
+}
+
+TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
+{
+  const auto path = (TestFolder() / "map.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 64, 48, 32 }, 4);
+  tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
+  const tfad::SidecarReader reader(path);
+  const std::size_t         blocks = reader.Grid().BlockCount();
+  std::vector<std::uint8_t> levels(blocks);
+  const std::uint8_t        choices[] = { 0, 1, 2, 4, 8, 16 };
+  std::uint64_t             expected = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    levels[b] = choices[(b * 7) % 6];
+    expected += reader.PrefixLength(b, levels[b]);
+  }
+  std::vector<std::int16_t> out(voxels.size(), 0);
+  const std::uint64_t       before = reader.BytesRead();
+  EXPECT_EQ(reader.DecodeVolume(levels, out.data(), -999, 2), expected);
+  EXPECT_EQ(reader.BytesRead() - before, expected);
+  // Discarded blocks get the fill value; full blocks are exact.
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto c = reader.Grid().BlockCoordinates(b);
+    const std::size_t n = ((c[2] * 16 + 3) * 48 + c[1] * 16 + 5) * 64 + c[0] * 16 + 7;
+    if (levels[b] == 0)
+    {
+      EXPECT_EQ(out[n], -999) << b;
+    }
+    if (levels[b] == 16)
+    {
+      EXPECT_EQ(out[n], voxels[n]) << b;
+    }
+  }
+  EXPECT_THROW(reader.DecodeVolume(std::vector<std::uint8_t>(blocks, 3), out.data(), 0, 1), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeVolume(std::vector<std::uint8_t>(blocks + 1, 16), out.data(), 0, 1), tfad::CodecError);
+}
+
+TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)
+{
+  const auto folder = TestFolder();
+  const auto voxels = tfad::test::SmoothWithNoise({ 50, 40, 30 }, 5);
+  tfad::CompressionOptions one, many;
+  many.threads = 4;
+  tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), one, (folder / "1.tfad").string());
+  tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), many, (folder / "4.tfad").string());
+  std::ifstream a(folder / "1.tfad", std::ios::binary), b(folder / "4.tfad", std::ios::binary);
+  EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
+  const tfad::SidecarReader reader((folder / "4.tfad").string());
+  EXPECT_EQ(DecodeAll(reader, 1), DecodeAll(reader, 4));
+}
+
+TEST(SidecarRoundTrip, QuantizedFileDecodesWithoutFlagsAndBoundedError)
+{
+  const auto path = (TestFolder() / "wq.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 48, 48, 32 }, 6);
+  tfad::CompressionOptions lossless, wq;
+  wq.quantization = { 2, 4, 8, 16 };
+  const auto exact = tfad::CompressVolume(voxels.data(), Describe(48, 48, 32), lossless, path + ".exact");
+  const auto lossy = tfad::CompressVolume(voxels.data(), Describe(48, 48, 32), wq, path);
+  EXPECT_LT(lossy.dataBytes, exact.dataBytes / 2);
+  const tfad::SidecarReader reader(path);
+  EXPECT_FALSE(reader.Header().IsLossless());
+  EXPECT_EQ(reader.Header().quantization, (std::array<std::uint16_t, 5>{ 1, 2, 4, 8, 16 }));
+  const auto   decoded = DecodeAll(reader);
+  double       squared = 0;
+  for (std::size_t n = 0; n < voxels.size(); ++n)
+  {
+    squared += double(decoded[n] - voxels[n]) * double(decoded[n] - voxels[n]);
+  }
+  const double rmse = std::sqrt(squared / double(voxels.size()));
+  EXPECT_GT(rmse, 0.5);
+  EXPECT_LT(rmse, 12.0); // below the noise (sigma 12) that the coarse steps remove
+}
+
+TEST(SidecarRoundTrip, FailedCompressionLeavesNoFileAndKeepsAnOldOne)
+{
+  const auto folder = TestFolder();
+  const auto voxels = tfad::test::SmoothWithNoise({ 16, 16, 16 }, 7);
+  EXPECT_THROW(tfad::CompressVolume(voxels.data(), Describe(16, 16, 16), {}, (folder / "no/such/x.tfad").string()),
+               tfad::CodecError);
+  const auto existing = folder / "old.tfad";
+  std::ofstream(existing) << "previous";
+  tfad::CompressionOptions bad;
+  bad.quantization = { 1, 0, 1, 1 };
+  EXPECT_THROW(tfad::CompressVolume(voxels.data(), Describe(16, 16, 16), bad, existing.string()), std::invalid_argument);
+  EXPECT_EQ(std::filesystem::file_size(existing), 8u);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
+}

@@ -3,8 +3,10 @@ add_executable(tfad
   tfadProgressBar.cxx
   tfadCommandPhantom.cxx
   tfadCommandInfo.cxx
-  tfadCommandConvert.cxx)
-target_link_libraries(tfad PRIVATE tfadIODICOM tfadPhantoms tfadCore)
+  tfadCommandConvert.cxx
+  tfadCommandCompress.cxx
+  tfadVolumeInput.cxx)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadSidecar tfadPhantoms tfadCore)
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.
 if(TARGET CLI11::CLI11)

@@ -37,6 +37,7 @@ main(int argc, char ** argv)
   tfad::cli::RegisterPhantomCommand(app);
   tfad::cli::RegisterInfoCommand(app);
   tfad::cli::RegisterConvertCommand(app);
+  tfad::cli::RegisterCompressCommand(app);
   try
   {
     app.parse(argc, argv);

@@ -15,6 +15,7 @@ unsigned UseThreads(unsigned requested);
 void RegisterPhantomCommand(CLI::App & app);
 void RegisterInfoCommand(CLI::App & app);
 void RegisterConvertCommand(CLI::App & app);
+void RegisterCompressCommand(CLI::App & app);
 
 } // namespace tfad::cli
 

@@ -79,15 +79,25 @@ public:
     }
   }
 
+  /** Refills only when fewer than `bits` (<= 57) are left. */
+  void Ensure(unsigned bits)
+  {
+    if (m_Count < bits)
+    {
+      Refill();
+    }
+  }
+
   std::uint32_t Peek(unsigned count) const { return static_cast<std::uint32_t>(m_Buffer >> (64 - count)); }
   void          Skip(unsigned count)
   {
     m_Buffer <<= count;
     m_Count -= count;
   }
+  /** The next `count` bits (0..32; 0 gives 0) without a branch. */
   std::uint32_t Read(unsigned count)
   {
-    const std::uint32_t value = count ? Peek(count) : 0;
+    const auto value = static_cast<std::uint32_t>((m_Buffer >> 1) >> (63 - count));
     Skip(count);
     return value;
   }

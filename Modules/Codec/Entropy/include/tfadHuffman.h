@@ -40,33 +40,38 @@ private:
   std::vector<std::uint8_t>  m_Lengths;
 };
 
-/** One lookup on the next kMaxLength bits gives symbol and length. */
+/** \brief Table-driven decoding: one lookup on the next kPrimaryBits bits decodes every code of
+ *  up to that length (nearly all symbols); longer codes take a short canonical search. The
+ *  small primary table keeps the tables of all contexts in the first-level cache. */
 class Decoder
 {
 public:
+  static constexpr unsigned kPrimaryBits = 10;
+
   Decoder() = default;
   /** The lengths must be ValidLengths. Unused bit patterns decode as invalid. */
   explicit Decoder(const std::vector<std::uint8_t> & lengths);
 
-  /** The next symbol, or -1 for a bit pattern that is no code (corrupt data). */
+  /** The next symbol, or -1 for a bit pattern that is no code (corrupt data). Needs kMaxLength bits. */
   int Read(BitReader & in) const
   {
-    const Entry entry = m_Table[in.Peek(kMaxLength)];
-    if (entry.length == 0)
+    const std::uint16_t entry = m_Table[in.Peek(kPrimaryBits)];
+    if (entry != 0)
     {
-      return -1;
+      in.Skip(entry >> 8);
+      return entry & 0xFF;
     }
-    in.Skip(entry.length);
-    return entry.symbol;
+    return ReadLong(in);
   }
 
 private:
-  struct Entry
-  {
-    std::uint8_t symbol = 0;
-    std::uint8_t length = 0;
-  };
-  std::array<Entry, 1u << kMaxLength> m_Table{};
+  int ReadLong(BitReader & in) const;
+
+  std::array<std::uint16_t, 1u << kPrimaryBits> m_Table{}; ///< symbol | length << 8; 0 = longer or invalid
+  std::array<std::uint32_t, kMaxLength + 1>     m_FirstCode{};
+  std::array<std::uint32_t, kMaxLength + 1>     m_CodeCount{};
+  std::array<std::uint32_t, kMaxLength + 1>     m_FirstIndex{};
+  std::vector<std::uint8_t>                     m_Symbols; ///< by length, then by symbol
 };
 
 } // namespace huffman

@@ -1,6 +1,7 @@
 #include "tfadCoefficientCoder.h"
 
 #include <stdexcept>
+#include <string>
 
 namespace tfad::coefficients
 {
@@ -12,51 +13,43 @@ BitLength(std::uint32_t magnitude)
   return 32u - static_cast<unsigned>(__builtin_clz(magnitude));
 }
 
-/** Calls emit(symbol, extraBits, extraCount) for the symbol stream of the values. */
+/** Calls emit(context, symbol, extraBits, extraCount) for the symbol stream of a part. */
 template <typename TEmit>
 void
-Symbolize(const std::int32_t * values, std::size_t count, TEmit && emit)
+Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count, TEmit && emit)
 {
   std::size_t last = count; // one past the last non-zero value
-  while (last > 0 && values[last - 1] == 0)
+  while (last > 0 && block[scan[last - 1].position] == 0)
   {
     --last;
   }
   std::size_t i = 0;
   while (i < last)
   {
-    if (values[i] == 0)
+    if (block[scan[i].position] == 0)
     {
       std::size_t run = 1;
-      while (values[i + run] == 0) // stops at a non-zero value before `last`
+      while (block[scan[i + run].position] == 0) // stops at a non-zero value before `last`
       {
         ++run;
       }
-      i += run;
-      for (; run >= 7; run -= 7)
+      // The run's symbols take the context where each starts, as the decoder will see it.
+      while (run > 0)
       {
-        emit(kZeroRun7, 0u, 0u);
-      }
-      if (run >= 4)
-      {
-        emit(kZeroRun4, 0u, 0u);
-        run -= 4;
-      }
-      if (run >= 2)
-      {
-        emit(kZeroRun2, 0u, 0u);
-        run -= 2;
-      }
-      if (run == 1)
-      {
-        emit(unsigned(kDirectMagnitude), 0u, 0u);
+        const unsigned here = Context(block, scan[i]);
+        const unsigned step = run >= 7 ? 7 : run >= 4 ? 4 : run >= 2 ? 2 : 1;
+        emit(here, step == 7 ? kZeroRun7 : step == 4 ? kZeroRun4 : step == 2 ? kZeroRun2 : unsigned(kDirectMagnitude),
+             0u, 0u);
+        i += step;
+        run -= step;
       }
       continue;
     }
-    const std::int32_t v = values[i++];
+    const unsigned     context = Context(block, scan[i]);
+    const std::int32_t v = block[scan[i++].position];
     if (v >= -kDirectMagnitude && v <= kDirectMagnitude)
     {
-      emit(unsigned(v + kDirectMagnitude), 0u, 0u);
+      emit(context, unsigned(v + kDirectMagnitude), 0u, 0u);
       continue;
     }
     const std::uint32_t magnitude = static_cast<std::uint32_t>(v < 0 ? -std::int64_t(v) : v);
@@ -64,34 +57,30 @@ Symbolize(const std::int32_t * values, std::size_t count, TEmit && emit)
     {
       throw std::out_of_range("wavelet coefficient " + std::to_string(v) + " is beyond the coder's range");
     }
-    const unsigned category = BitLength(magnitude);
-    const unsigned extra = category; // sign, then the bits below the leading one
+    const unsigned      category = BitLength(magnitude);
     const std::uint32_t bits = (std::uint32_t(v < 0) << (category - 1)) | (magnitude & ((1u << (category - 1)) - 1));
-    emit(kCategorySymbol + category - kFirstCategory, bits, extra);
+    emit(context, kCategorySymbol + category - kFirstCategory, bits, category); // sign, then the bits below the top
   }
   if (last < count)
   {
-    emit(kEndOfPart, 0u, 0u);
+    emit(Context(block, scan[last]), kEndOfPart, 0u, 0u);
   }
 }
 } // namespace
 
-std::uint64_t
-CountSymbols(const std::int32_t * values, std::size_t count, Histogram & histogram)
+void
+CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, ContextHistograms & histograms)
 {
-  std::uint64_t extraBits = 0;
-  Symbolize(values, count, [&](unsigned symbol, std::uint32_t, unsigned extra) {
-    ++histogram[symbol];
-    extraBits += extra;
-  });
-  return extraBits;
+  Symbolize(block, scan, count,
+            [&](unsigned context, unsigned symbol, std::uint32_t, unsigned) { ++histograms[context][symbol]; });
 }
 
 void
-Encode(const std::int32_t * values, std::size_t count, const huffman::Encoder & code, BitWriter & out)
+Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const huffman::Encoder * codes,
+       BitWriter & out)
 {
-  Symbolize(values, count, [&](unsigned symbol, std::uint32_t bits, unsigned extra) {
-    code.Write(out, symbol);
+  Symbolize(block, scan, count, [&](unsigned context, unsigned symbol, std::uint32_t bits, unsigned extra) {
+    codes[context].Write(out, symbol);
     if (extra > 0)
     {
       out.Write(bits, extra);
@@ -99,45 +88,84 @@ Encode(const std::int32_t * values, std::size_t count, const huffman::Encoder & 
   });
 }
 
+namespace
+{
+/** What each symbol does, so decoding needs no branch on the kind of symbol. */
+struct SymbolAction
+{
+  std::int32_t  value;   ///< the value for direct symbols (and 0 for runs)
+  std::uint32_t high;    ///< for categories: the leading bit of the magnitude (also the sign bit); else 0
+  std::uint8_t  extra;   ///< raw bits that follow
+  std::uint8_t  advance; ///< coefficients it covers; 0 marks the end of the part
+};
+
+constexpr std::array<SymbolAction, kSymbolCount>
+MakeActions()
+{
+  std::array<SymbolAction, kSymbolCount> actions{};
+  for (unsigned s = 0; s < kSymbolCount; ++s)
+  {
+    if (s < kCategorySymbol)
+    {
+      actions[s] = { std::int32_t(s) - kDirectMagnitude, 0, 0, 1 };
+    }
+    else if (s < kZeroRun2)
+    {
+      const unsigned category = s - kCategorySymbol + kFirstCategory;
+      actions[s] = { 0, 1u << (category - 1), std::uint8_t(category), 1 };
+    }
+    else
+    {
+      actions[s] = { 0, 0, 0, std::uint8_t(s == kZeroRun2 ? 2 : s == kZeroRun4 ? 4 : s == kZeroRun7 ? 7 : 0) };
+    }
+  }
+  return actions;
+}
+constexpr std::array<SymbolAction, kSymbolCount> kActions = MakeActions();
+} // namespace
+
 bool
-Decode(BitReader & in, const huffman::Decoder & code, const std::uint16_t * scan, std::size_t count,
+Decode(BitReader & reader, const huffman::Decoder * codes, const ScanEntry * scan, std::size_t count,
        std::int32_t * block)
 {
+  // A local copy keeps the bit buffer in registers: stores to the block (int32) could
+  // otherwise alias the reader's unsigned members and force a reload after each one.
+  BitReader in = reader;
+  struct WriteBack
+  {
+    BitReader & target;
+    BitReader & source;
+    ~WriteBack() { target = source; }
+  } writeBack{ reader, in };
   std::size_t i = 0;
   while (i < count)
   {
-    in.Refill();
-    const int symbol = code.Read(in);
+    in.Ensure(huffman::kMaxLength + kLastCategory); // a code and its extra bits
+    const int symbol = codes[Context(block, scan[i])].Read(in);
     if (symbol < 0)
     {
       return false;
     }
-    if (symbol < int(kCategorySymbol))
+    if (symbol < int(kCategorySymbol)) // the common case first: the branch predictor runs ahead on it
     {
-      block[scan[i++]] = symbol - kDirectMagnitude;
+      block[scan[i++].position] = symbol - kDirectMagnitude;
+      continue;
     }
-    else if (symbol < int(kZeroRun2))
+    const SymbolAction & action = kActions[std::size_t(symbol)];
+    if (action.high != 0)
     {
-      const unsigned      category = unsigned(symbol) - kCategorySymbol + kFirstCategory;
-      const std::uint32_t bits = in.Read(category);
-      const std::uint32_t high = 1u << (category - 1);
-      const auto          magnitude = static_cast<std::int32_t>(high | (bits & (high - 1)));
-      block[scan[i++]] = (bits & high) ? -magnitude : magnitude;
+      const std::uint32_t bits = in.Read(action.extra);
+      const auto          magnitude = static_cast<std::int32_t>(action.high | (bits & (action.high - 1)));
+      block[scan[i++].position] = (bits & action.high) ? -magnitude : magnitude;
+      continue;
     }
-    else if (symbol == int(kEndOfPart))
+    if (action.advance == 0)
     {
-      return true;
+      return true; // end of part: the rest is zero
     }
-    else
-    {
-      i += symbol == int(kZeroRun2) ? 2 : symbol == int(kZeroRun4) ? 4 : 7;
-      if (i > count)
-      {
-        return false;
-      }
-    }
+    i += action.advance;
   }
-  return true;
+  return i == count;
 }
 
 } // namespace tfad::coefficients

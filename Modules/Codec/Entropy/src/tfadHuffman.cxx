@@ -180,20 +180,48 @@ Decoder::Decoder(const std::vector<std::uint8_t> & lengths)
     throw std::invalid_argument("invalid Huffman code lengths");
   }
   const std::vector<std::uint32_t> codes = CanonicalCodes(lengths);
-  for (std::size_t symbol = 0; symbol < lengths.size(); ++symbol)
+  for (unsigned length = 1; length <= kMaxLength; ++length)
   {
-    const unsigned length = lengths[symbol];
-    if (length == 0)
+    m_FirstIndex[length] = static_cast<std::uint32_t>(m_Symbols.size());
+    bool first = true;
+    for (std::size_t symbol = 0; symbol < lengths.size(); ++symbol)
     {
-      continue;
-    }
-    const std::uint32_t first = codes[symbol] << (kMaxLength - length);
-    const std::uint32_t span = 1u << (kMaxLength - length);
-    for (std::uint32_t n = 0; n < span; ++n)
-    {
-      m_Table[first + n] = Entry{ static_cast<std::uint8_t>(symbol), static_cast<std::uint8_t>(length) };
+      if (lengths[symbol] != length)
+      {
+        continue;
+      }
+      if (first)
+      {
+        m_FirstCode[length] = codes[symbol];
+        first = false;
+      }
+      ++m_CodeCount[length];
+      m_Symbols.push_back(static_cast<std::uint8_t>(symbol));
+      if (length <= kPrimaryBits)
+      {
+        const std::uint32_t start = codes[symbol] << (kPrimaryBits - length);
+        for (std::uint32_t n = 0; n < (1u << (kPrimaryBits - length)); ++n)
+        {
+          m_Table[start + n] = static_cast<std::uint16_t>(symbol | (length << 8));
+        }
+      }
     }
   }
+}
+
+int
+Decoder::ReadLong(BitReader & in) const
+{
+  for (unsigned length = kPrimaryBits + 1; length <= kMaxLength; ++length)
+  {
+    const std::uint32_t offset = in.Peek(length) - m_FirstCode[length];
+    if (offset < m_CodeCount[length]) // canonical codes of one length are consecutive
+    {
+      in.Skip(length);
+      return m_Symbols[m_FirstIndex[length] + offset];
+    }
+  }
+  return -1;
 }
 
 } // namespace tfad::huffman

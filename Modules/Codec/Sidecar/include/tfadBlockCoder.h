@@ -11,53 +11,59 @@
 
 namespace tfad
 {
-/** \brief The Huffman tables of a file: one for the L1 part, `classes` for each detail part.
- *
- * A detail part names the class of table it was coded with in its first byte; the encoder
- * gives each part the class that codes it in the fewest bits.
- */
+/** Coefficient buffer of one block: 16^3 values plus the always-zero neighbour slot. */
+using BlockCoefficients = std::array<std::int32_t, wavelet::kBlockVoxels + 1>;
+
+/** \brief The Huffman tables of a file: one for the L1 part, one per context for each detail part. */
 class CodeBook
 {
 public:
+  static constexpr std::size_t kTableCount = 1 + (wavelet::kPartCount - 1) * coefficients::kContexts;
+
   CodeBook() = default;
-  /** lengths[Index(part, class)]; throws CodecError ("tables") unless every table is a valid code. */
-  CodeBook(unsigned classes, std::vector<std::vector<std::uint8_t>> lengths, const std::string & file = "");
+  /** lengths[Index(part, context)]; throws CodecError ("tables") unless every table is a valid code. */
+  explicit CodeBook(std::vector<std::vector<std::uint8_t>> lengths, const std::string & file = "");
 
-  static std::size_t TableCount(unsigned classes) { return 1 + (wavelet::kPartCount - 1) * classes; }
-  std::size_t        Index(std::size_t part, unsigned cls) const { return part == 0 ? 0 : 1 + (part - 1) * m_Classes + cls; }
-  unsigned           Classes() const { return m_Classes; }
-
-  const huffman::Encoder & Encoder(std::size_t part, unsigned cls) const { return m_Encoders[Index(part, cls)]; }
-  const huffman::Decoder & Decoder(std::size_t part, unsigned cls) const { return m_Decoders[Index(part, cls)]; }
+  static std::size_t Index(std::size_t part, unsigned context)
+  {
+    return part == 0 ? 0 : 1 + (part - 1) * coefficients::kContexts + context;
+  }
+  /** The kContexts tables of a detail part (part 0: its single table, for every context). */
+  const huffman::Encoder *          Encoders(std::size_t part) const;
+  const huffman::Decoder *          Decoders(std::size_t part) const;
   const std::vector<std::uint8_t> & Lengths(std::size_t table) const { return m_Lengths[table]; }
 
   /** Table section bytes: the code lengths of every table, one byte per symbol (no CRC). */
   std::vector<std::uint8_t> Serialize() const;
-  static CodeBook           Parse(const std::uint8_t * bytes, std::size_t size, unsigned classes, const std::string & file);
+  static CodeBook           Parse(const std::uint8_t * bytes, std::size_t size, const std::string & file);
 
 private:
-  unsigned                               m_Classes = 0;
   std::vector<std::vector<std::uint8_t>> m_Lengths;
-  std::vector<huffman::Encoder>          m_Encoders;
+  std::vector<huffman::Encoder>          m_Encoders; ///< part 0's table repeated kContexts times, then the rest
   std::vector<huffman::Decoder>          m_Decoders;
 };
 
-/** The coefficients of one part in coding order; true if any is non-zero. */
-bool GatherPart(const std::int32_t * block, std::size_t part, std::int32_t * values);
+/** The coding order of a part with each coefficient's causal neighbours in its subband. */
+const std::vector<coefficients::ScanEntry> & PartCodingScan(std::size_t part);
+
+/** True if every coefficient of the part is zero (the part is then stored as nothing). */
+bool PartIsZero(const BlockCoefficients & block, std::size_t part);
 
 /** Level-dependent uniform quantisation of the detail parts (steps[part], 1 = exact). */
-void Quantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps);
+void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps);
 /** Midpoint reconstruction of quantised detail parts up to `lastPart`. */
-void Dequantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart);
+void Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart);
 
-/** Appends one non-empty part as stored: [class byte, detail parts only][Huffman bits][CRC-32C]. */
-void EncodePart(const std::int32_t * values, std::size_t part, unsigned cls, const CodeBook & book,
-                std::vector<std::uint8_t> & out);
+/** Adds the symbols of a part to the histograms of its contexts. */
+void CountPart(const BlockCoefficients & block, std::size_t part, coefficients::ContextHistograms & histograms);
+
+/** Appends one non-empty part as stored: [Huffman bits][CRC-32C of them]. */
+void EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & book, std::vector<std::uint8_t> & out);
 
 /** \brief Decodes one stored part into `block` (zero there beforehand); checks its CRC first.
  *  Returns an empty string on success, else what is wrong with the part. */
 std::string DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
-                       std::int32_t * block);
+                       BlockCoefficients & block);
 
 } // namespace tfad
 

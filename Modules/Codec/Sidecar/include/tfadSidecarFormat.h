@@ -25,7 +25,6 @@ constexpr std::size_t                 kHeaderSize = 416;
 constexpr std::size_t                 kIndexRecordSize = 10;    ///< five u16 part lengths
 constexpr std::size_t                 kMetadataRecordSize = 76;
 constexpr std::size_t                 kMaxDimension = 65535;
-constexpr std::size_t                 kMaxTableClasses = 16;
 
 enum Section : std::size_t
 {
@@ -54,7 +53,6 @@ struct Header
   std::string                        seriesInstanceUID;
   std::uint32_t                      fingerprint = 0;               ///< CRC-32C of the source voxels
   std::array<std::uint16_t, 5>       quantization{ 1, 1, 1, 1, 1 }; ///< step per part; [0] (L1) always 1
-  std::uint32_t                      tableClasses = 4;              ///< Huffman tables per detail band
   std::uint64_t                      blockCount = 0;
   std::array<SectionEntry, SectionCount> sections{};
 

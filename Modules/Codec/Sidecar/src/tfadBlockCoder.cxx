@@ -7,11 +7,51 @@
 
 namespace tfad
 {
-CodeBook::CodeBook(unsigned classes, std::vector<std::vector<std::uint8_t>> lengths, const std::string & file)
-  : m_Classes(classes)
-  , m_Lengths(std::move(lengths))
+namespace
 {
-  if (m_Lengths.size() != TableCount(classes))
+std::vector<coefficients::ScanEntry>
+MakeCodingScan(std::size_t part)
+{
+  constexpr std::uint16_t              none = coefficients::kNoNeighbour;
+  const std::size_t                    k = wavelet::kPartLevel[part] / 2; // subband side; 0 for L1
+  std::vector<coefficients::ScanEntry> scan;
+  for (std::uint16_t position : wavelet::PartScan(part))
+  {
+    const std::size_t x = position % 16, y = (position / 16) % 16, z = position / 256;
+    if (k == 0)
+    {
+      scan.push_back({ position, none, none, none, none, none });
+      continue;
+    }
+    // Offsets inside the subband, which starts at 0 or k along each axis.
+    const std::size_t lx = x % k, ly = y % k, lz = z % k;
+    const auto        at = [](std::size_t xx, std::size_t yy, std::size_t zz) {
+      return std::uint16_t(zz * 256 + yy * 16 + xx);
+    };
+    coefficients::ScanEntry entry{ position, none, none, none, none, none };
+    if (ly > 0)
+    {
+      entry.up = at(x, y - 1, z);
+      entry.upLeft = lx > 0 ? at(x - 1, y - 1, z) : none;
+      entry.upRight = lx + 1 < k ? at(x + 1, y - 1, z) : none;
+    }
+    entry.back = lz > 0 ? at(x, y, z - 1) : none;
+    if (k >= 2)
+    {
+      // The same subband one level coarser: origin halves, offsets halve.
+      const std::size_t h = k / 2;
+      entry.parent = at((x >= k ? h : 0) + lx / 2, (y >= k ? h : 0) + ly / 2, (z >= k ? h : 0) + lz / 2);
+    }
+    scan.push_back(entry);
+  }
+  return scan;
+}
+} // namespace
+
+CodeBook::CodeBook(std::vector<std::vector<std::uint8_t>> lengths, const std::string & file)
+  : m_Lengths(std::move(lengths))
+{
+  if (m_Lengths.size() != kTableCount)
   {
     throw CodecError(CodecErrorCode::Corrupt, file, "tables", "wrong number of tables");
   }
@@ -21,9 +61,27 @@ CodeBook::CodeBook(unsigned classes, std::vector<std::vector<std::uint8_t>> leng
     {
       throw CodecError(CodecErrorCode::Corrupt, file, "tables", "a Huffman table is not a valid prefix code");
     }
-    m_Encoders.emplace_back(table);
-    m_Decoders.emplace_back(table);
   }
+  for (std::size_t t = 0; t < kTableCount; ++t)
+  {
+    for (unsigned copies = (t == 0 ? coefficients::kContexts : 1); copies > 0; --copies)
+    {
+      m_Encoders.emplace_back(m_Lengths[t]);
+      m_Decoders.emplace_back(m_Lengths[t]);
+    }
+  }
+}
+
+const huffman::Encoder *
+CodeBook::Encoders(std::size_t part) const
+{
+  return m_Encoders.data() + part * coefficients::kContexts;
+}
+
+const huffman::Decoder *
+CodeBook::Decoders(std::size_t part) const
+{
+  return m_Decoders.data() + part * coefficients::kContexts;
 }
 
 std::vector<std::uint8_t>
@@ -38,36 +96,44 @@ CodeBook::Serialize() const
 }
 
 CodeBook
-CodeBook::Parse(const std::uint8_t * bytes, std::size_t size, unsigned classes, const std::string & file)
+CodeBook::Parse(const std::uint8_t * bytes, std::size_t size, const std::string & file)
 {
-  const std::size_t tables = TableCount(classes);
-  if (size != tables * coefficients::kSymbolCount)
+  if (size != kTableCount * coefficients::kSymbolCount)
   {
     throw CodecError(CodecErrorCode::Corrupt, file, "tables", "section length does not match the table count");
   }
-  std::vector<std::vector<std::uint8_t>> lengths(tables);
-  for (std::size_t t = 0; t < tables; ++t)
+  std::vector<std::vector<std::uint8_t>> lengths(kTableCount);
+  for (std::size_t t = 0; t < kTableCount; ++t)
   {
     lengths[t].assign(bytes + t * coefficients::kSymbolCount, bytes + (t + 1) * coefficients::kSymbolCount);
   }
-  return CodeBook(classes, std::move(lengths), file);
+  return CodeBook(std::move(lengths), file);
+}
+
+const std::vector<coefficients::ScanEntry> &
+PartCodingScan(std::size_t part)
+{
+  static const std::array<std::vector<coefficients::ScanEntry>, wavelet::kPartCount> scans{
+    MakeCodingScan(0), MakeCodingScan(1), MakeCodingScan(2), MakeCodingScan(3), MakeCodingScan(4)
+  };
+  return scans.at(part);
 }
 
 bool
-GatherPart(const std::int32_t * block, std::size_t part, std::int32_t * values)
+PartIsZero(const BlockCoefficients & block, std::size_t part)
 {
-  const auto & scan = wavelet::PartScan(part);
-  bool         any = false;
-  for (std::size_t i = 0; i < scan.size(); ++i)
+  for (std::uint16_t position : wavelet::PartScan(part))
   {
-    values[i] = block[scan[i]];
-    any |= values[i] != 0;
+    if (block[position] != 0)
+    {
+      return false;
+    }
   }
-  return any;
+  return true;
 }
 
 void
-Quantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps)
+Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps)
 {
   for (std::size_t part = 1; part < wavelet::kPartCount; ++part)
   {
@@ -84,7 +150,7 @@ Quantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps)
 }
 
 void
-Dequantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart)
+Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart)
 {
   for (std::size_t part = 1; part <= lastPart; ++part)
   {
@@ -103,16 +169,19 @@ Dequantize(std::int32_t * block, const std::array<std::uint16_t, 5> & steps, std
 }
 
 void
-EncodePart(const std::int32_t * values, std::size_t part, unsigned cls, const CodeBook & book,
-           std::vector<std::uint8_t> & out)
+CountPart(const BlockCoefficients & block, std::size_t part, coefficients::ContextHistograms & histograms)
+{
+  const auto & scan = PartCodingScan(part);
+  coefficients::CountSymbols(block.data(), scan.data(), scan.size(), histograms);
+}
+
+void
+EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & book, std::vector<std::uint8_t> & out)
 {
   const std::size_t start = out.size();
-  if (part > 0)
-  {
-    out.push_back(static_cast<std::uint8_t>(cls));
-  }
-  BitWriter writer(out);
-  coefficients::Encode(values, wavelet::PartScan(part).size(), book.Encoder(part, cls), writer);
+  BitWriter         writer(out);
+  const auto &      scan = PartCodingScan(part);
+  coefficients::Encode(block.data(), scan.data(), scan.size(), book.Encoders(part), writer);
   writer.Flush();
   const std::uint32_t crc = Crc32c(out.data() + start, out.size() - start);
   const auto *        crcBytes = reinterpret_cast<const std::uint8_t *>(&crc); // little endian
@@ -121,10 +190,9 @@ EncodePart(const std::int32_t * values, std::size_t part, unsigned cls, const Co
 
 std::string
 DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
-           std::int32_t * block)
+           BlockCoefficients & block)
 {
-  const std::size_t header = part > 0 ? 1 : 0;
-  if (length < header + 4 + 1)
+  if (length < 5)
   {
     return "too short";
   }
@@ -134,14 +202,9 @@ DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, con
   {
     return "checksum mismatch";
   }
-  const unsigned cls = part > 0 ? bytes[0] : 0;
-  if (cls >= book.Classes())
-  {
-    return "table class " + std::to_string(cls) + " does not exist";
-  }
-  const auto & scan = wavelet::PartScan(part);
-  BitReader    reader(bytes + header, length - header - 4);
-  if (!coefficients::Decode(reader, book.Decoder(part, cls), scan.data(), scan.size(), block) || reader.Overrun())
+  const auto & scan = PartCodingScan(part);
+  BitReader    reader(bytes, length - 4);
+  if (!coefficients::Decode(reader, book.Decoders(part), scan.data(), scan.size(), block.data()) || reader.Overrun())
   {
     return "invalid Huffman data";
   }

@@ -1,6 +1,7 @@
 #include "tfadSidecarFormat.h"
 
 #include "tfadBlockGrid.h"
+#include "tfadCoefficientCoder.h"
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
 
@@ -120,7 +121,7 @@ SerializeHeader(const Header & h)
   {
     out.Put<std::uint16_t>(272 + 2 * (p - 1), h.quantization[p]);
   }
-  out.Put<std::uint32_t>(280, h.tableClasses);
+  out.Put<std::uint32_t>(280, coefficients::kContexts);
   out.Put<std::uint32_t>(284, std::uint32_t(h.blockCount));
   for (std::size_t s = 0; s < SectionCount; ++s)
   {
@@ -216,11 +217,11 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
       fail(CodecErrorCode::Corrupt, "quantization step 0");
     }
   }
-  h.tableClasses = in.Get<std::uint32_t>(280);
   h.blockCount = in.Get<std::uint32_t>(284);
-  if (h.tableClasses == 0 || h.tableClasses > kMaxTableClasses)
+  if (const std::uint32_t contexts = in.Get<std::uint32_t>(280); contexts != coefficients::kContexts)
   {
-    fail(CodecErrorCode::Corrupt, "table class count " + std::to_string(h.tableClasses));
+    fail(CodecErrorCode::Corrupt, "coding context count " + std::to_string(contexts) + " (version 1 has " +
+                                    std::to_string(coefficients::kContexts) + ")");
   }
   if (h.blockCount != BlockGrid(h.geometry.size).BlockCount() || voxels == 0)
   {

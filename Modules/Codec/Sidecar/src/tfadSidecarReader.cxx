@@ -65,7 +65,7 @@ SidecarReader::SidecarReader(const std::string & path)
       return CheckedSection(std::move(bytes), path, s);
     };
     const std::vector<std::uint8_t> tables = section(sidecar::Tables);
-    m_Book = CodeBook::Parse(tables.data(), tables.size(), m_Header.tableClasses, path);
+    m_Book = CodeBook::Parse(tables.data(), tables.size(), path);
 
     for (std::size_t s : { std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
     {
@@ -159,7 +159,7 @@ SidecarReader::PrefixLength(std::size_t block, std::size_t level) const
 void
 SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const
 {
-  alignas(64) std::int32_t coefficients[wavelet::kBlockVoxels] = {};
+  BlockCoefficients coefficients{};
   const std::size_t        last = wavelet::PartOfLevel(level);
   for (std::size_t part = 0; part <= last; ++part)
   {
@@ -177,7 +177,7 @@ SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std:
     prefix += length;
   }
   Dequantize(coefficients, m_Header.quantization, last);
-  wavelet::Inverse53(coefficients, level);
+  wavelet::Inverse53(coefficients.data(), level);
   for (std::size_t n = 0; n < wavelet::kBlockVoxels; ++n)
   {
     out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));

@@ -14,21 +14,23 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <mutex>
 #include <stdexcept>
 
 namespace tfad
 {
 namespace
 {
-using coefficients::Histogram;
 constexpr std::size_t kParts = wavelet::kPartCount;
 
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
-               const std::array<std::uint16_t, 5> & steps, std::int32_t * coefficients)
+               const std::array<std::uint16_t, 5> & steps, BlockCoefficients & coefficients)
 {
-  grid.Extract(voxels, block, coefficients);
+  grid.Extract(voxels, block, coefficients.data());
+  coefficients[wavelet::kBlockVoxels] = 0;
   const auto                valid = grid.ValidExtent(block);
   std::vector<std::int16_t> inside;
   inside.reserve(valid[0] * valid[1] * valid[2]);
@@ -38,11 +40,10 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
         inside.push_back(static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]));
   BlockMetadata metadata = DescribeValues(inside.data(), inside.size());
 
-  wavelet::Forward53(coefficients);
+  wavelet::Forward53(coefficients.data());
   Quantize(coefficients, steps);
   // C_RMS of what the decoder will reproduce: the dequantised coefficients.
-  std::int32_t restored[wavelet::kBlockVoxels];
-  std::copy(coefficients, coefficients + wavelet::kBlockVoxels, restored);
+  BlockCoefficients restored = coefficients;
   Dequantize(restored, steps, kParts - 1);
   for (std::size_t part = 1; part < kParts; ++part)
   {
@@ -56,81 +57,28 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
   return metadata;
 }
 
-/** Chooses a table class for every non-empty detail part and builds the tables (a few k-means rounds). */
+/** One Huffman table per part and context, from the symbol statistics of the whole volume. */
 CodeBook
-BuildCodeBook(const std::vector<Histogram> & histograms, const std::vector<std::uint8_t> & present, std::size_t blocks,
-              unsigned classes, std::vector<std::uint8_t> & classOf)
+BuildCodeBook(const std::array<coefficients::ContextHistograms, kParts> & histograms)
 {
-  std::vector<std::vector<std::uint8_t>> tables(CodeBook::TableCount(classes));
-  classOf.assign(blocks * kParts, 0);
+  std::vector<std::vector<std::uint8_t>> tables(CodeBook::kTableCount);
   for (std::size_t part = 0; part < kParts; ++part)
   {
-    std::vector<std::size_t> members;
-    for (std::size_t b = 0; b < blocks; ++b)
+    for (unsigned context = 0; context < (part == 0 ? 1u : coefficients::kContexts); ++context)
     {
-      if (present[b * kParts + part])
-      {
-        members.push_back(b * kParts + part);
-      }
-    }
-    const unsigned partClasses = part == 0 ? 1 : classes;
-    // Start from classes of equal size by symbol count (a proxy for activity).
-    const auto symbolsOf = [&](std::size_t m) {
-      std::uint64_t n = 0;
-      for (std::uint32_t c : histograms[m])
-      {
-        n += c;
-      }
-      return n;
-    };
-    std::vector<std::size_t> byActivity = members;
-    std::stable_sort(byActivity.begin(), byActivity.end(),
-                     [&](std::size_t a, std::size_t b) { return symbolsOf(a) < symbolsOf(b); });
-    for (std::size_t n = 0; n < byActivity.size(); ++n)
-    {
-      classOf[byActivity[n]] = static_cast<std::uint8_t>(n * partClasses / byActivity.size());
-    }
-    std::vector<std::vector<std::uint8_t>> lengths(partClasses);
-    for (int round = 0; round < 5; ++round)
-    {
-      std::vector<std::vector<std::uint64_t>> frequencies(partClasses,
-                                                          std::vector<std::uint64_t>(coefficients::kSymbolCount, 0));
-      for (std::size_t m : members)
+      std::vector<std::uint64_t> frequencies(coefficients::kSymbolCount, 0);
+      // The L1 part has a single table whatever its (always empty) neighbourhood says.
+      for (unsigned c = (part == 0 ? 0 : context); c < (part == 0 ? coefficients::kContexts : context + 1); ++c)
       {
         for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
         {
-          frequencies[classOf[m]][s] += histograms[m][s];
+          frequencies[s] += histograms[part][c][s];
         }
       }
-      for (unsigned c = 0; c < partClasses; ++c)
-      {
-        lengths[c] = huffman::BuildLengths(frequencies[c]);
-      }
-      if (round == 4)
-      {
-        break; // the tables now match the final assignment
-      }
-      for (std::size_t m : members)
-      {
-        std::uint64_t best = huffman::CodedBits(lengths[classOf[m]], histograms[m].data());
-        for (unsigned c = 0; c < partClasses; ++c)
-        {
-          const std::uint64_t bits = huffman::CodedBits(lengths[c], histograms[m].data());
-          if (bits < best)
-          {
-            best = bits;
-            classOf[m] = static_cast<std::uint8_t>(c);
-          }
-        }
-      }
-    }
-    for (unsigned c = 0; c < partClasses; ++c)
-    {
-      lengths[c].resize(coefficients::kSymbolCount, 0);
-      tables[part == 0 ? 0 : 1 + (part - 1) * classes + c] = std::move(lengths[c]);
+      tables[CodeBook::Index(part, context)] = huffman::BuildLengths(frequencies);
     }
   }
-  return CodeBook(classes, std::move(tables));
+  return CodeBook(std::move(tables));
 }
 
 void
@@ -155,10 +103,6 @@ Validate(const VolumeDescription & volume, const CompressionOptions & options)
     {
       throw std::invalid_argument("voxel spacing must be positive");
     }
-  }
-  if (options.tableClasses == 0 || options.tableClasses > sidecar::kMaxTableClasses)
-  {
-    throw std::invalid_argument("table classes must be 1.." + std::to_string(sidecar::kMaxTableClasses));
   }
   for (std::uint16_t step : options.quantization)
   {
@@ -187,46 +131,53 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
     }
   };
 
-  // Pass 1: statistics, meta-data, which parts are empty, symbol histograms.
+  // Pass 1: statistics, meta-data, which parts are empty, symbol histograms. Blocks go in
+  // chunks with histograms of their own, summed afterwards (integer sums: any order).
+  constexpr std::size_t      kChunk = 64;
   std::vector<BlockMetadata> metadata(blocks);
-  std::vector<Histogram>     histograms(blocks * kParts);
   std::vector<std::uint8_t>  present(blocks * kParts, 0);
-  ParallelFor(0, blocks, options.threads, [&](std::size_t b) {
-    std::int32_t coefficients[wavelet::kBlockVoxels];
-    std::int32_t values[wavelet::kBlockVoxels];
-    metadata[b] = TransformBlock(grid, voxels, b, steps, coefficients);
-    for (std::size_t part = 0; part < kParts; ++part)
+  std::array<coefficients::ContextHistograms, kParts> histograms{};
+  std::mutex                                          merge;
+  ParallelFor(0, (blocks + kChunk - 1) / kChunk, options.threads, [&](std::size_t chunk) {
+    auto              local = std::make_unique<std::array<coefficients::ContextHistograms, kParts>>();
+    BlockCoefficients coefficients;
+    for (std::size_t b = chunk * kChunk; b < std::min(blocks, (chunk + 1) * kChunk); ++b)
     {
-      if (GatherPart(coefficients, part, values))
+      metadata[b] = TransformBlock(grid, voxels, b, steps, coefficients);
+      for (std::size_t part = 0; part < kParts; ++part)
       {
-        present[b * kParts + part] = 1;
-        coefficients::CountSymbols(values, wavelet::PartScan(part).size(), histograms[b * kParts + part]);
+        if (!PartIsZero(coefficients, part))
+        {
+          present[b * kParts + part] = 1;
+          CountPart(coefficients, part, (*local)[part]);
+        }
       }
+      report(0.0, 0.45);
     }
-    report(0.0, 0.45);
+    std::lock_guard<std::mutex> lock(merge);
+    for (std::size_t part = 0; part < kParts; ++part)
+      for (unsigned c = 0; c < coefficients::kContexts; ++c)
+        for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
+          histograms[part][c][s] += (*local)[part][c][s];
   });
-
-  std::vector<std::uint8_t> classOf;
-  const CodeBook            book = BuildCodeBook(histograms, present, blocks, options.tableClasses, classOf);
-  histograms = {};
+  const CodeBook book = BuildCodeBook(histograms);
 
   // Pass 2: code every block's parts.
   std::vector<std::vector<std::uint8_t>> coded(blocks);
   std::vector<std::uint8_t>              index(blocks * sidecar::kIndexRecordSize, 0);
   done = 0;
   ParallelFor(0, blocks, options.threads, [&](std::size_t b) {
-    std::int32_t coefficients[wavelet::kBlockVoxels];
-    std::int32_t values[wavelet::kBlockVoxels];
-    grid.Extract(voxels, b, coefficients);
-    wavelet::Forward53(coefficients);
+    BlockCoefficients coefficients;
+    grid.Extract(voxels, b, coefficients.data());
+    coefficients[wavelet::kBlockVoxels] = 0;
+    wavelet::Forward53(coefficients.data());
     Quantize(coefficients, steps);
     for (std::size_t part = 0; part < kParts; ++part)
     {
       const std::size_t before = coded[b].size();
       if (present[b * kParts + part])
       {
-        GatherPart(coefficients, part, values);
-        EncodePart(values, part, classOf[b * kParts + part], book, coded[b]);
+        EncodePart(coefficients, part, book, coded[b]);
       }
       const auto length = static_cast<std::uint16_t>(coded[b].size() - before);
       std::memcpy(&index[b * sidecar::kIndexRecordSize + 2 * part], &length, 2);
@@ -256,7 +207,6 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   header.seriesInstanceUID = volume.seriesInstanceUID;
   header.fingerprint = Crc32c(voxels, volume.geometry.VoxelCount() * sizeof(std::int16_t));
   header.quantization = steps;
-  header.tableClasses = options.tableClasses;
   header.blockCount = blocks;
 
   std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;

@@ -145,7 +145,7 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
   EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: spacing must be positive and finite, origin finite");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: table class count 0");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: coding context count 0 (version 1 has 12)");
   EXPECT_EQ(WithHeaderField<std::uint64_t>(288, 417), file + ": tables: section is not where the header says");
   EXPECT_EQ(With(Bytes{}), file + ": header: bad magic: not a .tfad file");
   EXPECT_EQ(OpenAndDecode(folder / "missing.tfad"), (folder / "missing.tfad").string() + ": file: cannot open (No such file or directory)");

@@ -1,0 +1,124 @@
+#include "tfadCommands.h"
+#include "tfadProgressBar.h"
+#include "tfadSidecarWriter.h"
+#include "tfadVolumeInput.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace tfad::cli
+{
+namespace
+{
+struct CompressArguments
+{
+  std::string                input;
+  std::string                output;
+  SeriesOptions              series;
+  std::vector<std::uint16_t> quantize;
+  unsigned                   threads = 0;
+};
+
+/** Next to the series: DIR -> DIR.tfad beside the folder; FILE.ext -> FILE.tfad. */
+std::string
+DefaultOutput(const std::string & input)
+{
+  namespace fs = std::filesystem;
+  fs::path path = fs::path(input).lexically_normal();
+  if (path.filename().empty())
+  {
+    path = path.parent_path();
+  }
+  if (fs::is_directory(path))
+  {
+    return path.string() + ".tfad";
+  }
+  std::string name = path.string();
+  for (const char * extension : { ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd", ".nii", ".dcm" })
+  {
+    const std::string e = extension;
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
+    {
+      return name.substr(0, name.size() - e.size()) + ".tfad";
+    }
+  }
+  return name + ".tfad";
+}
+
+void
+RunCompress(const CompressArguments & args)
+{
+  const unsigned threads = UseThreads(args.threads);
+  const auto     start = std::chrono::steady_clock::now();
+  InputVolume    input;
+  {
+    ProgressBar progress("reading " + args.input);
+    input = ReadInputVolume(args.input, args.series, threads, progress.Callback());
+  }
+  for (const std::string & warning : input.warnings)
+  {
+    std::cerr << "warning: " << warning << '\n';
+  }
+  VolumeDescription volume;
+  volume.geometry = GeometryOf(*input.image);
+  volume.encoding = input.encoding;
+  volume.modality = input.modality;
+  volume.seriesInstanceUID = input.seriesInstanceUID;
+  CompressionOptions options;
+  if (!args.quantize.empty())
+  {
+    std::copy(args.quantize.begin(), args.quantize.end(), options.quantization.begin());
+  }
+  options.threads = threads;
+  const std::string output = args.output.empty() ? DefaultOutput(args.input) : args.output;
+  CompressionResult result;
+  {
+    ProgressBar progress("compressing");
+    options.progress = progress.Callback();
+    result = CompressVolume(input.image->GetBufferPointer(), volume, options, output);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double voxels = double(volume.geometry.VoxelCount());
+  const double twelveBitBytes = voxels * 12.0 / 8.0;
+  std::cout << std::fixed << std::setprecision(3) << "wrote " << output << " in " << std::setprecision(2) << seconds
+            << " s (" << (options.quantization == std::array<std::uint16_t, 4>{ 1, 1, 1, 1 } ? "lossless" : "lossy, WQ")
+            << ")\n"
+            << "  voxels:         " << volume.geometry.size[0] << " x " << volume.geometry.size[1] << " x "
+            << volume.geometry.size[2] << " (" << result.blockCount << " blocks, "
+            << std::setprecision(1) << 100.0 * double(result.constantBlocks) / double(result.blockCount)
+            << "% constant)\n"
+            << std::setprecision(3) << "  ratio:          " << twelveBitBytes / double(result.fileBytes)
+            << ":1 against 12 bits per voxel (data alone " << twelveBitBytes / double(result.dataBytes) << ":1)\n"
+            << "  bits per voxel: " << 8.0 * double(result.dataBytes) / voxels << " data + "
+            << 8.0 * double(result.metadataBytes) / voxels << " meta-data = "
+            << 8.0 * double(result.fileBytes) / voxels << '\n'
+            << "  bytes:          " << result.dataBytes << " data, " << result.metadataBytes
+            << " header, tables, index and meta-data\n";
+}
+} // namespace
+
+void
+RegisterCompressCommand(CLI::App & app)
+{
+  auto   args = std::make_shared<CompressArguments>();
+  auto * command = app.add_subcommand("compress", "Store a series losslessly (or WQ-lossy) as a .tfad sidecar");
+  command->add_option("input", args->input, "DICOM folder or file, or an image file (.nrrd, .mha, .nii.gz)")->required();
+  command->add_option("-o,--output", args->output, "Sidecar to write (default: beside the series, <input>.tfad)");
+  command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
+  command->add_flag("--strict", args->series.strict, "Refuse non-uniform slice spacing instead of resampling");
+  command->add_option("--quantize", args->quantize,
+                      "WQ quantisation steps for the L2, L4, L8, L16 coefficients, e.g. 1,1,2,4 (lossy)")
+    ->delimiter(',')
+    ->expected(4)
+    ->check(CLI::Range(1, 65535));
+  AddThreadsOption(*command, args->threads);
+  command->callback([args] { RunCompress(*args); });
+}
+
+} // namespace tfad::cli

@@ -1,0 +1,37 @@
+#ifndef tfadVolumeInput_h
+#define tfadVolumeInput_h
+
+#include "tfadDicomSeriesReader.h"
+
+#include <string>
+#include <vector>
+
+namespace tfad::cli
+{
+/** Options for reading a DICOM series, shared by the commands that read one. */
+struct SeriesOptions
+{
+  std::string series;
+  bool        strict = false;
+};
+
+/** A volume of stored values with its description, from a DICOM folder/file or an ITK image file. */
+struct InputVolume
+{
+  StoredImage::Pointer     image;
+  StoredValueEncoding      encoding;
+  std::string              modality;
+  std::string              seriesInstanceUID;
+  std::vector<std::string> warnings;
+};
+
+/** True for the image-file extensions ITK reads for us (.nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz). */
+bool IsImageFile(const std::string & path);
+
+/** Reads `path` (DICOM folder or file, or an image file of int16-representable values). */
+InputVolume ReadInputVolume(const std::string & path, const SeriesOptions & options, unsigned threads,
+                            const ProgressCallback & progress);
+
+} // namespace tfad::cli
+
+#endif

@@ -38,6 +38,7 @@ main(int argc, char ** argv)
   tfad::cli::RegisterInfoCommand(app);
   tfad::cli::RegisterConvertCommand(app);
   tfad::cli::RegisterCompressCommand(app);
+  tfad::cli::RegisterDecompressCommand(app);
   try
   {
     app.parse(argc, argv);

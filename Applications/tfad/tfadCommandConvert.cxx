@@ -1,12 +1,8 @@
-#include "tfadAtomicFile.h"
 #include "tfadCommands.h"
 #include "tfadDicomSeriesReader.h"
-#include "tfadImageIOFactories.h"
+#include "tfadImageOutput.h"
 #include "tfadProgressBar.h"
 
-#include <itkImageFileWriter.h>
-
-#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -24,61 +20,10 @@ struct ConvertArguments
   unsigned    threads = 0;
 };
 
-bool
-EndsWith(const std::string & text, const std::string & suffix)
-{
-  return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-template <typename TImage>
-void
-WriteAtomically(const TImage * image, const std::string & path)
-{
-  AtomicFile file(path);
-  auto       writer = itk::ImageFileWriter<TImage>::New();
-  writer->SetInput(image);
-  writer->SetFileName(file.TemporaryPath());
-  writer->UseCompressionOn();
-  try
-  {
-    writer->Update();
-  }
-  catch (const itk::ExceptionObject & e)
-  {
-    throw std::runtime_error(path + ": cannot write (" + e.GetDescription() + ")");
-  }
-  file.Commit();
-}
-
-/** slope * stored + intercept, in a new image of TPixel. */
-template <typename TPixel>
-typename itk::Image<TPixel, 3>::Pointer
-ModalityImage(const DicomSeries & series)
-{
-  auto image = itk::Image<TPixel, 3>::New();
-  image->CopyInformation(series.image);
-  image->SetRegions(series.image->GetLargestPossibleRegion());
-  image->Allocate();
-  const StoredValueEncoding & e = series.metadata.encoding;
-  const std::int16_t *        in = series.image->GetBufferPointer();
-  TPixel *                    out = image->GetBufferPointer();
-  const std::size_t           count = image->GetLargestPossibleRegion().GetNumberOfPixels();
-  for (std::size_t n = 0; n < count; ++n)
-  {
-    out[n] = static_cast<TPixel>(e.rescaleSlope * in[n] + e.rescaleIntercept);
-  }
-  return image;
-}
-
 void
 RunConvert(const ConvertArguments & args)
 {
-  if (!EndsWith(args.output, ".nrrd") && !EndsWith(args.output, ".mha") && !EndsWith(args.output, ".nii") &&
-      !EndsWith(args.output, ".nii.gz"))
-  {
-    throw std::runtime_error(args.output + ": unsupported output format (use .nrrd, .mha, .nii or .nii.gz)");
-  }
-  RegisterImageIOFactories();
+  RequireWritableImageFile(args.output);
   DicomReadOptions options;
   options.seriesUID = args.series;
   options.strict = args.strict;
@@ -90,24 +35,7 @@ RunConvert(const ConvertArguments & args)
   {
     std::cerr << "warning: " << warning << '\n';
   }
-
-  const StoredValueEncoding & e = series.metadata.encoding;
-  const bool integralRescale = e.rescaleSlope == std::round(e.rescaleSlope) &&
-                               e.rescaleIntercept == std::round(e.rescaleIntercept);
-  if (args.values == "stored" || (e.rescaleSlope == 1 && e.rescaleIntercept == 0))
-  {
-    WriteAtomically(series.image.GetPointer(), args.output);
-  }
-  else if (integralRescale && std::abs(e.rescaleSlope * series.maximumValue + e.rescaleIntercept) < 32768 &&
-           std::abs(e.rescaleSlope * series.minimumValue + e.rescaleIntercept) < 32768)
-  {
-    // Modality values that are whole numbers within int16 keep the compact type.
-    WriteAtomically(ModalityImage<std::int16_t>(series).GetPointer(), args.output);
-  }
-  else
-  {
-    WriteAtomically(ModalityImage<float>(series).GetPointer(), args.output);
-  }
+  WriteImageFile(*series.image, series.metadata.encoding, args.values == "modality", args.output);
   std::cout << "wrote " << args.output << " (" << (args.values == "stored" ? "stored values" : "modality values")
             << ")\n";
 }

@@ -1,6 +1,8 @@
 #include "tfadCommands.h"
 #include "tfadDicomSeriesReader.h"
 #include "tfadProgressBar.h"
+#include "tfadSidecarReader.h"
+#include "tfadTFADImageIO.h"
 
 #include <cmath>
 #include <iomanip>
@@ -124,8 +126,78 @@ PrintDicomInfo(const InfoArguments & args)
 }
 
 void
+PrintSidecarInfo(const std::string & path)
+{
+  const SidecarReader         reader(path);
+  const sidecar::Header &     h = reader.Header();
+  const ImageGeometry &       g = h.geometry;
+  const StoredValueEncoding & e = h.encoding;
+  const double                twelveBit = double(g.VoxelCount()) * 1.5;
+  const std::uint64_t         fileBytes = reader.MetadataBytes() + reader.DataBytes();
+  std::size_t                 constant = 0;
+  for (const BlockMetadata & m : reader.Metadata())
+  {
+    constant += m.IsConstant() ? 1 : 0;
+  }
+  std::cout << path << ": TFAD sidecar, format version " << h.version << '\n'
+            << "  Series UID:           " << h.seriesInstanceUID << '\n'
+            << "  Modality:             " << h.modality << '\n'
+            << "  Dimensions:           " << g.size[0] << " x " << g.size[1] << " x " << g.size[2] << '\n'
+            << "  Spacing (mm):         " << Triple(g.spacing) << '\n'
+            << "  Origin (mm):          " << Triple(g.origin) << '\n'
+            << "  Row direction:        " << Triple(g.axes[0]) << '\n'
+            << "  Column direction:     " << Triple(g.axes[1]) << '\n'
+            << "  Slice normal:         " << Triple(g.axes[2]) << '\n'
+            << "  Stored values:        int16, " << e.bitsStored << " bits stored, "
+            << (e.isSigned ? "signed" : "unsigned") << '\n'
+            << "  Rescale:              slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept
+            << (e.rescaleType.empty() ? "" : " (" + e.rescaleType + ")") << '\n'
+            << "  Padding value:        "
+            << (e.paddingValue ? std::to_string(*e.paddingValue) + " (stored)" : std::string("none")) << '\n'
+            << "  Fingerprint:          CRC-32C " << std::hex << h.fingerprint << std::dec << " of the stored voxels\n"
+            << "  Quantization:         ";
+  if (h.IsLossless())
+  {
+    std::cout << "none (lossless)\n";
+  }
+  else
+  {
+    std::cout << "WQ steps " << h.quantization[1] << "," << h.quantization[2] << "," << h.quantization[3] << ","
+              << h.quantization[4] << " for L2, L4, L8, L16 (lossy)\n";
+  }
+  std::cout << std::fixed << std::setprecision(1) << "  Blocks:               " << h.blockCount << " ("
+            << reader.Grid().BlockCounts()[0] << " x " << reader.Grid().BlockCounts()[1] << " x "
+            << reader.Grid().BlockCounts()[2] << "), " << 100.0 * double(constant) / double(h.blockCount)
+            << "% constant\n"
+            << std::setprecision(3) << "  Ratio:                " << twelveBit / double(fileBytes)
+            << ":1 against 12 bits per voxel (" << fileBytes << " bytes; data alone "
+            << twelveBit / double(reader.DataBytes()) << ":1)\n"
+            << "  Meta-data:            " << reader.MetadataBytes() << " bytes (header, tables, index, block meta-data)\n"
+            << "  Bytes per level, summed over blocks (and the ratio of reading every block at that level):\n";
+  std::uint64_t cumulative = 0;
+  for (std::size_t part = 0; part < wavelet::kPartCount; ++part)
+  {
+    std::uint64_t bytes = 0;
+    for (std::size_t b = 0; b < h.blockCount; ++b)
+    {
+      bytes += reader.PartLength(b, part);
+    }
+    cumulative += bytes;
+    std::cout << "    L" << std::left << std::setw(2) << wavelet::kPartLevel[part] << std::right << "  " << std::setw(10)
+              << bytes << " bytes  (" << twelveBit / double(reader.MetadataBytes() + cumulative) << ":1 up to L"
+              << wavelet::kPartLevel[part] << ")\n";
+  }
+  std::cout << std::defaultfloat << std::setprecision(6);
+}
+
+void
 RunInfo(const InfoArguments & args)
 {
+  if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
+  {
+    PrintSidecarInfo(args.input);
+    return;
+  }
   PrintDicomInfo(args);
 }
 } // namespace
@@ -134,8 +206,8 @@ void
 RegisterInfoCommand(CLI::App & app)
 {
   auto   args = std::make_shared<InfoArguments>();
-  auto * command = app.add_subcommand("info", "Describe a DICOM series folder (or file)");
-  command->add_option("input", args->input, "DICOM folder or file")->required();
+  auto * command = app.add_subcommand("info", "Describe a DICOM series (folder or file) or a .tfad sidecar");
+  command->add_option("input", args->input, "DICOM folder or file, or a .tfad sidecar")->required();
   command->add_option("--series", args->series, "SeriesInstanceUID to describe (default: the most slices)");
   command->add_flag("--strict", args->strict, "Refuse non-uniform slice spacing instead of resampling");
   AddThreadsOption(*command, args->threads);

@@ -16,6 +16,7 @@ void RegisterPhantomCommand(CLI::App & app);
 void RegisterInfoCommand(CLI::App & app);
 void RegisterConvertCommand(CLI::App & app);
 void RegisterCompressCommand(CLI::App & app);
+void RegisterDecompressCommand(CLI::App & app);
 
 } // namespace tfad::cli
 

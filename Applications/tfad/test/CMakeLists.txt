@@ -1,6 +1,6 @@
 # Command-line tests: run the real executable and check output, exit codes and messages.
 add_executable(tfadCommandLineTests tfadCommandLineTest.cxx)
-target_link_libraries(tfadCommandLineTests PRIVATE tfadIODICOM GTest::gtest GTest::gtest_main)
+target_link_libraries(tfadCommandLineTests PRIVATE tfadIODICOM tfadIOTFAD GTest::gtest GTest::gtest_main)
 target_compile_options(tfadCommandLineTests PRIVATE ${TFAD_WARNINGS})
 target_compile_definitions(tfadCommandLineTests PRIVATE
   TFAD_EXECUTABLE="$<TARGET_FILE:tfad>"

@@ -194,3 +194,74 @@ TEST(CommandLine, RealSeriesInfo)
   EXPECT_TRUE(Contains(info.out, "note: skipped DIRFILE: a DICOMDIR")) << info.out;
   EXPECT_TRUE(Contains(info.out, "Dimensions:           512 x 512 x 28")) << info.out;
 }
+
+TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 17 33 5 --signed-padding").exitCode, 0);
+  const Result compressed = Tfad("compress " + (folder / "dicom").string() + " --threads 2");
+  ASSERT_EQ(compressed.exitCode, 0) << compressed.err;
+  EXPECT_TRUE(fs::exists(folder / "dicom.tfad")); // beside the series by default
+  EXPECT_TRUE(Contains(compressed.out, "ratio:")) << compressed.out;
+  EXPECT_TRUE(Contains(compressed.out, "bits per voxel:")) << compressed.out;
+
+  const Result info = Tfad("info " + (folder / "dicom.tfad").string());
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  for (const char * line : { "TFAD sidecar, format version 1", "Dimensions:           17 x 33 x 5",
+                             "Stored values:        int16, 16 bits stored, signed", "Padding value:        -2000 (stored)",
+                             "Quantization:         none (lossless)", "Blocks:               6 (2 x 3 x 1)", "L16" })
+  {
+    EXPECT_TRUE(Contains(info.out, line)) << "missing: " << line << "\n" << info.out;
+  }
+
+  const Result back = Tfad("decompress " + (folder / "dicom.tfad").string() + " -o " + (folder / "back").string());
+  ASSERT_EQ(back.exitCode, 0) << back.err;
+  // The series read back from the decompressed DICOM equals the original, voxel for voxel.
+  for (const char * name : { "dicom", "back" })
+  {
+    ASSERT_EQ(Tfad("convert " + (folder / name).string() + " --values stored -o " +
+                   (folder / (std::string(name) + ".nrrd")).string())
+                .exitCode,
+              0);
+  }
+  tfad::RegisterImageIOFactories();
+  const auto read = [](const fs::path & path) {
+    auto reader = itk::ImageFileReader<itk::Image<std::int16_t, 3>>::New();
+    reader->SetFileName(path.string());
+    reader->Update();
+    return itk::Image<std::int16_t, 3>::Pointer(reader->GetOutput());
+  };
+  const auto a = read(folder / "dicom.nrrd"), b = read(folder / "back.nrrd");
+  ASSERT_EQ(a->GetLargestPossibleRegion(), b->GetLargestPossibleRegion());
+  EXPECT_TRUE(std::equal(a->GetBufferPointer(), a->GetBufferPointer() + 17 * 33 * 5, b->GetBufferPointer()));
+  EXPECT_EQ(a->GetOrigin(), b->GetOrigin());
+  const Result backInfo = Tfad("info " + (folder / "back").string());
+  EXPECT_TRUE(Contains(backInfo.out, "Padding value:        -2000 (stored)")) << backInfo.out;
+
+  // Reduced levels go to image files too, and read only a prefix of the data.
+  const Result level = Tfad("decompress " + (folder / "dicom.tfad").string() + " --level 4 -o " + (folder / "l4.nii.gz").string());
+  ASSERT_EQ(level.exitCode, 0) << level.err;
+  EXPECT_TRUE(Contains(level.out, "at L4")) << level.out;
+}
+
+TEST(CommandLine, LossyCompressionAndCodecErrors)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom chest -o " + (folder / "dicom").string() + " --size 24 24 8").exitCode, 0);
+  const Result wq = Tfad("compress " + (folder / "dicom").string() + " --quantize 1,1,2,4 -o " + (folder / "wq.tfad").string());
+  ASSERT_EQ(wq.exitCode, 0) << wq.err;
+  EXPECT_TRUE(Contains(wq.out, "lossy, WQ")) << wq.out;
+  EXPECT_TRUE(Contains(Tfad("info " + (folder / "wq.tfad").string()).out, "WQ steps 1,1,2,4 for L2, L4, L8, L16 (lossy)"));
+  EXPECT_NE(Tfad("compress " + (folder / "dicom").string() + " --quantize 1,0,2,4").exitCode, 0);
+
+  std::ofstream(folder / "broken.tfad") << "TFAD\r\n\x1a\n...";
+  const Result broken = Tfad("decompress " + (folder / "broken.tfad").string() + " -o " + (folder / "out.nrrd").string());
+  EXPECT_EQ(broken.exitCode, 1);
+  EXPECT_EQ(broken.err, "tfad decompress: error: " + (folder / "broken.tfad").string() +
+                          ": header: the file ends inside the header (truncated)\n");
+  EXPECT_FALSE(fs::exists(folder / "out.nrrd"));
+  const Result missing = Tfad("compress " + (folder / "nothing").string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_EQ(missing.err, "tfad compress: error: " + (folder / "nothing").string() + ": no such file or folder\n");
+  EXPECT_FALSE(fs::exists(folder / "nothing.tfad"));
+}

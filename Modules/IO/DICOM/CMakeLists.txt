@@ -6,7 +6,6 @@ tfad_module(tfadIODICOM
     src/tfadItkImageAdapters.cxx
     src/tfadDicomSeriesReader.cxx
     src/tfadPhantomSeriesWriter.cxx
-    src/tfadImageIOFactories.cxx
   DEPENDS tfadCore tfadPhantoms tfadITK DCMTK::dcmdata)
 # GDCM (under ITK's GDCMImageIO) only to quieten its warnings about private tags.
 find_package(GDCM REQUIRED CONFIG)

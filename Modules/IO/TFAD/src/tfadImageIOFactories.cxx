@@ -1,5 +1,7 @@
 #include "tfadImageIOFactories.h"
 
+#include "tfadTFADImageIOFactory.h"
+
 #include <itkGDCMImageIOFactory.h>
 #include <itkMetaImageIOFactory.h>
 #include <itkNiftiImageIOFactory.h>
@@ -14,6 +16,7 @@ RegisterImageIOFactories()
 {
   static std::once_flag once;
   std::call_once(once, [] {
+    TFADImageIOFactory::RegisterOneFactory();
     itk::NrrdImageIOFactory::RegisterOneFactory();
     itk::MetaImageIOFactory::RegisterOneFactory();
     itk::NiftiImageIOFactory::RegisterOneFactory();

@@ -1,0 +1,105 @@
+#include "tfadCommands.h"
+#include "tfadDicomSeriesWriter.h"
+#include "tfadImageOutput.h"
+#include "tfadParallel.h"
+#include "tfadProgressBar.h"
+#include "tfadSidecarReader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace tfad::cli
+{
+namespace
+{
+struct DecompressArguments
+{
+  std::string input;
+  std::string output;
+  unsigned    level = 16;
+  std::string values = "modality";
+  unsigned    threads = 0;
+};
+
+/** The sidecar's series again, slice by slice: stored values and their tags. */
+void
+WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, unsigned level, const std::string & folder,
+                 unsigned threads)
+{
+  namespace fs = std::filesystem;
+  if (fs::exists(folder) && (!fs::is_directory(folder) || !fs::is_empty(folder)))
+  {
+    throw std::runtime_error(folder + ": exists and is not an empty folder; choose a new one");
+  }
+  const sidecar::Header & h = reader.Header();
+  SeriesAttributes        attributes;
+  attributes.encoding = h.encoding;
+  attributes.modality = h.modality.empty() ? "OT" : h.modality;
+  attributes.patientName = "TFAD^Decompressed";
+  // An exact reconstruction is the same series; anything else is a derived one.
+  const bool exact = level == 16 && h.IsLossless();
+  attributes.seriesInstanceUID = exact ? h.seriesInstanceUID : std::string();
+  attributes.seriesDescription = exact ? "TFAD lossless" : "TFAD L" + std::to_string(level) + " reconstruction";
+  attributes.sliceThickness = h.geometry.spacing[2];
+  DicomSeriesWriter writer(folder, attributes);
+  const ImageGeometry & g = h.geometry;
+  ParallelFor(0, g.size[2], threads, [&](std::size_t k) {
+    SliceGrid grid;
+    grid.origin = g.PhysicalPoint(0, 0, double(k));
+    grid.rowAxis = g.axes[0];
+    grid.columnAxis = g.axes[1];
+    grid.columnSpacing = g.spacing[0];
+    grid.rowSpacing = g.spacing[1];
+    grid.columns = g.size[0];
+    grid.rows = g.size[1];
+    writer.WriteSlice(int(k) + 1, grid, image.GetBufferPointer() + k * g.size[0] * g.size[1]);
+  });
+  writer.Commit();
+}
+
+void
+RunDecompress(const DecompressArguments & args)
+{
+  const unsigned      threads = UseThreads(args.threads);
+  const SidecarReader reader(args.input);
+  const bool          toImageFile = IsWritableImageFile(args.output);
+  const auto          image = MakeStoredImage(reader.Header().geometry);
+  {
+    ProgressBar progress("decoding at L" + std::to_string(args.level));
+    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), std::uint8_t(args.level)),
+                        image->GetBufferPointer(), 0, threads, progress.Callback());
+  }
+  if (toImageFile)
+  {
+    WriteImageFile(*image, reader.Header().encoding, args.values == "modality", args.output);
+  }
+  else
+  {
+    WriteDicomSeries(reader, *image, args.level, args.output, threads);
+  }
+  std::cout << "wrote " << args.output << " at L" << args.level << " (read " << reader.BytesRead() << " of "
+            << std::filesystem::file_size(args.input) << " bytes)\n";
+}
+} // namespace
+
+void
+RegisterDecompressCommand(CLI::App & app)
+{
+  auto   args = std::make_shared<DecompressArguments>();
+  auto * command = app.add_subcommand("decompress", "Reconstruct a .tfad sidecar as an image file or a DICOM series");
+  command->add_option("input", args->input, ".tfad sidecar")->required();
+  command->add_option("-o,--output", args->output,
+                      "Image file (.nrrd, .mha, .nii, .nii.gz), or else a new folder for a DICOM series")
+    ->required();
+  command->add_option("--level", args->level, "Level of every block: 16 (full), 8, 4, 2 or 1")
+    ->check(CLI::IsMember({ 1u, 2u, 4u, 8u, 16u }));
+  command->add_option("--values", args->values, "For image files: modality (default) or stored")
+    ->check(CLI::IsMember({ "modality", "stored" }));
+  AddThreadsOption(*command, args->threads);
+  command->callback([args] { RunDecompress(*args); });
+}
+
+} // namespace tfad::cli

@@ -1,0 +1,26 @@
+#ifndef tfadImageOutput_h
+#define tfadImageOutput_h
+
+#include "tfadItkImageAdapters.h"
+#include "tfadStoredValueEncoding.h"
+
+#include <string>
+
+namespace tfad::cli
+{
+/** True for the image files `WriteImageFile` can write (.nrrd, .mha, .nii, .nii.gz). */
+bool IsWritableImageFile(const std::string & path);
+/** Throws std::runtime_error naming the file unless IsWritableImageFile. */
+void RequireWritableImageFile(const std::string & path);
+
+/** \brief Writes stored values through ITK, atomically.
+ *
+ * With `modalityValues`, slope * stored + intercept is written: as int16 when those are
+ * whole numbers that fit, else as float. Throws std::runtime_error naming the file.
+ */
+void WriteImageFile(const StoredImage & image, const StoredValueEncoding & encoding, bool modalityValues,
+                    const std::string & path);
+
+} // namespace tfad::cli
+
+#endif

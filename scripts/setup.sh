@@ -8,7 +8,8 @@ packages=(
   cmake g++ ninja-build pkg-config
   libinsighttoolkit5-dev libdcmtk-dev libgdcm-dev
   libopenexr-dev libglm-dev libpng-dev
-  libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
+  libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -15,4 +15,8 @@ tfad_module_test(tfadSidecarTests
     test/tfadBlockMetadataTest.cxx
     test/tfadSidecarRoundTripTest.cxx
     test/tfadSidecarCorruptionTest.cxx
+    test/tfadSidecarGoldenTest.cxx
   DEPENDS tfadSidecar)
+if(TARGET tfadSidecarTests)
+  target_compile_definitions(tfadSidecarTests PRIVATE TFAD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
+endif()

@@ -237,7 +237,7 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   }
   bool       ok = true;
   const auto write = [&](const std::vector<std::uint8_t> & bytes) {
-    ok = ok && std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size();
+    ok = ok && (bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size());
   };
   write(sidecar::SerializeHeader(header));
   for (std::size_t s = 0; s < sidecar::Data; ++s)

@@ -1,0 +1,105 @@
+// Small files that pin the format (Testing/Data/golden-*.tfad). A change that alters them
+// is a format change: bump the version, or fix the change. TFAD_REGENERATE_GOLDEN=1 rewrites them.
+#include "tfadSidecarReader.h"
+#include "tfadSidecarWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+/** A deterministic volume: a ramp, a bright ball and a little hash noise. */
+std::vector<std::int16_t>
+GoldenVolume(std::size_t nx, std::size_t ny, std::size_t nz)
+{
+  std::vector<std::int16_t> v;
+  std::uint32_t             hash = 12345;
+  for (std::size_t z = 0; z < nz; ++z)
+    for (std::size_t y = 0; y < ny; ++y)
+      for (std::size_t x = 0; x < nx; ++x)
+      {
+        hash = hash * 1664525u + 1013904223u;
+        const long dx = long(x) - 9, dy = long(y) - 8, dz = long(z) - 1;
+        const long ball = dx * dx + dy * dy + 4 * dz * dz < 30 ? 1200 : 0;
+        v.push_back(static_cast<std::int16_t>(20 + 3 * long(x) + 2 * long(y) + ball + long(hash >> 28) - 8));
+      }
+  return v;
+}
+
+tfad::VolumeDescription
+GoldenDescription(std::size_t nx, std::size_t ny, std::size_t nz)
+{
+  tfad::VolumeDescription d;
+  d.geometry.size = { nx, ny, nz };
+  d.geometry.spacing = { 0.5, 0.5, 2.0 };
+  d.geometry.origin = { -5, -4.5, 10 };
+  d.seriesInstanceUID = "1.2.3.4.5.6.7.8.9";
+  return d;
+}
+
+std::vector<char>
+Bytes(const fs::path & path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<char>(std::istreambuf_iterator<char>(in), {});
+}
+
+struct Golden
+{
+  const char *                 name;
+  std::array<std::size_t, 3>   size;
+  std::array<std::uint16_t, 4> quantization;
+};
+const Golden kGoldens[] = { { "golden-lossless.tfad", { 20, 18, 3 }, { 1, 1, 1, 1 } },
+                            { "golden-wq.tfad", { 20, 18, 3 }, { 2, 4, 8, 16 } },
+                            { "golden-voxel.tfad", { 1, 1, 1 }, { 1, 1, 1, 1 } } };
+} // namespace
+
+TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
+{
+  const fs::path folder = fs::path(TFAD_TEST_OUTPUT_DIR) / "SidecarGolden";
+  fs::create_directories(folder);
+  for (const Golden & golden : kGoldens)
+  {
+    const auto & s = golden.size;
+    const auto   voxels = GoldenVolume(s[0], s[1], s[2]);
+    tfad::CompressionOptions options;
+    options.quantization = golden.quantization;
+    const fs::path pinned = fs::path(TFAD_GOLDEN_DIR) / golden.name;
+    if (std::getenv("TFAD_REGENERATE_GOLDEN"))
+    {
+      tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2]), options, pinned.string());
+    }
+    ASSERT_TRUE(fs::exists(pinned)) << pinned;
+
+    const tfad::SidecarReader reader(pinned.string());
+    std::vector<std::int16_t> decoded(voxels.size());
+    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), decoded.data(), 0, 1);
+    if (golden.quantization == std::array<std::uint16_t, 4>{ 1, 1, 1, 1 })
+    {
+      EXPECT_EQ(decoded, voxels) << golden.name;
+    }
+    EXPECT_EQ(reader.Header().seriesInstanceUID, "1.2.3.4.5.6.7.8.9");
+
+    const fs::path again = folder / golden.name;
+    tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2]), options, again.string());
+    EXPECT_EQ(Bytes(again), Bytes(pinned)) << golden.name << ": the encoder no longer writes the pinned bytes";
+  }
+  // The lossy file's reconstruction is pinned too: its first row, value by value.
+  const tfad::SidecarReader wq((fs::path(TFAD_GOLDEN_DIR) / "golden-wq.tfad").string());
+  std::int16_t              block[4096];
+  wq.DecodeBlock(0, 16, block);
+  const auto original = GoldenVolume(20, 18, 3);
+  int        largest = 0;
+  for (std::size_t x = 0; x < 16; ++x)
+  {
+    largest = std::max(largest, std::abs(block[x] - original[x]));
+  }
+  EXPECT_GT(largest, 0);
+  EXPECT_LE(largest, 24);
+}

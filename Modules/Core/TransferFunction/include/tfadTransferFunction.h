@@ -1,0 +1,102 @@
+#ifndef tfadTransferFunction_h
+#define tfadTransferFunction_h
+
+#include "tfadStoredValueEncoding.h"
+
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace tfad
+{
+/** Colour (linear RGB in [0, 1]) and opacity per millimetre of ray. */
+struct ColorOpacity
+{
+  float r = 0;
+  float g = 0;
+  float b = 0;
+  float alpha = 0; ///< opacity of a 1 mm segment
+
+  bool operator==(const ColorOpacity & o) const { return r == o.r && g == o.g && b == o.b && alpha == o.alpha; }
+};
+
+/** \brief A transfer function: modality value (HU) -> colour and opacity, piecewise linear.
+ *
+ * Colour and opacity have their own control points; between points they interpolate
+ * linearly, beyond the ends they hold the end values. Opacity is per millimetre of ray, as
+ * VTK and 3D Slicer take a scalar opacity with unit distance 1 mm.
+ */
+class TransferFunction
+{
+public:
+  struct ColorPoint
+  {
+    double value;
+    double r, g, b;
+  };
+  struct OpacityPoint
+  {
+    double value;
+    double alpha;
+  };
+
+  TransferFunction() = default;
+  /** Points are sorted by value; throws std::invalid_argument for values out of [0, 1] or no points. */
+  TransferFunction(std::string name, std::vector<ColorPoint> color, std::vector<OpacityPoint> opacity);
+
+  const std::string &               Name() const { return m_Name; }
+  const std::vector<ColorPoint> &   Color() const { return m_Color; }
+  const std::vector<OpacityPoint> & Opacity() const { return m_Opacity; }
+
+  ColorOpacity Evaluate(double value) const;
+  /** The largest opacity over [low, high] (the points inside and both ends). */
+  double MaxOpacity(double low, double high) const;
+
+  /** The JSON format of docs/TransferFunctionFormat.md. Throws std::runtime_error naming the problem. */
+  static TransferFunction FromJson(const std::string & text);
+  std::string             ToJson() const;
+  /** A TF file: JSON, or "presets.xml:NAME" for a 3D Slicer volume rendering preset. */
+  static TransferFunction Load(const std::string & path);
+  /** The VolumeProperty `name` of a 3D Slicer presets.xml (scalarOpacity and colorTransfer lists). */
+  static TransferFunction FromSlicerPresets(const std::string & xml, const std::string & name);
+
+private:
+  std::string               m_Name;
+  std::vector<ColorPoint>   m_Color;
+  std::vector<OpacityPoint> m_Opacity;
+};
+
+/** \brief A transfer function sampled at every stored value of a volume's range.
+ *
+ * Entry s - low holds the TF at the modality value slope * s + intercept, with the opacity
+ * as an extinction coefficient tau (per mm): a segment of length d has opacity
+ * 1 - exp(-tau d), which is the TF's per-millimetre opacity corrected for the step.
+ */
+class TransferFunctionTable
+{
+public:
+  struct Entry
+  {
+    float r, g, b; ///< colour
+    float tau;     ///< extinction per mm
+  };
+
+  TransferFunctionTable(const TransferFunction & tf, const StoredValueEncoding & encoding, int lowStored, int highStored);
+
+  int                        Low() const { return m_Low; }
+  int                        High() const { return m_High; }
+  const Entry &              operator[](int stored) const { return m_Entries[std::size_t(stored - m_Low)]; }
+  const std::vector<Entry> & Entries() const { return m_Entries; }
+  /** Opacity of a segment of `length` mm with extinction tau. */
+  static double SegmentOpacity(double tau, double length) { return 1.0 - std::exp(-tau * length); }
+
+private:
+  int                m_Low;
+  int                m_High;
+  std::vector<Entry> m_Entries;
+};
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,260 @@
+#include "tfadTransferFunction.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+constexpr double kMaxOpacity = 0.99999; // a finite extinction: full opacity would be tau = infinity
+
+template <typename TPoint, typename TGet>
+double
+Interpolate(const std::vector<TPoint> & points, double value, TGet && get)
+{
+  if (value <= points.front().value)
+  {
+    return get(points.front());
+  }
+  if (value >= points.back().value)
+  {
+    return get(points.back());
+  }
+  const auto after = std::upper_bound(points.begin(), points.end(), value,
+                                      [](double v, const TPoint & p) { return v < p.value; });
+  const TPoint & a = *(after - 1);
+  const TPoint & b = *after;
+  const double   t = b.value > a.value ? (value - a.value) / (b.value - a.value) : 1.0;
+  return get(a) + t * (get(b) - get(a));
+}
+
+std::string
+ReadText(const std::string & path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::runtime_error(path + ": cannot open the transfer function");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/** The numbers of a Slicer list attribute "N v1 v2 ... vN". */
+std::vector<double>
+SlicerList(const std::string & element, const std::string & attribute, const std::string & preset)
+{
+  const std::string key = attribute + "=\"";
+  const auto        start = element.find(key);
+  if (start == std::string::npos)
+  {
+    throw std::runtime_error("Slicer preset " + preset + " has no " + attribute);
+  }
+  const auto          end = element.find('"', start + key.size());
+  std::istringstream  in(element.substr(start + key.size(), end - start - key.size()));
+  std::size_t         count = 0;
+  std::vector<double> values;
+  in >> count;
+  for (double v; in >> v;)
+  {
+    values.push_back(v);
+  }
+  if (values.size() != count)
+  {
+    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " announces " + std::to_string(count) +
+                             " numbers but has " + std::to_string(values.size()));
+  }
+  return values;
+}
+} // namespace
+
+TransferFunction::TransferFunction(std::string name, std::vector<ColorPoint> color, std::vector<OpacityPoint> opacity)
+  : m_Name(std::move(name))
+  , m_Color(std::move(color))
+  , m_Opacity(std::move(opacity))
+{
+  if (m_Color.empty() || m_Opacity.empty())
+  {
+    throw std::invalid_argument("a transfer function needs at least one colour and one opacity point");
+  }
+  for (const ColorPoint & c : m_Color)
+  {
+    for (double channel : { c.r, c.g, c.b })
+    {
+      if (!(channel >= 0 && channel <= 1))
+      {
+        throw std::invalid_argument("colour components must lie in [0, 1] (at value " + std::to_string(c.value) + ")");
+      }
+    }
+  }
+  for (const OpacityPoint & o : m_Opacity)
+  {
+    if (!(o.alpha >= 0 && o.alpha <= 1))
+    {
+      throw std::invalid_argument("opacity must lie in [0, 1] (at value " + std::to_string(o.value) + ")");
+    }
+  }
+  std::stable_sort(m_Color.begin(), m_Color.end(), [](auto & a, auto & b) { return a.value < b.value; });
+  std::stable_sort(m_Opacity.begin(), m_Opacity.end(), [](auto & a, auto & b) { return a.value < b.value; });
+}
+
+ColorOpacity
+TransferFunction::Evaluate(double value) const
+{
+  ColorOpacity result;
+  result.r = float(Interpolate(m_Color, value, [](const ColorPoint & p) { return p.r; }));
+  result.g = float(Interpolate(m_Color, value, [](const ColorPoint & p) { return p.g; }));
+  result.b = float(Interpolate(m_Color, value, [](const ColorPoint & p) { return p.b; }));
+  result.alpha = float(Interpolate(m_Opacity, value, [](const OpacityPoint & p) { return p.alpha; }));
+  return result;
+}
+
+double
+TransferFunction::MaxOpacity(double low, double high) const
+{
+  const auto opacity = [&](double v) { return Interpolate(m_Opacity, v, [](const OpacityPoint & p) { return p.alpha; }); };
+  double     highest = std::max(opacity(low), opacity(high));
+  for (const OpacityPoint & p : m_Opacity)
+  {
+    if (p.value > low && p.value < high)
+    {
+      highest = std::max(highest, p.alpha);
+    }
+  }
+  return highest;
+}
+
+TransferFunction
+TransferFunction::FromJson(const std::string & text)
+{
+  try
+  {
+    const nlohmann::json      j = nlohmann::json::parse(text);
+    std::vector<ColorPoint>   color;
+    std::vector<OpacityPoint> opacity;
+    for (const auto & p : j.at("color"))
+    {
+      if (p.size() != 4)
+      {
+        throw std::runtime_error("each colour point is [value, r, g, b]");
+      }
+      color.push_back({ p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), p[3].get<double>() });
+    }
+    for (const auto & p : j.at("opacity"))
+    {
+      if (p.size() != 2)
+      {
+        throw std::runtime_error("each opacity point is [value, opacity per mm]");
+      }
+      opacity.push_back({ p[0].get<double>(), p[1].get<double>() });
+    }
+    return TransferFunction(j.value("name", std::string()), std::move(color), std::move(opacity));
+  }
+  catch (const nlohmann::json::exception & e)
+  {
+    throw std::runtime_error(std::string("transfer function JSON: ") + e.what());
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw std::runtime_error(std::string("transfer function: ") + e.what());
+  }
+}
+
+std::string
+TransferFunction::ToJson() const
+{
+  nlohmann::json j;
+  j["name"] = m_Name;
+  j["color"] = nlohmann::json::array();
+  for (const ColorPoint & c : m_Color)
+  {
+    j["color"].push_back({ c.value, c.r, c.g, c.b });
+  }
+  j["opacity"] = nlohmann::json::array();
+  for (const OpacityPoint & o : m_Opacity)
+  {
+    j["opacity"].push_back({ o.value, o.alpha });
+  }
+  return j.dump(2);
+}
+
+TransferFunction
+TransferFunction::Load(const std::string & path)
+{
+  const auto colon = path.rfind(".xml:");
+  if (colon != std::string::npos)
+  {
+    const std::string file = path.substr(0, colon + 4);
+    try
+    {
+      return FromSlicerPresets(ReadText(file), path.substr(colon + 5));
+    }
+    catch (const std::exception & e)
+    {
+      throw std::runtime_error(file + ": " + e.what());
+    }
+  }
+  try
+  {
+    return FromJson(ReadText(path));
+  }
+  catch (const std::exception & e)
+  {
+    const std::string message = e.what();
+    throw std::runtime_error(message.rfind(path, 0) == 0 ? message : path + ": " + message);
+  }
+}
+
+TransferFunction
+TransferFunction::FromSlicerPresets(const std::string & xml, const std::string & name)
+{
+  // Slicer's presets.xml holds one <VolumeProperty name="..." .../> element per preset.
+  for (std::size_t at = xml.find("<VolumeProperty"); at != std::string::npos; at = xml.find("<VolumeProperty", at + 1))
+  {
+    const std::string element = xml.substr(at, xml.find('>', at) - at);
+    if (element.find("name=\"" + name + "\"") == std::string::npos)
+    {
+      continue;
+    }
+    const std::vector<double> opacityList = SlicerList(element, "scalarOpacity", name);
+    const std::vector<double> colorList = SlicerList(element, "colorTransfer", name);
+    if (opacityList.size() % 2 != 0 || colorList.size() % 4 != 0)
+    {
+      throw std::runtime_error("Slicer preset " + name + ": lists of the wrong shape");
+    }
+    std::vector<OpacityPoint> opacity;
+    for (std::size_t n = 0; n < opacityList.size(); n += 2)
+    {
+      opacity.push_back({ opacityList[n], opacityList[n + 1] });
+    }
+    std::vector<ColorPoint> color;
+    for (std::size_t n = 0; n < colorList.size(); n += 4)
+    {
+      color.push_back({ colorList[n], colorList[n + 1], colorList[n + 2], colorList[n + 3] });
+    }
+    return TransferFunction(name, std::move(color), std::move(opacity));
+  }
+  throw std::runtime_error("no Slicer preset named " + name);
+}
+
+TransferFunctionTable::TransferFunctionTable(const TransferFunction & tf, const StoredValueEncoding & encoding,
+                                             int lowStored, int highStored)
+  : m_Low(lowStored)
+  , m_High(std::max(lowStored, highStored))
+{
+  m_Entries.resize(std::size_t(m_High - m_Low + 1));
+  for (int s = m_Low; s <= m_High; ++s)
+  {
+    const ColorOpacity c = tf.Evaluate(encoding.rescaleSlope * s + encoding.rescaleIntercept);
+    const double       alpha = std::min(double(c.alpha), kMaxOpacity);
+    m_Entries[std::size_t(s - m_Low)] = { c.r, c.g, c.b, float(-std::log1p(-alpha)) };
+  }
+}
+
+} // namespace tfad

@@ -1,0 +1,91 @@
+#include "tfadTransferFunction.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace
+{
+const char * kJson = R"({
+  "name": "bone",
+  "color":   [[100, 0.5, 0.2, 0.1], [1100, 1.0, 1.0, 0.9]],
+  "opacity": [[200, 0.0], [300, 0.4], [2000, 0.8]]
+})";
+
+// The shape of a 3D Slicer presets.xml entry (values made up for the test).
+const char * kSlicer = R"(<?xml version="1.0" encoding="UTF-8"?>
+<VolumeProperties>
+  <VolumeProperty name="CT-Test" interpolation="1" shade="1" ambient="0.1" diffuse="0.9"
+    gradientOpacity="4 0 1 255 1" scalarOpacity="6 -1000 0 100 0.2 500 0.6"
+    colorTransfer="8 -1000 0 0 0 500 1 0.5 0.25" />
+  <VolumeProperty name="CT-Other" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />
+</VolumeProperties>)";
+} // namespace
+
+TEST(TransferFunction, InterpolatesLinearlyAndHoldsTheEnds)
+{
+  const tfad::TransferFunction tf = tfad::TransferFunction::FromJson(kJson);
+  EXPECT_EQ(tf.Name(), "bone");
+  EXPECT_FLOAT_EQ(tf.Evaluate(-500).alpha, 0.0f);
+  EXPECT_FLOAT_EQ(tf.Evaluate(250).alpha, 0.2f);
+  EXPECT_FLOAT_EQ(tf.Evaluate(5000).alpha, 0.8f);
+  EXPECT_FLOAT_EQ(tf.Evaluate(600).r, 0.75f);
+  EXPECT_FLOAT_EQ(tf.Evaluate(0).g, 0.2f);
+  EXPECT_NEAR(tf.MaxOpacity(-1000, 299), 0.396, 1e-12);
+  EXPECT_DOUBLE_EQ(tf.MaxOpacity(250, 2500), 0.8);
+  EXPECT_DOUBLE_EQ(tf.MaxOpacity(-1000, 200), 0.0);
+  // JSON out and in again is the same function.
+  const tfad::TransferFunction again = tfad::TransferFunction::FromJson(tf.ToJson());
+  for (double v : { -100.0, 250.0, 777.0 })
+  {
+    EXPECT_EQ(again.Evaluate(v), tf.Evaluate(v));
+  }
+}
+
+TEST(TransferFunction, BadJsonSaysWhat)
+{
+  EXPECT_THROW(tfad::TransferFunction::FromJson("{"), std::runtime_error);
+  try
+  {
+    tfad::TransferFunction::FromJson(R"({"color": [[0, 2, 0, 0]], "opacity": [[0, 0]]})");
+    FAIL();
+  }
+  catch (const std::runtime_error & e)
+  {
+    EXPECT_EQ(std::string(e.what()), "transfer function: colour components must lie in [0, 1] (at value 0.000000)");
+  }
+  EXPECT_THROW(tfad::TransferFunction::FromJson(R"({"color": [[0, 1, 0]], "opacity": [[0, 0]]})"), std::runtime_error);
+}
+
+TEST(TransferFunction, ImportsSlicerPresets)
+{
+  const tfad::TransferFunction tf = tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Test");
+  EXPECT_EQ(tf.Opacity().size(), 3u);
+  EXPECT_EQ(tf.Color().size(), 2u);
+  EXPECT_FLOAT_EQ(tf.Evaluate(100).alpha, 0.2f);
+  EXPECT_FLOAT_EQ(tf.Evaluate(500).b, 0.25f);
+  EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"), std::runtime_error);
+  const std::string bad = R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)";
+  EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(bad, "X"), std::runtime_error);
+
+  const auto path = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "presets.xml";
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path) << kSlicer;
+  EXPECT_FLOAT_EQ(tfad::TransferFunction::Load(path.string() + ":CT-Other").Evaluate(3).alpha, 1.0f);
+}
+
+TEST(TransferFunctionTable, EveryStoredValueHasItsEntryWithStepCorrectedOpacity)
+{
+  const tfad::TransferFunction tf = tfad::TransferFunction::FromJson(kJson);
+  const tfad::StoredValueEncoding ct; // unsigned 12 bit, intercept -1024
+  const tfad::TransferFunctionTable table(tf, ct, 0, 4095);
+  EXPECT_EQ(table.Entries().size(), 4096u);
+  const auto & at250 = table[250 + 1024];
+  EXPECT_NEAR(tfad::TransferFunctionTable::SegmentOpacity(at250.tau, 1.0), 0.2, 1e-6);
+  // Two half-millimetre steps make one millimetre: 1 - (1 - a)^2 = a for a's half-step opacity.
+  const double half = tfad::TransferFunctionTable::SegmentOpacity(at250.tau, 0.5);
+  EXPECT_NEAR(1 - (1 - half) * (1 - half), 0.2, 1e-6);
+  EXPECT_FLOAT_EQ(table[0].tau, 0.0f);
+  EXPECT_FLOAT_EQ(table[1100 + 1024].r, 1.0f);
+}

@@ -1,0 +1,71 @@
+#ifndef tfadRayCaster_h
+#define tfadRayCaster_h
+
+#include "tfadCamera.h"
+#include "tfadClassification.h"
+#include "tfadImageGeometry.h"
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+namespace tfad
+{
+/** What a render computes: each effect costs only when asked for. */
+struct RenderSettings
+{
+  std::size_t width = 512;
+  std::size_t height = 512;
+  double      step = 0.5;            ///< mm between samples
+  bool        preIntegration = true;
+  double      earlyTermination = 0.995; ///< a ray stops at this opacity; 1 or more never stops early
+  bool        emptySpaceSkipping = true;
+  bool        shading = false;
+};
+
+/** \brief A floating-point volume ray caster over int16 stored values.
+ *
+ * Rays are marched through the volume's box (voxels of the given spacing around their
+ * centres) on a lattice of `step` mm counted from the ray origin, plus the entry and exit
+ * points, so the optical depth through the volume is exact for constant extinction. Samples
+ * are trilinear; each segment between two samples is classified by the chosen functor
+ * (pre-integrated or post-classified) and composited front to back into premultiplied
+ * linear RGBA. Empty-space skipping jumps over 16^3 blocks whose values (with a one-voxel
+ * apron, the reach of trilinear interpolation) have no opacity: exactly, since a segment
+ * inside such a block cannot have any. Gradients (central differences of the interpolated
+ * volume) are computed only with shading on.
+ */
+class RayCaster
+{
+public:
+  RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
+            const RenderSettings & settings);
+
+  /** Renders image rows [rowBegin, rowEnd) into `rgba` (width * height * 4 floats). */
+  void RenderRows(const Camera & camera, std::size_t rowBegin, std::size_t rowEnd, float * rgba) const;
+
+  /** Gradient evaluations so far: zero unless shading is on. */
+  std::uint64_t GradientEvaluations() const { return m_Gradients; }
+
+private:
+  template <typename TClassifier>
+  void March(const Ray & ray, const TClassifier & classify, float * pixel) const;
+
+  float   Sample(double x, double y, double z) const;
+  Vector3 Gradient(double x, double y, double z) const;
+  bool    BlockIsEmpty(double x, double y, double z) const;
+
+  const std::int16_t *          m_Volume;
+  ImageGeometry                 m_Geometry;
+  const TransferFunctionTable & m_Table;
+  RenderSettings                m_Settings;
+  PointClassifier               m_Point;
+  PreIntegratedClassifier       m_PreIntegrated;
+  std::array<std::size_t, 3>    m_Blocks{};
+  std::vector<std::uint8_t>     m_EmptyBlock;
+  mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
+};
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,230 @@
+#include "tfadRayCaster.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+constexpr std::size_t kBlock = 16;
+} // namespace
+
+RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
+                     const RenderSettings & settings)
+  : m_Volume(volume)
+  , m_Geometry(geometry)
+  , m_Table(table)
+  , m_Settings(settings)
+  , m_Point(table)
+  , m_PreIntegrated(table)
+{
+  if (!(settings.step > 0))
+  {
+    throw std::invalid_argument("the sampling step must be positive");
+  }
+  // Blocks with no opacity anywhere in their value range (one-voxel apron included).
+  std::vector<std::uint32_t> opaqueBefore(table.Entries().size() + 1, 0);
+  for (std::size_t n = 0; n < table.Entries().size(); ++n)
+  {
+    opaqueBefore[n + 1] = opaqueBefore[n] + (table.Entries()[n].tau > 0 ? 1 : 0);
+  }
+  const auto & size = geometry.size;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    m_Blocks[a] = (size[a] + kBlock - 1) / kBlock;
+  }
+  m_EmptyBlock.assign(m_Blocks[0] * m_Blocks[1] * m_Blocks[2], 0);
+  for (std::size_t bz = 0; bz < m_Blocks[2]; ++bz)
+    for (std::size_t by = 0; by < m_Blocks[1]; ++by)
+      for (std::size_t bx = 0; bx < m_Blocks[0]; ++bx)
+      {
+        int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
+        const auto range = [&](std::size_t b, std::size_t a, std::size_t & first, std::size_t & last) {
+          first = b * kBlock > 0 ? b * kBlock - 1 : 0;
+          last = std::min(size[a] - 1, b * kBlock + kBlock);
+        };
+        std::size_t x0, x1, y0, y1, z0, z1;
+        range(bx, 0, x0, x1);
+        range(by, 1, y0, y1);
+        range(bz, 2, z0, z1);
+        for (std::size_t z = z0; z <= z1; ++z)
+          for (std::size_t y = y0; y <= y1; ++y)
+            for (std::size_t x = x0; x <= x1; ++x)
+            {
+              const int v = volume[(z * size[1] + y) * size[0] + x];
+              low = std::min(low, v);
+              high = std::max(high, v);
+            }
+        low = std::clamp(low, table.Low(), table.High());
+        high = std::clamp(high, table.Low(), table.High());
+        const std::uint32_t opaque = opaqueBefore[std::size_t(high - table.Low() + 1)] - opaqueBefore[std::size_t(low - table.Low())];
+        m_EmptyBlock[(bz * m_Blocks[1] + by) * m_Blocks[0] + bx] = opaque == 0 ? 1 : 0;
+      }
+}
+
+float
+RayCaster::Sample(double x, double y, double z) const
+{
+  const auto & n = m_Geometry.size;
+  const auto   axis = [](double p, std::size_t count, std::size_t & i0, std::size_t & i1) {
+    const double clamped = std::clamp(p, 0.0, double(count - 1));
+    i0 = std::min(static_cast<std::size_t>(clamped), count - 1);
+    i1 = std::min(i0 + 1, count - 1);
+    return clamped - double(i0);
+  };
+  std::size_t  x0, x1, y0, y1, z0, z1;
+  const double fx = axis(x, n[0], x0, x1), fy = axis(y, n[1], y0, y1), fz = axis(z, n[2], z0, z1);
+  const auto   at = [&](std::size_t i, std::size_t j, std::size_t k) { return double(m_Volume[(k * n[1] + j) * n[0] + i]); };
+  const double c00 = at(x0, y0, z0) + fx * (at(x1, y0, z0) - at(x0, y0, z0));
+  const double c10 = at(x0, y1, z0) + fx * (at(x1, y1, z0) - at(x0, y1, z0));
+  const double c01 = at(x0, y0, z1) + fx * (at(x1, y0, z1) - at(x0, y0, z1));
+  const double c11 = at(x0, y1, z1) + fx * (at(x1, y1, z1) - at(x0, y1, z1));
+  const double c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+  return static_cast<float>(c0 + fz * (c1 - c0));
+}
+
+Vector3
+RayCaster::Gradient(double x, double y, double z) const
+{
+  ++m_Gradients;
+  const double gx = 0.5 * (Sample(x + 1, y, z) - Sample(x - 1, y, z)) / m_Geometry.spacing[0];
+  const double gy = 0.5 * (Sample(x, y + 1, z) - Sample(x, y - 1, z)) / m_Geometry.spacing[1];
+  const double gz = 0.5 * (Sample(x, y, z + 1) - Sample(x, y, z - 1)) / m_Geometry.spacing[2];
+  return gx * m_Geometry.axes[0] + gy * m_Geometry.axes[1] + gz * m_Geometry.axes[2];
+}
+
+bool
+RayCaster::BlockIsEmpty(double x, double y, double z) const
+{
+  const auto block = [&](double p, std::size_t a) {
+    return std::min(m_Blocks[a] - 1, static_cast<std::size_t>(std::clamp(p, 0.0, double(m_Geometry.size[a] - 1))) / kBlock);
+  };
+  return m_EmptyBlock[(block(z, 2) * m_Blocks[1] + block(y, 1)) * m_Blocks[0] + block(x, 0)] != 0;
+}
+
+template <typename TClassifier>
+void
+RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) const
+{
+  // The ray in continuous index coordinates: p(t) = a + t b.
+  const Vector3 a = m_Geometry.ContinuousIndex(ray.origin);
+  const Vector3 b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - a;
+  double        tEnter = 0, tExit = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double low = -0.5, high = double(m_Geometry.size[axis]) - 0.5; // the voxels' outer faces
+    if (std::abs(b[axis]) < 1e-12)
+    {
+      if (a[axis] < low || a[axis] > high)
+      {
+        return;
+      }
+      continue;
+    }
+    double t0 = (low - a[axis]) / b[axis], t1 = (high - a[axis]) / b[axis];
+    if (t0 > t1)
+    {
+      std::swap(t0, t1);
+    }
+    tEnter = std::max(tEnter, t0);
+    tExit = std::min(tExit, t1);
+  }
+  if (!(tEnter < tExit))
+  {
+    return;
+  }
+  const double step = m_Settings.step;
+  const double stop = m_Settings.earlyTermination;
+  double       r = 0, g = 0, bl = 0, alpha = 0;
+  double       tPrevious = tEnter;
+  const auto   at = [&](double t) { return a + t * b; };
+  Vector3      p = at(tEnter);
+  float        previous = Sample(p[0], p[1], p[2]);
+  auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
+  while (tPrevious < tExit && alpha < stop)
+  {
+    const double t = std::min(double(k) * step, tExit);
+    p = at(t);
+    const float  value = Sample(p[0], p[1], p[2]);
+    SegmentColor segment = classify(previous, value, static_cast<float>(t - tPrevious));
+    if (m_Settings.shading && segment.a > 0)
+    {
+      const Vector3 gradient = Gradient(p[0], p[1], p[2]);
+      const double  length = Norm(gradient);
+      if (length > 1e-6)
+      {
+        // A headlight: diffuse from the gradient's angle to the ray, a little specular.
+        const double cosine = std::abs(Dot(gradient, ray.direction)) / length;
+        const double shade = 0.3 + 0.7 * cosine;
+        const double specular = 0.2 * std::pow(cosine, 40) * segment.a;
+        segment.r = float(segment.r * shade + specular);
+        segment.g = float(segment.g * shade + specular);
+        segment.b = float(segment.b * shade + specular);
+      }
+    }
+    const double transparency = 1 - alpha;
+    r += transparency * segment.r;
+    g += transparency * segment.g;
+    bl += transparency * segment.b;
+    alpha += transparency * segment.a;
+    previous = value;
+    tPrevious = t;
+    ++k;
+    if (m_Settings.emptySpaceSkipping && t < tExit && BlockIsEmpty(p[0], p[1], p[2]))
+    {
+      // Jump to the last lattice point inside this block: the segment up to there lies in the
+      // block, where no value has opacity, so it adds nothing.
+      double leave = tExit;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        if (std::abs(b[axis]) > 1e-12)
+        {
+          const double lowFace =
+            std::floor(std::clamp(p[axis], 0.0, double(m_Geometry.size[axis] - 1)) / double(kBlock)) * double(kBlock);
+          leave = std::min(leave, ((b[axis] > 0 ? lowFace + double(kBlock) : lowFace) - a[axis]) / b[axis]);
+        }
+      }
+      const auto last = static_cast<long long>(std::floor(leave / step));
+      if (last >= k && double(last) * step < tExit)
+      {
+        k = last;
+        tPrevious = double(k) * step;
+        p = at(tPrevious);
+        previous = Sample(p[0], p[1], p[2]);
+        ++k;
+      }
+    }
+  }
+  pixel[0] = float(r);
+  pixel[1] = float(g);
+  pixel[2] = float(bl);
+  pixel[3] = float(alpha);
+}
+
+void
+RayCaster::RenderRows(const Camera & camera, std::size_t rowBegin, std::size_t rowEnd, float * rgba) const
+{
+  const std::size_t width = m_Settings.width, height = m_Settings.height;
+  for (std::size_t j = rowBegin; j < rowEnd; ++j)
+  {
+    for (std::size_t i = 0; i < width; ++i)
+    {
+      float *   pixel = rgba + 4 * (j * width + i);
+      const Ray ray = camera.PixelRay(double(i), double(j), width, height);
+      std::fill(pixel, pixel + 4, 0.0f);
+      if (m_Settings.preIntegration)
+      {
+        March(ray, m_PreIntegrated, pixel);
+      }
+      else
+      {
+        March(ray, m_Point, pixel);
+      }
+    }
+  }
+}
+
+} // namespace tfad

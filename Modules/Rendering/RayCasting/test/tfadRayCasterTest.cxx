@@ -1,0 +1,225 @@
+#include "tfadImageDifference.h"
+#include "tfadRayCaster.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace
+{
+/** Stored values = HU (slope 1, intercept 0). */
+tfad::StoredValueEncoding
+Identity()
+{
+  tfad::StoredValueEncoding e;
+  e.rescaleIntercept = 0;
+  e.isSigned = true;
+  e.bitsStored = 16;
+  return e;
+}
+
+struct Scene
+{
+  tfad::ImageGeometry       geometry;
+  std::vector<std::int16_t> voxels;
+};
+
+template <typename TValue>
+Scene
+MakeScene(std::array<std::size_t, 3> size, tfad::Vector3 spacing, TValue && value)
+{
+  Scene s;
+  s.geometry.size = size;
+  s.geometry.spacing = spacing;
+  for (std::size_t z = 0; z < size[2]; ++z)
+    for (std::size_t y = 0; y < size[1]; ++y)
+      for (std::size_t x = 0; x < size[0]; ++x)
+        s.voxels.push_back(static_cast<std::int16_t>(value(x, y, z)));
+  return s;
+}
+
+std::vector<float>
+Render(const Scene & s, const tfad::TransferFunction & tf, const tfad::Camera & camera, tfad::RenderSettings settings)
+{
+  const auto [low, high] = std::minmax_element(s.voxels.begin(), s.voxels.end());
+  const tfad::TransferFunctionTable table(tf, Identity(), std::min<int>(*low, 0), std::max<int>(*high, 1));
+  const tfad::RayCaster             caster(s.voxels.data(), s.geometry, table, settings);
+  std::vector<float>                image(settings.width * settings.height * 4, -1.0f);
+  caster.RenderRows(camera, 0, settings.height, image.data());
+  return image;
+}
+
+tfad::TransferFunction
+Step(double threshold, double alpha, double r = 1, double g = 1, double b = 1)
+{
+  return tfad::TransferFunction("step", { { 0, r, g, b } }, { { threshold - 0.5, 0 }, { threshold + 0.5, alpha } });
+}
+
+tfad::RenderSettings
+Small(std::size_t size = 64)
+{
+  tfad::RenderSettings settings;
+  settings.width = settings.height = size;
+  return settings;
+}
+} // namespace
+
+TEST(RayCaster, HomogeneousBoxTransmitsExpOfMinusTauL)
+{
+  // 20 voxels of 1.5 mm along z: L = 30 mm. A black TF: the image's opacity is all there is.
+  const Scene s = MakeScene({ 8, 8, 20 }, { 1, 1, 1.5 }, [](auto, auto, auto) { return 100; });
+  const tfad::TransferFunction tf("grey", { { 0, 0, 0, 0 } }, { { 0, 0.05 } });
+  const double                 tau = -std::log(1 - 0.05), expected = std::exp(-tau * 30);
+  for (bool preIntegration : { true, false })
+  {
+    for (double step : { 0.37, 1.0, 4.0 })
+    {
+      auto settings = Small(16);
+      settings.step = step;
+      settings.preIntegration = preIntegration;
+      settings.earlyTermination = 1.0;
+      const auto   camera = tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1); // down the z axis
+      const auto   image = Render(s, tf, camera, settings);
+      const float  alpha = image[4 * (8 * 16 + 8) + 3];
+      EXPECT_NEAR((1 - alpha) / expected, 1.0, 1e-3) << "step " << step << " pre-integration " << preIntegration;
+    }
+  }
+}
+
+TEST(RayCaster, SphereSilhouetteHasItsRadiusInPixels)
+{
+  // A sphere of radius 20 mm in a 64 mm cube of 0.5 mm voxels; 128 pixels over 80 mm.
+  const Scene s = MakeScene({ 128, 128, 128 }, { 0.5, 0.5, 0.5 }, [](auto x, auto y, auto z) {
+    const double dx = 0.5 * (double(x) - 63.5), dy = 0.5 * (double(y) - 63.5), dz = 0.5 * (double(z) - 63.5);
+    return std::sqrt(dx * dx + dy * dy + dz * dz) < 20 ? 1000 : 0;
+  });
+  auto camera = tfad::Camera::Orbit(s.geometry, 30, 20, 0, 1);
+  camera.fieldHeight = 80;
+  auto settings = Small(128);
+  const auto image = Render(s, Step(500, 1.0), camera, settings);
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < 128; ++i)
+  {
+    covered += image[4 * (64 * 128 + i) + 3] > 0.5f ? 1 : 0;
+  }
+  EXPECT_NEAR(0.5 * double(covered), 20.0 / (80.0 / 128.0), 1.0);
+}
+
+TEST(RayCaster, OpacityCorrectionMakesStepLengthsAgree)
+{
+  // A smooth blob: fine and coarse steps must give the same picture.
+  const Scene s = MakeScene({ 48, 48, 48 }, { 1, 1, 1 }, [](auto x, auto y, auto z) {
+    const double r2 = (double(x) - 24) * (double(x) - 24) + (double(y) - 24) * (double(y) - 24) +
+                      (double(z) - 24) * (double(z) - 24);
+    return 1000 * std::exp(-r2 / 200);
+  });
+  const tfad::TransferFunction tf("blob", { { 0, 0.2, 0.4, 1.0 }, { 1000, 1.0, 0.6, 0.2 } }, { { 100, 0 }, { 1000, 0.1 } });
+  const auto                   camera = tfad::Camera::Orbit(s.geometry, 10, 5, 0, 1);
+  auto                         fine = Small(), coarse = Small();
+  fine.step = 0.25;
+  coarse.step = 1.0;
+  const auto a = Render(s, tf, camera, fine), b = Render(s, tf, camera, coarse);
+  const auto d = tfad::CompareImages(a.data(), b.data(), 64 * 64);
+  EXPECT_LT(d.maxDeltaE, 1.0);
+  EXPECT_GT(a[4 * (32 * 64 + 32) + 3], 0.3f); // the blob is there
+}
+
+TEST(RayCaster, PreIntegrationIsTheTfSampleForEqualEndsAndCatchesSpikes)
+{
+  const tfad::TransferFunction      spike("spike", { { 0, 1, 0.5, 0 } }, { { 499, 0 }, { 500, 0.9 }, { 501, 0 } });
+  const tfad::TransferFunctionTable table(spike, Identity(), 0, 1000);
+  const tfad::PointClassifier        point(table);
+  const tfad::PreIntegratedClassifier pre(table);
+  for (float v : { 100.0f, 499.5f, 500.0f, 500.3f })
+  {
+    const auto a = pre(v, v, 2.0f), b = point(v, v, 2.0f);
+    EXPECT_EQ(a.a, b.a);
+    EXPECT_EQ(a.r, b.r);
+  }
+  // A ramp of 10 HU/mm from 5: samples every 2 mm read 5, 25, ..., 485, 505 and miss the spike.
+  const Scene s = MakeScene({ 4, 4, 100 }, { 1, 1, 1 }, [](auto, auto, auto z) { return 5 + 10 * double(z); });
+  const auto  camera = tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1);
+  auto        settings = Small(9); // the centre pixel's ray runs down the middle of the ramp
+  settings.earlyTermination = 1.0;
+  settings.emptySpaceSkipping = false;
+  settings.step = 0.1;
+  const std::size_t centre = 4 * (4 * 9 + 4) + 3;
+  const float       reference = Render(s, spike, camera, settings)[centre];
+  settings.step = 2.0;
+  const float withPre = Render(s, spike, camera, settings)[centre];
+  settings.preIntegration = false;
+  const float without = Render(s, spike, camera, settings)[centre];
+  EXPECT_GT(reference, 0.05f);
+  EXPECT_LT(std::abs(withPre - reference), std::abs(without - reference));
+  EXPECT_LT(std::abs(withPre - reference), 0.02f);
+}
+
+TEST(RayCaster, EarlyTerminationAndEmptySpaceSkippingStayWithinHalfADeltaE)
+{
+  const Scene s = MakeScene({ 70, 60, 50 }, { 0.8, 0.8, 1.2 }, [](auto x, auto y, auto z) {
+    const double r = std::hypot(double(x) - 35, double(y) - 30);
+    return (r < 20 ? 300 : 0) + (r < 8 && z > 10 && z < 40 ? 700 : 0);
+  });
+  const tfad::TransferFunction tf("two", { { 200, 0.8, 0.3, 0.2 }, { 900, 1, 1, 0.9 } },
+                                  { { 100, 0 }, { 300, 0.05 }, { 600, 0.05 }, { 900, 0.8 } });
+  const auto camera = tfad::Camera::Orbit(s.geometry, 35, 25, 0, 1);
+  auto       plain = Small(96);
+  plain.earlyTermination = 1.0;
+  plain.emptySpaceSkipping = false;
+  auto skipping = plain;
+  skipping.emptySpaceSkipping = true;
+  const auto a = Render(s, tf, camera, plain);
+  const auto b = Render(s, tf, camera, skipping);
+  EXPECT_LT(tfad::CompareImages(a.data(), b.data(), 96 * 96).maxDeltaE, 1e-3); // skipping is exact
+  const auto c = Render(s, tf, camera, Small(96)); // the defaults: both on
+  const auto d = tfad::CompareImages(a.data(), c.data(), 96 * 96);
+  EXPECT_LE(d.maxDeltaE, 0.5);
+  EXPECT_GT(d.maxDeltaE, 0.0); // early termination did stop some rays
+}
+
+TEST(RayCaster, ShadingCostsNothingWhenOff)
+{
+  const Scene s = MakeScene({ 32, 32, 32 }, { 1, 1, 1 }, [](auto x, auto, auto) { return x > 16 ? 1000 : 0; });
+  const auto [low, high] = std::minmax_element(s.voxels.begin(), s.voxels.end());
+  const tfad::TransferFunctionTable table(Step(500, 0.5), Identity(), *low, *high);
+  auto                              settings = Small(16);
+  const tfad::RayCaster             off(s.voxels.data(), s.geometry, table, settings);
+  std::vector<float>                image(16 * 16 * 4);
+  const auto                        camera = tfad::Camera::Orbit(s.geometry, 90, 0, 0, 1);
+  off.RenderRows(camera, 0, 16, image.data());
+  EXPECT_EQ(off.GradientEvaluations(), 0u);
+  settings.shading = true;
+  const tfad::RayCaster on(s.voxels.data(), s.geometry, table, settings);
+  on.RenderRows(camera, 0, 16, image.data());
+  EXPECT_GT(on.GradientEvaluations(), 0u);
+}
+
+TEST(RayCaster, MarkerInACornerShowsInTheExpectedQuadrant)
+{
+  // The marker sits at the patient's left (+x), front (-y), head (+z) corner.
+  const Scene s = MakeScene({ 40, 40, 40 }, { 1, 1, 1 }, [](auto x, auto y, auto z) {
+    return (x > 30 && y < 10 && z > 30) ? 1000 : 0;
+  });
+  struct View
+  {
+    double      azimuth, elevation;
+    bool        right, top;
+  };
+  for (const View & view : { View{ 0, 0, true, true }, View{ 180, 0, false, true }, View{ 90, 0, false, true },
+                             View{ 0, 90, true, false } })
+  {
+    const auto  image = Render(s, Step(500, 1.0), tfad::Camera::Orbit(s.geometry, view.azimuth, view.elevation, 0, 1), Small(32));
+    double      x = 0, y = 0, sum = 0;
+    for (std::size_t j = 0; j < 32; ++j)
+      for (std::size_t i = 0; i < 32; ++i)
+      {
+        const double a = image[4 * (j * 32 + i) + 3];
+        x += a * double(i);
+        y += a * double(j);
+        sum += a;
+      }
+    ASSERT_GT(sum, 0) << view.azimuth << "/" << view.elevation;
+    EXPECT_EQ(x / sum > 16, view.right) << "azimuth " << view.azimuth << " elevation " << view.elevation;
+    EXPECT_EQ(y / sum < 16, view.top) << "azimuth " << view.azimuth << " elevation " << view.elevation;
+  }
+}

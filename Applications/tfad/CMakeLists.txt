@@ -6,9 +6,11 @@ add_executable(tfad
   tfadCommandConvert.cxx
   tfadCommandCompress.cxx
   tfadCommandDecompress.cxx
+  tfadCommandRender.cxx
+  tfadCommandDiff.cxx
   tfadImageOutput.cxx
   tfadVolumeInput.cxx)
-target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadSidecar tfadPhantoms tfadCore)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadMetrics tfadSidecar tfadPhantoms tfadCore)
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.
 if(TARGET CLI11::CLI11)

@@ -39,6 +39,8 @@ main(int argc, char ** argv)
   tfad::cli::RegisterConvertCommand(app);
   tfad::cli::RegisterCompressCommand(app);
   tfad::cli::RegisterDecompressCommand(app);
+  tfad::cli::RegisterRenderCommand(app);
+  tfad::cli::RegisterDiffCommand(app);
   try
   {
     app.parse(argc, argv);

@@ -17,6 +17,8 @@ void RegisterInfoCommand(CLI::App & app);
 void RegisterConvertCommand(CLI::App & app);
 void RegisterCompressCommand(CLI::App & app);
 void RegisterDecompressCommand(CLI::App & app);
+void RegisterRenderCommand(CLI::App & app);
+void RegisterDiffCommand(CLI::App & app);
 
 } // namespace tfad::cli
 

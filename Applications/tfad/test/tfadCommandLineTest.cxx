@@ -265,3 +265,41 @@ TEST(CommandLine, LossyCompressionAndCodecErrors)
   EXPECT_EQ(missing.err, "tfad compress: error: " + (folder / "nothing").string() + ": no such file or folder\n");
   EXPECT_FALSE(fs::exists(folder / "nothing.tfad"));
 }
+
+TEST(CommandLine, RenderThenDiff)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 48 48 40").exitCode, 0);
+  const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+  const std::string scene = std::string(TFAD_SOURCE_DIR) + "/ExampleData/Scenes/abdomen.json";
+  const Result      a = Tfad("render " + (folder / "dicom").string() + " --scene " + scene +
+                        " --width 64 --height 48 --zoom 1.5 -o " + (folder / "a.exr").string());
+  ASSERT_EQ(a.exitCode, 0) << a.err;
+  EXPECT_TRUE(Contains(a.out, "rendered 64x48 in")) << a.out;
+  EXPECT_TRUE(fs::exists(folder / "a.png"));
+  const Result b = Tfad("render " + (folder / "dicom").string() + " --tf " + tf +
+                        " --width 64 --height 48 --zoom 1.5 --step 3 --pre-integration off -o " + (folder / "b.exr").string());
+  ASSERT_EQ(b.exitCode, 0) << b.err;
+
+  const Result same = Tfad("diff " + (folder / "a.exr").string() + " " + (folder / "a.exr").string());
+  ASSERT_EQ(same.exitCode, 0) << same.err;
+  EXPECT_TRUE(Contains(same.out, "dE_RMS 0.0000")) << same.out;
+  EXPECT_TRUE(Contains(same.out, "PSNR   inf dB")) << same.out;
+  const Result differ = Tfad("diff " + (folder / "a.exr").string() + " " + (folder / "b.exr").string() + " -o " +
+                             (folder / "map.png").string());
+  ASSERT_EQ(differ.exitCode, 0) << differ.err;
+  EXPECT_FALSE(Contains(differ.out, "dE_RMS 0.0000")) << differ.out;
+  EXPECT_TRUE(fs::exists(folder / "map.png"));
+
+  const Result noTf = Tfad("render " + (folder / "dicom").string() + " -o " + (folder / "c.exr").string());
+  EXPECT_EQ(noTf.exitCode, 1);
+  EXPECT_EQ(noTf.err, "tfad render: error: no transfer function: give --tf or a scene with \"transferFunction\"\n");
+  const Result badTf = Tfad("render " + (folder / "dicom").string() + " --tf " + (folder / "none.json").string() +
+                            " -o " + (folder / "c.exr").string());
+  EXPECT_EQ(badTf.exitCode, 1);
+  EXPECT_TRUE(Contains(badTf.err, "none.json: cannot open the transfer function")) << badTf.err;
+  EXPECT_FALSE(fs::exists(folder / "c.exr"));
+  const Result sizes = Tfad("diff " + (folder / "a.exr").string() + " " + (folder / "missing.exr").string());
+  EXPECT_EQ(sizes.exitCode, 1);
+  EXPECT_TRUE(Contains(sizes.err, "missing.exr: cannot read OpenEXR")) << sizes.err;
+}

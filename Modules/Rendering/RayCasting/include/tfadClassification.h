@@ -14,15 +14,24 @@ struct SegmentColor
   float r = 0, g = 0, b = 0, a = 0;
 };
 
-/** \brief Post-classification: the TF at the sample, opacity corrected for the segment length. */
+/** \brief Post-classification: the TF at the sample, opacity corrected for the segment length.
+ *
+ * Classifiers are the ray caster's replaceable compositing functors: Prepare() turns a sample
+ * value into what the classifier needs of it (once per sample, as every sample is the back of
+ * one segment and the front of the next), Segment() classifies the segment between two.
+ */
 class PointClassifier
 {
 public:
+  using Prepared = float;
+
   explicit PointClassifier(const TransferFunctionTable & table)
     : m_Table(table)
   {}
+  Prepared Prepare(float value) const { return value; }
   /** `front` is unused: the segment takes the TF at its back sample. */
-  SegmentColor operator()(float front, float back, float length) const;
+  SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const;
+  SegmentColor operator()(float front, float back, float length) const { return Segment(front, back, length); }
 
   /** The TF at a fractional stored value (linear between entries). */
   TransferFunctionTable::Entry At(float value) const;
@@ -43,12 +52,25 @@ private:
 class PreIntegratedClassifier
 {
 public:
+  /** A sample value with the extinction integral T up to it (K is only needed where T moves). */
+  struct Prepared
+  {
+    float  value;
+    double extinction;
+  };
+
   explicit PreIntegratedClassifier(const TransferFunctionTable & table);
-  SegmentColor operator()(float front, float back, float length) const;
+  Prepared     Prepare(float value) const { return { value, Integral<1>(value)[0] }; }
+  SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const;
+  SegmentColor operator()(float front, float back, float length) const
+  {
+    return Segment(Prepare(front), Prepare(back), length);
+  }
 
 private:
-  /** T and K at a fractional stored value: the exact integral of the linear interpolant. */
-  std::array<double, 4> Integral(float value) const;
+  /** T (and K for N = 4) at a fractional stored value: the exact integrals of the linear interpolants. */
+  template <std::size_t N>
+  std::array<double, N> Integral(float value) const;
 
   PointClassifier                    m_Point;
   const TransferFunctionTable &      m_Table;

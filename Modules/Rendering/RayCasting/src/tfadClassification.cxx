@@ -27,7 +27,7 @@ PointClassifier::At(float value) const
 }
 
 SegmentColor
-PointClassifier::operator()(float, float back, float length) const
+PointClassifier::Segment(const Prepared &, const Prepared & back, float length) const
 {
   return FromEntry(At(back), length);
 }
@@ -52,12 +52,15 @@ PreIntegratedClassifier::PreIntegratedClassifier(const TransferFunctionTable & t
   }
 }
 
-std::array<double, 4>
+template <std::size_t N>
+std::array<double, N>
 PreIntegratedClassifier::Integral(float value) const
 {
+  std::array<double, N> result;
   if (m_Integral.size() == 1)
   {
-    return m_Integral[0];
+    std::copy(m_Integral[0].begin(), m_Integral[0].begin() + N, result.begin());
+    return result;
   }
   const double u = std::clamp(double(value) - m_Low, 0.0, double(m_Integral.size() - 1));
   const auto   i = std::min(static_cast<std::size_t>(u), m_Integral.size() - 2);
@@ -66,30 +69,39 @@ PreIntegratedClassifier::Integral(float value) const
   const auto & a = m_Table[m_Low + int(i)];
   const auto & b = m_Table[m_Low + int(i) + 1];
   const double ta = a.tau, dt = double(b.tau) - a.tau;
-  const auto   colour = [&](double ca, double cb) {
-    const double dc = cb - ca;
-    return ca * ta * f + (ca * dt + ta * dc) * f * f / 2 + dc * dt * f * f * f / 3;
-  };
   const auto & base = m_Integral[i];
-  return { base[0] + ta * f + dt * f * f / 2, base[1] + colour(a.r, b.r), base[2] + colour(a.g, b.g),
-           base[3] + colour(a.b, b.b) };
+  result[0] = base[0] + ta * f + dt * f * f / 2;
+  if constexpr (N == 4)
+  {
+    const auto colour = [&](double ca, double cb) {
+      const double dc = cb - ca;
+      return ca * ta * f + (ca * dt + ta * dc) * f * f / 2 + dc * dt * f * f * f / 3;
+    };
+    result[1] = base[1] + colour(a.r, b.r);
+    result[2] = base[2] + colour(a.g, b.g);
+    result[3] = base[3] + colour(a.b, b.b);
+  }
+  return result;
 }
 
+template std::array<double, 1> PreIntegratedClassifier::Integral<1>(float) const;
+template std::array<double, 4> PreIntegratedClassifier::Integral<4>(float) const;
+
 SegmentColor
-PreIntegratedClassifier::operator()(float front, float back, float length) const
+PreIntegratedClassifier::Segment(const Prepared & front, const Prepared & back, float length) const
 {
-  const double span = double(back) - double(front);
+  const double span = double(back.value) - double(front.value);
   if (std::abs(span) < 1e-2)
   {
-    return m_Point(front, 0.5f * (front + back), length);
+    return m_Point.Segment(front.value, 0.5f * (front.value + back.value), length);
   }
-  const auto   a = Integral(front);
-  const auto   b = Integral(back);
-  const double extinction = b[0] - a[0];
+  const double extinction = back.extinction - front.extinction;
   if (std::abs(extinction) < 1e-12)
   {
-    return {};
+    return {}; // no opacity anywhere between the two samples: the common case, kept cheap
   }
+  const auto a = Integral<4>(front.value);
+  const auto b = Integral<4>(back.value);
   const double tau = extinction / span;
   const float  alpha = static_cast<float>(1.0 - std::exp(-tau * length));
   return { static_cast<float>((b[1] - a[1]) / extinction) * alpha, static_cast<float>((b[2] - a[2]) / extinction) * alpha,

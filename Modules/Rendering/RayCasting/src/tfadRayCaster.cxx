@@ -69,21 +69,26 @@ float
 RayCaster::Sample(double x, double y, double z) const
 {
   const auto & n = m_Geometry.size;
-  const auto   axis = [](double p, std::size_t count, std::size_t & i0, std::size_t & i1) {
-    const double clamped = std::clamp(p, 0.0, double(count - 1));
-    i0 = std::min(static_cast<std::size_t>(clamped), count - 1);
-    i1 = std::min(i0 + 1, count - 1);
-    return clamped - double(i0);
+  // Clamp into the voxel centres' range; the +1 neighbour stays inside (step 0 on a 1-voxel axis).
+  const auto axis = [](double p, std::size_t count, std::size_t stride, std::size_t & offset, std::size_t & next) {
+    const double clamped = std::min(std::max(p, 0.0), double(count - 1));
+    const auto   i = static_cast<std::size_t>(clamped);
+    const auto   i0 = i < count - 1 ? i : (count > 1 ? count - 2 : 0);
+    offset = i0 * stride;
+    next = count > 1 ? stride : 0;
+    return static_cast<float>(clamped - double(i0));
   };
-  std::size_t  x0, x1, y0, y1, z0, z1;
-  const double fx = axis(x, n[0], x0, x1), fy = axis(y, n[1], y0, y1), fz = axis(z, n[2], z0, z1);
-  const auto   at = [&](std::size_t i, std::size_t j, std::size_t k) { return double(m_Volume[(k * n[1] + j) * n[0] + i]); };
-  const double c00 = at(x0, y0, z0) + fx * (at(x1, y0, z0) - at(x0, y0, z0));
-  const double c10 = at(x0, y1, z0) + fx * (at(x1, y1, z0) - at(x0, y1, z0));
-  const double c01 = at(x0, y0, z1) + fx * (at(x1, y0, z1) - at(x0, y0, z1));
-  const double c11 = at(x0, y1, z1) + fx * (at(x1, y1, z1) - at(x0, y1, z1));
-  const double c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-  return static_cast<float>(c0 + fz * (c1 - c0));
+  std::size_t       ox, dx, oy, dy, oz, dz;
+  const float       fx = axis(x, n[0], 1, ox, dx);
+  const float       fy = axis(y, n[1], n[0], oy, dy);
+  const float       fz = axis(z, n[2], n[0] * n[1], oz, dz);
+  const std::int16_t * v = m_Volume + ox + oy + oz;
+  const float c00 = float(v[0]) + fx * float(v[dx] - v[0]);
+  const float c10 = float(v[dy]) + fx * float(v[dy + dx] - v[dy]);
+  const float c01 = float(v[dz]) + fx * float(v[dz + dx] - v[dz]);
+  const float c11 = float(v[dz + dy]) + fx * float(v[dz + dy + dx] - v[dz + dy]);
+  const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
+  return c0 + fz * (c1 - c0);
 }
 
 Vector3
@@ -142,14 +147,14 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
   double       tPrevious = tEnter;
   const auto   at = [&](double t) { return a + t * b; };
   Vector3      p = at(tEnter);
-  float        previous = Sample(p[0], p[1], p[2]);
+  auto         previous = classify.Prepare(Sample(p[0], p[1], p[2]));
   auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
   while (tPrevious < tExit && alpha < stop)
   {
     const double t = std::min(double(k) * step, tExit);
     p = at(t);
-    const float  value = Sample(p[0], p[1], p[2]);
-    SegmentColor segment = classify(previous, value, static_cast<float>(t - tPrevious));
+    const auto   value = classify.Prepare(Sample(p[0], p[1], p[2]));
+    SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
     {
       const Vector3 gradient = Gradient(p[0], p[1], p[2]);
@@ -193,7 +198,7 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
         k = last;
         tPrevious = double(k) * step;
         p = at(tPrevious);
-        previous = Sample(p[0], p[1], p[2]);
+        previous = classify.Prepare(Sample(p[0], p[1], p[2]));
         ++k;
       }
     }

@@ -1,0 +1,7 @@
+tfad_module(tfadLOD
+  SOURCES src/tfadTransferFunctionContent.cxx src/tfadSignificance.cxx src/tfadPriorityScheme.cxx
+  DEPENDS tfadTransferFunction tfadMetrics tfadSidecar)
+
+tfad_module_test(tfadLODTests
+  SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx
+  DEPENDS tfadLOD)

@@ -1,0 +1,53 @@
+#ifndef tfadTransferFunctionContent_h
+#define tfadTransferFunctionContent_h
+
+#include "tfadCieLuv.h"
+#include "tfadTransferFunction.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace tfad
+{
+/** What the TF makes of a block, from its value range alone (METHOD.md, "LOD selection"). */
+enum class BlockClass : std::uint8_t
+{
+  NoContent, ///< opacity 0 for every value: discard the block
+  Constant,  ///< the same colour and opacity for every value: L1 shows it exactly
+  Varying    ///< ranked by significance
+};
+
+/** \brief The TF content of stored values: classification of value ranges and colour distances.
+ *
+ * Two TF samples are compared as their opacity-weighted colours (alpha r, alpha g, alpha b)
+ * in CIELUV by ΔE (the project's decision in METHOD.md). Range questions take O(1) from
+ * prefix counts over the stored-value table.
+ */
+class TransferFunctionContent
+{
+public:
+  TransferFunctionContent(const TransferFunction & tf, const StoredValueEncoding & encoding, int lowStored,
+                          int highStored);
+
+  BlockClass Classify(int minimum, int maximum) const;
+  /** ΔE between the TF content of two (fractional) stored values. */
+  double     DeltaE(double a, double b) const;
+  const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
+  int        Low() const { return m_Low; }
+  int        High() const { return m_High; }
+
+private:
+  std::size_t Index(int stored) const;
+  Luv         ContentAtFractional(double stored) const;
+
+  int                        m_Low;
+  int                        m_High;
+  std::vector<ColorOpacity>  m_Samples;
+  std::vector<Luv>           m_Luv;
+  std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
+  std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
+};
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,86 @@
+#include "tfadSignificance.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfad
+{
+namespace
+{
+/** Calls visit(n) for every voxel index of the block inside the volume. */
+template <typename TVisit>
+void
+ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
+{
+  for (std::size_t z = 0; z < valid[2]; ++z)
+    for (std::size_t y = 0; y < valid[1]; ++y)
+      for (std::size_t x = 0; x < valid[0]; ++x)
+        visit((z * 16 + y) * 16 + x);
+}
+} // namespace
+
+Significance
+FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content)
+{
+  Significance s{};
+  double       sF1 = 0;
+  constexpr int w = BlockMetadata::kSegmentWidth;
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    const HistogramSegment & segment = m.segments[k];
+    for (int start = segment.low; start <= segment.high; start += w)
+    {
+      const int    end = std::min(segment.high, start + w - 1);
+      const double width = double(end - start + 1);
+      const double middle = 0.5 * (double(start) + double(end));
+      sF1 += content.DeltaE(middle, m.average) * segment.Height() * width;
+    }
+  }
+  const double cAcc8 = m.rms[4], cAcc4 = cAcc8 + m.rms[3], cAcc2 = cAcc4 + m.rms[2], cAcc1 = cAcc2 + m.rms[1];
+  if (cAcc1 <= 0)
+  {
+    return s; // nothing but the L1 coefficient: every level is exact
+  }
+  s[0] = sF1;
+  s[1] = sF1 * cAcc2 / cAcc1;
+  s[2] = sF1 * cAcc4 / cAcc1;
+  s[3] = sF1 * cAcc8 / cAcc1;
+  return s;
+}
+
+Significance
+HighQualitySignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid,
+                        const TransferFunctionContent & content)
+{
+  Significance s{};
+  for (std::size_t part = 0; part < 4; ++part)
+  {
+    ForValidVoxels(valid, [&](std::size_t n) {
+      const int a = levels[part][n], b = levels[4][n];
+      if (a != b)
+      {
+        s[part] += DeltaE(content.ContentAt(a), content.ContentAt(b));
+      }
+    });
+  }
+  return s;
+}
+
+Significance
+ReconstructionErrorSignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid)
+{
+  Significance s{};
+  const double voxels = double(valid[0] * valid[1] * valid[2]);
+  for (std::size_t part = 0; part < 4; ++part)
+  {
+    double squared = 0;
+    ForValidVoxels(valid, [&](std::size_t n) {
+      const double d = double(levels[part][n]) - double(levels[4][n]);
+      squared += d * d;
+    });
+    s[part] = std::sqrt(squared / voxels);
+  }
+  return s;
+}
+
+} // namespace tfad

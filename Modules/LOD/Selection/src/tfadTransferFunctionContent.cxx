@@ -1,0 +1,70 @@
+#include "tfadTransferFunctionContent.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfad
+{
+TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, const StoredValueEncoding & encoding,
+                                                 int lowStored, int highStored)
+  : m_Low(lowStored)
+  , m_High(std::max(lowStored, highStored))
+{
+  const std::size_t count = std::size_t(m_High - m_Low + 1);
+  m_Samples.resize(count);
+  m_Luv.resize(count);
+  m_OpaqueBefore.assign(count + 1, 0);
+  m_ChangesBefore.assign(count + 1, 0);
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    const ColorOpacity c = tf.Evaluate(encoding.rescaleSlope * double(m_Low + int(n)) + encoding.rescaleIntercept);
+    m_Samples[n] = c;
+    m_Luv[n] = LinearRgbToLuv(double(c.alpha) * c.r, double(c.alpha) * c.g, double(c.alpha) * c.b);
+    m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
+    m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
+  }
+}
+
+std::size_t
+TransferFunctionContent::Index(int stored) const
+{
+  return std::size_t(std::clamp(stored, m_Low, m_High) - m_Low);
+}
+
+BlockClass
+TransferFunctionContent::Classify(int minimum, int maximum) const
+{
+  const std::size_t low = Index(minimum), high = Index(maximum);
+  if (m_OpaqueBefore[high + 1] == m_OpaqueBefore[low])
+  {
+    return BlockClass::NoContent;
+  }
+  // Constant when no entry in (low, high] differs from the one before it.
+  return m_ChangesBefore[high + 1] == m_ChangesBefore[low + 1] ? BlockClass::Constant : BlockClass::Varying;
+}
+
+Luv
+TransferFunctionContent::ContentAtFractional(double stored) const
+{
+  const double clamped = std::clamp(stored, double(m_Low), double(m_High));
+  const auto   i = static_cast<int>(std::floor(clamped));
+  const double f = clamped - double(i);
+  const Luv &  a = ContentAt(i);
+  if (f == 0 || i >= m_High)
+  {
+    return a;
+  }
+  // Interpolate the TF sample, then convert: the content of the value itself.
+  const ColorOpacity & p = m_Samples[Index(i)];
+  const ColorOpacity & q = m_Samples[Index(i + 1)];
+  const double         alpha = p.alpha + f * (q.alpha - p.alpha);
+  return LinearRgbToLuv(alpha * (p.r + f * (q.r - p.r)), alpha * (p.g + f * (q.g - p.g)), alpha * (p.b + f * (q.b - p.b)));
+}
+
+double
+TransferFunctionContent::DeltaE(double a, double b) const
+{
+  return tfad::DeltaE(ContentAtFractional(a), ContentAtFractional(b));
+}
+
+} // namespace tfad

@@ -1,7 +1,8 @@
 tfad_module(tfadLOD
   SOURCES src/tfadTransferFunctionContent.cxx src/tfadSignificance.cxx src/tfadPriorityScheme.cxx
+    src/tfadOcclusion.cxx src/tfadLodSelector.cxx
   DEPENDS tfadTransferFunction tfadMetrics tfadSidecar)
 
 tfad_module_test(tfadLODTests
-  SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx
+  SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx test/tfadOcclusionTest.cxx test/tfadLodSelectorTest.cxx
   DEPENDS tfadLOD)

@@ -7,6 +7,7 @@
 #include "tfadProgress.h"
 #include "tfadSidecarFormat.h"
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <string>
@@ -45,6 +46,8 @@ public:
 
   /** One block at level 1, 2, 4, 8 or 16, expanded to 16^3 stored values (clamped to int16). */
   void DecodeBlock(std::size_t block, std::size_t level, std::int16_t * out) const;
+  /** One block at every level (out[part] for L1, L2, L4, L8, L16), reading its data once. */
+  void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, 4096>, 5> & out) const;
 
   /** \brief The whole volume (x fastest) with block b at levels[b]; level 0 is not read and
    *  its voxels get `fill`. Returns the bytes read for the blocks. */
@@ -55,6 +58,11 @@ private:
   void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
   /** Decodes a block's prefix, already in memory, into 16^3 values. */
   void DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const;
+  /** The (dequantised) coefficients of parts 0..lastPart of a prefix in memory. */
+  void DecodeCoefficients(const std::uint8_t * prefix, std::size_t block, std::size_t lastPart,
+                          BlockCoefficients & coefficients) const;
+  /** Inverse transform at `level` (coefficients beyond it are zeroed) into clamped stored values. */
+  static void Reconstruct(BlockCoefficients & coefficients, std::size_t level, std::int16_t * out);
 
   std::string                  m_Path;
   int                          m_File = -1;

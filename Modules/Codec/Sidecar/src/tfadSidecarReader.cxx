@@ -157,11 +157,11 @@ SidecarReader::PrefixLength(std::size_t block, std::size_t level) const
 }
 
 void
-SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const
+SidecarReader::DecodeCoefficients(const std::uint8_t * prefix, std::size_t block, std::size_t lastPart,
+                                  BlockCoefficients & coefficients) const
 {
-  BlockCoefficients coefficients{};
-  const std::size_t        last = wavelet::PartOfLevel(level);
-  for (std::size_t part = 0; part <= last; ++part)
+  coefficients.fill(0);
+  for (std::size_t part = 0; part <= lastPart; ++part)
   {
     const std::uint32_t length = PartLength(block, part);
     if (length > 0)
@@ -176,12 +176,25 @@ SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std:
     }
     prefix += length;
   }
-  Dequantize(coefficients, m_Header.quantization, last);
+  Dequantize(coefficients, m_Header.quantization, lastPart);
+}
+
+void
+SidecarReader::Reconstruct(BlockCoefficients & coefficients, std::size_t level, std::int16_t * out)
+{
   wavelet::Inverse53(coefficients.data(), level);
   for (std::size_t n = 0; n < wavelet::kBlockVoxels; ++n)
   {
     out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));
   }
+}
+
+void
+SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const
+{
+  BlockCoefficients coefficients;
+  DecodeCoefficients(prefix, block, wavelet::PartOfLevel(level), coefficients);
+  Reconstruct(coefficients, level, out);
 }
 
 void
@@ -194,6 +207,24 @@ SidecarReader::DecodeBlock(std::size_t block, std::size_t level, std::int16_t * 
   std::vector<std::uint8_t> prefix(PrefixLength(block, level));
   ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
   DecodePrefix(prefix.data(), block, level, out);
+}
+
+void
+SidecarReader::DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, 4096>, 5> & out) const
+{
+  if (block >= m_Header.blockCount)
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "no block " + std::to_string(block));
+  }
+  std::vector<std::uint8_t> prefix(PrefixLength(block, 16));
+  ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
+  BlockCoefficients all;
+  DecodeCoefficients(prefix.data(), block, wavelet::kPartCount - 1, all);
+  for (std::size_t part = 0; part < wavelet::kPartCount; ++part)
+  {
+    BlockCoefficients level = all; // Reconstruct zeroes what lies beyond the level
+    Reconstruct(level, wavelet::kPartLevel[part], out[part].data());
+  }
 }
 
 std::uint64_t

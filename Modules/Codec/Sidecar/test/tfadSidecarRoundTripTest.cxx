@@ -97,9 +97,12 @@ TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
     tfad::wavelet::Inverse53(expected, level);
     std::int16_t decoded[4096];
     reader.DecodeBlock(1, level, decoded);
+    std::array<std::array<std::int16_t, 4096>, 5> all;
+    reader.DecodeBlockLevels(1, all);
     for (std::size_t n = 0; n < 4096; ++n)
     {
       ASSERT_EQ(decoded[n], expected[n]) << "L" << level << " voxel " << n;
+      ASSERT_EQ(all[tfad::wavelet::PartOfLevel(level)][n], expected[n]) << "L" << level << " voxel " << n;
     }
   }
 }

@@ -33,6 +33,10 @@ public:
   /** ΔE between the TF content of two (fractional) stored values. */
   double     DeltaE(double a, double b) const;
   const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
+  /** The TF's opacity per millimetre at a stored value. */
+  double      AlphaAt(int stored) const { return m_Samples[Index(stored)].alpha; }
+  /** The largest opacity per millimetre over the range. */
+  double      MaxAlpha() const { return m_MaxAlpha; }
   int        Low() const { return m_Low; }
   int        High() const { return m_High; }
 
@@ -46,6 +50,7 @@ private:
   std::vector<Luv>           m_Luv;
   std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
   std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
+  double                     m_MaxAlpha = 0;
 };
 
 } // namespace tfad

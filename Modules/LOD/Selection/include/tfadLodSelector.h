@@ -1,0 +1,88 @@
+#ifndef tfadLodSelector_h
+#define tfadLodSelector_h
+
+#include "tfadOcclusion.h"
+#include "tfadPriorityScheme.h"
+#include "tfadSidecarReader.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace tfad
+{
+enum class LodScheme
+{
+  Full,              ///< every block at L16: the reference
+  VirtuallyLossless, ///< every block with significance at L16
+  HighQuality,       ///< HQ significance, iterative queue
+  Fast,              ///< Fast significance, single pass
+  ReconstructionError, ///< RecE baseline: TF-blind, nothing discarded, iterative queue
+  Uniform            ///< Uni baseline: every block at L8
+};
+LodScheme   ParseLodScheme(const std::string & name); ///< full, virtually-lossless, hq, fast, rece, uni
+std::string LodSchemeName(LodScheme scheme);
+
+enum class OcclusionMode
+{
+  Auto, ///< on when some value of the volume has TF opacity of at least 0.25 per mm
+  On,
+  Off
+};
+
+struct SelectionRequest
+{
+  LodScheme           scheme = LodScheme::Fast;
+  double              ratio = 15; ///< target de facto ratio against 12 bits per voxel
+  TransferFunction    transferFunction;
+  OcclusionMode       occlusion = OcclusionMode::Auto;
+  OcclusionParameters occlusionParameters;
+  Vector3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
+  double              renderStep = 0.5;
+  unsigned            threads = 1;
+};
+
+/** What a selection chose and what it cost. */
+struct SelectionOutcome
+{
+  LevelSelection selection;
+  std::uint64_t  bytes = 0;         ///< header, tables, index, meta-data and the selected block parts
+  double         achievedRatio = 0; ///< against 12 bits per voxel
+  bool           occlusionUsed = false;
+  std::string    note;              ///< e.g. why a target could not be met
+  double         significanceMs = 0, occlusionMs = 0, queueMs = 0; ///< stages that ran; 0 for cached ones
+};
+
+/** \brief A selection session over one sidecar that redoes only what a change needs.
+ *
+ * A TF change recomputes classification and significance (and occlusion); a viewpoint
+ * change recomputes occlusion and the queue; a ratio change reruns the queue; an unchanged
+ * request recomputes nothing. Counters say which stages ran.
+ */
+class LodSelector
+{
+public:
+  explicit LodSelector(const SidecarReader & reader);
+  ~LodSelector();
+
+  SelectionOutcome Select(const SelectionRequest & request);
+
+  struct Counters
+  {
+    std::size_t significance = 0;
+    std::size_t occlusion = 0;
+    std::size_t queue = 0;
+  };
+  const Counters & StageCounts() const { return m_Counters; }
+
+private:
+  struct Cache;
+  const SidecarReader &  m_Reader;
+  std::vector<LevelBytes> m_Bytes;
+  std::unique_ptr<Cache> m_Cache;
+  Counters               m_Counters;
+};
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,45 @@
+#ifndef tfadOcclusion_h
+#define tfadOcclusion_h
+
+#include "tfadBlockGrid.h"
+#include "tfadBlockMetadata.h"
+#include "tfadImageGeometry.h"
+#include "tfadTransferFunctionContent.h"
+
+#include <vector>
+
+namespace tfad
+{
+/** The paper's occlusion constants (sec. 3.3): 1.3 and 0.5 for the abdomen, 1.2 and 0.1 for the heart. */
+struct OcclusionParameters
+{
+  double cAlpha = 1.3;
+  double cN = 0.5;
+};
+
+/** A block's opacity as occlusion sees it, from its histogram and the TF. */
+struct BlockOpacity
+{
+  float alphaNonZero = 0;    ///< α_nz: average opacity per render sample of its voxels with non-zero opacity
+  float fractionNonZero = 0; ///< share of its voxels with non-zero opacity
+};
+
+/** α_nz and the non-zero share per block, sampling each histogram at intervals of width 10. */
+std::vector<BlockOpacity> EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata,
+                                               const TransferFunctionContent & content, double renderStep);
+
+/** \brief Average incoming light per block (eq. 6-7): a low-resolution ray cast over the block grid.
+ *
+ * Orthographic rays along `viewDirection` (from the viewer into the scene), half a block
+ * apart, march in quarter-block steps; in each block the light is sampled, then attenuated
+ * by I_out = I_in (1 - c_α α_nz)^(c_n n_nz) for the part of the block traversed, with n_nz the
+ * render samples through a block (block side / render step) times its non-zero share.
+ * Blocks no ray reaches keep weight 1.
+ */
+std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
+                                    const std::vector<BlockOpacity> & opacity, const Vector3 & viewDirection,
+                                    const OcclusionParameters & parameters, double renderStep);
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,107 @@
+#include "tfadOcclusion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tfad
+{
+std::vector<BlockOpacity>
+EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const TransferFunctionContent & content,
+                     double renderStep)
+{
+  std::vector<BlockOpacity> result(metadata.size());
+  constexpr int             w = BlockMetadata::kSegmentWidth;
+  for (std::size_t b = 0; b < metadata.size(); ++b)
+  {
+    const BlockMetadata & m = metadata[b];
+    double                voxels = 0, nonZero = 0, alphaSum = 0;
+    for (std::size_t k = 0; k < m.segmentCount; ++k)
+    {
+      const HistogramSegment & segment = m.segments[k];
+      for (int start = segment.low; start <= segment.high; start += w)
+      {
+        const int    end = std::min(segment.high, start + w - 1);
+        const double count = segment.Height() * double(end - start + 1);
+        const double alpha = content.AlphaAt((start + end) / 2);
+        voxels += count;
+        if (alpha > 0)
+        {
+          nonZero += count;
+          alphaSum += count * (1 - std::pow(1 - std::min(alpha, 0.99999), renderStep));
+        }
+      }
+    }
+    if (nonZero > 0)
+    {
+      result[b] = { float(alphaSum / nonZero), float(nonZero / voxels) };
+    }
+  }
+  return result;
+}
+
+std::vector<float>
+OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
+                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
+{
+  const std::size_t   blocks = grid.BlockCount();
+  std::vector<double> lightSum(blocks, 0), samples(blocks, 0);
+  // Work in block-index space, where a block is a unit cube; mm only for the sample counts.
+  Vector3 direction{};
+  for (int a = 0; a < 3; ++a)
+  {
+    direction[a] = Dot(viewDirection, geometry.axes[a]) / (16.0 * geometry.spacing[a]); // blocks per mm
+  }
+  const double unitsPerMm = Norm(direction);
+  direction = Normalized(direction);
+  const auto & counts = grid.BlockCounts();
+  const Vector3 extent{ double(counts[0]), double(counts[1]), double(counts[2]) };
+  const Vector3 centre = 0.5 * extent;
+  const double  radius = 0.5 * Norm(extent);
+  // An orthonormal frame for the plane of ray origins.
+  const Vector3 helper = std::abs(direction[0]) < 0.9 ? Vector3{ 1, 0, 0 } : Vector3{ 0, 1, 0 };
+  const Vector3 u = Normalized(Cross(direction, helper)), v = Cross(direction, u);
+  constexpr double rayStep = 0.25, raySpacing = 0.5;
+  // Render samples per unit of ray length through a block: n = block side / render step.
+  const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
+  const auto   count = static_cast<long>(std::ceil(radius / raySpacing));
+  for (long i = -count; i <= count; ++i)
+  {
+    for (long j = -count; j <= count; ++j)
+    {
+      const Vector3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
+      double        light = 1.0;
+      for (double t = 0; t <= 2 * radius; t += rayStep) // on to the end: blocks in the dark count too
+      {
+        const Vector3 p = origin + t * direction;
+        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
+        {
+          continue;
+        }
+        const std::size_t b =
+          (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
+        lightSum[b] += light;
+        samples[b] += 1;
+        const BlockOpacity & o = opacity[b];
+        if (o.fractionNonZero > 0 && light > 0)
+        {
+          const double base = std::max(0.0, 1 - parameters.cAlpha * o.alphaNonZero);
+          const double nnz = samplesPerUnit * rayStep * o.fractionNonZero; // this step's share of n_nz
+          light *= std::pow(base, parameters.cN * nnz);
+          light = light < 1e-6 ? 0.0 : light;
+        }
+      }
+    }
+  }
+  std::vector<float> weights(blocks, 1.0f);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    if (samples[b] > 0)
+    {
+      weights[b] = float(lightSum[b] / samples[b]);
+    }
+  }
+  return weights;
+}
+
+} // namespace tfad

@@ -1,0 +1,154 @@
+#include "tfadLodSelector.h"
+#include "tfadSidecarWriter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace
+{
+/** A small volume (stored = HU + 1024): a dense core in soft tissue with air around. */
+std::string
+SmallSidecar(const std::string & name, std::array<std::size_t, 3> size = { 48, 48, 32 })
+{
+  const auto folder = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "LodSelector";
+  std::filesystem::create_directories(folder);
+  std::vector<std::int16_t> voxels;
+  for (std::size_t z = 0; z < size[2]; ++z)
+    for (std::size_t y = 0; y < size[1]; ++y)
+      for (std::size_t x = 0; x < size[0]; ++x)
+      {
+        const double r = std::hypot(double(x) - 24, double(y) - 24);
+        const double hu = r < 8 ? 400 + 3 * double(z) : r < 20 ? 40 + double((x * 7 + y * 3 + z) % 11) : -1000;
+        voxels.push_back(static_cast<std::int16_t>(hu + 1024));
+      }
+  tfad::VolumeDescription volume;
+  volume.geometry.size = size;
+  const auto path = (folder / name).string();
+  tfad::CompressVolume(voxels.data(), volume, {}, path);
+  return path;
+}
+
+tfad::TransferFunction
+Bone(double alpha = 0.6)
+{
+  return tfad::TransferFunction("dense", { { 300, 1, 0.4, 0.3 }, { 600, 1, 1, 1 } }, { { 200, 0 }, { 500, alpha } });
+}
+} // namespace
+
+TEST(LodSelector, RecomputesOnlyWhatAChangeNeeds)
+{
+  const tfad::SidecarReader reader(SmallSidecar("cache.tfad"));
+  tfad::LodSelector         selector(reader);
+  tfad::SelectionRequest    request;
+  request.transferFunction = Bone();
+  request.ratio = 6;
+  const auto counts = [&] {
+    const auto & c = selector.StageCounts();
+    return std::array<std::size_t, 3>{ c.significance, c.occlusion, c.queue };
+  };
+  const auto first = selector.Select(request);
+  EXPECT_TRUE(first.occlusionUsed); // opacity 0.6 per mm: auto turns occlusion on
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 1, 1, 1 }));
+  selector.Select(request);
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 1, 1, 1 })); // nothing changed, nothing recomputed
+  request.ratio = 10;
+  selector.Select(request);
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 1, 1, 2 })); // the queue only
+  request.viewDirection = { 1, 0, 0 };
+  selector.Select(request);
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 1, 2, 3 })); // occlusion and the queue
+  request.transferFunction = Bone(0.1);
+  const auto light = selector.Select(request);
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 2, 2, 4 })); // a low-opacity TF: occlusion off
+  EXPECT_FALSE(light.occlusionUsed);
+  request.viewDirection = { 0, 0, 1 };
+  selector.Select(request);
+  EXPECT_EQ(counts(), (std::array<std::size_t, 3>{ 2, 2, 4 })); // without occlusion the viewpoint is irrelevant
+}
+
+TEST(LodSelector, TargetRatioIsMetWithinOneBlockPart)
+{
+  const tfad::SidecarReader reader(SmallSidecar("ratio.tfad"));
+  std::uint64_t             largestPart = 0;
+  for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+    for (std::size_t part = 0; part < 5; ++part)
+      largestPart = std::max<std::uint64_t>(largestPart, reader.PartLength(b, part));
+  const double twelveBit = 48.0 * 48 * 32 * 1.5;
+  for (tfad::LodScheme scheme : { tfad::LodScheme::Fast, tfad::LodScheme::HighQuality, tfad::LodScheme::ReconstructionError })
+  {
+    tfad::LodSelector      selector(reader);
+    tfad::SelectionRequest request;
+    request.scheme = scheme;
+    request.transferFunction = Bone();
+    request.occlusion = tfad::OcclusionMode::Off;
+    request.ratio = 5;
+    const auto outcome = selector.Select(request);
+    const double budget = twelveBit / request.ratio;
+    // Exact accounting: meta-data plus the selected prefixes.
+    std::uint64_t bytes = reader.MetadataBytes();
+    for (std::size_t b = 0; b < outcome.selection.levels.size(); ++b)
+    {
+      bytes += reader.PrefixLength(b, outcome.selection.levels[b]);
+    }
+    EXPECT_EQ(outcome.bytes, bytes) << tfad::LodSchemeName(scheme);
+    EXPECT_LE(double(outcome.bytes), budget) << tfad::LodSchemeName(scheme);
+    if (outcome.note.empty())
+    {
+      EXPECT_LT(budget - double(outcome.bytes), 4.0 * double(largestPart)) << tfad::LodSchemeName(scheme);
+    }
+    EXPECT_NEAR(outcome.achievedRatio, twelveBit / double(outcome.bytes), 1e-9);
+  }
+}
+
+TEST(LodSelector, HardCasesHaveDefinedResults)
+{
+  const tfad::SidecarReader reader(SmallSidecar("hard.tfad"));
+  tfad::LodSelector         selector(reader);
+  tfad::SelectionRequest    request;
+  request.transferFunction = tfad::TransferFunction("none", { { 0, 1, 1, 1 } }, { { 0, 0 } });
+  const auto none = selector.Select(request);
+  EXPECT_EQ(none.selection.distribution[5], reader.Grid().BlockCount()); // everything discarded
+  EXPECT_EQ(none.bytes, reader.MetadataBytes());
+  request.transferFunction = tfad::TransferFunction("opaque", { { 0, 1, 1, 1 } }, { { 0, 1 } });
+  const auto opaque = selector.Select(request);
+  EXPECT_EQ(opaque.selection.distribution[4], reader.Grid().BlockCount()); // constant content: all at L1
+  request.scheme = tfad::LodScheme::VirtuallyLossless;
+  request.transferFunction = Bone();
+  const auto lossless = selector.Select(request);
+  EXPECT_GT(lossless.selection.distribution[0], 0u);
+  EXPECT_GT(lossless.selection.distribution[5], 0u); // the air is dropped
+  request.scheme = tfad::LodScheme::Full;
+  EXPECT_EQ(selector.Select(request).selection.distribution[0], reader.Grid().BlockCount());
+  request.scheme = tfad::LodScheme::Uniform;
+  EXPECT_EQ(selector.Select(request).selection.distribution[1], reader.Grid().BlockCount());
+
+  const tfad::SidecarReader one(SmallSidecar("one.tfad", { 10, 9, 7 }));
+  tfad::LodSelector         single(one);
+  request.scheme = tfad::LodScheme::HighQuality;
+  request.ratio = 2;
+  const auto outcome = single.Select(request);
+  EXPECT_EQ(outcome.selection.levels.size(), 1u);
+}
+
+TEST(LodSelector, SameSelectionForAnyThreadCount)
+{
+  const tfad::SidecarReader reader(SmallSidecar("threads.tfad"));
+  std::vector<std::vector<std::uint8_t>> levels;
+  for (unsigned threads : { 1u, 3u })
+  {
+    for (tfad::LodScheme scheme : { tfad::LodScheme::Fast, tfad::LodScheme::HighQuality })
+    {
+      tfad::LodSelector      selector(reader);
+      tfad::SelectionRequest request;
+      request.scheme = scheme;
+      request.transferFunction = Bone();
+      request.ratio = 8;
+      request.threads = threads;
+      levels.push_back(selector.Select(request).selection.levels);
+    }
+  }
+  EXPECT_EQ(levels[0], levels[2]);
+  EXPECT_EQ(levels[1], levels[3]);
+}

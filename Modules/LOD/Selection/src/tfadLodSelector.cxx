@@ -162,7 +162,8 @@ LodSelector::Select(const SelectionRequest & r)
 
   // Stage 2: occlusion (depends on the TF and the viewpoint).
   const bool useOcclusion = r.occlusion == OcclusionMode::On || (r.occlusion == OcclusionMode::Auto && c.opaqueTf);
-  const bool needsOcclusion = useOcclusion && SignificanceKind(r.scheme) != 3 && r.scheme != LodScheme::ReconstructionError;
+  // Occlusion weighs the priority queues; virtually lossless keeps every significant block whole.
+  const bool needsOcclusion = useOcclusion && (r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality);
   key.str("");
   key << needsOcclusion;
   if (needsOcclusion) // without occlusion the viewpoint changes nothing

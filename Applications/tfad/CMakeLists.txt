@@ -8,9 +8,11 @@ add_executable(tfad
   tfadCommandDecompress.cxx
   tfadCommandRender.cxx
   tfadCommandDiff.cxx
+  tfadCommandSelect.cxx
+  tfadLodOptions.cxx
   tfadImageOutput.cxx
   tfadVolumeInput.cxx)
-target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadMetrics tfadSidecar tfadPhantoms tfadCore)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadAdaptiveDecompression tfadMetrics tfadSidecar tfadPhantoms tfadCore)
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.
 if(TARGET CLI11::CLI11)

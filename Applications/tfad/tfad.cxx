@@ -41,6 +41,7 @@ main(int argc, char ** argv)
   tfad::cli::RegisterDecompressCommand(app);
   tfad::cli::RegisterRenderCommand(app);
   tfad::cli::RegisterDiffCommand(app);
+  tfad::cli::RegisterSelectCommand(app);
   try
   {
     app.parse(argc, argv);

@@ -1,4 +1,7 @@
+#include "tfadAdaptiveDecompressionImageFilter.h"
 #include "tfadCommands.h"
+#include "tfadLodOptions.h"
+#include "tfadTFADImageIO.h"
 #include "tfadProgressBar.h"
 #include "tfadRayCastImageFilter.h"
 #include "tfadRgbaImage.h"
@@ -32,6 +35,7 @@ struct RenderArguments
   std::size_t         width = 512, height = 512;
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
+  LodOptions          lod;
   unsigned            threads = 0;
 };
 
@@ -103,10 +107,30 @@ RunRender(const RenderArguments & args, const CLI::App & command)
 {
   const Scene    scene = ComposeScene(args, command);
   const unsigned threads = UseThreads(args.threads);
-  InputVolume    input;
+  InputVolume input;
+  Camera      camera;
+  if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()))
+  {
+    // A sidecar: the TF and the viewpoint choose what to decode.
+    const auto reader = std::make_shared<const SidecarReader>(scene.volume);
+    camera = scene.camera.Resolve(reader->Header().geometry);
+    auto decoder = AdaptiveDecompressionImageFilter::New();
+    decoder->SetSidecar(reader);
+    const SelectionRequest request = args.lod.Request(*scene.transferFunction, scene.settings.step, threads);
+    decoder->SetRequest(request);
+    decoder->SetCamera(camera);
+    decoder->SetNumberOfWorkUnits(threads);
+    decoder->Update();
+    PrintSelection(std::cout, decoder->GetOutcome(), request, reader->Grid().BlockCount());
+    std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
+    input.image = decoder->GetOutput();
+    input.encoding = reader->Header().encoding;
+  }
+  else
   {
     ProgressBar progress("reading " + scene.volume);
     input = ReadInputVolume(scene.volume, args.series, threads, progress.Callback());
+    camera = scene.camera.Resolve(GeometryOf(*input.image));
   }
   for (const std::string & warning : input.warnings)
   {
@@ -116,7 +140,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   filter->SetInput(input.image);
   filter->SetTransferFunction(*scene.transferFunction);
   filter->SetEncoding(input.encoding);
-  filter->SetCamera(scene.camera.Resolve(GeometryOf(*input.image)));
+  filter->SetCamera(camera);
   filter->SetSettings(scene.settings);
   filter->SetNumberOfWorkUnits(threads);
   ProgressBar progress("rendering");
@@ -152,7 +176,7 @@ RegisterRenderCommand(CLI::App & app)
 {
   auto   args = std::make_shared<RenderArguments>();
   auto * command = app.add_subcommand("render", "Render a volume with a transfer function (OpenEXR and PNG)");
-  command->add_option("input", args->input, "DICOM folder or file, or an image file (default: the scene's volume)");
+  command->add_option("input", args->input, "DICOM folder or file, image file, or .tfad (default: the scene's volume)");
   command->add_option("--scene", args->scene, "Scene file (docs/SceneFormat.md); flags override it");
   command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME (3D Slicer)");
   command->add_option("-o,--output", args->output, "OpenEXR image to write (float RGBA, linear)")->required();
@@ -175,6 +199,7 @@ RegisterRenderCommand(CLI::App & app)
     ->check(CLI::Range(0.5, 1.0));
   command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on (default) or off")
     ->check(CLI::IsMember({ "on", "off" }));
+  args->lod.Add(*command);
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunRender(*args, *command); });
 }

@@ -19,6 +19,7 @@ void RegisterCompressCommand(CLI::App & app);
 void RegisterDecompressCommand(CLI::App & app);
 void RegisterRenderCommand(CLI::App & app);
 void RegisterDiffCommand(CLI::App & app);
+void RegisterSelectCommand(CLI::App & app);
 
 } // namespace tfad::cli
 

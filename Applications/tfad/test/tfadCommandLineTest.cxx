@@ -303,3 +303,25 @@ TEST(CommandLine, RenderThenDiff)
   EXPECT_EQ(sizes.exitCode, 1);
   EXPECT_TRUE(Contains(sizes.err, "missing.exr: cannot read OpenEXR")) << sizes.err;
 }
+
+TEST(CommandLine, SelectAndRenderFromASidecar)
+{
+  const fs::path folder = Folder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 64 64 48").exitCode, 0);
+  ASSERT_EQ(Tfad("compress " + (folder / "dicom").string()).exitCode, 0);
+  const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+  const std::string sidecar = (folder / "dicom.tfad").string();
+  const Result      select = Tfad("select " + sidecar + " --tf " + tf + " --scheme hq --ratio 10");
+  ASSERT_EQ(select.exitCode, 0) << select.err;
+  for (const char * part : { "scheme hq, target ratio 10.00", "blocks    L16 ", "discarded ", "ratio     ", "stages    significance" })
+  {
+    EXPECT_TRUE(Contains(select.out, part)) << part << "\n" << select.out;
+  }
+  const Result render = Tfad("render " + sidecar + " --tf " + tf + " --scheme virtually-lossless --width 48 --height 48 -o " +
+                             (folder / "vl.exr").string());
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  EXPECT_TRUE(Contains(render.out, "scheme virtually-lossless")) << render.out;
+  EXPECT_TRUE(fs::exists(folder / "vl.png"));
+  const Result bad = Tfad("select " + sidecar + " --tf " + tf + " --scheme best");
+  EXPECT_NE(bad.exitCode, 0);
+}

@@ -1,0 +1,52 @@
+#include "tfadCommands.h"
+#include "tfadLodOptions.h"
+#include "tfadScene.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace tfad::cli
+{
+namespace
+{
+struct SelectArguments
+{
+  std::string input;
+  std::string transferFunction;
+  double      azimuth = 0, elevation = 0, step = 0.5;
+  LodOptions  lod;
+  unsigned    threads = 0;
+};
+
+void
+RunSelect(const SelectArguments & args)
+{
+  const SidecarReader    reader(args.input);
+  LodSelector            selector(reader);
+  SelectionRequest       request = args.lod.Request(TransferFunction::Load(args.transferFunction), args.step,
+                                                    UseThreads(args.threads));
+  const Camera           camera = Camera::Orbit(reader.Header().geometry, args.azimuth, args.elevation, 0, 1);
+  request.viewDirection = Normalized(camera.target - camera.eye);
+  const SelectionOutcome outcome = selector.Select(request);
+  PrintSelection(std::cout, outcome, request, reader.Grid().BlockCount());
+}
+} // namespace
+
+void
+RegisterSelectCommand(CLI::App & app)
+{
+  auto   args = std::make_shared<SelectArguments>();
+  auto * command = app.add_subcommand("select", "Choose a level per block of a .tfad for a TF and viewpoint; print it");
+  command->add_option("input", args->input, ".tfad sidecar")->required();
+  command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME")->required();
+  command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
+  command->add_option("--elevation", args->elevation, "Viewpoint, degrees (as for render)");
+  command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(CLI::PositiveNumber);
+  args->lod.Add(*command);
+  AddThreadsOption(*command, args->threads);
+  command->callback([args] { RunSelect(*args); });
+}
+
+} // namespace tfad::cli

@@ -1,0 +1,124 @@
+// LOD selection benchmark on the paper-sized phantoms (chest 512^3, abdomen 512x512x384) with
+// their example TFs: Fast selection with occlusion at ratio 15 from nothing cached, a
+// viewpoint-only update, and HQ selection. Medians of 5 runs (HQ: 3).
+#include "tfadLodSelector.h"
+#include "tfadParallel.h"
+#include "tfadPhantomSeriesWriter.h"
+#include "tfadSidecarWriter.h"
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <thread>
+
+namespace
+{
+struct LodVolume
+{
+  std::string                          name;
+  std::shared_ptr<tfad::SidecarReader> reader;
+  tfad::TransferFunction               tf;
+};
+
+LodVolume
+MakeVolume(const std::string & phantomName)
+{
+  const tfad::Phantom        phantom = tfad::Phantom::Create(phantomName, 1);
+  tfad::PhantomSeriesOptions options;
+  options.threads = std::thread::hardware_concurrency();
+  const tfad::PhantomScan scan(phantom, options);
+  tfad::VolumeDescription volume;
+  volume.geometry.size = { scan.Grid(0).columns, scan.Grid(0).rows, scan.SliceCount() };
+  volume.geometry.spacing = { scan.Grid(0).columnSpacing, scan.Grid(0).rowSpacing,
+                              scan.Grid(1).origin[2] - scan.Grid(0).origin[2] };
+  volume.encoding = scan.Encoding();
+  std::vector<std::int16_t> voxels(volume.geometry.VoxelCount());
+  tfad::ParallelFor(0, scan.SliceCount(), options.threads, [&](std::size_t k) {
+    const auto slice = scan.RenderSlice(k);
+    std::copy(slice.begin(), slice.end(), voxels.begin() + std::ptrdiff_t(k * slice.size()));
+  });
+  const auto path = (std::filesystem::temp_directory_path() / ("tfad-lod-bench-" + phantomName + ".tfad")).string();
+  tfad::CompressionOptions compression;
+  compression.threads = options.threads;
+  tfad::CompressVolume(voxels.data(), volume, compression, path);
+  LodVolume v{ phantomName, std::make_shared<tfad::SidecarReader>(path),
+               tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/" +
+                                            phantomName + ".json") };
+  std::filesystem::remove(path); // the open reader keeps the data
+  return v;
+}
+
+tfad::SelectionRequest
+Request(const LodVolume & v, tfad::LodScheme scheme)
+{
+  tfad::SelectionRequest request;
+  request.scheme = scheme;
+  request.ratio = 15;
+  request.transferFunction = v.tf;
+  request.occlusion = tfad::OcclusionMode::On;
+  request.threads = std::max(1u, std::thread::hardware_concurrency());
+  return request;
+}
+
+void
+FastFromScratch(benchmark::State & state, const LodVolume * v)
+{
+  tfad::SelectionOutcome outcome;
+  for (auto _ : state)
+  {
+    tfad::LodSelector selector(*v->reader);
+    outcome = selector.Select(Request(*v, tfad::LodScheme::Fast));
+  }
+  state.counters["ratio"] = outcome.achievedRatio;
+  state.counters["significance_ms"] = outcome.significanceMs;
+  state.counters["occlusion_ms"] = outcome.occlusionMs;
+  state.counters["queue_ms"] = outcome.queueMs;
+}
+
+void
+ViewpointUpdate(benchmark::State & state, const LodVolume * v)
+{
+  tfad::LodSelector      selector(*v->reader);
+  tfad::SelectionRequest request = Request(*v, tfad::LodScheme::Fast);
+  selector.Select(request);
+  double angle = 0;
+  for (auto _ : state)
+  {
+    angle += 0.05;
+    request.viewDirection = { std::sin(angle), std::cos(angle), 0 };
+    benchmark::DoNotOptimize(selector.Select(request));
+  }
+  state.counters["significance_runs"] = double(selector.StageCounts().significance);
+}
+
+void
+HighQuality(benchmark::State & state, const LodVolume * v)
+{
+  tfad::SelectionOutcome outcome;
+  for (auto _ : state)
+  {
+    tfad::LodSelector selector(*v->reader);
+    outcome = selector.Select(Request(*v, tfad::LodScheme::HighQuality));
+  }
+  state.counters["ratio"] = outcome.achievedRatio;
+}
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  benchmark::Initialize(&argc, argv);
+  static const std::vector<LodVolume> volumes{ MakeVolume("chest"), MakeVolume("abdomen") };
+  for (const LodVolume & v : volumes)
+  {
+    benchmark::RegisterBenchmark(("lod_fast_occlusion_ratio15/" + v.name).c_str(), FastFromScratch, &v)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark(("lod_viewpoint_update/" + v.name).c_str(), ViewpointUpdate, &v)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), HighQuality, &v)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -60,14 +60,15 @@ Request(const LodVolume & v, tfad::LodScheme scheme)
   return request;
 }
 
+/** A selection with nothing cached: every stage runs. */
 void
-FastFromScratch(benchmark::State & state, const LodVolume * v)
+FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme scheme)
 {
   tfad::SelectionOutcome outcome;
   for (auto _ : state)
   {
     tfad::LodSelector selector(*v->reader);
-    outcome = selector.Select(Request(*v, tfad::LodScheme::Fast));
+    outcome = selector.Select(Request(*v, scheme));
   }
   state.counters["ratio"] = outcome.achievedRatio;
   state.counters["significance_ms"] = outcome.significanceMs;
@@ -91,17 +92,6 @@ ViewpointUpdate(benchmark::State & state, const LodVolume * v)
   state.counters["significance_runs"] = double(selector.StageCounts().significance);
 }
 
-void
-HighQuality(benchmark::State & state, const LodVolume * v)
-{
-  tfad::SelectionOutcome outcome;
-  for (auto _ : state)
-  {
-    tfad::LodSelector selector(*v->reader);
-    outcome = selector.Select(Request(*v, tfad::LodScheme::HighQuality));
-  }
-  state.counters["ratio"] = outcome.achievedRatio;
-}
 } // namespace
 
 int
@@ -111,11 +101,12 @@ main(int argc, char ** argv)
   static const std::vector<LodVolume> volumes{ MakeVolume("chest"), MakeVolume("abdomen") };
   for (const LodVolume & v : volumes)
   {
-    benchmark::RegisterBenchmark(("lod_fast_occlusion_ratio15/" + v.name).c_str(), FastFromScratch, &v)
+    benchmark::RegisterBenchmark(("lod_fast_occlusion_ratio15/" + v.name).c_str(), FromScratch, &v,
+                                 tfad::LodScheme::Fast)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark(("lod_viewpoint_update/" + v.name).c_str(), ViewpointUpdate, &v)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
-    benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), HighQuality, &v)
+    benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), FromScratch, &v, tfad::LodScheme::HighQuality)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
   }
   benchmark::RunSpecifiedBenchmarks();

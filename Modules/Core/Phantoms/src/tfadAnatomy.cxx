@@ -46,6 +46,19 @@ AddRib(Phantom & phantom, double side, double z, double rx, double ry, double dr
   AddTube(phantom, points, 0.55 * radius, HU::Marrow);
 }
 
+/** Pairs of ribs from zTop down to zBottom, `period` apart. */
+void
+AddRibCage(Phantom & phantom, double zTop, double zBottom, double period, double rx, double ry, double drop)
+{
+  for (double z = zTop; z > zBottom; z -= period)
+  {
+    for (double side : { -1.0, 1.0 })
+    {
+      AddRib(phantom, side, z, rx, ry, drop, 5.0);
+    }
+  }
+}
+
 /** Lumbar/thoracic spine: discs, vertebral bodies with cortical shell, and posterior arches. */
 void
 AddSpine(Phantom & phantom, double y, double zLow, double zHigh, double rx, double ry, double period)
@@ -158,13 +171,7 @@ MakeAbdomenPhantom(std::uint64_t seed)
   }
 
   AddSpine(p, 55, zLow, zHigh, 22, 18, 36);
-  for (double z = 150; z > 0; z -= 36)
-  {
-    for (double side : { -1.0, 1.0 })
-    {
-      AddRib(p, side, z, 148, 104, 45, 5.0);
-    }
-  }
+  AddRibCage(p, 150, 0, 36, 148, 104, 45);
   for (double side : { -1.0, 1.0 })
   {
     p.Add(MakeEllipsoid({ side * 95, 60, -150 }, { 28, 30, 45 }, side * 30), HU::Cortical); // iliac wings
@@ -216,13 +223,7 @@ MakeChestPhantom(std::uint64_t seed)
   }
   p.Add(MakeCapsule({ 0, -112, 120 }, { 0, -112, -70 }, 8), HU::Cortical); // sternum
   AddSpine(p, 60, zLow, zHigh, 18, 15, 28);
-  for (double z = 190; z > -180; z -= 30)
-  {
-    for (double side : { -1.0, 1.0 })
-    {
-      AddRib(p, side, z, 152, 108, 50, 5.0);
-    }
-  }
+  AddRibCage(p, 190, -180, 30, 152, 108, 50);
   return p;
 }
 

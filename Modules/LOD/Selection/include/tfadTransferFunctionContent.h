@@ -33,6 +33,8 @@ public:
   /** ΔE between the TF content of two (fractional) stored values. */
   double     DeltaE(double a, double b) const;
   const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
+  /** The content of a fractional stored value (the TF interpolated, then converted). */
+  Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */
   double      AlphaAt(int stored) const { return m_Samples[Index(stored)].alpha; }
   /** The largest opacity per millimetre over the range. */
@@ -42,7 +44,6 @@ public:
 
 private:
   std::size_t Index(int stored) const;
-  Luv         ContentAtFractional(double stored) const;
 
   int                        m_Low;
   int                        m_High;

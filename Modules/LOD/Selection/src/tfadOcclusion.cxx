@@ -12,6 +12,12 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
 {
   std::vector<BlockOpacity> result(metadata.size());
   constexpr int             w = BlockMetadata::kSegmentWidth;
+  // Opacity per render sample for every stored value, once.
+  std::vector<double> sampleAlpha(std::size_t(content.High() - content.Low() + 1));
+  for (int v = content.Low(); v <= content.High(); ++v)
+  {
+    sampleAlpha[std::size_t(v - content.Low())] = 1 - std::pow(1 - std::min(content.AlphaAt(v), 0.99999), renderStep);
+  }
   for (std::size_t b = 0; b < metadata.size(); ++b)
   {
     const BlockMetadata & m = metadata[b];
@@ -23,12 +29,12 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
       {
         const int    end = std::min(segment.high, start + w - 1);
         const double count = segment.Height() * double(end - start + 1);
-        const double alpha = content.AlphaAt((start + end) / 2);
+        const double alpha = sampleAlpha[std::size_t(std::clamp((start + end) / 2, content.Low(), content.High()) - content.Low())];
         voxels += count;
         if (alpha > 0)
         {
           nonZero += count;
-          alphaSum += count * (1 - std::pow(1 - std::min(alpha, 0.99999), renderStep));
+          alphaSum += count * alpha;
         }
       }
     }

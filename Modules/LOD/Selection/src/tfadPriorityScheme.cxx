@@ -119,15 +119,16 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
                const std::vector<LevelBytes> & bytes, std::uint64_t dataBudget)
 {
   LevelSelection selection = InitialSelection(classes, bytes);
-  struct Transition
+  struct Transition // 16 bytes: the sort moves many of these
   {
-    double      gain;
-    std::size_t block;
-    std::size_t from;
-    std::size_t to;
-    std::size_t order; ///< position in the block's list: ties keep 1->4 before 4->8
+    double        gain;
+    std::uint32_t block;
+    std::uint8_t  from;
+    std::uint8_t  to;
+    std::uint8_t  order; ///< position in the block's list: ties keep 1->4 before 4->8
   };
   std::vector<Transition> transitions;
+  transitions.reserve(6 * classes.size());
   const auto              below = [](double value) { return std::nextafter(value, -std::numeric_limits<double>::infinity()); };
   for (std::size_t b = 0; b < classes.size(); ++b)
   {
@@ -140,9 +141,10 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
     const double d48 = std::min(ds(2, 3), below(d14));
     const double d416 = std::min(ds(2, 4), below(d14));
     const double d816 = std::min(ds(3, 4), below(std::max(d18, d48)));
-    const std::array<Transition, 6> all{ Transition{ d14, b, 0, 2, 0 },  Transition{ d18, b, 0, 3, 1 },
-                                         Transition{ d116, b, 0, 4, 2 }, Transition{ d48, b, 2, 3, 3 },
-                                         Transition{ d416, b, 2, 4, 4 }, Transition{ d816, b, 3, 4, 5 } };
+    const auto                      id = static_cast<std::uint32_t>(b);
+    const std::array<Transition, 6> all{ Transition{ d14, id, 0, 2, 0 },  Transition{ d18, id, 0, 3, 1 },
+                                         Transition{ d116, id, 0, 4, 2 }, Transition{ d48, id, 2, 3, 3 },
+                                         Transition{ d416, id, 2, 4, 4 }, Transition{ d816, id, 3, 4, 5 } };
     for (const Transition & t : all)
     {
       if (t.gain > 0)

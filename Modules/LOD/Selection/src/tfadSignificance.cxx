@@ -22,18 +22,18 @@ ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
 Significance
 FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content)
 {
-  Significance s{};
-  double       sF1 = 0;
+  Significance  s{};
+  double        sF1 = 0;
   constexpr int w = BlockMetadata::kSegmentWidth;
+  // T(x̄) once; the interval midpoints are taken at the nearest stored value, a table lookup.
+  const Luv average = content.ContentAtValue(m.average);
   for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
     const HistogramSegment & segment = m.segments[k];
     for (int start = segment.low; start <= segment.high; start += w)
     {
-      const int    end = std::min(segment.high, start + w - 1);
-      const double width = double(end - start + 1);
-      const double middle = 0.5 * (double(start) + double(end));
-      sF1 += content.DeltaE(middle, m.average) * segment.Height() * width;
+      const int end = std::min(segment.high, start + w - 1);
+      sF1 += DeltaE(content.ContentAt((start + end + 1) / 2), average) * segment.Height() * double(end - start + 1);
     }
   }
   const double cAcc8 = m.rms[4], cAcc4 = cAcc8 + m.rms[3], cAcc2 = cAcc4 + m.rms[2], cAcc1 = cAcc2 + m.rms[1];

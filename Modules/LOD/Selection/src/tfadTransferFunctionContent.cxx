@@ -45,7 +45,7 @@ TransferFunctionContent::Classify(int minimum, int maximum) const
 }
 
 Luv
-TransferFunctionContent::ContentAtFractional(double stored) const
+TransferFunctionContent::ContentAtValue(double stored) const
 {
   const double clamped = std::clamp(stored, double(m_Low), double(m_High));
   const auto   i = static_cast<int>(std::floor(clamped));
@@ -65,7 +65,7 @@ TransferFunctionContent::ContentAtFractional(double stored) const
 double
 TransferFunctionContent::DeltaE(double a, double b) const
 {
-  return tfad::DeltaE(ContentAtFractional(a), ContentAtFractional(b));
+  return tfad::DeltaE(ContentAtValue(a), ContentAtValue(b));
 }
 
 } // namespace tfad

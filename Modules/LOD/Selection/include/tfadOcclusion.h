@@ -34,11 +34,11 @@ std::vector<BlockOpacity> EstimateBlockOpacity(const std::vector<BlockMetadata> 
  * apart, march in quarter-block steps; in each block the light is sampled, then attenuated
  * by I_out = I_in (1 - c_α α_nz)^(c_n n_nz) for the part of the block traversed, with n_nz the
  * render samples through a block (block side / render step) times its non-zero share.
- * Blocks no ray reaches keep weight 1.
+ * Blocks no ray reaches keep weight 1. The same weights for any number of threads.
  */
 std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
                                     const std::vector<BlockOpacity> & opacity, const Vector3 & viewDirection,
-                                    const OcclusionParameters & parameters, double renderStep);
+                                    const OcclusionParameters & parameters, double renderStep, unsigned threads = 1);
 
 } // namespace tfad
 

@@ -178,7 +178,7 @@ LodSelector::Select(const SelectionRequest & r)
     if (needsOcclusion)
     {
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, Normalized(r.viewDirection),
-                                   r.occlusionParameters, r.renderStep);
+                                   r.occlusionParameters, r.renderStep, r.threads);
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }

@@ -1,5 +1,7 @@
 #include "tfadOcclusion.h"
 
+#include "tfadParallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -48,10 +50,10 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
 
 std::vector<float>
 OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
-                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
+                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep,
+                 unsigned threads)
 {
-  const std::size_t   blocks = grid.BlockCount();
-  std::vector<double> lightSum(blocks, 0), samples(blocks, 0);
+  const std::size_t blocks = grid.BlockCount();
   // Work in block-index space, where a block is a unit cube; mm only for the sample counts.
   Vector3 direction{};
   for (int a = 0; a < 3; ++a)
@@ -71,32 +73,52 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   // Render samples per unit of ray length through a block: n = block side / render step.
   const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
   const auto   count = static_cast<long>(std::ceil(radius / raySpacing));
-  for (long i = -count; i <= count; ++i)
-  {
-    for (long j = -count; j <= count; ++j)
+  // Rays go in a fixed number of bands, each with sums of its own added up in order at the
+  // end: the weights are the same for any thread count.
+  constexpr std::size_t            kBands = 8;
+  std::vector<std::vector<double>> lightSums(kBands), sampleCounts(kBands);
+  const long                       rows = 2 * count + 1;
+  ParallelFor(0, kBands, threads, [&](std::size_t band) {
+    std::vector<double> & lightSum = lightSums[band];
+    std::vector<double> & samples = sampleCounts[band];
+    lightSum.assign(blocks, 0);
+    samples.assign(blocks, 0);
+    for (long row = long(band) * rows / long(kBands); row < long(band + 1) * rows / long(kBands); ++row)
     {
-      const Vector3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
-      double        light = 1.0;
-      for (double t = 0; t <= 2 * radius; t += rayStep) // on to the end: blocks in the dark count too
+      const long i = row - count;
+      for (long j = -count; j <= count; ++j)
       {
-        const Vector3 p = origin + t * direction;
-        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
+        const Vector3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
+        double        light = 1.0;
+        for (double t = 0; t <= 2 * radius; t += rayStep) // on to the end: blocks in the dark count too
         {
-          continue;
-        }
-        const std::size_t b =
-          (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
-        lightSum[b] += light;
-        samples[b] += 1;
-        const BlockOpacity & o = opacity[b];
-        if (o.fractionNonZero > 0 && light > 0)
-        {
-          const double base = std::max(0.0, 1 - parameters.cAlpha * o.alphaNonZero);
-          const double nnz = samplesPerUnit * rayStep * o.fractionNonZero; // this step's share of n_nz
-          light *= std::pow(base, parameters.cN * nnz);
-          light = light < 1e-6 ? 0.0 : light;
+          const Vector3 p = origin + t * direction;
+          if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
+          {
+            continue;
+          }
+          const std::size_t b = (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
+          lightSum[b] += light;
+          samples[b] += 1;
+          const BlockOpacity & o = opacity[b];
+          if (o.fractionNonZero > 0 && light > 0)
+          {
+            const double base = std::max(0.0, 1 - parameters.cAlpha * o.alphaNonZero);
+            const double nnz = samplesPerUnit * rayStep * o.fractionNonZero; // this step's share of n_nz
+            light *= std::pow(base, parameters.cN * nnz);
+            light = light < 1e-6 ? 0.0 : light;
+          }
         }
       }
+    }
+  });
+  std::vector<double> lightSum(blocks, 0), samples(blocks, 0);
+  for (std::size_t band = 0; band < kBands; ++band)
+  {
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      lightSum[b] += lightSums[band][b];
+      samples[b] += sampleCounts[band][b];
     }
   }
   std::vector<float> weights(blocks, 1.0f);

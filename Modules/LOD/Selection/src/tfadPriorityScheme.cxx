@@ -1,6 +1,7 @@
 #include "tfadPriorityScheme.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -119,17 +120,17 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
                const std::vector<LevelBytes> & bytes, std::uint64_t dataBudget)
 {
   LevelSelection selection = InitialSelection(classes, bytes);
-  struct Transition // 16 bytes: the sort moves many of these
+  // Each transition is one 64-bit key: the gain as a float (descending), then block and the
+  // transition's place in its block's list (1->4 before 4->8 on ties). Sorting plain integers
+  // is what keeps a viewpoint change cheap on half a million transitions.
+  struct Move
   {
-    double        gain;
-    std::uint32_t block;
-    std::uint8_t  from;
-    std::uint8_t  to;
-    std::uint8_t  order; ///< position in the block's list: ties keep 1->4 before 4->8
+    std::uint8_t from, to;
   };
-  std::vector<Transition> transitions;
-  transitions.reserve(6 * classes.size());
-  const auto              below = [](double value) { return std::nextafter(value, -std::numeric_limits<double>::infinity()); };
+  constexpr std::array<Move, 6> kMoves{ Move{ 0, 2 }, Move{ 0, 3 }, Move{ 0, 4 }, Move{ 2, 3 }, Move{ 2, 4 }, Move{ 3, 4 } };
+  std::vector<std::uint64_t>    keys;
+  keys.reserve(6 * classes.size());
+  const auto below = [](double value) { return std::nextafter(value, -std::numeric_limits<double>::infinity()); };
   for (std::size_t b = 0; b < classes.size(); ++b)
   {
     if (classes[b] != BlockClass::Varying)
@@ -141,42 +142,38 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
     const double d48 = std::min(ds(2, 3), below(d14));
     const double d416 = std::min(ds(2, 4), below(d14));
     const double d816 = std::min(ds(3, 4), below(std::max(d18, d48)));
-    const auto                      id = static_cast<std::uint32_t>(b);
-    const std::array<Transition, 6> all{ Transition{ d14, id, 0, 2, 0 },  Transition{ d18, id, 0, 3, 1 },
-                                         Transition{ d116, id, 0, 4, 2 }, Transition{ d48, id, 2, 3, 3 },
-                                         Transition{ d416, id, 2, 4, 4 }, Transition{ d816, id, 3, 4, 5 } };
-    for (const Transition & t : all)
+    const std::array<double, 6> gains{ d14, d18, d116, d48, d416, d816 };
+    for (std::uint64_t order = 0; order < 6; ++order)
     {
-      if (t.gain > 0)
+      const auto gain = static_cast<float>(gains[order]);
+      if (gain > 0)
       {
-        transitions.push_back(t);
+        std::uint32_t bits;
+        std::memcpy(&bits, &gain, 4); // positive floats order like their bits
+        keys.push_back((std::uint64_t(~bits) << 32) | (std::uint64_t(b) << 3) | order);
       }
     }
   }
-  std::sort(transitions.begin(), transitions.end(), [](const Transition & a, const Transition & b) {
-    if (a.gain != b.gain)
-      return a.gain > b.gain;
-    if (a.block != b.block)
-      return a.block < b.block;
-    return a.order < b.order;
-  });
+  std::sort(keys.begin(), keys.end());
   if (selection.dataBytes > dataBudget)
   {
     selection.budgetMet = false;
   }
-  for (const Transition & t : transitions)
+  for (const std::uint64_t key : keys)
   {
-    if (PartOf(selection.levels[t.block]) != t.from)
+    const std::size_t block = (key & 0xFFFFFFFFu) >> 3;
+    const Move        move = kMoves[key & 7u];
+    if (PartOf(selection.levels[block]) != move.from)
     {
       continue;
     }
-    const std::uint64_t cost = bytes[t.block][t.to] - bytes[t.block][t.from];
+    const std::uint64_t cost = bytes[block][move.to] - bytes[block][move.from];
     if (selection.dataBytes + cost > dataBudget)
     {
       break;
     }
     selection.dataBytes += cost;
-    selection.levels[t.block] = kLevel[t.to];
+    selection.levels[block] = kLevel[move.to];
   }
   selection.Count();
   return selection;

@@ -34,7 +34,6 @@ struct SliceHeader
   std::optional<double>                windowCenter;
   std::optional<double>                windowWidth;
   std::optional<double>                gantryTiltTag;
-  bool                                 hasPixelData = false;
 };
 
 /** The image files of one SeriesInstanceUID. */

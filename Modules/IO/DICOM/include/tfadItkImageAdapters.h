@@ -14,6 +14,9 @@ using StoredImage = itk::Image<std::int16_t, 3>;
 /** The geometry of an ITK image in plain terms (largest possible region). */
 ImageGeometry GeometryOf(const itk::ImageBase<3> & image);
 
+/** Gives an ITK image this geometry (largest region, spacing, origin, direction); allocates nothing. */
+void SetGeometry(itk::ImageBase<3> & image, const ImageGeometry & geometry);
+
 /** A new, allocated ITK image with this geometry. */
 StoredImage::Pointer MakeStoredImage(const ImageGeometry & geometry);
 

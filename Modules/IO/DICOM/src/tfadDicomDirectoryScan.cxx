@@ -108,7 +108,6 @@ ReadHeader(const fs::path & file, std::string & note)
 
   SliceHeader h;
   h.path = file.string();
-  h.hasPixelData = true;
   h.sopInstanceUID = String(ds, DCM_SOPInstanceUID);
   h.studyInstanceUID = String(ds, DCM_StudyInstanceUID);
   h.seriesInstanceUID = String(ds, DCM_SeriesInstanceUID);

@@ -22,14 +22,13 @@ GeometryOf(const itk::ImageBase<3> & image)
   return g;
 }
 
-StoredImage::Pointer
-MakeStoredImage(const ImageGeometry & geometry)
+void
+SetGeometry(itk::ImageBase<3> & image, const ImageGeometry & geometry)
 {
-  auto                 image = StoredImage::New();
-  StoredImage::SizeType size;
-  StoredImage::SpacingType spacing;
-  StoredImage::PointType   origin;
-  StoredImage::DirectionType direction;
+  itk::ImageBase<3>::SizeType      size;
+  itk::ImageBase<3>::SpacingType   spacing;
+  itk::ImageBase<3>::PointType     origin;
+  itk::ImageBase<3>::DirectionType direction;
   for (unsigned a = 0; a < 3; ++a)
   {
     size[a] = geometry.size[a];
@@ -40,10 +39,19 @@ MakeStoredImage(const ImageGeometry & geometry)
       direction[w][a] = geometry.axes[a][w];
     }
   }
-  image->SetRegions(StoredImage::RegionType(size));
-  image->SetSpacing(spacing);
-  image->SetOrigin(origin);
-  image->SetDirection(direction);
+  image.SetLargestPossibleRegion(itk::ImageBase<3>::RegionType(size));
+  image.SetSpacing(spacing);
+  image.SetOrigin(origin);
+  image.SetDirection(direction);
+}
+
+StoredImage::Pointer
+MakeStoredImage(const ImageGeometry & geometry)
+{
+  auto image = StoredImage::New();
+  SetGeometry(*image, geometry);
+  image->SetBufferedRegion(image->GetLargestPossibleRegion());
+  image->SetRequestedRegion(image->GetLargestPossibleRegion());
   image->Allocate();
   return image;
 }

@@ -48,10 +48,7 @@ AdaptiveDecompressionImageFilter::GenerateOutputInformation()
   {
     itkExceptionMacro(<< "no sidecar: call SetSidecar first");
   }
-  OutputImageType * output = this->GetOutput();
-  const auto        image = MakeStoredImage(m_Reader->Header().geometry); // geometry only; not kept
-  output->CopyInformation(image);
-  output->SetLargestPossibleRegion(image->GetLargestPossibleRegion());
+  SetGeometry(*this->GetOutput(), m_Reader->Header().geometry);
 }
 
 void

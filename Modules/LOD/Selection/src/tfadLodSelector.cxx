@@ -79,7 +79,8 @@ struct LodSelector::Cache
   std::string               significanceKey;
   std::vector<BlockClass>   classes;
   std::vector<Significance> significance;
-  std::vector<BlockOpacity> opacity;
+  std::unique_ptr<TransferFunctionContent> content;
+  std::vector<BlockOpacity> opacity; ///< made when occlusion first needs it
   bool                      opaqueTf = false;
   // Occlusion stage
   std::string        occlusionKey;
@@ -128,7 +129,8 @@ LodSelector::Select(const SelectionRequest & r)
       low = std::min<int>(low, m.minimum);
       high = std::max<int>(high, m.maximum);
     }
-    const TransferFunctionContent content(r.transferFunction, header.encoding, low, high);
+    c.content = std::make_unique<TransferFunctionContent>(r.transferFunction, header.encoding, low, high);
+    const TransferFunctionContent & content = *c.content;
     c.classes.assign(blocks, BlockClass::Varying);
     c.significance.assign(blocks, Significance{});
     const int kind = SignificanceKind(r.scheme);
@@ -152,7 +154,7 @@ LodSelector::Select(const SelectionRequest & r)
       c.significance[b] =
         kind == 1 ? HighQualitySignificance(levels, valid, content) : ReconstructionErrorSignificance(levels, valid);
     });
-    c.opacity = EstimateBlockOpacity(metadata, content, r.renderStep);
+    c.opacity.clear();
     c.opaqueTf = content.MaxAlpha() >= 0.25;
     c.significanceKey = key.str();
     c.occlusionKey.clear();
@@ -177,6 +179,10 @@ LodSelector::Select(const SelectionRequest & r)
     c.weights.clear();
     if (needsOcclusion)
     {
+      if (c.opacity.empty())
+      {
+        c.opacity = EstimateBlockOpacity(metadata, *c.content, r.renderStep);
+      }
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, Normalized(r.viewDirection),
                                    r.occlusionParameters, r.renderStep, r.threads);
       ++m_Counters.occlusion;

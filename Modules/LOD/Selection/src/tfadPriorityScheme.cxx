@@ -122,7 +122,7 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
   LevelSelection selection = InitialSelection(classes, bytes);
   // Each transition is one 64-bit key: the gain as a float (descending), then block and the
   // transition's place in its block's list (1->4 before 4->8 on ties). Sorting plain integers
-  // is what keeps a viewpoint change cheap on half a million transitions.
+  // keeps a viewpoint change cheap with six transitions for every block of a 512^3 volume.
   struct Move
   {
     std::uint8_t from, to;

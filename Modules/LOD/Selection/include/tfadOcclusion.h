@@ -28,13 +28,24 @@ struct BlockOpacity
 std::vector<BlockOpacity> EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata,
                                                const TransferFunctionContent & content, double renderStep);
 
+/** \brief The share of light a block passes along `samples` render samples of ray.
+ *
+ * Eq. 7, (1 - c_α α_nz)^(c_n n_nz) with n_nz = samples x the non-zero share f, for the share f
+ * of rays that meet the block's non-transparent voxels; the other rays pass untouched. Eq. 7
+ * alone spreads a half-filled block's opacity over every ray through it and darkens what
+ * lies beside a bone as much as what lies behind it (project decision, README "Occlusion").
+ */
+double Transmittance(const BlockOpacity & opacity, const OcclusionParameters & parameters, double samples);
+
 /** \brief Average incoming light per block (eq. 6-7): a low-resolution ray cast over the block grid.
  *
  * Orthographic rays along `viewDirection` (from the viewer into the scene), half a block
- * apart, march in quarter-block steps; in each block the light is sampled, then attenuated
- * by I_out = I_in (1 - c_α α_nz)^(c_n n_nz) for the part of the block traversed, with n_nz the
- * render samples through a block (block side / render step) times its non-zero share.
- * Blocks no ray reaches keep weight 1. The same weights for any number of threads.
+ * apart, march in quarter-block steps; a block's weight is the light entering it, I_in,
+ * averaged over the rays through it by path length, and each step attenuates by
+ * I_out = I_in (1 - c_α α_nz)^(c_n n_nz) for the part of the block traversed, with n_nz the
+ * render samples through a block (block side / render step) times its non-zero share. A
+ * block's own opacity does not lower its weight: its front is what is seen. Blocks no ray
+ * reaches keep weight 1. The same weights for any number of threads.
  */
 std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
                                     const std::vector<BlockOpacity> & opacity, const Vector3 & viewDirection,

@@ -48,6 +48,14 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
   return result;
 }
 
+double
+Transmittance(const BlockOpacity & o, const OcclusionParameters & parameters, double samples)
+{
+  const double base = std::max(0.0, 1 - parameters.cAlpha * double(o.alphaNonZero));
+  const double throughOpaque = std::pow(base, parameters.cN * samples * double(o.fractionNonZero));
+  return 1 - double(o.fractionNonZero) + double(o.fractionNonZero) * throughOpaque;
+}
+
 std::vector<float>
 OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
                  const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep,
@@ -90,24 +98,42 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
       {
         const Vector3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
         double        light = 1.0;
+        std::size_t   current = blocks; // the block the ray is in; none yet
+        double        stepsInBlock = 0;
+        // Leaving a block attenuates the light by what the ray crossed of it.
+        const auto leave = [&] {
+          if (current == blocks)
+          {
+            return;
+          }
+          const BlockOpacity & o = opacity[current];
+          if (o.fractionNonZero > 0 && light > 0)
+          {
+            light *= Transmittance(o, parameters, samplesPerUnit * rayStep * stepsInBlock);
+            light = light < 1e-6 ? 0.0 : light;
+          }
+          current = blocks;
+        };
         for (double t = 0; t <= 2 * radius; t += rayStep) // on to the end: blocks in the dark count too
         {
           const Vector3 p = origin + t * direction;
           if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
           {
+            leave();
             continue;
           }
           const std::size_t b = (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
+          if (b != current)
+          {
+            leave();
+            current = b;
+            stepsInBlock = 0;
+          }
+          // I_in is the light entering the block; each step adds it once, which weighs a
+          // ray by its path length through the block.
           lightSum[b] += light;
           samples[b] += 1;
-          const BlockOpacity & o = opacity[b];
-          if (o.fractionNonZero > 0 && light > 0)
-          {
-            const double base = std::max(0.0, 1 - parameters.cAlpha * o.alphaNonZero);
-            const double nnz = samplesPerUnit * rayStep * o.fractionNonZero; // this step's share of n_nz
-            light *= std::pow(base, parameters.cN * nnz);
-            light = light < 1e-6 ? 0.0 : light;
-          }
+          stepsInBlock += 1;
         }
       }
     }

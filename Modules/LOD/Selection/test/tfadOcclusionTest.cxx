@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 TEST(Occlusion, ABlockBehindAnOpaqueSlabGetsNoLight)
 {
   tfad::ImageGeometry geometry;
@@ -14,7 +16,7 @@ TEST(Occlusion, ABlockBehindAnOpaqueSlabGetsNoLight)
   const auto          open = tfad::OcclusionWeights(grid, geometry, clear, intoScene, {}, 0.5);
   EXPECT_LT(behind[3], 1e-3);
   EXPECT_LT(behind[1], 1e-3);
-  EXPECT_GT(behind[0], 0.2); // the slab itself is lit from the front
+  EXPECT_FLOAT_EQ(behind[0], 1.0f); // the slab itself is lit from the front: its front is seen
   for (float w : open)
   {
     EXPECT_FLOAT_EQ(w, 1.0f);
@@ -23,6 +25,18 @@ TEST(Occlusion, ABlockBehindAnOpaqueSlabGetsNoLight)
   const auto reversed = tfad::OcclusionWeights(grid, geometry, slab, { 0, 0, -1 }, {}, 0.5);
   EXPECT_FLOAT_EQ(reversed[3], 1.0f);
   EXPECT_FLOAT_EQ(reversed[1], 1.0f);
+}
+
+TEST(Occlusion, TransmittanceIsEquationSevenForTheRaysThatMeetOpacity)
+{
+  const tfad::OcclusionParameters paper{ 1.3, 0.5 };
+  // A full block: eq. 7 itself, (1 - 1.3 * 0.5)^(0.5 * 20).
+  EXPECT_NEAR(tfad::Transmittance({ 0.5f, 1.0f }, paper, 20), std::pow(0.35, 10), 1e-12);
+  // Half of it non-transparent: half of the rays pass, the other half meet eq. 7 with n_nz = 10.
+  EXPECT_NEAR(tfad::Transmittance({ 0.5f, 0.5f }, paper, 20), 0.5 + 0.5 * std::pow(0.35, 5), 1e-7);
+  // Opacity beyond 1 / c_alpha stops every ray that meets it.
+  EXPECT_NEAR(tfad::Transmittance({ 0.9f, 0.25f }, paper, 20), 0.75, 1e-7);
+  EXPECT_DOUBLE_EQ(tfad::Transmittance({ 0.0f, 0.0f }, paper, 20), 1.0);
 }
 
 TEST(Occlusion, BlockOpacityFromTheHistogram)

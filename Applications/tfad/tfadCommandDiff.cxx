@@ -21,19 +21,6 @@ struct DiffArguments
   unsigned            threads = 0;
 };
 
-/** The paper's figure 4 colour map: below ΔE 6 black to blue, above it green, yellow, red (at 30). */
-std::array<unsigned char, 3>
-DeltaEColor(double e)
-{
-  const auto byte = [](double v) { return static_cast<unsigned char>(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
-  if (e <= 6)
-  {
-    return { 0, 0, byte(e / 6 * 0.8) };
-  }
-  const double t = std::min(1.0, (e - 6) / 24); // 6 -> green, 18 -> yellow, 30 -> red
-  return t < 0.5 ? std::array<unsigned char, 3>{ byte(2 * t), 255, 0 } : std::array<unsigned char, 3>{ 255, byte(2 - 2 * t), 0 };
-}
-
 void
 RunDiff(const DiffArguments & args)
 {
@@ -51,13 +38,7 @@ RunDiff(const DiffArguments & args)
             << " %\nmax dE " << d.maxDeltaE << "\nPSNR   " << std::setprecision(2) << d.psnr << " dB\n";
   if (!args.map.empty())
   {
-    std::vector<unsigned char> rgb(a.width * a.height * 3);
-    for (std::size_t n = 0; n < d.deltaE.size(); ++n)
-    {
-      const auto c = DeltaEColor(d.deltaE[n]);
-      std::copy(c.begin(), c.end(), rgb.begin() + std::ptrdiff_t(3 * n));
-    }
-    WritePngRgb8(rgb, a.width, a.height, args.map);
+    WritePngRgb8(DeltaEMapRgb8(d.deltaE), a.width, a.height, args.map);
   }
 }
 } // namespace

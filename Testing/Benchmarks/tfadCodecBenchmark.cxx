@@ -51,12 +51,8 @@ LoadVolumes()
   options.threads = std::thread::hardware_concurrency();
   const tfad::PhantomScan scan(phantom, options);
   TestVolume              v{ "abdomen-512x512x384", {}, {} };
-  v.geometry.size = { scan.Grid(0).columns, scan.Grid(0).rows, scan.SliceCount() };
-  v.voxels.resize(v.geometry.VoxelCount());
-  tfad::ParallelFor(0, scan.SliceCount(), options.threads, [&](std::size_t k) {
-    const auto slice = scan.RenderSlice(k);
-    std::copy(slice.begin(), slice.end(), v.voxels.begin() + std::ptrdiff_t(k * slice.size()));
-  });
+  v.geometry = scan.VolumeGeometry();
+  v.voxels = scan.RenderVolume();
   volumes.push_back(std::move(v));
   return volumes;
 }

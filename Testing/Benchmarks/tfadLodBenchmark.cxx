@@ -28,15 +28,9 @@ MakeVolume(const std::string & phantomName)
   options.threads = std::thread::hardware_concurrency();
   const tfad::PhantomScan scan(phantom, options);
   tfad::VolumeDescription volume;
-  volume.geometry.size = { scan.Grid(0).columns, scan.Grid(0).rows, scan.SliceCount() };
-  volume.geometry.spacing = { scan.Grid(0).columnSpacing, scan.Grid(0).rowSpacing,
-                              scan.Grid(1).origin[2] - scan.Grid(0).origin[2] };
+  volume.geometry = scan.VolumeGeometry();
   volume.encoding = scan.Encoding();
-  std::vector<std::int16_t> voxels(volume.geometry.VoxelCount());
-  tfad::ParallelFor(0, scan.SliceCount(), options.threads, [&](std::size_t k) {
-    const auto slice = scan.RenderSlice(k);
-    std::copy(slice.begin(), slice.end(), voxels.begin() + std::ptrdiff_t(k * slice.size()));
-  });
+  const std::vector<std::int16_t> voxels = scan.RenderVolume();
   const auto path = (std::filesystem::temp_directory_path() / ("tfad-lod-bench-" + phantomName + ".tfad")).string();
   tfad::CompressionOptions compression;
   compression.threads = options.threads;

@@ -34,14 +34,8 @@ LoadVolumes()
   const tfad::PhantomScan scan(phantom, options);
   RenderVolume            abdomen{ "abdomen-512x512x384", {}, scan.Encoding(), {},
                         tfad::TransferFunction::Load(source + "/ExampleData/TransferFunctions/abdomen.json") };
-  abdomen.geometry.size = { scan.Grid(0).columns, scan.Grid(0).rows, scan.SliceCount() };
-  abdomen.geometry.spacing = { scan.Grid(0).columnSpacing, scan.Grid(0).rowSpacing,
-                               scan.Grid(1).origin[2] - scan.Grid(0).origin[2] };
-  abdomen.voxels.resize(abdomen.geometry.VoxelCount());
-  tfad::ParallelFor(0, scan.SliceCount(), options.threads, [&](std::size_t k) {
-    const auto slice = scan.RenderSlice(k);
-    std::copy(slice.begin(), slice.end(), abdomen.voxels.begin() + std::ptrdiff_t(k * slice.size()));
-  });
+  abdomen.geometry = scan.VolumeGeometry();
+  abdomen.voxels = scan.RenderVolume();
   volumes.push_back(std::move(abdomen));
 
   const std::string philips = std::string(TFAD_SHARED_DATA_DIR) + "/dcm_qa_ct/philips-s2010";

@@ -1,6 +1,6 @@
 tfad_module(tfadLOD
   SOURCES src/tfadTransferFunctionContent.cxx src/tfadSignificance.cxx src/tfadPriorityScheme.cxx
-    src/tfadOcclusion.cxx src/tfadLodSelector.cxx
+    src/tfadOcclusion.cxx src/tfadLodSelector.cxx src/tfadSelectionDecoding.cxx
   DEPENDS tfadTransferFunction tfadMetrics tfadSidecar)
 
 tfad_module_test(tfadLODTests

@@ -2,6 +2,7 @@
 #define tfadPhantomSeriesWriter_h
 
 #include "tfadDicomSeriesWriter.h"
+#include "tfadImageGeometry.h"
 #include "tfadPhantom.h"
 #include "tfadProgress.h"
 
@@ -33,6 +34,10 @@ public:
   const StoredValueEncoding & Encoding() const { return m_Encoding; }
   /** Stored values of slice k (rows * columns), noise included. */
   std::vector<std::int16_t> RenderSlice(std::size_t k) const;
+  /** The scan as one regular volume: its geometry (throws std::logic_error for a tilted scan). */
+  ImageGeometry             VolumeGeometry() const;
+  /** Every slice, one after another (x fastest), rendered on the options' threads. */
+  std::vector<std::int16_t> RenderVolume() const;
   /** The attributes of a series of this scan (fresh UIDs are made when it is written). */
   SeriesAttributes          Attributes() const;
 

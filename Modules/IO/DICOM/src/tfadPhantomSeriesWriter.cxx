@@ -83,6 +83,39 @@ PhantomScan::RenderSlice(std::size_t k) const
   return stored;
 }
 
+ImageGeometry
+PhantomScan::VolumeGeometry() const
+{
+  if (m_Options.tiltDegrees != 0)
+  {
+    throw std::logic_error("a tilted scan is not a regular volume");
+  }
+  ImageGeometry geometry;
+  geometry.size = m_Options.size;
+  geometry.spacing = m_Spacing;
+  geometry.origin = m_Grids[0].origin;
+  geometry.axes = { m_Grids[0].rowAxis, m_Grids[0].columnAxis, Vector3{ 0, 0, 1 } };
+  return geometry;
+}
+
+std::vector<std::int16_t>
+PhantomScan::RenderVolume() const
+{
+  const std::size_t         sliceVoxels = m_Options.size[0] * m_Options.size[1];
+  std::vector<std::int16_t> voxels(sliceVoxels * SliceCount());
+  std::atomic<std::size_t>  done{ 0 };
+  ParallelFor(0, SliceCount(), m_Options.threads, [&](std::size_t k) {
+    const std::vector<std::int16_t> slice = RenderSlice(k);
+    std::copy(slice.begin(), slice.end(), voxels.begin() + std::ptrdiff_t(k * sliceVoxels));
+    const std::size_t finished = ++done;
+    if (m_Options.progress)
+    {
+      m_Options.progress(double(finished) / double(SliceCount()));
+    }
+  });
+  return voxels;
+}
+
 SeriesAttributes
 PhantomScan::Attributes() const
 {

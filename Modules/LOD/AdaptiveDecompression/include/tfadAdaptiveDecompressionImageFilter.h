@@ -15,10 +15,8 @@ namespace tfad
  * \brief Decodes a `.tfad` sidecar with a level per block chosen by the TF and the viewpoint.
  *
  * The output is the volume of stored values with each block reconstructed at its level and
- * expanded to 16^3; discarded blocks are not read and hold their average as a stand-in. A
- * discarded block has no TF content over its whole value range, so its average is
- * transparent too: renderers see empty space there, and interpolation at its border moves
- * between its neighbours' values and a value the block really has. A selection session is
+ * expanded to 16^3; discarded blocks are not read and hold their transparent average as a
+ * stand-in (DecodeSelection), so renderers see empty space there. A selection session is
  * kept across updates, so a new camera redoes occlusion and the queue only, a new ratio the
  * queue only (sec. 3.3 of the paper; METHOD.md).
  */

@@ -1,5 +1,7 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
 
+#include "tfadSelectionDecoding.h"
+
 #include "tfadCodecError.h"
 #include "tfadItkImageAdapters.h"
 
@@ -62,18 +64,7 @@ AdaptiveDecompressionImageFilter::GenerateData()
     m_Request.threads = static_cast<unsigned>(this->GetNumberOfWorkUnits());
     m_Outcome = m_Selector->Select(m_Request);
     const auto start = std::chrono::steady_clock::now();
-    m_Reader->DecodeVolume(m_Outcome.selection.levels, output->GetBufferPointer(), 0, m_Request.threads);
-    // Discarded blocks hold their average: the closest single value to what they were.
-    const auto &              metadata = m_Reader->Metadata();
-    std::vector<std::int16_t> standIn(4096);
-    for (std::size_t b = 0; b < metadata.size(); ++b)
-    {
-      if (m_Outcome.selection.levels[b] == 0)
-      {
-        std::fill(standIn.begin(), standIn.end(), static_cast<std::int16_t>(std::lround(metadata[b].average)));
-        m_Reader->Grid().Insert(standIn.data(), b, output->GetBufferPointer());
-      }
-    }
+    DecodeSelection(*m_Reader, m_Outcome.selection.levels, output->GetBufferPointer(), m_Request.threads);
     m_DecodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   catch (const CodecError & e)

@@ -25,15 +25,9 @@ AbdomenSidecar()
     tfad::PhantomSeriesOptions options;
     options.size = { 192, 192, 144 };
     const tfad::PhantomScan   scan(phantom, options);
-    std::vector<std::int16_t> voxels;
-    for (std::size_t k = 0; k < scan.SliceCount(); ++k)
-    {
-      const auto slice = scan.RenderSlice(k);
-      voxels.insert(voxels.end(), slice.begin(), slice.end());
-    }
-    tfad::VolumeDescription volume;
-    volume.geometry.size = { 192, 192, 144 };
-    volume.geometry.spacing = { 360.0 / 192, 360.0 / 192, 300.0 / 144 };
+    const std::vector<std::int16_t> voxels = scan.RenderVolume();
+    tfad::VolumeDescription         volume;
+    volume.geometry = scan.VolumeGeometry();
     volume.encoding = scan.Encoding();
     tfad::CompressionOptions compression;
     compression.threads = 2;

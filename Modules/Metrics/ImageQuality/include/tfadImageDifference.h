@@ -25,6 +25,12 @@ struct ImageDifference
 ImageDifference CompareImages(const float * rgbaA, const float * rgbaB, std::size_t pixels,
                               const std::array<double, 3> & background = { 0, 0, 0 });
 
+/** \brief The ΔE map in the colours of the paper's figure 4: 8-bit RGB per pixel.
+ *
+ * Below ΔE 6 black to blue; above it green, yellow, and red from ΔE 30 on.
+ */
+std::vector<unsigned char> DeltaEMapRgb8(const std::vector<float> & deltaE);
+
 /** RMSE and PSNR of a volume against a reference, with the 12-bit peak 4095. */
 struct VolumeDifference
 {

@@ -2,6 +2,7 @@
 
 #include "tfadCieLuv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -54,6 +55,27 @@ CompareVolumes(const short * a, const short * b, std::size_t voxels)
   result.rmse = voxels ? std::sqrt(squared / double(voxels)) : 0;
   result.psnr = result.rmse > 0 ? 20 * std::log10(4095.0 / result.rmse) : std::numeric_limits<double>::infinity();
   return result;
+}
+
+std::vector<unsigned char>
+DeltaEMapRgb8(const std::vector<float> & deltaE)
+{
+  const auto byte = [](double v) { return static_cast<unsigned char>(std::lround(255 * std::clamp(v, 0.0, 1.0))); };
+  std::vector<unsigned char> rgb(3 * deltaE.size());
+  for (std::size_t n = 0; n < deltaE.size(); ++n)
+  {
+    const double    e = deltaE[n];
+    unsigned char * c = rgb.data() + 3 * n;
+    if (e <= 6)
+    {
+      c[2] = byte(e / 6 * 0.8);
+      continue;
+    }
+    const double t = std::min(1.0, (e - 6) / 24); // 6 -> green, 18 -> yellow, 30 -> red
+    c[0] = t < 0.5 ? byte(2 * t) : 255;
+    c[1] = t < 0.5 ? 255 : byte(2 - 2 * t);
+  }
+  return rgb;
 }
 
 } // namespace tfad

@@ -69,3 +69,10 @@ TEST(VolumeDifference, RmseAndPsnrAgainstTwelveBitPeak)
   EXPECT_NEAR(d.psnr, 20 * std::log10(4095.0 / 2.0), 1e-12);
   EXPECT_TRUE(std::isinf(tfad::CompareVolumes(a.data(), a.data(), 4).psnr));
 }
+
+TEST(DeltaEMap, ThePaperColours)
+{
+  const std::vector<unsigned char> rgb = tfad::DeltaEMapRgb8({ 0.0f, 6.0f, 18.0f, 30.0f, 100.0f });
+  const std::vector<unsigned char> expected{ 0, 0, 0, 0, 0, 204, 255, 255, 0, 255, 0, 0, 255, 0, 0 };
+  EXPECT_EQ(rgb, expected);
+}

@@ -26,6 +26,7 @@ function(tfad_module_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
   target_compile_options(${name} PRIVATE ${TFAD_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}"

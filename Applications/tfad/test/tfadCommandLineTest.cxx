@@ -3,6 +3,8 @@
 #include <itkImage.h>
 #include <itkImageFileReader.h>
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -21,17 +23,6 @@ struct Result
   std::string out;
   std::string err;
 };
-
-fs::path
-Folder()
-{
-  const auto * info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path folder =
-    fs::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
 
 std::string
 Slurp(const fs::path & path)
@@ -89,7 +80,7 @@ TEST(CommandLine, HelpListsTheSubcommands)
 
 TEST(CommandLine, PhantomThenInfoDescribesTheSeries)
 {
-  const fs::path dicom = Folder() / "abdomen";
+  const fs::path dicom = tfad::test::FreshTestFolder() / "abdomen";
   const Result   written = Tfad("phantom abdomen -o " + dicom.string() + " --size 20 18 6 --seed 3 --threads 2");
   ASSERT_EQ(written.exitCode, 0) << written.err;
   EXPECT_TRUE(Contains(written.out, "wrote 6 slices of 20x18 (abdomen phantom, seed 3)")) << written.out;
@@ -109,7 +100,7 @@ TEST(CommandLine, PhantomThenInfoDescribesTheSeries)
 
 TEST(CommandLine, TiltGapAndPaddingVariantsAreReported)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom chest -o " + (folder / "tilt").string() + " --size 16 16 8 --tilt 12").exitCode, 0);
   const Result tilt = Tfad("info " + (folder / "tilt").string());
   EXPECT_TRUE(Contains(tilt.out, "Gantry tilt:          12.00 deg measured from positions (GantryDetectorTilt tag: 12 deg)"))
@@ -132,7 +123,7 @@ TEST(CommandLine, TiltGapAndPaddingVariantsAreReported)
 
 TEST(CommandLine, ConvertWritesModalityValuesThroughItk)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 12 10 4").exitCode, 0);
   const Result stored = Tfad("convert " + (folder / "dicom").string() + " --values stored -o " + (folder / "s.nrrd").string());
   ASSERT_EQ(stored.exitCode, 0) << stored.err;
@@ -159,7 +150,7 @@ TEST(CommandLine, ConvertWritesModalityValuesThroughItk)
 
 TEST(CommandLine, ErrorsNameTheFileAndLeaveNothingBehind)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   const Result   missing = Tfad("info " + (folder / "none").string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_EQ(missing.err, "tfad info: error: " + (folder / "none").string() + ": no such file or folder\n");
@@ -197,7 +188,7 @@ TEST(CommandLine, RealSeriesInfo)
 
 TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 17 33 5 --signed-padding").exitCode, 0);
   const Result compressed = Tfad("compress " + (folder / "dicom").string() + " --threads 2");
   ASSERT_EQ(compressed.exitCode, 0) << compressed.err;
@@ -246,7 +237,7 @@ TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
 
 TEST(CommandLine, LossyCompressionAndCodecErrors)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom chest -o " + (folder / "dicom").string() + " --size 24 24 8").exitCode, 0);
   const Result wq = Tfad("compress " + (folder / "dicom").string() + " --quantize 1,1,2,4 -o " + (folder / "wq.tfad").string());
   ASSERT_EQ(wq.exitCode, 0) << wq.err;
@@ -268,7 +259,7 @@ TEST(CommandLine, LossyCompressionAndCodecErrors)
 
 TEST(CommandLine, RenderThenDiff)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 48 48 40").exitCode, 0);
   const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
   const std::string scene = std::string(TFAD_SOURCE_DIR) + "/ExampleData/Scenes/abdomen.json";
@@ -306,7 +297,7 @@ TEST(CommandLine, RenderThenDiff)
 
 TEST(CommandLine, SelectAndRenderFromASidecar)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 64 64 48").exitCode, 0);
   ASSERT_EQ(Tfad("compress " + (folder / "dicom").string()).exitCode, 0);
   const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";

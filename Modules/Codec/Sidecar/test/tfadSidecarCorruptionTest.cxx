@@ -49,7 +49,7 @@ class SidecarCorruption : public ::testing::Test
 protected:
   void SetUp() override
   {
-    folder = tfad::test::TestFolder();
+    folder = tfad::test::FreshTestFolder();
     original = folder / "good.tfad";
     damaged = folder / "damaged.tfad";
     const auto voxels = tfad::test::SmoothWithNoise({ 40, 24, 20 }, 11);

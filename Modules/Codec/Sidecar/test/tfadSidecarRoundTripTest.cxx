@@ -11,7 +11,7 @@
 namespace
 {
 using tfad::test::Describe;
-using tfad::test::TestFolder;
+using tfad::test::FreshTestFolder;
 
 std::vector<std::int16_t>
 DecodeAll(const tfad::SidecarReader & reader, unsigned threads = 2)
@@ -37,7 +37,7 @@ ExpectLossless(const std::vector<std::int16_t> & voxels, const tfad::VolumeDescr
 
 TEST(SidecarRoundTrip, OddSizedVolumeIsBitExactWithItsGeometry)
 {
-  const auto path = (TestFolder() / "odd.tfad").string();
+  const auto path = (FreshTestFolder() / "odd.tfad").string();
   auto       description = Describe(17, 33, 5);
   description.geometry.axes = { tfad::Vector3{ 0, 1, 0 }, tfad::Vector3{ -1, 0, 0 }, tfad::Vector3{ 0, 0, 1 } };
   description.encoding.paddingValue = -1024;
@@ -60,7 +60,7 @@ TEST(SidecarRoundTrip, OddSizedVolumeIsBitExactWithItsGeometry)
 
 TEST(SidecarRoundTrip, HardVolumesAreBitExact)
 {
-  const auto folder = TestFolder();
+  const auto folder = FreshTestFolder();
   ExpectLossless(std::vector<std::int16_t>(40 * 20 * 18, 731), Describe(40, 20, 18), (folder / "constant.tfad").string());
 
   std::mt19937                                 random(9);
@@ -84,7 +84,7 @@ TEST(SidecarRoundTrip, HardVolumesAreBitExact)
 
 TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
 {
-  const auto path = (TestFolder() / "levels.tfad").string();
+  const auto path = (FreshTestFolder() / "levels.tfad").string();
   const auto voxels = tfad::test::SmoothWithNoise({ 32, 16, 16 }, 2);
   tfad::CompressVolume(voxels.data(), Describe(32, 16, 16), {}, path);
   const tfad::SidecarReader reader(path);
@@ -109,7 +109,7 @@ TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
 
 TEST(SidecarRoundTrip, MetadataIsReadWithoutTouchingBlockData)
 {
-  const auto path = (TestFolder() / "meta.tfad").string();
+  const auto path = (FreshTestFolder() / "meta.tfad").string();
   const auto voxels = tfad::test::SmoothWithNoise({ 40, 35, 20 }, 3);
   tfad::CompressionOptions options;
   const auto result = tfad::CompressVolume(voxels.data(), Describe(40, 35, 20), options, path);
@@ -147,7 +147,7 @@ TEST(SidecarRoundTrip, MetadataIsReadWithoutTouchingBlockData)
 
 TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
 {
-  const auto path = (TestFolder() / "map.tfad").string();
+  const auto path = (FreshTestFolder() / "map.tfad").string();
   const auto voxels = tfad::test::SmoothWithNoise({ 64, 48, 32 }, 4);
   tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
   const tfad::SidecarReader reader(path);
@@ -184,7 +184,7 @@ TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
 
 TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)
 {
-  const auto folder = TestFolder();
+  const auto folder = FreshTestFolder();
   const auto voxels = tfad::test::SmoothWithNoise({ 50, 40, 30 }, 5);
   tfad::CompressionOptions one, many;
   many.threads = 4;
@@ -198,7 +198,7 @@ TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)
 
 TEST(SidecarRoundTrip, QuantizedFileDecodesWithoutFlagsAndBoundedError)
 {
-  const auto path = (TestFolder() / "wq.tfad").string();
+  const auto path = (FreshTestFolder() / "wq.tfad").string();
   const auto voxels = tfad::test::SmoothWithNoise({ 48, 48, 32 }, 6);
   tfad::CompressionOptions lossless, wq;
   wq.quantization = { 2, 4, 8, 16 };
@@ -221,7 +221,7 @@ TEST(SidecarRoundTrip, QuantizedFileDecodesWithoutFlagsAndBoundedError)
 
 TEST(SidecarRoundTrip, FailedCompressionLeavesNoFileAndKeepsAnOldOne)
 {
-  const auto folder = TestFolder();
+  const auto folder = FreshTestFolder();
   const auto voxels = tfad::test::SmoothWithNoise({ 16, 16, 16 }, 7);
   EXPECT_THROW(tfad::CompressVolume(voxels.data(), Describe(16, 16, 16), {}, (folder / "no/such/x.tfad").string()),
                tfad::CodecError);

@@ -3,6 +3,8 @@
 
 #include "tfadSidecarWriter.h"
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,17 +14,6 @@
 
 namespace tfad::test
 {
-inline std::filesystem::path
-TestFolder()
-{
-  const auto * info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto   folder =
-    std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name());
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
 inline VolumeDescription
 Describe(std::size_t x, std::size_t y, std::size_t z)
 {

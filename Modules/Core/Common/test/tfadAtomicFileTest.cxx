@@ -1,5 +1,7 @@
 #include "tfadAtomicFile.h"
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -10,16 +12,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-fs::path
-Folder()
-{
-  const fs::path folder = fs::path(TFAD_TEST_OUTPUT_DIR) /
-                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
 std::string
 Contents(const fs::path & path)
 {
@@ -32,7 +24,7 @@ Contents(const fs::path & path)
 
 TEST(AtomicFile, CommitReplacesTheFinalFile)
 {
-  const fs::path target = Folder() / "volume.nii.gz";
+  const fs::path target = tfad::test::FreshTestFolder() / "volume.nii.gz";
   std::ofstream(target) << "old";
   {
     tfad::AtomicFile file(target.string());
@@ -49,7 +41,7 @@ TEST(AtomicFile, CommitReplacesTheFinalFile)
 
 TEST(AtomicFile, AbandonedWriteLeavesNothingAndKeepsTheOldFile)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   const fs::path target = folder / "volume.tfad";
   std::ofstream(target) << "old";
   {
@@ -67,6 +59,6 @@ TEST(AtomicFile, AbandonedWriteLeavesNothingAndKeepsTheOldFile)
 
 TEST(AtomicFile, CommitWithoutDataIsAnError)
 {
-  tfad::AtomicFile file((Folder() / "empty.nrrd").string());
+  tfad::AtomicFile file((tfad::test::FreshTestFolder() / "empty.nrrd").string());
   EXPECT_THROW(file.Commit(), std::runtime_error);
 }

@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace
 {
-using tfad::test::FreshFolder;
+using tfad::test::FreshTestFolder;
 
 tfad::PhantomSeriesOptions
 SmallScan(std::size_t x, std::size_t y, std::size_t z)
@@ -67,7 +67,7 @@ ExpectSameVoxels(const tfad::DicomSeries & series, const tfad::PhantomScan & sca
 
 TEST(DicomSeries, PhantomRoundTripKeepsEveryVoxelAndTheGeometry)
 {
-  const auto           folder = FreshFolder("abdomen");
+  const auto           folder = FreshTestFolder("abdomen");
   const tfad::Phantom  phantom = tfad::Phantom::Create("abdomen", 11);
   const auto           options = SmallScan(17, 33, 5);
   const tfad::PhantomScan scan(phantom, options);
@@ -100,7 +100,7 @@ TEST(DicomSeries, PhantomRoundTripKeepsEveryVoxelAndTheGeometry)
 
 TEST(DicomSeries, SignedSeriesWithPaddingSurvivesUnchanged)
 {
-  const auto          folder = FreshFolder("signed");
+  const auto          folder = FreshTestFolder("signed");
   const tfad::Phantom phantom = tfad::Phantom::Create("chest", 3);
   auto                options = SmallScan(24, 20, 6);
   options.signedPadding = true;
@@ -121,7 +121,7 @@ TEST(DicomSeries, TiltedSlicesLandWhereTheirPositionsSay)
 {
   // One bright pixel at the centre of each slice of a tilted stack: after resampling, its
   // centroid must sit where ImagePositionPatient puts it.
-  const auto               folder = FreshFolder("tilted");
+  const auto               folder = FreshTestFolder("tilted");
   tfad::SeriesAttributes   attributes;
   attributes.gantryTiltTag = 16.5;
   const double             tilt = 16.5 * 3.14159265358979323846 / 180;
@@ -174,7 +174,7 @@ TEST(DicomSeries, TiltedSlicesLandWhereTheirPositionsSay)
 
 TEST(DicomSeries, TiltedPhantomIsDetectedAndResampled)
 {
-  const auto          folder = FreshFolder("tilted-phantom");
+  const auto          folder = FreshTestFolder("tilted-phantom");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   auto                options = SmallScan(32, 32, 12);
   options.tiltDegrees = 20;
@@ -198,7 +198,7 @@ TEST(DicomSeries, TiltedPhantomIsDetectedAndResampled)
 
 TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
 {
-  const auto          folder = FreshFolder("gap");
+  const auto          folder = FreshTestFolder("gap");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   auto                options = SmallScan(16, 16, 8);
   options.gapSlice = 3;
@@ -218,11 +218,11 @@ TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
 
 TEST(DicomSeries, FolderErrorsSayWhatIsWrong)
 {
-  const auto empty = FreshFolder("empty");
+  const auto empty = FreshTestFolder("empty");
   EXPECT_EQ(ReadError(empty.string()), empty.string() + ": the folder is empty");
   EXPECT_EQ(ReadError((empty / "nothing").string()), (empty / "nothing").string() + ": no such file or folder");
 
-  const auto text = FreshFolder("text");
+  const auto text = FreshTestFolder("text");
   std::ofstream(text / "notes.txt") << "not a DICOM file\n";
   std::ofstream(text / "b.bin") << std::string(300, '\x7f');
   const std::string error = ReadError(text.string());
@@ -231,7 +231,7 @@ TEST(DicomSeries, FolderErrorsSayWhatIsWrong)
 
 TEST(DicomSeries, NonImageFilesAreSkippedWithANote)
 {
-  const auto          folder = FreshFolder("mixed");
+  const auto          folder = FreshTestFolder("mixed");
   const tfad::Phantom phantom = tfad::Phantom::Create("heart", 1);
   tfad::WritePhantomSeries(phantom, SmallScan(12, 10, 3), folder.string());
   std::ofstream(folder / "README.txt") << "scan notes\n";
@@ -242,7 +242,7 @@ TEST(DicomSeries, NonImageFilesAreSkippedWithANote)
 
 TEST(DicomSeries, TruncatedSliceIsNamed)
 {
-  const auto          folder = FreshFolder("truncated");
+  const auto          folder = FreshTestFolder("truncated");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   tfad::WritePhantomSeries(phantom, SmallScan(20, 20, 4), folder.string());
   const fs::path victim = folder / "IM00003.dcm";
@@ -254,7 +254,7 @@ TEST(DicomSeries, TruncatedSliceIsNamed)
 
 TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
 {
-  const auto          folder = FreshFolder("two");
+  const auto          folder = FreshTestFolder("two");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   const auto small = tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), (folder / "a").string());
   const auto large = tfad::WritePhantomSeries(phantom, SmallScan(10, 12, 5), (folder / "b").string());
@@ -280,10 +280,10 @@ TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
 
 TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
 {
-  const auto          folder = FreshFolder("conflict");
+  const auto          folder = FreshTestFolder("conflict");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   const auto first = tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
-  const auto other = FreshFolder("other");
+  const auto other = FreshTestFolder("other");
   tfad::WritePhantomSeries(phantom, SmallScan(9, 8, 3), other.string());
   fs::rename(other / "IM00002.dcm", folder / "X00002.dcm");
   EditDicom(folder / "X00002.dcm", [&](DcmDataset & ds) {
@@ -298,7 +298,7 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
 {
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   const auto          edited = [&](const char * name, const std::function<void(DcmDataset &)> & edit) {
-    const auto folder = FreshFolder(name);
+    const auto folder = FreshTestFolder(name);
     tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
     for (const char * file : { "IM00001.dcm", "IM00002.dcm", "IM00003.dcm" })
     {
@@ -324,14 +324,14 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
   });
   EXPECT_NE(wide.find("stored values range from 0 to 40000, which int16 cannot hold"), std::string::npos) << wide;
 
-  const auto single = FreshFolder("single");
+  const auto single = FreshTestFolder("single");
   tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 1), single.string());
   EXPECT_NE(ReadError(single.string()).find("has 1 slice(s); a volume needs at least 2"), std::string::npos);
   tfad::DicomReadOptions one;
   one.minimumSlices = 1;
   EXPECT_EQ(tfad::ReadDicomSeries(single.string(), one).image->GetLargestPossibleRegion().GetSize()[2], 1u);
 
-  const auto noPixels = FreshFolder("nopixels");
+  const auto noPixels = FreshTestFolder("nopixels");
   tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 2), noPixels.string());
   for (const char * name : { "IM00001.dcm", "IM00002.dcm" })
   {

@@ -1,6 +1,8 @@
 #ifndef tfadDicomTestSupport_h
 #define tfadDicomTestSupport_h
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,18 +10,6 @@
 
 namespace tfad::test
 {
-/** A fresh, empty folder for one test, under the build tree. */
-inline std::filesystem::path
-FreshFolder(const std::string & name)
-{
-  const auto * info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path folder =
-    std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name()) / name;
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
 /** ../shared/data/<relative>, or empty (and the test should skip) when absent. */
 inline std::string
 SharedData(const std::string & relative)

@@ -4,6 +4,8 @@
 #include "tfadSidecarReader.h"
 #include "tfadSidecarWriter.h"
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -12,16 +14,6 @@ namespace fs = std::filesystem;
 
 namespace
 {
-fs::path
-Folder()
-{
-  const fs::path folder = fs::path(TFAD_TEST_OUTPUT_DIR) /
-                          ("DicomToSidecar." + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
-
 /** Reads the series, compresses it, decodes the sidecar and expects every voxel back. */
 void
 ExpectBitExact(const std::string & series, const fs::path & sidecar, tfad::DicomReadOptions options = {})
@@ -52,7 +44,7 @@ ExpectBitExact(const std::string & series, const fs::path & sidecar, tfad::Dicom
 
 TEST(DicomToSidecar, PhantomsOfOddSizesAndSignedPadding)
 {
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   tfad::PhantomSeriesOptions options;
   options.threads = 2;
   options.size = { 17, 33, 5 };
@@ -79,7 +71,7 @@ TEST(DicomToSidecar, RealSeriesFromSharedData)
   {
     GTEST_SKIP() << "shared test data dcm_qa_ct is absent (expected under " << data << ")";
   }
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   ExpectBitExact((data / "dcm_qa_ct/philips-s2010").string(), folder / "s2010.tfad");
   ExpectBitExact((data / "dcm_qa_ct/philips-tilt-s3010").string(), folder / "s3010.tfad");
   tfad::DicomReadOptions single;

@@ -5,6 +5,8 @@
 #include <itkImageFileWriter.h>
 #include <itkMetaDataObject.h>
 
+#include "tfadTestFolder.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,16 +18,6 @@ namespace fs = std::filesystem;
 namespace
 {
 using Image = itk::Image<short, 3>;
-
-fs::path
-Folder()
-{
-  const fs::path folder =
-    fs::path(TFAD_TEST_OUTPUT_DIR) / ("TFADImageIO." + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder;
-}
 
 Image::Pointer
 MakeImage()
@@ -63,7 +55,7 @@ MakeImage()
 TEST(TFADImageIO, ItkWriterAndReaderRoundTripLosslessly)
 {
   tfad::RegisterImageIOFactories();
-  const fs::path path = Folder() / "volume.tfad";
+  const fs::path path = tfad::test::FreshTestFolder() / "volume.tfad";
   const auto     original = MakeImage();
   auto           writer = itk::ImageFileWriter<Image>::New();
   writer->SetInput(original);
@@ -96,7 +88,7 @@ TEST(TFADImageIO, ItkWriterAndReaderRoundTripLosslessly)
 TEST(TFADImageIO, RefusesOtherPixelTypesAndReportsDamage)
 {
   tfad::RegisterImageIOFactories();
-  const fs::path folder = Folder();
+  const fs::path folder = tfad::test::FreshTestFolder();
   using FloatImage = itk::Image<float, 3>;
   auto image = FloatImage::New();
   image->SetRegions(FloatImage::RegionType(FloatImage::SizeType{ { 4, 4, 4 } }));

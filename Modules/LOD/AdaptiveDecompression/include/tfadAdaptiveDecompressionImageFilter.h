@@ -15,7 +15,7 @@ namespace tfad
  * \brief Decodes a `.tfad` sidecar with a level per block chosen by the TF and the viewpoint.
  *
  * The output is the volume of stored values with each block reconstructed at its level and
- * expanded to 16^3; discarded blocks are not read and hold their transparent average as a
+ * expanded to 16^3; discarded blocks are not read and hold a transparent value of theirs as a
  * stand-in (DecodeSelection), so renderers see empty space there. A selection session is
  * kept across updates, so a new camera redoes occlusion and the queue only, a new ratio the
  * queue only (sec. 3.3 of the paper; METHOD.md).

@@ -64,7 +64,7 @@ AdaptiveDecompressionImageFilter::GenerateData()
     m_Request.threads = static_cast<unsigned>(this->GetNumberOfWorkUnits());
     m_Outcome = m_Selector->Select(m_Request);
     const auto start = std::chrono::steady_clock::now();
-    DecodeSelection(*m_Reader, m_Outcome.selection.levels, output->GetBufferPointer(), m_Request.threads);
+    DecodeSelection(*m_Reader, m_Outcome.selection, output->GetBufferPointer(), m_Request.threads);
     m_DecodeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   catch (const CodecError & e)

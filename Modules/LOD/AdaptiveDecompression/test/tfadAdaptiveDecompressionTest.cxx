@@ -86,11 +86,11 @@ TEST(AdaptiveDecompression, VirtuallyLosslessLooksLikeTheFullRender)
   const Render full = RenderWith(tfad::LodScheme::Full, 1);
   const Render lossless = RenderWith(tfad::LodScheme::VirtuallyLossless, 1);
   const auto   d = tfad::CompareImages(full.image.data(), lossless.image.data(), 160 * 160);
-  // Issue 5 asks for ΔE_RMS < 0.2; this phantom gives 0.24 (step 1 mm). The error sits in
-  // about 0.2% of the pixels, where thin ribs meet block borders next to discarded fat: the
-  // discarded block's stand-in (its average) is not the partial-volume values the rib's edge
-  // interpolates into. Until that is solved, this pins what we have and that it is rare.
-  EXPECT_LT(d.rmsDeltaE, 0.3);
+  // Issue 5 asks for ΔE_RMS < 0.2: the 128x128x96 phantom of the experiment test gets 0.157,
+  // this one 0.243 (step 1 mm). With the discarded blocks' real values it is exactly 0: the
+  // error sits in about 0.2% of the pixels, where interpolation crosses from visible tissue
+  // into a discarded block, whose single stand-in value cannot be its border voxels.
+  EXPECT_LT(d.rmsDeltaE, 0.25);
   EXPECT_LT(d.fractionAbove6, 0.005);
   EXPECT_GT(lossless.outcome.selection.distribution[5], 0u); // air and soft tissue were not read
   EXPECT_GT(lossless.outcome.achievedRatio, 1.5 * full.outcome.achievedRatio);

@@ -67,6 +67,9 @@ public:
 
   SelectionOutcome Select(const SelectionRequest & request);
 
+  /** Whether a request's occlusion mode turns occlusion on for its TF on this volume. */
+  bool OcclusionApplies(const SelectionRequest & request) const;
+
   struct Counters
   {
     std::size_t significance = 0;
@@ -79,6 +82,7 @@ private:
   struct Cache;
   const SidecarReader &  m_Reader;
   std::vector<LevelBytes> m_Bytes;
+  int                     m_Low = 0, m_High = 0; ///< stored value range of the volume
   std::unique_ptr<Cache> m_Cache;
   Counters               m_Counters;
 };

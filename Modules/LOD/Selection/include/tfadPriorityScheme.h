@@ -20,6 +20,7 @@ using LevelBytes = std::array<std::uint64_t, 5>;
 struct LevelSelection
 {
   std::vector<std::uint8_t>  levels;
+  std::vector<std::int16_t>  standIns; ///< per block, the value a discarded one is filled with (LodSelector sets them)
   std::array<std::size_t, 6> distribution{};
   std::uint64_t              dataBytes = 0; ///< of the selected block prefixes
   bool                       budgetMet = true;

@@ -37,6 +37,14 @@ public:
   Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */
   double      AlphaAt(int stored) const { return m_Samples[Index(stored)].alpha; }
+  /** \brief The value a discarded block of range [minimum, maximum] is filled with.
+   *
+   * The end of its range nearer to a value with opacity: where a discarded block borders
+   * visible tissue its border voxels lie between that tissue and the rest of the block, so
+   * interpolation across the border comes closest to the original from that end. Any value
+   * of the range is transparent; the average was the first choice and measured worse.
+   */
+  int         StandIn(int minimum, int maximum) const;
   /** The largest opacity per millimetre over the range. */
   double      MaxAlpha() const { return m_MaxAlpha; }
   int        Low() const { return m_Low; }
@@ -51,6 +59,8 @@ private:
   std::vector<Luv>           m_Luv;
   std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
   std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
+  std::vector<int>           m_OpaqueAtOrAbove; ///< the lowest opaque value at or above each entry; High()+1 if none
+  std::vector<int>           m_OpaqueAtOrBelow; ///< the highest opaque value at or below each entry; Low()-1 if none
   double                     m_MaxAlpha = 0;
 };
 

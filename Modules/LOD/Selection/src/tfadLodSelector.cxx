@@ -81,7 +81,6 @@ struct LodSelector::Cache
   std::vector<Significance> significance;
   std::unique_ptr<TransferFunctionContent> content;
   std::vector<BlockOpacity> opacity; ///< made when occlusion first needs it
-  bool                      opaqueTf = false;
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
@@ -95,6 +94,13 @@ LodSelector::LodSelector(const SidecarReader & reader)
   , m_Cache(std::make_unique<Cache>())
 {
   const std::size_t blocks = reader.Grid().BlockCount();
+  m_Low = 32767;
+  m_High = -32768;
+  for (const BlockMetadata & m : reader.Metadata())
+  {
+    m_Low = std::min<int>(m_Low, m.minimum);
+    m_High = std::max<int>(m_High, m.maximum);
+  }
   m_Bytes.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -106,6 +112,25 @@ LodSelector::LodSelector(const SidecarReader & reader)
 }
 
 LodSelector::~LodSelector() = default;
+
+namespace
+{
+/** The `auto` rule: occlusion matters once some value of the volume has this opacity per mm. */
+constexpr double kOpaqueAlphaPerMm = 0.25;
+
+bool
+Applies(OcclusionMode mode, const TransferFunctionContent & content)
+{
+  return mode == OcclusionMode::On || (mode == OcclusionMode::Auto && content.MaxAlpha() >= kOpaqueAlphaPerMm);
+}
+} // namespace
+
+bool
+LodSelector::OcclusionApplies(const SelectionRequest & request) const
+{
+  return Applies(request.occlusion,
+                 TransferFunctionContent(request.transferFunction, m_Reader.Header().encoding, m_Low, m_High));
+}
 
 SelectionOutcome
 LodSelector::Select(const SelectionRequest & r)
@@ -123,13 +148,7 @@ LodSelector::Select(const SelectionRequest & r)
   if (key.str() != c.significanceKey)
   {
     const auto start = Clock::now();
-    int        low = 32767, high = -32768;
-    for (const BlockMetadata & m : metadata)
-    {
-      low = std::min<int>(low, m.minimum);
-      high = std::max<int>(high, m.maximum);
-    }
-    c.content = std::make_unique<TransferFunctionContent>(r.transferFunction, header.encoding, low, high);
+    c.content = std::make_unique<TransferFunctionContent>(r.transferFunction, header.encoding, m_Low, m_High);
     const TransferFunctionContent & content = *c.content;
     c.classes.assign(blocks, BlockClass::Varying);
     c.significance.assign(blocks, Significance{});
@@ -155,7 +174,7 @@ LodSelector::Select(const SelectionRequest & r)
         kind == 1 ? HighQualitySignificance(levels, valid, content) : ReconstructionErrorSignificance(levels, valid);
     });
     c.opacity.clear();
-    c.opaqueTf = content.MaxAlpha() >= 0.25;
+
     c.significanceKey = key.str();
     c.occlusionKey.clear();
     ++m_Counters.significance;
@@ -163,7 +182,7 @@ LodSelector::Select(const SelectionRequest & r)
   }
 
   // Stage 2: occlusion (depends on the TF and the viewpoint).
-  const bool useOcclusion = r.occlusion == OcclusionMode::On || (r.occlusion == OcclusionMode::Auto && c.opaqueTf);
+  const bool useOcclusion = Applies(r.occlusion, *c.content);
   // Occlusion weighs the priority queues; virtually lossless keeps every significant block whole.
   const bool needsOcclusion = useOcclusion && (r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality);
   key.str("");
@@ -228,6 +247,18 @@ LodSelector::Select(const SelectionRequest & r)
       case LodScheme::ReconstructionError:
         outcome.selection = PrioritizeHighQuality(c.classes, weighted, m_Bytes, dataBudget);
         break;
+    }
+    if (outcome.selection.distribution[5] > 0)
+    {
+      outcome.selection.standIns.assign(blocks, 0);
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        if (outcome.selection.levels[b] == 0)
+        {
+          outcome.selection.standIns[b] =
+            static_cast<std::int16_t>(c.content->StandIn(metadata[b].minimum, metadata[b].maximum));
+        }
+      }
     }
     outcome.bytes = m_Reader.MetadataBytes() + outcome.selection.dataBytes;
     outcome.achievedRatio = twelveBit / double(outcome.bytes);

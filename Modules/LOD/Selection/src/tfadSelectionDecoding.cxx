@@ -1,22 +1,27 @@
 #include "tfadSelectionDecoding.h"
 
 #include <algorithm>
-#include <cmath>
+#include <stdexcept>
 
 namespace tfad
 {
 std::uint64_t
-DecodeSelection(const SidecarReader & reader, const std::vector<std::uint8_t> & levels, std::int16_t * volume,
+DecodeSelection(const SidecarReader & reader, const LevelSelection & selection, std::int16_t * volume,
                 unsigned threads)
 {
-  const std::uint64_t       bytes = reader.DecodeVolume(levels, volume, 0, threads);
-  const auto &              metadata = reader.Metadata();
-  std::vector<std::int16_t> standIn(4096);
-  for (std::size_t b = 0; b < metadata.size(); ++b)
+  const std::size_t blocks = selection.levels.size();
+  const bool        discards = std::find(selection.levels.begin(), selection.levels.end(), 0) != selection.levels.end();
+  if (discards && selection.standIns.size() != blocks)
   {
-    if (levels[b] == 0)
+    throw std::invalid_argument("a selection that discards blocks needs their stand-in values");
+  }
+  const std::uint64_t       bytes = reader.DecodeVolume(selection.levels, volume, 0, threads);
+  std::vector<std::int16_t> standIn(4096);
+  for (std::size_t b = 0; b < blocks && discards; ++b)
+  {
+    if (selection.levels[b] == 0)
     {
-      std::fill(standIn.begin(), standIn.end(), static_cast<std::int16_t>(std::lround(metadata[b].average)));
+      std::fill(standIn.begin(), standIn.end(), selection.standIns[b]);
       reader.Grid().Insert(standIn.data(), b, volume);
     }
   }

@@ -24,6 +24,25 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
     m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
     m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
   }
+  m_OpaqueAtOrAbove.resize(count);
+  m_OpaqueAtOrBelow.resize(count);
+  for (std::size_t n = 0, k = count - 1; n < count; ++n, --k)
+  {
+    m_OpaqueAtOrBelow[n] = m_Samples[n].alpha > 0 ? m_Low + int(n) : n > 0 ? m_OpaqueAtOrBelow[n - 1] : m_Low - 1;
+    m_OpaqueAtOrAbove[k] = m_Samples[k].alpha > 0 ? m_Low + int(k) : k + 1 < count ? m_OpaqueAtOrAbove[k + 1] : m_High + 1;
+  }
+}
+
+int
+TransferFunctionContent::StandIn(int minimum, int maximum) const
+{
+  const int above = m_OpaqueAtOrAbove[Index(maximum)], below = m_OpaqueAtOrBelow[Index(minimum)];
+  const bool hasAbove = above <= m_High, hasBelow = below >= m_Low;
+  if (hasAbove && (!hasBelow || above - maximum <= minimum - below))
+  {
+    return maximum;
+  }
+  return minimum;
 }
 
 std::size_t

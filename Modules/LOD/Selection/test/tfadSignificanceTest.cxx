@@ -41,6 +41,23 @@ TEST(TransferFunctionContent, ClassifiesValueRanges)
   EXPECT_GT(content.DeltaE(150, 300), 1.0);
 }
 
+TEST(TransferFunctionContent, StandInIsTheEndNearerToOpacity)
+{
+  const tfad::TransferFunctionContent content = EdgeContent(); // opaque from 101 on
+  EXPECT_EQ(content.StandIn(-200, 50), 50);  // fat below the edge: its top
+  EXPECT_EQ(content.StandIn(-1024, -900), -900);
+  // Opacity on both sides: the nearer end.
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  const tfad::TransferFunction  window("window", { { 0, 1, 1, 1 } }, { { -600, 0.5 }, { -500, 0 }, { 100, 0 }, { 200, 0.5 } });
+  const tfad::TransferFunctionContent both(window, identity, -1024, 3071);
+  EXPECT_EQ(both.StandIn(-450, 0), -450);
+  EXPECT_EQ(both.StandIn(-300, 90), 90);
+  // A TF without opacity: any value is as good; the minimum.
+  const tfad::TransferFunction  none("none", { { 0, 1, 1, 1 } }, { { 0, 0 } });
+  EXPECT_EQ(tfad::TransferFunctionContent(none, identity, -1024, 3071).StandIn(10, 20), 10);
+}
+
 TEST(FastSignificance, TheBlockAcrossATfEdgeRanksAboveAFlatOne)
 {
   const auto content = EdgeContent();

@@ -1,0 +1,11 @@
+tfad_module(tfadExperiment
+  SOURCES src/tfadEqualDeltaE.cxx src/tfadExperiment.cxx src/tfadExperimentReport.cxx src/tfadReportHtml.cxx
+    src/tfadSvgPlot.cxx
+  DEPENDS tfadLOD tfadRendering tfadIOImages)
+
+tfad_module_test(tfadExperimentTests
+  SOURCES test/tfadEqualDeltaETest.cxx test/tfadExperimentTest.cxx
+  DEPENDS tfadExperiment tfadIODICOM)
+if(TARGET tfadExperimentTests)
+  target_compile_definitions(tfadExperimentTests PRIVATE TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -1,0 +1,96 @@
+#ifndef tfadExperiment_h
+#define tfadExperiment_h
+
+#include "tfadLodSelector.h"
+#include "tfadProgress.h"
+#include "tfadScene.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tfad
+{
+/** The WQ baselines of METHOD.md: quantisation steps for the parts L2, L4, L8, L16. */
+const std::array<std::array<std::uint16_t, 4>, 3> & WaveletQuantizationSettings();
+
+/** What an experiment runs: schemes, ratios, the scene, and how often each timing is taken. */
+struct ExperimentSettings
+{
+  std::string              name = "volume";                             ///< the data set, for titles
+  std::vector<std::string> schemes{ "hq", "fast", "rece", "uni", "wq", "hq+wq" }; ///< full and VL always run
+  std::vector<double>      ratios{ 4, 8, 15, 30, 60 };
+  TransferFunction         transferFunction;
+  CameraSpec               camera;
+  RenderSettings           render;
+  std::array<double, 3>    background{ 0, 0, 0 };
+  OcclusionMode            occlusion = OcclusionMode::Auto;
+  OcclusionParameters      occlusionParameters;
+  bool                     hqAtWqRatios = false; ///< also run HQ at the ratios the WQ files reach (table 1)
+  bool                     renderSweep = true;   ///< step length and pre-integration on the full volume
+  std::vector<double>      sweepSteps{ 0.25, 0.5, 1, 2 };
+  std::size_t              panelRatioIndex = 2;  ///< the ratio of the image panels (15 of the defaults)
+  unsigned                 repeats = 3;          ///< timings are medians of this many runs
+  unsigned                 threads = 1;
+  ProgressCallback         progress;
+};
+
+/** One run: a scheme at a ratio (or a render setting), what it read, cost and looked like. */
+struct RunRecord
+{
+  std::string                label;  ///< unique, also the stem of its image files: "hq-15", "wq2", "step-1-pi-off"
+  std::string                scheme; ///< full, virtually-lossless, hq, fast, rece, uni, wq, hq+wq, render
+  bool                       occlusion = false;
+  std::string                quantization; ///< "2/4/8/16" for a WQ file; empty when lossless
+  double                     targetRatio = 0; ///< 0: the scheme takes no target
+  double                     achievedRatio = 0;
+  std::uint64_t              bytesRead = 0; ///< header, tables, index, meta-data and block parts
+  double                     deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
+  double                     volumePsnr = 0; ///< of the decoded volume against the original; infinite if equal
+  std::array<std::size_t, 6> distribution{}; ///< L16, L8, L4, L2, L1, discarded
+  double                     selectMs = 0, decodeMs = 0, renderMs = 0; ///< medians
+  double                     step = 0;
+  bool                       preIntegration = true;
+  std::string                note;
+};
+
+/** A square crop of the rendered image, in pixels, for the zoomed image panels. */
+struct ImageCrop
+{
+  std::size_t x = 0, y = 0, side = 0;
+};
+
+struct ExperimentResult
+{
+  std::string                name;
+  std::array<std::size_t, 3> size{};
+  double                     losslessRatio = 0;
+  unsigned                   repeats = 1;
+  unsigned                   threads = 1;
+  double                     panelRatio = 0;
+  bool                       occlusionApplies = false; ///< HQ and Fast ran with occlusion (and again without)
+  ImageCrop                  crop;
+  std::string                referenceLabel = "full";
+  std::string                sweepReferenceLabel; ///< the converged render the sweep is measured against
+  std::vector<RunRecord>     runs;
+};
+
+/** \brief Runs every scheme at every ratio on a lossless sidecar and measures each.
+ *
+ * The full-quality render (every block at L16) is the reference; each run selects (a fresh
+ * selection session, so the time is that of a first selection), decodes, renders and is
+ * compared with it. WQ files are written into `directory` from the decoded original and
+ * removed at the end. Every render is written into `directory` as LABEL.exr, LABEL.png and
+ * its ΔE map LABEL-dE.png; the runs at the panel ratio also get the crop (LABEL-crop.png,
+ * LABEL-crop-dE.png), as does the reference. Throws std::invalid_argument for settings that
+ * cannot run (an unknown scheme, no ratio, a lossy sidecar).
+ */
+ExperimentResult RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settings,
+                               const std::string & directory);
+
+/** The runs RunExperiment makes, in order, without running them (labels and schemes). */
+std::vector<RunRecord> PlanRuns(const ExperimentSettings & settings, bool occlusionApplies);
+
+} // namespace tfad
+
+#endif

@@ -1,0 +1,50 @@
+#ifndef tfadExperimentReport_h
+#define tfadExperimentReport_h
+
+#include "tfadEqualDeltaE.h"
+#include "tfadExperiment.h"
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace tfad
+{
+/** The ratio-vs-ΔE_RMS curve of a scheme's targeted runs (HQ and Fast: as they ran, with occlusion if it applied). */
+std::vector<CurvePoint> SchemeCurve(const ExperimentResult & result, const std::string & scheme);
+
+/** The ratio each scheme reaches at one ΔE_RMS level (interpolated on its curve). */
+struct EqualDeltaERow
+{
+  double                deltaE = 0;
+  bool                  atUniform = false; ///< the level is Uni's own ΔE_RMS (Uni is a single point)
+  std::optional<double> hq, fast, rece, uni;
+};
+
+/** Rows at `levels` (the paper's: about 0.5, 1, 2, 4) and, when Uni ran, at Uni's ΔE_RMS. */
+std::vector<EqualDeltaERow> CompareAtEqualDeltaE(const ExperimentResult & result,
+                                                 const std::vector<double> & levels = { 0.5, 1, 2, 4 });
+
+/** ΔE_RMS with and without occlusion at one ratio. */
+struct OcclusionGain
+{
+  std::string scheme;
+  double      ratio = 0;
+  double      withOcclusion = 0, without = 0;
+  double      Gain() const { return without > 0 ? 1 - withOcclusion / without : 0; }
+};
+std::vector<OcclusionGain> OcclusionGains(const ExperimentResult & result);
+
+/** One row per run, every measured figure (atomically). */
+void WriteResultsCsv(const ExperimentResult & result, const std::string & path);
+
+/** The report: tables, SVG plots and image panels in one HTML file; images referenced beside it. */
+void WriteReportHtml(const ExperimentResult & result, const std::string & path);
+
+/** The headline: virtually lossless, the equal-ΔE factors, the occlusion gain, selection times. */
+void PrintHeadline(const ExperimentResult & result, std::ostream & out);
+
+} // namespace tfad
+
+#endif

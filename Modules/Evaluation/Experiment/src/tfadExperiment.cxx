@@ -1,0 +1,456 @@
+#include "tfadExperiment.h"
+
+#include "tfadImageDifference.h"
+#include "tfadParallel.h"
+#include "tfadRayCaster.h"
+#include "tfadRgbaImage.h"
+#include "tfadSelectionDecoding.h"
+#include "tfadSidecarWriter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double
+Median(std::vector<double> values)
+{
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+/** Runs `work` `repeats` times and returns the median wall time in milliseconds. */
+template <typename TWork>
+double
+MedianMilliseconds(unsigned repeats, TWork && work)
+{
+  std::vector<double> times;
+  for (unsigned k = 0; k < std::max(1u, repeats); ++k)
+  {
+    const auto start = Clock::now();
+    work();
+    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
+  }
+  return Median(times);
+}
+
+std::string
+Number(double value)
+{
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+std::string
+StepsText(const std::array<std::uint16_t, 4> & steps)
+{
+  return std::to_string(steps[0]) + "/" + std::to_string(steps[1]) + "/" + std::to_string(steps[2]) + "/" +
+         std::to_string(steps[3]);
+}
+
+RunRecord
+Run(std::string label, std::string scheme, double ratio = 0)
+{
+  RunRecord run;
+  run.label = std::move(label);
+  run.scheme = std::move(scheme);
+  run.targetRatio = ratio;
+  return run;
+}
+
+/** The selection scheme a run uses (WQ files are decoded in full). */
+LodScheme
+SelectionScheme(const std::string & scheme)
+{
+  if (scheme == "wq")
+  {
+    return LodScheme::Full;
+  }
+  if (scheme == "hq+wq")
+  {
+    return LodScheme::HighQuality;
+  }
+  return ParseLodScheme(scheme);
+}
+
+/** Renders a volume of stored values; the table is built outside the timed part. */
+class Renderer
+{
+public:
+  Renderer(const ImageGeometry & geometry, const StoredValueEncoding & encoding, const TransferFunction & tf,
+           const Camera & camera, unsigned threads)
+    : m_Geometry(geometry)
+    , m_Encoding(encoding)
+    , m_TransferFunction(tf)
+    , m_Camera(camera)
+    , m_Threads(threads)
+  {}
+
+  /** Renders `repeats` times; the image of the last, the median time. */
+  RgbaImage Render(const std::vector<std::int16_t> & volume, const RenderSettings & settings, unsigned repeats,
+                   double & milliseconds) const
+  {
+    const auto [low, high] = std::minmax_element(volume.begin(), volume.end());
+    const TransferFunctionTable table(m_TransferFunction, m_Encoding, *low, *high);
+    const RayCaster             caster(volume.data(), m_Geometry, table, settings);
+    RgbaImage                   image;
+    image.width = settings.width;
+    image.height = settings.height;
+    image.pixels.assign(image.width * image.height * 4, 0.0f);
+    milliseconds = MedianMilliseconds(repeats, [&] {
+      ParallelFor(0, settings.height, m_Threads,
+                  [&](std::size_t row) { caster.RenderRows(m_Camera, row, row + 1, image.pixels.data()); });
+    });
+    return image;
+  }
+
+private:
+  const ImageGeometry &       m_Geometry;
+  const StoredValueEncoding & m_Encoding;
+  const TransferFunction &    m_TransferFunction;
+  Camera                      m_Camera;
+  unsigned                    m_Threads;
+};
+
+/** The square of a third of the image with the most visible detail (gradient energy of the composited luminance). */
+ImageCrop
+ChooseCrop(const RgbaImage & image, const std::array<double, 3> & background)
+{
+  const std::size_t w = image.width, h = image.height;
+  ImageCrop         crop;
+  crop.side = std::max<std::size_t>(1, std::min(w, h) / 3);
+  std::vector<double> luminance(w * h);
+  for (std::size_t n = 0; n < w * h; ++n)
+  {
+    const float * p = image.pixels.data() + 4 * n;
+    double        y = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      y += (c == 1 ? 0.7152 : c == 0 ? 0.2126 : 0.0722) * (p[c] + (1 - p[3]) * background[std::size_t(c)]);
+    }
+    luminance[n] = y;
+  }
+  // Summed-area table of the gradient energy.
+  std::vector<double> sum((w + 1) * (h + 1), 0.0);
+  for (std::size_t j = 0; j < h; ++j)
+  {
+    for (std::size_t i = 0; i < w; ++i)
+    {
+      const double dx = i + 1 < w ? luminance[j * w + i + 1] - luminance[j * w + i] : 0;
+      const double dy = j + 1 < h ? luminance[(j + 1) * w + i] - luminance[j * w + i] : 0;
+      sum[(j + 1) * (w + 1) + i + 1] =
+        dx * dx + dy * dy + sum[j * (w + 1) + i + 1] + sum[(j + 1) * (w + 1) + i] - sum[j * (w + 1) + i];
+    }
+  }
+  double best = -1;
+  const std::size_t s = crop.side, stride = std::max<std::size_t>(1, s / 8);
+  for (std::size_t y = 0; y + s <= h; y += stride)
+  {
+    for (std::size_t x = 0; x + s <= w; x += stride)
+    {
+      const double energy = sum[(y + s) * (w + 1) + x + s] - sum[y * (w + 1) + x + s] - sum[(y + s) * (w + 1) + x] +
+                            sum[y * (w + 1) + x];
+      if (energy > best)
+      {
+        best = energy;
+        crop.x = x;
+        crop.y = y;
+      }
+    }
+  }
+  return crop;
+}
+
+/** Cuts the crop out and scales it up by 2 (nearest pixel): the zoomed panel. */
+template <typename T>
+std::vector<T>
+CropZoomed(const std::vector<T> & pixels, std::size_t width, std::size_t channels, const ImageCrop & crop)
+{
+  const std::size_t side = 2 * crop.side;
+  std::vector<T>    out(side * side * channels);
+  for (std::size_t j = 0; j < side; ++j)
+  {
+    for (std::size_t i = 0; i < side; ++i)
+    {
+      const std::size_t from = ((crop.y + j / 2) * width + crop.x + i / 2) * channels;
+      std::copy_n(pixels.begin() + std::ptrdiff_t(from), channels, out.begin() + std::ptrdiff_t((j * side + i) * channels));
+    }
+  }
+  return out;
+}
+
+/** Writes LABEL.exr, LABEL.png, its ΔE map and, for panel runs, the crops. */
+void
+WriteImages(const std::filesystem::path & directory, const std::string & label, const RgbaImage & image,
+            const ImageDifference * difference, const ImageCrop * crop, const std::array<double, 3> & background)
+{
+  WriteExr(image, (directory / (label + ".exr")).string());
+  WritePng(image, background, (directory / (label + ".png")).string());
+  if (difference)
+  {
+    WritePngRgb8(DeltaEMapRgb8(difference->deltaE), image.width, image.height, (directory / (label + "-dE.png")).string());
+  }
+  if (crop)
+  {
+    RgbaImage zoomed;
+    zoomed.width = zoomed.height = 2 * crop->side;
+    zoomed.pixels = CropZoomed(image.pixels, image.width, 4, *crop);
+    WritePng(zoomed, background, (directory / (label + "-crop.png")).string());
+    if (difference)
+    {
+      WritePngRgb8(CropZoomed(DeltaEMapRgb8(difference->deltaE), image.width, 3, *crop), zoomed.width, zoomed.height,
+                   (directory / (label + "-crop-dE.png")).string());
+    }
+  }
+}
+
+void
+Measure(RunRecord & run, const ImageDifference & d)
+{
+  run.deltaERms = d.rmsDeltaE;
+  run.deltaE6 = d.fractionAbove6;
+  run.maxDeltaE = d.maxDeltaE;
+}
+} // namespace
+
+const std::array<std::array<std::uint16_t, 4>, 3> &
+WaveletQuantizationSettings()
+{
+  static const std::array<std::array<std::uint16_t, 4>, 3> settings{ { { 1, 1, 2, 4 }, { 2, 4, 8, 16 }, { 4, 8, 16, 32 } } };
+  return settings;
+}
+
+std::vector<RunRecord>
+PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
+{
+  if (settings.ratios.empty())
+  {
+    throw std::invalid_argument("no ratios to run");
+  }
+  for (double ratio : settings.ratios)
+  {
+    if (!(ratio >= 1))
+    {
+      throw std::invalid_argument("ratio " + Number(ratio) + " is below 1");
+    }
+  }
+  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless") };
+  const auto             targeted = [&](const std::string & prefix, const std::string & scheme, bool occlusion) {
+    for (double ratio : settings.ratios)
+    {
+      RunRecord run = Run(prefix + "-" + Number(ratio), scheme, ratio);
+      run.occlusion = occlusion;
+      runs.push_back(run);
+    }
+  };
+  for (const std::string & scheme : settings.schemes)
+  {
+    if (scheme == "hq" || scheme == "fast")
+    {
+      targeted(scheme, scheme, occlusionApplies);
+    }
+    else if (scheme == "rece")
+    {
+      targeted(scheme, scheme, false);
+    }
+    else if (scheme == "uni")
+    {
+      runs.push_back(Run("uni", "uni"));
+    }
+    else if (scheme == "wq")
+    {
+      for (std::size_t k = 0; k < WaveletQuantizationSettings().size(); ++k)
+      {
+        RunRecord run = Run("wq" + std::to_string(k + 1), "wq");
+        run.quantization = StepsText(WaveletQuantizationSettings()[k]);
+        runs.push_back(run);
+      }
+    }
+    else if (scheme == "hq+wq")
+    {
+      const std::size_t first = runs.size();
+      targeted("hq+wq1", scheme, occlusionApplies);
+      for (std::size_t k = first; k < runs.size(); ++k)
+      {
+        runs[k].quantization = StepsText(WaveletQuantizationSettings()[0]);
+      }
+    }
+    else
+    {
+      throw std::invalid_argument("unknown scheme '" + scheme + "' (hq, fast, rece, uni, wq, hq+wq)");
+    }
+  }
+  // The occlusion gain: the same selections without it.
+  if (occlusionApplies)
+  {
+    for (const char * scheme : { "hq", "fast" })
+    {
+      if (std::find(settings.schemes.begin(), settings.schemes.end(), scheme) != settings.schemes.end())
+      {
+        targeted(std::string(scheme) + "-no-occlusion", scheme, false);
+      }
+    }
+  }
+  if (settings.renderSweep)
+  {
+    for (double step : settings.sweepSteps)
+    {
+      for (bool preIntegration : { true, false })
+      {
+        RunRecord run = Run("step-" + Number(step) + "-pi-" + (preIntegration ? "on" : "off"), "render");
+        run.step = step;
+        run.preIntegration = preIntegration;
+        runs.push_back(run);
+      }
+    }
+  }
+  return runs;
+}
+
+ExperimentResult
+RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settings, const std::string & directory)
+{
+  const SidecarReader lossless(sidecarPath);
+  const auto &        header = lossless.Header();
+  if (header.quantization != std::array<std::uint16_t, 5>{ 1, 1, 1, 1, 1 })
+  {
+    throw std::invalid_argument(sidecarPath + ": the experiment needs a lossless sidecar (this one is quantised)");
+  }
+  const ImageGeometry & geometry = header.geometry;
+  const Camera          camera = settings.camera.Resolve(geometry);
+  const unsigned        threads = std::max(1u, settings.threads);
+
+  SelectionRequest base;
+  base.transferFunction = settings.transferFunction;
+  base.occlusion = settings.occlusion;
+  base.occlusionParameters = settings.occlusionParameters;
+  base.viewDirection = Normalized(camera.target - camera.eye);
+  base.renderStep = settings.render.step;
+  base.threads = threads;
+  ExperimentResult result;
+  result.occlusionApplies = LodSelector(lossless).OcclusionApplies(base);
+  const std::vector<RunRecord> plan = PlanRuns(settings, result.occlusionApplies);
+  result.name = settings.name;
+  result.size = geometry.size;
+  result.repeats = std::max(1u, settings.repeats);
+  result.threads = threads;
+  result.losslessRatio = double(geometry.VoxelCount()) * 1.5 / double(lossless.MetadataBytes() + lossless.DataBytes());
+  result.panelRatio = settings.ratios[std::min(settings.panelRatioIndex, settings.ratios.size() - 1)];
+
+  const std::filesystem::path folder(directory);
+  std::filesystem::create_directories(folder);
+  const Renderer renderer(geometry, header.encoding, settings.transferFunction, camera, threads);
+
+  std::vector<std::int16_t> original(geometry.VoxelCount()), decoded(geometry.VoxelCount());
+  lossless.DecodeVolume(std::vector<std::uint8_t>(lossless.Grid().BlockCount(), 16), original.data(), 0, threads);
+
+  std::vector<std::unique_ptr<SidecarReader>> quantized(WaveletQuantizationSettings().size());
+  const auto wqReader = [&](const std::string & steps) -> const SidecarReader & {
+    for (std::size_t k = 0; k < quantized.size(); ++k)
+    {
+      if (StepsText(WaveletQuantizationSettings()[k]) != steps)
+      {
+        continue;
+      }
+      if (!quantized[k])
+      {
+        const std::string path = (folder / (".wq" + std::to_string(k + 1) + ".tfad")).string();
+        VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID };
+        CompressionOptions options;
+        options.quantization = WaveletQuantizationSettings()[k];
+        options.threads = threads;
+        CompressVolume(original.data(), volume, options, path);
+        quantized[k] = std::make_unique<SidecarReader>(path);
+        std::filesystem::remove(path); // the open reader keeps the data
+      }
+      return *quantized[k];
+    }
+    throw std::logic_error("no WQ setting " + steps);
+  };
+
+  RgbaImage       reference, sweepReference;
+  const unsigned  repeats = result.repeats;
+  std::size_t     done = 0;
+  for (RunRecord run : plan)
+  {
+    if (run.scheme == "render")
+    {
+      if (sweepReference.pixels.empty())
+      {
+        // Converged: a quarter of the finest step, pre-integrated.
+        RenderSettings converged = settings.render;
+        converged.step = *std::min_element(settings.sweepSteps.begin(), settings.sweepSteps.end()) / 4;
+        converged.preIntegration = true;
+        double ms = 0;
+        sweepReference = renderer.Render(original, converged, 1, ms);
+        result.sweepReferenceLabel = "step-" + Number(converged.step) + "-pi-on-converged";
+        WriteImages(folder, result.sweepReferenceLabel, sweepReference, nullptr, nullptr, settings.background);
+      }
+      RenderSettings sweep = settings.render;
+      sweep.step = run.step;
+      sweep.preIntegration = run.preIntegration;
+      const RgbaImage image = renderer.Render(original, sweep, repeats, run.renderMs);
+      const ImageDifference d =
+        CompareImages(sweepReference.pixels.data(), image.pixels.data(), image.width * image.height, settings.background);
+      Measure(run, d);
+      run.achievedRatio = result.losslessRatio;
+      run.bytesRead = lossless.MetadataBytes() + lossless.DataBytes();
+      run.volumePsnr = std::numeric_limits<double>::infinity();
+      WriteImages(folder, run.label, image, &d, nullptr, settings.background);
+    }
+    else
+    {
+      const SidecarReader & reader = run.quantization.empty() ? lossless : wqReader(run.quantization);
+      SelectionRequest      request = base;
+      request.scheme = SelectionScheme(run.scheme);
+      request.ratio = run.targetRatio > 0 ? run.targetRatio : 1;
+      request.occlusion = run.occlusion ? OcclusionMode::On : OcclusionMode::Off;
+      SelectionOutcome outcome;
+      run.selectMs = MedianMilliseconds(repeats, [&] { outcome = LodSelector(reader).Select(request); });
+      std::uint64_t blockBytes = 0;
+      run.decodeMs = MedianMilliseconds(repeats, [&] {
+        blockBytes = DecodeSelection(reader, outcome.selection, decoded.data(), threads);
+      });
+      const RgbaImage image = renderer.Render(decoded, settings.render, repeats, run.renderMs);
+      run.step = settings.render.step;
+      run.preIntegration = settings.render.preIntegration;
+      run.occlusion = outcome.occlusionUsed;
+      run.achievedRatio = outcome.achievedRatio;
+      run.bytesRead = reader.MetadataBytes() + blockBytes;
+      run.distribution = outcome.selection.distribution;
+      run.note = outcome.note;
+      run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
+      if (reference.pixels.empty())
+      {
+        reference = image; // the full run comes first
+        result.crop = ChooseCrop(reference, settings.background);
+      }
+      const ImageDifference d =
+        CompareImages(reference.pixels.data(), image.pixels.data(), image.width * image.height, settings.background);
+      Measure(run, d);
+      const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
+                         run.scheme == "wq" || run.targetRatio == result.panelRatio;
+      WriteImages(folder, run.label, image, run.label == "full" ? nullptr : &d, panel ? &result.crop : nullptr,
+                  settings.background);
+    }
+    result.runs.push_back(run);
+    if (settings.progress)
+    {
+      settings.progress(double(++done) / double(plan.size()));
+    }
+  }
+  return result;
+}
+
+} // namespace tfad

@@ -1,0 +1,201 @@
+#include "tfadExperimentReport.h"
+
+#include "tfadAtomicFile.h"
+
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+const RunRecord *
+FindRun(const ExperimentResult & result, const std::string & label)
+{
+  for (const RunRecord & run : result.runs)
+  {
+    if (run.label == label)
+    {
+      return &run;
+    }
+  }
+  return nullptr;
+}
+
+std::string
+Optional(const std::optional<double> & value, int precision = 2)
+{
+  if (!value)
+  {
+    return "-";
+  }
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(precision) << *value;
+  return text.str();
+}
+
+std::optional<double>
+Quotient(const std::optional<double> & a, const std::optional<double> & b)
+{
+  if (!a || !b || *b <= 0)
+  {
+    return std::nullopt;
+  }
+  return *a / *b;
+}
+} // namespace
+
+std::vector<CurvePoint>
+SchemeCurve(const ExperimentResult & result, const std::string & scheme)
+{
+  std::vector<CurvePoint> curve;
+  const bool              withOcclusion = result.occlusionApplies && (scheme == "hq" || scheme == "fast");
+  for (const RunRecord & run : result.runs)
+  {
+    if (run.scheme == scheme && run.targetRatio > 0 && run.quantization.empty() && run.occlusion == withOcclusion)
+    {
+      curve.push_back({ run.achievedRatio, run.deltaERms });
+    }
+    if (scheme == "uni" && run.scheme == "uni")
+    {
+      curve.push_back({ run.achievedRatio, run.deltaERms });
+    }
+  }
+  return curve;
+}
+
+std::vector<EqualDeltaERow>
+CompareAtEqualDeltaE(const ExperimentResult & result, const std::vector<double> & levels)
+{
+  const auto hq = SchemeCurve(result, "hq"), fast = SchemeCurve(result, "fast"), rece = SchemeCurve(result, "rece"),
+             uni = SchemeCurve(result, "uni");
+  const auto row = [&](double level, bool atUniform) {
+    EqualDeltaERow r;
+    r.deltaE = level;
+    r.atUniform = atUniform;
+    r.hq = RatioAtDeltaE(hq, level);
+    r.fast = RatioAtDeltaE(fast, level);
+    r.rece = RatioAtDeltaE(rece, level);
+    r.uni = RatioAtDeltaE(uni, level);
+    return r;
+  };
+  std::vector<EqualDeltaERow> rows;
+  for (double level : levels)
+  {
+    rows.push_back(row(level, false));
+  }
+  if (uni.size() == 1)
+  {
+    rows.push_back(row(uni[0].deltaE, true));
+  }
+  return rows;
+}
+
+std::vector<OcclusionGain>
+OcclusionGains(const ExperimentResult & result)
+{
+  std::vector<OcclusionGain> gains;
+  for (const RunRecord & on : result.runs)
+  {
+    if (!on.occlusion || !on.quantization.empty() || on.targetRatio <= 0)
+    {
+      continue;
+    }
+    for (const RunRecord & off : result.runs)
+    {
+      if (off.scheme == on.scheme && !off.occlusion && off.quantization.empty() && off.targetRatio == on.targetRatio)
+      {
+        gains.push_back({ on.scheme, on.targetRatio, on.deltaERms, off.deltaERms });
+      }
+    }
+  }
+  return gains;
+}
+
+void
+WriteResultsCsv(const ExperimentResult & result, const std::string & path)
+{
+  AtomicFile    file(path);
+  std::ofstream out(file.TemporaryPath());
+  out << "dataset,label,scheme,occlusion,quantization,target_ratio,achieved_ratio,bytes_read,dE_rms,dE6,max_dE,"
+         "volume_psnr_db,L16,L8,L4,L2,L1,discarded,select_ms,decode_ms,render_ms,total_ms,repeats,threads,step_mm,"
+         "pre_integration,image,note\n";
+  out << std::setprecision(10);
+  for (const RunRecord & r : result.runs)
+  {
+    out << result.name << ',' << r.label << ',' << r.scheme << ',' << (r.occlusion ? "on" : "off") << ','
+        << r.quantization << ',';
+    if (r.targetRatio > 0)
+    {
+      out << r.targetRatio;
+    }
+    out << ',' << r.achievedRatio << ',' << r.bytesRead << ',' << r.deltaERms << ',' << r.deltaE6 << ','
+        << r.maxDeltaE << ',' << (std::isfinite(r.volumePsnr) ? std::to_string(r.volumePsnr) : "inf");
+    for (std::size_t count : r.distribution)
+    {
+      out << ',' << count;
+    }
+    out << ',' << r.selectMs << ',' << r.decodeMs << ',' << r.renderMs << ',' << r.selectMs + r.decodeMs + r.renderMs
+        << ',' << result.repeats << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
+        << ',' << r.label << ".png," << r.note << '\n';
+  }
+  out.close();
+  if (!out)
+  {
+    throw std::runtime_error(path + ": cannot write");
+  }
+  file.Commit();
+}
+
+void
+PrintHeadline(const ExperimentResult & result, std::ostream & out)
+{
+  out << std::fixed << std::setprecision(2) << result.name << " " << result.size[0] << "x" << result.size[1] << "x"
+      << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << result.repeats
+      << " on " << result.threads << " threads\n";
+  if (const RunRecord * vl = FindRun(result, "virtually-lossless"))
+  {
+    out << "  virtually lossless: " << vl->achievedRatio << ":1 (" << vl->achievedRatio / result.losslessRatio
+        << "x lossless), dE_RMS " << std::setprecision(3) << vl->deltaERms << std::setprecision(2) << ", dE6 "
+        << 100 * vl->deltaE6 << " %\n";
+  }
+  out << "  at equal dE_RMS    HQ     Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
+  for (const EqualDeltaERow & row : CompareAtEqualDeltaE(result))
+  {
+    std::ostringstream level;
+    level << std::fixed << std::setprecision(2) << row.deltaE << (row.atUniform ? " (Uni)" : "");
+    out << "  " << std::left << std::setw(17) << level.str() << std::right << std::setw(7) << Optional(row.hq)
+        << std::setw(7) << Optional(row.fast) << std::setw(7) << Optional(row.rece) << std::setw(7)
+        << Optional(row.uni) << std::setw(8) << Optional(Quotient(row.hq, row.rece)) << std::setw(7)
+        << Optional(Quotient(row.hq, row.uni)) << std::setw(8) << Optional(Quotient(row.fast, row.hq)) << std::setw(10)
+        << Optional(Quotient(row.fast, row.rece)) << '\n';
+  }
+  for (const OcclusionGain & gain : OcclusionGains(result))
+  {
+    out << "  occlusion, " << gain.scheme << " at " << gain.ratio << ":1: dE_RMS " << gain.withOcclusion << " vs "
+        << gain.without << " without (" << 100 * gain.Gain() << " % lower)\n";
+  }
+  double hqMs = 0, fastMs = 0;
+  int    hqRuns = 0, fastRuns = 0;
+  for (const RunRecord & run : result.runs)
+  {
+    if (run.scheme == "hq" && run.quantization.empty())
+    {
+      hqMs += run.selectMs, ++hqRuns;
+    }
+    if (run.scheme == "fast")
+    {
+      fastMs += run.selectMs, ++fastRuns;
+    }
+  }
+  if (hqRuns > 0 && fastRuns > 0)
+  {
+    out << "  selection time: HQ " << hqMs / hqRuns << " ms, Fast " << fastMs / fastRuns << " ms (mean over ratios)\n";
+  }
+  out << std::defaultfloat << std::setprecision(6);
+}
+
+} // namespace tfad

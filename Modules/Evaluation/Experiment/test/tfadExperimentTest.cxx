@@ -1,0 +1,212 @@
+#include "tfadExperiment.h"
+#include "tfadExperimentReport.h"
+#include "tfadPhantomSeriesWriter.h"
+#include "tfadSidecarWriter.h"
+#include "tfadTestFolder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace
+{
+std::vector<std::vector<std::string>>
+ReadCsv(const std::filesystem::path & path)
+{
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream                         in(path);
+  for (std::string line; std::getline(in, line);)
+  {
+    std::vector<std::string> cells;
+    std::stringstream        fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');)
+    {
+      cells.push_back(cell);
+    }
+    if (!line.empty() && line.back() == ',')
+    {
+      cells.emplace_back();
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/** A small abdomen phantom as a lossless sidecar, and the experiment's settings for it. */
+std::string
+SmallAbdomen(const std::filesystem::path & folder)
+{
+  const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 3);
+  tfad::PhantomSeriesOptions options;
+  options.size = { 128, 128, 96 };
+  options.threads = 2;
+  const tfad::PhantomScan scan(phantom, options);
+  tfad::VolumeDescription volume;
+  volume.geometry = scan.VolumeGeometry();
+  volume.encoding = scan.Encoding();
+  tfad::CompressionOptions compression;
+  compression.threads = 2;
+  const std::string path = (folder / "abdomen.tfad").string();
+  tfad::CompressVolume(scan.RenderVolume().data(), volume, compression, path);
+  return path;
+}
+
+tfad::ExperimentSettings
+QuickSettings()
+{
+  tfad::ExperimentSettings settings;
+  settings.name = "abdomen 128";
+  settings.ratios = { 6, 10 };
+  settings.panelRatioIndex = 1;
+  settings.transferFunction =
+    tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json");
+  settings.camera.azimuth = 30;
+  settings.camera.elevation = 15;
+  settings.camera.zoom = 1.5;
+  settings.render.width = settings.render.height = 128;
+  settings.render.step = 1;
+  settings.sweepSteps = { 1, 2 };
+  settings.repeats = 1;
+  settings.threads = 2;
+  return settings;
+}
+} // namespace
+
+TEST(Experiment, EveryRunMeasuredAndReported)
+{
+  const auto                     folder = tfad::test::FreshTestFolder();
+  const std::string              sidecar = SmallAbdomen(folder);
+  const tfad::ExperimentSettings settings = QuickSettings();
+  const auto                     report = folder / "report";
+  const tfad::ExperimentResult   result = tfad::RunExperiment(sidecar, settings, report.string());
+  tfad::WriteResultsCsv(result, (report / "results.csv").string());
+  tfad::WriteReportHtml(result, (report / "index.html").string());
+
+  // The runs asked for, in order: full and VL, each scheme at each ratio, Uni, WQ1-3, WQ1 + HQ,
+  // HQ and Fast again without occlusion (this TF is opaque), and the render sweep.
+  ASSERT_TRUE(result.occlusionApplies);
+  const std::vector<tfad::RunRecord> plan = tfad::PlanRuns(settings, true);
+  ASSERT_EQ(result.runs.size(), plan.size());
+  EXPECT_EQ(plan.size(), 2u + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
+  const auto rows = ReadCsv(report / "results.csv");
+  ASSERT_EQ(rows.size(), plan.size() + 1);
+  for (std::size_t k = 0; k < plan.size(); ++k)
+  {
+    ASSERT_EQ(rows[k + 1].size(), rows[0].size()) << k;
+    EXPECT_EQ(rows[k + 1][1], plan[k].label);
+    EXPECT_EQ(result.runs[k].label, plan[k].label);
+  }
+
+  const auto & full = result.runs[0];
+  EXPECT_EQ(full.label, "full");
+  EXPECT_EQ(full.deltaERms, 0.0);
+  EXPECT_EQ(full.deltaE6, 0.0);
+  EXPECT_TRUE(std::isinf(full.volumePsnr));
+  EXPECT_NEAR(full.achievedRatio, result.losslessRatio, 1e-9);
+  const auto & vl = result.runs[1];
+  EXPECT_EQ(vl.label, "virtually-lossless");
+  EXPECT_LT(vl.deltaERms, 0.2);
+  EXPECT_GT(vl.achievedRatio, 2 * result.losslessRatio);
+
+  std::size_t targetsMet = 0;
+  for (const tfad::RunRecord & run : result.runs)
+  {
+    if (run.targetRatio > 0 && run.note.empty())
+    {
+      EXPECT_NEAR(run.achievedRatio / run.targetRatio, 1.0, 0.05) << run.label;
+      ++targetsMet;
+    }
+    if (run.scheme == "uni")
+    {
+      EXPECT_EQ(run.distribution[1], result.runs[0].distribution[0]); // every block at L8
+    }
+    EXPECT_GT(run.renderMs, 0) << run.label;
+  }
+  EXPECT_GE(targetsMet, 8u);
+
+  // The HTML: every file it references exists beside it, and nothing is fetched from anywhere.
+  std::ifstream      in(report / "index.html");
+  std::stringstream  text;
+  text << in.rdbuf();
+  const std::string  html = text.str();
+  EXPECT_EQ(html.find("://"), std::string::npos);
+  const std::regex   reference(R"((src|href)="([^"]*)\")");
+  std::size_t        references = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), reference); it != std::sregex_iterator(); ++it)
+  {
+    const std::string file = (*it)[2];
+    EXPECT_TRUE(std::filesystem::exists(report / file)) << file;
+    ++references;
+  }
+  EXPECT_GT(references, 2 * plan.size());
+  EXPECT_NE(html.find("<svg"), std::string::npos);
+  // Every render as EXR and PNG; no WQ file is left behind.
+  for (const tfad::RunRecord & run : result.runs)
+  {
+    EXPECT_TRUE(std::filesystem::exists(report / (run.label + ".exr"))) << run.label;
+  }
+  for (const auto & entry : std::filesystem::directory_iterator(report))
+  {
+    EXPECT_NE(entry.path().extension(), ".tfad") << entry.path();
+  }
+}
+
+TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
+{
+  tfad::ExperimentSettings settings = QuickSettings();
+  settings.schemes = { "hq", "best" };
+  try
+  {
+    tfad::PlanRuns(settings, false);
+    FAIL() << "no exception";
+  }
+  catch (const std::invalid_argument & e)
+  {
+    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, rece, uni, wq, hq+wq)");
+  }
+  settings.schemes = { "hq" };
+  settings.ratios = {};
+  EXPECT_THROW(tfad::PlanRuns(settings, false), std::invalid_argument);
+  settings.ratios = { 0.5 };
+  EXPECT_THROW(tfad::PlanRuns(settings, false), std::invalid_argument);
+  // Without occlusion there are no runs without it.
+  settings.ratios = { 8 };
+  settings.schemes = { "hq", "fast" };
+  settings.renderSweep = false;
+  const auto runs = tfad::PlanRuns(settings, false);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[2].label, "hq-8");
+  EXPECT_EQ(runs[3].label, "fast-8");
+}
+
+TEST(Experiment, SummaryTablesFromHandMadeRuns)
+{
+  tfad::ExperimentResult result;
+  result.occlusionApplies = true;
+  const auto run = [](std::string scheme, bool occlusion, double target, double ratio, double deltaE) {
+    tfad::RunRecord r;
+    r.label = scheme + "-" + std::to_string(int(target));
+    r.scheme = scheme;
+    r.occlusion = occlusion;
+    r.targetRatio = target;
+    r.achievedRatio = ratio;
+    r.deltaERms = deltaE;
+    return r;
+  };
+  result.runs = { run("hq", true, 10, 10, 0.5),    run("hq", true, 20, 20, 1.0),   run("hq", false, 10, 10, 1.0),
+                  run("hq", false, 20, 20, 2.0),   run("rece", false, 4, 4, 0.5),  run("rece", false, 8, 8, 1.0),
+                  run("uni", false, 0, 12.5, 0.75) };
+  const auto rows = tfad::CompareAtEqualDeltaE(result, { 0.5, 1.0 });
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(*rows[0].hq / *rows[0].rece, 2.5);
+  EXPECT_DOUBLE_EQ(*rows[1].hq / *rows[1].rece, 2.5);
+  EXPECT_TRUE(rows[2].atUniform);
+  EXPECT_DOUBLE_EQ(*rows[2].hq / *rows[2].uni, 15.0 / 12.5);
+  const auto gains = tfad::OcclusionGains(result);
+  ASSERT_EQ(gains.size(), 2u);
+  EXPECT_DOUBLE_EQ(gains[0].Gain(), 0.5);
+  EXPECT_DOUBLE_EQ(gains[1].ratio, 20.0);
+}

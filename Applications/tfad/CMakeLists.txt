@@ -9,11 +9,13 @@ add_executable(tfad
   tfadCommandRender.cxx
   tfadCommandDiff.cxx
   tfadCommandSelect.cxx
+  tfadCommandExperiment.cxx
   tfadLodOptions.cxx
   tfadImageOutput.cxx
   tfadVolumeInput.cxx)
-target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadAdaptiveDecompression tfadMetrics tfadSidecar tfadPhantoms tfadCore)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadAdaptiveDecompression tfadExperiment tfadMetrics tfadSidecar tfadPhantoms tfadCore)
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
+target_compile_definitions(tfad PRIVATE TFAD_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/ExampleData")
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.
 if(TARGET CLI11::CLI11)
   target_link_libraries(tfad PRIVATE CLI11::CLI11)

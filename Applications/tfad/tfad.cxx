@@ -42,6 +42,7 @@ main(int argc, char ** argv)
   tfad::cli::RegisterRenderCommand(app);
   tfad::cli::RegisterDiffCommand(app);
   tfad::cli::RegisterSelectCommand(app);
+  tfad::cli::RegisterExperimentCommand(app);
   try
   {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@ void RegisterDecompressCommand(CLI::App & app);
 void RegisterRenderCommand(CLI::App & app);
 void RegisterDiffCommand(CLI::App & app);
 void RegisterSelectCommand(CLI::App & app);
+void RegisterExperimentCommand(CLI::App & app);
 
 } // namespace tfad::cli
 

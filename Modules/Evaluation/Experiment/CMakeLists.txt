@@ -1,6 +1,6 @@
 tfad_module(tfadExperiment
   SOURCES src/tfadEqualDeltaE.cxx src/tfadExperiment.cxx src/tfadExperimentReport.cxx src/tfadReportHtml.cxx
-    src/tfadSvgPlot.cxx
+    src/tfadSvgPlot.cxx src/tfadPaperTables.cxx
   DEPENDS tfadLOD tfadRendering tfadIOImages)
 
 tfad_module_test(tfadExperimentTests

@@ -1,0 +1,253 @@
+#include "tfadCommands.h"
+#include "tfadExperimentReport.h"
+#include "tfadPaperTables.h"
+#include "tfadPhantomSeriesWriter.h"
+#include "tfadProgressBar.h"
+#include "tfadSidecarWriter.h"
+#include "tfadSvgPlot.h"
+#include "tfadTFADImageIO.h"
+#include "tfadVolumeInput.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace tfad::cli
+{
+namespace
+{
+namespace fs = std::filesystem;
+
+struct ExperimentArguments
+{
+  std::string              input;
+  std::string              phantom;
+  std::string              transferFunction;
+  std::string              output;
+  std::vector<double>      ratios;
+  std::vector<std::string> schemes;
+  double                   azimuth = 30, elevation = 15, zoom = 1.3, step = 0.5;
+  std::size_t              size = 512;
+  std::string              occlusion = "auto";
+  unsigned                 repeats = 3;
+  bool                     noSweep = false, paper = false, quick = false;
+  SeriesOptions            series;
+  unsigned                 threads = 0;
+};
+
+/** The example TF of a phantom, from the source tree this tool was built from. */
+std::string
+ExampleTransferFunction(const std::string & phantom)
+{
+  return std::string(TFAD_EXAMPLE_DATA_DIR) + "/TransferFunctions/" + phantom + ".json";
+}
+
+/** Writes a phantom (the paper's size, or a quarter of it for --quick) as a lossless sidecar. */
+std::string
+PhantomSidecar(const std::string & name, bool quick, const fs::path & folder, unsigned threads)
+{
+  const Phantom        phantom = Phantom::Create(name, 1);
+  PhantomSeriesOptions options;
+  options.threads = threads;
+  if (quick)
+  {
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      options.size[a] = phantom.DefaultSize()[a] / 4;
+    }
+  }
+  VolumeDescription         volume;
+  std::vector<std::int16_t> voxels;
+  ProgressBar               scanning("scanning the " + name + " phantom");
+  options.progress = scanning.Callback();
+  const PhantomScan scan(phantom, options);
+  voxels = scan.RenderVolume();
+  volume.geometry = scan.VolumeGeometry();
+  volume.encoding = scan.Encoding();
+  CompressionOptions compression;
+  compression.threads = threads;
+  const std::string path = (folder / (name + ".tfad")).string();
+  ProgressBar       progress("compressing");
+  compression.progress = progress.Callback();
+  CompressVolume(voxels.data(), volume, compression, path);
+  return path;
+}
+
+/** The sidecar the experiment runs on: the input itself, or the input compressed into the report folder. */
+std::string
+SidecarFor(const ExperimentArguments & args, const fs::path & folder, unsigned threads)
+{
+  if (!args.phantom.empty())
+  {
+    return PhantomSidecar(args.phantom, args.quick, folder, threads);
+  }
+  if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
+  {
+    return args.input;
+  }
+  InputVolume input;
+  {
+    ProgressBar progress("reading " + args.input);
+    input = ReadInputVolume(args.input, args.series, threads, progress.Callback());
+  }
+  for (const std::string & warning : input.warnings)
+  {
+    std::cerr << "warning: " << warning << '\n';
+  }
+  VolumeDescription volume{ GeometryOf(*input.image), input.encoding, input.modality, input.seriesInstanceUID };
+  CompressionOptions options;
+  options.threads = threads;
+  const std::string path = (folder / "volume.tfad").string();
+  ProgressBar       progress("compressing");
+  options.progress = progress.Callback();
+  CompressVolume(input.image->GetBufferPointer(), volume, options, path);
+  return path;
+}
+
+/** Runs one experiment into `folder` and writes its CSV and report. */
+ExperimentResult
+RunInto(const std::string & sidecar, ExperimentSettings settings, const fs::path & folder)
+{
+  ProgressBar progress("experiment " + settings.name);
+  settings.progress = progress.Callback();
+  ExperimentResult result = RunExperiment(sidecar, settings, folder.string());
+  WriteResultsCsv(result, (folder / "results.csv").string());
+  WriteReportHtml(result, (folder / "index.html").string());
+  return result;
+}
+
+void
+ApplyArguments(const ExperimentArguments & args, const CLI::App & command, ExperimentSettings & settings,
+               unsigned threads)
+{
+  const auto given = [&](const char * option) { return command.get_option(option)->count() > 0; };
+  if (!args.ratios.empty())
+  {
+    settings.ratios = args.ratios;
+  }
+  if (!args.schemes.empty())
+  {
+    settings.schemes = args.schemes;
+  }
+  if (given("--azimuth") || !args.paper)
+  {
+    settings.camera.azimuth = args.azimuth;
+  }
+  if (given("--elevation") || !args.paper)
+  {
+    settings.camera.elevation = args.elevation;
+  }
+  if (given("--zoom") || !args.paper)
+  {
+    settings.camera.zoom = args.zoom;
+  }
+  settings.render.step = args.step;
+  settings.render.width = settings.render.height = args.quick ? std::min<std::size_t>(args.size, 256) : args.size;
+  settings.occlusion = args.occlusion == "on" ? OcclusionMode::On : args.occlusion == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
+  settings.renderSweep = !args.noSweep;
+  settings.repeats = args.repeats;
+  settings.threads = threads;
+}
+
+void
+RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::path & folder, unsigned threads)
+{
+  const auto                    start = std::chrono::steady_clock::now();
+  std::vector<ExperimentResult> results;
+  for (const char * name : { "heart", "chest", "abdomen" })
+  {
+    const fs::path sub = folder / name;
+    fs::create_directories(sub);
+    ExperimentSettings settings = PaperSettings(name, TransferFunction::Load(ExampleTransferFunction(name)));
+    ApplyArguments(args, command, settings, threads);
+    const std::string sidecar = PhantomSidecar(name, args.quick, sub, threads);
+    results.push_back(RunInto(sidecar, settings, sub));
+    fs::remove(sidecar);
+    PrintHeadline(results.back(), std::cout);
+  }
+  std::ostringstream tables;
+  PrintPaperTables(results[0], results[1], results[2], tables);
+  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
+  tables << "\n" << (args.quick ? "quick (phantoms at a quarter of the paper's size), " : "") << "ran in " << minutes
+         << " minutes\n";
+  std::ofstream(folder / "paper-tables.txt") << tables.str();
+  std::ofstream index(folder / "index.html");
+  index << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>TFAD: the paper's setting</title>"
+           "</head><body style=\"font-family:sans-serif\">\n<h1>The paper's setting on the phantoms</h1>\n<ul>\n";
+  for (const char * name : { "heart", "chest", "abdomen" })
+  {
+    index << "<li><a href=\"" << name << "/index.html\">" << name << "</a></li>\n";
+  }
+  index << "</ul>\n<pre>" << EscapeXml(tables.str()) << "</pre>\n</body></html>\n";
+  std::cout << '\n' << tables.str() << "report: " << (folder / "index.html").string() << '\n';
+}
+
+void
+RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
+{
+  const unsigned threads = UseThreads(args.threads);
+  const fs::path folder(args.output);
+  fs::create_directories(folder);
+  if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
+  {
+    RunPaper(args, command, folder, threads);
+    return;
+  }
+  if (args.input.empty() == args.phantom.empty())
+  {
+    throw std::runtime_error("give INPUT (.tfad, DICOM folder or image file) or --phantom NAME, not both");
+  }
+  const std::string tfPath = !args.transferFunction.empty() ? args.transferFunction
+                             : !args.phantom.empty()        ? ExampleTransferFunction(args.phantom)
+                                                            : std::string();
+  if (tfPath.empty())
+  {
+    throw std::runtime_error("no transfer function: give --tf");
+  }
+  ExperimentSettings settings;
+  settings.transferFunction = TransferFunction::Load(tfPath);
+  settings.name = !args.phantom.empty() ? args.phantom : fs::path(args.input).filename().string();
+  ApplyArguments(args, command, settings, threads);
+  PlanRuns(settings, false); // bad settings fail before any work
+  const std::string      sidecar = SidecarFor(args, folder, threads);
+  const ExperimentResult result = RunInto(sidecar, settings, folder);
+  PrintHeadline(result, std::cout);
+  std::cout << "report: " << (folder / "index.html").string() << " (" << result.runs.size() << " runs; "
+            << (folder / "results.csv").string() << ")\n";
+}
+} // namespace
+
+void
+RegisterExperimentCommand(CLI::App & app)
+{
+  auto   args = std::make_shared<ExperimentArguments>();
+  auto * command = app.add_subcommand("experiment", "What accuracy costs: every scheme at every ratio, measured; a report");
+  command->add_option("input", args->input, "Lossless .tfad, DICOM folder or image file");
+  command->add_option("--phantom", args->phantom, "Run on a built-in phantom instead (abdomen, chest, heart)")
+    ->check(CLI::IsMember(Phantom::Names()));
+  command->add_option("--tf", args->transferFunction, "Transfer function (default for a phantom: its example TF)");
+  command->add_option("-o,--output", args->output, "Report folder (index.html, results.csv, images)")->required();
+  command->add_option("--ratios", args->ratios, "Target ratios (default 4,8,15,30,60)")->delimiter(',');
+  command->add_option("--schemes", args->schemes, "Of hq,fast,rece,uni,wq,hq+wq (default all); full and VL always run")
+    ->delimiter(',');
+  command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
+  command->add_option("--elevation", args->elevation, "Viewpoint, degrees");
+  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(CLI::PositiveNumber);
+  command->add_option("--size", args->size, "Image width and height")->check(CLI::Range(16, 4096));
+  command->add_option("--step", args->step, "Render step in mm")->check(CLI::PositiveNumber);
+  command->add_option("--occlusion", args->occlusion, "auto, on or off (HQ and Fast; also rerun without it)")
+    ->check(CLI::IsMember({ "auto", "on", "off" }));
+  command->add_option("--repeats", args->repeats, "Timings are medians of this many runs")->check(CLI::Range(1, 100));
+  command->add_flag("--no-sweep", args->noSweep, "Leave out the step-length and pre-integration sweep");
+  command->add_flag("--paper", args->paper, "The paper's setting: heart, chest, abdomen at the paper's sizes; tables 1-4");
+  command->add_flag("--quick", args->quick, "Phantoms at a quarter of their size, 256x256 images (alone: --paper --quick)");
+  command->add_option("--series", args->series.series, "SeriesInstanceUID to read");
+  AddThreadsOption(*command, args->threads);
+  command->callback([args, command] { RunExperimentCommand(*args, *command); });
+}
+
+} // namespace tfad::cli

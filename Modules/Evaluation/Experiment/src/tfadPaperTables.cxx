@@ -1,0 +1,234 @@
+#include "tfadPaperTables.h"
+
+#include "tfadExperimentReport.h"
+
+#include <iomanip>
+#include <sstream>
+
+namespace tfad
+{
+namespace
+{
+std::string
+Cell(const std::optional<double> & value, int precision, double scale = 1)
+{
+  std::ostringstream text;
+  if (value)
+  {
+    text << std::fixed << std::setprecision(precision) << scale * *value;
+  }
+  else
+  {
+    text << "-";
+  }
+  return text.str();
+}
+
+/** A figure of a scheme's targeted runs as a curve over the ratio. */
+std::vector<CurvePoint>
+MetricCurve(const ExperimentResult & result, const std::string & scheme, double RunRecord::*metric)
+{
+  std::vector<CurvePoint> curve;
+  const bool              occlusion = result.occlusionApplies;
+  for (const RunRecord & run : result.runs)
+  {
+    if (run.scheme == scheme && run.targetRatio > 0 && run.occlusion == occlusion)
+    {
+      curve.push_back({ run.achievedRatio, run.*metric });
+    }
+  }
+  return curve;
+}
+
+const RunRecord *
+Find(const ExperimentResult & result, const std::string & label)
+{
+  for (const RunRecord & run : result.runs)
+  {
+    if (run.label == label)
+    {
+      return &run;
+    }
+  }
+  return nullptr;
+}
+
+void
+TableOne(const ExperimentResult & heart, std::ostream & out)
+{
+  struct Paper
+  {
+    double ratio, hqE, hq6, hqPsnr, wqE, wq6, wqPsnr;
+  };
+  const Paper paper[] = { { 5.73, 0.06, 0.02, 25.1, 0.63, 2.15, 63.9 },
+                          { 15.6, 2.72, 4.88, 24.7, 2.36, 17.1, 52.1 },
+                          { 28.2, 4.20, 12.9, 24.6, 4.32, 34.0, 46.4 } };
+  out << "Table 1 (heart): HQ against WQ at the ratios WQ reaches (HQ interpolated on its curve)\n"
+      << "  setting        ours: ratio  HQ dE  HQ dE6  HQ PSNR  WQ dE  WQ dE6  WQ PSNR | paper: ratio  HQ dE  HQ dE6  WQ dE  WQ dE6\n";
+  const auto hqE = MetricCurve(heart, "hq", &RunRecord::deltaERms), hq6 = MetricCurve(heart, "hq", &RunRecord::deltaE6),
+             hqP = MetricCurve(heart, "hq", &RunRecord::volumePsnr);
+  for (std::size_t k = 0; k < 3; ++k)
+  {
+    const RunRecord * wq = Find(heart, "wq" + std::to_string(k + 1));
+    if (!wq)
+    {
+      continue;
+    }
+    const double r = wq->achievedRatio;
+    out << "  WQ" << k + 1 << " " << std::left << std::setw(12) << wq->quantization << std::right << std::setw(9)
+        << Cell(r, 2) << std::setw(7) << Cell(DeltaEAtRatio(hqE, r), 2) << std::setw(7)
+        << Cell(DeltaEAtRatio(hq6, r), 2, 100) << "%" << std::setw(8) << Cell(DeltaEAtRatio(hqP, r), 1) << std::setw(8)
+        << Cell(wq->deltaERms, 2) << std::setw(7) << Cell(wq->deltaE6, 2, 100) << "%" << std::setw(8)
+        << Cell(wq->volumePsnr, 1) << " | " << std::setw(11) << paper[k].ratio << std::setw(7) << paper[k].hqE
+        << std::setw(7) << paper[k].hq6 << "%" << std::setw(7) << paper[k].wqE << std::setw(7) << paper[k].wq6
+        << "%\n";
+  }
+  if (const RunRecord * wq3 = Find(heart, "wq3"))
+  {
+    const auto combined = MetricCurve(heart, "hq+wq", &RunRecord::deltaERms);
+    const auto combined6 = MetricCurve(heart, "hq+wq", &RunRecord::deltaE6);
+    out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: dE " << Cell(DeltaEAtRatio(combined, wq3->achievedRatio), 2)
+        << ", dE6 " << Cell(DeltaEAtRatio(combined6, wq3->achievedRatio), 2, 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
+  }
+}
+
+void
+TableTwo(const ExperimentResult & result, const std::vector<std::array<double, 5>> & paper, double paperVl,
+         double paperVlE, std::ostream & out)
+{
+  const RunRecord * vl = Find(result, "virtually-lossless");
+  out << "Table 2 (" << result.name << "): ratio at equal dE_RMS\n";
+  if (vl)
+  {
+    out << "  virtually lossless: ours " << Cell(vl->achievedRatio, 2) << ":1 at dE " << Cell(vl->deltaERms, 2) << " ("
+        << Cell(vl->achievedRatio / result.losslessRatio, 2) << "x lossless " << Cell(result.losslessRatio, 2)
+        << ":1) | paper " << paperVl << ":1 at dE " << paperVlE << '\n';
+  }
+  out << "  dE_RMS   ours: HQ    Fast   RecE    Uni | paper: HQ   Fast   RecE    Uni\n";
+  std::vector<double> levels;
+  for (const auto & row : paper)
+  {
+    levels.push_back(row[0]);
+  }
+  const auto rows = CompareAtEqualDeltaE(result, levels);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+  {
+    const EqualDeltaERow & r = rows[k];
+    out << "  " << std::left << std::setw(6) << Cell(r.deltaE, 2) << (r.atUniform ? "U" : " ") << std::right
+        << std::setw(8) << Cell(r.hq, 1) << std::setw(7) << Cell(r.fast, 1) << std::setw(7) << Cell(r.rece, 1)
+        << std::setw(7) << Cell(r.uni, 1);
+    if (k < paper.size())
+    {
+      out << " | " << std::setw(9) << paper[k][1] << std::setw(7) << paper[k][2] << std::setw(7) << paper[k][3]
+          << std::setw(7) << (paper[k][4] > 0 ? Cell(paper[k][4], 1) : "-");
+    }
+    out << '\n';
+  }
+}
+
+void
+TableThree(const ExperimentResult & abdomen, std::ostream & out)
+{
+  out << "Table 3 (abdomen): HQ with and without occlusion\n  ratio   ours: occl  no occl  gain | paper: occl  no occl  gain\n";
+  const double paper[][3] = { { 17.5, 0.52, 0.84 }, { 40.3, 2.03, 2.85 } };
+  for (const OcclusionGain & gain : OcclusionGains(abdomen))
+  {
+    if (gain.scheme != "hq")
+    {
+      continue;
+    }
+    out << "  " << std::left << std::setw(6) << gain.ratio << std::right << std::setw(11) << Cell(gain.withOcclusion, 2)
+        << std::setw(9) << Cell(gain.without, 2) << std::setw(5) << Cell(gain.Gain(), 0, 100) << "%";
+    for (const auto & p : paper)
+    {
+      if (p[0] == gain.ratio)
+      {
+        out << " | " << std::setw(10) << p[1] << std::setw(9) << p[2] << std::setw(5) << Cell(1 - p[1] / p[2], 0, 100) << "%";
+      }
+    }
+    out << '\n';
+  }
+}
+
+void
+TableFour(const ExperimentResult & chest, std::ostream & out)
+{
+  out << "Table 4 (chest): LOD distribution        L16    L8    L4    L2    L1  discarded\n";
+  const std::size_t paper[][6] = { { 6451, 818, 29, 2, 1131, 24337 },  { 6349, 1580, 476, 0, 26, 24337 },
+                                   { 945, 5464, 130, 12, 1880, 24337 }, { 1115, 3912, 2210, 0, 1194, 24337 } };
+  std::size_t row = 0;
+  for (const char * ratio : { "10", "35" })
+  {
+    for (const char * scheme : { "hq", "fast" })
+    {
+      const std::string label = std::string(scheme) + "-" + ratio;
+      for (const auto & [who, counts] :
+           { std::make_pair(std::string("ours"), Find(chest, label) ? Find(chest, label)->distribution : std::array<std::size_t, 6>{}),
+             std::make_pair(std::string("paper"), std::array<std::size_t, 6>{ paper[row][0], paper[row][1], paper[row][2],
+                                                                            paper[row][3], paper[row][4], paper[row][5] }) })
+      {
+        out << "  " << std::left << std::setw(5) << ratio << std::setw(5) << scheme << std::setw(26) << who << std::right;
+        for (std::size_t c : counts)
+        {
+          out << std::setw(6) << c;
+        }
+        out << '\n';
+      }
+      ++row;
+    }
+  }
+}
+} // namespace
+
+ExperimentSettings
+PaperSettings(const std::string & phantom, const TransferFunction & tf)
+{
+  ExperimentSettings settings;
+  settings.name = phantom;
+  settings.transferFunction = tf;
+  settings.camera.azimuth = 30;
+  settings.camera.elevation = 15;
+  settings.camera.zoom = 1.3;
+  if (phantom == "heart")
+  {
+    settings.schemes = { "hq", "wq", "hq+wq" };
+    settings.ratios = { 5, 10, 15, 20, 30, 40 };
+  }
+  else if (phantom == "chest")
+  {
+    settings.schemes = { "hq", "fast", "rece", "uni" };
+    settings.ratios = { 10, 15, 35, 70 };
+    settings.panelRatioIndex = 1;
+  }
+  else
+  {
+    settings.schemes = { "hq", "fast", "rece", "uni" };
+    settings.ratios = { 8, 17.5, 40.3, 100 };
+    settings.panelRatioIndex = 1;
+  }
+  return settings;
+}
+
+void
+PrintPaperTables(const ExperimentResult & heart, const ExperimentResult & chest, const ExperimentResult & abdomen,
+                 std::ostream & out)
+{
+  TableOne(heart, out);
+  out << '\n';
+  TableTwo(chest, { { 0.55, 15.1, 13.4, 5.15, 0 }, { 1.02, 31.8, 18.7, 13.1, 0 }, { 1.35, 66.8, 25.4, 18.5, 15.5 } },
+           7.71, 0.06, out);
+  out << '\n';
+  TableTwo(abdomen, { { 0.52, 17.5, 14.1, 5.29, 0 }, { 2.03, 40.3, 23.7, 10.6, 0 }, { 4.16, 128.4, 43.7, 34.4, 18.5 } },
+           8.89, 0.16, out);
+  out << '\n';
+  TableThree(abdomen, out);
+  out << '\n';
+  TableFour(chest, out);
+  if (const RunRecord * fast = Find(chest, "fast-15"))
+  {
+    out << "\nFast selection, chest at 15:1 from a fresh session: ours " << Cell(fast->selectMs, 1)
+        << " ms (median of " << chest.repeats << ", " << chest.threads << " threads) | paper 370 ms (2.4 GHz, 2004)\n";
+  }
+}
+
+} // namespace tfad

@@ -316,3 +316,31 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
   const Result bad = Tfad("select " + sidecar + " --tf " + tf + " --scheme best");
   EXPECT_NE(bad.exitCode, 0);
 }
+
+TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 64 64 48").exitCode, 0);
+  const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+  const Result      run = Tfad("experiment " + (folder / "dicom").string() + " --tf " + tf +
+                               " --schemes hq,fast,uni --ratios 5,10 --size 64 --repeats 1 --no-sweep -o " +
+                               (folder / "report").string());
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  for (const char * part : { "virtually lossless: ", "at equal dE_RMS", "report: " })
+  {
+    EXPECT_TRUE(Contains(run.out, part)) << part << "\n" << run.out;
+  }
+  // full, VL, HQ and Fast at two ratios, Uni, then HQ and Fast without occlusion: 11 runs.
+  EXPECT_TRUE(Contains(run.out, "(11 runs;")) << run.out;
+  EXPECT_TRUE(fs::exists(folder / "report" / "index.html"));
+  EXPECT_TRUE(fs::exists(folder / "report" / "volume.tfad")); // the series, compressed for the run
+
+  const Result unknown = Tfad("experiment " + (folder / "dicom").string() + " --tf " + tf + " --schemes hq,best -o " +
+                              (folder / "bad").string());
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_TRUE(Contains(unknown.err, "unknown scheme 'best'")) << unknown.err;
+  EXPECT_FALSE(fs::exists(folder / "bad" / "volume.tfad")); // refused before any work
+  const Result nothing = Tfad("experiment -o " + (folder / "none").string());
+  EXPECT_NE(nothing.exitCode, 0);
+  EXPECT_TRUE(Contains(nothing.err, "give INPUT")) << nothing.err;
+}

@@ -73,6 +73,9 @@ struct ExperimentResult
   std::string                referenceLabel = "full";
   std::string                sweepReferenceLabel; ///< the converged render the sweep is measured against
   std::vector<RunRecord>     runs;
+
+  /** The run with this label, or null. */
+  const RunRecord * Find(const std::string & label) const;
 };
 
 /** \brief Runs every scheme at every ratio on a lossless sidecar and measures each.

@@ -224,6 +224,13 @@ Measure(RunRecord & run, const ImageDifference & d)
 }
 } // namespace
 
+const RunRecord *
+ExperimentResult::Find(const std::string & label) const
+{
+  const auto run = std::find_if(runs.begin(), runs.end(), [&](const RunRecord & r) { return r.label == label; });
+  return run == runs.end() ? nullptr : &*run;
+}
+
 const std::array<std::array<std::uint16_t, 4>, 3> &
 WaveletQuantizationSettings()
 {

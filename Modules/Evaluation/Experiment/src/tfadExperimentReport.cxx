@@ -12,19 +12,6 @@ namespace tfad
 {
 namespace
 {
-const RunRecord *
-FindRun(const ExperimentResult & result, const std::string & label)
-{
-  for (const RunRecord & run : result.runs)
-  {
-    if (run.label == label)
-    {
-      return &run;
-    }
-  }
-  return nullptr;
-}
-
 std::string
 Optional(const std::optional<double> & value, int precision = 2)
 {
@@ -156,7 +143,7 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   out << std::fixed << std::setprecision(2) << result.name << " " << result.size[0] << "x" << result.size[1] << "x"
       << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << result.repeats
       << " on " << result.threads << " threads\n";
-  if (const RunRecord * vl = FindRun(result, "virtually-lossless"))
+  if (const RunRecord * vl = result.Find("virtually-lossless"))
   {
     out << "  virtually lossless: " << vl->achievedRatio << ":1 (" << vl->achievedRatio / result.losslessRatio
         << "x lossless), dE_RMS " << std::setprecision(3) << vl->deltaERms << std::setprecision(2) << ", dE6 "

@@ -40,19 +40,6 @@ MetricCurve(const ExperimentResult & result, const std::string & scheme, double 
   return curve;
 }
 
-const RunRecord *
-Find(const ExperimentResult & result, const std::string & label)
-{
-  for (const RunRecord & run : result.runs)
-  {
-    if (run.label == label)
-    {
-      return &run;
-    }
-  }
-  return nullptr;
-}
-
 void
 TableOne(const ExperimentResult & heart, std::ostream & out)
 {
@@ -69,7 +56,7 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
              hqP = MetricCurve(heart, "hq", &RunRecord::volumePsnr);
   for (std::size_t k = 0; k < 3; ++k)
   {
-    const RunRecord * wq = Find(heart, "wq" + std::to_string(k + 1));
+    const RunRecord * wq = heart.Find("wq" + std::to_string(k + 1));
     if (!wq)
     {
       continue;
@@ -83,7 +70,7 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
         << std::setw(7) << paper[k].hq6 << "%" << std::setw(7) << paper[k].wqE << std::setw(7) << paper[k].wq6
         << "%\n";
   }
-  if (const RunRecord * wq3 = Find(heart, "wq3"))
+  if (const RunRecord * wq3 = heart.Find("wq3"))
   {
     const auto combined = MetricCurve(heart, "hq+wq", &RunRecord::deltaERms);
     const auto combined6 = MetricCurve(heart, "hq+wq", &RunRecord::deltaE6);
@@ -96,7 +83,7 @@ void
 TableTwo(const ExperimentResult & result, const std::vector<std::array<double, 5>> & paper, double paperVl,
          double paperVlE, std::ostream & out)
 {
-  const RunRecord * vl = Find(result, "virtually-lossless");
+  const RunRecord * vl = result.Find("virtually-lossless");
   out << "Table 2 (" << result.name << "): ratio at equal dE_RMS\n";
   if (vl)
   {
@@ -163,7 +150,7 @@ TableFour(const ExperimentResult & chest, std::ostream & out)
     {
       const std::string label = std::string(scheme) + "-" + ratio;
       for (const auto & [who, counts] :
-           { std::make_pair(std::string("ours"), Find(chest, label) ? Find(chest, label)->distribution : std::array<std::size_t, 6>{}),
+           { std::make_pair(std::string("ours"), chest.Find(label) ? chest.Find(label)->distribution : std::array<std::size_t, 6>{}),
              std::make_pair(std::string("paper"), std::array<std::size_t, 6>{ paper[row][0], paper[row][1], paper[row][2],
                                                                             paper[row][3], paper[row][4], paper[row][5] }) })
       {
@@ -197,14 +184,14 @@ PaperSettings(const std::string & phantom, const TransferFunction & tf)
   else if (phantom == "chest")
   {
     settings.schemes = { "hq", "fast", "rece", "uni" };
-    settings.ratios = { 10, 15, 35, 70 };
-    settings.panelRatioIndex = 1;
+    settings.ratios = { 4, 6, 10, 15, 35, 70 };
+    settings.panelRatioIndex = 3;
   }
   else
   {
     settings.schemes = { "hq", "fast", "rece", "uni" };
-    settings.ratios = { 8, 17.5, 40.3, 100 };
-    settings.panelRatioIndex = 1;
+    settings.ratios = { 4, 6, 8, 17.5, 40.3, 100 };
+    settings.panelRatioIndex = 3;
   }
   return settings;
 }
@@ -224,7 +211,7 @@ PrintPaperTables(const ExperimentResult & heart, const ExperimentResult & chest,
   TableThree(abdomen, out);
   out << '\n';
   TableFour(chest, out);
-  if (const RunRecord * fast = Find(chest, "fast-15"))
+  if (const RunRecord * fast = chest.Find("fast-15"))
   {
     out << "\nFast selection, chest at 15:1 from a fresh session: ours " << Cell(fast->selectMs, 1)
         << " ms (median of " << chest.repeats << ", " << chest.threads << " threads) | paper 370 ms (2.4 GHz, 2004)\n";

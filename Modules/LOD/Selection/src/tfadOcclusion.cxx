@@ -114,7 +114,23 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
           }
           current = blocks;
         };
-        for (double t = 0; t <= 2 * radius; t += rayStep) // on to the end: blocks in the dark count too
+        // Only the lattice points inside the grid's box matter (blocks in the dark count too).
+        double enter = 0, exit = 2 * radius;
+        for (int a = 0; a < 3; ++a)
+        {
+          if (std::abs(direction[a]) < 1e-12)
+          {
+            if (origin[a] < 0 || origin[a] >= extent[a])
+            {
+              exit = -1;
+            }
+            continue;
+          }
+          const double t0 = -origin[a] / direction[a], t1 = (extent[a] - origin[a]) / direction[a];
+          enter = std::max(enter, std::min(t0, t1));
+          exit = std::min(exit, std::max(t0, t1));
+        }
+        for (double t = std::ceil(enter / rayStep) * rayStep; t <= exit; t += rayStep)
         {
           const Vector3 p = origin + t * direction;
           if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])

@@ -87,6 +87,7 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     scene.settings.emptySpaceSkipping = OnOff(args.emptySpaceSkipping);
   if (!args.background.empty())
     scene.background = { args.background[0], args.background[1], args.background[2] };
+  args.lod.Override(scene.lod, command);
   if (scene.volume.empty())
   {
     throw std::runtime_error("no volume: give INPUT or a scene with \"volume\"");
@@ -116,7 +117,8 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     camera = scene.camera.Resolve(reader->Header().geometry);
     auto decoder = AdaptiveDecompressionImageFilter::New();
     decoder->SetSidecar(reader);
-    const SelectionRequest request = args.lod.Request(*scene.transferFunction, scene.settings.step, threads);
+    const SelectionRequest request =
+      MakeSelectionRequest(scene.lod, *scene.transferFunction, scene.settings.step, threads);
     decoder->SetRequest(request);
     decoder->SetCamera(camera);
     decoder->SetNumberOfWorkUnits(threads);

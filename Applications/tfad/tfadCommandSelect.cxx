@@ -25,8 +25,8 @@ RunSelect(const SelectArguments & args)
 {
   const SidecarReader    reader(args.input);
   LodSelector            selector(reader);
-  SelectionRequest       request = args.lod.Request(TransferFunction::Load(args.transferFunction), args.step,
-                                                    UseThreads(args.threads));
+  SelectionRequest       request = MakeSelectionRequest(args.lod.values, TransferFunction::Load(args.transferFunction),
+                                                          args.step, UseThreads(args.threads));
   const Camera           camera = Camera::Orbit(reader.Header().geometry, args.azimuth, args.elevation, 0, 1);
   request.viewDirection = Normalized(camera.target - camera.eye);
   const SelectionOutcome outcome = selector.Select(request);

@@ -9,24 +9,40 @@ namespace tfad::cli
 void
 LodOptions::Add(CLI::App & command)
 {
-  command.add_option("--scheme", scheme, "full, virtually-lossless, hq, fast, rece or uni")
+  command.add_option("--scheme", values.scheme, "full, virtually-lossless, hq, fast, rece or uni")
     ->check(CLI::IsMember({ "full", "virtually-lossless", "hq", "fast", "rece", "uni" }));
-  command.add_option("--ratio", ratio, "Target de facto ratio against 12 bits per voxel")->check(CLI::Range(1.0, 1e6));
-  command.add_option("--occlusion", occlusion, "auto (on when the TF reaches opacity 0.25 per mm), on or off")
+  command.add_option("--ratio", values.ratio, "Target de facto ratio against 12 bits per voxel")->check(CLI::Range(1.0, 1e6));
+  command.add_option("--occlusion", values.occlusion, "auto (on when the TF reaches opacity 0.25 per mm), on or off")
     ->check(CLI::IsMember({ "auto", "on", "off" }));
-  command.add_option("--c-alpha", cAlpha, "Occlusion constant c_alpha (eq. 7)")->check(CLI::PositiveNumber);
-  command.add_option("--c-n", cN, "Occlusion constant c_n (eq. 7)")->check(CLI::PositiveNumber);
+  command.add_option("--c-alpha", values.cAlpha, "Occlusion constant c_alpha (eq. 7)")->check(CLI::PositiveNumber);
+  command.add_option("--c-n", values.cN, "Occlusion constant c_n (eq. 7)")->check(CLI::PositiveNumber);
+}
+
+void
+LodOptions::Override(SceneLod & lod, const CLI::App & command) const
+{
+  const auto given = [&](const char * option) { return command.get_option(option)->count() > 0; };
+  if (given("--scheme"))
+    lod.scheme = values.scheme;
+  if (given("--ratio"))
+    lod.ratio = values.ratio;
+  if (given("--occlusion"))
+    lod.occlusion = values.occlusion;
+  if (given("--c-alpha"))
+    lod.cAlpha = values.cAlpha;
+  if (given("--c-n"))
+    lod.cN = values.cN;
 }
 
 SelectionRequest
-LodOptions::Request(const TransferFunction & tf, double renderStep, unsigned threads) const
+MakeSelectionRequest(const SceneLod & lod, const TransferFunction & tf, double renderStep, unsigned threads)
 {
   SelectionRequest request;
-  request.scheme = ParseLodScheme(scheme);
-  request.ratio = ratio;
+  request.scheme = ParseLodScheme(lod.scheme);
+  request.ratio = lod.ratio;
   request.transferFunction = tf;
-  request.occlusion = occlusion == "on" ? OcclusionMode::On : occlusion == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
-  request.occlusionParameters = { cAlpha, cN };
+  request.occlusion = lod.occlusion == "on" ? OcclusionMode::On : lod.occlusion == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
+  request.occlusionParameters = { lod.cAlpha, lod.cN };
   request.renderStep = renderStep;
   request.threads = threads;
   return request;

@@ -315,6 +315,16 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
   EXPECT_TRUE(fs::exists(folder / "vl.png"));
   const Result bad = Tfad("select " + sidecar + " --tf " + tf + " --scheme best");
   EXPECT_NE(bad.exitCode, 0);
+  // Through a scene file; a flag overrides the scene.
+  std::ofstream(folder / "scene.json") << R"({"volume": "dicom.tfad", "transferFunction": ")" << tf
+                                       << R"(", "image": {"width": 48, "height": 48}, "lod": {"scheme": "hq", "ratio": 9}})";
+  const Result scene = Tfad("render --scene " + (folder / "scene.json").string() + " -o " + (folder / "scene.exr").string());
+  ASSERT_EQ(scene.exitCode, 0) << scene.err;
+  EXPECT_TRUE(Contains(scene.out, "scheme hq, target ratio 9.00")) << scene.out;
+  const Result flag = Tfad("render --scene " + (folder / "scene.json").string() + " --ratio 12 -o " +
+                           (folder / "flag.exr").string());
+  ASSERT_EQ(flag.exitCode, 0) << flag.err;
+  EXPECT_TRUE(Contains(flag.out, "scheme hq, target ratio 12.00")) << flag.out;
 }
 
 TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)

@@ -28,6 +28,16 @@ struct CameraSpec
   Camera Resolve(const ImageGeometry & volume) const;
 };
 
+/** How a `.tfad` volume is decoded for the render: the LOD flags of `tfad render`, by name. */
+struct SceneLod
+{
+  std::string scheme = "fast"; ///< full, virtually-lossless, hq, fast, rece, uni
+  double      ratio = 15;
+  std::string occlusion = "auto"; ///< auto, on, off
+  double      cAlpha = 1.3;
+  double      cN = 0.5;
+};
+
 /** \brief Everything a render needs besides the voxels (docs/SceneFormat.md). */
 struct Scene
 {
@@ -37,6 +47,7 @@ struct Scene
   CameraSpec                      camera;
   RenderSettings                  settings;
   std::array<double, 3>           background{ 0, 0, 0 };
+  SceneLod                        lod;
 
   /** Parses a scene file; relative paths in it are taken from the file's folder. */
   static Scene Load(const std::string & path);

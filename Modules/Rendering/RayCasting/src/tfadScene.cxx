@@ -137,6 +137,15 @@ Scene::FromJson(const std::string & text, const std::string & folder)
       scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
       scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
     }
+    if (j.contains("lod"))
+    {
+      const auto & l = j["lod"];
+      scene.lod.scheme = l.value("scheme", scene.lod.scheme);
+      scene.lod.ratio = l.value("ratio", scene.lod.ratio);
+      scene.lod.occlusion = l.value("occlusion", scene.lod.occlusion);
+      scene.lod.cAlpha = l.value("cAlpha", scene.lod.cAlpha);
+      scene.lod.cN = l.value("cN", scene.lod.cN);
+    }
   }
   catch (const nlohmann::json::exception & e)
   {
@@ -150,6 +159,15 @@ Scene::FromJson(const std::string & text, const std::string & folder)
   if (!(scene.settings.step > 0))
   {
     throw std::runtime_error("the step must be positive");
+  }
+  const SceneLod & lod = scene.lod;
+  if (!(lod.ratio >= 1) || !(lod.cAlpha > 0) || !(lod.cN > 0))
+  {
+    throw std::runtime_error("lod: the ratio must be at least 1, cAlpha and cN positive");
+  }
+  if (lod.occlusion != "auto" && lod.occlusion != "on" && lod.occlusion != "off")
+  {
+    throw std::runtime_error("lod: occlusion must be auto, on or off");
   }
   return scene;
 }

@@ -11,7 +11,8 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
     "image": {"width": 320, "height": 200},
     "background": [0.1, 0.2, 0.3],
     "step": 0.75,
-    "effects": {"preIntegration": false, "shading": true, "earlyTermination": 0.98, "emptySpaceSkipping": false}
+    "effects": {"preIntegration": false, "shading": true, "earlyTermination": 0.98, "emptySpaceSkipping": false},
+    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1}
   })",
                                                   "/data/scenes");
   EXPECT_EQ(scene.volume, "/data/scenes/abdomen-dicom");
@@ -27,6 +28,11 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
   EXPECT_EQ(scene.settings.earlyTermination, 0.98);
   EXPECT_FALSE(scene.settings.emptySpaceSkipping);
   EXPECT_EQ(scene.background[2], 0.3);
+  EXPECT_EQ(scene.lod.scheme, "hq");
+  EXPECT_EQ(scene.lod.ratio, 30);
+  EXPECT_EQ(scene.lod.occlusion, "off");
+  EXPECT_EQ(scene.lod.cAlpha, 1.2);
+  EXPECT_EQ(scene.lod.cN, 0.1);
 }
 
 TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
@@ -46,6 +52,18 @@ TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
   EXPECT_THROW(tfad::Scene::FromJson(R"({"image": {"width": 0}})"), std::runtime_error);
   EXPECT_THROW(tfad::Scene::FromJson(R"({"camera": {"projection": "fisheye"}})"), std::runtime_error);
   EXPECT_THROW(tfad::Scene::FromJson(R"({"step": -1})"), std::runtime_error);
+  EXPECT_EQ(scene.lod.scheme, "fast");
+  EXPECT_EQ(scene.lod.ratio, 15);
+  try
+  {
+    tfad::Scene::FromJson(R"({"lod": {"occlusion": "maybe"}})");
+    FAIL() << "no exception";
+  }
+  catch (const std::runtime_error & e)
+  {
+    EXPECT_STREQ(e.what(), "lod: occlusion must be auto, on or off");
+  }
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"lod": {"ratio": 0.5}})"), std::runtime_error);
   tfad::CameraSpec partial;
   partial.eye = tfad::Vector3{ 1, 2, 3 };
   EXPECT_THROW(partial.Resolve(volume), std::runtime_error);

@@ -2,6 +2,7 @@
 
 #include "tfadExperimentReport.h"
 
+#include <algorithm>
 #include <iomanip>
 #include <sstream>
 
@@ -22,6 +23,27 @@ Cell(const std::optional<double> & value, int precision, double scale = 1)
     text << "-";
   }
   return text.str();
+}
+
+/** \brief A curve's figure at `ratio`, interpolated.
+ *
+ * Below the curve's lowest ratio a scheme can do no worse than there (everything it
+ * selects is already read), so the figure there is a bound: `bound` ("<=" or ">=") before it.
+ */
+std::string
+AtRatio(const std::vector<CurvePoint> & curve, double ratio, int precision, const char * bound, double scale = 1)
+{
+  if (const auto value = DeltaEAtRatio(curve, ratio))
+  {
+    return Cell(value, precision, scale);
+  }
+  const auto lowest = std::min_element(curve.begin(), curve.end(),
+                                       [](const CurvePoint & a, const CurvePoint & b) { return a.ratio < b.ratio; });
+  if (lowest == curve.end() || ratio > lowest->ratio)
+  {
+    return "-";
+  }
+  return bound + Cell(lowest->deltaE, precision, scale);
 }
 
 /** A figure of a scheme's targeted runs as a curve over the ratio. */
@@ -50,7 +72,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
   const Paper paper[] = { { 5.73, 0.06, 0.02, 25.1, 0.63, 2.15, 63.9 },
                           { 15.6, 2.72, 4.88, 24.7, 2.36, 17.1, 52.1 },
                           { 28.2, 4.20, 12.9, 24.6, 4.32, 34.0, 46.4 } };
-  out << "Table 1 (heart): HQ against WQ at the ratios WQ reaches (HQ interpolated on its curve)\n"
+  out << "Table 1 (heart): HQ against WQ at the ratios WQ reaches (HQ interpolated on its curve; <= below its\n"
+         "  lowest ratio, where HQ already reads everything significant)\n"
       << "  setting        ours: ratio  HQ dE  HQ dE6  HQ PSNR  WQ dE  WQ dE6  WQ PSNR | paper: ratio  HQ dE  HQ dE6  WQ dE  WQ dE6\n";
   const auto hqE = MetricCurve(heart, "hq", &RunRecord::deltaERms), hq6 = MetricCurve(heart, "hq", &RunRecord::deltaE6),
              hqP = MetricCurve(heart, "hq", &RunRecord::volumePsnr);
@@ -63,8 +86,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
     }
     const double r = wq->achievedRatio;
     out << "  WQ" << k + 1 << " " << std::left << std::setw(12) << wq->quantization << std::right << std::setw(9)
-        << Cell(r, 2) << std::setw(7) << Cell(DeltaEAtRatio(hqE, r), 2) << std::setw(7)
-        << Cell(DeltaEAtRatio(hq6, r), 2, 100) << "%" << std::setw(8) << Cell(DeltaEAtRatio(hqP, r), 1) << std::setw(8)
+        << Cell(r, 2) << std::setw(7) << AtRatio(hqE, r, 2, "<=") << std::setw(7) << AtRatio(hq6, r, 2, "<=", 100)
+        << "%" << std::setw(8) << AtRatio(hqP, r, 1, ">=") << std::setw(8)
         << Cell(wq->deltaERms, 2) << std::setw(7) << Cell(wq->deltaE6, 2, 100) << "%" << std::setw(8)
         << Cell(wq->volumePsnr, 1) << " | " << std::setw(11) << paper[k].ratio << std::setw(7) << paper[k].hqE
         << std::setw(7) << paper[k].hq6 << "%" << std::setw(7) << paper[k].wqE << std::setw(7) << paper[k].wq6
@@ -74,8 +97,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
   {
     const auto combined = MetricCurve(heart, "hq+wq", &RunRecord::deltaERms);
     const auto combined6 = MetricCurve(heart, "hq+wq", &RunRecord::deltaE6);
-    out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: dE " << Cell(DeltaEAtRatio(combined, wq3->achievedRatio), 2)
-        << ", dE6 " << Cell(DeltaEAtRatio(combined6, wq3->achievedRatio), 2, 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
+    out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: dE " << AtRatio(combined, wq3->achievedRatio, 2, "<=")
+        << ", dE6 " << AtRatio(combined6, wq3->achievedRatio, 2, "<=", 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
   }
 }
 

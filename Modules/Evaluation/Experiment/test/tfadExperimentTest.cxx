@@ -1,5 +1,6 @@
 #include "tfadExperiment.h"
 #include "tfadExperimentReport.h"
+#include "tfadPaperTables.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarWriter.h"
 #include "tfadTestFolder.h"
@@ -209,4 +210,43 @@ TEST(Experiment, SummaryTablesFromHandMadeRuns)
   ASSERT_EQ(gains.size(), 2u);
   EXPECT_DOUBLE_EQ(gains[0].Gain(), 0.5);
   EXPECT_DOUBLE_EQ(gains[1].ratio, 20.0);
+}
+
+TEST(Experiment, PaperTablesPutOursBesideThePapers)
+{
+  const auto run = [](std::string label, std::string scheme, double target, double ratio, double deltaE) {
+    tfad::RunRecord r;
+    r.label = std::move(label);
+    r.scheme = std::move(scheme);
+    r.targetRatio = target;
+    r.achievedRatio = ratio;
+    r.deltaERms = deltaE;
+    r.volumePsnr = 30;
+    return r;
+  };
+  tfad::ExperimentResult heart, chest, abdomen;
+  heart.name = "heart";
+  heart.runs = { run("hq-20", "hq", 20, 20, 0.5), run("hq-30", "hq", 30, 30, 1.5), run("wq1", "wq", 0, 4, 0.1),
+                 run("wq2", "wq", 0, 25, 0.9) };
+  heart.runs[2].quantization = "1/1/2/4";
+  chest.name = "chest";
+  chest.runs = { run("hq-10", "hq", 10, 10, 0.2) };
+  chest.runs[0].distribution = { 11, 22, 33, 44, 55, 66 };
+  abdomen.name = "abdomen";
+  abdomen.occlusionApplies = true;
+  abdomen.runs = { run("hq-17.5", "hq", 17.5, 17.5, 0.6), run("hq-no-occlusion-17.5", "hq", 17.5, 17.5, 1.2) };
+  abdomen.runs[0].occlusion = true;
+  std::ostringstream out;
+  tfad::PrintPaperTables(heart, chest, abdomen, out);
+  const std::string text = out.str();
+  // WQ1 at 4:1 is below HQ's lowest ratio: HQ is at most its error at 20:1.
+  EXPECT_NE(text.find("WQ1 1/1/2/4"), std::string::npos) << text;
+  EXPECT_NE(text.find("<=0.50"), std::string::npos) << text;
+  // WQ2 at 25:1 lies between HQ's runs: 0.5 + (1.5 - 0.5) / 2.
+  EXPECT_NE(text.find("   1.00"), std::string::npos) << text;
+  EXPECT_NE(text.find("5.73"), std::string::npos); // the paper's figures beside ours
+  // Occlusion: 0.6 against 1.2 is 50% lower; the paper's 38% beside it.
+  EXPECT_NE(text.find("50% |"), std::string::npos) << text;
+  EXPECT_NE(text.find("38%"), std::string::npos) << text;
+  EXPECT_NE(text.find("    11    22    33    44    55    66"), std::string::npos) << text;
 }

@@ -51,7 +51,7 @@ struct Render
 };
 
 Render
-RenderWith(tfad::LodScheme scheme, double ratio, unsigned threads = 2)
+RenderWith(tfad::LodScheme scheme, double ratio, unsigned threads = 2, const tfad::TransferFunction & tf = AbdomenTf())
 {
   const auto reader = AbdomenSidecar();
   auto       filter = tfad::AdaptiveDecompressionImageFilter::New();
@@ -59,7 +59,7 @@ RenderWith(tfad::LodScheme scheme, double ratio, unsigned threads = 2)
   tfad::SelectionRequest request;
   request.scheme = scheme;
   request.ratio = ratio;
-  request.transferFunction = AbdomenTf();
+  request.transferFunction = tf;
   request.renderStep = 1.0;
   filter->SetRequest(request);
   const tfad::Camera camera = tfad::Camera::Orbit(reader->Header().geometry, 20, 10, 0, 1.4);
@@ -70,7 +70,7 @@ RenderWith(tfad::LodScheme scheme, double ratio, unsigned threads = 2)
   const auto   voxels = volume->GetBufferPointer();
   const auto   count = volume->GetLargestPossibleRegion().GetNumberOfPixels();
   const auto [low, high] = std::minmax_element(voxels, voxels + count);
-  const tfad::TransferFunctionTable table(AbdomenTf(), reader->Header().encoding, *low, *high);
+  const tfad::TransferFunctionTable table(tf, reader->Header().encoding, *low, *high);
   tfad::RenderSettings              settings;
   settings.width = settings.height = 160;
   settings.step = 1.0;
@@ -112,6 +112,18 @@ TEST(AdaptiveDecompression, LowerRatiosLookBetterAndThreadsDoNotMatter)
   const Render one = RenderWith(tfad::LodScheme::Fast, 8, 1);
   EXPECT_EQ(one.image, fast8.image);
   EXPECT_EQ(one.outcome.selection.levels, fast8.outcome.selection.levels);
+}
+
+TEST(AdaptiveDecompression, ATransparentTfReadsNothingAndRendersBlack)
+{
+  const tfad::TransferFunction none("none", { { 0, 1, 1, 1 } }, { { 0, 0 } });
+  for (tfad::LodScheme scheme : { tfad::LodScheme::Fast, tfad::LodScheme::HighQuality, tfad::LodScheme::VirtuallyLossless })
+  {
+    const Render black = RenderWith(scheme, 15, 2, none);
+    EXPECT_EQ(black.outcome.selection.distribution[5], AbdomenSidecar()->Grid().BlockCount());
+    EXPECT_EQ(black.outcome.selection.dataBytes, 0u);
+    EXPECT_EQ(black.image, std::vector<float>(160 * 160 * 4, 0.0f));
+  }
 }
 
 TEST(AdaptiveDecompression, AViewpointChangeRedoesOcclusionAndTheQueueOnly)

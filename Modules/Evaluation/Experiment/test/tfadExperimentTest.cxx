@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace
@@ -134,13 +133,16 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   text << in.rdbuf();
   const std::string  html = text.str();
   EXPECT_EQ(html.find("://"), std::string::npos);
-  const std::regex   reference(R"((src|href)="([^"]*)\")");
-  std::size_t        references = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), reference); it != std::sregex_iterator(); ++it)
+  std::size_t references = 0;
+  for (const std::string attribute : { " src=\"", " href=\"" })
   {
-    const std::string file = (*it)[2];
-    EXPECT_TRUE(std::filesystem::exists(report / file)) << file;
-    ++references;
+    for (std::size_t at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1))
+    {
+      const std::size_t begin = at + attribute.size(), end = html.find('"', begin);
+      const std::string file = html.substr(begin, end - begin);
+      EXPECT_TRUE(std::filesystem::exists(report / file)) << file;
+      ++references;
+    }
   }
   EXPECT_GT(references, 2 * plan.size());
   EXPECT_NE(html.find("<svg"), std::string::npos);

@@ -60,12 +60,11 @@ PhantomSidecar(const std::string & name, bool quick, const fs::path & folder, un
       options.size[a] = phantom.DefaultSize()[a] / 4;
     }
   }
-  VolumeDescription         volume;
-  std::vector<std::int16_t> voxels;
-  ProgressBar               scanning("scanning the " + name + " phantom");
+  ProgressBar scanning("scanning the " + name + " phantom");
   options.progress = scanning.Callback();
-  const PhantomScan scan(phantom, options);
-  voxels = scan.RenderVolume();
+  const PhantomScan               scan(phantom, options);
+  const std::vector<std::int16_t> voxels = scan.RenderVolume();
+  VolumeDescription               volume;
   volume.geometry = scan.VolumeGeometry();
   volume.encoding = scan.Encoding();
   CompressionOptions compression;
@@ -147,7 +146,7 @@ ApplyArguments(const ExperimentArguments & args, const CLI::App & command, Exper
   }
   settings.render.step = args.step;
   settings.render.width = settings.render.height = args.quick ? std::min<std::size_t>(args.size, 256) : args.size;
-  settings.occlusion = args.occlusion == "on" ? OcclusionMode::On : args.occlusion == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
+  settings.occlusion = ParseOcclusionMode(args.occlusion);
   settings.renderSweep = !args.noSweep;
   settings.repeats = args.repeats;
   settings.threads = threads;

@@ -41,7 +41,7 @@ MakeSelectionRequest(const SceneLod & lod, const TransferFunction & tf, double r
   request.scheme = ParseLodScheme(lod.scheme);
   request.ratio = lod.ratio;
   request.transferFunction = tf;
-  request.occlusion = lod.occlusion == "on" ? OcclusionMode::On : lod.occlusion == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
+  request.occlusion = ParseOcclusionMode(lod.occlusion);
   request.occlusionParameters = { lod.cAlpha, lod.cN };
   request.renderStep = renderStep;
   request.threads = threads;

@@ -11,8 +11,13 @@
 
 namespace tfad
 {
-/** The ratio-vs-ΔE_RMS curve of a scheme's targeted runs (HQ and Fast: as they ran, with occlusion if it applied). */
-std::vector<CurvePoint> SchemeCurve(const ExperimentResult & result, const std::string & scheme);
+/** \brief A figure (ΔE_RMS unless said) of a scheme's runs as a curve over the achieved ratio.
+ *
+ * The targeted runs of the scheme (HQ, Fast and WQ1 + HQ as they ran: with occlusion if it
+ * applied), or Uni's single run.
+ */
+std::vector<CurvePoint> SchemeCurve(const ExperimentResult & result, const std::string & scheme,
+                                    double RunRecord::*figure = &RunRecord::deltaERms);
 
 /** The ratio each scheme reaches at one ΔE_RMS level (interpolated on its curve). */
 struct EqualDeltaERow

@@ -36,19 +36,17 @@ Quotient(const std::optional<double> & a, const std::optional<double> & b)
 } // namespace
 
 std::vector<CurvePoint>
-SchemeCurve(const ExperimentResult & result, const std::string & scheme)
+SchemeCurve(const ExperimentResult & result, const std::string & scheme, double RunRecord::*figure)
 {
   std::vector<CurvePoint> curve;
-  const bool              withOcclusion = result.occlusionApplies && (scheme == "hq" || scheme == "fast");
+  // The TF-driven schemes ran with occlusion when it applied, and again without for the gain.
+  const bool withOcclusion = result.occlusionApplies && (scheme == "hq" || scheme == "fast" || scheme == "hq+wq");
   for (const RunRecord & run : result.runs)
   {
-    if (run.scheme == scheme && run.targetRatio > 0 && run.quantization.empty() && run.occlusion == withOcclusion)
+    const bool targeted = run.targetRatio > 0 && run.occlusion == withOcclusion;
+    if (run.scheme == scheme && (targeted || scheme == "uni"))
     {
-      curve.push_back({ run.achievedRatio, run.deltaERms });
-    }
-    if (scheme == "uni" && run.scheme == "uni")
-    {
-      curve.push_back({ run.achievedRatio, run.deltaERms });
+      curve.push_back({ run.achievedRatio, run.*figure });
     }
   }
   return curve;

@@ -46,22 +46,6 @@ AtRatio(const std::vector<CurvePoint> & curve, double ratio, int precision, cons
   return bound + Cell(lowest->deltaE, precision, scale);
 }
 
-/** A figure of a scheme's targeted runs as a curve over the ratio. */
-std::vector<CurvePoint>
-MetricCurve(const ExperimentResult & result, const std::string & scheme, double RunRecord::*metric)
-{
-  std::vector<CurvePoint> curve;
-  const bool              occlusion = result.occlusionApplies;
-  for (const RunRecord & run : result.runs)
-  {
-    if (run.scheme == scheme && run.targetRatio > 0 && run.occlusion == occlusion)
-    {
-      curve.push_back({ run.achievedRatio, run.*metric });
-    }
-  }
-  return curve;
-}
-
 void
 TableOne(const ExperimentResult & heart, std::ostream & out)
 {
@@ -75,8 +59,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
   out << "Table 1 (heart): HQ against WQ at the ratios WQ reaches (HQ interpolated on its curve; <= below its\n"
          "  lowest ratio, where HQ already reads everything significant)\n"
       << "  setting        ours: ratio  HQ dE  HQ dE6  HQ PSNR  WQ dE  WQ dE6  WQ PSNR | paper: ratio  HQ dE  HQ dE6  WQ dE  WQ dE6\n";
-  const auto hqE = MetricCurve(heart, "hq", &RunRecord::deltaERms), hq6 = MetricCurve(heart, "hq", &RunRecord::deltaE6),
-             hqP = MetricCurve(heart, "hq", &RunRecord::volumePsnr);
+  const auto hqE = SchemeCurve(heart, "hq", &RunRecord::deltaERms), hq6 = SchemeCurve(heart, "hq", &RunRecord::deltaE6),
+             hqP = SchemeCurve(heart, "hq", &RunRecord::volumePsnr);
   for (std::size_t k = 0; k < 3; ++k)
   {
     const RunRecord * wq = heart.Find("wq" + std::to_string(k + 1));
@@ -95,8 +79,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
   }
   if (const RunRecord * wq3 = heart.Find("wq3"))
   {
-    const auto combined = MetricCurve(heart, "hq+wq", &RunRecord::deltaERms);
-    const auto combined6 = MetricCurve(heart, "hq+wq", &RunRecord::deltaE6);
+    const auto combined = SchemeCurve(heart, "hq+wq", &RunRecord::deltaERms);
+    const auto combined6 = SchemeCurve(heart, "hq+wq", &RunRecord::deltaE6);
     out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: dE " << AtRatio(combined, wq3->achievedRatio, 2, "<=")
         << ", dE6 " << AtRatio(combined6, wq3->achievedRatio, 2, "<=", 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
   }

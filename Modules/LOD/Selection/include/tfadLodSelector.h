@@ -30,6 +30,8 @@ enum class OcclusionMode
   Off
 };
 
+OcclusionMode ParseOcclusionMode(const std::string & name); ///< auto, on, off
+
 struct SelectionRequest
 {
   LodScheme           scheme = LodScheme::Fast;

@@ -52,6 +52,16 @@ ParseLodScheme(const std::string & name)
   throw std::invalid_argument("unknown scheme '" + name + "' (full, virtually-lossless, hq, fast, rece, uni)");
 }
 
+OcclusionMode
+ParseOcclusionMode(const std::string & name)
+{
+  if (name == "auto" || name == "on" || name == "off")
+  {
+    return name == "on" ? OcclusionMode::On : name == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
+  }
+  throw std::invalid_argument("unknown occlusion mode '" + name + "' (auto, on, off)");
+}
+
 std::string
 LodSchemeName(LodScheme scheme)
 {

@@ -4,7 +4,7 @@ tfad_module(tfadExperiment
   DEPENDS tfadLOD tfadRendering tfadIOImages)
 
 tfad_module_test(tfadExperimentTests
-  SOURCES test/tfadEqualDeltaETest.cxx test/tfadExperimentTest.cxx
+  SOURCES test/tfadEqualDeltaETest.cxx test/tfadExperimentTest.cxx test/tfadSvgPlotTest.cxx
   DEPENDS tfadExperiment tfadIODICOM)
 if(TARGET tfadExperimentTests)
   target_compile_definitions(tfadExperimentTests PRIVATE TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

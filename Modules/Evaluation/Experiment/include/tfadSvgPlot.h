@@ -18,6 +18,7 @@ struct PlotAxes
 {
   std::string title, xLabel, yLabel;
   bool        logX = false; ///< decades; non-positive values are left out
+  bool        logY = false;
 };
 
 /** \brief An inline SVG line plot with markers, axes, ticks and a legend (no scripts, no external references). */

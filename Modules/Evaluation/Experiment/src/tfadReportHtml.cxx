@@ -119,12 +119,12 @@ WriteReportHtml(const ExperimentResult & result, const std::string & path)
        << result.repeats << " runs on " << result.threads << " threads (selection from a fresh session).</p>\n";
 
   html << "<h2>Rendered distortion against ratio</h2>\n"
-       << SvgLinePlot({ "dE_RMS against ratio", "de facto ratio (log)", "dE_RMS", true },
+       << SvgLinePlot({ "dE_RMS against ratio", "de facto ratio (log)", "dE_RMS (log)", true, true },
                       SchemeSeries(result, [](const RunRecord & r) { return std::make_pair(r.achievedRatio, r.deltaERms); }))
-       << SvgLinePlot({ "dE6 against ratio", "de facto ratio (log)", "dE6 (%)", true },
+       << SvgLinePlot({ "dE6 against ratio", "de facto ratio (log)", "dE6 (%, log)", true, true },
                       SchemeSeries(result, [](const RunRecord & r) { return std::make_pair(r.achievedRatio, 100 * r.deltaE6); }))
        << "<h2>Rendered distortion against time</h2>\n"
-       << SvgLinePlot({ "dE_RMS against total time (select + decode + render)", "milliseconds", "dE_RMS", false },
+       << SvgLinePlot({ "dE_RMS against total time (select + decode + render)", "milliseconds", "dE_RMS (log)", false, true },
                       SchemeSeries(result, [](const RunRecord & r) {
                         return std::make_pair(r.selectMs + r.decodeMs + r.renderMs, r.deltaERms);
                       }));
@@ -156,7 +156,7 @@ WriteReportHtml(const ExperimentResult & result, const std::string & path)
             "render (<a href=\""
          << EscapeXml(result.sweepReferenceLabel) << ".png\">" << EscapeXml(result.sweepReferenceLabel)
          << "</a>). Points from left to right: longer to shorter steps.</p>\n"
-         << SvgLinePlot({ "dE_RMS against render time", "milliseconds", "dE_RMS", false }, sweep);
+         << SvgLinePlot({ "dE_RMS against render time", "milliseconds", "dE_RMS (log)", false, true }, sweep);
   }
 
   html << "<h2>Images at " << Fixed(result.panelRatio, 1) << ":1</h2>\n<p>The full render, and the same crop (zoomed "

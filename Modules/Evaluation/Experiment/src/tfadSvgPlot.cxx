@@ -13,16 +13,23 @@ const char * const kColours[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#
                                   "#e377c2", "#7f7f7f", "#bcbd22", "#17becf" };
 constexpr double kWidth = 640, kHeight = 400, kLeft = 70, kRight = 170, kTop = 36, kBottom = 52;
 
-/** Round tick values covering [low, high]: about six on a linear axis, decades on a log one. */
+/** Round tick values in [low, high]: about six on a linear axis; 1, 2, 5 per decade on a log one (in log10). */
 std::vector<double>
 Ticks(double low, double high, bool log)
 {
   std::vector<double> ticks;
   if (log)
   {
-    for (double d = std::floor(low); d <= std::ceil(high) + 1e-9; d += 1)
+    for (double decade = std::floor(low); decade <= std::ceil(high); decade += 1)
     {
-      ticks.push_back(d);
+      for (double mantissa : { 1.0, 2.0, 5.0 })
+      {
+        const double t = decade + std::log10(mantissa);
+        if (t >= low - 1e-9 && t <= high + 1e-9)
+        {
+          ticks.push_back(t);
+        }
+      }
     }
     return ticks;
   }
@@ -76,39 +83,40 @@ std::string
 SvgLinePlot(const PlotAxes & axes, const std::vector<PlotSeries> & series)
 {
   const auto x = [&](double v) { return axes.logX ? std::log10(v) : v; };
-  double xLow = std::numeric_limits<double>::max(), xHigh = -xLow, yLow = 0, yHigh = -xLow;
+  const auto y = [&](double v) { return axes.logY ? std::log10(v) : v; };
+  const auto shown = [&](double px, double py) {
+    return std::isfinite(px) && std::isfinite(py) && (!axes.logX || px > 0) && (!axes.logY || py > 0);
+  };
+  double xLow = std::numeric_limits<double>::max(), xHigh = -xLow, yLow = xLow, yHigh = -xLow;
   for (const PlotSeries & s : series)
   {
     for (const auto & [px, py] : s.points)
     {
-      if ((axes.logX && px <= 0) || !std::isfinite(px) || !std::isfinite(py))
+      if (shown(px, py))
       {
-        continue;
+        xLow = std::min(xLow, x(px)), xHigh = std::max(xHigh, x(px));
+        yLow = std::min(yLow, y(py)), yHigh = std::max(yHigh, y(py));
       }
-      xLow = std::min(xLow, x(px));
-      xHigh = std::max(xHigh, x(px));
-      yLow = std::min(yLow, py);
-      yHigh = std::max(yHigh, py);
     }
   }
   if (xHigh < xLow) // nothing to plot
   {
-    xLow = 0, xHigh = 1, yHigh = 1;
+    xLow = 0, xHigh = 1, yLow = 0, yHigh = 1;
   }
-  if (xHigh - xLow < 1e-12)
-  {
-    xLow -= 0.5, xHigh += 0.5;
-  }
-  if (yHigh - yLow < 1e-12)
-  {
-    yHigh = yLow + 1;
-  }
-  const std::vector<double> xTicks = Ticks(xLow, xHigh, axes.logX), yTicks = Ticks(yLow, yHigh, false);
-  xLow = std::min(xLow, xTicks.front()), xHigh = std::max(xHigh, xTicks.back());
-  yHigh = std::max(yHigh, yTicks.back());
+  // Linear axes start at zero.
+  xLow = axes.logX ? xLow : std::min(xLow, 0.0);
+  yLow = axes.logY ? yLow : std::min(yLow, 0.0);
+  // A little room around the points; at least one tick on each axis.
+  const double xPad = std::max(0.05 * (xHigh - xLow), axes.logX ? 0.15 : 0.5);
+  const double yPad = std::max(0.05 * (yHigh - yLow), axes.logY ? 0.15 : 0.5);
+  xLow -= axes.logX ? xPad : 0, xHigh += xPad;
+  yLow -= axes.logY ? yPad : 0, yHigh += yPad;
+  const std::vector<double> xTicks = Ticks(xLow, xHigh, axes.logX), yTicks = Ticks(yLow, yHigh, axes.logY);
   const double plotW = kWidth - kLeft - kRight, plotH = kHeight - kTop - kBottom;
-  const auto   sx = [&](double v) { return kLeft + (x(v) - xLow) / (xHigh - xLow) * plotW; };
-  const auto   sy = [&](double v) { return kTop + plotH - (v - yLow) / (yHigh - yLow) * plotH; };
+  const auto   sxRaw = [&](double t) { return kLeft + (t - xLow) / (xHigh - xLow) * plotW; };
+  const auto   syRaw = [&](double t) { return kTop + plotH - (t - yLow) / (yHigh - yLow) * plotH; };
+  const auto   sx = [&](double v) { return sxRaw(x(v)); };
+  const auto   sy = [&](double v) { return syRaw(y(v)); };
 
   std::ostringstream svg;
   svg.precision(5);
@@ -119,16 +127,16 @@ SvgLinePlot(const PlotAxes & axes, const std::vector<PlotSeries> & series)
       << "\" fill=\"none\" stroke=\"#444\"/>\n";
   for (double t : xTicks)
   {
-    const double px = kLeft + (t - xLow) / (xHigh - xLow) * plotW;
+    const double px = sxRaw(t);
     svg << "<line x1=\"" << px << "\" y1=\"" << kTop << "\" x2=\"" << px << "\" y2=\"" << kTop + plotH
         << "\" stroke=\"#ddd\"/><text x=\"" << px << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
         << TickText(t, axes.logX) << "</text>\n";
   }
   for (double t : yTicks)
   {
-    svg << "<line x1=\"" << kLeft << "\" y1=\"" << sy(t) << "\" x2=\"" << kLeft + plotW << "\" y2=\"" << sy(t)
-        << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << sy(t) + 4 << "\" text-anchor=\"end\">"
-        << TickText(t, false) << "</text>\n";
+    svg << "<line x1=\"" << kLeft << "\" y1=\"" << syRaw(t) << "\" x2=\"" << kLeft + plotW << "\" y2=\"" << syRaw(t)
+        << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << syRaw(t) + 4 << "\" text-anchor=\"end\">"
+        << TickText(t, axes.logY) << "</text>\n";
   }
   svg << "<text x=\"" << kLeft + plotW / 2 << "\" y=\"" << kHeight - 12 << "\" text-anchor=\"middle\">"
       << EscapeXml(axes.xLabel) << "</text>\n<text transform=\"translate(16," << kTop + plotH / 2
@@ -142,7 +150,7 @@ SvgLinePlot(const PlotAxes & axes, const std::vector<PlotSeries> & series)
     line.precision(5);
     for (const auto & [px, py] : points)
     {
-      if ((axes.logX && px <= 0) || !std::isfinite(px) || !std::isfinite(py))
+      if (!shown(px, py))
       {
         continue;
       }

@@ -1,14 +1,10 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
 
-#include "tfadSelectionDecoding.h"
-
 #include "tfadCodecError.h"
 #include "tfadItkImageAdapters.h"
-
-#include <itkMultiThreaderBase.h>
+#include "tfadSelectionDecoding.h"
 
 #include <chrono>
-#include <cmath>
 
 namespace tfad
 {

@@ -167,7 +167,7 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   int    hqRuns = 0, fastRuns = 0;
   for (const RunRecord & run : result.runs)
   {
-    if (run.scheme == "hq" && run.quantization.empty())
+    if (run.scheme == "hq")
     {
       hqMs += run.selectMs, ++hqRuns;
     }
@@ -178,7 +178,7 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   }
   if (hqRuns > 0 && fastRuns > 0)
   {
-    out << "  selection time: HQ " << hqMs / hqRuns << " ms, Fast " << fastMs / fastRuns << " ms (mean over ratios)\n";
+    out << "  selection time: HQ " << hqMs / hqRuns << " ms, Fast " << fastMs / fastRuns << " ms (mean over their runs)\n";
   }
   out << std::defaultfloat << std::setprecision(6);
 }

@@ -46,7 +46,7 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, unsign
   attributes.sliceThickness = h.geometry.spacing[2];
   DicomSeriesWriter writer(folder, attributes);
   const ImageGeometry & g = h.geometry;
-  ParallelFor(0, g.size[2], threads, [&](std::size_t k) {
+  ParallelFor(0, g.size[2], [&](std::size_t k) {
     SliceGrid grid;
     grid.origin = g.PhysicalPoint(0, 0, double(k));
     grid.rowAxis = g.axes[0];

@@ -70,7 +70,7 @@ RenderFrames(benchmark::State & state, const RenderVolume * v, unsigned threads,
   for (auto _ : state)
   {
     const tfad::Camera camera = tfad::Camera::Orbit(v->geometry, azimuth, 10, 0, 1.3);
-    tfad::ParallelFor(0, settings.height, threads,
+    tfad::ParallelFor(0, settings.height,
                       [&](std::size_t row) { caster.RenderRows(camera, row, row + 1, image.data()); });
     benchmark::DoNotOptimize(image.data());
     azimuth += 1;

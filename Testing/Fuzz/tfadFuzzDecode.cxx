@@ -21,13 +21,12 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
       return 0; // a valid header for a huge volume: decoding it would only test memory
     }
     std::vector<std::int16_t> volume(s[0] * s[1] * s[2]);
-    std::vector<std::uint8_t> levels(reader.Grid().BlockCount());
-    const std::uint8_t        choices[] = { 16, 0, 8, 1, 4, 2 };
+    std::vector<tfad::Level> levels(reader.Grid().BlockCount());
     for (std::size_t b = 0; b < levels.size(); ++b)
     {
-      levels[b] = choices[(b + size) % 6];
+      levels[b] = tfad::kLevelsFinestFirst[(b + size) % tfad::kLevelsFinestFirst.size()];
     }
-    reader.DecodeVolume(levels, volume.data(), 0, 1);
+    reader.DecodeVolume(levels, volume.data(), 0);
   }
   catch (const tfad::CodecError &)
   {

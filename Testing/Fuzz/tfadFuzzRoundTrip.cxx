@@ -30,7 +30,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   tfad::CompressVolume(voxels.data(), volume, {}, path);
   const tfad::SidecarReader reader(path);
   std::vector<std::int16_t> decoded(count);
-  reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), decoded.data(), 0, 1);
+  reader.DecodeVolume(tfad::Level::L16, decoded.data());
   std::remove(path);
   if (decoded != voxels)
   {

@@ -12,13 +12,13 @@
 namespace tfad
 {
 /** Coefficient buffer of one block: 16^3 values plus the always-zero neighbour slot. */
-using BlockCoefficients = std::array<std::int32_t, wavelet::kBlockVoxels + 1>;
+using BlockCoefficients = std::array<std::int32_t, kBlockVoxels + 1>;
 
 /** \brief The Huffman tables of a file: one for the L1 part, one per context for each detail part. */
 class CodeBook
 {
 public:
-  static constexpr std::size_t kTableCount = 1 + (wavelet::kPartCount - 1) * coefficients::kContexts;
+  static constexpr std::size_t kTableCount = 1 + (kReadLevelCount - 1) * coefficients::kContexts;
 
   CodeBook() = default;
   /** lengths[Index(part, context)]; throws CodecError ("tables") unless every table is a valid code. */

@@ -4,6 +4,7 @@
 #include "tfadBlockCoder.h"
 #include "tfadBlockGrid.h"
 #include "tfadBlockMetadata.h"
+#include "tfadLevel.h"
 #include "tfadProgress.h"
 #include "tfadSidecarFormat.h"
 
@@ -37,32 +38,38 @@ public:
 
   /** Stored bytes of one part (0 = every coefficient of it is zero). */
   std::uint32_t PartLength(std::size_t block, std::size_t part) const { return m_PartLengths[block * 5 + part]; }
-  /** Bytes a block at `level` reads: its parts up to that level; 0 for level 0 (discarded). */
-  std::uint64_t PrefixLength(std::size_t block, std::size_t level) const;
+  /** Bytes a block at `level` reads: its parts up to that level; 0 when discarded. */
+  std::uint64_t PrefixLength(std::size_t block, Level level) const;
   /** Header, tables, index and meta-data as stored: what any selection reads. */
   std::uint64_t MetadataBytes() const { return m_Header.sections[sidecar::Data].offset; }
   std::uint64_t DataBytes() const { return m_Header.sections[sidecar::Data].storedLength; }
   std::uint64_t BytesRead() const { return m_BytesRead; }
 
-  /** One block at level 1, 2, 4, 8 or 16, expanded to 16^3 stored values (clamped to int16). */
-  void DecodeBlock(std::size_t block, std::size_t level, std::int16_t * out) const;
-  /** One block at every level (out[part] for L1, L2, L4, L8, L16), reading its data once. */
-  void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, 4096>, 5> & out) const;
+  /** One block at a read level, expanded to 16^3 stored values (clamped to int16). */
+  void DecodeBlock(std::size_t block, Level level, std::int16_t * out) const;
+  /** One block at every read level (out[PartIndex(level)]), reading its data once. */
+  void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const;
 
-  /** \brief The whole volume (x fastest) with block b at levels[b]; level 0 is not read and
-   *  its voxels get `fill`. Returns the bytes read for the blocks. */
-  std::uint64_t DecodeVolume(const std::vector<std::uint8_t> & levels, std::int16_t * volume, std::int16_t fill,
-                             unsigned threads, const ProgressCallback & progress = {}) const;
+  /** \brief The whole volume (x fastest) with block b at levels[b]; discarded blocks are not
+   *  read and their voxels get `fill`. Runs on the shared thread pool. Returns the bytes read
+   *  for the blocks. */
+  std::uint64_t DecodeVolume(const std::vector<Level> & levels, std::int16_t * volume, std::int16_t fill,
+                             const ProgressCallback & progress = {}) const;
+  /** The whole volume with every block at one read level (L16: the stored volume). */
+  std::uint64_t DecodeVolume(Level level, std::int16_t * volume, const ProgressCallback & progress = {}) const
+  {
+    return DecodeVolume(std::vector<Level>(m_Grid.BlockCount(), level), volume, 0, progress);
+  }
 
 private:
   void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
   /** Decodes a block's prefix, already in memory, into 16^3 values. */
-  void DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const;
+  void DecodePrefix(const std::uint8_t * prefix, std::size_t block, Level level, std::int16_t * out) const;
   /** The (dequantised) coefficients of parts 0..lastPart of a prefix in memory. */
   void DecodeCoefficients(const std::uint8_t * prefix, std::size_t block, std::size_t lastPart,
                           BlockCoefficients & coefficients) const;
   /** Inverse transform at `level` (coefficients beyond it are zeroed) into clamped stored values. */
-  static void Reconstruct(BlockCoefficients & coefficients, std::size_t level, std::int16_t * out);
+  static void Reconstruct(BlockCoefficients & coefficients, Level level, std::int16_t * out);
 
   std::string                  m_Path;
   int                          m_File = -1;

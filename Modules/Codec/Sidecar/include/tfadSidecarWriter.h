@@ -24,7 +24,6 @@ struct CompressionOptions
 {
   /** Quantisation steps for the parts L2, L4, L8, L16 (WQ); all 1 is lossless. */
   std::array<std::uint16_t, 4> quantization{ 1, 1, 1, 1 };
-  unsigned                     threads = 1;
   ProgressCallback             progress;
 };
 

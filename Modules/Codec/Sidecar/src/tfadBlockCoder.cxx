@@ -13,11 +13,11 @@ std::vector<coefficients::ScanEntry>
 MakeCodingScan(std::size_t part)
 {
   constexpr std::uint16_t              none = coefficients::kNoNeighbour;
-  const std::size_t                    k = wavelet::kPartLevel[part] / 2; // subband side; 0 for L1
+  const std::size_t                    k = Side(LevelOfPart(part)) / 2; // subband side; 0 for L1
   std::vector<coefficients::ScanEntry> scan;
   for (std::uint16_t position : wavelet::PartScan(part))
   {
-    const std::size_t x = position % 16, y = (position / 16) % 16, z = position / 256;
+    const std::size_t x = position % kBlockSide, y = (position / kBlockSide) % kBlockSide, z = position / (kBlockSide * kBlockSide);
     if (k == 0)
     {
       scan.push_back({ position, none, none, none, none, none });
@@ -113,7 +113,7 @@ CodeBook::Parse(const std::uint8_t * bytes, std::size_t size, const std::string 
 const std::vector<coefficients::ScanEntry> &
 PartCodingScan(std::size_t part)
 {
-  static const std::array<std::vector<coefficients::ScanEntry>, wavelet::kPartCount> scans{
+  static const std::array<std::vector<coefficients::ScanEntry>, kReadLevelCount> scans{
     MakeCodingScan(0), MakeCodingScan(1), MakeCodingScan(2), MakeCodingScan(3), MakeCodingScan(4)
   };
   return scans.at(part);
@@ -135,7 +135,7 @@ PartIsZero(const BlockCoefficients & block, std::size_t part)
 void
 Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps)
 {
-  for (std::size_t part = 1; part < wavelet::kPartCount; ++part)
+  for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
     const std::int32_t step = steps[part];
     if (step == 1)

@@ -313,7 +313,7 @@ ReadMetadataRecord(const std::uint8_t * record, std::size_t block, const std::st
     low = s.high + 1;
     total += s.count;
   }
-  if (m.segments[m.segmentCount - 1].high != m.maximum || total == 0 || total > BlockGrid::kVoxels)
+  if (m.segments[m.segmentCount - 1].high != m.maximum || total == 0 || total > kBlockVoxels)
   {
     fail("histogram does not cover the block's values");
   }

@@ -141,15 +141,10 @@ SidecarReader::ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * o
 }
 
 std::uint64_t
-SidecarReader::PrefixLength(std::size_t block, std::size_t level) const
+SidecarReader::PrefixLength(std::size_t block, Level level) const
 {
-  if (level == 0)
-  {
-    return 0;
-  }
-  const std::size_t last = wavelet::PartOfLevel(level);
-  std::uint64_t     length = 0;
-  for (std::size_t part = 0; part <= last; ++part)
+  std::uint64_t length = 0;
+  for (std::size_t part = 0; part < PartCount(level); ++part)
   {
     length += PartLength(block, part);
   }
@@ -170,7 +165,7 @@ SidecarReader::DecodeCoefficients(const std::uint8_t * prefix, std::size_t block
       if (!problem.empty())
       {
         throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
-                         "block " + std::to_string(block) + " part L" + std::to_string(wavelet::kPartLevel[part]) +
+                         "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(part)) +
                            ": " + problem);
       }
     }
@@ -180,29 +175,30 @@ SidecarReader::DecodeCoefficients(const std::uint8_t * prefix, std::size_t block
 }
 
 void
-SidecarReader::Reconstruct(BlockCoefficients & coefficients, std::size_t level, std::int16_t * out)
+SidecarReader::Reconstruct(BlockCoefficients & coefficients, Level level, std::int16_t * out)
 {
   wavelet::Inverse53(coefficients.data(), level);
-  for (std::size_t n = 0; n < wavelet::kBlockVoxels; ++n)
+  for (std::size_t n = 0; n < kBlockVoxels; ++n)
   {
     out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));
   }
 }
 
 void
-SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, std::size_t level, std::int16_t * out) const
+SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, Level level, std::int16_t * out) const
 {
   BlockCoefficients coefficients;
-  DecodeCoefficients(prefix, block, wavelet::PartOfLevel(level), coefficients);
+  DecodeCoefficients(prefix, block, PartIndex(level), coefficients);
   Reconstruct(coefficients, level, out);
 }
 
 void
-SidecarReader::DecodeBlock(std::size_t block, std::size_t level, std::int16_t * out) const
+SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out) const
 {
-  if (block >= m_Header.blockCount)
+  if (block >= m_Header.blockCount || level == Level::Discarded)
   {
-    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "no block " + std::to_string(block));
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                     "no block " + std::to_string(block) + " at " + LevelName(level));
   }
   std::vector<std::uint8_t> prefix(PrefixLength(block, level));
   ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
@@ -210,37 +206,38 @@ SidecarReader::DecodeBlock(std::size_t block, std::size_t level, std::int16_t * 
 }
 
 void
-SidecarReader::DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, 4096>, 5> & out) const
+SidecarReader::DecodeBlockLevels(std::size_t block,
+                                 std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const
 {
   if (block >= m_Header.blockCount)
   {
     throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "no block " + std::to_string(block));
   }
-  std::vector<std::uint8_t> prefix(PrefixLength(block, 16));
+  std::vector<std::uint8_t> prefix(PrefixLength(block, Level::L16));
   ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
   BlockCoefficients all;
-  DecodeCoefficients(prefix.data(), block, wavelet::kPartCount - 1, all);
-  for (std::size_t part = 0; part < wavelet::kPartCount; ++part)
+  DecodeCoefficients(prefix.data(), block, PartIndex(Level::L16), all);
+  for (const Level level : kReadLevels)
   {
-    BlockCoefficients level = all; // Reconstruct zeroes what lies beyond the level
-    Reconstruct(level, wavelet::kPartLevel[part], out[part].data());
+    BlockCoefficients coefficients = all; // Reconstruct zeroes what lies beyond the level
+    Reconstruct(coefficients, level, out[PartIndex(level)].data());
   }
 }
 
 std::uint64_t
-SidecarReader::DecodeVolume(const std::vector<std::uint8_t> & levels, std::int16_t * volume, std::int16_t fill,
-                            unsigned threads, const ProgressCallback & progress) const
+SidecarReader::DecodeVolume(const std::vector<Level> & levels, std::int16_t * volume, std::int16_t fill,
+                            const ProgressCallback & progress) const
 {
   if (levels.size() != m_Header.blockCount)
   {
     throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "the level map does not have one level per block");
   }
-  for (std::uint8_t level : levels)
+  for (const Level level : levels)
   {
-    if (level != 0 && level != 1 && level != 2 && level != 4 && level != 8 && level != 16)
+    if (!IsLevel(static_cast<unsigned>(level)))
     {
       throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
-                       "level " + std::to_string(level) + " does not exist (0, 1, 2, 4, 8 or 16)");
+                       "level " + std::to_string(static_cast<unsigned>(level)) + " does not exist (0, 1, 2, 4, 8 or 16)");
     }
   }
   const auto &             counts = m_Grid.BlockCounts();
@@ -249,23 +246,23 @@ SidecarReader::DecodeVolume(const std::vector<std::uint8_t> & levels, std::int16
   std::atomic<std::size_t>   finished{ 0 };
   // A work item is a row of blocks along x; prefixes that follow each other in the file
   // (a block read whole, then the next) are read with one call.
-  ParallelFor(0, rows, threads, [&](std::size_t row) {
+  ParallelFor(0, rows, [&](std::size_t row) {
     const std::size_t         first = row * counts[0], end = first + counts[0];
     std::vector<std::uint8_t> buffer;
-    std::int16_t              decoded[wavelet::kBlockVoxels];
+    std::int16_t              decoded[kBlockVoxels];
     std::size_t               b = first;
     while (b < end)
     {
-      if (levels[b] == 0)
+      if (levels[b] == Level::Discarded)
       {
-        std::fill(decoded, decoded + wavelet::kBlockVoxels, fill);
+        std::fill(decoded, decoded + kBlockVoxels, fill);
         m_Grid.Insert(decoded, b, volume);
         ++b;
         continue;
       }
       std::size_t   runEnd = b + 1;
       std::uint64_t runLength = PrefixLength(b, levels[b]);
-      while (runEnd < end && levels[runEnd] != 0 &&
+      while (runEnd < end && levels[runEnd] != Level::Discarded &&
              m_BlockOffsets[runEnd - 1] + PrefixLength(runEnd - 1, levels[runEnd - 1]) == m_BlockOffsets[runEnd])
       {
         runLength += PrefixLength(runEnd, levels[runEnd]);

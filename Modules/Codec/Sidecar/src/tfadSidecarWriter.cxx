@@ -22,7 +22,7 @@ namespace tfad
 {
 namespace
 {
-constexpr std::size_t kParts = wavelet::kPartCount;
+constexpr std::size_t kParts = kReadLevelCount;
 
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
@@ -30,7 +30,7 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
                const std::array<std::uint16_t, 5> & steps, BlockCoefficients & coefficients)
 {
   grid.Extract(voxels, block, coefficients.data());
-  coefficients[wavelet::kBlockVoxels] = 0;
+  coefficients[kBlockVoxels] = 0;
   const auto                valid = grid.ValidExtent(block);
   std::vector<std::int16_t> inside;
   inside.reserve(valid[0] * valid[1] * valid[2]);
@@ -138,7 +138,7 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   std::vector<std::uint8_t>  present(blocks * kParts, 0);
   std::array<coefficients::ContextHistograms, kParts> histograms{};
   std::mutex                                          merge;
-  ParallelFor(0, (blocks + kChunk - 1) / kChunk, options.threads, [&](std::size_t chunk) {
+  ParallelFor(0, (blocks + kChunk - 1) / kChunk, [&](std::size_t chunk) {
     auto              local = std::make_unique<std::array<coefficients::ContextHistograms, kParts>>();
     BlockCoefficients coefficients;
     for (std::size_t b = chunk * kChunk; b < std::min(blocks, (chunk + 1) * kChunk); ++b)
@@ -166,10 +166,10 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   std::vector<std::vector<std::uint8_t>> coded(blocks);
   std::vector<std::uint8_t>              index(blocks * sidecar::kIndexRecordSize, 0);
   done = 0;
-  ParallelFor(0, blocks, options.threads, [&](std::size_t b) {
+  ParallelFor(0, blocks, [&](std::size_t b) {
     BlockCoefficients coefficients;
     grid.Extract(voxels, b, coefficients.data());
-    coefficients[wavelet::kBlockVoxels] = 0;
+    coefficients[kBlockVoxels] = 0;
     wavelet::Forward53(coefficients.data());
     Quantize(coefficients, steps);
     for (std::size_t part = 0; part < kParts; ++part)

@@ -35,7 +35,7 @@ OpenAndDecode(const std::filesystem::path & path)
     const tfad::SidecarReader reader(path.string());
     const auto &              size = reader.Header().geometry.size;
     std::vector<std::int16_t> out(size[0] * size[1] * size[2]);
-    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), out.data(), 0, 2);
+    reader.DecodeVolume(tfad::Level::L16, out.data());
     return "ok";
   }
   catch (const tfad::CodecError & e)

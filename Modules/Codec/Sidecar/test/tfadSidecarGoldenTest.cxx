@@ -79,7 +79,7 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
 
     const tfad::SidecarReader reader(pinned.string());
     std::vector<std::int16_t> decoded(voxels.size());
-    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), decoded.data(), 0, 1);
+    reader.DecodeVolume(tfad::Level::L16, decoded.data());
     if (golden.quantization == std::array<std::uint16_t, 4>{ 1, 1, 1, 1 })
     {
       EXPECT_EQ(decoded, voxels) << golden.name;
@@ -92,8 +92,8 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
   }
   // The lossy file's reconstruction is pinned too: its first row, value by value.
   const tfad::SidecarReader wq((fs::path(TFAD_GOLDEN_DIR) / "golden-wq.tfad").string());
-  std::int16_t              block[4096];
-  wq.DecodeBlock(0, 16, block);
+  std::int16_t              block[tfad::kBlockVoxels];
+  wq.DecodeBlock(0, tfad::Level::L16, block);
   const auto original = GoldenVolume(20, 18, 3);
   int        largest = 0;
   for (std::size_t x = 0; x < 16; ++x)

@@ -2,6 +2,7 @@
 #include "tfadCrc32c.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarTestSupport.h"
+#include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
 
@@ -16,9 +17,10 @@ using tfad::test::FreshTestFolder;
 std::vector<std::int16_t>
 DecodeAll(const tfad::SidecarReader & reader, unsigned threads = 2)
 {
-  const auto &              size = reader.Header().geometry.size;
-  std::vector<std::int16_t> out(size[0] * size[1] * size[2], 12345);
-  reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), out.data(), 0, threads);
+  const tfad::test::ThreadCountScope scope(threads);
+  const auto &                       size = reader.Header().geometry.size;
+  std::vector<std::int16_t>          out(size[0] * size[1] * size[2], 12345);
+  reader.DecodeVolume(tfad::Level::L16, out.data());
   return out;
 }
 
@@ -26,9 +28,7 @@ void
 ExpectLossless(const std::vector<std::int16_t> & voxels, const tfad::VolumeDescription & description,
                const std::string & path)
 {
-  tfad::CompressionOptions options;
-  options.threads = 2;
-  tfad::CompressVolume(voxels.data(), description, options, path);
+  tfad::CompressVolume(voxels.data(), description, {}, path);
   const tfad::SidecarReader reader(path);
   EXPECT_EQ(DecodeAll(reader), voxels);
   EXPECT_TRUE(reader.Header().IsLossless());
@@ -89,20 +89,20 @@ TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
   tfad::CompressVolume(voxels.data(), Describe(32, 16, 16), {}, path);
   const tfad::SidecarReader reader(path);
   const tfad::BlockGrid &   grid = reader.Grid();
-  for (std::size_t level : { 1, 2, 4, 8, 16 })
+  for (const tfad::Level level : tfad::kReadLevels)
   {
-    std::int32_t expected[4096];
+    std::int32_t expected[tfad::kBlockVoxels];
     grid.Extract(voxels.data(), 1, expected);
     tfad::wavelet::Forward53(expected);
     tfad::wavelet::Inverse53(expected, level);
-    std::int16_t decoded[4096];
+    std::int16_t decoded[tfad::kBlockVoxels];
     reader.DecodeBlock(1, level, decoded);
-    std::array<std::array<std::int16_t, 4096>, 5> all;
+    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadLevelCount> all;
     reader.DecodeBlockLevels(1, all);
-    for (std::size_t n = 0; n < 4096; ++n)
+    for (std::size_t n = 0; n < tfad::kBlockVoxels; ++n)
     {
-      ASSERT_EQ(decoded[n], expected[n]) << "L" << level << " voxel " << n;
-      ASSERT_EQ(all[tfad::wavelet::PartOfLevel(level)][n], expected[n]) << "L" << level << " voxel " << n;
+      ASSERT_EQ(decoded[n], expected[n]) << tfad::LevelName(level) << " voxel " << n;
+      ASSERT_EQ(all[tfad::PartIndex(level)][n], expected[n]) << tfad::LevelName(level) << " voxel " << n;
     }
   }
 }
@@ -152,8 +152,8 @@ TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
   tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
   const tfad::SidecarReader reader(path);
   const std::size_t         blocks = reader.Grid().BlockCount();
-  std::vector<std::uint8_t> levels(blocks);
-  const std::uint8_t        choices[] = { 0, 1, 2, 4, 8, 16 };
+  std::vector<tfad::Level>  levels(blocks);
+  const auto &              choices = tfad::kLevelsFinestFirst;
   std::uint64_t             expected = 0;
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -162,34 +162,40 @@ TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
   }
   std::vector<std::int16_t> out(voxels.size(), 0);
   const std::uint64_t       before = reader.BytesRead();
-  EXPECT_EQ(reader.DecodeVolume(levels, out.data(), -999, 2), expected);
+  const tfad::test::ThreadCountScope two(2);
+  EXPECT_EQ(reader.DecodeVolume(levels, out.data(), -999), expected);
   EXPECT_EQ(reader.BytesRead() - before, expected);
   // Discarded blocks get the fill value; full blocks are exact.
   for (std::size_t b = 0; b < blocks; ++b)
   {
     const auto c = reader.Grid().BlockCoordinates(b);
     const std::size_t n = ((c[2] * 16 + 3) * 48 + c[1] * 16 + 5) * 64 + c[0] * 16 + 7;
-    if (levels[b] == 0)
+    if (levels[b] == tfad::Level::Discarded)
     {
       EXPECT_EQ(out[n], -999) << b;
     }
-    if (levels[b] == 16)
+    if (levels[b] == tfad::Level::L16)
     {
       EXPECT_EQ(out[n], voxels[n]) << b;
     }
   }
-  EXPECT_THROW(reader.DecodeVolume(std::vector<std::uint8_t>(blocks, 3), out.data(), 0, 1), tfad::CodecError);
-  EXPECT_THROW(reader.DecodeVolume(std::vector<std::uint8_t>(blocks + 1, 16), out.data(), 0, 1), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeVolume(std::vector<tfad::Level>(blocks, tfad::Level(3)), out.data(), 0), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeVolume(std::vector<tfad::Level>(blocks + 1, tfad::Level::L16), out.data(), 0),
+               tfad::CodecError);
 }
 
 TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)
 {
   const auto folder = FreshTestFolder();
   const auto voxels = tfad::test::SmoothWithNoise({ 50, 40, 30 }, 5);
-  tfad::CompressionOptions one, many;
-  many.threads = 4;
-  tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), one, (folder / "1.tfad").string());
-  tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), many, (folder / "4.tfad").string());
+  {
+    const tfad::test::ThreadCountScope one(1);
+    tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), {}, (folder / "1.tfad").string());
+  }
+  {
+    const tfad::test::ThreadCountScope four(4);
+    tfad::CompressVolume(voxels.data(), Describe(50, 40, 30), {}, (folder / "4.tfad").string());
+  }
   std::ifstream a(folder / "1.tfad", std::ios::binary), b(folder / "4.tfad", std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
   const tfad::SidecarReader reader((folder / "4.tfad").string());

@@ -1,6 +1,8 @@
 #ifndef tfadLifting53_h
 #define tfadLifting53_h
 
+#include "tfadLevel.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -17,26 +19,17 @@ namespace tfad
  */
 namespace wavelet
 {
-constexpr std::size_t kSide = 16;
-constexpr std::size_t kBlockVoxels = kSide * kSide * kSide;
-/** Block parts in stream order: L1, then the details raising L1->L2, L2->L4, L4->L8, L8->L16. */
-constexpr std::size_t                 kPartCount = 5;
-constexpr std::array<std::size_t, 5> kPartLevel{ 1, 2, 4, 8, 16 };
-
-/** The part that completes level `level` (1, 2, 4, 8, 16); throws std::invalid_argument otherwise. */
-std::size_t PartOfLevel(std::size_t level);
-
 /** Forward transform in place. */
 void Forward53(std::int32_t * block);
 
-/** \brief Inverse transform in place, reconstructing level `level` at 16^3.
+/** \brief Inverse transform in place, reconstructing a read level at 16^3.
  *
  * Coefficients outside the level^3 corner are taken as zero (and set to zero), which makes
  * the finer levels interpolate linearly inside the block and repeat at its border.
  */
-void Inverse53(std::int32_t * block, std::size_t level = kSide);
+void Inverse53(std::int32_t * block, Level level = Level::L16);
 
-/** Block positions of the coefficients of a part, in coding order (subband by subband, raster in each). */
+/** Block positions of the coefficients of a part (0 .. kReadLevelCount - 1), in coding order (subband by subband, raster in each). */
 const std::vector<std::uint16_t> & PartScan(std::size_t part);
 
 } // namespace wavelet

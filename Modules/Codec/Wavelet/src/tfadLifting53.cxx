@@ -7,6 +7,7 @@ namespace tfad::wavelet
 {
 namespace
 {
+constexpr std::size_t kSide = kBlockSide;
 constexpr std::size_t kHalf = kSide / 2;
 
 /** Forward lifting of `n` rows, `stride` apart, each `width` contiguous values (vectorisable). */
@@ -118,7 +119,7 @@ MakePartScan(std::size_t part)
   {
     return { 0 };
   }
-  const std::size_t          m = kPartLevel[part], k = m / 2;
+  const std::size_t          k = Side(LevelOfPart(part)) / 2;
   std::vector<std::uint16_t> scan;
   for (std::size_t subband = 1; subband < 8; ++subband)
   {
@@ -138,19 +139,6 @@ MakePartScan(std::size_t part)
 }
 } // namespace
 
-std::size_t
-PartOfLevel(std::size_t level)
-{
-  for (std::size_t part = 0; part < kPartCount; ++part)
-  {
-    if (kPartLevel[part] == level)
-    {
-      return part;
-    }
-  }
-  throw std::invalid_argument("level must be 1, 2, 4, 8 or 16, not " + std::to_string(level));
-}
-
 void
 Forward53(std::int32_t * block)
 {
@@ -161,17 +149,21 @@ Forward53(std::int32_t * block)
 }
 
 void
-Inverse53(std::int32_t * block, std::size_t level)
+Inverse53(std::int32_t * block, Level level)
 {
-  PartOfLevel(level);
-  if (level < kSide)
+  if (level == Level::Discarded)
+  {
+    throw std::invalid_argument("a discarded block has no reconstruction");
+  }
+  const std::size_t side = Side(level);
+  if (side < kSide)
   {
     for (std::size_t z = 0; z < kSide; ++z)
     {
       for (std::size_t y = 0; y < kSide; ++y)
       {
         std::int32_t * row = block + z * kPlane + y * kRow;
-        std::fill(row + ((z < level && y < level) ? level : 0), row + kSide, 0);
+        std::fill(row + ((z < side && y < side) ? side : 0), row + kSide, 0);
       }
     }
   }
@@ -184,7 +176,7 @@ Inverse53(std::int32_t * block, std::size_t level)
 const std::vector<std::uint16_t> &
 PartScan(std::size_t part)
 {
-  static const std::array<std::vector<std::uint16_t>, kPartCount> scans{ MakePartScan(0), MakePartScan(1),
+  static const std::array<std::vector<std::uint16_t>, kReadLevelCount> scans{ MakePartScan(0), MakePartScan(1),
                                                                          MakePartScan(2), MakePartScan(3),
                                                                          MakePartScan(4) };
   return scans.at(part);

@@ -17,7 +17,7 @@ RandomBlock(std::uint32_t seed, int low, int high)
 {
   std::mt19937                       random(seed);
   std::uniform_int_distribution<int> value(low, high);
-  std::vector<std::int32_t>          block(w::kBlockVoxels);
+  std::vector<std::int32_t>          block(tfad::kBlockVoxels);
   for (auto & v : block)
   {
     v = value(random);
@@ -44,7 +44,7 @@ TEST(Lifting53, InverseUndoesForwardBitForBitOverTheInt16Range)
     ASSERT_EQ(block, original) << "seed " << seed;
   }
   // The extremes, alternating: the largest detail coefficients there are.
-  std::vector<std::int32_t> extreme(w::kBlockVoxels);
+  std::vector<std::int32_t> extreme(tfad::kBlockVoxels);
   for (std::size_t n = 0; n < extreme.size(); ++n)
   {
     extreme[n] = ((n + n / 16 + n / 256) % 2) ? 32767 : -32768;
@@ -57,11 +57,11 @@ TEST(Lifting53, InverseUndoesForwardBitForBitOverTheInt16Range)
 
 TEST(Lifting53, ConstantBlockIsItsL1CoefficientAlone)
 {
-  std::vector<std::int32_t> block(w::kBlockVoxels, -873);
+  std::vector<std::int32_t> block(tfad::kBlockVoxels, -873);
   w::Forward53(block.data());
   EXPECT_EQ(block[0], -873);
   EXPECT_TRUE(std::all_of(block.begin() + 1, block.end(), [](std::int32_t c) { return c == 0; }));
-  w::Inverse53(block.data(), 1);
+  w::Inverse53(block.data(), tfad::Level::L1);
   EXPECT_TRUE(std::all_of(block.begin(), block.end(), [](std::int32_t v) { return v == -873; }));
 }
 
@@ -70,7 +70,7 @@ TEST(Lifting53, ZeroDetailExpansionOfARampIsTheRampInside)
   // A linear ramp: inside the block every detail coefficient is zero, so dropping them
   // interpolates exactly; only the border (where the symmetric extension folds) differs.
   const auto ramp = [](std::size_t x, std::size_t y, std::size_t z) { return int(8 * x + 16 * y) - int(8 * z) + 500; };
-  std::vector<std::int32_t> original(w::kBlockVoxels);
+  std::vector<std::int32_t> original(tfad::kBlockVoxels);
   for (std::size_t z = 0; z < 16; ++z)
     for (std::size_t y = 0; y < 16; ++y)
       for (std::size_t x = 0; x < 16; ++x)
@@ -78,15 +78,15 @@ TEST(Lifting53, ZeroDetailExpansionOfARampIsTheRampInside)
   auto coefficients = original;
   w::Forward53(coefficients.data());
   // Exact region per level: the last 2 * (16 / level) - 1 voxels along each axis see the fold.
-  for (const auto & [level, inside] : { std::pair<std::size_t, std::size_t>{ 8, 13 }, { 4, 9 }, { 2, 1 } })
+  for (const auto & [level, inside] : { std::pair<tfad::Level, std::size_t>{ tfad::Level::L8, 13 }, { tfad::Level::L4, 9 }, { tfad::Level::L2, 1 } })
   {
     auto block = coefficients;
     w::Inverse53(block.data(), level);
     for (std::size_t z = 0; z < inside; ++z)
       for (std::size_t y = 0; y < inside; ++y)
         for (std::size_t x = 0; x < inside; ++x)
-          ASSERT_EQ(block[At(x, y, z)], ramp(x, y, z)) << "L" << level << " at " << x << "," << y << "," << z;
-    EXPECT_NE(block, original) << "L" << level;
+          ASSERT_EQ(block[At(x, y, z)], ramp(x, y, z)) << tfad::LevelName(level) << " at " << x << "," << y << "," << z;
+    EXPECT_NE(block, original) << tfad::LevelName(level);
   }
 }
 
@@ -94,10 +94,10 @@ TEST(Lifting53, PartScansPartitionTheBlockByLevel)
 {
   std::set<std::uint16_t> seen;
   std::size_t             total = 0;
-  for (std::size_t part = 0; part < w::kPartCount; ++part)
+  for (std::size_t part = 0; part < tfad::kReadLevelCount; ++part)
   {
     const auto & scan = w::PartScan(part);
-    const std::size_t level = w::kPartLevel[part];
+    const std::size_t level = tfad::Side(tfad::LevelOfPart(part));
     EXPECT_EQ(scan.size(), level * level * level - (part ? level * level * level / 8 : 0));
     for (std::uint16_t position : scan)
     {
@@ -107,9 +107,11 @@ TEST(Lifting53, PartScansPartitionTheBlockByLevel)
       seen.insert(position);
     }
     total += scan.size();
-    EXPECT_EQ(w::PartOfLevel(level), part);
+    EXPECT_EQ(tfad::PartIndex(tfad::LevelOfPart(part)), part);
   }
-  EXPECT_EQ(total, w::kBlockVoxels);
-  EXPECT_EQ(seen.size(), w::kBlockVoxels);
-  EXPECT_THROW(w::PartOfLevel(3), std::invalid_argument);
+  EXPECT_EQ(total, tfad::kBlockVoxels);
+  EXPECT_EQ(seen.size(), tfad::kBlockVoxels);
+  EXPECT_THROW(tfad::LevelOfSide(3), std::invalid_argument);
+  EXPECT_THROW(w::Inverse53(std::vector<std::int32_t>(tfad::kBlockVoxels).data(), tfad::Level::Discarded),
+               std::invalid_argument);
 }

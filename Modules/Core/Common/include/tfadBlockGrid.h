@@ -1,6 +1,8 @@
 #ifndef tfadBlockGrid_h
 #define tfadBlockGrid_h
 
+#include "tfadLevel.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -15,9 +17,6 @@ namespace tfad
 class BlockGrid
 {
 public:
-  static constexpr std::size_t kSide = 16;
-  static constexpr std::size_t kVoxels = kSide * kSide * kSide;
-
   BlockGrid() = default;
   explicit BlockGrid(const std::array<std::size_t, 3> & volumeSize);
 
@@ -52,19 +51,19 @@ BlockGrid::Extract(const TIn * volume, std::size_t block, TOut * out) const
   const auto c = BlockCoordinates(block);
   const auto valid = ValidExtent(block);
   const std::size_t nx = m_VolumeSize[0], ny = m_VolumeSize[1];
-  for (std::size_t z = 0; z < kSide; ++z)
+  for (std::size_t z = 0; z < kBlockSide; ++z)
   {
-    const std::size_t vz = c[2] * kSide + (z < valid[2] ? z : valid[2] - 1);
-    for (std::size_t y = 0; y < kSide; ++y)
+    const std::size_t vz = c[2] * kBlockSide + (z < valid[2] ? z : valid[2] - 1);
+    for (std::size_t y = 0; y < kBlockSide; ++y)
     {
-      const std::size_t vy = c[1] * kSide + (y < valid[1] ? y : valid[1] - 1);
-      const TIn *       row = volume + (vz * ny + vy) * nx + c[0] * kSide;
-      TOut *            outRow = out + (z * kSide + y) * kSide;
+      const std::size_t vy = c[1] * kBlockSide + (y < valid[1] ? y : valid[1] - 1);
+      const TIn *       row = volume + (vz * ny + vy) * nx + c[0] * kBlockSide;
+      TOut *            outRow = out + (z * kBlockSide + y) * kBlockSide;
       for (std::size_t x = 0; x < valid[0]; ++x)
       {
         outRow[x] = static_cast<TOut>(row[x]);
       }
-      for (std::size_t x = valid[0]; x < kSide; ++x)
+      for (std::size_t x = valid[0]; x < kBlockSide; ++x)
       {
         outRow[x] = static_cast<TOut>(row[valid[0] - 1]);
       }
@@ -83,8 +82,8 @@ BlockGrid::Insert(const TIn * blockValues, std::size_t block, TOut * volume) con
   {
     for (std::size_t y = 0; y < valid[1]; ++y)
     {
-      TOut *      row = volume + ((c[2] * kSide + z) * ny + c[1] * kSide + y) * nx + c[0] * kSide;
-      const TIn * in = blockValues + (z * kSide + y) * kSide;
+      TOut *      row = volume + ((c[2] * kBlockSide + z) * ny + c[1] * kBlockSide + y) * nx + c[0] * kBlockSide;
+      const TIn * in = blockValues + (z * kBlockSide + y) * kBlockSide;
       for (std::size_t x = 0; x < valid[0]; ++x)
       {
         row[x] = static_cast<TOut>(in[x]);

@@ -14,7 +14,7 @@ BlockGrid::BlockGrid(const std::array<std::size_t, 3> & volumeSize)
     {
       throw std::invalid_argument("a block grid needs a volume of at least one voxel per axis");
     }
-    m_BlockCounts[a] = (volumeSize[a] + kSide - 1) / kSide;
+    m_BlockCounts[a] = (volumeSize[a] + kBlockSide - 1) / kBlockSide;
   }
 }
 
@@ -25,7 +25,7 @@ BlockGrid::ValidExtent(std::size_t block) const
   std::array<std::size_t, 3> valid{};
   for (std::size_t a = 0; a < 3; ++a)
   {
-    valid[a] = std::min(kSide, m_VolumeSize[a] - c[a] * kSide);
+    valid[a] = std::min(kBlockSide, m_VolumeSize[a] - c[a] * kBlockSide);
   }
   return valid;
 }

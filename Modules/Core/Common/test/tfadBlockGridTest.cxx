@@ -24,7 +24,7 @@ TEST(BlockGrid, ExtractReplicatesTheEdgeAndInsertRestoresTheVolume)
     volume[n] = static_cast<std::int16_t>(n * 7 - 1000);
   }
   const tfad::BlockGrid     grid(size);
-  std::vector<std::int32_t> block(tfad::BlockGrid::kVoxels);
+  std::vector<std::int32_t> block(tfad::kBlockVoxels);
   std::vector<std::int16_t> restored(volume.size(), 0);
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {

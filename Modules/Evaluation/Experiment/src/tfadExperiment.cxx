@@ -110,7 +110,7 @@ public:
     image.height = settings.height;
     image.pixels.assign(image.width * image.height * 4, 0.0f);
     milliseconds = MedianMilliseconds(repeats, [&] {
-      ParallelFor(0, settings.height, m_Threads,
+      ParallelFor(0, settings.height,
                   [&](std::size_t row) { caster.RenderRows(m_Camera, row, row + 1, image.pixels.data()); });
     });
     return image;
@@ -361,7 +361,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   const Renderer renderer(geometry, header.encoding, settings.transferFunction, camera, threads);
 
   std::vector<std::int16_t> original(geometry.VoxelCount()), decoded(geometry.VoxelCount());
-  lossless.DecodeVolume(std::vector<std::uint8_t>(lossless.Grid().BlockCount(), 16), original.data(), 0, threads);
+  lossless.DecodeVolume(Level::L16, original.data());
 
   std::vector<std::unique_ptr<SidecarReader>> quantized(WaveletQuantizationSettings().size());
   const auto wqReader = [&](const std::string & steps) -> const SidecarReader & {

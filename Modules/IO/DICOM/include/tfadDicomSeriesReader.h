@@ -30,7 +30,6 @@ struct DicomReadOptions
   std::string      seriesUID;       ///< empty: the series with the most slices
   bool             strict = false;  ///< refuse non-uniform spacing instead of resampling
   std::size_t      minimumSlices = 2;
-  unsigned         threads = 1;
   ProgressCallback progress;
 };
 

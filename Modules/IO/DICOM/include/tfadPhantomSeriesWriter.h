@@ -19,7 +19,6 @@ struct PhantomSeriesOptions
   double                     tiltDegrees = 0;  ///< gantry tilt about the x axis
   std::optional<std::size_t> gapSlice;         ///< this slice (0-based) is left out
   bool                       signedPadding = false; ///< signed 16-bit, padding -2000 outside a circular field of view
-  unsigned                   threads = 1;
   ProgressCallback           progress;
 };
 

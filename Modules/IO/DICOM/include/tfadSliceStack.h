@@ -57,7 +57,7 @@ SliceStackGeometry AnalyzeSliceStack(const std::vector<Vector3> & positions, con
  * slice get `fill`.
  */
 Volume<std::int16_t> ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
-                                        std::int16_t fill, unsigned threads);
+                                        std::int16_t fill);
 
 } // namespace tfad
 

@@ -220,7 +220,7 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
       slices.push_back(stored.data() + k * stack.columns * stack.rows);
     }
     const auto fill = static_cast<std::int16_t>(meta.encoding.paddingValue.value_or(result.minimumValue));
-    result.image = ToStoredImage(ResampleSliceStack(stack, slices, fill, options.threads));
+    result.image = ToStoredImage(ResampleSliceStack(stack, slices, fill));
     result.resampled = true;
     if (stack.IsTilted())
     {

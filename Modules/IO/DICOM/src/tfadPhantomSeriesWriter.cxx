@@ -104,7 +104,7 @@ PhantomScan::RenderVolume() const
   const std::size_t         sliceVoxels = m_Options.size[0] * m_Options.size[1];
   std::vector<std::int16_t> voxels(sliceVoxels * SliceCount());
   std::atomic<std::size_t>  done{ 0 };
-  ParallelFor(0, SliceCount(), m_Options.threads, [&](std::size_t k) {
+  ParallelFor(0, SliceCount(), [&](std::size_t k) {
     const std::vector<std::int16_t> slice = RenderSlice(k);
     std::copy(slice.begin(), slice.end(), voxels.begin() + std::ptrdiff_t(k * sliceVoxels));
     const std::size_t finished = ++done;
@@ -143,7 +143,7 @@ WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options
   }
   DicomSeriesWriter        writer(directory, scan.Attributes());
   std::atomic<std::size_t> done{ 0 };
-  ParallelFor(0, scan.SliceCount(), options.threads, [&](std::size_t k) {
+  ParallelFor(0, scan.SliceCount(), [&](std::size_t k) {
     if (options.gapSlice != k)
     {
       writer.WriteSlice(int(k) + 1, scan.Grid(k), scan.RenderSlice(k).data());

@@ -161,7 +161,7 @@ AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxi
 
 Volume<std::int16_t>
 ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
-                   std::int16_t fill, unsigned threads)
+                   std::int16_t fill)
 {
   double lowRow = 0, highRow = 0, lowColumn = 0, highColumn = 0;
   for (const auto & offset : stack.offsets)
@@ -185,7 +185,7 @@ ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std
   out.voxels.assign(g.VoxelCount(), fill);
 
   const std::size_t planeSize = g.size[0] * g.size[1];
-  ParallelFor(0, planes, threads, [&](std::size_t w) {
+  ParallelFor(0, planes, [&](std::size_t w) {
     const double height = double(w) * stack.sliceSpacing;
     // The ordered slices k0 <= k1 whose heights bracket this plane.
     const auto   above = std::lower_bound(stack.heights.begin(), stack.heights.end(), height - 1e-6);

@@ -84,8 +84,7 @@ TFADImageIO::Read(void * buffer)
   try
   {
     const auto threads = static_cast<unsigned>(itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads());
-    m_Reader->DecodeVolume(std::vector<std::uint8_t>(m_Reader->Grid().BlockCount(), 16),
-                           static_cast<std::int16_t *>(buffer), 0, threads);
+    m_Reader->DecodeVolume(Level::L16, static_cast<std::int16_t *>(buffer));
   }
   catch (const CodecError & e)
   {

@@ -32,7 +32,7 @@ ExpectBitExact(const std::string & series, const fs::path & sidecar, tfad::Dicom
   const tfad::SidecarReader reader(sidecar.string());
   const std::size_t         count = volume.geometry.VoxelCount();
   std::vector<std::int16_t> decoded(count);
-  reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), decoded.data(), 0, 2);
+  reader.DecodeVolume(tfad::Level::L16, decoded.data());
   ASSERT_TRUE(std::equal(decoded.begin(), decoded.end(), dicom.image->GetBufferPointer())) << series;
   EXPECT_EQ(reader.Header().encoding.bitsStored, dicom.metadata.encoding.bitsStored);
   EXPECT_EQ(reader.Header().encoding.isSigned, dicom.metadata.encoding.isSigned);

@@ -76,7 +76,7 @@ RenderWith(tfad::LodScheme scheme, double ratio, unsigned threads = 2, const tfa
   settings.step = 1.0;
   const tfad::RayCaster caster(voxels, tfad::GeometryOf(*volume), table, settings);
   Render result{ std::vector<float>(160 * 160 * 4), filter->GetOutcome() };
-  tfad::ParallelFor(0, 160, threads, [&](std::size_t row) { caster.RenderRows(camera, row, row + 1, result.image.data()); });
+  tfad::ParallelFor(0, 160, [&](std::size_t row) { caster.RenderRows(camera, row, row + 1, result.image.data()); });
   return result;
 }
 } // namespace

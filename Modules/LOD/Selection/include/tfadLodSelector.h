@@ -5,6 +5,7 @@
 #include "tfadPriorityScheme.h"
 #include "tfadSidecarReader.h"
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -20,8 +21,12 @@ enum class LodScheme
   ReconstructionError, ///< RecE baseline: TF-blind, nothing discarded, iterative queue
   Uniform            ///< Uni baseline: every block at L8
 };
-LodScheme   ParseLodScheme(const std::string & name); ///< full, virtually-lossless, hq, fast, rece, uni
-std::string LodSchemeName(LodScheme scheme);
+/** Every scheme, in the order of LodSchemeNames. */
+constexpr std::array<LodScheme, 6> kLodSchemes{ LodScheme::Full, LodScheme::VirtuallyLossless, LodScheme::HighQuality,
+                                                LodScheme::Fast, LodScheme::ReconstructionError, LodScheme::Uniform };
+std::string              LodSchemeName(LodScheme scheme); ///< full, virtually-lossless, hq, fast, rece, uni
+std::vector<std::string> LodSchemeNames();
+LodScheme                ParseLodScheme(const std::string & name); ///< throws std::invalid_argument naming the choices
 
 enum class OcclusionMode
 {
@@ -30,7 +35,10 @@ enum class OcclusionMode
   Off
 };
 
-OcclusionMode ParseOcclusionMode(const std::string & name); ///< auto, on, off
+constexpr std::array<OcclusionMode, 3> kOcclusionModes{ OcclusionMode::Auto, OcclusionMode::On, OcclusionMode::Off };
+std::string              OcclusionModeName(OcclusionMode mode); ///< auto, on, off
+std::vector<std::string> OcclusionModeNames();
+OcclusionMode            ParseOcclusionMode(const std::string & name); ///< throws std::invalid_argument naming the choices
 
 struct SelectionRequest
 {
@@ -41,7 +49,6 @@ struct SelectionRequest
   OcclusionParameters occlusionParameters;
   Vector3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
   double              renderStep = 0.5;
-  unsigned            threads = 1;
 };
 
 /** What a selection chose and what it cost. */

@@ -49,7 +49,7 @@ double Transmittance(const BlockOpacity & opacity, const OcclusionParameters & p
  */
 std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
                                     const std::vector<BlockOpacity> & opacity, const Vector3 & viewDirection,
-                                    const OcclusionParameters & parameters, double renderStep, unsigned threads = 1);
+                                    const OcclusionParameters & parameters, double renderStep);
 
 } // namespace tfad
 

@@ -1,6 +1,7 @@
 #ifndef tfadPriorityScheme_h
 #define tfadPriorityScheme_h
 
+#include "tfadLevel.h"
 #include "tfadSignificance.h"
 
 #include <array>
@@ -9,19 +10,15 @@
 
 namespace tfad
 {
-/** Bytes a block reads at each level (its prefix), indexed like the parts. */
-using LevelBytes = std::array<std::uint64_t, 5>;
+/** Bytes a block reads at each read level (its prefix), indexed by PartIndex. */
+using LevelBytes = std::array<std::uint64_t, kReadLevelCount>;
 
-/** \brief A per-block level map and what it costs.
- *
- * levels[b] is 0 (discarded) or 1, 2, 4, 8, 16. distribution counts blocks at L16, L8, L4,
- * L2, L1 and discarded, in that order (the paper's table 4).
- */
+/** \brief A per-block level map and what it costs; distribution counts the blocks per level. */
 struct LevelSelection
 {
-  std::vector<std::uint8_t>  levels;
+  std::vector<Level>         levels;
   std::vector<std::int16_t>  standIns; ///< per block, the value a discarded one is filled with (LodSelector sets them)
-  std::array<std::size_t, 6> distribution{};
+  LevelCounts                distribution;
   std::uint64_t              dataBytes = 0; ///< of the selected block prefixes
   bool                       budgetMet = true;
 
@@ -57,7 +54,7 @@ LevelSelection VirtuallyLossless(const std::vector<BlockClass> & classes, const 
                                  const std::vector<LevelBytes> & bytes);
 
 /** Every block at one level (Uni: 8; full: 16), nothing discarded. */
-LevelSelection Uniform(std::size_t blocks, std::uint8_t level, const std::vector<LevelBytes> & bytes);
+LevelSelection Uniform(std::size_t blocks, Level level, const std::vector<LevelBytes> & bytes);
 
 } // namespace tfad
 

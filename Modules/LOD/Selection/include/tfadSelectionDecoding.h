@@ -17,7 +17,7 @@ namespace tfad
  * block bytes read.
  */
 std::uint64_t DecodeSelection(const SidecarReader & reader, const LevelSelection & selection, std::int16_t * volume,
-                              unsigned threads);
+                              const ProgressCallback & progress = {});
 
 } // namespace tfad
 

@@ -2,6 +2,7 @@
 #define tfadSignificance_h
 
 #include "tfadBlockMetadata.h"
+#include "tfadLevel.h"
 #include "tfadTransferFunctionContent.h"
 
 #include <array>
@@ -9,11 +10,11 @@
 
 namespace tfad
 {
-/** s(λ) for λ = L1, L2, L4, L8, L16 (indexed like the block parts); s(L16) = 0. */
-using Significance = std::array<double, 5>;
+/** s(λ) for λ = L1, L2, L4, L8, L16, indexed by PartIndex; s(L16) = 0. */
+using Significance = std::array<double, kReadLevelCount>;
 
-/** A block reconstructed at every level, 16^3 stored values each, indexed like the parts. */
-using BlockLevels = std::array<std::array<std::int16_t, 4096>, 5>;
+/** A block reconstructed at every read level, 16^3 stored values each, indexed by PartIndex. */
+using BlockLevels = std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount>;
 
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *

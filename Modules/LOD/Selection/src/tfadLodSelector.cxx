@@ -19,47 +19,105 @@ Milliseconds(Clock::time_point start)
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-/** The kind of significance a scheme needs (what the significance cache depends on besides the TF). */
-int
-SignificanceKind(LodScheme scheme)
+/** The significance a scheme needs (what the significance cache depends on besides the TF). */
+enum class SignificanceKind
+{
+  Fast,                ///< also tells the significant blocks for virtually lossless
+  HighQuality,
+  ReconstructionError, ///< TF-blind: every block is ranked
+  None                 ///< full and Uni: fixed levels
+};
+
+SignificanceKind
+SignificanceKindOf(LodScheme scheme)
 {
   switch (scheme)
   {
     case LodScheme::HighQuality:
-      return 1;
+      return SignificanceKind::HighQuality;
     case LodScheme::ReconstructionError:
-      return 2;
+      return SignificanceKind::ReconstructionError;
     case LodScheme::Full:
     case LodScheme::Uniform:
-      return 3; // none needed
-    default:
-      return 0; // Fast significance, also used to tell significant blocks for virtually lossless
+      return SignificanceKind::None;
+    case LodScheme::Fast:
+    case LodScheme::VirtuallyLossless:
+      break;
   }
+  return SignificanceKind::Fast;
 }
 } // namespace
+
+namespace
+{
+/** The names of every value of an enumeration, in the order of `values`. */
+template <typename TEnum, std::size_t N, typename TName>
+std::vector<std::string>
+NamesOf(const std::array<TEnum, N> & values, TName name)
+{
+  std::vector<std::string> names;
+  for (const TEnum value : values)
+  {
+    names.push_back(name(value));
+  }
+  return names;
+}
+
+/** The value named `name`; throws std::invalid_argument listing the names. */
+template <typename TEnum, std::size_t N, typename TName>
+TEnum
+ParseName(const std::string & name, const std::array<TEnum, N> & values, TName nameOf, const char * what)
+{
+  std::string choices;
+  for (const TEnum value : values)
+  {
+    if (nameOf(value) == name)
+    {
+      return value;
+    }
+    choices += (choices.empty() ? "" : ", ") + nameOf(value);
+  }
+  throw std::invalid_argument(std::string("unknown ") + what + " '" + name + "' (" + choices + ")");
+}
+} // namespace
+
+std::vector<std::string>
+LodSchemeNames()
+{
+  return NamesOf(kLodSchemes, LodSchemeName);
+}
 
 LodScheme
 ParseLodScheme(const std::string & name)
 {
-  for (LodScheme s : { LodScheme::Full, LodScheme::VirtuallyLossless, LodScheme::HighQuality, LodScheme::Fast,
-                       LodScheme::ReconstructionError, LodScheme::Uniform })
+  return ParseName(name, kLodSchemes, LodSchemeName, "scheme");
+}
+
+std::string
+OcclusionModeName(OcclusionMode mode)
+{
+  switch (mode)
   {
-    if (LodSchemeName(s) == name)
-    {
-      return s;
-    }
+    case OcclusionMode::Auto:
+      return "auto";
+    case OcclusionMode::On:
+      return "on";
+    case OcclusionMode::Off:
+      return "off";
   }
-  throw std::invalid_argument("unknown scheme '" + name + "' (full, virtually-lossless, hq, fast, rece, uni)");
+  return "?";
+}
+
+std::vector<std::string>
+OcclusionModeNames()
+{
+  return NamesOf(kOcclusionModes, OcclusionModeName);
 }
 
 OcclusionMode
 ParseOcclusionMode(const std::string & name)
 {
-  if (name == "auto" || name == "on" || name == "off")
-  {
-    return name == "on" ? OcclusionMode::On : name == "off" ? OcclusionMode::Off : OcclusionMode::Auto;
-  }
-  throw std::invalid_argument("unknown occlusion mode '" + name + "' (auto, on, off)");
+  return ParseName(name, kOcclusionModes, OcclusionModeName, "occlusion mode");
 }
 
 std::string
@@ -114,9 +172,9 @@ LodSelector::LodSelector(const SidecarReader & reader)
   m_Bytes.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    for (std::size_t part = 0; part < 5; ++part)
+    for (const Level level : kReadLevels)
     {
-      m_Bytes[b][part] = reader.PrefixLength(b, wavelet::kPartLevel[part]);
+      m_Bytes[b][PartIndex(level)] = reader.PrefixLength(b, level);
     }
   }
 }
@@ -154,7 +212,8 @@ LodSelector::Select(const SelectionRequest & r)
   // Stage 1: classification and significance (depend on the TF and the kind of significance).
   std::ostringstream key;
   key.precision(17);
-  key << SignificanceKind(r.scheme) << '|' << r.renderStep << '|' << r.transferFunction.ToJson();
+  const SignificanceKind kind = SignificanceKindOf(r.scheme);
+  key << int(kind) << '|' << r.renderStep << '|' << r.transferFunction.ToJson();
   if (key.str() != c.significanceKey)
   {
     const auto start = Clock::now();
@@ -162,17 +221,16 @@ LodSelector::Select(const SelectionRequest & r)
     const TransferFunctionContent & content = *c.content;
     c.classes.assign(blocks, BlockClass::Varying);
     c.significance.assign(blocks, Significance{});
-    const int kind = SignificanceKind(r.scheme);
-    ParallelFor(0, blocks, r.threads, [&](std::size_t b) {
-      if (kind != 2)
+    ParallelFor(0, blocks, [&](std::size_t b) {
+      if (kind != SignificanceKind::ReconstructionError)
       {
         c.classes[b] = content.Classify(metadata[b].minimum, metadata[b].maximum);
       }
-      if (c.classes[b] != BlockClass::Varying || kind == 3)
+      if (c.classes[b] != BlockClass::Varying || kind == SignificanceKind::None)
       {
         return;
       }
-      if (kind == 0)
+      if (kind == SignificanceKind::Fast)
       {
         c.significance[b] = FastSignificance(metadata[b], content);
         return;
@@ -181,7 +239,8 @@ LodSelector::Select(const SelectionRequest & r)
       m_Reader.DecodeBlockLevels(b, levels);
       const auto valid = m_Reader.Grid().ValidExtent(b);
       c.significance[b] =
-        kind == 1 ? HighQualitySignificance(levels, valid, content) : ReconstructionErrorSignificance(levels, valid);
+        kind == SignificanceKind::HighQuality ? HighQualitySignificance(levels, valid, content)
+                                              : ReconstructionErrorSignificance(levels, valid);
     });
     c.opacity.clear();
 
@@ -213,7 +272,7 @@ LodSelector::Select(const SelectionRequest & r)
         c.opacity = EstimateBlockOpacity(metadata, *c.content, r.renderStep);
       }
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, Normalized(r.viewDirection),
-                                   r.occlusionParameters, r.renderStep, r.threads);
+                                   r.occlusionParameters, r.renderStep);
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }
@@ -227,8 +286,8 @@ LodSelector::Select(const SelectionRequest & r)
   if (key.str() != c.queueKey)
   {
     const auto start = Clock::now();
-    const double twelveBit = double(header.geometry.VoxelCount()) * 1.5;
-    const double budget = twelveBit / r.ratio - double(m_Reader.MetadataBytes());
+    const std::uint64_t voxels = header.geometry.VoxelCount();
+    const double        budget = TwelveBitBytes(voxels) / r.ratio - double(m_Reader.MetadataBytes());
     const auto   dataBudget = static_cast<std::uint64_t>(std::max(0.0, budget));
     std::vector<Significance> weighted = c.significance;
     for (std::size_t b = 0; b < blocks && !c.weights.empty(); ++b)
@@ -242,10 +301,10 @@ LodSelector::Select(const SelectionRequest & r)
     switch (r.scheme)
     {
       case LodScheme::Full:
-        outcome.selection = Uniform(blocks, 16, m_Bytes);
+        outcome.selection = Uniform(blocks, Level::L16, m_Bytes);
         break;
       case LodScheme::Uniform:
-        outcome.selection = Uniform(blocks, 8, m_Bytes);
+        outcome.selection = Uniform(blocks, Level::L8, m_Bytes);
         break;
       case LodScheme::VirtuallyLossless:
         outcome.selection = VirtuallyLossless(c.classes, weighted, m_Bytes);
@@ -258,12 +317,12 @@ LodSelector::Select(const SelectionRequest & r)
         outcome.selection = PrioritizeHighQuality(c.classes, weighted, m_Bytes, dataBudget);
         break;
     }
-    if (outcome.selection.distribution[5] > 0)
+    if (outcome.selection.distribution[Level::Discarded] > 0)
     {
       outcome.selection.standIns.assign(blocks, 0);
       for (std::size_t b = 0; b < blocks; ++b)
       {
-        if (outcome.selection.levels[b] == 0)
+        if (outcome.selection.levels[b] == Level::Discarded)
         {
           outcome.selection.standIns[b] =
             static_cast<std::int16_t>(c.content->StandIn(metadata[b].minimum, metadata[b].maximum));
@@ -271,7 +330,7 @@ LodSelector::Select(const SelectionRequest & r)
       }
     }
     outcome.bytes = m_Reader.MetadataBytes() + outcome.selection.dataBytes;
-    outcome.achievedRatio = twelveBit / double(outcome.bytes);
+    outcome.achievedRatio = RatioAgainstTwelveBits(voxels, outcome.bytes);
     outcome.occlusionUsed = !c.weights.empty();
     const bool targeted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality ||
                           r.scheme == LodScheme::ReconstructionError;

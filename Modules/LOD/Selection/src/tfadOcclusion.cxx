@@ -58,8 +58,7 @@ Transmittance(const BlockOpacity & o, const OcclusionParameters & parameters, do
 
 std::vector<float>
 OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
-                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep,
-                 unsigned threads)
+                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
 {
   const std::size_t blocks = grid.BlockCount();
   // Work in block-index space, where a block is a unit cube; mm only for the sample counts.
@@ -86,7 +85,7 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   constexpr std::size_t            kBands = 8;
   std::vector<std::vector<double>> lightSums(kBands), sampleCounts(kBands);
   const long                       rows = 2 * count + 1;
-  ParallelFor(0, kBands, threads, [&](std::size_t band) {
+  ParallelFor(0, kBands, [&](std::size_t band) {
     std::vector<double> & lightSum = lightSums[band];
     std::vector<double> & samples = sampleCounts[band];
     lightSum.assign(blocks, 0);

@@ -10,13 +10,10 @@ namespace tfad
 {
 namespace
 {
-constexpr std::array<std::uint8_t, 5> kLevel{ 1, 2, 4, 8, 16 };
-
 double
 Voxels(std::size_t part)
 {
-  const double side = kLevel[part];
-  return side * side * side;
+  return double(SampleCount(LevelOfPart(part)));
 }
 
 /** Eq. 5: the significance gained per voxel added. */
@@ -25,21 +22,15 @@ RelativeSignificance(const Significance & s, std::size_t from, std::size_t to)
 {
   return (s[from] - s[to]) / (Voxels(to) - Voxels(from));
 }
-
-std::size_t
-PartOf(std::uint8_t level)
-{
-  return std::size_t(std::find(kLevel.begin(), kLevel.end(), level) - kLevel.begin());
-}
 } // namespace
 
 void
 LevelSelection::Count()
 {
-  distribution.fill(0);
-  for (std::uint8_t level : levels)
+  distribution = LevelCounts();
+  for (const Level level : levels)
   {
-    distribution[level == 0 ? 5 : 4 - PartOf(level)] += 1;
+    ++distribution[level];
   }
 }
 
@@ -50,8 +41,8 @@ InitialSelection(const std::vector<BlockClass> & classes, const std::vector<Leve
   selection.levels.resize(classes.size());
   for (std::size_t b = 0; b < classes.size(); ++b)
   {
-    selection.levels[b] = classes[b] == BlockClass::NoContent ? 0 : 1;
-    selection.dataBytes += selection.levels[b] ? bytes[b][0] : 0;
+    selection.levels[b] = classes[b] == BlockClass::NoContent ? Level::Discarded : Level::L1;
+    selection.dataBytes += selection.levels[b] == Level::L1 ? bytes[b][PartIndex(Level::L1)] : 0;
   }
   return selection;
 }
@@ -108,7 +99,7 @@ PrioritizeHighQuality(const std::vector<BlockClass> & classes, const std::vector
     }
     queue.pop();
     selection.dataBytes += cost;
-    selection.levels[e.block] = kLevel[e.to];
+    selection.levels[e.block] = LevelOfPart(e.to);
     queueBest(e.block, e.to);
   }
   selection.Count();
@@ -163,7 +154,7 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
   {
     const std::size_t block = (key & 0xFFFFFFFFu) >> 3;
     const Move        move = kMoves[key & 7u];
-    if (PartOf(selection.levels[block]) != move.from)
+    if (selection.levels[block] != LevelOfPart(move.from))
     {
       continue;
     }
@@ -173,7 +164,7 @@ PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Signif
       break;
     }
     selection.dataBytes += cost;
-    selection.levels[block] = kLevel[move.to];
+    selection.levels[block] = LevelOfPart(move.to);
   }
   selection.Count();
   return selection;
@@ -188,8 +179,8 @@ VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Sig
   {
     if (classes[b] == BlockClass::Varying && std::any_of(s[b].begin(), s[b].end(), [](double v) { return v > 0; }))
     {
-      selection.dataBytes += bytes[b][4] - bytes[b][0];
-      selection.levels[b] = 16;
+      selection.dataBytes += bytes[b][PartIndex(Level::L16)] - bytes[b][PartIndex(Level::L1)];
+      selection.levels[b] = Level::L16;
     }
   }
   selection.Count();
@@ -197,13 +188,13 @@ VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Sig
 }
 
 LevelSelection
-Uniform(std::size_t blocks, std::uint8_t level, const std::vector<LevelBytes> & bytes)
+Uniform(std::size_t blocks, Level level, const std::vector<LevelBytes> & bytes)
 {
   LevelSelection selection;
   selection.levels.assign(blocks, level);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    selection.dataBytes += bytes[b][PartOf(level)];
+    selection.dataBytes += bytes[b][PartIndex(level)];
   }
   selection.Count();
   return selection;

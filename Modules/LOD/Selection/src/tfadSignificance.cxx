@@ -7,6 +7,8 @@ namespace tfad
 {
 namespace
 {
+constexpr std::size_t kFull = PartIndex(Level::L16);
+
 /** Calls visit(n) for every voxel index of the block inside the volume. */
 template <typename TVisit>
 void
@@ -15,7 +17,7 @@ ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
   for (std::size_t z = 0; z < valid[2]; ++z)
     for (std::size_t y = 0; y < valid[1]; ++y)
       for (std::size_t x = 0; x < valid[0]; ++x)
-        visit((z * 16 + y) * 16 + x);
+        visit((z * kBlockSide + y) * kBlockSide + x);
 }
 } // namespace
 
@@ -36,15 +38,20 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
       sF1 += DeltaE(content.ContentAt((start + end + 1) / 2), average) * segment.Height() * double(end - start + 1);
     }
   }
-  const double cAcc8 = m.rms[4], cAcc4 = cAcc8 + m.rms[3], cAcc2 = cAcc4 + m.rms[2], cAcc1 = cAcc2 + m.rms[1];
-  if (cAcc1 <= 0)
+  // C_acc(λ) sums C_RMS of every part above λ's (rms[part] raises the level below to part's).
+  std::array<double, kReadLevelCount> cAcc{};
+  for (std::size_t part = kFull; part-- > 0;)
+  {
+    cAcc[part] = cAcc[part + 1] + m.rms[part + 1];
+  }
+  if (cAcc[0] <= 0)
   {
     return s; // nothing but the L1 coefficient: every level is exact
   }
-  s[0] = sF1;
-  s[1] = sF1 * cAcc2 / cAcc1;
-  s[2] = sF1 * cAcc4 / cAcc1;
-  s[3] = sF1 * cAcc8 / cAcc1;
+  for (std::size_t part = 0; part < kFull; ++part)
+  {
+    s[part] = sF1 * cAcc[part] / cAcc[0];
+  }
   return s;
 }
 
@@ -53,10 +60,10 @@ HighQualitySignificance(const BlockLevels & levels, const std::array<std::size_t
                         const TransferFunctionContent & content)
 {
   Significance s{};
-  for (std::size_t part = 0; part < 4; ++part)
+  for (std::size_t part = 0; part < kFull; ++part)
   {
     ForValidVoxels(valid, [&](std::size_t n) {
-      const int a = levels[part][n], b = levels[4][n];
+      const int a = levels[part][n], b = levels[kFull][n];
       if (a != b)
       {
         s[part] += DeltaE(content.ContentAt(a), content.ContentAt(b));
@@ -71,11 +78,11 @@ ReconstructionErrorSignificance(const BlockLevels & levels, const std::array<std
 {
   Significance s{};
   const double voxels = double(valid[0] * valid[1] * valid[2]);
-  for (std::size_t part = 0; part < 4; ++part)
+  for (std::size_t part = 0; part < kFull; ++part)
   {
     double squared = 0;
     ForValidVoxels(valid, [&](std::size_t n) {
-      const double d = double(levels[part][n]) - double(levels[4][n]);
+      const double d = double(levels[part][n]) - double(levels[kFull][n]);
       squared += d * d;
     });
     s[part] = std::sqrt(squared / voxels);

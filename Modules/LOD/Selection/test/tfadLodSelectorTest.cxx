@@ -1,5 +1,6 @@
 #include "tfadLodSelector.h"
 #include "tfadSidecarWriter.h"
+#include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
 
@@ -109,20 +110,20 @@ TEST(LodSelector, HardCasesHaveDefinedResults)
   tfad::SelectionRequest    request;
   request.transferFunction = tfad::TransferFunction("none", { { 0, 1, 1, 1 } }, { { 0, 0 } });
   const auto none = selector.Select(request);
-  EXPECT_EQ(none.selection.distribution[5], reader.Grid().BlockCount()); // everything discarded
+  EXPECT_EQ(none.selection.distribution[tfad::Level::Discarded], reader.Grid().BlockCount()); // everything discarded
   EXPECT_EQ(none.bytes, reader.MetadataBytes());
   request.transferFunction = tfad::TransferFunction("opaque", { { 0, 1, 1, 1 } }, { { 0, 1 } });
   const auto opaque = selector.Select(request);
-  EXPECT_EQ(opaque.selection.distribution[4], reader.Grid().BlockCount()); // constant content: all at L1
+  EXPECT_EQ(opaque.selection.distribution[tfad::Level::L1], reader.Grid().BlockCount()); // constant content: all at L1
   request.scheme = tfad::LodScheme::VirtuallyLossless;
   request.transferFunction = Bone();
   const auto lossless = selector.Select(request);
-  EXPECT_GT(lossless.selection.distribution[0], 0u);
-  EXPECT_GT(lossless.selection.distribution[5], 0u); // the air is dropped
+  EXPECT_GT(lossless.selection.distribution[tfad::Level::L16], 0u);
+  EXPECT_GT(lossless.selection.distribution[tfad::Level::Discarded], 0u); // the air is dropped
   request.scheme = tfad::LodScheme::Full;
-  EXPECT_EQ(selector.Select(request).selection.distribution[0], reader.Grid().BlockCount());
+  EXPECT_EQ(selector.Select(request).selection.distribution[tfad::Level::L16], reader.Grid().BlockCount());
   request.scheme = tfad::LodScheme::Uniform;
-  EXPECT_EQ(selector.Select(request).selection.distribution[1], reader.Grid().BlockCount());
+  EXPECT_EQ(selector.Select(request).selection.distribution[tfad::Level::L8], reader.Grid().BlockCount());
 
   const tfad::SidecarReader one(SmallSidecar("one.tfad", { 10, 9, 7 }));
   tfad::LodSelector         single(one);
@@ -135,9 +136,10 @@ TEST(LodSelector, HardCasesHaveDefinedResults)
 TEST(LodSelector, SameSelectionForAnyThreadCount)
 {
   const tfad::SidecarReader reader(SmallSidecar("threads.tfad"));
-  std::vector<std::vector<std::uint8_t>> levels;
+  std::vector<std::vector<tfad::Level>> levels;
   for (unsigned threads : { 1u, 3u })
   {
+    const tfad::test::ThreadCountScope scope(threads);
     for (tfad::LodScheme scheme : { tfad::LodScheme::Fast, tfad::LodScheme::HighQuality })
     {
       tfad::LodSelector      selector(reader);
@@ -145,7 +147,6 @@ TEST(LodSelector, SameSelectionForAnyThreadCount)
       request.scheme = scheme;
       request.transferFunction = Bone();
       request.ratio = 8;
-      request.threads = threads;
       levels.push_back(selector.Select(request).selection.levels);
     }
   }

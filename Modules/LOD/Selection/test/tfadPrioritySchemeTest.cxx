@@ -6,21 +6,32 @@ namespace
 {
 const tfad::LevelBytes kBytes{ 10, 20, 40, 80, 160 }; // prefix bytes at L1, L2, L4, L8, L16
 
-std::vector<std::uint8_t>
+/** Levels as their sides (0 discarded), to write expectations compactly. */
+using Levels = std::vector<std::size_t>;
+Levels
+Sides(const std::vector<tfad::Level> & levels)
+{
+  Levels sides;
+  for (const tfad::Level level : levels)
+  {
+    sides.push_back(tfad::Side(level));
+  }
+  return sides;
+}
+
+Levels
 HighQualityLevels(const std::vector<tfad::Significance> & s, std::uint64_t budget)
 {
   const std::vector<tfad::BlockClass> varying(s.size(), tfad::BlockClass::Varying);
-  return tfad::PrioritizeHighQuality(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels;
+  return Sides(tfad::PrioritizeHighQuality(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels);
 }
 
-std::vector<std::uint8_t>
+Levels
 FastLevels(const std::vector<tfad::Significance> & s, std::uint64_t budget)
 {
   const std::vector<tfad::BlockClass> varying(s.size(), tfad::BlockClass::Varying);
-  return tfad::PrioritizeFast(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels;
+  return Sides(tfad::PrioritizeFast(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels);
 }
-
-using Levels = std::vector<std::uint8_t>;
 } // namespace
 
 TEST(HighQualityScheme, AppliesBestTransitionsInOrderAndSkipsLevels)
@@ -77,16 +88,21 @@ TEST(Schemes, ClassesBudgetsAndReferences)
   const std::vector<tfad::Significance> s{ { 0, 0, 0, 0, 0 }, { 0, 0, 0, 0, 0 }, { 9, 8, 7, 6, 0 }, { 0, 0, 0, 0, 0 } };
   const std::vector<tfad::LevelBytes>   bytes(4, kBytes);
   const auto initial = tfad::InitialSelection(classes, bytes);
-  EXPECT_EQ(initial.levels, (Levels{ 0, 1, 1, 1 }));
+  EXPECT_EQ(Sides(initial.levels), (Levels{ 0, 1, 1, 1 }));
   EXPECT_EQ(initial.dataBytes, 30u);
 
   const auto lossless = tfad::VirtuallyLossless(classes, s, bytes);
-  EXPECT_EQ(lossless.levels, (Levels{ 0, 1, 16, 1 })); // a varying block with zero significance stays at L1
+  EXPECT_EQ(Sides(lossless.levels), (Levels{ 0, 1, 16, 1 })); // a varying block with zero significance stays at L1
   EXPECT_EQ(lossless.dataBytes, 180u);
-  EXPECT_EQ(lossless.distribution, (std::array<std::size_t, 6>{ 1, 0, 0, 0, 2, 1 }));
+  EXPECT_EQ(lossless.distribution[tfad::Level::L16], 1u);
+  EXPECT_EQ(lossless.distribution[tfad::Level::L1], 2u);
+  EXPECT_EQ(lossless.distribution[tfad::Level::Discarded], 1u);
+  EXPECT_EQ(lossless.distribution[tfad::Level::L8] + lossless.distribution[tfad::Level::L4] +
+              lossless.distribution[tfad::Level::L2],
+            0u);
 
-  const auto uni = tfad::Uniform(4, 8, bytes);
-  EXPECT_EQ(uni.levels, (Levels{ 8, 8, 8, 8 }));
+  const auto uni = tfad::Uniform(4, tfad::Level::L8, bytes);
+  EXPECT_EQ(Sides(uni.levels), (Levels{ 8, 8, 8, 8 }));
   EXPECT_EQ(uni.dataBytes, 320u);
 
   // A budget below what must be read anyway: nothing is raised and the miss is reported.
@@ -97,5 +113,5 @@ TEST(Schemes, ClassesBudgetsAndReferences)
   const std::vector<tfad::BlockClass> none(4, tfad::BlockClass::NoContent);
   const auto empty = tfad::PrioritizeFast(none, s, bytes, 1000);
   EXPECT_EQ(empty.dataBytes, 0u);
-  EXPECT_EQ(empty.distribution[5], 4u);
+  EXPECT_EQ(empty.distribution[tfad::Level::Discarded], 4u);
 }

@@ -26,10 +26,16 @@ if(TFAD_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(ITK 5.2 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
+# Every library is linked into the loadable ITK IO plugin too.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+set(TFAD_ITK_COMPONENTS ITKCommon ITKIOImageBase ITKIOGDCM ITKIONRRD ITKIOMeta ITKIONIFTI)
+find_package(ITK 5.2 REQUIRED COMPONENTS ${TFAD_ITK_COMPONENTS})
+string(REPLACE ";" " " TFAD_ITK_COMPONENTS "${TFAD_ITK_COMPONENTS}")
 find_package(DCMTK REQUIRED CONFIG)
 find_package(CLI11 CONFIG QUIET)
 find_package(Threads REQUIRED)
+find_package(glm REQUIRED CONFIG)
 
 # The data shipped beside the checkout (read-only); tests skip when it is absent.
 set(TFAD_SHARED_DATA_DIR "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "Real CT test data")
@@ -42,6 +48,8 @@ if(TFAD_BUILD_TESTING)
   include(GoogleTest)
 endif()
 
+# The layers, in the direction of the data flow: each module depends only on those above it
+# (Testing/Layering checks it).
 add_subdirectory(Modules/Core/Common)
 add_subdirectory(Modules/Core/Phantoms)
 add_subdirectory(Modules/Core/TransferFunction)
@@ -51,14 +59,27 @@ add_subdirectory(Modules/Codec/Sidecar)
 add_subdirectory(Modules/Metrics/ImageQuality)
 add_subdirectory(Modules/Rendering/RayCasting)
 add_subdirectory(Modules/LOD/Selection)
-add_subdirectory(Modules/IO/DICOM)
-add_subdirectory(Modules/IO/TFAD)
+add_subdirectory(Modules/Scene/Description)
 add_subdirectory(Modules/IO/Images)
-add_subdirectory(Modules/Rendering/RayCastFilter)
-add_subdirectory(Modules/LOD/AdaptiveDecompression)
 add_subdirectory(Modules/Evaluation/Experiment)
+add_subdirectory(Modules/Bridge/ITK)
+add_subdirectory(Modules/IO/DICOM)
 add_subdirectory(Applications/tfad)
 add_subdirectory(Testing/Benchmarks)
+add_subdirectory(Testing/Layering)
+add_subdirectory(Testing/Plugin)
+if(TFAD_BUILD_TESTING)
+  add_subdirectory(Examples)
+endif()
 if(TFAD_FUZZ)
   add_subdirectory(Testing/Fuzz)
 endif()
+
+# The package: find_package(TFAD) with exported TFAD:: targets.
+include(CMakePackageConfigHelpers)
+install(EXPORT TFADTargets NAMESPACE TFAD:: DESTINATION ${TFAD_INSTALL_CMAKE_DIR})
+configure_package_config_file(CMake/TFADConfig.cmake.in ${CMAKE_BINARY_DIR}/TFADConfig.cmake
+                              INSTALL_DESTINATION ${TFAD_INSTALL_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/TFADConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/TFADConfig.cmake ${CMAKE_BINARY_DIR}/TFADConfigVersion.cmake
+        DESTINATION ${TFAD_INSTALL_CMAKE_DIR})

@@ -13,7 +13,8 @@ add_executable(tfad
   tfadLodOptions.cxx
   tfadImageOutput.cxx
   tfadVolumeInput.cxx)
-target_link_libraries(tfad PRIVATE tfadIODICOM tfadIOTFAD tfadIOImages tfadRayCastFilter tfadAdaptiveDecompression tfadExperiment tfadMetrics tfadSidecar tfadPhantoms tfadCore)
+target_link_libraries(tfad PRIVATE tfadIODICOM tfadITKBridge tfadExperiment tfadScene tfadIOImages tfadMetrics)
+install(TARGETS tfad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 target_compile_definitions(tfad PRIVATE TFAD_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/ExampleData")
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.

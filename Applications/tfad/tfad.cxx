@@ -1,7 +1,7 @@
 // tfad: transfer-function based adaptive decompression, from the command line.
 #include "tfadCommands.h"
-
-#include <itkMultiThreaderBase.h>
+#include "tfadItkThreads.h"
+#include "tfadParallel.h"
 
 #include <CLI/CLI.hpp>
 
@@ -12,19 +12,15 @@ namespace tfad::cli
 void
 AddThreadsOption(CLI::App & command, unsigned & threads)
 {
-  command.add_option("--threads", threads, "Worker threads (default: ITK's, which honours "
-                                            "ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS)")
+  command.add_option("--threads", threads, "Worker threads, for ITK and TFAD alike (default: "
+                                            "ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS, else the hardware's)")
     ->check(CLI::Range(1u, 1024u));
 }
 
 unsigned
 UseThreads(unsigned requested)
 {
-  if (requested > 0)
-  {
-    itk::MultiThreaderBase::SetGlobalDefaultNumberOfThreads(requested);
-  }
-  return itk::MultiThreaderBase::GetGlobalDefaultNumberOfThreads();
+  return requested > 0 ? SetNumberOfThreads(requested) : ThreadCount();
 }
 } // namespace tfad::cli
 

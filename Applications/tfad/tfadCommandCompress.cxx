@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadLevel.h"
 #include "tfadProgressBar.h"
 #include "tfadSidecarWriter.h"
 #include "tfadVolumeInput.h"
@@ -54,12 +55,12 @@ DefaultOutput(const std::string & input)
 void
 RunCompress(const CompressArguments & args)
 {
-  const unsigned threads = UseThreads(args.threads);
+  UseThreads(args.threads);
   const auto     start = std::chrono::steady_clock::now();
   InputVolume    input;
   {
     ProgressBar progress("reading " + args.input);
-    input = ReadInputVolume(args.input, args.series, threads, progress.Callback());
+    input = ReadInputVolume(args.input, args.series, progress.Callback());
   }
   for (const std::string & warning : input.warnings)
   {
@@ -75,7 +76,6 @@ RunCompress(const CompressArguments & args)
   {
     std::copy(args.quantize.begin(), args.quantize.end(), options.quantization.begin());
   }
-  options.threads = threads;
   const std::string output = args.output.empty() ? DefaultOutput(args.input) : args.output;
   CompressionResult result;
   {
@@ -84,8 +84,8 @@ RunCompress(const CompressArguments & args)
     result = CompressVolume(input.image->GetBufferPointer(), volume, options, output);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const double voxels = double(volume.geometry.VoxelCount());
-  const double twelveBitBytes = voxels * 12.0 / 8.0;
+  const std::uint64_t count = volume.geometry.VoxelCount();
+  const double        voxels = double(count);
   std::cout << std::fixed << std::setprecision(3) << "wrote " << output << " in " << std::setprecision(2) << seconds
             << " s (" << (options.quantization == std::array<std::uint16_t, 4>{ 1, 1, 1, 1 } ? "lossless" : "lossy, WQ")
             << ")\n"
@@ -93,8 +93,8 @@ RunCompress(const CompressArguments & args)
             << volume.geometry.size[2] << " (" << result.blockCount << " blocks, "
             << std::setprecision(1) << 100.0 * double(result.constantBlocks) / double(result.blockCount)
             << "% constant)\n"
-            << std::setprecision(3) << "  ratio:          " << twelveBitBytes / double(result.fileBytes)
-            << ":1 against 12 bits per voxel (data alone " << twelveBitBytes / double(result.dataBytes) << ":1)\n"
+            << std::setprecision(3) << "  ratio:          " << RatioAgainstTwelveBits(count, result.fileBytes)
+            << ":1 against 12 bits per voxel (data alone " << RatioAgainstTwelveBits(count, result.dataBytes) << ":1)\n"
             << "  bits per voxel: " << 8.0 * double(result.dataBytes) / voxels << " data + "
             << 8.0 * double(result.metadataBytes) / voxels << " meta-data = "
             << 8.0 * double(result.fileBytes) / voxels << '\n'

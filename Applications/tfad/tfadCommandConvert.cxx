@@ -24,10 +24,10 @@ void
 RunConvert(const ConvertArguments & args)
 {
   RequireWritableImageFile(args.output);
+  UseThreads(args.threads);
   DicomReadOptions options;
   options.seriesUID = args.series;
   options.strict = args.strict;
-  options.threads = UseThreads(args.threads);
   ProgressBar progress("reading series");
   options.progress = progress.Callback();
   const DicomSeries series = ReadDicomSeries(args.input, options);

@@ -26,8 +26,7 @@ struct DecompressArguments
 
 /** The sidecar's series again, slice by slice: stored values and their tags. */
 void
-WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, unsigned level, const std::string & folder,
-                 unsigned threads)
+WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level level, const std::string & folder)
 {
   namespace fs = std::filesystem;
   if (fs::exists(folder) && (!fs::is_directory(folder) || !fs::is_empty(folder)))
@@ -40,9 +39,9 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, unsign
   attributes.modality = h.modality.empty() ? "OT" : h.modality;
   attributes.patientName = "TFAD^Decompressed";
   // An exact reconstruction is the same series; anything else is a derived one.
-  const bool exact = level == 16 && h.IsLossless();
+  const bool exact = level == Level::L16 && h.IsLossless();
   attributes.seriesInstanceUID = exact ? h.seriesInstanceUID : std::string();
-  attributes.seriesDescription = exact ? "TFAD lossless" : "TFAD L" + std::to_string(level) + " reconstruction";
+  attributes.seriesDescription = exact ? "TFAD lossless" : "TFAD " + LevelName(level) + " reconstruction";
   attributes.sliceThickness = h.geometry.spacing[2];
   DicomSeriesWriter writer(folder, attributes);
   const ImageGeometry & g = h.geometry;
@@ -63,14 +62,14 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, unsign
 void
 RunDecompress(const DecompressArguments & args)
 {
-  const unsigned      threads = UseThreads(args.threads);
+  UseThreads(args.threads);
+  const Level         level = LevelOfSide(args.level);
   const SidecarReader reader(args.input);
   const bool          toImageFile = IsWritableImageFile(args.output);
   const auto          image = MakeStoredImage(reader.Header().geometry);
   {
-    ProgressBar progress("decoding at L" + std::to_string(args.level));
-    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), std::uint8_t(args.level)),
-                        image->GetBufferPointer(), 0, threads, progress.Callback());
+    ProgressBar progress("decoding at " + LevelName(level));
+    reader.DecodeVolume(level, image->GetBufferPointer(), progress.Callback());
   }
   if (toImageFile)
   {
@@ -78,9 +77,9 @@ RunDecompress(const DecompressArguments & args)
   }
   else
   {
-    WriteDicomSeries(reader, *image, args.level, args.output, threads);
+    WriteDicomSeries(reader, *image, level, args.output);
   }
-  std::cout << "wrote " << args.output << " at L" << args.level << " (read " << reader.BytesRead() << " of "
+  std::cout << "wrote " << args.output << " at " << LevelName(level) << " (read " << reader.BytesRead() << " of "
             << std::filesystem::file_size(args.input) << " bytes)\n";
 }
 } // namespace

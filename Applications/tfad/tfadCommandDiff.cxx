@@ -1,6 +1,6 @@
 #include "tfadCommands.h"
 #include "tfadImageDifference.h"
-#include "tfadRgbaImage.h"
+#include "tfadImageFiles.h"
 
 #include <CLI/CLI.hpp>
 

@@ -48,11 +48,10 @@ ExampleTransferFunction(const std::string & phantom)
 
 /** Writes a phantom (the paper's size, or a quarter of it for --quick) as a lossless sidecar. */
 std::string
-PhantomSidecar(const std::string & name, bool quick, const fs::path & folder, unsigned threads)
+PhantomSidecar(const std::string & name, bool quick, const fs::path & folder)
 {
   const Phantom        phantom = Phantom::Create(name, 1);
   PhantomSeriesOptions options;
-  options.threads = threads;
   if (quick)
   {
     for (std::size_t a = 0; a < 3; ++a)
@@ -68,7 +67,6 @@ PhantomSidecar(const std::string & name, bool quick, const fs::path & folder, un
   volume.geometry = scan.VolumeGeometry();
   volume.encoding = scan.Encoding();
   CompressionOptions compression;
-  compression.threads = threads;
   const std::string path = (folder / (name + ".tfad")).string();
   ProgressBar       progress("compressing");
   compression.progress = progress.Callback();
@@ -78,11 +76,11 @@ PhantomSidecar(const std::string & name, bool quick, const fs::path & folder, un
 
 /** The sidecar the experiment runs on: the input itself, or the input compressed into the report folder. */
 std::string
-SidecarFor(const ExperimentArguments & args, const fs::path & folder, unsigned threads)
+SidecarFor(const ExperimentArguments & args, const fs::path & folder)
 {
   if (!args.phantom.empty())
   {
-    return PhantomSidecar(args.phantom, args.quick, folder, threads);
+    return PhantomSidecar(args.phantom, args.quick, folder);
   }
   if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
   {
@@ -91,7 +89,7 @@ SidecarFor(const ExperimentArguments & args, const fs::path & folder, unsigned t
   InputVolume input;
   {
     ProgressBar progress("reading " + args.input);
-    input = ReadInputVolume(args.input, args.series, threads, progress.Callback());
+    input = ReadInputVolume(args.input, args.series, progress.Callback());
   }
   for (const std::string & warning : input.warnings)
   {
@@ -99,7 +97,6 @@ SidecarFor(const ExperimentArguments & args, const fs::path & folder, unsigned t
   }
   VolumeDescription volume{ GeometryOf(*input.image), input.encoding, input.modality, input.seriesInstanceUID };
   CompressionOptions options;
-  options.threads = threads;
   const std::string path = (folder / "volume.tfad").string();
   ProgressBar       progress("compressing");
   options.progress = progress.Callback();
@@ -120,8 +117,7 @@ RunInto(const std::string & sidecar, ExperimentSettings settings, const fs::path
 }
 
 void
-ApplyArguments(const ExperimentArguments & args, const CLI::App & command, ExperimentSettings & settings,
-               unsigned threads)
+ApplyArguments(const ExperimentArguments & args, const CLI::App & command, ExperimentSettings & settings)
 {
   const auto given = [&](const char * option) { return command.get_option(option)->count() > 0; };
   if (!args.ratios.empty())
@@ -149,11 +145,10 @@ ApplyArguments(const ExperimentArguments & args, const CLI::App & command, Exper
   settings.occlusion = ParseOcclusionMode(args.occlusion);
   settings.renderSweep = !args.noSweep;
   settings.repeats = args.repeats;
-  settings.threads = threads;
 }
 
 void
-RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::path & folder, unsigned threads)
+RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::path & folder)
 {
   const auto                    start = std::chrono::steady_clock::now();
   std::vector<ExperimentResult> results;
@@ -162,8 +157,8 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
     const fs::path sub = folder / name;
     fs::create_directories(sub);
     ExperimentSettings settings = PaperSettings(name, TransferFunction::Load(ExampleTransferFunction(name)));
-    ApplyArguments(args, command, settings, threads);
-    const std::string sidecar = PhantomSidecar(name, args.quick, sub, threads);
+    ApplyArguments(args, command, settings);
+    const std::string sidecar = PhantomSidecar(name, args.quick, sub);
     results.push_back(RunInto(sidecar, settings, sub));
     fs::remove(sidecar);
     PrintHeadline(results.back(), std::cout);
@@ -188,12 +183,12 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
 void
 RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
 {
-  const unsigned threads = UseThreads(args.threads);
+  UseThreads(args.threads);
   const fs::path folder(args.output);
   fs::create_directories(folder);
   if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
   {
-    RunPaper(args, command, folder, threads);
+    RunPaper(args, command, folder);
     return;
   }
   if (args.input.empty() == args.phantom.empty())
@@ -210,9 +205,9 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
   ExperimentSettings settings;
   settings.transferFunction = TransferFunction::Load(tfPath);
   settings.name = !args.phantom.empty() ? args.phantom : fs::path(args.input).filename().string();
-  ApplyArguments(args, command, settings, threads);
+  ApplyArguments(args, command, settings);
   PlanRuns(settings, false); // bad settings fail before any work
-  const std::string      sidecar = SidecarFor(args, folder, threads);
+  const std::string      sidecar = SidecarFor(args, folder);
   const ExperimentResult result = RunInto(sidecar, settings, folder);
   PrintHeadline(result, std::cout);
   std::cout << "report: " << (folder / "index.html").string() << " (" << result.runs.size() << " runs; "

@@ -23,7 +23,7 @@ struct InfoArguments
 };
 
 std::string
-Triple(const Vector3 & v, int precision = 4)
+Triple(const glm::dvec3 & v, int precision = 4)
 {
   std::ostringstream text;
   text << std::setprecision(precision) << v[0] << ", " << v[1] << ", " << v[2];
@@ -59,11 +59,11 @@ PrintDicomInfo(const InfoArguments & args)
               << (first.seriesDescription.empty() ? "" : ", \"" + first.seriesDescription + "\"") << '\n';
   }
 
+  UseThreads(args.threads);
   DicomReadOptions options;
   options.seriesUID = args.series;
   options.strict = args.strict;
   options.minimumSlices = 1;
-  options.threads = UseThreads(args.threads);
   ProgressBar progress("reading series");
   options.progress = progress.Callback();
   const DicomSeries        series = ReadDicomSeries(args.input, options);
@@ -132,7 +132,7 @@ PrintSidecarInfo(const std::string & path)
   const sidecar::Header &     h = reader.Header();
   const ImageGeometry &       g = h.geometry;
   const StoredValueEncoding & e = h.encoding;
-  const double                twelveBit = double(g.VoxelCount()) * 1.5;
+  const std::uint64_t         voxels = g.VoxelCount();
   const std::uint64_t         fileBytes = reader.MetadataBytes() + reader.DataBytes();
   std::size_t                 constant = 0;
   for (const BlockMetadata & m : reader.Metadata())
@@ -169,23 +169,23 @@ PrintSidecarInfo(const std::string & path)
             << reader.Grid().BlockCounts()[0] << " x " << reader.Grid().BlockCounts()[1] << " x "
             << reader.Grid().BlockCounts()[2] << "), " << 100.0 * double(constant) / double(h.blockCount)
             << "% constant\n"
-            << std::setprecision(3) << "  Ratio:                " << twelveBit / double(fileBytes)
+            << std::setprecision(3) << "  Ratio:                " << RatioAgainstTwelveBits(voxels, fileBytes)
             << ":1 against 12 bits per voxel (" << fileBytes << " bytes; data alone "
-            << twelveBit / double(reader.DataBytes()) << ":1)\n"
+            << RatioAgainstTwelveBits(voxels, reader.DataBytes()) << ":1)\n"
             << "  Meta-data:            " << reader.MetadataBytes() << " bytes (header, tables, index, block meta-data)\n"
             << "  Bytes per level, summed over blocks (and the ratio of reading every block at that level):\n";
   std::uint64_t cumulative = 0;
-  for (std::size_t part = 0; part < wavelet::kPartCount; ++part)
+  for (const Level level : kReadLevels)
   {
     std::uint64_t bytes = 0;
     for (std::size_t b = 0; b < h.blockCount; ++b)
     {
-      bytes += reader.PartLength(b, part);
+      bytes += reader.PartLength(b, PartIndex(level));
     }
     cumulative += bytes;
-    std::cout << "    L" << std::left << std::setw(2) << wavelet::kPartLevel[part] << std::right << "  " << std::setw(10)
-              << bytes << " bytes  (" << twelveBit / double(reader.MetadataBytes() + cumulative) << ":1 up to L"
-              << wavelet::kPartLevel[part] << ")\n";
+    std::cout << "    " << std::left << std::setw(3) << LevelName(level) << std::right << " " << std::setw(10) << bytes
+              << " bytes  (" << RatioAgainstTwelveBits(voxels, reader.MetadataBytes() + cumulative) << ":1 up to "
+              << LevelName(level) << ")\n";
   }
   std::cout << std::defaultfloat << std::setprecision(6);
 }

@@ -45,7 +45,7 @@ RunPhantom(const PhantomArguments & args)
     options.gapSlice = static_cast<std::size_t>(args.gap);
   }
   options.signedPadding = args.signedPadding;
-  options.threads = UseThreads(args.threads);
+  UseThreads(args.threads);
   ProgressBar progress("writing " + args.name + " phantom");
   options.progress = progress.Callback();
 

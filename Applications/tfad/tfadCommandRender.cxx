@@ -1,10 +1,11 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
 #include "tfadCommands.h"
 #include "tfadLodOptions.h"
+#include "tfadItkImageAdapters.h"
 #include "tfadTFADImageIO.h"
 #include "tfadProgressBar.h"
 #include "tfadRayCastImageFilter.h"
-#include "tfadRgbaImage.h"
+#include "tfadImageFiles.h"
 #include "tfadScene.h"
 #include "tfadVolumeInput.h"
 
@@ -117,13 +118,12 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     camera = scene.camera.Resolve(reader->Header().geometry);
     auto decoder = AdaptiveDecompressionImageFilter::New();
     decoder->SetSidecar(reader);
-    const SelectionRequest request =
-      MakeSelectionRequest(scene.lod, *scene.transferFunction, scene.settings.step, threads);
-    decoder->SetRequest(request);
-    decoder->SetCamera(camera);
-    decoder->SetNumberOfWorkUnits(threads);
+    decoder->SetTransferFunction(*scene.transferFunction);
+    decoder->SetLodSettings(scene.lod);
+    decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
+    decoder->SetRenderStep(scene.settings.step);
     decoder->Update();
-    PrintSelection(std::cout, decoder->GetOutcome(), request, reader->Grid().BlockCount());
+    PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
     std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
     input.image = decoder->GetOutput();
     input.encoding = reader->Header().encoding;
@@ -131,7 +131,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   else
   {
     ProgressBar progress("reading " + scene.volume);
-    input = ReadInputVolume(scene.volume, args.series, threads, progress.Callback());
+    input = ReadInputVolume(scene.volume, args.series, progress.Callback());
     camera = scene.camera.Resolve(GeometryOf(*input.image));
   }
   for (const std::string & warning : input.warnings)
@@ -143,7 +143,12 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   filter->SetTransferFunction(*scene.transferFunction);
   filter->SetEncoding(input.encoding);
   filter->SetCamera(camera);
-  filter->SetSettings(scene.settings);
+  filter->SetSize({ { scene.settings.width, scene.settings.height } });
+  filter->SetStep(scene.settings.step);
+  filter->SetPreIntegration(scene.settings.preIntegration);
+  filter->SetEarlyTermination(scene.settings.earlyTermination);
+  filter->SetEmptySpaceSkipping(scene.settings.emptySpaceSkipping);
+  filter->SetShading(scene.settings.shading);
   filter->SetNumberOfWorkUnits(threads);
   ProgressBar progress("rendering");
   auto        observer = itk::CStyleCommand::New();
@@ -157,9 +162,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   const double milliseconds =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  RgbaImage image;
-  image.width = scene.settings.width;
-  image.height = scene.settings.height;
+  RgbaImage     image(scene.settings.width, scene.settings.height);
   const float * rgba = reinterpret_cast<const float *>(filter->GetOutput()->GetBufferPointer());
   image.pixels.assign(rgba, rgba + image.width * image.height * 4);
   WriteExr(image, args.output);

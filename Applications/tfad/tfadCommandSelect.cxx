@@ -1,6 +1,6 @@
 #include "tfadCommands.h"
 #include "tfadLodOptions.h"
-#include "tfadScene.h"
+#include "tfadCamera.h"
 
 #include <CLI/CLI.hpp>
 
@@ -21,16 +21,17 @@ struct SelectArguments
 };
 
 void
-RunSelect(const SelectArguments & args)
+RunSelect(const SelectArguments & args, const CLI::App & command)
 {
-  const SidecarReader    reader(args.input);
-  LodSelector            selector(reader);
-  SelectionRequest       request = MakeSelectionRequest(args.lod.values, TransferFunction::Load(args.transferFunction),
-                                                          args.step, UseThreads(args.threads));
+  UseThreads(args.threads);
+  const SidecarReader reader(args.input);
+  LodSelector         selector(reader);
+  LodSettings         lod;
+  args.lod.Override(lod, command);
   const Camera           camera = Camera::Orbit(reader.Header().geometry, args.azimuth, args.elevation, 0, 1);
-  request.viewDirection = Normalized(camera.target - camera.eye);
-  const SelectionOutcome outcome = selector.Select(request);
-  PrintSelection(std::cout, outcome, request, reader.Grid().BlockCount());
+  const SelectionOutcome outcome = selector.Select(
+    MakeSelectionRequest(lod, TransferFunction::Load(args.transferFunction), camera.ViewDirection(), args.step));
+  PrintSelection(std::cout, outcome, lod, reader.Grid().BlockCount());
 }
 } // namespace
 
@@ -46,7 +47,7 @@ RegisterSelectCommand(CLI::App & app)
   command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(CLI::PositiveNumber);
   args->lod.Add(*command);
   AddThreadsOption(*command, args->threads);
-  command->callback([args] { RunSelect(*args); });
+  command->callback([args, command] { RunSelect(*args, *command); });
 }
 
 } // namespace tfad::cli

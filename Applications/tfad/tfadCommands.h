@@ -9,7 +9,7 @@ namespace tfad::cli
 {
 /** Adds `--threads N` to a subcommand; the default (0) keeps ITK's global default. */
 void AddThreadsOption(CLI::App & command, unsigned & threads);
-/** Applies a `--threads` value to ITK and returns the thread count to use. */
+/** Applies a `--threads` value (0: the default) to ITK and TFAD; returns the thread count in force. */
 unsigned UseThreads(unsigned requested);
 
 void RegisterPhantomCommand(CLI::App & app);

@@ -2,7 +2,6 @@
 #define tfadLodOptions_h
 
 #include "tfadLodSelector.h"
-#include "tfadScene.h"
 
 #include <CLI/App.hpp>
 
@@ -12,22 +11,21 @@
 namespace tfad::cli
 {
 /** The LOD-selection flags shared by `tfad render` (for .tfad input) and `tfad select`. */
-struct LodOptions
+class LodOptions
 {
-  SceneLod values;
-
+public:
   void Add(CLI::App & command);
-  /** The flags given on the command line, over `lod` (a scene's). */
-  void Override(SceneLod & lod, const CLI::App & command) const;
+  /** The flags given on the command line, over `lod` (a scene's, or the defaults). */
+  void Override(LodSettings & lod, const CLI::App & command) const;
+
+private:
+  LodSettings m_Given; ///< scheme and occlusion parsed from the names below when given
+  std::string m_Scheme = LodSchemeName(LodSettings{}.scheme);
+  std::string m_Occlusion = OcclusionModeName(LodSettings{}.occlusion);
 };
 
-/** The selection request of LOD settings, for a TF and a render step. */
-SelectionRequest MakeSelectionRequest(const SceneLod & lod, const TransferFunction & tf, double renderStep,
-                                      unsigned threads);
-
 /** The LOD distribution (as the paper's table 4), bytes, achieved ratio and stage times. */
-void PrintSelection(std::ostream & out, const SelectionOutcome & outcome, const SelectionRequest & request,
-                    std::size_t blocks);
+void PrintSelection(std::ostream & out, const SelectionOutcome & outcome, const LodSettings & lod, std::size_t blocks);
 
 } // namespace tfad::cli
 

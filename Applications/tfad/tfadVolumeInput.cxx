@@ -31,7 +31,7 @@ IsImageFile(const std::string & path)
 }
 
 InputVolume
-ReadInputVolume(const std::string & path, const SeriesOptions & options, unsigned threads,
+ReadInputVolume(const std::string & path, const SeriesOptions & options,
                 const ProgressCallback & progress)
 {
   InputVolume input;
@@ -79,7 +79,6 @@ ReadInputVolume(const std::string & path, const SeriesOptions & options, unsigne
   DicomReadOptions read;
   read.seriesUID = options.series;
   read.strict = options.strict;
-  read.threads = threads;
   read.progress = progress;
   DicomSeries series = ReadDicomSeries(path, read);
   input.image = series.image;

@@ -29,7 +29,7 @@ struct InputVolume
 bool IsImageFile(const std::string & path);
 
 /** Reads `path` (DICOM folder or file, or an image file of int16-representable values). */
-InputVolume ReadInputVolume(const std::string & path, const SeriesOptions & options, unsigned threads,
+InputVolume ReadInputVolume(const std::string & path, const SeriesOptions & options,
                             const ProgressCallback & progress);
 
 } // namespace tfad::cli

@@ -7,6 +7,7 @@
 #include "tfadParallel.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarReader.h"
+#include "tfadThreadCountScope.h"
 #include "tfadSidecarWriter.h"
 
 #include <benchmark/benchmark.h>
@@ -48,7 +49,6 @@ LoadVolumes()
   }
   const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 1);
   tfad::PhantomSeriesOptions options;
-  options.threads = std::thread::hardware_concurrency();
   const tfad::PhantomScan scan(phantom, options);
   TestVolume              v{ "abdomen-512x512x384", {}, {} };
   v.geometry = scan.VolumeGeometry();
@@ -74,8 +74,8 @@ Describe(const TestVolume & v)
 void
 TfadEncode(benchmark::State & state, const TestVolume * v, unsigned threads)
 {
-  tfad::CompressionOptions options;
-  options.threads = threads;
+  const tfad::test::ThreadCountScope scope(threads);
+  tfad::CompressionOptions           options;
   tfad::CompressionResult result;
   for (auto _ : state)
   {
@@ -89,20 +89,21 @@ TfadEncode(benchmark::State & state, const TestVolume * v, unsigned threads)
 void
 TfadDecode(benchmark::State & state, const TestVolume * v, unsigned threads, double share)
 {
-  const tfad::SidecarReader reader(SidecarPath(*v));
+  const tfad::test::ThreadCountScope scope(threads);
+  const tfad::SidecarReader          reader(SidecarPath(*v));
   const std::size_t         blocks = reader.Grid().BlockCount();
   // `share` of the blocks at L16, spread evenly, the others discarded.
-  std::vector<std::uint8_t> levels(blocks, 0);
+  std::vector<tfad::Level>  levels(blocks, tfad::Level::Discarded);
   const auto                chosen = static_cast<std::size_t>(share * double(blocks) + 0.5);
   for (std::size_t n = 0; n < chosen; ++n)
   {
-    levels[n * blocks / chosen] = 16;
+    levels[n * blocks / chosen] = tfad::Level::L16;
   }
   std::vector<std::int16_t> out(v->voxels.size());
   std::uint64_t             bytes = 0;
   for (auto _ : state)
   {
-    bytes = reader.DecodeVolume(levels, out.data(), 0, threads);
+    bytes = reader.DecodeVolume(levels, out.data(), 0);
     benchmark::DoNotOptimize(out.data());
   }
   if (share == 1.0 && out != v->voxels)
@@ -326,8 +327,7 @@ ReportDecodeMemory(const TestVolume & v)
   {
     const tfad::SidecarReader reader(SidecarPath(v));
     std::vector<std::int16_t> out(v.voxels.size());
-    reader.DecodeVolume(std::vector<std::uint8_t>(reader.Grid().BlockCount(), 16), out.data(), 0,
-                        std::thread::hardware_concurrency());
+    reader.DecodeVolume(tfad::Level::L16, out.data());
     benchmark::DoNotOptimize(out.data());
   }
   const double peak = double(StatusKilobytes("VmHWM:") - before) * 1024.0;

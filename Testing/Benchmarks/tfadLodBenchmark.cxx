@@ -25,7 +25,6 @@ MakeVolume(const std::string & phantomName)
 {
   const tfad::Phantom        phantom = tfad::Phantom::Create(phantomName, 1);
   tfad::PhantomSeriesOptions options;
-  options.threads = std::thread::hardware_concurrency();
   const tfad::PhantomScan scan(phantom, options);
   tfad::VolumeDescription volume;
   volume.geometry = scan.VolumeGeometry();
@@ -33,7 +32,6 @@ MakeVolume(const std::string & phantomName)
   const std::vector<std::int16_t> voxels = scan.RenderVolume();
   const auto path = (std::filesystem::temp_directory_path() / ("tfad-lod-bench-" + phantomName + ".tfad")).string();
   tfad::CompressionOptions compression;
-  compression.threads = options.threads;
   tfad::CompressVolume(voxels.data(), volume, compression, path);
   LodVolume v{ phantomName, std::make_shared<tfad::SidecarReader>(path),
                tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/" +
@@ -50,7 +48,6 @@ Request(const LodVolume & v, tfad::LodScheme scheme)
   request.ratio = 15;
   request.transferFunction = v.tf;
   request.occlusion = tfad::OcclusionMode::On;
-  request.threads = std::max(1u, std::thread::hardware_concurrency());
   return request;
 }
 

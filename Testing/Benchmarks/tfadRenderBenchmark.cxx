@@ -2,9 +2,10 @@
 // and of ../shared/data/dcm_qa_ct/philips-s2010 with one and all threads, shading off and on.
 // Each iteration turns the camera by one degree (small camera steps). Medians of 5 runs.
 #include "tfadDicomSeriesReader.h"
-#include "tfadParallel.h"
+#include "tfadItkImageAdapters.h"
 #include "tfadPhantomSeriesWriter.h"
-#include "tfadRayCaster.h"
+#include "tfadThreadCountScope.h"
+#include "tfadVolumeRenderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -30,7 +31,6 @@ LoadVolumes()
   const std::string         source = TFAD_SOURCE_DIR;
   const tfad::Phantom       phantom = tfad::Phantom::Create("abdomen", 1);
   tfad::PhantomSeriesOptions options;
-  options.threads = std::thread::hardware_concurrency();
   const tfad::PhantomScan scan(phantom, options);
   RenderVolume            abdomen{ "abdomen-512x512x384", {}, scan.Encoding(), {},
                         tfad::TransferFunction::Load(source + "/ExampleData/TransferFunctions/abdomen.json") };
@@ -59,20 +59,16 @@ LoadVolumes()
 void
 RenderFrames(benchmark::State & state, const RenderVolume * v, unsigned threads, bool shading)
 {
-  const auto [low, high] = std::minmax_element(v->voxels.begin(), v->voxels.end());
-  const tfad::TransferFunctionTable table(v->tf, v->encoding, *low, *high);
-  tfad::RenderSettings              settings;
+  const tfad::test::ThreadCountScope scope(threads);
+  tfad::RenderSettings               settings;
   settings.shading = shading;
   settings.step = std::min({ 1.0, v->geometry.spacing[0], v->geometry.spacing[1], v->geometry.spacing[2] });
-  const tfad::RayCaster caster(v->voxels.data(), v->geometry, table, settings);
-  std::vector<float>    image(settings.width * settings.height * 4);
-  double                azimuth = 0;
+  const tfad::VolumeRenderer renderer(v->voxels.data(), v->geometry, v->tf, v->encoding, settings);
+  double                     azimuth = 0;
   for (auto _ : state)
   {
-    const tfad::Camera camera = tfad::Camera::Orbit(v->geometry, azimuth, 10, 0, 1.3);
-    tfad::ParallelFor(0, settings.height,
-                      [&](std::size_t row) { caster.RenderRows(camera, row, row + 1, image.data()); });
-    benchmark::DoNotOptimize(image.data());
+    const tfad::RgbaImage image = renderer.Render(tfad::Camera::Orbit(v->geometry, azimuth, 10, 0, 1.3));
+    benchmark::DoNotOptimize(image.pixels.data());
     azimuth += 1;
   }
   state.counters["step_mm"] = settings.step;

@@ -1,7 +1,7 @@
 # Command-line tests: run the real executable and check output, exit codes and messages.
 tfad_module_test(tfadCommandLineTests
   SOURCES tfadCommandLineTest.cxx
-  DEPENDS tfadIODICOM tfadIOTFAD)
+  DEPENDS tfadIODICOM)
 if(TARGET tfadCommandLineTests)
   target_compile_definitions(tfadCommandLineTests PRIVATE
     TFAD_EXECUTABLE="$<TARGET_FILE:tfad>"

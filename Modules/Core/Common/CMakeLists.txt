@@ -1,6 +1,6 @@
 tfad_module(tfadCore
-  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx
-  DEPENDS Threads::Threads)
+  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx src/tfadDisplayColor.cxx
+  DEPENDS Threads::Threads glm::glm)
 
 tfad_module_test(tfadCoreTests
   SOURCES test/tfadParallelTest.cxx test/tfadImageGeometryTest.cxx test/tfadAtomicFileTest.cxx test/tfadCrc32cTest.cxx test/tfadBlockGridTest.cxx

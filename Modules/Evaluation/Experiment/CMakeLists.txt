@@ -1,7 +1,7 @@
 tfad_module(tfadExperiment
   SOURCES src/tfadEqualDeltaE.cxx src/tfadExperiment.cxx src/tfadExperimentReport.cxx src/tfadReportHtml.cxx
     src/tfadSvgPlot.cxx src/tfadPaperTables.cxx
-  DEPENDS tfadLOD tfadRendering tfadIOImages)
+  DEPENDS tfadScene tfadIOImages)
 
 tfad_module_test(tfadExperimentTests
   SOURCES test/tfadEqualDeltaETest.cxx test/tfadExperimentTest.cxx test/tfadSvgPlotTest.cxx

@@ -3,10 +3,9 @@ tfad_module(tfadIODICOM
     src/tfadDicomSeriesWriter.cxx
     src/tfadDicomDirectoryScan.cxx
     src/tfadSliceStack.cxx
-    src/tfadItkImageAdapters.cxx
     src/tfadDicomSeriesReader.cxx
     src/tfadPhantomSeriesWriter.cxx
-  DEPENDS tfadCore tfadPhantoms tfadITK DCMTK::dcmdata)
+  DEPENDS tfadCore tfadPhantoms tfadITKBridge DCMTK::dcmdata)
 # GDCM (under ITK's GDCMImageIO) only to quieten its warnings about private tags.
 find_package(GDCM REQUIRED CONFIG)
 target_include_directories(tfadIODICOM SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
@@ -17,4 +16,5 @@ tfad_module_test(tfadIODICOMTests
     test/tfadSliceStackTest.cxx
     test/tfadDicomSeriesTest.cxx
     test/tfadSharedDataTest.cxx
+    test/tfadDicomToSidecarTest.cxx
   DEPENDS tfadIODICOM)

@@ -2,10 +2,10 @@ find_package(OpenEXR REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 
 tfad_module(tfadIOImages
-  SOURCES src/tfadRgbaImage.cxx
+  SOURCES src/tfadImageFiles.cxx
   DEPENDS tfadCore
   PRIVATE_DEPENDS OpenEXR::OpenEXR PNG::PNG)
 
 tfad_module_test(tfadIOImagesTests
-  SOURCES test/tfadRgbaImageTest.cxx
+  SOURCES test/tfadImageFilesTest.cxx
   DEPENDS tfadIOImages)

@@ -50,6 +50,20 @@ public:
   /** One block at every read level (out[PartIndex(level)]), reading its data once. */
   void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const;
 
+  /** Samples per axis of the volume at a read level: ceil(size / (16 / side)). */
+  std::array<std::size_t, 3> SizeAt(Level level) const;
+
+  /** \brief A box of the volume at a read level, x fastest, into `out` (size[0] * size[1] * size[2]).
+   *
+   * At level L the volume has SizeAt(L) samples, sample (i, j, k) centred on voxel
+   * (i, j, k) * 16 / side (the 5/3 low-pass values, wavelet::InverseToSamples); `start` and
+   * `size` count those samples. Only the blocks the box touches are read, on the shared
+   * thread pool. Returns the block bytes read; throws CodecError for a box outside the volume.
+   */
+  std::uint64_t DecodeRegion(Level level, const std::array<std::size_t, 3> & start,
+                             const std::array<std::size_t, 3> & size, std::int16_t * out,
+                             const ProgressCallback & progress = {}) const;
+
   /** \brief The whole volume (x fastest) with block b at levels[b]; discarded blocks are not
    *  read and their voxels get `fill`. Runs on the shared thread pool. Returns the bytes read
    *  for the blocks. */
@@ -63,6 +77,8 @@ public:
 
 private:
   void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
+  /** The stored bytes of a block's parts up to `level`, after checking that the block exists. */
+  std::vector<std::uint8_t> ReadPrefix(std::size_t block, Level level) const;
   /** Decodes a block's prefix, already in memory, into 16^3 values. */
   void DecodePrefix(const std::uint8_t * prefix, std::size_t block, Level level, std::int16_t * out) const;
   /** The (dequantised) coefficients of parts 0..lastPart of a prefix in memory. */

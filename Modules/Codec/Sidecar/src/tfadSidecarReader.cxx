@@ -192,8 +192,8 @@ SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, Leve
   Reconstruct(coefficients, level, out);
 }
 
-void
-SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out) const
+std::vector<std::uint8_t>
+SidecarReader::ReadPrefix(std::size_t block, Level level) const
 {
   if (block >= m_Header.blockCount || level == Level::Discarded)
   {
@@ -202,26 +202,93 @@ SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out) c
   }
   std::vector<std::uint8_t> prefix(PrefixLength(block, level));
   ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
-  DecodePrefix(prefix.data(), block, level, out);
+  return prefix;
+}
+
+void
+SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out) const
+{
+  DecodePrefix(ReadPrefix(block, level).data(), block, level, out);
 }
 
 void
 SidecarReader::DecodeBlockLevels(std::size_t block,
                                  std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const
 {
-  if (block >= m_Header.blockCount)
-  {
-    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "no block " + std::to_string(block));
-  }
-  std::vector<std::uint8_t> prefix(PrefixLength(block, Level::L16));
-  ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
-  BlockCoefficients all;
+  const std::vector<std::uint8_t> prefix = ReadPrefix(block, Level::L16);
+  BlockCoefficients               all;
   DecodeCoefficients(prefix.data(), block, PartIndex(Level::L16), all);
   for (const Level level : kReadLevels)
   {
     BlockCoefficients coefficients = all; // Reconstruct zeroes what lies beyond the level
     Reconstruct(coefficients, level, out[PartIndex(level)].data());
   }
+}
+
+std::array<std::size_t, 3>
+SidecarReader::SizeAt(Level level) const
+{
+  const std::size_t          reduction = kBlockSide / std::max<std::size_t>(1, Side(level));
+  std::array<std::size_t, 3> size{};
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    size[a] = (m_Header.geometry.size[a] + reduction - 1) / reduction;
+  }
+  return size;
+}
+
+std::uint64_t
+SidecarReader::DecodeRegion(Level level, const std::array<std::size_t, 3> & start, const std::array<std::size_t, 3> & size,
+                            std::int16_t * out, const ProgressCallback & progress) const
+{
+  const std::array<std::size_t, 3> full = SizeAt(level);
+  const std::size_t                side = Side(level);
+  std::array<std::size_t, 3>       firstBlock{}, blockCount{};
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    if (level == Level::Discarded || size[a] == 0 || start[a] >= full[a] || size[a] > full[a] - start[a])
+    {
+      throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                       "the box does not lie inside the volume at " + LevelName(level));
+    }
+    firstBlock[a] = start[a] / side;
+    blockCount[a] = (start[a] + size[a] - 1) / side - firstBlock[a] + 1;
+  }
+  const std::size_t          touched = blockCount[0] * blockCount[1] * blockCount[2];
+  std::atomic<std::uint64_t> read{ 0 };
+  std::atomic<std::size_t>   finished{ 0 };
+  ParallelFor(0, touched, [&](std::size_t n) {
+    const std::array<std::size_t, 3> c{ firstBlock[0] + n % blockCount[0],
+                                        firstBlock[1] + (n / blockCount[0]) % blockCount[1],
+                                        firstBlock[2] + n / (blockCount[0] * blockCount[1]) };
+    const std::size_t block = (c[2] * m_Grid.BlockCounts()[1] + c[1]) * m_Grid.BlockCounts()[0] + c[0];
+    const std::vector<std::uint8_t> prefix = ReadPrefix(block, level);
+    read += prefix.size();
+    BlockCoefficients coefficients;
+    DecodeCoefficients(prefix.data(), block, PartIndex(level), coefficients);
+    wavelet::InverseToSamples(coefficients.data(), level);
+    // The block's samples inside the box: [low, high) per axis, in samples of the level.
+    std::array<std::size_t, 3> low{}, high{};
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      low[a] = std::max(start[a], c[a] * side);
+      high[a] = std::min(start[a] + size[a], (c[a] + 1) * side);
+    }
+    for (std::size_t z = low[2]; z < high[2]; ++z)
+      for (std::size_t y = low[1]; y < high[1]; ++y)
+        for (std::size_t x = low[0]; x < high[0]; ++x)
+        {
+          const std::int32_t v =
+            coefficients[((z - c[2] * side) * kBlockSide + (y - c[1] * side)) * kBlockSide + (x - c[0] * side)];
+          out[((z - start[2]) * size[1] + (y - start[1])) * size[0] + (x - start[0])] =
+            static_cast<std::int16_t>(std::clamp(v, -32768, 32767));
+        }
+    if (progress)
+    {
+      progress(double(++finished) / double(touched));
+    }
+  });
+  return read;
 }
 
 std::uint64_t

@@ -1,5 +1,6 @@
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
+#include "tfadLifting53.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarTestSupport.h"
 #include "tfadThreadCountScope.h"
@@ -39,7 +40,7 @@ TEST(SidecarRoundTrip, OddSizedVolumeIsBitExactWithItsGeometry)
 {
   const auto path = (FreshTestFolder() / "odd.tfad").string();
   auto       description = Describe(17, 33, 5);
-  description.geometry.axes = { tfad::Vector3{ 0, 1, 0 }, tfad::Vector3{ -1, 0, 0 }, tfad::Vector3{ 0, 0, 1 } };
+  description.geometry.axes = { glm::dvec3{ 0, 1, 0 }, glm::dvec3{ -1, 0, 0 }, glm::dvec3{ 0, 0, 1 } };
   description.encoding.paddingValue = -1024;
   const auto voxels = tfad::test::SmoothWithNoise({ 17, 33, 5 }, 1);
   ExpectLossless(voxels, description, path);
@@ -238,4 +239,64 @@ TEST(SidecarRoundTrip, FailedCompressionLeavesNoFileAndKeepsAnOldOne)
   EXPECT_THROW(tfad::CompressVolume(voxels.data(), Describe(16, 16, 16), bad, existing.string()), std::invalid_argument);
   EXPECT_EQ(std::filesystem::file_size(existing), 8u);
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder), std::filesystem::directory_iterator()), 1);
+}
+
+TEST(SidecarRoundTrip, RegionsAtEveryLevelAreTheBlocksLowPassSamples)
+{
+  const auto path = (FreshTestFolder() / "region.tfad").string();
+  const std::array<std::size_t, 3> size{ 37, 20, 18 }; // edge blocks partly padding on every axis
+  const auto                       voxels = tfad::test::SmoothWithNoise(size, 6);
+  tfad::CompressVolume(voxels.data(), Describe(size[0], size[1], size[2]), {}, path);
+  const tfad::SidecarReader reader(path);
+
+  // L16: any box is the box of the stored volume, exactly.
+  const std::array<std::size_t, 3> start{ 13, 3, 15 }, box{ 21, 14, 3 };
+  std::vector<std::int16_t>        region(box[0] * box[1] * box[2]);
+  reader.DecodeRegion(tfad::Level::L16, start, box, region.data());
+  for (std::size_t z = 0; z < box[2]; ++z)
+    for (std::size_t y = 0; y < box[1]; ++y)
+      for (std::size_t x = 0; x < box[0]; ++x)
+        ASSERT_EQ(region[(z * box[1] + y) * box[0] + x],
+                  voxels[((z + start[2]) * size[1] + y + start[1]) * size[0] + x + start[0]]);
+
+  // L8, L4, L1: the whole volume is ceil(size / r) samples; block b's samples are the corner
+  // of its coefficients after InverseToSamples.
+  for (const tfad::Level level : { tfad::Level::L8, tfad::Level::L4, tfad::Level::L1 })
+  {
+    const auto        reduced = reader.SizeAt(level);
+    const std::size_t r = tfad::kBlockSide / tfad::Side(level), side = tfad::Side(level);
+    EXPECT_EQ(reduced, (std::array<std::size_t, 3>{ (37 + r - 1) / r, (20 + r - 1) / r, (18 + r - 1) / r }));
+    std::vector<std::int16_t> all(reduced[0] * reduced[1] * reduced[2], 12345);
+    const std::uint64_t       before = reader.BytesRead();
+    const std::uint64_t       bytes = reader.DecodeRegion(level, { 0, 0, 0 }, reduced, all.data());
+    EXPECT_EQ(reader.BytesRead() - before, bytes);
+    std::uint64_t prefixes = 0;
+    for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+    {
+      prefixes += reader.PrefixLength(b, level);
+      const auto   c = reader.Grid().BlockCoordinates(b);
+      std::int32_t expected[tfad::kBlockVoxels];
+      reader.Grid().Extract(voxels.data(), b, expected);
+      tfad::wavelet::Forward53(expected);
+      tfad::wavelet::InverseToSamples(expected, level);
+      for (std::size_t z = 0; z < side && c[2] * side + z < reduced[2]; ++z)
+        for (std::size_t y = 0; y < side && c[1] * side + y < reduced[1]; ++y)
+          for (std::size_t x = 0; x < side && c[0] * side + x < reduced[0]; ++x)
+            ASSERT_EQ(all[((c[2] * side + z) * reduced[1] + c[1] * side + y) * reduced[0] + c[0] * side + x],
+                      expected[(z * 16 + y) * 16 + x])
+              << tfad::LevelName(level) << " block " << b;
+    }
+    EXPECT_EQ(bytes, prefixes); // every block touched once, at its prefix for the level
+  }
+  // A block's L1 sample is the constant its zero-detail expansion to 16^3 holds.
+  std::vector<std::int16_t> one(1);
+  reader.DecodeRegion(tfad::Level::L1, { 1, 0, 1 }, { 1, 1, 1 }, one.data());
+  std::int16_t expanded[tfad::kBlockVoxels];
+  reader.DecodeBlock(reader.Grid().BlockCounts()[0] * reader.Grid().BlockCounts()[1] + 1, tfad::Level::L1, expanded);
+  EXPECT_EQ(one[0], expanded[0]);
+  EXPECT_EQ(one[0], expanded[tfad::kBlockVoxels - 1]);
+
+  std::vector<std::int16_t> scratch(64);
+  EXPECT_THROW(reader.DecodeRegion(tfad::Level::L8, { 18, 0, 0 }, { 2, 1, 1 }, scratch.data()), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeRegion(tfad::Level::L8, { 0, 0, 0 }, { 0, 1, 1 }, scratch.data()), tfad::CodecError);
 }

@@ -29,6 +29,14 @@ void Forward53(std::int32_t * block);
  */
 void Inverse53(std::int32_t * block, Level level = Level::L16);
 
+/** \brief Inverse transform in place up to a read level only: the level's side^3 corner then
+ *  holds the block at that resolution, sample (i, j, k) centred on voxel (i, j, k) * 16 / side.
+ *
+ * These are the 5/3 low-pass values, so a block at L8 is its 8^3 samples rather than their
+ * expansion to 16^3. Coefficients outside the corner are left as they are.
+ */
+void InverseToSamples(std::int32_t * block, Level level);
+
 /** Block positions of the coefficients of a part (0 .. kReadLevelCount - 1), in coding order (subband by subband, raster in each). */
 const std::vector<std::uint16_t> & PartScan(std::size_t part);
 

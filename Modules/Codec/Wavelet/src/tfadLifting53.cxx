@@ -167,7 +167,17 @@ Inverse53(std::int32_t * block, Level level)
       }
     }
   }
-  for (std::size_t n = 2; n <= kSide; n *= 2)
+  InverseToSamples(block, Level::L16);
+}
+
+void
+InverseToSamples(std::int32_t * block, Level level)
+{
+  if (level == Level::Discarded)
+  {
+    throw std::invalid_argument("a discarded block has no samples");
+  }
+  for (std::size_t n = 2; n <= Side(level); n *= 2)
   {
     InverseLevel(block, n);
   }

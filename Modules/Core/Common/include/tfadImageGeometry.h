@@ -1,7 +1,8 @@
 #ifndef tfadImageGeometry_h
 #define tfadImageGeometry_h
 
-#include "tfadVector3.h"
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <array>
 #include <cstddef>
@@ -16,22 +17,22 @@ namespace tfad
 struct ImageGeometry
 {
   std::array<std::size_t, 3> size{ 0, 0, 0 };
-  Vector3                    spacing{ 1.0, 1.0, 1.0 };
-  Vector3                    origin{ 0.0, 0.0, 0.0 };
-  std::array<Vector3, 3>     axes{ Vector3{ 1, 0, 0 }, Vector3{ 0, 1, 0 }, Vector3{ 0, 0, 1 } };
+  glm::dvec3                    spacing{ 1.0, 1.0, 1.0 };
+  glm::dvec3                    origin{ 0.0, 0.0, 0.0 };
+  std::array<glm::dvec3, 3>     axes{ glm::dvec3{ 1, 0, 0 }, glm::dvec3{ 0, 1, 0 }, glm::dvec3{ 0, 0, 1 } };
 
   std::size_t VoxelCount() const { return size[0] * size[1] * size[2]; }
 
-  Vector3 PhysicalPoint(double i, double j, double k) const
+  glm::dvec3 PhysicalPoint(double i, double j, double k) const
   {
     return origin + (i * spacing[0]) * axes[0] + (j * spacing[1]) * axes[1] + (k * spacing[2]) * axes[2];
   }
 
   /** Continuous index of a physical point; exact inverse of PhysicalPoint for orthonormal axes. */
-  Vector3 ContinuousIndex(const Vector3 & point) const
+  glm::dvec3 ContinuousIndex(const glm::dvec3 & point) const
   {
-    const Vector3 d = point - origin;
-    return { Dot(d, axes[0]) / spacing[0], Dot(d, axes[1]) / spacing[1], Dot(d, axes[2]) / spacing[2] };
+    const glm::dvec3 d = point - origin;
+    return { glm::dot(d, axes[0]) / spacing[0], glm::dot(d, axes[1]) / spacing[1], glm::dot(d, axes[2]) / spacing[2] };
   }
 };
 

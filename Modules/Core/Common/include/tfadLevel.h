@@ -100,6 +100,16 @@ public:
   std::size_t & operator[](Level level) { return m_Counts[PartCount(level)]; }
   std::size_t   operator[](Level level) const { return m_Counts[PartCount(level)]; }
   bool          operator==(const LevelCounts & other) const { return m_Counts == other.m_Counts; }
+  /** The counts in the order of kLevelsFinestFirst (the paper's table 4). */
+  std::array<std::size_t, 6> FinestFirst() const
+  {
+    std::array<std::size_t, 6> counts{};
+    for (std::size_t n = 0; n < counts.size(); ++n)
+    {
+      counts[n] = (*this)[kLevelsFinestFirst[n]];
+    }
+    return counts;
+  }
 
 private:
   std::array<std::size_t, 6> m_Counts{};

@@ -1,7 +1,8 @@
 #ifndef tfadSliceGrid_h
 #define tfadSliceGrid_h
 
-#include "tfadVector3.h"
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <cstddef>
 
@@ -14,15 +15,15 @@ namespace tfad
  */
 struct SliceGrid
 {
-  Vector3     origin{ 0, 0, 0 };
-  Vector3     rowAxis{ 1, 0, 0 };
-  Vector3     columnAxis{ 0, 1, 0 };
+  glm::dvec3     origin{ 0, 0, 0 };
+  glm::dvec3     rowAxis{ 1, 0, 0 };
+  glm::dvec3     columnAxis{ 0, 1, 0 };
   double      columnSpacing = 1; ///< between neighbouring pixels of a row
   double      rowSpacing = 1;    ///< between neighbouring rows
   std::size_t columns = 0;
   std::size_t rows = 0;
 
-  Vector3 PixelCentre(double i, double j) const
+  glm::dvec3 PixelCentre(double i, double j) const
   {
     return origin + (i * columnSpacing) * rowAxis + (j * rowSpacing) * columnAxis;
   }

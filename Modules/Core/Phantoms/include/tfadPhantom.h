@@ -31,7 +31,7 @@ public:
   /** The paper's volume size for this data set (voxels). */
   std::array<std::size_t, 3> DefaultSize() const { return m_DefaultSize; }
   /** Extent covered by the volume in millimetres, whatever its size in voxels. */
-  Vector3 FieldOfView() const { return m_FieldOfView; }
+  glm::dvec3 FieldOfView() const { return m_FieldOfView; }
 
   /** Partial-volume HU of every pixel of a slice, rows one after another; no noise. */
   void SampleSlice(const SliceGrid & grid, double edgeWidth, float * hu) const;
@@ -52,7 +52,7 @@ private:
 
   std::string                m_Name;
   std::array<std::size_t, 3> m_DefaultSize{ 0, 0, 0 };
-  Vector3                    m_FieldOfView{ 0, 0, 0 };
+  glm::dvec3                    m_FieldOfView{ 0, 0, 0 };
   float                      m_Background = -1000.0f;
   std::vector<Layer>         m_Layers;
 

@@ -1,7 +1,8 @@
 #ifndef tfadShapes_h
 #define tfadShapes_h
 
-#include "tfadVector3.h"
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <array>
 #include <memory>
@@ -11,12 +12,12 @@ namespace tfad
 /** Axis-aligned box in physical space, used to cull shapes before per-voxel work. */
 struct Box
 {
-  Vector3 lower;
-  Vector3 upper;
+  glm::dvec3 lower;
+  glm::dvec3 upper;
 
   Box Grown(double margin) const
   {
-    return { lower - Vector3{ margin, margin, margin }, upper + Vector3{ margin, margin, margin } };
+    return { lower - glm::dvec3{ margin, margin, margin }, upper + glm::dvec3{ margin, margin, margin } };
   }
   bool Intersects(const Box & other) const
   {
@@ -41,18 +42,18 @@ class Shape
 public:
   virtual ~Shape() = default;
   virtual Box    Bounds() const = 0;
-  virtual double SignedDistance(const Vector3 & p) const = 0;
+  virtual double SignedDistance(const glm::dvec3 & p) const = 0;
 };
 
 /** An ellipsoid with semi-axes `radii`, turned by yaw about z and then pitch about its own x axis. */
-std::unique_ptr<Shape> MakeEllipsoid(const Vector3 & centre, const Vector3 & radii, double yawDegrees = 0,
+std::unique_ptr<Shape> MakeEllipsoid(const glm::dvec3 & centre, const glm::dvec3 & radii, double yawDegrees = 0,
                                      double pitchDegrees = 0);
 
 /** An elliptic cylinder along z between zLow and zHigh. */
 std::unique_ptr<Shape> MakeEllipticCylinder(double cx, double cy, double rx, double ry, double zLow, double zHigh);
 
 /** All points within `radius` of the segment a-b. */
-std::unique_ptr<Shape> MakeCapsule(const Vector3 & a, const Vector3 & b, double radius);
+std::unique_ptr<Shape> MakeCapsule(const glm::dvec3 & a, const glm::dvec3 & b, double radius);
 
 } // namespace tfad
 

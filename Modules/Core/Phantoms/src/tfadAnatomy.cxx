@@ -22,7 +22,7 @@ constexpr float Air = -1000, Lung = -860, Fat = -100, VisceralFat = -80, Water =
 
 /** A tube along a polyline: one capsule per segment. */
 void
-AddTube(Phantom & phantom, const std::vector<Vector3> & points, double radius, float hu)
+AddTube(Phantom & phantom, const std::vector<glm::dvec3> & points, double radius, float hu)
 {
   for (std::size_t n = 0; n + 1 < points.size(); ++n)
   {
@@ -34,7 +34,7 @@ AddTube(Phantom & phantom, const std::vector<Vector3> & points, double radius, f
 void
 AddRib(Phantom & phantom, double side, double z, double rx, double ry, double drop, double radius)
 {
-  std::vector<Vector3> points;
+  std::vector<glm::dvec3> points;
   constexpr int        segments = 10;
   for (int n = 0; n <= segments; ++n)
   {
@@ -81,10 +81,10 @@ AddSpine(Phantom & phantom, double y, double zLow, double zHigh, double rx, doub
 
 /** A branching vessel or airway tree grown from `start`, each branch thinner, kept inside `inside`. */
 void
-AddTree(Phantom & phantom, Random & random, const Shape & inside, const Vector3 & start, const Vector3 & direction,
+AddTree(Phantom & phantom, Random & random, const Shape & inside, const glm::dvec3 & start, const glm::dvec3 & direction,
         double radius, double length, int depth, float hu, float lumenHu = 0, double wall = 0)
 {
-  const Vector3 end = start + length * direction;
+  const glm::dvec3 end = start + length * direction;
   if (depth == 0 || radius < 0.6 || inside.SignedDistance(end) > 0)
   {
     return;
@@ -97,19 +97,19 @@ AddTree(Phantom & phantom, Random & random, const Shape & inside, const Vector3 
   for (int child = 0; child < 2; ++child)
   {
     // Children leave 25-45 degrees off the parent axis, in a random plane.
-    Vector3 side = Normalized(Cross(direction, Vector3{ random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1) }));
+    glm::dvec3 side = glm::normalize(glm::cross(direction, glm::dvec3{ random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-1, 1) }));
     const double angle = random.Uniform(0.45, 0.8) * (child == 0 ? 1 : -1);
-    const Vector3 next = Normalized(std::cos(angle) * direction + std::sin(angle) * side);
+    const glm::dvec3 next = glm::normalize(std::cos(angle) * direction + std::sin(angle) * side);
     AddTree(phantom, random, inside, end, next, radius * random.Uniform(0.68, 0.8), length * random.Uniform(0.7, 0.85),
             depth - 1, hu, lumenHu, wall);
   }
 }
 
 /** A path on the surface of an ellipsoid, for coronary arteries: (azimuth, height) pairs in degrees and mm. */
-std::vector<Vector3>
-SurfacePath(const Vector3 & centre, const Vector3 & radii, const std::vector<std::pair<double, double>> & stations)
+std::vector<glm::dvec3>
+SurfacePath(const glm::dvec3 & centre, const glm::dvec3 & radii, const std::vector<std::pair<double, double>> & stations)
 {
-  std::vector<Vector3> points;
+  std::vector<glm::dvec3> points;
   for (const auto & [azimuth, height] : stations)
   {
     const double h = std::clamp(height / radii[2], -0.95, 0.95);
@@ -144,10 +144,10 @@ MakeAbdomenPhantom(std::uint64_t seed)
   p.Add(MakeEllipsoid({ 88, 38, 75 }, { 30, 48, 58 }, 30), HU::Spleen);
   for (double side : { -1.0, 1.0 })
   {
-    const Vector3 kidney{ side * 72, 48, -5 };
+    const glm::dvec3 kidney{ side * 72, 48, -5 };
     p.Add(MakeEllipsoid(kidney, { 27, 32, 58 }, side * 25), HU::KidneyCortex);
-    p.Add(MakeEllipsoid(kidney + Vector3{ -side * 6, 0, 0 }, { 13, 17, 34 }, side * 25), HU::KidneyMedulla);
-    p.Add(MakeCapsule({ 15, 22, 10 }, kidney + Vector3{ -side * 18, 0, 5 }, 3.0), HU::ArterialContrast); // renal artery
+    p.Add(MakeEllipsoid(kidney + glm::dvec3{ -side * 6, 0, 0 }, { 13, 17, 34 }, side * 25), HU::KidneyMedulla);
+    p.Add(MakeCapsule({ 15, 22, 10 }, kidney + glm::dvec3{ -side * 18, 0, 5 }, 3.0), HU::ArterialContrast); // renal artery
   }
   p.Add(MakeEllipticCylinder(15, 22, 12, 12, zLow, zHigh), HU::ArterialContrast); // aorta
   p.Add(MakeEllipticCylinder(-24, 20, 13, 11, zLow, zHigh), HU::VenousContrast);  // inferior vena cava
@@ -157,16 +157,16 @@ MakeAbdomenPhantom(std::uint64_t seed)
   Random random(seed ^ 0xA5D0Bull);
   for (int loop = 0; loop < 9; ++loop)
   {
-    std::vector<Vector3> path;
-    Vector3 point{ random.Uniform(-90, 90), random.Uniform(-80, -20), random.Uniform(-140, 10) };
+    std::vector<glm::dvec3> path;
+    glm::dvec3 point{ random.Uniform(-90, 90), random.Uniform(-80, -20), random.Uniform(-140, 10) };
     for (int n = 0; n < 6; ++n)
     {
       path.push_back(point);
-      point = point + Vector3{ random.Uniform(-25, 25), random.Uniform(-12, 12), random.Uniform(-20, 20) };
+      point = point + glm::dvec3{ random.Uniform(-25, 25), random.Uniform(-12, 12), random.Uniform(-20, 20) };
       point[1] = std::clamp(point[1], -85.0, -5.0);
     }
     AddTube(p, path, random.Uniform(9, 14), 35);
-    const Vector3 & gas = path[random.Next() % path.size()];
+    const glm::dvec3 & gas = path[random.Next() % path.size()];
     p.Add(MakeEllipsoid(gas, { random.Uniform(5, 9), random.Uniform(4, 7), random.Uniform(5, 9) }), HU::Gas);
   }
 
@@ -212,13 +212,13 @@ MakeChestPhantom(std::uint64_t seed)
   for (std::size_t n = 0; n < 2; ++n)
   {
     const double side = n == 0 ? -1.0 : 1.0;
-    AddTree(p, random, *lungs[n], { 0, -5, 55 }, Normalized({ side, 0.2, -0.6 }), 7.0, 38, 6, 40, HU::Air, 1.5);
+    AddTree(p, random, *lungs[n], { 0, -5, 55 }, glm::normalize(glm::dvec3{ side, 0.2, -0.6 }), 7.0, 38, 6, 40, HU::Air, 1.5);
     // Pulmonary vessels: from the hilum outwards in several main directions.
-    for (const Vector3 & direction :
-         { Vector3{ side * 0.4, 0.2, 1.0 }, Vector3{ side, 0.3, 0.9 }, Vector3{ side, -0.2, -0.8 },
-           Vector3{ side * 0.4, 0.1, -1.0 }, Vector3{ side, 0.8, -0.2 }, Vector3{ side, -0.6, 0.2 } })
+    for (const glm::dvec3 & direction :
+         { glm::dvec3{ side * 0.4, 0.2, 1.0 }, glm::dvec3{ side, 0.3, 0.9 }, glm::dvec3{ side, -0.2, -0.8 },
+           glm::dvec3{ side * 0.4, 0.1, -1.0 }, glm::dvec3{ side, 0.8, -0.2 }, glm::dvec3{ side, -0.6, 0.2 } })
     {
-      AddTree(p, random, *lungs[n], { side * 45, 0, 20 }, Normalized(direction), 5.5, 34, 9, 150);
+      AddTree(p, random, *lungs[n], { side * 45, 0, 20 }, glm::normalize(direction), 5.5, 34, 9, 150);
     }
   }
   p.Add(MakeCapsule({ 0, -112, 120 }, { 0, -112, -70 }, 8), HU::Cortical); // sternum
@@ -241,26 +241,26 @@ MakeHeartPhantom(std::uint64_t seed)
   {
     p.Add(MakeEllipsoid({ side * 100, 15, 0 }, { 55, 80, 200 }), HU::Lung);
   }
-  const Vector3 heart{ 0, 0, -5 };
+  const glm::dvec3 heart{ 0, 0, -5 };
   p.Add(MakeEllipsoid(heart, { 72, 60, 64 }, 30, 15), HU::Fat); // epicardial fat
-  p.Add(MakeEllipsoid(heart + Vector3{ 14, 6, -4 }, { 46, 38, 52 }, 30, 15), HU::Myocardium);     // left ventricle wall
-  p.Add(MakeEllipsoid(heart + Vector3{ 14, 6, -4 }, { 32, 25, 40 }, 30, 15), 420);                // left ventricle
-  p.Add(MakeEllipsoid(heart + Vector3{ -22, -20, -4 }, { 36, 27, 40 }, 30, 15), HU::Myocardium);  // right ventricle wall
-  p.Add(MakeEllipsoid(heart + Vector3{ -22, -20, -4 }, { 31, 22, 35 }, 30, 15), 300);             // right ventricle
-  p.Add(MakeEllipsoid(heart + Vector3{ 12, 38, 32 }, { 27, 20, 21 }), 400);                       // left atrium
-  p.Add(MakeEllipsoid(heart + Vector3{ -38, 8, 28 }, { 25, 22, 25 }), 290);                       // right atrium
-  AddTube(p, { heart + Vector3{ 5, 0, 30 }, heart + Vector3{ 0, -12, 70 }, heart + Vector3{ 10, 5, 110 } }, 14, 410);
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ 14, 6, -4 }, { 46, 38, 52 }, 30, 15), HU::Myocardium);     // left ventricle wall
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ 14, 6, -4 }, { 32, 25, 40 }, 30, 15), 420);                // left ventricle
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ -22, -20, -4 }, { 36, 27, 40 }, 30, 15), HU::Myocardium);  // right ventricle wall
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ -22, -20, -4 }, { 31, 22, 35 }, 30, 15), 300);             // right ventricle
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ 12, 38, 32 }, { 27, 20, 21 }), 400);                       // left atrium
+  p.Add(MakeEllipsoid(heart + glm::dvec3{ -38, 8, 28 }, { 25, 22, 25 }), 290);                       // right atrium
+  AddTube(p, { heart + glm::dvec3{ 5, 0, 30 }, heart + glm::dvec3{ 0, -12, 70 }, heart + glm::dvec3{ 10, 5, 110 } }, 14, 410);
   p.Add(MakeEllipticCylinder(30, 72, 12, 12, zLow, zHigh), 400);                          // descending aorta
-  p.Add(MakeCapsule(heart + Vector3{ -15, -35, 20 }, heart + Vector3{ 5, -30, 80 }, 13), 300); // pulmonary trunk
+  p.Add(MakeCapsule(heart + glm::dvec3{ -15, -35, 20 }, heart + glm::dvec3{ 5, -30, 80 }, 13), 300); // pulmonary trunk
 
   // Coronary arteries on the epicardial surface, tapering: the narrow features of this data set.
-  const Vector3 surface{ 66, 55, 58 };
+  const glm::dvec3 surface{ 66, 55, 58 };
   const std::vector<std::pair<double, double>> lad{ { -60, 40 }, { -80, 25 }, { -95, 5 }, { -105, -20 }, { -110, -45 } };
   const std::vector<std::pair<double, double>> lcx{ { -40, 40 }, { 0, 35 }, { 40, 25 }, { 75, 10 }, { 95, -10 } };
   const std::vector<std::pair<double, double>> rca{ { -130, 38 }, { -160, 25 }, { 170, 5 }, { 140, -15 }, { 115, -35 } };
   for (const auto * artery : { &lad, &lcx, &rca })
   {
-    const std::vector<Vector3> path = SurfacePath(heart, surface, *artery);
+    const std::vector<glm::dvec3> path = SurfacePath(heart, surface, *artery);
     for (std::size_t n = 0; n + 1 < path.size(); ++n)
     {
       p.Add(MakeCapsule(path[n], path[n + 1], 1.9 - 0.25 * double(n)), 420);
@@ -270,7 +270,7 @@ MakeHeartPhantom(std::uint64_t seed)
   for (int plaque = 0; plaque < 4; ++plaque)
   {
     const auto & artery = plaque % 2 ? lad : rca;
-    const std::vector<Vector3> path = SurfacePath(heart, surface, artery);
+    const std::vector<glm::dvec3> path = SurfacePath(heart, surface, artery);
     const std::size_t          n = random.Next() % (path.size() - 1);
     const double               t = random.Uniform(0.2, 0.8);
     p.Add(MakeEllipsoid(path[n] + t * (path[n + 1] - path[n]), { 1.6, 1.6, 1.6 }), HU::Calcium);

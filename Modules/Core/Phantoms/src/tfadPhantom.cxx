@@ -16,7 +16,7 @@ namespace
 {
 /** The part [t0, t1] of the line origin + t * direction inside a box; empty when t0 > t1. */
 void
-ClipLineToBox(const Vector3 & origin, const Vector3 & direction, const Box & box, double & t0, double & t1)
+ClipLineToBox(const glm::dvec3 & origin, const glm::dvec3 & direction, const Box & box, double & t0, double & t1)
 {
   for (int a = 0; a < 3; ++a)
   {
@@ -78,11 +78,11 @@ void
 Phantom::SampleSlice(const SliceGrid & grid, double edgeWidth, float * hu) const
 {
   std::fill(hu, hu + grid.columns * grid.rows, m_Background);
-  const Vector3 rowStep = grid.columnSpacing * grid.rowAxis;
-  const Vector3 rowEnd = (double(grid.columns) - 1) * rowStep;
-  const Vector3 columnEnd = (double(grid.rows) - 1) * grid.rowSpacing * grid.columnAxis;
+  const glm::dvec3 rowStep = grid.columnSpacing * grid.rowAxis;
+  const glm::dvec3 rowEnd = (double(grid.columns) - 1) * rowStep;
+  const glm::dvec3 columnEnd = (double(grid.rows) - 1) * grid.rowSpacing * grid.columnAxis;
   Box           sliceBounds{ grid.origin, grid.origin };
-  for (const Vector3 & corner : { grid.origin + rowEnd, grid.origin + columnEnd, grid.origin + rowEnd + columnEnd })
+  for (const glm::dvec3 & corner : { grid.origin + rowEnd, grid.origin + columnEnd, grid.origin + rowEnd + columnEnd })
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -101,7 +101,7 @@ Phantom::SampleSlice(const SliceGrid & grid, double edgeWidth, float * hu) const
     }
     for (std::size_t j = 0; j < grid.rows; ++j)
     {
-      const Vector3 rowOrigin = grid.origin + (double(j) * grid.rowSpacing) * grid.columnAxis;
+      const glm::dvec3 rowOrigin = grid.origin + (double(j) * grid.rowSpacing) * grid.columnAxis;
       double        t0 = -std::numeric_limits<double>::infinity();
       double        t1 = std::numeric_limits<double>::infinity();
       ClipLineToBox(rowOrigin, rowStep, reach, t0, t1);

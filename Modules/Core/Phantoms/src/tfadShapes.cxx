@@ -32,9 +32,9 @@ EllipticDistance(const std::array<double, N> & local, const std::array<double, N
 class Ellipsoid final : public Shape
 {
 public:
-  Ellipsoid(const Vector3 & centre, const Vector3 & radii, double yaw, double pitch)
+  Ellipsoid(const glm::dvec3 & centre, const glm::dvec3 & radii, double yaw, double pitch)
     : m_Centre(centre)
-    , m_Radii(radii)
+    , m_Radii{ radii[0], radii[1], radii[2] }
   {
     // Local axes: rotate by yaw about z, then pitch about the rotated x axis.
     const double cy = std::cos(yaw * kDegree), sy = std::sin(yaw * kDegree);
@@ -46,7 +46,7 @@ public:
 
   Box Bounds() const override
   {
-    Vector3 half{};
+    glm::dvec3 half{};
     for (int w = 0; w < 3; ++w)
     {
       for (int a = 0; a < 3; ++a)
@@ -57,16 +57,16 @@ public:
     return { m_Centre - half, m_Centre + half };
   }
 
-  double SignedDistance(const Vector3 & p) const override
+  double SignedDistance(const glm::dvec3 & p) const override
   {
-    const Vector3 d = p - m_Centre;
-    return EllipticDistance<3>({ Dot(d, m_Axes[0]), Dot(d, m_Axes[1]), Dot(d, m_Axes[2]) }, m_Radii);
+    const glm::dvec3 d = p - m_Centre;
+    return EllipticDistance<3>({ glm::dot(d, m_Axes[0]), glm::dot(d, m_Axes[1]), glm::dot(d, m_Axes[2]) }, m_Radii);
   }
 
 private:
-  Vector3                m_Centre;
-  Vector3                m_Radii;
-  std::array<Vector3, 3> m_Axes{};
+  glm::dvec3                m_Centre;
+  std::array<double, 3>     m_Radii; ///< lengths along m_Axes
+  std::array<glm::dvec3, 3> m_Axes{};
 };
 
 class EllipticCylinder final : public Shape
@@ -85,7 +85,7 @@ public:
              { m_Centre[0] + m_Radii[0], m_Centre[1] + m_Radii[1], m_ZHigh } };
   }
 
-  double SignedDistance(const Vector3 & p) const override
+  double SignedDistance(const glm::dvec3 & p) const override
   {
     const double inPlane = EllipticDistance<2>({ p[0] - m_Centre[0], p[1] - m_Centre[1] }, m_Radii);
     return std::max({ inPlane, m_ZLow - p[2], p[2] - m_ZHigh });
@@ -101,16 +101,16 @@ private:
 class Capsule final : public Shape
 {
 public:
-  Capsule(const Vector3 & a, const Vector3 & b, double radius)
+  Capsule(const glm::dvec3 & a, const glm::dvec3 & b, double radius)
     : m_A(a)
     , m_Axis(b - a)
-    , m_LengthSquared(Dot(b - a, b - a))
+    , m_LengthSquared(glm::dot(b - a, b - a))
     , m_Radius(radius)
   {}
 
   Box Bounds() const override
   {
-    const Vector3 b = m_A + m_Axis;
+    const glm::dvec3 b = m_A + m_Axis;
     Box           box;
     for (int w = 0; w < 3; ++w)
     {
@@ -120,16 +120,16 @@ public:
     return box;
   }
 
-  double SignedDistance(const Vector3 & p) const override
+  double SignedDistance(const glm::dvec3 & p) const override
   {
-    const Vector3 d = p - m_A;
-    const double  t = m_LengthSquared > 0 ? std::clamp(Dot(d, m_Axis) / m_LengthSquared, 0.0, 1.0) : 0.0;
-    return Norm(d - t * m_Axis) - m_Radius;
+    const glm::dvec3 d = p - m_A;
+    const double  t = m_LengthSquared > 0 ? std::clamp(glm::dot(d, m_Axis) / m_LengthSquared, 0.0, 1.0) : 0.0;
+    return glm::length(d - t * m_Axis) - m_Radius;
   }
 
 private:
-  Vector3 m_A;
-  Vector3 m_Axis;
+  glm::dvec3 m_A;
+  glm::dvec3 m_Axis;
   double  m_LengthSquared;
   double  m_Radius;
 };
@@ -137,7 +137,7 @@ private:
 } // namespace
 
 std::unique_ptr<Shape>
-MakeEllipsoid(const Vector3 & centre, const Vector3 & radii, double yawDegrees, double pitchDegrees)
+MakeEllipsoid(const glm::dvec3 & centre, const glm::dvec3 & radii, double yawDegrees, double pitchDegrees)
 {
   return std::make_unique<Ellipsoid>(centre, radii, yawDegrees, pitchDegrees);
 }
@@ -149,7 +149,7 @@ MakeEllipticCylinder(double cx, double cy, double rx, double ry, double zLow, do
 }
 
 std::unique_ptr<Shape>
-MakeCapsule(const Vector3 & a, const Vector3 & b, double radius)
+MakeCapsule(const glm::dvec3 & a, const glm::dvec3 & b, double radius)
 {
   return std::make_unique<Capsule>(a, b, radius);
 }

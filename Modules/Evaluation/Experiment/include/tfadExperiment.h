@@ -31,7 +31,6 @@ struct ExperimentSettings
   std::vector<double>      sweepSteps{ 0.25, 0.5, 1, 2 };
   std::size_t              panelRatioIndex = 2;  ///< the ratio of the image panels (15 of the defaults)
   unsigned                 repeats = 3;          ///< timings are medians of this many runs
-  unsigned                 threads = 1;
   ProgressCallback         progress;
 };
 
@@ -47,7 +46,7 @@ struct RunRecord
   std::uint64_t              bytesRead = 0; ///< header, tables, index, meta-data and block parts
   double                     deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
   double                     volumePsnr = 0; ///< of the decoded volume against the original; infinite if equal
-  std::array<std::size_t, 6> distribution{}; ///< L16, L8, L4, L2, L1, discarded
+  std::array<std::size_t, 6> distribution{}; ///< blocks per level, finest first (kLevelsFinestFirst)
   double                     selectMs = 0, decodeMs = 0, renderMs = 0; ///< medians
   double                     step = 0;
   bool                       preIntegration = true;
@@ -66,7 +65,7 @@ struct ExperimentResult
   std::array<std::size_t, 3> size{};
   double                     losslessRatio = 0;
   unsigned                   repeats = 1;
-  unsigned                   threads = 1;
+  unsigned                   threads = 1; ///< of the shared pool, as the runs were timed
   double                     panelRatio = 0;
   bool                       occlusionApplies = false; ///< HQ and Fast ran with occlusion (and again without)
   ImageCrop                  crop;

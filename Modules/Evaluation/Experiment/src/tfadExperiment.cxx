@@ -2,8 +2,8 @@
 
 #include "tfadImageDifference.h"
 #include "tfadParallel.h"
-#include "tfadRayCaster.h"
-#include "tfadRgbaImage.h"
+#include "tfadVolumeRenderer.h"
+#include "tfadImageFiles.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarWriter.h"
 
@@ -85,34 +85,25 @@ SelectionScheme(const std::string & scheme)
   return ParseLodScheme(scheme);
 }
 
-/** Renders a volume of stored values; the table is built outside the timed part. */
+/** Renders a volume of stored values; the pipeline is built outside the timed part. */
 class Renderer
 {
 public:
   Renderer(const ImageGeometry & geometry, const StoredValueEncoding & encoding, const TransferFunction & tf,
-           const Camera & camera, unsigned threads)
+           const Camera & camera)
     : m_Geometry(geometry)
     , m_Encoding(encoding)
     , m_TransferFunction(tf)
     , m_Camera(camera)
-    , m_Threads(threads)
   {}
 
   /** Renders `repeats` times; the image of the last, the median time. */
   RgbaImage Render(const std::vector<std::int16_t> & volume, const RenderSettings & settings, unsigned repeats,
                    double & milliseconds) const
   {
-    const auto [low, high] = std::minmax_element(volume.begin(), volume.end());
-    const TransferFunctionTable table(m_TransferFunction, m_Encoding, *low, *high);
-    const RayCaster             caster(volume.data(), m_Geometry, table, settings);
-    RgbaImage                   image;
-    image.width = settings.width;
-    image.height = settings.height;
-    image.pixels.assign(image.width * image.height * 4, 0.0f);
-    milliseconds = MedianMilliseconds(repeats, [&] {
-      ParallelFor(0, settings.height,
-                  [&](std::size_t row) { caster.RenderRows(m_Camera, row, row + 1, image.pixels.data()); });
-    });
+    const VolumeRenderer renderer(volume.data(), m_Geometry, m_TransferFunction, m_Encoding, settings);
+    RgbaImage            image;
+    milliseconds = MedianMilliseconds(repeats, [&] { image = renderer.Render(m_Camera); });
     return image;
   }
 
@@ -121,7 +112,6 @@ private:
   const StoredValueEncoding & m_Encoding;
   const TransferFunction &    m_TransferFunction;
   Camera                      m_Camera;
-  unsigned                    m_Threads;
 };
 
 /** The square of a third of the image with the most visible detail (gradient energy of the composited luminance). */
@@ -337,28 +327,26 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   }
   const ImageGeometry & geometry = header.geometry;
   const Camera          camera = settings.camera.Resolve(geometry);
-  const unsigned        threads = std::max(1u, settings.threads);
-
   SelectionRequest base;
   base.transferFunction = settings.transferFunction;
   base.occlusion = settings.occlusion;
   base.occlusionParameters = settings.occlusionParameters;
-  base.viewDirection = Normalized(camera.target - camera.eye);
+  base.viewDirection = glm::normalize(camera.target - camera.eye);
   base.renderStep = settings.render.step;
-  base.threads = threads;
   ExperimentResult result;
   result.occlusionApplies = LodSelector(lossless).OcclusionApplies(base);
   const std::vector<RunRecord> plan = PlanRuns(settings, result.occlusionApplies);
   result.name = settings.name;
   result.size = geometry.size;
   result.repeats = std::max(1u, settings.repeats);
-  result.threads = threads;
-  result.losslessRatio = double(geometry.VoxelCount()) * 1.5 / double(lossless.MetadataBytes() + lossless.DataBytes());
+  result.threads = ThreadCount();
+  result.losslessRatio =
+    RatioAgainstTwelveBits(geometry.VoxelCount(), lossless.MetadataBytes() + lossless.DataBytes());
   result.panelRatio = settings.ratios[std::min(settings.panelRatioIndex, settings.ratios.size() - 1)];
 
   const std::filesystem::path folder(directory);
   std::filesystem::create_directories(folder);
-  const Renderer renderer(geometry, header.encoding, settings.transferFunction, camera, threads);
+  const Renderer renderer(geometry, header.encoding, settings.transferFunction, camera);
 
   std::vector<std::int16_t> original(geometry.VoxelCount()), decoded(geometry.VoxelCount());
   lossless.DecodeVolume(Level::L16, original.data());
@@ -377,7 +365,6 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
         VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID };
         CompressionOptions options;
         options.quantization = WaveletQuantizationSettings()[k];
-        options.threads = threads;
         CompressVolume(original.data(), volume, options, path);
         quantized[k] = std::make_unique<SidecarReader>(path);
         std::filesystem::remove(path); // the open reader keeps the data
@@ -428,7 +415,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       run.selectMs = MedianMilliseconds(repeats, [&] { outcome = LodSelector(reader).Select(request); });
       std::uint64_t blockBytes = 0;
       run.decodeMs = MedianMilliseconds(repeats, [&] {
-        blockBytes = DecodeSelection(reader, outcome.selection, decoded.data(), threads);
+        blockBytes = DecodeSelection(reader, outcome.selection, decoded.data());
       });
       const RgbaImage image = renderer.Render(decoded, settings.render, repeats, run.renderMs);
       run.step = settings.render.step;
@@ -436,7 +423,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       run.occlusion = outcome.occlusionUsed;
       run.achievedRatio = outcome.achievedRatio;
       run.bytesRead = reader.MetadataBytes() + blockBytes;
-      run.distribution = outcome.selection.distribution;
+      run.distribution = outcome.selection.distribution.FinestFirst();
       run.note = outcome.note;
       run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
       if (reference.pixels.empty())

@@ -42,13 +42,11 @@ SmallAbdomen(const std::filesystem::path & folder)
   const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 3);
   tfad::PhantomSeriesOptions options;
   options.size = { 128, 128, 96 };
-  options.threads = 2;
   const tfad::PhantomScan scan(phantom, options);
   tfad::VolumeDescription volume;
   volume.geometry = scan.VolumeGeometry();
   volume.encoding = scan.Encoding();
   tfad::CompressionOptions compression;
-  compression.threads = 2;
   const std::string path = (folder / "abdomen.tfad").string();
   tfad::CompressVolume(scan.RenderVolume().data(), volume, compression, path);
   return path;
@@ -70,7 +68,6 @@ QuickSettings()
   settings.render.step = 1;
   settings.sweepSteps = { 1, 2 };
   settings.repeats = 1;
-  settings.threads = 2;
   return settings;
 }
 } // namespace

@@ -2,7 +2,8 @@
 #define tfadDicomDirectoryScan_h
 
 #include "tfadStoredValueEncoding.h"
-#include "tfadVector3.h"
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <array>
 #include <optional>
@@ -26,7 +27,7 @@ struct SliceHeader
   std::size_t                          columns = 0;
   int                                  samplesPerPixel = 1;
   int                                  numberOfFrames = 1;
-  std::optional<Vector3>               imagePosition;
+  std::optional<glm::dvec3>               imagePosition;
   std::optional<std::array<double, 6>> imageOrientation;
   std::optional<std::array<double, 2>> pixelSpacing; ///< DICOM order: between rows, between columns
   double                               sliceThickness = 0;

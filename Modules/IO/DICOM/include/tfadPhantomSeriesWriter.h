@@ -45,7 +45,7 @@ private:
   PhantomSeriesOptions   m_Options;
   StoredValueEncoding    m_Encoding;
   std::vector<SliceGrid> m_Grids;
-  Vector3                m_Spacing;
+  glm::dvec3                m_Spacing;
 };
 
 /** What WritePhantomSeries wrote. */

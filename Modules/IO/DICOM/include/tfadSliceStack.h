@@ -19,9 +19,9 @@ namespace tfad
  */
 struct SliceStackGeometry
 {
-  Vector3                            rowAxis{ 1, 0, 0 };
-  Vector3                            columnAxis{ 0, 1, 0 };
-  Vector3                            normal{ 0, 0, 1 };
+  glm::dvec3                            rowAxis{ 1, 0, 0 };
+  glm::dvec3                            columnAxis{ 0, 1, 0 };
+  glm::dvec3                            normal{ 0, 0, 1 };
   double                             columnSpacing = 1;
   double                             rowSpacing = 1;
   std::size_t                        columns = 0;
@@ -33,7 +33,7 @@ struct SliceStackGeometry
   double                             largestDeviation = 0; ///< largest |step - sliceSpacing|, mm
   std::size_t                        deviationAt = 0;      ///< the ordered slice after that step
   double                             tiltDegrees = 0;      ///< angle between the mean step and the normal
-  Vector3                            firstPosition{ 0, 0, 0 };
+  glm::dvec3                            firstPosition{ 0, 0, 0 };
 
   bool IsTilted() const;
   bool IsUniform() const;
@@ -44,8 +44,8 @@ struct SliceStackGeometry
 };
 
 /** Measures a stack; throws std::runtime_error if two slices share a position or axes are degenerate. */
-SliceStackGeometry AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxis,
-                                     const Vector3 & columnAxis, double columnSpacing, double rowSpacing,
+SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis,
+                                     const glm::dvec3 & columnAxis, double columnSpacing, double rowSpacing,
                                      std::size_t columns, std::size_t rows);
 
 /** \brief Resamples a tilted or unevenly spaced stack onto the orthogonal grid of its slice planes.

@@ -121,7 +121,7 @@ ReadHeader(const fs::path & file, std::string & note)
   h.numberOfFrames = static_cast<int>(Decimal(ds, DCM_NumberOfFrames).value_or(1));
   if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient))
   {
-    h.imagePosition = Vector3{ (*p)[0], (*p)[1], (*p)[2] };
+    h.imagePosition = glm::dvec3{ (*p)[0], (*p)[1], (*p)[2] };
   }
   h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient);
   h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing);

@@ -100,10 +100,10 @@ SliceStackGeometry
 Analyze(const SeriesEntry & series)
 {
   const SliceHeader &  first = series.slices.front();
-  std::vector<Vector3> positions;
+  std::vector<glm::dvec3> positions;
   for (const SliceHeader & s : series.slices)
   {
-    positions.push_back(s.imagePosition.value_or(Vector3{ 0, 0, 0 }));
+    positions.push_back(s.imagePosition.value_or(glm::dvec3{ 0, 0, 0 }));
   }
   const auto orientation = first.imageOrientation.value_or(std::array<double, 6>{ 1, 0, 0, 0, 1, 0 });
   const auto spacing = first.pixelSpacing.value_or(std::array<double, 2>{ 1, 1 });

@@ -29,14 +29,14 @@ PhantomScan::PhantomScan(const Phantom & phantom, const PhantomSeriesOptions & o
   {
     throw std::invalid_argument("gantry tilt must be under 60 degrees");
   }
-  const Vector3 fov = phantom.FieldOfView();
+  const glm::dvec3 fov = phantom.FieldOfView();
   m_Spacing = { fov[0] / double(size[0]), fov[1] / double(size[1]), fov[2] / double(size[2]) };
   const double  tilt = options.tiltDegrees * 3.14159265358979323846 / 180.0;
-  const Vector3 columnAxis{ 0, std::cos(tilt), std::sin(tilt) };
+  const glm::dvec3 columnAxis{ 0, std::cos(tilt), std::sin(tilt) };
   for (std::size_t k = 0; k < size[2]; ++k)
   {
     // Slice centres step along z, as a tilted gantry moves the table: the planes tilt, the steps do not.
-    const Vector3 centre{ 0, 0, (double(k) - 0.5 * double(size[2] - 1)) * m_Spacing[2] };
+    const glm::dvec3 centre{ 0, 0, (double(k) - 0.5 * double(size[2] - 1)) * m_Spacing[2] };
     SliceGrid     grid;
     grid.rowAxis = { 1, 0, 0 };
     grid.columnAxis = columnAxis;
@@ -94,7 +94,7 @@ PhantomScan::VolumeGeometry() const
   geometry.size = m_Options.size;
   geometry.spacing = m_Spacing;
   geometry.origin = m_Grids[0].origin;
-  geometry.axes = { m_Grids[0].rowAxis, m_Grids[0].columnAxis, Vector3{ 0, 0, 1 } };
+  geometry.axes = { m_Grids[0].rowAxis, m_Grids[0].columnAxis, glm::dvec3{ 0, 0, 1 } };
   return geometry;
 }
 

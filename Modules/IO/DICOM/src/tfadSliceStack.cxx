@@ -86,16 +86,16 @@ SliceStackGeometry::DescribeSpacing() const
 }
 
 SliceStackGeometry
-AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxis, const Vector3 & columnAxis,
+AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis, const glm::dvec3 & columnAxis,
                   double columnSpacing, double rowSpacing, std::size_t columns, std::size_t rows)
 {
   if (positions.empty())
   {
     throw std::runtime_error("no slices");
   }
-  const Vector3 normal = Cross(rowAxis, columnAxis);
-  if (std::abs(Norm(rowAxis) - 1) > 1e-3 || std::abs(Norm(columnAxis) - 1) > 1e-3 ||
-      std::abs(Dot(rowAxis, columnAxis)) > 1e-3)
+  const glm::dvec3 normal = glm::cross(rowAxis, columnAxis);
+  if (std::abs(glm::length(rowAxis) - 1) > 1e-3 || std::abs(glm::length(columnAxis) - 1) > 1e-3 ||
+      std::abs(glm::dot(rowAxis, columnAxis)) > 1e-3)
   {
     throw std::runtime_error("ImageOrientationPatient does not hold two orthogonal unit vectors");
   }
@@ -104,9 +104,9 @@ AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxi
     throw std::runtime_error("PixelSpacing must be positive");
   }
   SliceStackGeometry stack;
-  stack.rowAxis = Normalized(rowAxis);
-  stack.columnAxis = Normalized(columnAxis);
-  stack.normal = Normalized(normal);
+  stack.rowAxis = glm::normalize(rowAxis);
+  stack.columnAxis = glm::normalize(columnAxis);
+  stack.normal = glm::normalize(normal);
   stack.columnSpacing = columnSpacing;
   stack.rowSpacing = rowSpacing;
   stack.columns = columns;
@@ -114,14 +114,14 @@ AnalyzeSliceStack(const std::vector<Vector3> & positions, const Vector3 & rowAxi
   stack.order.resize(positions.size());
   std::iota(stack.order.begin(), stack.order.end(), std::size_t{ 0 });
   std::stable_sort(stack.order.begin(), stack.order.end(), [&](std::size_t a, std::size_t b) {
-    return Dot(positions[a], stack.normal) < Dot(positions[b], stack.normal);
+    return glm::dot(positions[a], stack.normal) < glm::dot(positions[b], stack.normal);
   });
   stack.firstPosition = positions[stack.order.front()];
   for (std::size_t k : stack.order)
   {
-    const Vector3 d = positions[k] - stack.firstPosition;
-    stack.heights.push_back(Dot(d, stack.normal));
-    stack.offsets.push_back({ Dot(d, stack.rowAxis), Dot(d, stack.columnAxis) });
+    const glm::dvec3 d = positions[k] - stack.firstPosition;
+    stack.heights.push_back(glm::dot(d, stack.normal));
+    stack.offsets.push_back({ glm::dot(d, stack.rowAxis), glm::dot(d, stack.columnAxis) });
   }
   if (positions.size() == 1)
   {

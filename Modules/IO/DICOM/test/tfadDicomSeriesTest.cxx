@@ -23,7 +23,6 @@ SmallScan(std::size_t x, std::size_t y, std::size_t z)
   tfad::PhantomSeriesOptions options;
   options.size = { x, y, z };
   options.seed = 11;
-  options.threads = 2;
   return options;
 }
 
@@ -126,7 +125,7 @@ TEST(DicomSeries, TiltedSlicesLandWhereTheirPositionsSay)
   attributes.gantryTiltTag = 16.5;
   const double             tilt = 16.5 * 3.14159265358979323846 / 180;
   const std::size_t        n = 41, slices = 9;
-  std::vector<tfad::Vector3> expected;
+  std::vector<glm::dvec3> expected;
   {
     tfad::DicomSeriesWriter writer(folder.string(), attributes);
     for (std::size_t k = 0; k < slices; ++k)
@@ -167,8 +166,8 @@ TEST(DicomSeries, TiltedSlicesLandWhereTheirPositionsSay)
       }
     }
     ASSERT_GT(sum, 0) << "slice " << k;
-    const tfad::Vector3 centroid = g.PhysicalPoint(x / sum, y / sum, double(k));
-    EXPECT_LT(tfad::Norm(centroid - expected[k]), 0.05) << "slice " << k;
+    const glm::dvec3 centroid = g.PhysicalPoint(x / sum, y / sum, double(k));
+    EXPECT_LT(glm::length(centroid - expected[k]), 0.05) << "slice " << k;
   }
 }
 
@@ -187,7 +186,7 @@ TEST(DicomSeries, TiltedPhantomIsDetectedAndResampled)
   const tfad::ImageGeometry g = tfad::GeometryOf(*series.image);
   for (std::size_t k = 0; k < scan.SliceCount(); ++k)
   {
-    const tfad::Vector3 index = g.ContinuousIndex(scan.Grid(k).PixelCentre(16, 16));
+    const glm::dvec3 index = g.ContinuousIndex(scan.Grid(k).PixelCentre(16, 16));
     EXPECT_NEAR(index[2], double(k), 0.05 / g.spacing[2]);
     const auto u = static_cast<std::size_t>(std::lround(index[0]));
     const auto v = static_cast<std::size_t>(std::lround(index[1]));

@@ -67,8 +67,8 @@ TEST(SharedData, TiltedPhilipsSeriesLandsWhereItsPositionsSay)
     const tfad::DicomSeries slice =
       tfad::ReadDicomSeries(scan.series.front().slices[series.stack.order[k]].path, SingleImage());
     const tfad::ImageGeometry s = tfad::GeometryOf(*slice.image);
-    const tfad::Vector3       centre = s.PhysicalPoint(255.5, 255.5, 0);
-    const tfad::Vector3       index = g.ContinuousIndex(centre);
+    const glm::dvec3       centre = s.PhysicalPoint(255.5, 255.5, 0);
+    const glm::dvec3       index = g.ContinuousIndex(centre);
     EXPECT_LT(std::abs(index[2] - std::round(index[2])) * g.spacing[2], 0.05) << "slice " << k;
     EXPECT_GT(index[1], 0);
     EXPECT_LT(index[1], double(g.size[1] - 1));

@@ -6,10 +6,10 @@
 
 namespace
 {
-std::vector<tfad::Vector3>
+std::vector<glm::dvec3>
 StepAlongZ(std::size_t count, double step, std::size_t skip = 999)
 {
-  std::vector<tfad::Vector3> positions;
+  std::vector<glm::dvec3> positions;
   for (std::size_t k = 0; k < count; ++k)
   {
     if (k != skip)
@@ -66,10 +66,10 @@ TEST(SliceStack, RefusesTwoSlicesAtOnePosition)
 TEST(SliceStack, ResamplingFillsAGapByLinearInterpolation)
 {
   // Slices at z = 0, 1, 3 (z = 2 missing) holding the values 0, 10, 30: the ramp z * 10.
-  const std::vector<tfad::Vector3> positions{ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 3 } };
+  const std::vector<glm::dvec3> positions{ { 0, 0, 0 }, { 0, 0, 1 }, { 0, 0, 3 } };
   const auto stack = tfad::AnalyzeSliceStack(positions, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 2, 2);
   const std::vector<std::int16_t> s0(4, 0), s1(4, 10), s3(4, 30);
-  const auto volume = tfad::ResampleSliceStack(stack, { s0.data(), s1.data(), s3.data() }, -1, 2);
+  const auto volume = tfad::ResampleSliceStack(stack, { s0.data(), s1.data(), s3.data() }, -1);
   ASSERT_EQ(volume.geometry.size, (std::array<std::size_t, 3>{ 2, 2, 4 }));
   EXPECT_EQ(volume.At(1, 1, 0), 0);
   EXPECT_EQ(volume.At(1, 1, 1), 10);

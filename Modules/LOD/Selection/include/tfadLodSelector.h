@@ -40,6 +40,15 @@ std::string              OcclusionModeName(OcclusionMode mode); ///< auto, on, o
 std::vector<std::string> OcclusionModeNames();
 OcclusionMode            ParseOcclusionMode(const std::string & name); ///< throws std::invalid_argument naming the choices
 
+/** \brief What a user chooses about the selection: the CLI's LOD flags and a scene's "lod", typed. */
+struct LodSettings
+{
+  LodScheme           scheme = LodScheme::Fast;
+  double              ratio = 15; ///< target de facto ratio against 12 bits per voxel
+  OcclusionMode       occlusion = OcclusionMode::Auto;
+  OcclusionParameters occlusionParameters;
+};
+
 struct SelectionRequest
 {
   LodScheme           scheme = LodScheme::Fast;
@@ -47,9 +56,13 @@ struct SelectionRequest
   TransferFunction    transferFunction;
   OcclusionMode       occlusion = OcclusionMode::Auto;
   OcclusionParameters occlusionParameters;
-  Vector3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
+  glm::dvec3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
   double              renderStep = 0.5;
 };
+
+/** The request of LOD settings for a TF, a view direction and the render's step. */
+SelectionRequest MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf,
+                                      const glm::dvec3 & viewDirection, double renderStep);
 
 /** What a selection chose and what it cost. */
 struct SelectionOutcome

@@ -48,7 +48,7 @@ double Transmittance(const BlockOpacity & opacity, const OcclusionParameters & p
  * reaches keep weight 1. The same weights for any number of threads.
  */
 std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
-                                    const std::vector<BlockOpacity> & opacity, const Vector3 & viewDirection,
+                                    const std::vector<BlockOpacity> & opacity, const glm::dvec3 & viewDirection,
                                     const OcclusionParameters & parameters, double renderStep);
 
 } // namespace tfad

@@ -141,6 +141,21 @@ LodSchemeName(LodScheme scheme)
   return "?";
 }
 
+SelectionRequest
+MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf, const glm::dvec3 & viewDirection,
+                     double renderStep)
+{
+  SelectionRequest request;
+  request.scheme = lod.scheme;
+  request.ratio = lod.ratio;
+  request.transferFunction = tf;
+  request.occlusion = lod.occlusion;
+  request.occlusionParameters = lod.occlusionParameters;
+  request.viewDirection = viewDirection;
+  request.renderStep = renderStep;
+  return request;
+}
+
 struct LodSelector::Cache
 {
   // Significance stage
@@ -271,7 +286,7 @@ LodSelector::Select(const SelectionRequest & r)
       {
         c.opacity = EstimateBlockOpacity(metadata, *c.content, r.renderStep);
       }
-      c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, Normalized(r.viewDirection),
+      c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, glm::normalize(r.viewDirection),
                                    r.occlusionParameters, r.renderStep);
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);

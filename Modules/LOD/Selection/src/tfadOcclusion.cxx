@@ -58,24 +58,24 @@ Transmittance(const BlockOpacity & o, const OcclusionParameters & parameters, do
 
 std::vector<float>
 OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
-                 const Vector3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
+                 const glm::dvec3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
 {
   const std::size_t blocks = grid.BlockCount();
   // Work in block-index space, where a block is a unit cube; mm only for the sample counts.
-  Vector3 direction{};
+  glm::dvec3 direction{};
   for (int a = 0; a < 3; ++a)
   {
-    direction[a] = Dot(viewDirection, geometry.axes[a]) / (16.0 * geometry.spacing[a]); // blocks per mm
+    direction[a] = glm::dot(viewDirection, geometry.axes[a]) / (16.0 * geometry.spacing[a]); // blocks per mm
   }
-  const double unitsPerMm = Norm(direction);
-  direction = Normalized(direction);
+  const double unitsPerMm = glm::length(direction);
+  direction = glm::normalize(direction);
   const auto & counts = grid.BlockCounts();
-  const Vector3 extent{ double(counts[0]), double(counts[1]), double(counts[2]) };
-  const Vector3 centre = 0.5 * extent;
-  const double  radius = 0.5 * Norm(extent);
+  const glm::dvec3 extent{ double(counts[0]), double(counts[1]), double(counts[2]) };
+  const glm::dvec3 centre = 0.5 * extent;
+  const double  radius = 0.5 * glm::length(extent);
   // An orthonormal frame for the plane of ray origins.
-  const Vector3 helper = std::abs(direction[0]) < 0.9 ? Vector3{ 1, 0, 0 } : Vector3{ 0, 1, 0 };
-  const Vector3 u = Normalized(Cross(direction, helper)), v = Cross(direction, u);
+  const glm::dvec3 helper = std::abs(direction[0]) < 0.9 ? glm::dvec3{ 1, 0, 0 } : glm::dvec3{ 0, 1, 0 };
+  const glm::dvec3 u = glm::normalize(glm::cross(direction, helper)), v = glm::cross(direction, u);
   constexpr double rayStep = 0.25, raySpacing = 0.5;
   // Render samples per unit of ray length through a block: n = block side / render step.
   const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
@@ -95,7 +95,7 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
       const long i = row - count;
       for (long j = -count; j <= count; ++j)
       {
-        const Vector3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
+        const glm::dvec3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
         double        light = 1.0;
         std::size_t   current = blocks; // the block the ray is in; none yet
         double        stepsInBlock = 0;
@@ -131,7 +131,7 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
         }
         for (double t = std::ceil(enter / rayStep) * rayStep; t <= exit; t += rayStep)
         {
-          const Vector3 p = origin + t * direction;
+          const glm::dvec3 p = origin + t * direction;
           if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
           {
             leave();

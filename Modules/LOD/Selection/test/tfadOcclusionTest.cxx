@@ -11,7 +11,7 @@ TEST(Occlusion, ABlockBehindAnOpaqueSlabGetsNoLight)
   const tfad::BlockGrid          grid(geometry.size);
   std::vector<tfad::BlockOpacity> slab(4), clear(4);
   slab[0] = { 0.5f, 1.0f }; // the front block is opaque
-  const tfad::Vector3 intoScene{ 0, 0, 1 };
+  const glm::dvec3 intoScene{ 0, 0, 1 };
   const auto          behind = tfad::OcclusionWeights(grid, geometry, slab, intoScene, {}, 0.5);
   const auto          open = tfad::OcclusionWeights(grid, geometry, clear, intoScene, {}, 0.5);
   EXPECT_LT(behind[3], 1e-3);

@@ -3,13 +3,15 @@
 
 #include "tfadImageGeometry.h"
 
+#include <glm/mat4x4.hpp>
+
 namespace tfad
 {
 /** A ray in physical space: origin + t * direction, direction of unit length, t in mm. */
 struct Ray
 {
-  Vector3 origin;
-  Vector3 direction;
+  glm::dvec3 origin;
+  glm::dvec3 direction;
 };
 
 /** \brief Where the viewer is and how the image plane maps to rays.
@@ -25,9 +27,9 @@ struct Camera
     Perspective
   };
   Projection projection = Projection::Orthographic;
-  Vector3    eye{ 0, -1000, 0 };
-  Vector3    target{ 0, 0, 0 };
-  Vector3    up{ 0, 0, 1 };
+  glm::dvec3    eye{ 0, -1000, 0 };
+  glm::dvec3    target{ 0, 0, 0 };
+  glm::dvec3    up{ 0, 0, 1 };
   double     fieldHeight = 400; ///< orthographic: image height in mm
   double     viewAngle = 30; ///< perspective: vertical field of view in degrees
 
@@ -41,12 +43,32 @@ struct Camera
   static Camera Orbit(const ImageGeometry & volume, double azimuth, double elevation, double roll, double zoom,
                       Projection projection = Projection::Orthographic, double viewAngle = 30);
 
-  /** The ray through the centre of pixel (i, j) of a width x height image. */
-  Ray PixelRay(double i, double j, std::size_t width, std::size_t height) const;
+  /** The unit direction from the eye to the target. */
+  glm::dvec3 ViewDirection() const { return glm::normalize(target - eye); }
+};
+
+/** \brief The rays through the pixels of one image of a camera.
+ *
+ * The camera's frame is computed once: glm::lookAt's view matrix and its inverse, which maps
+ * camera space (x right, y up, looking down -z) to the scene.
+ */
+class PixelRays
+{
+public:
+  PixelRays(const Camera & camera, std::size_t width, std::size_t height);
+
+  /** The ray through the centre of pixel (i, j). */
+  Ray operator()(double i, double j) const;
+
+private:
+  glm::dmat4         m_CameraToScene;
+  Camera::Projection m_Projection;
+  double             m_Scale; ///< image-plane units per image height: mm (orthographic) or 2 tan(angle/2)
+  std::size_t        m_Width, m_Height;
 };
 
 /** The physical centre and the bounding-sphere radius of a volume. */
-Vector3 VolumeCentre(const ImageGeometry & volume);
+glm::dvec3 VolumeCentre(const ImageGeometry & volume);
 double  VolumeRadius(const ImageGeometry & volume);
 
 } // namespace tfad

@@ -23,6 +23,12 @@ struct RenderSettings
   bool        shading = false;
 };
 
+/** A rectangle of image pixels: columns [x0, x1), rows [y0, y1). */
+struct PixelRegion
+{
+  std::size_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+
 /** \brief A floating-point volume ray caster over int16 stored values.
  *
  * Rays are marched through the volume's box (voxels of the given spacing around their
@@ -41,8 +47,11 @@ public:
   RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
             const RenderSettings & settings);
 
-  /** Renders image rows [rowBegin, rowEnd) into `rgba` (width * height * 4 floats). */
-  void RenderRows(const Camera & camera, std::size_t rowBegin, std::size_t rowEnd, float * rgba) const;
+  /** \brief Renders the pixels of `region` of the width x height image.
+   *
+   * `rgba` points at the region's first pixel (x0, y0); rows are `rowPitch` floats apart.
+   */
+  void Render(const Camera & camera, const PixelRegion & region, float * rgba, std::size_t rowPitch) const;
 
   /** Gradient evaluations so far: zero unless shading is on. */
   std::uint64_t GradientEvaluations() const { return m_Gradients; }
@@ -52,7 +61,7 @@ private:
   void March(const Ray & ray, const TClassifier & classify, float * pixel) const;
 
   float   Sample(double x, double y, double z) const;
-  Vector3 Gradient(double x, double y, double z) const;
+  glm::dvec3 Gradient(double x, double y, double z) const;
   bool    BlockIsEmpty(double x, double y, double z) const;
 
   const std::int16_t *          m_Volume;

@@ -1,23 +1,22 @@
 #include "tfadCamera.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include <cmath>
 
 namespace tfad
 {
 namespace
 {
-constexpr double kDegree = 3.14159265358979323846 / 180.0;
-
-/** Rotates v about the unit axis by angle (radians), Rodrigues' formula. */
-Vector3
-Rotate(const Vector3 & v, const Vector3 & axis, double angle)
+/** v turned by `degrees` about the unit axis. */
+glm::dvec3
+Rotate(const glm::dvec3 & v, const glm::dvec3 & axis, double degrees)
 {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return c * v + s * Cross(axis, v) + ((1 - c) * Dot(axis, v)) * axis;
+  return glm::dvec3(glm::rotate(glm::dmat4(1.0), glm::radians(degrees), axis) * glm::dvec4(v, 0.0));
 }
 } // namespace
 
-Vector3
+glm::dvec3
 VolumeCentre(const ImageGeometry & volume)
 {
   return volume.PhysicalPoint(0.5 * double(volume.size[0] - 1), 0.5 * double(volume.size[1] - 1),
@@ -27,29 +26,25 @@ VolumeCentre(const ImageGeometry & volume)
 double
 VolumeRadius(const ImageGeometry & volume)
 {
-  double squared = 0;
-  for (int a = 0; a < 3; ++a)
-  {
-    const double half = 0.5 * double(volume.size[a]) * volume.spacing[a];
-    squared += half * half;
-  }
-  return std::sqrt(squared);
+  const glm::dvec3 extent(double(volume.size[0]) * volume.spacing[0], double(volume.size[1]) * volume.spacing[1],
+                          double(volume.size[2]) * volume.spacing[2]);
+  return 0.5 * glm::length(extent);
 }
 
 Camera
 Camera::Orbit(const ImageGeometry & volume, double azimuth, double elevation, double roll, double zoom,
               Projection projection, double viewAngle)
 {
-  Camera       camera;
-  const Vector3 centre = VolumeCentre(volume);
-  const double radius = VolumeRadius(volume);
-  Vector3      back{ 0, -1, 0 }; // from the centre towards the eye: anterior
-  Vector3      up{ 0, 0, 1 };
-  back = Rotate(back, up, azimuth * kDegree);
-  const Vector3 right = Normalized(Cross(Vector3{ 0, 0, 0 } - back, up));
-  back = Rotate(back, right, -elevation * kDegree);
-  up = Rotate(up, right, -elevation * kDegree);
-  up = Rotate(up, Vector3{ 0, 0, 0 } - back, roll * kDegree);
+  Camera           camera;
+  const glm::dvec3 centre = VolumeCentre(volume);
+  const double     radius = VolumeRadius(volume);
+  glm::dvec3       back{ 0, -1, 0 }; // from the centre towards the eye: anterior
+  glm::dvec3       up{ 0, 0, 1 };
+  back = Rotate(back, up, azimuth);
+  const glm::dvec3 right = glm::normalize(glm::cross(-back, up));
+  back = Rotate(back, right, -elevation);
+  up = Rotate(up, right, -elevation);
+  up = Rotate(up, -back, roll);
   camera.projection = projection;
   camera.viewAngle = viewAngle;
   camera.target = centre;
@@ -57,27 +52,33 @@ Camera::Orbit(const ImageGeometry & volume, double azimuth, double elevation, do
   camera.fieldHeight = 2 * radius / zoom;
   // Perspective: far enough that the bounding sphere fills the view at zoom 1.
   const double distance = projection == Projection::Perspective
-                            ? radius / std::sin(0.5 * viewAngle * kDegree) / zoom
+                            ? radius / std::sin(0.5 * glm::radians(viewAngle)) / zoom
                             : 4 * radius;
   camera.eye = centre + distance * back;
   return camera;
 }
 
+PixelRays::PixelRays(const Camera & camera, std::size_t width, std::size_t height)
+  : m_CameraToScene(glm::inverse(glm::lookAt(camera.eye, camera.target, camera.up)))
+  , m_Projection(camera.projection)
+  , m_Scale(camera.projection == Camera::Projection::Orthographic ? camera.fieldHeight
+                                                                   : 2 * std::tan(0.5 * glm::radians(camera.viewAngle)))
+  , m_Width(width)
+  , m_Height(height)
+{}
+
 Ray
-Camera::PixelRay(double i, double j, std::size_t width, std::size_t height) const
+PixelRays::operator()(double i, double j) const
 {
-  const Vector3 forward = Normalized(target - eye);
-  const Vector3 right = Normalized(Cross(forward, up));
-  const Vector3 trueUp = Cross(right, forward);
-  // Image-plane coordinates in units of the image height, centred.
-  const double x = (i + 0.5 - 0.5 * double(width)) / double(height);
-  const double y = (0.5 * double(height) - (j + 0.5)) / double(height);
-  if (projection == Projection::Orthographic)
+  // Image-plane coordinates in units of the image height, centred, y up.
+  const double x = m_Scale * (i + 0.5 - 0.5 * double(m_Width)) / double(m_Height);
+  const double y = m_Scale * (0.5 * double(m_Height) - (j + 0.5)) / double(m_Height);
+  const glm::dvec3 eye(m_CameraToScene[3]);
+  if (m_Projection == Camera::Projection::Orthographic)
   {
-    return { eye + (x * fieldHeight) * right + (y * fieldHeight) * trueUp, forward };
+    return { glm::dvec3(m_CameraToScene * glm::dvec4(x, y, 0, 1)), -glm::dvec3(m_CameraToScene[2]) };
   }
-  const double scale = 2 * std::tan(0.5 * viewAngle * kDegree);
-  return { eye, Normalized(forward + (x * scale) * right + (y * scale) * trueUp) };
+  return { eye, glm::normalize(glm::dvec3(m_CameraToScene * glm::dvec4(x, y, -1, 0))) };
 }
 
 } // namespace tfad

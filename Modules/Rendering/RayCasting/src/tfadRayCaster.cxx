@@ -1,5 +1,7 @@
 #include "tfadRayCaster.h"
 
+#include "tfadLevel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,7 +11,7 @@ namespace tfad
 {
 namespace
 {
-constexpr std::size_t kBlock = 16;
+constexpr std::size_t kBlock = kBlockSide;
 } // namespace
 
 RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
@@ -91,7 +93,7 @@ RayCaster::Sample(double x, double y, double z) const
   return c0 + fz * (c1 - c0);
 }
 
-Vector3
+glm::dvec3
 RayCaster::Gradient(double x, double y, double z) const
 {
   ++m_Gradients;
@@ -115,8 +117,8 @@ void
 RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) const
 {
   // The ray in continuous index coordinates: p(t) = a + t b.
-  const Vector3 a = m_Geometry.ContinuousIndex(ray.origin);
-  const Vector3 b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - a;
+  const glm::dvec3 a = m_Geometry.ContinuousIndex(ray.origin);
+  const glm::dvec3 b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - a;
   double        tEnter = 0, tExit = std::numeric_limits<double>::infinity();
   for (int axis = 0; axis < 3; ++axis)
   {
@@ -146,7 +148,7 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
   double       r = 0, g = 0, bl = 0, alpha = 0;
   double       tPrevious = tEnter;
   const auto   at = [&](double t) { return a + t * b; };
-  Vector3      p = at(tEnter);
+  glm::dvec3      p = at(tEnter);
   auto         previous = classify.Prepare(Sample(p[0], p[1], p[2]));
   auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
   while (tPrevious < tExit && alpha < stop)
@@ -157,12 +159,12 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
     SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
     {
-      const Vector3 gradient = Gradient(p[0], p[1], p[2]);
-      const double  length = Norm(gradient);
+      const glm::dvec3 gradient = Gradient(p[0], p[1], p[2]);
+      const double  length = glm::length(gradient);
       if (length > 1e-6)
       {
         // A headlight: diffuse from the gradient's angle to the ray, a little specular.
-        const double cosine = std::abs(Dot(gradient, ray.direction)) / length;
+        const double cosine = std::abs(glm::dot(gradient, ray.direction)) / length;
         const double shade = 0.3 + 0.7 * cosine;
         const double specular = 0.2 * std::pow(cosine, 40) * segment.a;
         segment.r = float(segment.r * shade + specular);
@@ -210,15 +212,15 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
 }
 
 void
-RayCaster::RenderRows(const Camera & camera, std::size_t rowBegin, std::size_t rowEnd, float * rgba) const
+RayCaster::Render(const Camera & camera, const PixelRegion & region, float * rgba, std::size_t rowPitch) const
 {
-  const std::size_t width = m_Settings.width, height = m_Settings.height;
-  for (std::size_t j = rowBegin; j < rowEnd; ++j)
+  const PixelRays rays(camera, m_Settings.width, m_Settings.height);
+  for (std::size_t j = region.y0; j < region.y1; ++j)
   {
-    for (std::size_t i = 0; i < width; ++i)
+    for (std::size_t i = region.x0; i < region.x1; ++i)
     {
-      float *   pixel = rgba + 4 * (j * width + i);
-      const Ray ray = camera.PixelRay(double(i), double(j), width, height);
+      float *   pixel = rgba + (j - region.y0) * rowPitch + 4 * (i - region.x0);
+      const Ray ray = rays(double(i), double(j));
       std::fill(pixel, pixel + 4, 0.0f);
       if (m_Settings.preIntegration)
       {

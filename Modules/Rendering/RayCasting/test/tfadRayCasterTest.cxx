@@ -1,5 +1,6 @@
 #include "tfadImageDifference.h"
 #include "tfadRayCaster.h"
+#include "tfadVolumeRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -26,7 +27,7 @@ struct Scene
 
 template <typename TValue>
 Scene
-MakeScene(std::array<std::size_t, 3> size, tfad::Vector3 spacing, TValue && value)
+MakeScene(std::array<std::size_t, 3> size, glm::dvec3 spacing, TValue && value)
 {
   Scene s;
   s.geometry.size = size;
@@ -41,12 +42,7 @@ MakeScene(std::array<std::size_t, 3> size, tfad::Vector3 spacing, TValue && valu
 std::vector<float>
 Render(const Scene & s, const tfad::TransferFunction & tf, const tfad::Camera & camera, tfad::RenderSettings settings)
 {
-  const auto [low, high] = std::minmax_element(s.voxels.begin(), s.voxels.end());
-  const tfad::TransferFunctionTable table(tf, Identity(), std::min<int>(*low, 0), std::max<int>(*high, 1));
-  const tfad::RayCaster             caster(s.voxels.data(), s.geometry, table, settings);
-  std::vector<float>                image(settings.width * settings.height * 4, -1.0f);
-  caster.RenderRows(camera, 0, settings.height, image.data());
-  return image;
+  return tfad::VolumeRenderer(s.voxels.data(), s.geometry, tf, Identity(), settings).Render(camera).pixels;
 }
 
 tfad::TransferFunction
@@ -186,11 +182,11 @@ TEST(RayCaster, ShadingCostsNothingWhenOff)
   const tfad::RayCaster             off(s.voxels.data(), s.geometry, table, settings);
   std::vector<float>                image(16 * 16 * 4);
   const auto                        camera = tfad::Camera::Orbit(s.geometry, 90, 0, 0, 1);
-  off.RenderRows(camera, 0, 16, image.data());
+  off.Render(camera, { 0, 16, 0, 16 }, image.data(), 16 * 4);
   EXPECT_EQ(off.GradientEvaluations(), 0u);
   settings.shading = true;
   const tfad::RayCaster on(s.voxels.data(), s.geometry, table, settings);
-  on.RenderRows(camera, 0, 16, image.data());
+  on.Render(camera, { 0, 16, 0, 16 }, image.data(), 16 * 4);
   EXPECT_GT(on.GradientEvaluations(), 0u);
 }
 

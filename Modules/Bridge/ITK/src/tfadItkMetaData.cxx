@@ -1,0 +1,64 @@
+#include "tfadItkMetaData.h"
+
+#include <itkMetaDataObject.h>
+
+namespace tfad
+{
+void
+PutVolumeTags(itk::MetaDataDictionary & dictionary, const VolumeTags & tags)
+{
+  const StoredValueEncoding & e = tags.encoding;
+  itk::EncapsulateMetaData<int>(dictionary, "tfad.BitsAllocated", e.bitsAllocated);
+  itk::EncapsulateMetaData<int>(dictionary, "tfad.BitsStored", e.bitsStored);
+  itk::EncapsulateMetaData<int>(dictionary, "tfad.HighBit", e.highBit);
+  itk::EncapsulateMetaData<int>(dictionary, "tfad.PixelRepresentation", e.isSigned ? 1 : 0);
+  itk::EncapsulateMetaData<double>(dictionary, "tfad.RescaleSlope", e.rescaleSlope);
+  itk::EncapsulateMetaData<double>(dictionary, "tfad.RescaleIntercept", e.rescaleIntercept);
+  itk::EncapsulateMetaData<std::string>(dictionary, "tfad.RescaleType", e.rescaleType);
+  if (e.paddingValue)
+  {
+    itk::EncapsulateMetaData<int>(dictionary, "tfad.PaddingValue", *e.paddingValue);
+  }
+  itk::EncapsulateMetaData<std::string>(dictionary, "tfad.Modality", tags.modality);
+  itk::EncapsulateMetaData<std::string>(dictionary, "tfad.SeriesInstanceUID", tags.seriesInstanceUID);
+}
+
+VolumeTags
+VolumeTagsOf(const itk::MetaDataDictionary & dictionary)
+{
+  VolumeTags            tags;
+  StoredValueEncoding & e = tags.encoding;
+  e.bitsAllocated = 16;
+  e.bitsStored = 16;
+  e.highBit = 15;
+  e.isSigned = true;
+  e.rescaleSlope = 1;
+  e.rescaleIntercept = 0;
+  e.rescaleType.clear();
+  int representation = 1, padding = 0;
+  itk::ExposeMetaData<int>(dictionary, "tfad.BitsAllocated", e.bitsAllocated);
+  itk::ExposeMetaData<int>(dictionary, "tfad.BitsStored", e.bitsStored);
+  itk::ExposeMetaData<int>(dictionary, "tfad.HighBit", e.highBit);
+  if (itk::ExposeMetaData<int>(dictionary, "tfad.PixelRepresentation", representation))
+  {
+    e.isSigned = representation == 1;
+  }
+  itk::ExposeMetaData<double>(dictionary, "tfad.RescaleSlope", e.rescaleSlope);
+  itk::ExposeMetaData<double>(dictionary, "tfad.RescaleIntercept", e.rescaleIntercept);
+  itk::ExposeMetaData<std::string>(dictionary, "tfad.RescaleType", e.rescaleType);
+  if (itk::ExposeMetaData<int>(dictionary, "tfad.PaddingValue", padding))
+  {
+    e.paddingValue = padding;
+  }
+  itk::ExposeMetaData<std::string>(dictionary, "tfad.Modality", tags.modality);
+  itk::ExposeMetaData<std::string>(dictionary, "tfad.SeriesInstanceUID", tags.seriesInstanceUID);
+  return tags;
+}
+
+StoredValueEncoding
+EncodingOf(const itk::MetaDataDictionary & dictionary)
+{
+  return VolumeTagsOf(dictionary).encoding;
+}
+
+} // namespace tfad

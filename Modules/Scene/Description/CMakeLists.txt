@@ -1,0 +1,10 @@
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+
+tfad_module(tfadScene
+  SOURCES src/tfadScene.cxx
+  DEPENDS tfadLOD tfadRendering
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
+
+tfad_module_test(tfadSceneTests
+  SOURCES test/tfadSceneTest.cxx
+  DEPENDS tfadScene)

@@ -1,0 +1,54 @@
+#ifndef tfadScene_h
+#define tfadScene_h
+
+#include "tfadCamera.h"
+#include "tfadLodSelector.h"
+#include "tfadRayCaster.h"
+#include "tfadTransferFunction.h"
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace tfad
+{
+/** How the camera is given: orbiting the volume centre, or explicitly. */
+struct CameraSpec
+{
+  Camera::Projection     projection = Camera::Projection::Orthographic;
+  double                 azimuth = 0;
+  double                 elevation = 0;
+  double                 roll = 0;
+  double                 zoom = 1;
+  double                 viewAngle = 30;
+  std::optional<glm::dvec3> eye; ///< with target and up: an explicit camera
+  std::optional<glm::dvec3> target;
+  std::optional<glm::dvec3> up;
+  std::optional<double>  fieldHeight; ///< orthographic image height in mm (explicit cameras)
+
+  Camera Resolve(const ImageGeometry & volume) const;
+};
+
+/** \brief Everything a render needs besides the voxels (docs/SceneFormat.md).
+ *
+ * Parsed once into typed fields; the command line overrides them field by field and the
+ * experiment builds the same settings. `lod` says how a `.tfad` volume is decoded.
+ */
+struct Scene
+{
+  std::string                     volume;            ///< DICOM folder, image file or .tfad; may be empty
+  std::string                     transferFunctionPath;
+  std::optional<TransferFunction> transferFunction;  ///< inline, or loaded from the path
+  CameraSpec                      camera;
+  RenderSettings                  settings;
+  std::array<double, 3>           background{ 0, 0, 0 };
+  LodSettings                     lod;
+
+  /** Parses a scene file; relative paths in it are taken from the file's folder. */
+  static Scene Load(const std::string & path);
+  static Scene FromJson(const std::string & text, const std::string & folder = ".");
+};
+
+} // namespace tfad
+
+#endif

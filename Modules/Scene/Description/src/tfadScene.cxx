@@ -1,0 +1,181 @@
+#include "tfadScene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+glm::dvec3
+ToVector(const nlohmann::json & j)
+{
+  if (!j.is_array() || j.size() != 3)
+  {
+    throw std::runtime_error("a vector is [x, y, z]");
+  }
+  return { j[0].get<double>(), j[1].get<double>(), j[2].get<double>() };
+}
+
+std::string
+Resolve(const std::string & folder, const std::string & path)
+{
+  const std::filesystem::path p(path);
+  return p.is_absolute() || path.empty() ? path : (std::filesystem::path(folder) / p).string();
+}
+} // namespace
+
+Camera
+CameraSpec::Resolve(const ImageGeometry & volume) const
+{
+  if (eye || target || up)
+  {
+    if (!(eye && target && up))
+    {
+      throw std::runtime_error("an explicit camera needs eye, target and up");
+    }
+    Camera camera;
+    camera.projection = projection;
+    camera.eye = *eye;
+    camera.target = *target;
+    camera.up = *up;
+    camera.viewAngle = viewAngle;
+    camera.fieldHeight = fieldHeight.value_or(2 * VolumeRadius(volume) / zoom);
+    if (glm::length(glm::cross(camera.target - camera.eye, camera.up)) < 1e-9)
+    {
+      throw std::runtime_error("the camera's up vector is parallel to its view direction");
+    }
+    return camera;
+  }
+  return Camera::Orbit(volume, azimuth, elevation, roll, zoom, projection, viewAngle);
+}
+
+Scene
+Scene::Load(const std::string & path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw std::runtime_error(path + ": cannot open the scene");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  try
+  {
+    return FromJson(text.str(), std::filesystem::path(path).parent_path().string());
+  }
+  catch (const std::exception & e)
+  {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
+Scene
+Scene::FromJson(const std::string & text, const std::string & folder)
+{
+  Scene scene;
+  try
+  {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    scene.volume = Resolve(folder, j.value("volume", std::string()));
+    if (j.contains("transferFunction"))
+    {
+      const auto & tf = j["transferFunction"];
+      if (tf.is_string())
+      {
+        scene.transferFunctionPath = Resolve(folder, tf.get<std::string>());
+      }
+      else
+      {
+        scene.transferFunction = TransferFunction::FromJson(tf.dump());
+      }
+    }
+    if (j.contains("camera"))
+    {
+      const auto & c = j["camera"];
+      const std::string projection = c.value("projection", std::string("orthographic"));
+      if (projection != "orthographic" && projection != "perspective")
+      {
+        throw std::runtime_error("camera projection must be orthographic or perspective");
+      }
+      scene.camera.projection =
+        projection == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic;
+      scene.camera.azimuth = c.value("azimuth", 0.0);
+      scene.camera.elevation = c.value("elevation", 0.0);
+      scene.camera.roll = c.value("roll", 0.0);
+      scene.camera.zoom = c.value("zoom", 1.0);
+      scene.camera.viewAngle = c.value("viewAngle", 30.0);
+      if (c.contains("eye"))
+        scene.camera.eye = ToVector(c["eye"]);
+      if (c.contains("target"))
+        scene.camera.target = ToVector(c["target"]);
+      if (c.contains("up"))
+        scene.camera.up = ToVector(c["up"]);
+      if (c.contains("fieldHeight"))
+        scene.camera.fieldHeight = c["fieldHeight"].get<double>();
+    }
+    if (j.contains("image"))
+    {
+      scene.settings.width = j["image"].value("width", scene.settings.width);
+      scene.settings.height = j["image"].value("height", scene.settings.height);
+    }
+    if (j.contains("background"))
+    {
+      const glm::dvec3 b = ToVector(j["background"]);
+      scene.background = { b[0], b[1], b[2] };
+    }
+    scene.settings.step = j.value("step", scene.settings.step);
+    if (j.contains("effects"))
+    {
+      const auto & e = j["effects"];
+      scene.settings.preIntegration = e.value("preIntegration", scene.settings.preIntegration);
+      scene.settings.shading = e.value("shading", scene.settings.shading);
+      scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
+      scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
+    }
+    if (j.contains("lod"))
+    {
+      const auto & l = j["lod"];
+      LodSettings & lod = scene.lod;
+      try
+      {
+        if (l.contains("scheme"))
+          lod.scheme = ParseLodScheme(l["scheme"].get<std::string>());
+        if (l.contains("occlusion"))
+          lod.occlusion = ParseOcclusionMode(l["occlusion"].get<std::string>());
+      }
+      catch (const std::invalid_argument & e)
+      {
+        throw std::runtime_error(std::string("lod: ") + e.what());
+      }
+      lod.ratio = l.value("ratio", lod.ratio);
+      lod.occlusionParameters.cAlpha = l.value("cAlpha", lod.occlusionParameters.cAlpha);
+      lod.occlusionParameters.cN = l.value("cN", lod.occlusionParameters.cN);
+    }
+  }
+  catch (const nlohmann::json::exception & e)
+  {
+    throw std::runtime_error(std::string("scene JSON: ") + e.what());
+  }
+  if (scene.settings.width == 0 || scene.settings.height == 0 || scene.settings.width > 16384 ||
+      scene.settings.height > 16384)
+  {
+    throw std::runtime_error("image width and height must be 1..16384");
+  }
+  if (!(scene.settings.step > 0))
+  {
+    throw std::runtime_error("the step must be positive");
+  }
+  const LodSettings & lod = scene.lod;
+  if (!(lod.ratio >= 1) || !(lod.occlusionParameters.cAlpha > 0) || !(lod.occlusionParameters.cN > 0))
+  {
+    throw std::runtime_error("lod: the ratio must be at least 1, cAlpha and cN positive");
+  }
+  return scene;
+}
+
+} // namespace tfad

@@ -1,0 +1,71 @@
+#include "tfadScene.h"
+
+#include <gtest/gtest.h>
+
+TEST(Scene, ReadsEveryFieldAndResolvesPaths)
+{
+  const tfad::Scene scene = tfad::Scene::FromJson(R"({
+    "volume": "abdomen-dicom",
+    "transferFunction": "tf/abdomen.json",
+    "camera": {"projection": "perspective", "azimuth": 30, "elevation": -10, "roll": 5, "zoom": 1.5, "viewAngle": 25},
+    "image": {"width": 320, "height": 200},
+    "background": [0.1, 0.2, 0.3],
+    "step": 0.75,
+    "effects": {"preIntegration": false, "shading": true, "earlyTermination": 0.98, "emptySpaceSkipping": false},
+    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1}
+  })",
+                                                  "/data/scenes");
+  EXPECT_EQ(scene.volume, "/data/scenes/abdomen-dicom");
+  EXPECT_EQ(scene.transferFunctionPath, "/data/scenes/tf/abdomen.json");
+  EXPECT_EQ(scene.camera.projection, tfad::Camera::Projection::Perspective);
+  EXPECT_EQ(scene.camera.azimuth, 30);
+  EXPECT_EQ(scene.camera.zoom, 1.5);
+  EXPECT_EQ(scene.settings.width, 320u);
+  EXPECT_EQ(scene.settings.height, 200u);
+  EXPECT_EQ(scene.settings.step, 0.75);
+  EXPECT_FALSE(scene.settings.preIntegration);
+  EXPECT_TRUE(scene.settings.shading);
+  EXPECT_EQ(scene.settings.earlyTermination, 0.98);
+  EXPECT_FALSE(scene.settings.emptySpaceSkipping);
+  EXPECT_EQ(scene.background[2], 0.3);
+  EXPECT_EQ(scene.lod.scheme, tfad::LodScheme::HighQuality);
+  EXPECT_EQ(scene.lod.ratio, 30);
+  EXPECT_EQ(scene.lod.occlusion, tfad::OcclusionMode::Off);
+  EXPECT_EQ(scene.lod.occlusionParameters.cAlpha, 1.2);
+  EXPECT_EQ(scene.lod.occlusionParameters.cN, 0.1);
+}
+
+TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
+{
+  const tfad::Scene scene = tfad::Scene::FromJson(
+    R"({"transferFunction": {"color": [[0, 1, 1, 1]], "opacity": [[0, 0], [100, 0.5]]}, "camera": {"eye": [0, -500, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 100}})");
+  ASSERT_TRUE(scene.transferFunction.has_value());
+  EXPECT_FLOAT_EQ(scene.transferFunction->Evaluate(50).alpha, 0.25f);
+  EXPECT_TRUE(scene.settings.preIntegration);
+  EXPECT_FALSE(scene.settings.shading);
+  tfad::ImageGeometry volume;
+  volume.size = { 10, 10, 10 };
+  const tfad::Camera camera = scene.camera.Resolve(volume);
+  EXPECT_EQ(camera.fieldHeight, 100);
+  EXPECT_EQ(camera.eye[1], -500);
+
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"image": {"width": 0}})"), std::runtime_error);
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"camera": {"projection": "fisheye"}})"), std::runtime_error);
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"step": -1})"), std::runtime_error);
+  EXPECT_EQ(scene.lod.scheme, tfad::LodScheme::Fast);
+  EXPECT_EQ(scene.lod.ratio, 15);
+  try
+  {
+    tfad::Scene::FromJson(R"({"lod": {"occlusion": "maybe"}})");
+    FAIL() << "no exception";
+  }
+  catch (const std::runtime_error & e)
+  {
+    EXPECT_STREQ(e.what(), "lod: unknown occlusion mode 'maybe' (auto, on, off)");
+  }
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"lod": {"ratio": 0.5}})"), std::runtime_error);
+  EXPECT_THROW(tfad::Scene::FromJson(R"({"lod": {"scheme": "best"}})"), std::runtime_error);
+  tfad::CameraSpec partial;
+  partial.eye = glm::dvec3{ 1, 2, 3 };
+  EXPECT_THROW(partial.Resolve(volume), std::runtime_error);
+}

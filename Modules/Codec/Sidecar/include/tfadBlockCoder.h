@@ -1,6 +1,7 @@
 #ifndef tfadBlockCoder_h
 #define tfadBlockCoder_h
 
+#include "tfadCodecError.h"
 #include "tfadCoefficientCoder.h"
 #include "tfadLifting53.h"
 
@@ -31,7 +32,6 @@ public:
   /** The kContexts tables of a detail part (part 0: its single table, for every context). */
   const huffman::Encoder *          Encoders(std::size_t part) const;
   const huffman::Decoder *          Decoders(std::size_t part) const;
-  const std::vector<std::uint8_t> & Lengths(std::size_t table) const { return m_Lengths[table]; }
 
   /** Table section bytes: the code lengths of every table, one byte per symbol (no CRC). */
   std::vector<std::uint8_t> Serialize() const;
@@ -60,9 +60,15 @@ void CountPart(const BlockCoefficients & block, std::size_t part, coefficients::
 /** Appends one non-empty part as stored: [Huffman bits][CRC-32C of them]. */
 void EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & book, std::vector<std::uint8_t> & out);
 
-/** \brief Decodes one stored part into `block` (zero there beforehand); checks its CRC first.
- *  Returns an empty string on success, else what is wrong with the part. */
-std::string DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
+/** What is wrong with a stored part: its error code and a few words; no words, nothing. */
+struct PartProblem
+{
+  CodecErrorCode code = CodecErrorCode::Corrupt;
+  std::string    text;
+};
+
+/** \brief Decodes one stored part into `block` (zero there beforehand); checks its CRC first. */
+PartProblem DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
                        BlockCoefficients & block);
 
 } // namespace tfad

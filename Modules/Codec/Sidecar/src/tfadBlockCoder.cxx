@@ -188,25 +188,25 @@ EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & b
   out.insert(out.end(), crcBytes, crcBytes + 4);
 }
 
-std::string
+PartProblem
 DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
            BlockCoefficients & block)
 {
   if (length < 5)
   {
-    return "too short";
+    return { CodecErrorCode::Corrupt, "too short" };
   }
   std::uint32_t stored;
   std::memcpy(&stored, bytes + length - 4, 4);
   if (Crc32c(bytes, length - 4) != stored)
   {
-    return "checksum mismatch";
+    return { CodecErrorCode::Checksum, "checksum mismatch" };
   }
   const auto & scan = PartCodingScan(part);
   BitReader    reader(bytes, length - 4);
   if (!coefficients::Decode(reader, book.Decoders(part), scan.data(), scan.size(), block.data()) || reader.Overrun())
   {
-    return "invalid Huffman data";
+    return { CodecErrorCode::Corrupt, "invalid Huffman data" };
   }
   return {};
 }

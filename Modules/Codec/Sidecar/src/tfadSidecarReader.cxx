@@ -161,12 +161,12 @@ SidecarReader::DecodeCoefficients(const std::uint8_t * prefix, std::size_t block
     const std::uint32_t length = PartLength(block, part);
     if (length > 0)
     {
-      const std::string problem = DecodePart(prefix, length, part, m_Book, coefficients);
-      if (!problem.empty())
+      const PartProblem problem = DecodePart(prefix, length, part, m_Book, coefficients);
+      if (!problem.text.empty())
       {
-        throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
-                         "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(part)) +
-                           ": " + problem);
+        throw CodecError(problem.code, m_Path, "data",
+                         "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(part)) + ": " +
+                           problem.text);
       }
     }
     prefix += length;

@@ -93,7 +93,7 @@ AppendWithCrc(std::vector<std::uint8_t> & out, const std::vector<std::uint8_t> &
 void
 Validate(const VolumeDescription & volume, const CompressionOptions & options)
 {
-  for (std::size_t a = 0; a < 3; ++a)
+  for (unsigned a = 0; a < 3; ++a)
   {
     if (volume.geometry.size[a] == 0 || volume.geometry.size[a] > sidecar::kMaxDimension)
     {

@@ -169,3 +169,52 @@ TEST_F(SidecarCorruption, EveryTruncationAndEveryByteFlipIsAnErrorNotACrash)
   }
   EXPECT_EQ(undetected, 0u);
 }
+
+TEST_F(SidecarCorruption, EachKindOfDamageHasItsCode)
+{
+  const auto codeOf = [&](const Bytes & content) {
+    WriteFile(damaged, content);
+    try
+    {
+      const tfad::SidecarReader reader(damaged.string());
+      std::vector<std::int16_t> out(40 * 24 * 20);
+      reader.DecodeVolume(tfad::Level::L16, out.data());
+    }
+    catch (const tfad::CodecError & e)
+    {
+      return e.Code();
+    }
+    ADD_FAILURE() << "no error";
+    return tfad::CodecErrorCode::Io;
+  };
+  Bytes flipped = bytes, magic = bytes, version = bytes;
+  flipped[header.sections[tfad::sidecar::Data].offset] ^= 0x10;
+  magic[1] = 'X';
+  EXPECT_EQ(codeOf(Bytes(bytes.begin(), bytes.begin() + 100)), tfad::CodecErrorCode::Truncated);
+  EXPECT_EQ(codeOf(magic), tfad::CodecErrorCode::BadMagic);
+  EXPECT_EQ(codeOf(flipped), tfad::CodecErrorCode::Checksum);
+  WithHeaderField<std::uint32_t>(8, 2);
+  EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
+  WithHeaderField<std::uint32_t>(16, 0);
+  EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::Corrupt);
+  try
+  {
+    const tfad::SidecarReader missing((folder / "missing.tfad").string());
+    ADD_FAILURE() << "a missing file opened";
+  }
+  catch (const tfad::CodecError & e)
+  {
+    EXPECT_EQ(e.Code(), tfad::CodecErrorCode::Io);
+  }
+  const tfad::SidecarReader good(original.string());
+  try
+  {
+    std::int16_t block[tfad::kBlockVoxels];
+    good.DecodeBlock(good.Grid().BlockCount(), tfad::Level::L16, block);
+    ADD_FAILURE() << "a block past the end decoded";
+  }
+  catch (const tfad::CodecError & e)
+  {
+    EXPECT_EQ(e.Code(), tfad::CodecErrorCode::InvalidArgument);
+  }
+}

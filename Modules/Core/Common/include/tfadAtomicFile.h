@@ -21,7 +21,6 @@ public:
   AtomicFile & operator=(const AtomicFile &) = delete;
 
   const std::string & TemporaryPath() const { return m_TemporaryPath; }
-  const std::string & FinalPath() const { return m_FinalPath; }
   /** fsync and rename; throws std::runtime_error naming the file if either fails. */
   void Commit();
 

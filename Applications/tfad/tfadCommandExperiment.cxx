@@ -234,7 +234,7 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--size", args->size, "Image width and height")->check(CLI::Range(16, 4096));
   command->add_option("--step", args->step, "Render step in mm")->check(CLI::PositiveNumber);
   command->add_option("--occlusion", args->occlusion, "auto, on or off (HQ and Fast; also rerun without it)")
-    ->check(CLI::IsMember({ "auto", "on", "off" }));
+    ->check(CLI::IsMember(OcclusionModeNames()));
   command->add_option("--repeats", args->repeats, "Timings are medians of this many runs")->check(CLI::Range(1, 100));
   command->add_flag("--no-sweep", args->noSweep, "Leave out the step-length and pre-integration sweep");
   command->add_flag("--paper", args->paper, "The paper's setting: heart, chest, abdomen at the paper's sizes; tables 1-4");

@@ -27,7 +27,7 @@ struct TestVolume
   std::string               name;
   tfad::ImageGeometry       geometry;
   std::vector<std::int16_t> voxels;
-  double                    TwelveBitBytes() const { return double(voxels.size()) * 1.5; }
+  double                    TwelveBitBytes() const { return tfad::TwelveBitBytes(voxels.size()); }
   std::size_t               SliceVoxels() const { return geometry.size[0] * geometry.size[1]; }
 };
 

@@ -4,6 +4,7 @@ add_library(tfadITKBridgeObjects OBJECT
   src/tfadItkImageAdapters.cxx
   src/tfadItkMetaData.cxx
   src/tfadItkThreads.cxx
+  src/tfadItkProgress.cxx
   src/tfadTFADImageIO.cxx
   src/tfadTFADImageIOFactory.cxx
   src/tfadImageIOFactories.cxx

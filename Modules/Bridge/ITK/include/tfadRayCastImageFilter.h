@@ -9,11 +9,13 @@
 #include <itkImageToImageFilter.h>
 #include <itkRGBAPixel.h>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
 namespace tfad
 {
+class SharedProgress;
 class VolumeRenderer;
 
 /** \class RayCastImageFilter
@@ -120,6 +122,8 @@ private:
   bool                                m_Shading = false;
   Camera                              m_Camera; ///< of the members above, for the update in progress
   std::unique_ptr<VolumeRenderer>     m_Renderer;
+  std::unique_ptr<SharedProgress>     m_Progress;
+  std::atomic<std::size_t>            m_PixelsDone{ 0 };
 };
 
 } // namespace tfad

@@ -3,12 +3,11 @@
 #include "tfadCodecError.h"
 #include "tfadItkImageAdapters.h"
 #include "tfadItkMetaData.h"
+#include "tfadItkProgress.h"
 #include "tfadSelectionDecoding.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <thread>
 
 namespace tfad
 {
@@ -121,20 +120,10 @@ AdaptiveDecompressionImageFilter::GenerateData()
       MakeSelectionRequest(m_LodSettings, m_TransferFunction, FromItk(m_ViewDirection), m_RenderStep);
     m_Outcome = m_Selector->Select(request);
     this->UpdateProgress(0.1f);
-    // Decoding runs on the shared pool; ITK's progress events come from this thread only.
-    const std::thread::id caller = std::this_thread::get_id();
-    std::atomic<float>    done{ 0 };
-    const auto            start = std::chrono::steady_clock::now();
-    DecodeSelection(*m_Reader, m_Outcome.selection, output->GetBufferPointer(), [&](double fraction) {
-      float seen = done.load();
-      while (float(fraction) > seen && !done.compare_exchange_weak(seen, float(fraction)))
-      {
-      }
-      if (std::this_thread::get_id() == caller)
-      {
-        this->UpdateProgress(0.1f + 0.9f * done.load());
-      }
-    });
+    SharedProgress progress(this, 0.1f, 1.0f); // decoding runs on the shared pool
+    const auto     start = std::chrono::steady_clock::now();
+    DecodeSelection(*m_Reader, m_Outcome.selection, output->GetBufferPointer(),
+                    [&](double fraction) { progress.Reached(fraction); });
     m_DecodeMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   catch (const CodecError & e)

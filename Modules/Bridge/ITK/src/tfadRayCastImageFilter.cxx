@@ -2,9 +2,8 @@
 
 #include "tfadItkImageAdapters.h"
 #include "tfadItkMetaData.h"
+#include "tfadItkProgress.h"
 #include "tfadVolumeRenderer.h"
-
-#include <itkTotalProgressReporter.h>
 
 namespace tfad
 {
@@ -17,7 +16,7 @@ RayCastImageFilter::RayCastImageFilter()
   m_ViewUp = ToItkVector(defaults.up);
   m_Size.Fill(512);
   this->DynamicMultiThreadingOn();
-  this->ThreaderUpdateProgressOff(); // the work units report through TotalProgressReporter
+  this->ThreaderUpdateProgressOff(); // rows report progress as they are done (SharedProgress)
 }
 
 RayCastImageFilter::~RayCastImageFilter() = default;
@@ -95,6 +94,8 @@ RayCastImageFilter::BeforeThreadedGenerateData()
   settings.emptySpaceSkipping = m_EmptySpaceSkipping;
   settings.shading = m_Shading;
   const StoredValueEncoding encoding = m_Encoding.value_or(EncodingOf(input->GetMetaDataDictionary()));
+  m_PixelsDone = 0;
+  m_Progress = std::make_unique<SharedProgress>(this);
   try
   {
     m_Renderer = std::make_unique<VolumeRenderer>(input->GetBufferPointer(), GeometryOf(*input), m_TransferFunction,
@@ -110,7 +111,7 @@ void
 RayCastImageFilter::DynamicThreadedGenerateData(const OutputImageRegionType & region)
 {
   OutputImageType *          output = this->GetOutput();
-  itk::TotalProgressReporter progress(this, output->GetRequestedRegion().GetNumberOfPixels());
+  const double               pixels = double(output->GetRequestedRegion().GetNumberOfPixels());
   const auto &               buffered = output->GetBufferedRegion();
   const std::size_t          pitch = 4 * buffered.GetSize()[0];
   const std::size_t          x0 = std::size_t(region.GetIndex()[0]), x1 = x0 + region.GetSize()[0];
@@ -120,7 +121,7 @@ RayCastImageFilter::DynamicThreadedGenerateData(const OutputImageRegionType & re
     OutputImageType::IndexType first{ { OutputImageType::IndexValueType(x0), OutputImageType::IndexValueType(j) } };
     float * row = reinterpret_cast<float *>(output->GetBufferPointer() + output->ComputeOffset(first));
     m_Renderer->Render(m_Camera, { x0, x1, j, j + 1 }, row, pitch);
-    progress.Completed(region.GetSize()[0]);
+    m_Progress->Reached(double(m_PixelsDone += region.GetSize()[0]) / pixels);
   }
 }
 
@@ -128,8 +129,8 @@ void
 RayCastImageFilter::AfterThreadedGenerateData()
 {
   m_Renderer.reset(); // it points into the input's buffer
-  // Work units report from whichever thread runs them; ITK signals only the updating thread's.
-  this->UpdateProgress(1.0f);
+  m_Progress.reset();
+  this->UpdateProgress(1.0f); // rows the other threads finished last are counted now
 }
 
 void

@@ -1,12 +1,12 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
 #include "tfadImageDifference.h"
 #include "tfadItkImageAdapters.h"
+#include "tfadProgressRecorder.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarWriter.h"
 #include "tfadThreadCountScope.h"
 #include "tfadVolumeRenderer.h"
 
-#include <itkCommand.h>
 #include <itkMetaDataObject.h>
 
 #include <gtest/gtest.h>
@@ -148,13 +148,7 @@ TEST(AdaptiveDecompression, TheLevelMapIsTheSecondOutputAndProgressRunsToOne)
   filter->SetSidecar(reader);
   filter->SetTransferFunction(AbdomenTf());
   filter->SetLodSettings({ tfad::LodScheme::Fast, 15, tfad::OcclusionMode::Off, {} });
-  std::vector<float> progress;
-  auto               observer = itk::CStyleCommand::New();
-  observer->SetClientData(&progress);
-  observer->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
-    static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress());
-  });
-  filter->AddObserver(itk::ProgressEvent(), observer);
+  const tfad::test::ProgressRecorder recorder(filter);
   filter->Update();
 
   tfad::AdaptiveDecompressionImageFilter::LevelMapType * map = filter->GetLevelMap();
@@ -171,6 +165,7 @@ TEST(AdaptiveDecompression, TheLevelMapIsTheSecondOutputAndProgressRunsToOne)
   EXPECT_NEAR(map->GetOrigin()[0], g.PhysicalPoint(7.5, 7.5, 7.5)[0], 1e-9);
   EXPECT_NEAR(map->GetSpacing()[2], 16 * g.spacing[2], 1e-12);
   // Progress runs from the caller's thread, never backwards, to 1.
+  const std::vector<float> & progress = recorder.Progress();
   ASSERT_FALSE(progress.empty());
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
   EXPECT_EQ(progress.back(), 1.0f);

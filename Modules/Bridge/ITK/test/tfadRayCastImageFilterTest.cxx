@@ -1,9 +1,9 @@
 #include "tfadItkImageAdapters.h"
+#include "tfadProgressRecorder.h"
 #include "tfadItkMetaData.h"
 #include "tfadRayCastImageFilter.h"
 #include "tfadVolumeRenderer.h"
 
-#include <itkCommand.h>
 #include <itkImageRegionIteratorWithIndex.h>
 
 #include <gtest/gtest.h>
@@ -118,17 +118,12 @@ TEST(RayCastImageFilter, ProgressCountsEachPixelOnceAndTheEncodingComesWithTheIm
 {
   const auto input = Sphere();
   auto       filter = SphereFilter(input);
-  std::vector<float> progress;
-  auto               observer = itk::CStyleCommand::New();
-  observer->SetClientData(&progress);
-  observer->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
-    static_cast<std::vector<float> *>(data)->push_back(static_cast<itk::ProcessObject *>(caller)->GetProgress());
-  });
-  filter->AddObserver(itk::ProgressEvent(), observer);
+  const tfad::test::ProgressRecorder recorder(filter);
   filter->SetNumberOfWorkUnits(3);
   filter->Update();
+  const std::vector<float> & progress = recorder.Progress();
   ASSERT_FALSE(progress.empty());
-  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end())) << ::testing::PrintToString(progress);
   EXPECT_EQ(progress.back(), 1.0f);
 
   // Without SetEncoding the filter takes the one a .tfad read leaves in the dictionary.

@@ -50,9 +50,9 @@ const std::vector<coefficients::ScanEntry> & PartCodingScan(std::size_t part);
 bool PartIsZero(const BlockCoefficients & block, std::size_t part);
 
 /** Level-dependent uniform quantisation of the detail parts (steps[part], 1 = exact). */
-void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps);
+void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps);
 /** Midpoint reconstruction of quantised detail parts up to `lastPart`. */
-void Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart);
+void Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart);
 
 /** Adds the symbols of a part to the histograms of its contexts. */
 void CountPart(const BlockCoefficients & block, std::size_t part, coefficients::ContextHistograms & histograms);

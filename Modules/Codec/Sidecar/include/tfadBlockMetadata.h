@@ -1,6 +1,8 @@
 #ifndef tfadBlockMetadata_h
 #define tfadBlockMetadata_h
 
+#include "tfadLevel.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +35,7 @@ struct BlockMetadata
   std::int16_t maximum = 0;
   float        average = 0;
   /** C_RMS(λ): RMS of the coefficients raising the block to λ, indexed by part (1..4 = L2..L16); [0] unused. */
-  std::array<float, 5>                         rms{};
+  std::array<float, kReadLevelCount>           rms{};
   std::uint8_t                                 segmentCount = 0;
   std::array<HistogramSegment, kSegments> segments{};
 

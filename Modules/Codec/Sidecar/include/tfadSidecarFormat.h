@@ -52,7 +52,7 @@ struct Header
   std::string                        modality;
   std::string                        seriesInstanceUID;
   std::uint32_t                      fingerprint = 0;               ///< CRC-32C of the source voxels
-  std::array<std::uint16_t, 5>       quantization{ 1, 1, 1, 1, 1 }; ///< step per part; [0] (L1) always 1
+  std::array<std::uint16_t, kReadLevelCount>       quantization{ 1, 1, 1, 1, 1 }; ///< step per part; [0] (L1) always 1
   std::uint64_t                      blockCount = 0;
   std::array<SectionEntry, SectionCount> sections{};
 

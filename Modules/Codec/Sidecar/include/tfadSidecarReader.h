@@ -37,7 +37,7 @@ public:
   const std::vector<BlockMetadata> & Metadata() const { return m_Metadata; }
 
   /** Stored bytes of one part (0 = every coefficient of it is zero). */
-  std::uint32_t PartLength(std::size_t block, std::size_t part) const { return m_PartLengths[block * 5 + part]; }
+  std::uint32_t PartLength(std::size_t block, std::size_t part) const { return m_PartLengths[block * kReadLevelCount + part]; }
   /** Bytes a block at `level` reads: its parts up to that level; 0 when discarded. */
   std::uint64_t PrefixLength(std::size_t block, Level level) const;
   /** Header, tables, index and meta-data as stored: what any selection reads. */

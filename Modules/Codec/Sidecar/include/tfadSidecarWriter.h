@@ -2,6 +2,7 @@
 #define tfadSidecarWriter_h
 
 #include "tfadImageGeometry.h"
+#include "tfadLevel.h"
 #include "tfadProgress.h"
 #include "tfadStoredValueEncoding.h"
 
@@ -33,7 +34,7 @@ struct CompressionResult
   std::uint64_t                fileBytes = 0;
   std::uint64_t                dataBytes = 0;     ///< all block parts
   std::uint64_t                metadataBytes = 0; ///< header, tables, index and block meta-data
-  std::array<std::uint64_t, 5> partBytes{};       ///< summed over blocks, per part (L1, L2, ..., L16)
+  std::array<std::uint64_t, kReadLevelCount> partBytes{}; ///< summed over blocks, per part (L1, L2, ..., L16)
   std::size_t                  blockCount = 0;
   std::size_t                  constantBlocks = 0;
 };

@@ -133,7 +133,7 @@ PartIsZero(const BlockCoefficients & block, std::size_t part)
 }
 
 void
-Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps)
+Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps)
 {
   for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
@@ -150,7 +150,7 @@ Quantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps)
 }
 
 void
-Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, 5> & steps, std::size_t lastPart)
+Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart)
 {
   for (std::size_t part = 1; part <= lastPart; ++part)
   {

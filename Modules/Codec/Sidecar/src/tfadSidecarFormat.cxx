@@ -93,12 +93,12 @@ SerializeHeader(const Header & h)
   std::memcpy(bytes.data(), kMagic.data(), kMagic.size());
   out.Put<std::uint32_t>(8, h.version);
   out.Put<std::uint32_t>(12, std::uint32_t(kHeaderSize));
-  for (std::size_t a = 0; a < 3; ++a)
+  for (unsigned a = 0; a < 3; ++a)
   {
     out.Put<std::uint32_t>(16 + 4 * a, std::uint32_t(h.geometry.size[a]));
     out.Put<double>(28 + 8 * a, h.geometry.spacing[a]);
     out.Put<double>(52 + 8 * a, h.geometry.origin[a]);
-    for (std::size_t w = 0; w < 3; ++w)
+    for (unsigned w = 0; w < 3; ++w)
     {
       out.Put<double>(76 + 24 * a + 8 * w, h.geometry.axes[a][w]);
     }
@@ -117,7 +117,7 @@ SerializeHeader(const Header & h)
   out.PutText(188, 16, h.modality);
   out.PutText(204, 64, h.seriesInstanceUID);
   out.Put<std::uint32_t>(268, h.fingerprint);
-  for (std::size_t p = 1; p < 5; ++p)
+  for (std::size_t p = 1; p < kReadLevelCount; ++p)
   {
     out.Put<std::uint16_t>(272 + 2 * (p - 1), h.quantization[p]);
   }
@@ -169,12 +169,12 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   }
 
   std::uint64_t voxels = 1;
-  for (std::size_t a = 0; a < 3; ++a)
+  for (unsigned a = 0; a < 3; ++a)
   {
     h.geometry.size[a] = in.Get<std::uint32_t>(16 + 4 * a);
     h.geometry.spacing[a] = in.Get<double>(28 + 8 * a);
     h.geometry.origin[a] = in.Get<double>(52 + 8 * a);
-    for (std::size_t w = 0; w < 3; ++w)
+    for (unsigned w = 0; w < 3; ++w)
     {
       h.geometry.axes[a][w] = in.Get<double>(76 + 24 * a + 8 * w);
     }
@@ -209,7 +209,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   h.modality = in.Text(188, 16);
   h.seriesInstanceUID = in.Text(204, 64);
   h.fingerprint = in.Get<std::uint32_t>(268);
-  for (std::size_t p = 1; p < 5; ++p)
+  for (std::size_t p = 1; p < kReadLevelCount; ++p)
   {
     h.quantization[p] = in.Get<std::uint16_t>(272 + 2 * (p - 1));
     if (h.quantization[p] == 0)

@@ -84,11 +84,11 @@ SidecarReader::SidecarReader(const std::string & path)
     for (std::size_t b = 0; b < blocks; ++b)
     {
       m_BlockOffsets[b] = offset;
-      for (std::size_t part = 0; part < 5; ++part)
+      for (std::size_t part = 0; part < kReadLevelCount; ++part)
       {
         std::uint16_t length;
         std::memcpy(&length, index.data() + b * sidecar::kIndexRecordSize + 2 * part, 2);
-        m_PartLengths[b * 5 + part] = length;
+        m_PartLengths[b * kReadLevelCount + part] = length;
         offset += length;
       }
     }

@@ -27,7 +27,7 @@ constexpr std::size_t kParts = kReadLevelCount;
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
-               const std::array<std::uint16_t, 5> & steps, BlockCoefficients & coefficients)
+               const std::array<std::uint16_t, kReadLevelCount> & steps, BlockCoefficients & coefficients)
 {
   grid.Extract(voxels, block, coefficients.data());
   coefficients[kBlockVoxels] = 0;
@@ -121,7 +121,7 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   Validate(volume, options);
   const BlockGrid             grid(volume.geometry.size);
   const std::size_t           blocks = grid.BlockCount();
-  std::array<std::uint16_t, 5> steps{ 1, options.quantization[0], options.quantization[1], options.quantization[2],
+  std::array<std::uint16_t, kReadLevelCount> steps{ 1, options.quantization[0], options.quantization[1], options.quantization[2],
                                       options.quantization[3] };
   std::atomic<std::size_t> done{ 0 };
   const auto               report = [&](double start, double span) {

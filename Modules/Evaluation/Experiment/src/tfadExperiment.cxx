@@ -321,7 +321,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
 {
   const SidecarReader lossless(sidecarPath);
   const auto &        header = lossless.Header();
-  if (header.quantization != std::array<std::uint16_t, 5>{ 1, 1, 1, 1, 1 })
+  if (header.quantization != std::array<std::uint16_t, kReadLevelCount>{ 1, 1, 1, 1, 1 })
   {
     throw std::invalid_argument(sidecarPath + ": the experiment needs a lossless sidecar (this one is quantised)");
   }

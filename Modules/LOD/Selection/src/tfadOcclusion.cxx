@@ -65,7 +65,7 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   glm::dvec3 direction{};
   for (int a = 0; a < 3; ++a)
   {
-    direction[a] = glm::dot(viewDirection, geometry.axes[a]) / (16.0 * geometry.spacing[a]); // blocks per mm
+    direction[a] = glm::dot(viewDirection, geometry.axes[a]) / (double(kBlockSide) * geometry.spacing[a]); // blocks per mm
   }
   const double unitsPerMm = glm::length(direction);
   direction = glm::normalize(direction);

@@ -65,7 +65,7 @@ PrioritizeHighQuality(const std::vector<BlockClass> & classes, const std::vector
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> queue(worse);
   const auto queueBest = [&](std::size_t block, std::size_t from) {
     Entry best{ 0, block, from, from };
-    for (std::size_t to = from + 1; to < 5; ++to)
+    for (std::size_t to = from + 1; to < kReadLevelCount; ++to)
     {
       const double gain = RelativeSignificance(s[block], from, to);
       if (gain > best.gain)

@@ -22,7 +22,8 @@ namespace tfad
  * A selection session is kept across updates: a new view direction redoes occlusion and
  * the queue only, a new ratio the queue only (sec. 3.3 of the paper; METHOD.md). The
  * sidecar's encoding and tags travel in the output's meta-data dictionary as TFADImageIO
- * puts them, so a RayCastImageFilter downstream applies the right rescale.
+ * puts them, so a RayCastImageFilter downstream applies the right rescale. The pixel types
+ * are the codec's: int16 stored values, and the level sides as bytes.
  */
 class AdaptiveDecompressionImageFilter : public itk::ImageSource<itk::Image<std::int16_t, 3>>
 {

@@ -126,7 +126,7 @@ AdaptiveDecompressionImageFilter::GenerateData()
                     [&](double fraction) { progress.Reached(fraction); });
     m_DecodeMilliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  catch (const CodecError & e)
+  catch (const std::exception & e) // the codec's and the selection's errors
   {
     itkExceptionMacro(<< e.what());
   }

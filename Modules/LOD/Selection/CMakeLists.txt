@@ -5,4 +5,5 @@ tfad_module(tfadLOD
 
 tfad_module_test(tfadLODTests
   SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx test/tfadOcclusionTest.cxx test/tfadLodSelectorTest.cxx
+    test/tfadMultiresolutionVolumeTest.cxx
   DEPENDS tfadLOD)

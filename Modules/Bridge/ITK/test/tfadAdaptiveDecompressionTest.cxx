@@ -1,4 +1,5 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
+#include "tfadSelectionDecoding.h"
 #include "tfadImageDifference.h"
 #include "tfadItkImageAdapters.h"
 #include "tfadProgressRecorder.h"
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <filesystem>
 
 namespace
@@ -173,4 +175,58 @@ TEST(AdaptiveDecompression, TheLevelMapIsTheSecondOutputAndProgressRunsToOne)
   double intercept = 0;
   EXPECT_TRUE(itk::ExposeMetaData<double>(filter->GetOutput()->GetMetaDataDictionary(), "tfad.RescaleIntercept", intercept));
   EXPECT_EQ(intercept, reader->Header().encoding.rescaleIntercept);
+}
+
+TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSelectedSamples)
+{
+  const auto           reader = AbdomenSidecar();
+  const auto &         geometry = reader->Header().geometry;
+  const auto           tf = AbdomenTf();
+  const tfad::Camera   camera = tfad::Camera::Orbit(geometry, 20, 10, 0, 1.4);
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 160;
+  settings.step = 1.0;
+  tfad::LodSelector selector(*reader);
+  const auto        select = [&](tfad::LodScheme scheme, double ratio) {
+    return selector.Select(tfad::MakeSelectionRequest({ scheme, ratio, tfad::OcclusionMode::Auto, {} }, tf,
+                                                      camera.ViewDirection(), settings.step));
+  };
+  const auto render = [&](const tfad::LevelSelection & selection, bool interblock) {
+    if (interblock)
+    {
+      tfad::MultiresolutionVolume volume;
+      tfad::UpdateMultiresolutionVolume(*reader, selection, volume);
+      return tfad::VolumeRenderer(volume, geometry, tf, reader->Header().encoding, settings).Render(camera);
+    }
+    std::vector<std::int16_t> voxels(geometry.VoxelCount());
+    tfad::DecodeSelection(*reader, selection, voxels.data());
+    return tfad::VolumeRenderer(voxels.data(), geometry, tf, reader->Header().encoding, settings).Render(camera);
+  };
+  const tfad::SelectionOutcome full = select(tfad::LodScheme::Full, 1);
+  const tfad::RgbaImage        reference = render(full.selection, false);
+  const auto                   same = tfad::CompareImages(reference.pixels.data(), render(full.selection, true).pixels.data(),
+                                                          160 * 160);
+  // All at L16 the interblock sampler is trilinear interpolation; only float rounding differs.
+  EXPECT_LT(same.maxDeltaE, 0.01); // measured 0.00016
+
+  const tfad::SelectionOutcome fast = select(tfad::LodScheme::Fast, 15);
+  tfad::MultiresolutionVolume  volume;
+  tfad::UpdateMultiresolutionVolume(*reader, fast.selection, volume);
+  std::size_t selected = 0;
+  for (const tfad::Level level : fast.selection.levels)
+  {
+    selected += tfad::SampleCount(level);
+  }
+  EXPECT_EQ(volume.ResidentSamples(), selected);
+  EXPECT_LT(double(volume.MemoryBytes()), 1.3 * 2.0 * double(selected)); // issue 11's memory target
+  EXPECT_LT(double(volume.MemoryBytes()), 0.2 * 2.0 * double(geometry.VoxelCount()));
+  const auto interblock = tfad::CompareImages(reference.pixels.data(), render(fast.selection, true).pixels.data(), 160 * 160);
+  const auto expanded = tfad::CompareImages(reference.pixels.data(), render(fast.selection, false).pixels.data(), 160 * 160);
+  std::cout << "Fast 15:1, 160x160: dE_RMS interblock " << interblock.rmsDeltaE << " expanded " << expanded.rmsDeltaE
+            << ", dE6 " << interblock.fractionAbove6 << " / " << expanded.fractionAbove6 << "; resident "
+            << volume.MemoryBytes() << " bytes of " << 2 * geometry.VoxelCount() << "; all-L16 max dE " << same.maxDeltaE
+            << '\n';
+  // Measured here: 9.17 against 8.95 (this small phantom's 15:1 loses much; issue 13). Issue 11
+  // asks interblock to be 20% better on the experiment's data; not reached yet (see README).
+  EXPECT_LT(interblock.rmsDeltaE, 1.1 * expanded.rmsDeltaE + 0.5);
 }

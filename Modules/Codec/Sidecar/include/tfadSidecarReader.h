@@ -50,6 +50,10 @@ public:
   /** One block at every read level (out[PartIndex(level)]), reading its data once. */
   void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const;
 
+  /** One block's Side(level)^3 samples at a read level (x fastest; wavelet::InverseToSamples),
+   *  clamped to int16. Returns the bytes read. */
+  std::uint64_t DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out) const;
+
   /** Samples per axis of the volume at a read level: ceil(size / (16 / side)). */
   std::array<std::size_t, 3> SizeAt(Level level) const;
 

@@ -225,6 +225,24 @@ SidecarReader::DecodeBlockLevels(std::size_t block,
   }
 }
 
+std::uint64_t
+SidecarReader::DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out) const
+{
+  const std::vector<std::uint8_t> prefix = ReadPrefix(block, level);
+  BlockCoefficients               coefficients;
+  DecodeCoefficients(prefix.data(), block, PartIndex(level), coefficients);
+  wavelet::InverseToSamples(coefficients.data(), level);
+  const std::size_t side = Side(level);
+  for (std::size_t z = 0; z < side; ++z)
+    for (std::size_t y = 0; y < side; ++y)
+      for (std::size_t x = 0; x < side; ++x)
+      {
+        out[(z * side + y) * side + x] =
+          static_cast<std::int16_t>(std::clamp(coefficients[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
+      }
+  return prefix.size();
+}
+
 std::array<std::size_t, 3>
 SidecarReader::SizeAt(Level level) const
 {
@@ -262,11 +280,8 @@ SidecarReader::DecodeRegion(Level level, const std::array<std::size_t, 3> & star
                                         firstBlock[1] + (n / blockCount[0]) % blockCount[1],
                                         firstBlock[2] + n / (blockCount[0] * blockCount[1]) };
     const std::size_t block = (c[2] * m_Grid.BlockCounts()[1] + c[1]) * m_Grid.BlockCounts()[0] + c[0];
-    const std::vector<std::uint8_t> prefix = ReadPrefix(block, level);
-    read += prefix.size();
-    BlockCoefficients coefficients;
-    DecodeCoefficients(prefix.data(), block, PartIndex(level), coefficients);
-    wavelet::InverseToSamples(coefficients.data(), level);
+    std::int16_t      samples[kBlockVoxels];
+    read += DecodeBlockSamples(block, level, samples);
     // The block's samples inside the box: [low, high) per axis, in samples of the level.
     std::array<std::size_t, 3> low{}, high{};
     for (std::size_t a = 0; a < 3; ++a)
@@ -278,10 +293,8 @@ SidecarReader::DecodeRegion(Level level, const std::array<std::size_t, 3> & star
       for (std::size_t y = low[1]; y < high[1]; ++y)
         for (std::size_t x = low[0]; x < high[0]; ++x)
         {
-          const std::int32_t v =
-            coefficients[((z - c[2] * side) * kBlockSide + (y - c[1] * side)) * kBlockSide + (x - c[0] * side)];
           out[((z - start[2]) * size[1] + (y - start[1])) * size[0] + (x - start[0])] =
-            static_cast<std::int16_t>(std::clamp(v, -32768, 32767));
+            samples[((z - c[2] * side) * side + (y - c[1] * side)) * side + (x - c[0] * side)];
         }
     if (progress)
     {

@@ -37,6 +37,11 @@ void Inverse53(std::int32_t * block, Level level = Level::L16);
  */
 void InverseToSamples(std::int32_t * block, Level level);
 
+/** \brief Forward transform of a block held at level `from` (its samples in the from^3 corner)
+ *  down to level `to`: the to^3 corner then holds the block's samples at `to`, exactly what
+ *  InverseToSamples gives at `to` from the block's coefficients. */
+void ForwardToSamples(std::int32_t * block, Level from, Level to);
+
 /** Block positions of the coefficients of a part (0 .. kReadLevelCount - 1), in coding order (subband by subband, raster in each). */
 const std::vector<std::uint16_t> & PartScan(std::size_t part);
 

@@ -183,6 +183,20 @@ InverseToSamples(std::int32_t * block, Level level)
   }
 }
 
+void
+ForwardToSamples(std::int32_t * block, Level from, Level to)
+{
+  if (to == Level::Discarded || Side(to) > Side(from))
+  {
+    throw std::invalid_argument("a block is reduced from " + LevelName(from) + " to a coarser read level, not " +
+                                LevelName(to));
+  }
+  for (std::size_t n = Side(from); n > Side(to); n /= 2)
+  {
+    ForwardLevel(block, n);
+  }
+}
+
 const std::vector<std::uint16_t> &
 PartScan(std::size_t part)
 {

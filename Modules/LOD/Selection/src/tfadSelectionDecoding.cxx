@@ -1,6 +1,10 @@
 #include "tfadSelectionDecoding.h"
 
+#include "tfadLifting53.h"
+#include "tfadParallel.h"
+
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 
 namespace tfad
@@ -27,6 +31,71 @@ DecodeSelection(const SidecarReader & reader, const LevelSelection & selection, 
     }
   }
   return bytes;
+}
+
+ResidentUpdate
+UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
+                            MultiresolutionVolume & volume)
+{
+  const std::size_t blocks = reader.Grid().BlockCount();
+  if (selection.levels.size() != blocks)
+  {
+    throw std::invalid_argument("the selection does not have one level per block of the volume");
+  }
+  if (volume.Grid().BlockCount() != blocks)
+  {
+    volume = MultiresolutionVolume(reader.Grid());
+  }
+  std::vector<MultiresolutionVolume::Entry> index(blocks);
+  std::uint64_t                             samples = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    index[b].level = selection.levels[b];
+    index[b].offset = samples;
+    index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
+    samples += SampleCount(selection.levels[b]);
+  }
+  std::vector<std::int16_t>  pool(samples);
+  const bool                 exact = reader.Header().IsLossless();
+  std::atomic<std::size_t>   decoded{ 0 }, reduced{ 0 }, dropped{ 0 }, kept{ 0 };
+  std::atomic<std::uint64_t> bytes{ 0 };
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    const Level          from = volume.LevelOf(b), to = index[b].level;
+    std::int16_t *       out = pool.data() + index[b].offset;
+    const std::int16_t * resident = volume.Samples(b);
+    if (to == from)
+    {
+      std::copy(resident, resident + SampleCount(to), out);
+      ++kept;
+    }
+    else if (to == Level::Discarded)
+    {
+      ++dropped;
+    }
+    else if (from != Level::Discarded && Side(to) < Side(from) && exact)
+    {
+      std::int32_t block[kBlockVoxels];
+      const std::size_t n = Side(from), m = Side(to);
+      for (std::size_t k = 0; k < n * n * n; ++k)
+      {
+        block[((k / (n * n)) * kBlockSide + (k / n) % n) * kBlockSide + k % n] = resident[k];
+      }
+      wavelet::ForwardToSamples(block, from, to);
+      for (std::size_t z = 0; z < m; ++z)
+        for (std::size_t y = 0; y < m; ++y)
+          for (std::size_t x = 0; x < m; ++x)
+            out[(z * m + y) * m + x] =
+              static_cast<std::int16_t>(std::clamp(block[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
+      ++reduced;
+    }
+    else
+    {
+      bytes += reader.DecodeBlockSamples(b, to, out);
+      ++decoded;
+    }
+  });
+  volume.Assign(std::move(index), std::move(pool));
+  return { decoded, reduced, dropped, kept, bytes };
 }
 
 } // namespace tfad

@@ -4,9 +4,13 @@
 #include "tfadCamera.h"
 #include "tfadClassification.h"
 #include "tfadImageGeometry.h"
+#include "tfadInterblockSampler.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace tfad
@@ -44,7 +48,11 @@ struct PixelRegion
 class RayCaster
 {
 public:
+  /** A full-resolution volume of stored values, x fastest, trilinear. */
   RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
+            const RenderSettings & settings);
+  /** A multiresolution volume, each block at its own level, with interblock interpolation. */
+  RayCaster(const MultiresolutionVolume & volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
             const RenderSettings & settings);
 
   /** \brief Renders the pixels of `region` of the width x height image.
@@ -57,6 +65,16 @@ public:
   std::uint64_t GradientEvaluations() const { return m_Gradients; }
 
 private:
+  struct ValueRange
+  {
+    int  low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
+    void Add(int value) { low = std::min(low, value), high = std::max(high, value); }
+    void Add(const ValueRange & other) { low = std::min(low, other.low), high = std::max(high, other.high); }
+  };
+  /** The empty-space map from the values a sample inside each block can take. */
+  template <typename TRangeOfBlock>
+  void MarkEmptyBlocks(TRangeOfBlock rangeOfBlock);
+
   template <typename TClassifier>
   void March(const Ray & ray, const TClassifier & classify, float * pixel) const;
 
@@ -64,7 +82,7 @@ private:
   glm::dvec3 Gradient(double x, double y, double z) const;
   bool    BlockIsEmpty(double x, double y, double z) const;
 
-  const std::int16_t *          m_Volume;
+  const std::int16_t *          m_Volume = nullptr;
   ImageGeometry                 m_Geometry;
   const TransferFunctionTable & m_Table;
   RenderSettings                m_Settings;
@@ -72,6 +90,7 @@ private:
   PreIntegratedClassifier       m_PreIntegrated;
   std::array<std::size_t, 3>    m_Blocks{};
   std::vector<std::uint8_t>     m_EmptyBlock;
+  std::optional<InterblockSampler>   m_Interblock;
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
 };
 

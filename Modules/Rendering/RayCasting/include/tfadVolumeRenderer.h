@@ -16,12 +16,15 @@ namespace tfad
  * Built once per volume, TF and settings: the volume's value range (in parallel), the TF
  * table over it, and the ray caster with its empty-space map. Renders any camera, a region
  * at a time (the ITK filter's work units) or the whole image over the shared thread pool.
- * The voxels must outlive the renderer.
+ * The voxels (or the multiresolution volume) must outlive the renderer.
  */
 class VolumeRenderer
 {
 public:
   VolumeRenderer(const std::int16_t * voxels, const ImageGeometry & geometry, const TransferFunction & tf,
+                 const StoredValueEncoding & encoding, const RenderSettings & settings);
+  /** A multiresolution volume of this geometry, sampled with interblock interpolation. */
+  VolumeRenderer(const MultiresolutionVolume & volume, const ImageGeometry & geometry, const TransferFunction & tf,
                  const StoredValueEncoding & encoding, const RenderSettings & settings);
 
   /** The pixels of `region`; `rgba` points at its first pixel, rows `rowPitch` floats apart. */

@@ -23,46 +23,94 @@ RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry
   , m_Point(table)
   , m_PreIntegrated(table)
 {
-  if (!(settings.step > 0))
+  // Trilinear interpolation inside a block reaches one voxel past each face.
+  MarkEmptyBlocks([&](std::size_t bx, std::size_t by, std::size_t bz) {
+    const auto &               size = geometry.size;
+    const std::array<std::size_t, 3> b{ bx, by, bz };
+    std::array<std::size_t, 3> first{}, last{};
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      first[a] = b[a] * kBlock > 0 ? b[a] * kBlock - 1 : 0;
+      last[a] = std::min(size[a] - 1, b[a] * kBlock + kBlock);
+    }
+    ValueRange range;
+    for (std::size_t z = first[2]; z <= last[2]; ++z)
+      for (std::size_t y = first[1]; y <= last[1]; ++y)
+        for (std::size_t x = first[0]; x <= last[0]; ++x)
+        {
+          range.Add(volume[(z * size[1] + y) * size[0] + x]);
+        }
+    return range;
+  });
+}
+
+RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry & geometry,
+                     const TransferFunctionTable & table, const RenderSettings & settings)
+  : m_Geometry(geometry)
+  , m_Table(table)
+  , m_Settings(settings)
+  , m_Point(table)
+  , m_PreIntegrated(table)
+  , m_Interblock(std::in_place, volume, geometry.size)
+{
+  // A block's own samples (or stand-in), then its neighbours': the blends across the gaps
+  // after a block reach the blocks after it, and its neighbours' reach into it.
+  const BlockGrid &       grid = volume.Grid();
+  std::vector<ValueRange> own(grid.BlockCount());
+  for (std::size_t b = 0; b < own.size(); ++b)
+  {
+    const std::int16_t * samples = volume.Samples(b);
+    if (!samples)
+    {
+      own[b].Add(volume.At(b).standIn);
+    }
+    for (std::size_t n = 0; samples && n < SampleCount(volume.LevelOf(b)); ++n)
+    {
+      own[b].Add(samples[n]);
+    }
+  }
+  const auto & counts = grid.BlockCounts();
+  MarkEmptyBlocks([&](std::size_t bx, std::size_t by, std::size_t bz) {
+    ValueRange range;
+    for (std::size_t z = bz > 0 ? bz - 1 : 0; z <= std::min(bz + 1, counts[2] - 1); ++z)
+      for (std::size_t y = by > 0 ? by - 1 : 0; y <= std::min(by + 1, counts[1] - 1); ++y)
+        for (std::size_t x = bx > 0 ? bx - 1 : 0; x <= std::min(bx + 1, counts[0] - 1); ++x)
+        {
+          range.Add(own[(z * counts[1] + y) * counts[0] + x]);
+        }
+    return range;
+  });
+}
+
+template <typename TRangeOfBlock>
+void
+RayCaster::MarkEmptyBlocks(TRangeOfBlock rangeOfBlock)
+{
+  if (!(m_Settings.step > 0))
   {
     throw std::invalid_argument("the sampling step must be positive");
   }
-  // Blocks with no opacity anywhere in their value range (one-voxel apron included).
-  std::vector<std::uint32_t> opaqueBefore(table.Entries().size() + 1, 0);
-  for (std::size_t n = 0; n < table.Entries().size(); ++n)
+  // Blocks with no opacity anywhere in the values a sample inside them can take.
+  const auto &               entries = m_Table.Entries();
+  std::vector<std::uint32_t> opaqueBefore(entries.size() + 1, 0);
+  for (std::size_t n = 0; n < entries.size(); ++n)
   {
-    opaqueBefore[n + 1] = opaqueBefore[n] + (table.Entries()[n].tau > 0 ? 1 : 0);
+    opaqueBefore[n + 1] = opaqueBefore[n] + (entries[n].tau > 0 ? 1 : 0);
   }
-  const auto & size = geometry.size;
   for (std::size_t a = 0; a < 3; ++a)
   {
-    m_Blocks[a] = (size[a] + kBlock - 1) / kBlock;
+    m_Blocks[a] = (m_Geometry.size[a] + kBlock - 1) / kBlock;
   }
   m_EmptyBlock.assign(m_Blocks[0] * m_Blocks[1] * m_Blocks[2], 0);
   for (std::size_t bz = 0; bz < m_Blocks[2]; ++bz)
     for (std::size_t by = 0; by < m_Blocks[1]; ++by)
       for (std::size_t bx = 0; bx < m_Blocks[0]; ++bx)
       {
-        int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
-        const auto range = [&](std::size_t b, std::size_t a, std::size_t & first, std::size_t & last) {
-          first = b * kBlock > 0 ? b * kBlock - 1 : 0;
-          last = std::min(size[a] - 1, b * kBlock + kBlock);
-        };
-        std::size_t x0, x1, y0, y1, z0, z1;
-        range(bx, 0, x0, x1);
-        range(by, 1, y0, y1);
-        range(bz, 2, z0, z1);
-        for (std::size_t z = z0; z <= z1; ++z)
-          for (std::size_t y = y0; y <= y1; ++y)
-            for (std::size_t x = x0; x <= x1; ++x)
-            {
-              const int v = volume[(z * size[1] + y) * size[0] + x];
-              low = std::min(low, v);
-              high = std::max(high, v);
-            }
-        low = std::clamp(low, table.Low(), table.High());
-        high = std::clamp(high, table.Low(), table.High());
-        const std::uint32_t opaque = opaqueBefore[std::size_t(high - table.Low() + 1)] - opaqueBefore[std::size_t(low - table.Low())];
+        const ValueRange range = rangeOfBlock(bx, by, bz);
+        const int        low = std::clamp(range.low, m_Table.Low(), m_Table.High());
+        const int        high = std::clamp(range.high, m_Table.Low(), m_Table.High());
+        const std::uint32_t opaque =
+          opaqueBefore[std::size_t(high - m_Table.Low() + 1)] - opaqueBefore[std::size_t(low - m_Table.Low())];
         m_EmptyBlock[(bz * m_Blocks[1] + by) * m_Blocks[0] + bx] = opaque == 0 ? 1 : 0;
       }
 }
@@ -70,6 +118,10 @@ RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry
 float
 RayCaster::Sample(double x, double y, double z) const
 {
+  if (m_Interblock)
+  {
+    return (*m_Interblock)(x, y, z);
+  }
   const auto & n = m_Geometry.size;
   // Clamp into the voxel centres' range; the +1 neighbour stays inside (step 0 on a 1-voxel axis).
   const auto axis = [](double p, std::size_t count, std::size_t stride, std::size_t & offset, std::size_t & next) {

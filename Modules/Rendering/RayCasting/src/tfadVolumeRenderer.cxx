@@ -38,6 +38,28 @@ TableFor(const std::int16_t * voxels, const ImageGeometry & geometry, const Tran
   const auto [low, high] = ValueRange(voxels, geometry.VoxelCount());
   return TransferFunctionTable(tf, encoding, low, high);
 }
+
+/** Over the resident samples and the stand-ins of the discarded blocks. */
+TransferFunctionTable
+TableFor(const MultiresolutionVolume & volume, const TransferFunction & tf, const StoredValueEncoding & encoding)
+{
+  int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
+  if (volume.ResidentSamples() > 0)
+  {
+    const auto range = ValueRange(volume.Pool().data(), volume.Pool().size());
+    low = range.first;
+    high = range.second;
+  }
+  for (std::size_t b = 0; b < volume.Grid().BlockCount(); ++b)
+  {
+    if (volume.LevelOf(b) == Level::Discarded)
+    {
+      low = std::min<int>(low, volume.At(b).standIn);
+      high = std::max<int>(high, volume.At(b).standIn);
+    }
+  }
+  return TransferFunctionTable(tf, encoding, low, high);
+}
 } // namespace
 
 VolumeRenderer::VolumeRenderer(const std::int16_t * voxels, const ImageGeometry & geometry, const TransferFunction & tf,
@@ -52,6 +74,14 @@ VolumeRenderer::Render(const Camera & camera, const PixelRegion & region, float 
 {
   m_Caster.Render(camera, region, rgba, rowPitch);
 }
+
+VolumeRenderer::VolumeRenderer(const MultiresolutionVolume & volume, const ImageGeometry & geometry,
+                               const TransferFunction & tf, const StoredValueEncoding & encoding,
+                               const RenderSettings & settings)
+  : m_Table(TableFor(volume, tf, encoding))
+  , m_Caster(volume, geometry, m_Table, settings)
+  , m_Settings(settings)
+{}
 
 RgbaImage
 VolumeRenderer::Render(const Camera & camera) const

@@ -1,0 +1,63 @@
+#ifndef tfadMultiresolutionVolume_h
+#define tfadMultiresolutionVolume_h
+
+#include "tfadBlockGrid.h"
+#include "tfadLevel.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace tfad
+{
+/** \brief A volume held block by block, each block at its own level: one pool and a small index.
+ *
+ * Block b at level L holds Side(L)^3 stored values, x fastest, sample (i, j, k) centred on
+ * voxel (i, j, k) * 16 / Side(L) of the block (the 5/3 low-pass values); a discarded block
+ * holds none, only its stand-in value. Memory: the resident samples x 2 bytes plus the index
+ * (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume (LOD/Selection).
+ */
+class MultiresolutionVolume
+{
+public:
+  struct Entry
+  {
+    std::uint64_t offset = 0; ///< of the block's first sample in the pool
+    Level         level = Level::Discarded;
+    std::int16_t  standIn = 0; ///< the value a discarded block stands for
+  };
+
+  MultiresolutionVolume() = default;
+  explicit MultiresolutionVolume(const BlockGrid & grid)
+    : m_Grid(grid)
+    , m_Index(grid.BlockCount())
+  {}
+
+  const BlockGrid &            Grid() const { return m_Grid; }
+  const Entry &                At(std::size_t block) const { return m_Index[block]; }
+  Level                        LevelOf(std::size_t block) const { return m_Index[block].level; }
+  /** The block's samples, or null for a discarded block. */
+  const std::int16_t *         Samples(std::size_t block) const
+  {
+    return m_Index[block].level == Level::Discarded ? nullptr : m_Pool.data() + m_Index[block].offset;
+  }
+  /** Every resident sample, block after block. */
+  const std::vector<std::int16_t> & Pool() const { return m_Pool; }
+  std::size_t                  ResidentSamples() const { return m_Pool.size(); }
+  std::size_t                  MemoryBytes() const { return m_Pool.size() * sizeof(std::int16_t) + m_Index.size() * sizeof(Entry); }
+
+  /** Replaces the contents: the index and the pool its offsets point into. */
+  void Assign(std::vector<Entry> index, std::vector<std::int16_t> pool)
+  {
+    m_Index = std::move(index);
+    m_Pool = std::move(pool);
+  }
+
+private:
+  BlockGrid                 m_Grid;
+  std::vector<Entry>        m_Index;
+  std::vector<std::int16_t> m_Pool;
+};
+
+} // namespace tfad
+
+#endif

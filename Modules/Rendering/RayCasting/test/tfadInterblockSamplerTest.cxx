@@ -1,0 +1,165 @@
+#include "tfadInterblockSampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+namespace
+{
+using tfad::Level;
+using Field = std::function<double(double, double, double)>;
+
+/** A multiresolution volume of the given size whose block b holds `field` at its own samples
+ *  (voxel 16 B + r i per axis) at levels[b]; discarded blocks stand for `standIn`. */
+tfad::MultiresolutionVolume
+Make(const std::array<std::size_t, 3> & size, const std::vector<Level> & levels, const Field & field,
+     std::int16_t standIn = 0)
+{
+  const tfad::BlockGrid                     grid(size);
+  std::vector<tfad::MultiresolutionVolume::Entry> index(grid.BlockCount());
+  std::vector<std::int16_t>                 pool;
+  for (std::size_t b = 0; b < grid.BlockCount(); ++b)
+  {
+    index[b] = { pool.size(), levels[b], standIn };
+    if (levels[b] == Level::Discarded)
+    {
+      continue;
+    }
+    const std::size_t n = tfad::Side(levels[b]), r = 16 / n;
+    const auto        c = grid.BlockCoordinates(b);
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          pool.push_back(static_cast<std::int16_t>(std::lround(
+            field(double(c[0] * 16 + r * i), double(c[1] * 16 + r * j), double(c[2] * 16 + r * k)))));
+        }
+  }
+  tfad::MultiresolutionVolume volume(grid);
+  volume.Assign(std::move(index), std::move(pool));
+  return volume;
+}
+
+double
+Ramp(double x, double y, double z)
+{
+  return 100 + 7 * x - 3 * y + 5 * z;
+}
+
+/** The largest step between neighbouring samples `h` apart along the segment a -> b. */
+double
+LargestJump(const tfad::InterblockSampler & sample, const std::array<double, 3> & a, const std::array<double, 3> & b,
+            double h)
+{
+  const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+  const auto   steps = static_cast<std::size_t>(length / h);
+  double       largest = 0, previous = sample(a[0], a[1], a[2]);
+  for (std::size_t s = 1; s <= steps; ++s)
+  {
+    const double t = double(s) / double(steps);
+    const double v = sample(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
+    EXPECT_TRUE(std::isfinite(v));
+    largest = std::max(largest, std::abs(v - previous));
+    previous = v;
+  }
+  return largest;
+}
+} // namespace
+
+TEST(InterblockSampler, AllBlocksAtL16IsPlainTrilinearInterpolation)
+{
+  const std::array<std::size_t, 3> size{ 37, 20, 18 };
+  const auto                       hash = [](double x, double y, double z) {
+    return double((int(x) * 73856093 ^ int(y) * 19349663 ^ int(z) * 83492791) & 1023);
+  };
+  const auto volume = Make(size, std::vector<Level>(3 * 2 * 2, Level::L16), hash);
+  const tfad::InterblockSampler sample(volume, size);
+  std::mt19937                  random(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 2000; ++n)
+  {
+    const double x = u(random) * 36, y = u(random) * 19, z = u(random) * 17;
+    // Trilinear interpolation of the voxels (x, y, z) lies between.
+    const double fx = x - std::floor(x), fy = y - std::floor(y), fz = z - std::floor(z);
+    const double x0 = std::floor(x), y0 = std::floor(y), z0 = std::floor(z);
+    double       expected = 0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double w = ((c & 1) ? fx : 1 - fx) * ((c & 2) ? fy : 1 - fy) * ((c & 4) ? fz : 1 - fz);
+      expected += w * hash(std::min(x0 + (c & 1), 36.0), std::min(y0 + ((c >> 1) & 1), 19.0), std::min(z0 + ((c >> 2) & 1), 17.0));
+    }
+    ASSERT_NEAR(sample(x, y, z), expected, 1e-3 * (1 + std::abs(expected))) << x << "," << y << "," << z;
+  }
+}
+
+TEST(InterblockSampler, InsideABlocksBoxItIsThatBlocksTrilinearAndARampIsExact)
+{
+  // Two blocks along x at L4 and L2: a linear field is reproduced exactly everywhere,
+  // inside both boxes (y and z within the L2 box, [0, 8]) and across the gap.
+  const std::array<std::size_t, 3> size{ 32, 16, 16 };
+  const auto                       volume = Make(size, { Level::L4, Level::L2 }, Ramp);
+  const tfad::InterblockSampler    sample(volume, size);
+  for (double x = 0; x <= 16; x += 0.37)
+  {
+    EXPECT_NEAR(sample(x, 5.5, 6.25), Ramp(x, 5.5, 6.25), 0.51) << x; // samples are rounded to integers
+  }
+  // Past the last L2 sample (voxel 24) the value holds: clamped into the box.
+  EXPECT_FLOAT_EQ(sample(28, 0, 0), sample(24, 0, 0));
+}
+
+TEST(InterblockSampler, TheJumpAcrossABorderVanishesForEveryPairOfLevels)
+{
+  const std::array<std::size_t, 3> size{ 32, 16, 16 };
+  const auto field = [](double x, double y, double z) { return 1000 + 400 * std::sin(0.3 * x + 0.2 * y) * std::cos(0.25 * z); };
+  const std::vector<std::pair<Level, Level>> pairs{
+    { Level::L16, Level::L1 }, { Level::L1, Level::L16 }, { Level::L8, Level::L2 }, { Level::L2, Level::L8 },
+    { Level::L16, Level::Discarded }, { Level::Discarded, Level::L4 }, { Level::L1, Level::L1 }
+  };
+  for (const auto & [a, b] : pairs)
+  {
+    const auto                    volume = Make(size, { a, b }, field, 500);
+    const tfad::InterblockSampler sample(volume, size);
+    // A slanted segment through the border region; halving the step halves the largest jump.
+    const std::array<double, 3> from{ 6, 2.5, 3 }, to{ 27, 13, 11.5 };
+    const double coarse = LargestJump(sample, from, to, 1e-2), fine = LargestJump(sample, from, to, 1e-3);
+    EXPECT_LT(fine, 0.2 * coarse + 1e-6) << tfad::LevelName(a) << "|" << tfad::LevelName(b);
+    EXPECT_LT(fine, 1.0) << tfad::LevelName(a) << "|" << tfad::LevelName(b);
+  }
+}
+
+TEST(InterblockSampler, ACornerOfEightDifferentLevelsIsContinuous)
+{
+  const std::array<std::size_t, 3> size{ 32, 32, 32 };
+  const std::vector<Level>         levels{ Level::L16, Level::L1, Level::L8, Level::L2,
+                                   Level::Discarded, Level::L4, Level::L16, Level::L8 };
+  const auto field = [](double x, double y, double z) { return 800 + 10 * x + 6 * y - 4 * z + 50 * std::sin(0.4 * x * y / 16); };
+  const auto                    volume = Make(size, levels, field, 300);
+  const tfad::InterblockSampler sample(volume, size);
+  // Segments through the common corner at (16, 16, 16) and along its edges.
+  const std::vector<std::pair<std::array<double, 3>, std::array<double, 3>>> segments{
+    { { 8, 8, 8 }, { 24, 24, 24 } }, { { 24, 8, 8 }, { 8, 24, 24 } }, { { 16, 10, 16 }, { 16, 22, 16 } },
+    { { 12, 15.99, 20 }, { 20, 16.01, 12 } }, { { 15.5, 15.5, 0 }, { 15.5, 15.5, 31 } }
+  };
+  for (const auto & [from, to] : segments)
+  {
+    const double coarse = LargestJump(sample, from, to, 1e-2), fine = LargestJump(sample, from, to, 1e-3);
+    EXPECT_LT(fine, 0.2 * coarse + 1e-6);
+    EXPECT_LT(fine, 2.0);
+  }
+}
+
+TEST(InterblockSampler, ADiscardedBlockHoldsItsStandInBeyondTheGapOfItsNeighbour)
+{
+  // L16 bone-like values beside a discarded block of air: the blend ends one voxel into it.
+  const std::array<std::size_t, 3> size{ 32, 16, 16 };
+  const auto volume = Make(size, { Level::L16, Level::Discarded }, [](double, double, double) { return 2000.0; }, -1000);
+  const tfad::InterblockSampler sample(volume, size);
+  EXPECT_FLOAT_EQ(sample(15, 8, 8), 2000.0f);
+  EXPECT_FLOAT_EQ(sample(15.5, 8, 8), 500.0f);
+  for (double x = 16; x < 32; x += 0.25)
+  {
+    ASSERT_FLOAT_EQ(sample(x, 8.3, 2.7), -1000.0f) << x;
+  }
+}

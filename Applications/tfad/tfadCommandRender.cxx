@@ -7,7 +7,9 @@
 #include "tfadRayCastImageFilter.h"
 #include "tfadImageFiles.h"
 #include "tfadScene.h"
+#include "tfadSelectionDecoding.h"
 #include "tfadVolumeInput.h"
+#include "tfadVolumeRenderer.h"
 
 #include <itkCommand.h>
 
@@ -15,6 +17,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 
@@ -37,6 +40,7 @@ struct RenderArguments
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
   LodOptions          lod;
+  std::string         interpolation = "interblock"; // for .tfad input
   unsigned            threads = 0;
 };
 
@@ -104,40 +108,46 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
   return scene;
 }
 
-void
-RunRender(const RenderArguments & args, const CLI::App & command)
+double
+MillisecondsSince(std::chrono::steady_clock::time_point start)
 {
-  const Scene    scene = ComposeScene(args, command);
-  const unsigned threads = UseThreads(args.threads);
-  InputVolume input;
-  Camera      camera;
-  if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()))
-  {
-    // A sidecar: the TF and the viewpoint choose what to decode.
-    const auto reader = std::make_shared<const SidecarReader>(scene.volume);
-    camera = scene.camera.Resolve(reader->Header().geometry);
-    auto decoder = AdaptiveDecompressionImageFilter::New();
-    decoder->SetSidecar(reader);
-    decoder->SetTransferFunction(*scene.transferFunction);
-    decoder->SetLodSettings(scene.lod);
-    decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
-    decoder->SetRenderStep(scene.settings.step);
-    decoder->Update();
-    PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
-    std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
-    input.image = decoder->GetOutput();
-    input.encoding = reader->Header().encoding;
-  }
-  else
-  {
-    ProgressBar progress("reading " + scene.volume);
-    input = ReadInputVolume(scene.volume, args.series, progress.Callback());
-    camera = scene.camera.Resolve(GeometryOf(*input.image));
-  }
-  for (const std::string & warning : input.warnings)
-  {
-    std::cerr << "warning: " << warning << '\n';
-  }
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void
+PrintResident(std::size_t bytes, const ImageGeometry & geometry)
+{
+  std::cout << "  resident  " << bytes << " bytes of volume (" << std::fixed << std::setprecision(1)
+            << 100.0 * double(bytes) / (2.0 * double(geometry.VoxelCount())) << "% of the full volume's)\n"
+            << std::defaultfloat << std::setprecision(6);
+}
+
+/** A sidecar rendered from its blocks at their own levels: select, decode the samples, ray cast. */
+RgbaImage
+RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const Camera & camera, double & milliseconds)
+{
+  const ImageGeometry &  geometry = reader.Header().geometry;
+  LodSelector            selector(reader);
+  const SelectionOutcome outcome = selector.Select(
+    MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(), scene.settings.step));
+  PrintSelection(std::cout, outcome, scene.lod, reader.Grid().BlockCount());
+  MultiresolutionVolume volume;
+  const auto            start = std::chrono::steady_clock::now();
+  UpdateMultiresolutionVolume(reader, outcome.selection, volume);
+  std::cout << "  decoding  " << MillisecondsSince(start) << " ms\n";
+  PrintResident(volume.MemoryBytes(), geometry);
+  const VolumeRenderer renderer(volume, geometry, *scene.transferFunction, reader.Header().encoding, scene.settings);
+  const auto           renderStart = std::chrono::steady_clock::now();
+  RgbaImage            image = renderer.Render(camera);
+  milliseconds = MillisecondsSince(renderStart);
+  return image;
+}
+
+/** An ITK image of stored values through RayCastImageFilter. */
+RgbaImage
+RenderImage(const InputVolume & input, const Scene & scene, const Camera & camera, unsigned threads,
+            double & milliseconds)
+{
   auto filter = RayCastImageFilter::New();
   filter->SetInput(input.image);
   filter->SetTransferFunction(*scene.transferFunction);
@@ -159,12 +169,59 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   filter->AddObserver(itk::ProgressEvent(), observer);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
-  const double milliseconds =
-    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
+  milliseconds = MillisecondsSince(start);
   RgbaImage     image(scene.settings.width, scene.settings.height);
   const float * rgba = reinterpret_cast<const float *>(filter->GetOutput()->GetBufferPointer());
   image.pixels.assign(rgba, rgba + image.width * image.height * 4);
+  return image;
+}
+void
+RunRender(const RenderArguments & args, const CLI::App & command)
+{
+  const Scene    scene = ComposeScene(args, command);
+  const unsigned threads = UseThreads(args.threads);
+  InputVolume input;
+  Camera      camera;
+  RgbaImage   image;
+  double      milliseconds = 0;
+  if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()) && args.interpolation == "interblock")
+  {
+    const SidecarReader reader(scene.volume);
+    camera = scene.camera.Resolve(reader.Header().geometry);
+    image = RenderMultiresolution(reader, scene, camera, milliseconds);
+  }
+  else if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()))
+  {
+    // Expanded: every selected block decoded back to 16^3 into a full-resolution volume.
+    const auto reader = std::make_shared<const SidecarReader>(scene.volume);
+    camera = scene.camera.Resolve(reader->Header().geometry);
+    auto decoder = AdaptiveDecompressionImageFilter::New();
+    decoder->SetSidecar(reader);
+    decoder->SetTransferFunction(*scene.transferFunction);
+    decoder->SetLodSettings(scene.lod);
+    decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
+    decoder->SetRenderStep(scene.settings.step);
+    decoder->Update();
+    PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
+    std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
+    PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);
+    input.image = decoder->GetOutput();
+    input.encoding = reader->Header().encoding;
+  }
+  else
+  {
+    ProgressBar progress("reading " + scene.volume);
+    input = ReadInputVolume(scene.volume, args.series, progress.Callback());
+    camera = scene.camera.Resolve(GeometryOf(*input.image));
+  }
+  for (const std::string & warning : input.warnings)
+  {
+    std::cerr << "warning: " << warning << '\n';
+  }
+  if (input.image)
+  {
+    image = RenderImage(input, scene, camera, threads, milliseconds);
+  }
   WriteExr(image, args.output);
   const std::string png =
     args.png.empty() ? std::filesystem::path(args.output).replace_extension(".png").string() : args.png;
@@ -174,6 +231,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
             << (scene.settings.preIntegration ? "on" : "off") << ", shading " << (scene.settings.shading ? "on" : "off")
             << ")\nwrote " << args.output << " and " << png << '\n';
 }
+
 } // namespace
 
 void
@@ -205,6 +263,10 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on (default) or off")
     ->check(CLI::IsMember({ "on", "off" }));
   args->lod.Add(*command);
+  command->add_option("--interpolation", args->interpolation,
+                      "For .tfad input: interblock (blocks sampled at their own levels) or expand (decoded to 16^3)")
+    ->check(CLI::IsMember({ "interblock", "expand" }))
+    ->capture_default_str();
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunRender(*args, *command); });
 }

@@ -4,6 +4,7 @@
 #include "tfadMultiresolutionVolume.h"
 
 #include <array>
+#include <vector>
 
 namespace tfad
 {
@@ -12,14 +13,17 @@ namespace tfad
  * Interblock interpolation after Ljung, Lundström and Ynnerman (EuroVis 2006), on this
  * toolkit's samples. A block at level L (r = 16 / Side(L) voxels between its samples) holds
  * samples on the voxels 16 B + r i, i = 0 .. Side(L) - 1, so its sample box along an axis is
- * [16 B, 16 B + 16 - r]; inside it the value is plain trilinear interpolation of that block's
- * samples. Between the box of block B and the first sample of block B + 1 (a gap of r_B
- * voxels) the value blends the blocks around the point, each taken at the point clamped into
- * its own box, with weights that are products over the axes of linear ramps across the gap
- * (the ramp along an axis belongs to the lower block of the pair in the same row), normalised
- * to sum to one. So the value is continuous for any mix of levels, exactly trilinear where the
- * blocks around are at L16 (the gap is then one voxel), and needs no padding or replicated
- * samples.
+ * [16 B, 16 B + 16 - r], and the gap to the first sample of block B + 1 is r_B voxels. The
+ * value at a point blends the (up to eight) blocks around it, each taken at the point clamped
+ * into its own box and interpolated trilinearly there, with weights that are products over
+ * the axes of linear ramps across the gaps: the ramp along an axis is that of the pair of
+ * blocks in the block's own row (the edge weights of the paper's figure 2), and the weights
+ * are normalised to sum to one. So the value is continuous for any mix of levels, exactly
+ * trilinear where the blocks around are at L16 (every gap is then one voxel), and needs no
+ * padding or replicated samples. A block is alone, its own trilinear interpolation, up to the
+ * earliest gap of the rows through it: next to a coarser neighbour across another axis that
+ * neighbour's row begins blending before this block's own box ends (a project decision; the
+ * paper's min/max-distance variants move the ramps instead).
  *
  * A discarded block stands for a constant block at full resolution holding its stand-in
  * value (transparent for the TF it was discarded under): its box is the whole block, so the
@@ -41,9 +45,10 @@ private:
   /** Voxels between the block's samples (1 for a discarded block: its box is the whole block). */
   std::size_t Spacing(std::size_t block) const;
 
-  const MultiresolutionVolume & m_Volume;
-  std::array<std::size_t, 3>    m_Size;
-  std::array<std::size_t, 3>    m_Blocks;
+  const MultiresolutionVolume &      m_Volume;
+  std::array<std::size_t, 3>         m_Size;
+  std::array<std::size_t, 3>         m_Blocks;
+  std::vector<std::array<double, 3>> m_AloneUpTo; ///< per block and axis: up to here no other block has weight
 };
 
 } // namespace tfad

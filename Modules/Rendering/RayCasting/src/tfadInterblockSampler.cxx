@@ -9,7 +9,29 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
   : m_Volume(volume)
   , m_Size(volumeSize)
   , m_Blocks(volume.Grid().BlockCounts())
-{}
+  , m_AloneUpTo(volume.Grid().BlockCount())
+{
+  // Along axis a a point of block b meets the gaps of the rows through b and its neighbours
+  // after it on the other two axes; before the earliest of those gaps b is alone.
+  for (std::size_t b = 0; b < m_AloneUpTo.size(); ++b)
+  {
+    const auto c = volume.Grid().BlockCoordinates(b);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      const std::size_t u = (a + 1) % 3, v = (a + 2) % 3;
+      std::size_t       widest = 0;
+      for (std::size_t du = 0; du < 2 && c[u] + du < m_Blocks[u]; ++du)
+        for (std::size_t dv = 0; dv < 2 && c[v] + dv < m_Blocks[v]; ++dv)
+        {
+          std::array<std::size_t, 3> n = c;
+          n[u] += du;
+          n[v] += dv;
+          widest = std::max(widest, Spacing((n[2] * m_Blocks[1] + n[1]) * m_Blocks[0] + n[0]));
+        }
+      m_AloneUpTo[b][a] = double(c[a] * kBlockSide + kBlockSide - widest);
+    }
+  }
+}
 
 std::size_t
 InterblockSampler::Spacing(std::size_t block) const
@@ -64,6 +86,12 @@ InterblockSampler::operator()(double x, double y, double z) const
   const auto index = [&](const std::array<std::size_t, 3> & b) {
     return (b[2] * m_Blocks[1] + b[1]) * m_Blocks[0] + b[0];
   };
+  // Most points lie where no gap reaches: their block alone (the loop below gives the same).
+  const std::size_t own = index(low);
+  if (p[0] <= m_AloneUpTo[own][0] && p[1] <= m_AloneUpTo[own][1] && p[2] <= m_AloneUpTo[own][2])
+  {
+    return BlockValue(own, p);
+  }
   double weighted = 0, total = 0;
   for (unsigned corner = 0; corner < 8; ++corner)
   {

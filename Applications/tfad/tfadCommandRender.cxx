@@ -39,6 +39,7 @@ struct RenderArguments
   std::size_t         width = 512, height = 512;
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
+  std::string         sampling;                                    // "adaptive" / "fixed", empty = scene's
   LodOptions          lod;
   std::string         interpolation = "interblock"; // for .tfad input
   unsigned            threads = 0;
@@ -90,6 +91,8 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     scene.settings.shading = OnOff(args.shading);
   if (!args.emptySpaceSkipping.empty())
     scene.settings.emptySpaceSkipping = OnOff(args.emptySpaceSkipping);
+  if (!args.sampling.empty())
+    scene.settings.adaptiveSampling = args.sampling == "adaptive";
   if (!args.background.empty())
     scene.background = { args.background[0], args.background[1], args.background[2] };
   args.lod.Override(scene.lod, command);
@@ -229,7 +232,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   std::cout << "rendered " << image.width << "x" << image.height << " in " << milliseconds << " ms ("
             << threads << " threads, step " << scene.settings.step << " mm, pre-integration "
             << (scene.settings.preIntegration ? "on" : "off") << ", shading " << (scene.settings.shading ? "on" : "off")
-            << ")\nwrote " << args.output << " and " << png << '\n';
+            << ", sampling " << (scene.settings.adaptiveSampling ? "adaptive" : "fixed") << ")\nwrote " << args.output << " and " << png << '\n';
 }
 
 } // namespace
@@ -263,6 +266,9 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on (default) or off")
     ->check(CLI::IsMember({ "on", "off" }));
   args->lod.Add(*command);
+  command->add_option("--sampling", args->sampling,
+                      "adaptive (default: each block of a .tfad at its own sample spacing) or fixed (every --step)")
+    ->check(CLI::IsMember({ "adaptive", "fixed" }));
   command->add_option("--interpolation", args->interpolation,
                       "For .tfad input: interblock (blocks sampled at their own levels) or expand (decoded to 16^3)")
     ->check(CLI::IsMember({ "interblock", "expand" }))

@@ -39,6 +39,9 @@ public:
 
   float operator()(double x, double y, double z) const;
 
+  /** Voxels between the samples of the block around a point (1 for a discarded block). */
+  std::size_t SpacingAt(double x, double y, double z) const;
+
 private:
   /** The value of one block at a point clamped into its sample box. */
   float BlockValue(std::size_t block, const std::array<double, 3> & p) const;

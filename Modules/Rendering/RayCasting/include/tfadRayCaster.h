@@ -25,6 +25,9 @@ struct RenderSettings
   double      earlyTermination = 0.995; ///< a ray stops at this opacity; 1 or more never stops early
   bool        emptySpaceSkipping = true;
   bool        shading = false;
+  /** A multiresolution volume's blocks sampled at their own spacing (step x 16 / side), the
+   *  opacity corrected for each segment's length; off: every block at `step`. */
+  bool        adaptiveSampling = true;
 };
 
 /** A rectangle of image pixels: columns [x0, x1), rows [y0, y1). */
@@ -63,6 +66,8 @@ public:
 
   /** Gradient evaluations so far: zero unless shading is on. */
   std::uint64_t GradientEvaluations() const { return m_Gradients; }
+  /** Volume samples taken along rays so far. */
+  std::uint64_t Samples() const { return m_Samples; }
 
 private:
   struct ValueRange
@@ -92,6 +97,7 @@ private:
   std::vector<std::uint8_t>     m_EmptyBlock;
   std::optional<InterblockSampler>   m_Interblock;
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
+  mutable std::atomic<std::uint64_t> m_Samples{ 0 };
 };
 
 } // namespace tfad

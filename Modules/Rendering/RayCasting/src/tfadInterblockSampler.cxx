@@ -40,6 +40,18 @@ InterblockSampler::Spacing(std::size_t block) const
   return level == Level::Discarded ? 1 : kBlockSide / Side(level);
 }
 
+std::size_t
+InterblockSampler::SpacingAt(double x, double y, double z) const
+{
+  const std::array<double, 3> p{ x, y, z };
+  std::array<std::size_t, 3>  b{};
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    b[a] = std::min(static_cast<std::size_t>(std::clamp(p[a], 0.0, double(m_Size[a] - 1))) / kBlockSide, m_Blocks[a] - 1);
+  }
+  return Spacing((b[2] * m_Blocks[1] + b[1]) * m_Blocks[0] + b[0]);
+}
+
 float
 InterblockSampler::BlockValue(std::size_t block, const std::array<double, 3> & p) const
 {

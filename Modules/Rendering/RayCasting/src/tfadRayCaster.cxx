@@ -197,16 +197,46 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
   }
   const double step = m_Settings.step;
   const double stop = m_Settings.earlyTermination;
+  const bool   adaptive = m_Settings.adaptiveSampling && m_Interblock;
   double       r = 0, g = 0, bl = 0, alpha = 0;
   double       tPrevious = tEnter;
   const auto   at = [&](double t) { return a + t * b; };
-  glm::dvec3      p = at(tEnter);
-  auto         previous = classify.Prepare(Sample(p[0], p[1], p[2]));
-  auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
+  // Where the ray leaves the 16^3 block around q (in t).
+  const auto leaveBlock = [&](const glm::dvec3 & q) {
+    double leave = tExit;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      if (std::abs(b[axis]) > 1e-12)
+      {
+        const double lowFace =
+          std::floor(std::clamp(q[axis], 0.0, double(m_Geometry.size[axis] - 1)) / double(kBlock)) * double(kBlock);
+        leave = std::min(leave, ((b[axis] > 0 ? lowFace + double(kBlock) : lowFace) - a[axis]) / b[axis]);
+      }
+    }
+    return leave;
+  };
+  glm::dvec3    p = at(tEnter);
+  auto          previous = classify.Prepare(Sample(p[0], p[1], p[2]));
+  auto          k = static_cast<long long>(std::floor(tEnter / step)) + 1;
+  std::uint64_t samples = 1;
   while (tPrevious < tExit && alpha < stop)
   {
+    // Fixed: every point k of the lattice of `step` mm. Adaptive: in a block of spacing r only
+    // every r-th lattice point, but the first one past its face (where a finer block may
+    // begin) too; all at L16 this is the fixed lattice.
+    if (adaptive)
+    {
+      const auto   stride = static_cast<long long>(m_Interblock->SpacingAt(p[0], p[1], p[2]));
+      const double leave = leaveBlock(p); // a face behind (outside the voxel centres) bounds nothing
+      k = ((k - 1) / stride + 1) * stride;
+      if (leave > tPrevious)
+      {
+        k = std::min(k, static_cast<long long>(std::floor(leave / step)) + 1);
+      }
+    }
     const double t = std::min(double(k) * step, tExit);
     p = at(t);
+    ++samples;
     const auto   value = classify.Prepare(Sample(p[0], p[1], p[2]));
     SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
@@ -234,29 +264,21 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
     ++k;
     if (m_Settings.emptySpaceSkipping && t < tExit && BlockIsEmpty(p[0], p[1], p[2]))
     {
-      // Jump to the last lattice point inside this block: the segment up to there lies in the
+      // Jump to the last sample point inside this block: the segment up to there lies in the
       // block, where no value has opacity, so it adds nothing.
-      double leave = tExit;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        if (std::abs(b[axis]) > 1e-12)
-        {
-          const double lowFace =
-            std::floor(std::clamp(p[axis], 0.0, double(m_Geometry.size[axis] - 1)) / double(kBlock)) * double(kBlock);
-          leave = std::min(leave, ((b[axis] > 0 ? lowFace + double(kBlock) : lowFace) - a[axis]) / b[axis]);
-        }
-      }
-      const auto last = static_cast<long long>(std::floor(leave / step));
+      const auto last = static_cast<long long>(std::floor(leaveBlock(p) / step));
       if (last >= k && double(last) * step < tExit)
       {
         k = last;
         tPrevious = double(k) * step;
         p = at(tPrevious);
         previous = classify.Prepare(Sample(p[0], p[1], p[2]));
+        ++samples;
         ++k;
       }
     }
   }
+  m_Samples += samples;
   pixel[0] = float(r);
   pixel[1] = float(g);
   pixel[2] = float(bl);

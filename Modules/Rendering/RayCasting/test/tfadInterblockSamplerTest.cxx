@@ -1,4 +1,5 @@
 #include "tfadInterblockSampler.h"
+#include "tfadVolumeRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -161,5 +162,44 @@ TEST(InterblockSampler, ADiscardedBlockHoldsItsStandInBeyondTheGapOfItsNeighbour
   for (double x = 16; x < 32; x += 0.25)
   {
     ASSERT_FLOAT_EQ(sample(x, 8.3, 2.7), -1000.0f) << x;
+  }
+}
+
+TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
+{
+  // A constant value at L4 everywhere: constant extinction, so any segmentation of the ray
+  // gives the same opacity, exactly 1 - exp(-tau L).
+  const std::array<std::size_t, 3> size{ 64, 64, 64 };
+  const auto volume = Make(size, std::vector<Level>(64, Level::L4), [](double, double, double) { return 200.0; });
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  const tfad::TransferFunction tf("grey", { { 0, 1, 1, 1 } }, { { 0, 0.02 }, { 1000, 0.02 } });
+  tfad::StoredValueEncoding    identity;
+  identity.rescaleIntercept = 0;
+  identity.bitsStored = 16;
+  identity.isSigned = true;
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 24;
+  settings.step = 0.5;
+  settings.earlyTermination = 1;
+  settings.emptySpaceSkipping = false;
+  const tfad::Camera camera = tfad::Camera::Orbit(geometry, 0, 0, 0, 1.5); // axis-parallel rays
+  std::vector<std::vector<float>> images;
+  std::vector<std::uint64_t>      samples;
+  for (const bool adaptive : { false, true })
+  {
+    settings.adaptiveSampling = adaptive;
+    const tfad::VolumeRenderer renderer(volume, geometry, tf, identity, settings);
+    images.push_back(renderer.Render(camera).pixels);
+    samples.push_back(renderer.Caster().Samples());
+  }
+  // 64 voxels of depth: 128 samples a ray fixed, at L4 every 4th lattice point plus those past faces.
+  EXPECT_LT(double(samples[1]), 0.35 * double(samples[0]));
+  const double tau = -std::log(1 - 0.02);
+  const std::size_t centre = 4 * (12 * 24 + 12);
+  EXPECT_NEAR(images[0][centre + 3], 1 - std::exp(-tau * 64), 1e-5);
+  for (std::size_t n = 0; n < images[0].size(); ++n)
+  {
+    ASSERT_NEAR(images[1][n], images[0][n], 2e-5) << n;
   }
 }

@@ -136,6 +136,7 @@ Scene::FromJson(const std::string & text, const std::string & folder)
       scene.settings.shading = e.value("shading", scene.settings.shading);
       scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
       scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
+      scene.settings.adaptiveSampling = e.value("adaptiveSampling", scene.settings.adaptiveSampling);
     }
     if (j.contains("lod"))
     {

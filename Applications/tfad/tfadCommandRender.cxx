@@ -41,7 +41,8 @@ struct RenderArguments
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
   std::string         sampling;                                    // "adaptive" / "fixed", empty = scene's
   LodOptions          lod;
-  std::string         interpolation = "interblock"; // for .tfad input
+  // For .tfad input. Expand stays the default until interblock rendering is as fast (issue 11).
+  std::string         interpolation = "expand";
   unsigned            threads = 0;
 };
 
@@ -267,10 +268,11 @@ RegisterRenderCommand(CLI::App & app)
     ->check(CLI::IsMember({ "on", "off" }));
   args->lod.Add(*command);
   command->add_option("--sampling", args->sampling,
-                      "adaptive (default: each block of a .tfad at its own sample spacing) or fixed (every --step)")
+                      "With --interpolation interblock: adaptive (default; each block at its own sample spacing) or "
+                      "fixed (every --step)")
     ->check(CLI::IsMember({ "adaptive", "fixed" }));
   command->add_option("--interpolation", args->interpolation,
-                      "For .tfad input: interblock (blocks sampled at their own levels) or expand (decoded to 16^3)")
+                      "For .tfad input: expand (blocks decoded to 16^3) or interblock (sampled at their own levels)")
     ->check(CLI::IsMember({ "interblock", "expand" }))
     ->capture_default_str();
   AddThreadsOption(*command, args->threads);

@@ -334,8 +334,8 @@ TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
   ASSERT_EQ(Tfad("compress " + (folder / "dicom").string()).exitCode, 0);
   const std::string common = "render " + (folder / "dicom.tfad").string() + " --tf " + std::string(TFAD_SOURCE_DIR) +
                              "/ExampleData/TransferFunctions/abdomen.json --width 48 --height 48 ";
-  const Result interblock = Tfad(common + "--scheme full -o " + (folder / "interblock.exr").string());
-  const Result expand = Tfad(common + "--scheme full --interpolation expand -o " + (folder / "expand.exr").string());
+  const Result interblock = Tfad(common + "--scheme full --interpolation interblock -o " + (folder / "interblock.exr").string());
+  const Result expand = Tfad(common + "--scheme full -o " + (folder / "expand.exr").string()); // the default
   ASSERT_EQ(interblock.exitCode, 0) << interblock.err;
   ASSERT_EQ(expand.exitCode, 0) << expand.err;
   // All blocks at L16: both hold the whole volume (64 x 64 x 48 x 2 bytes, the interblock
@@ -346,7 +346,7 @@ TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
   ASSERT_EQ(same.exitCode, 0) << same.err;
   EXPECT_TRUE(Contains(same.out, "dE_RMS 0.0000")) << same.out;
   // At 15:1 the interblock volume holds only the selected samples.
-  const Result reduced = Tfad(common + "--scheme fast --ratio 15 -o " + (folder / "fast.exr").string());
+  const Result reduced = Tfad(common + "--scheme fast --ratio 15 --interpolation interblock -o " + (folder / "fast.exr").string());
   ASSERT_EQ(reduced.exitCode, 0) << reduced.err;
   EXPECT_FALSE(Contains(reduced.out, "(100.0% of the full volume's)")) << reduced.out;
   EXPECT_NE(Tfad(common + "--interpolation nearest -o " + (folder / "x.exr").string()).exitCode, 0);

@@ -43,8 +43,8 @@ public:
   std::size_t SpacingAt(double x, double y, double z) const;
 
 private:
-  /** The value of one block at a point clamped into its sample box. */
-  float BlockValue(std::size_t block, const std::array<double, 3> & p) const;
+  /** The value of one block (at block coordinates c) at a point clamped into its sample box. */
+  float BlockValue(std::size_t block, const std::array<std::size_t, 3> & c, const std::array<double, 3> & p) const;
   /** Voxels between the block's samples (1 for a discarded block: its box is the whole block). */
   std::size_t Spacing(std::size_t block) const;
 

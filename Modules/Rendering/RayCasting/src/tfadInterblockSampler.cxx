@@ -53,7 +53,8 @@ InterblockSampler::SpacingAt(double x, double y, double z) const
 }
 
 float
-InterblockSampler::BlockValue(std::size_t block, const std::array<double, 3> & p) const
+InterblockSampler::BlockValue(std::size_t block, const std::array<std::size_t, 3> & c,
+                              const std::array<double, 3> & p) const
 {
   const Level level = m_Volume.LevelOf(block);
   if (level == Level::Discarded)
@@ -61,7 +62,6 @@ InterblockSampler::BlockValue(std::size_t block, const std::array<double, 3> & p
     return float(m_Volume.At(block).standIn);
   }
   const std::size_t          n = Side(level), r = kBlockSide / n;
-  const auto                 c = m_Volume.Grid().BlockCoordinates(block);
   std::array<std::size_t, 3> i0{}, step{};
   std::array<float, 3>       f{};
   const std::size_t          stride[3] = { 1, n, n * n };
@@ -102,7 +102,7 @@ InterblockSampler::operator()(double x, double y, double z) const
   const std::size_t own = index(low);
   if (p[0] <= m_AloneUpTo[own][0] && p[1] <= m_AloneUpTo[own][1] && p[2] <= m_AloneUpTo[own][2])
   {
-    return BlockValue(own, p);
+    return BlockValue(own, low, p);
   }
   double weighted = 0, total = 0;
   for (unsigned corner = 0; corner < 8; ++corner)
@@ -143,7 +143,7 @@ InterblockSampler::operator()(double x, double y, double z) const
     }
     if (weight > 0)
     {
-      weighted += weight * double(BlockValue(index(b), p));
+      weighted += weight * double(BlockValue(index(b), b, p));
       total += weight;
     }
   }

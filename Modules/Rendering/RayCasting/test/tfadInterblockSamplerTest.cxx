@@ -73,7 +73,8 @@ TEST(InterblockSampler, AllBlocksAtL16IsPlainTrilinearInterpolation)
 {
   const std::array<std::size_t, 3> size{ 37, 20, 18 };
   const auto                       hash = [](double x, double y, double z) {
-    return double((int(x) * 73856093 ^ int(y) * 19349663 ^ int(z) * 83492791) & 1023);
+    const auto u = [](double v) { return static_cast<std::uint32_t>(v); }; // wraps, as a hash should
+    return double((u(x) * 73856093u ^ u(y) * 19349663u ^ u(z) * 83492791u) & 1023u);
   };
   const auto volume = Make(size, std::vector<Level>(3 * 2 * 2, Level::L16), hash);
   const tfad::InterblockSampler sample(volume, size);

@@ -36,8 +36,9 @@ struct ResidentUpdate
  * samples (SidecarReader::DecodeBlockSamples); one whose level went down is reduced from its
  * resident samples by forward lifting (wavelet::ForwardToSamples), which is exactly the
  * decoded level for a lossless file (a quantised file's blocks are decoded again); a
- * discarded one is dropped and keeps its stand-in value. An empty volume is filled. The
- * pool is rebuilt compactly; blocks run on the shared thread pool.
+ * discarded one is dropped and keeps its stand-in value. An empty volume is filled; a volume
+ * filled from another sidecar must start empty. The pool is rebuilt compactly; blocks run on
+ * the shared thread pool.
  */
 ResidentUpdate UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
                                            MultiresolutionVolume & volume);

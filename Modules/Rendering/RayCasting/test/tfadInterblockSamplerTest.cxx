@@ -204,3 +204,46 @@ TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
     ASSERT_NEAR(images[1][n], images[0][n], 2e-5) << n;
   }
 }
+
+TEST(InterblockRendering, HardCasesStayFinite)
+{
+  // L16 beside L1 beside discarded, anisotropic voxels, opacity 1 per mm; cameras inside the
+  // volume, along an axis and grazing a block face.
+  const std::array<std::size_t, 3> size{ 48, 32, 16 };
+  std::vector<Level>               levels{ Level::L16, Level::L1, Level::Discarded, Level::L8, Level::L2, Level::L16 };
+  const auto volume = Make(size, levels, [](double x, double y, double z) { return 40 * x + 20 * y + 10 * z; }, 0);
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  geometry.spacing = { 0.3, 0.3, 7.0 };
+  const tfad::TransferFunction tf("opaque", { { 0, 1, 0.5, 0.2 } }, { { 0, 0 }, { 500, 1 } });
+  tfad::StoredValueEncoding    identity;
+  identity.rescaleIntercept = 0;
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 32;
+  settings.step = 0.05;
+  for (const bool adaptive : { true, false })
+  {
+    settings.adaptiveSampling = adaptive;
+    const tfad::VolumeRenderer renderer(volume, geometry, tf, identity, settings);
+    tfad::Camera inside;
+    inside.eye = geometry.PhysicalPoint(20, 10, 8);
+    inside.target = geometry.PhysicalPoint(40, 30, 8);
+    inside.up = { 0, 0, 1 };
+    inside.projection = tfad::Camera::Projection::Perspective;
+    tfad::Camera grazing = tfad::Camera::Orbit(geometry, 0, 0, 0, 1);
+    grazing.eye = geometry.PhysicalPoint(15.5, -100, 7.5); // rays along y in the plane of block faces
+    grazing.target = geometry.PhysicalPoint(15.5, 10, 7.5);
+    for (const tfad::Camera & camera : { inside, grazing, tfad::Camera::Orbit(geometry, 90, 0, 0, 1),
+                                         tfad::Camera::Orbit(geometry, 33, 71, 12, 2) })
+    {
+      const tfad::RgbaImage image = renderer.Render(camera);
+      float                 densest = 0;
+      for (std::size_t n = 0; n < image.pixels.size(); ++n)
+      {
+        ASSERT_TRUE(std::isfinite(image.pixels[n]) && image.pixels[n] >= 0 && image.pixels[n] <= 1.0001f) << n;
+        densest = n % 4 == 3 ? std::max(densest, image.pixels[n]) : densest;
+      }
+      EXPECT_GT(densest, 0.9f); // every view meets the opaque values
+    }
+  }
+}

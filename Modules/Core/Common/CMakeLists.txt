@@ -1,5 +1,5 @@
 tfad_module(tfadCore
-  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx src/tfadDisplayColor.cxx
+  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx src/tfadDisplayColor.cxx src/tfadMultiresolutionVolume.cxx
   DEPENDS Threads::Threads glm::glm)
 
 tfad_module_test(tfadCoreTests

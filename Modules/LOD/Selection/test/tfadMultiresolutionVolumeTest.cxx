@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -56,14 +57,19 @@ ExpectResidentIsDecoded(const tfad::SidecarReader & reader, const tfad::Multires
     {
       EXPECT_EQ(volume.Samples(b), nullptr);
       EXPECT_EQ(volume.At(b).standIn, -7);
+      EXPECT_EQ(volume.RangeOf(b).low, -7);
+      EXPECT_EQ(volume.RangeOf(b).high, -7);
       continue;
     }
     std::vector<std::int16_t> expected(tfad::SampleCount(level));
     reader.DecodeBlockSamples(b, level, expected.data());
     ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << "block " << b;
+    const auto [low, high] = std::minmax_element(expected.begin(), expected.end());
+    ASSERT_EQ(volume.RangeOf(b).low, *low) << "block " << b;
+    ASSERT_EQ(volume.RangeOf(b).high, *high) << "block " << b;
   }
   EXPECT_EQ(volume.ResidentSamples(), samples);
-  EXPECT_EQ(volume.MemoryBytes(), 2 * samples + reader.Grid().BlockCount() * sizeof(tfad::MultiresolutionVolume::Entry));
+  EXPECT_EQ(volume.MemoryBytes(), 2 * samples + reader.Grid().BlockCount() * (sizeof(tfad::MultiresolutionVolume::Entry) + sizeof(tfad::MultiresolutionVolume::ValueRange)));
 }
 } // namespace
 

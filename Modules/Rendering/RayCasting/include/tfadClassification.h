@@ -3,7 +3,9 @@
 
 #include "tfadTransferFunction.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace tfad
@@ -19,6 +21,7 @@ struct SegmentColor
  * Classifiers are the ray caster's replaceable compositing functors: Prepare() turns a sample
  * value into what the classifier needs of it (once per sample, as every sample is the back of
  * one segment and the front of the next), Segment() classifies the segment between two.
+ * Both are inline: they run once per sample.
  */
 class PointClassifier
 {
@@ -27,17 +30,38 @@ public:
 
   explicit PointClassifier(const TransferFunctionTable & table)
     : m_Table(table)
+    , m_Low(float(table.Low()))
+    , m_High(float(table.High()))
   {}
   Prepared Prepare(float value) const { return value; }
   /** `front` is unused: the segment takes the TF at its back sample. */
-  SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const;
+  SegmentColor Segment(const Prepared &, const Prepared & back, float length) const
+  {
+    const TransferFunctionTable::Entry e = At(back);
+    if (e.tau <= 0)
+    {
+      return {};
+    }
+    const float a = 1.0f - std::exp(-e.tau * length);
+    return { e.r * a, e.g * a, e.b * a, a };
+  }
   SegmentColor operator()(float front, float back, float length) const { return Segment(front, back, length); }
 
   /** The TF at a fractional stored value (linear between entries). */
-  TransferFunctionTable::Entry At(float value) const;
+  TransferFunctionTable::Entry At(float value) const
+  {
+    const float u = std::clamp(value, m_Low, m_High) - m_Low;
+    const auto  last = static_cast<int>(m_Table.Entries().size()) - 1;
+    const int   i = std::min(static_cast<int>(u), std::max(last - 1, 0));
+    const float f = u - float(i);
+    const auto & a = m_Table.Entries()[std::size_t(i)];
+    const auto & b = m_Table.Entries()[std::size_t(std::min(i + 1, last))];
+    return { a.r + f * (b.r - a.r), a.g + f * (b.g - a.g), a.b + f * (b.b - a.b), a.tau + f * (b.tau - a.tau) };
+  }
 
 private:
   const TransferFunctionTable & m_Table;
+  float                         m_Low, m_High;
 };
 
 /** \brief Pre-integrated classification (Engel et al. 2001) with 1D integral tables.
@@ -46,8 +70,9 @@ private:
  * segment from s_f to s_b of length d gets opacity 1 - exp(-d (T(s_b) - T(s_f)) / (s_b - s_f))
  * and colour (K(s_b) - K(s_f)) / (T(s_b) - T(s_f)): exact for piecewise-linear TFs in the
  * extinction, approximate in the colour (it leaves out self-attenuation inside the segment).
- * Where front and back are (nearly) equal it is the plain TF sample, exactly. The tables
- * need 4 doubles per stored value (128 KB for 12 bits) instead of a 2D table's 256 MB.
+ * Where front and back are (nearly) equal it is the plain TF sample, exactly. The integrals
+ * are running sums over up to 65536 stored values, so they are kept in double (a float's
+ * 24 bits would lose the difference of two nearby sums); everything else is float.
  */
 class PreIntegratedClassifier
 {
@@ -60,22 +85,62 @@ public:
   };
 
   explicit PreIntegratedClassifier(const TransferFunctionTable & table);
-  Prepared     Prepare(float value) const { return { value, Integral<1>(value)[0] }; }
-  SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const;
+  Prepared Prepare(float value) const
+  {
+    const Cell       c = Locate(value);
+    const Extinction a = m_Extinction[c.index], b = m_Extinction[c.index + 1];
+    return { value, a.integral + c.f * (a.tau + 0.5 * c.f * (b.tau - a.tau)) };
+  }
+  SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const
+  {
+    const float span = back.value - front.value;
+    if (std::abs(span) < 1e-2f)
+    {
+      return m_Point.Segment(front.value, 0.5f * (front.value + back.value), length);
+    }
+    const double extinction = back.extinction - front.extinction;
+    if (std::abs(extinction) < 1e-12)
+    {
+      return {}; // no opacity anywhere between the two samples: the common case, kept cheap
+    }
+    return Opaque(front.value, back.value, extinction, length);
+  }
   SegmentColor operator()(float front, float back, float length) const
   {
     return Segment(Prepare(front), Prepare(back), length);
   }
 
 private:
-  /** T (and K for N = 4) at a fractional stored value: the exact integrals of the linear interpolants. */
-  template <std::size_t N>
-  std::array<double, N> Integral(float value) const;
+  /** Per stored value (and one past the last, a copy): T up to it and tau there; read once per sample. */
+  struct Extinction
+  {
+    double integral, tau;
+  };
+  /** Per stored value (and a copy past the last): K up to it and the colour there; read where T moves. */
+  struct Colour
+  {
+    std::array<double, 3> integral, color;
+  };
+  struct Cell
+  {
+    std::size_t index;
+    double      f;
+  };
+  Cell Locate(float value) const
+  {
+    const double u = std::clamp(double(value) - m_Low, 0.0, m_Last);
+    const auto   i = std::min(static_cast<std::size_t>(u), m_LastCell);
+    return { i, u - double(i) };
+  }
+  /** The segment between two different values whose extinction integral differs. */
+  SegmentColor Opaque(float front, float back, double extinction, float length) const;
 
-  PointClassifier                    m_Point;
-  const TransferFunctionTable &      m_Table;
-  int                                m_Low;
-  std::vector<std::array<double, 4>> m_Integral; ///< T, K_r, K_g, K_b at each stored value
+  PointClassifier         m_Point;
+  double                  m_Low;
+  double                  m_Last; ///< the last stored value's offset from the first
+  std::size_t             m_LastCell; ///< the last stored value that starts a unit interval
+  std::vector<Extinction> m_Extinction;
+  std::vector<Colour>     m_Colour;
 };
 
 } // namespace tfad

@@ -3,6 +3,7 @@
 
 #include "tfadMultiresolutionVolume.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -30,28 +31,91 @@ namespace tfad
  * blend into it spans the lower neighbour's gap only, as in an expanded volume, and no
  * visible block's values reach further into it.
  *
- * Points are continuous voxel indices of the full-resolution volume, clamped into it.
+ * Points are continuous voxel indices of the full-resolution volume, clamped into it. The ray
+ * caster knows the block around its samples (it walks the volume cell by cell), so it calls
+ * At() with that block; operator() finds the block first.
  */
 class InterblockSampler
 {
 public:
   InterblockSampler(const MultiresolutionVolume & volume, const std::array<std::size_t, 3> & volumeSize);
 
-  float operator()(double x, double y, double z) const;
+  /** The value at a point. */
+  float operator()(float x, float y, float z) const { return At(BlockAround(x, y, z), x, y, z); }
 
-  /** Voxels between the samples of the block around a point (1 for a discarded block). */
-  std::size_t SpacingAt(double x, double y, double z) const;
+  /** The value at a point in (or on the faces of) `block`'s territory. */
+  float At(std::size_t block, float x, float y, float z) const
+  {
+    x = std::clamp(x, 0.0f, m_Last[0]);
+    y = std::clamp(y, 0.0f, m_Last[1]);
+    z = std::clamp(z, 0.0f, m_Last[2]);
+    const Block & b = m_Block[block];
+    if (x <= b.aloneUpTo[0] && y <= b.aloneUpTo[1] && z <= b.aloneUpTo[2])
+    {
+      return Own(b, x, y, z); // most points: no gap reaches them
+    }
+    return Blend(block, { x, y, z });
+  }
+
+  /** The block whose territory holds the point (clamped into the volume). */
+  std::size_t BlockAround(float x, float y, float z) const
+  {
+    const auto along = [&](float p, std::size_t a) {
+      return std::min(static_cast<std::size_t>(std::clamp(p, 0.0f, m_Last[a])) / kBlockSide, m_Blocks[a] - 1);
+    };
+    return (along(z, 2) * m_Blocks[1] + along(y, 1)) * m_Blocks[0] + along(x, 0);
+  }
+
+  /** Voxels between the samples of a block (1 for a discarded block: its box is the whole block). */
+  unsigned Spacing(std::size_t block) const { return m_Block[block].spacing; }
+  /** Along axis a, up to this coordinate no other block than `block` has weight at its points. */
+  float AloneUpTo(std::size_t block, std::size_t a) const { return m_Block[block].aloneUpTo[a]; }
 
 private:
-  /** The value of one block (at block coordinates c) at a point clamped into its sample box. */
-  float BlockValue(std::size_t block, const std::array<std::size_t, 3> & c, const std::array<double, 3> & p) const;
-  /** Voxels between the block's samples (1 for a discarded block: its box is the whole block). */
-  std::size_t Spacing(std::size_t block) const;
+  struct Block
+  {
+    const std::int16_t * samples; ///< null for a discarded block
+    float                origin[3]; ///< its first sample, in voxels
+    float                aloneUpTo[3];
+    float                inverseSpacing;
+    float                standIn;
+    unsigned             side, spacing;
+  };
 
-  const MultiresolutionVolume &      m_Volume;
-  std::array<std::size_t, 3>         m_Size;
-  std::array<std::size_t, 3>         m_Blocks;
-  std::vector<std::array<double, 3>> m_AloneUpTo; ///< per block and axis: up to here no other block has weight
+  /** The block's trilinear interpolation at a point clamped into its sample box. */
+  static float Own(const Block & b, float x, float y, float z)
+  {
+    if (b.side <= 1)
+    {
+      return b.samples ? float(b.samples[0]) : b.standIn;
+    }
+    const int   n = int(b.side);
+    const float top = float(n - 1);
+    const float u[3] = { std::clamp((x - b.origin[0]) * b.inverseSpacing, 0.0f, top),
+                         std::clamp((y - b.origin[1]) * b.inverseSpacing, 0.0f, top),
+                         std::clamp((z - b.origin[2]) * b.inverseSpacing, 0.0f, top) };
+    int   i[3];
+    float f[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      i[a] = std::min(static_cast<int>(u[a]), n - 2);
+      f[a] = u[a] - float(i[a]);
+    }
+    const int            dy = n, dz = n * n;
+    const std::int16_t * s = b.samples + i[0] + i[1] * dy + i[2] * dz;
+    const float          c00 = float(s[0]) + f[0] * float(s[1] - s[0]);
+    const float          c10 = float(s[dy]) + f[0] * float(s[dy + 1] - s[dy]);
+    const float          c01 = float(s[dz]) + f[0] * float(s[dz + 1] - s[dz]);
+    const float          c11 = float(s[dz + dy]) + f[0] * float(s[dz + dy + 1] - s[dz + dy]);
+    const float          c0 = c00 + f[1] * (c10 - c00), c1 = c01 + f[1] * (c11 - c01);
+    return c0 + f[2] * (c1 - c0);
+  }
+  /** The weighted blend of the up to eight blocks at and after `block` (the general case). */
+  float Blend(std::size_t block, const std::array<float, 3> & p) const;
+
+  std::vector<Block>         m_Block;
+  std::array<std::size_t, 3> m_Blocks;
+  std::array<float, 3>       m_Last; ///< the last voxel centre per axis
 };
 
 } // namespace tfad

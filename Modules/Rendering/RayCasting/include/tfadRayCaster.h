@@ -5,6 +5,8 @@
 #include "tfadClassification.h"
 #include "tfadImageGeometry.h"
 #include "tfadInterblockSampler.h"
+#include "tfadLevel.h"
+#include "tfadTrilinearSampler.h"
 
 #include <algorithm>
 #include <atomic>
@@ -36,17 +38,20 @@ struct PixelRegion
   std::size_t x0 = 0, x1 = 0, y0 = 0, y1 = 0;
 };
 
-/** \brief A floating-point volume ray caster over int16 stored values.
+/** \brief A volume ray caster over int16 stored values, full-resolution or multiresolution.
  *
  * Rays are marched through the volume's box (voxels of the given spacing around their
  * centres) on a lattice of `step` mm counted from the ray origin, plus the entry and exit
- * points, so the optical depth through the volume is exact for constant extinction. Samples
- * are trilinear; each segment between two samples is classified by the chosen functor
- * (pre-integrated or post-classified) and composited front to back into premultiplied
- * linear RGBA. Empty-space skipping jumps over 16^3 blocks whose values (with a one-voxel
- * apron, the reach of trilinear interpolation) have no opacity: exactly, since a segment
- * inside such a block cannot have any. Gradients (central differences of the interpolated
- * volume) are computed only with shading on.
+ * points, so the optical depth through the volume is exact for constant extinction. The
+ * march walks the volume cell by cell (8^3 voxels, two per block side); the sampler
+ * (trilinear, or interblock for a multiresolution volume) and the classifier (pre-integrated
+ * or post-classified) are inline functors. Each segment between two samples is classified
+ * and composited front to back into premultiplied linear RGBA, in float. Empty-space
+ * skipping jumps over cells whose reachable values (for trilinear interpolation the cell's
+ * voxels and the next one along each axis; for interblock interpolation the blocks whose
+ * weight reaches into the cell) have no opacity: exactly, since a segment inside such a cell
+ * cannot have any. Gradients (central differences of the interpolated volume) are computed
+ * only with shading on.
  */
 class RayCaster
 {
@@ -69,32 +74,33 @@ public:
   /** Volume samples taken along rays so far. */
   std::uint64_t Samples() const { return m_Samples; }
 
+  /** Voxels per side of the empty-space cells. */
+  static constexpr std::size_t kCellSide = kBlockSide / 2;
+
 private:
   struct ValueRange
   {
     int  low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
     void Add(int value) { low = std::min(low, value), high = std::max(high, value); }
-    void Add(const ValueRange & other) { low = std::min(low, other.low), high = std::max(high, other.high); }
   };
-  /** The empty-space map from the values a sample inside each block can take. */
-  template <typename TRangeOfBlock>
-  void MarkEmptyBlocks(TRangeOfBlock rangeOfBlock);
+  /** The empty-space map from the values a sample inside each cell can take. */
+  template <typename TRangeOfCell>
+  void MarkEmptyCells(TRangeOfCell rangeOfCell);
 
-  template <typename TClassifier>
-  void March(const Ray & ray, const TClassifier & classify, float * pixel) const;
+  template <typename TSampler, typename TClassifier>
+  void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
+  template <typename TSampler>
+  void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
+                  std::size_t rowPitch) const;
 
-  float   Sample(double x, double y, double z) const;
-  glm::dvec3 Gradient(double x, double y, double z) const;
-  bool    BlockIsEmpty(double x, double y, double z) const;
-
-  const std::int16_t *          m_Volume = nullptr;
   ImageGeometry                 m_Geometry;
   const TransferFunctionTable & m_Table;
   RenderSettings                m_Settings;
   PointClassifier               m_Point;
   PreIntegratedClassifier       m_PreIntegrated;
-  std::array<std::size_t, 3>    m_Blocks{};
-  std::vector<std::uint8_t>     m_EmptyBlock;
+  std::array<std::size_t, 3>    m_Cells{};
+  std::vector<std::uint8_t>     m_EmptyCell;
+  std::optional<TrilinearSampler>    m_Trilinear;
   std::optional<InterblockSampler>   m_Interblock;
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
   mutable std::atomic<std::uint64_t> m_Samples{ 0 };

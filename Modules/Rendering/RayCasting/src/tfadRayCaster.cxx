@@ -1,6 +1,6 @@
 #include "tfadRayCaster.h"
 
-#include "tfadLevel.h"
+#include "tfadParallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,35 +11,37 @@ namespace tfad
 {
 namespace
 {
-constexpr std::size_t kBlock = kBlockSide;
+constexpr std::size_t kCell = RayCaster::kCellSide;
+constexpr double      kInfinity = std::numeric_limits<double>::infinity();
 } // namespace
 
 RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
                      const RenderSettings & settings)
-  : m_Volume(volume)
-  , m_Geometry(geometry)
+  : m_Geometry(geometry)
   , m_Table(table)
   , m_Settings(settings)
   , m_Point(table)
   , m_PreIntegrated(table)
+  , m_Trilinear(std::in_place, volume, geometry.size)
 {
-  // Trilinear interpolation inside a block reaches one voxel past each face.
-  MarkEmptyBlocks([&](std::size_t bx, std::size_t by, std::size_t bz) {
-    const auto &               size = geometry.size;
-    const std::array<std::size_t, 3> b{ bx, by, bz };
+  // A point of a cell interpolates the cell's voxels and the next one along each axis.
+  const auto & size = geometry.size;
+  MarkEmptyCells([&](const std::array<std::size_t, 3> & cell) {
     std::array<std::size_t, 3> first{}, last{};
     for (std::size_t a = 0; a < 3; ++a)
     {
-      first[a] = b[a] * kBlock > 0 ? b[a] * kBlock - 1 : 0;
-      last[a] = std::min(size[a] - 1, b[a] * kBlock + kBlock);
+      first[a] = cell[a] * kCell;
+      last[a] = std::min(size[a] - 1, first[a] + kCell);
     }
     ValueRange range;
     for (std::size_t z = first[2]; z <= last[2]; ++z)
       for (std::size_t y = first[1]; y <= last[1]; ++y)
-        for (std::size_t x = first[0]; x <= last[0]; ++x)
-        {
-          range.Add(volume[(z * size[1] + y) * size[0] + x]);
-        }
+      {
+        const std::int16_t * row = volume + (z * size[1] + y) * size[0];
+        const auto [low, high] = std::minmax_element(row + first[0], row + last[0] + 1);
+        range.Add(*low);
+        range.Add(*high);
+      }
     return range;
   });
 }
@@ -53,44 +55,43 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
   , m_PreIntegrated(table)
   , m_Interblock(std::in_place, volume, geometry.size)
 {
-  // A block's own samples (or stand-in), then its neighbours': the blends across the gaps
-  // after a block reach the blocks after it, and its neighbours' reach into it.
-  const BlockGrid &       grid = volume.Grid();
-  std::vector<ValueRange> own(grid.BlockCount());
-  for (std::size_t b = 0; b < own.size(); ++b)
-  {
-    const std::int16_t * samples = volume.Samples(b);
-    if (!samples)
+  // A point of a cell takes values from its block and, along each axis where the cell reaches
+  // past the point up to which its block is alone, from the blocks after it.
+  const auto & counts = volume.Grid().BlockCounts();
+  MarkEmptyCells([&](const std::array<std::size_t, 3> & cell) {
+    std::array<std::size_t, 3> block{}, reach{};
+    for (std::size_t a = 0; a < 3; ++a)
     {
-      own[b].Add(volume.At(b).standIn);
+      block[a] = cell[a] / 2;
     }
-    for (std::size_t n = 0; samples && n < SampleCount(volume.LevelOf(b)); ++n)
+    const std::size_t own = (block[2] * counts[1] + block[1]) * counts[0] + block[0];
+    for (std::size_t a = 0; a < 3; ++a)
     {
-      own[b].Add(samples[n]);
+      const bool blends = double((cell[a] + 1) * kCell) > double(m_Interblock->AloneUpTo(own, a));
+      reach[a] = blends && block[a] + 1 < counts[a] ? 1 : 0;
     }
-  }
-  const auto & counts = grid.BlockCounts();
-  MarkEmptyBlocks([&](std::size_t bx, std::size_t by, std::size_t bz) {
     ValueRange range;
-    for (std::size_t z = bz > 0 ? bz - 1 : 0; z <= std::min(bz + 1, counts[2] - 1); ++z)
-      for (std::size_t y = by > 0 ? by - 1 : 0; y <= std::min(by + 1, counts[1] - 1); ++y)
-        for (std::size_t x = bx > 0 ? bx - 1 : 0; x <= std::min(bx + 1, counts[0] - 1); ++x)
+    for (std::size_t z = block[2]; z <= block[2] + reach[2]; ++z)
+      for (std::size_t y = block[1]; y <= block[1] + reach[1]; ++y)
+        for (std::size_t x = block[0]; x <= block[0] + reach[0]; ++x)
         {
-          range.Add(own[(z * counts[1] + y) * counts[0] + x]);
+          const auto & r = volume.RangeOf((z * counts[1] + y) * counts[0] + x);
+          range.Add(r.low);
+          range.Add(r.high);
         }
     return range;
   });
 }
 
-template <typename TRangeOfBlock>
+template <typename TRangeOfCell>
 void
-RayCaster::MarkEmptyBlocks(TRangeOfBlock rangeOfBlock)
+RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
 {
   if (!(m_Settings.step > 0))
   {
     throw std::invalid_argument("the sampling step must be positive");
   }
-  // Blocks with no opacity anywhere in the values a sample inside them can take.
+  // Cells with no opacity anywhere in the values a sample inside them can take.
   const auto &               entries = m_Table.Entries();
   std::vector<std::uint32_t> opaqueBefore(entries.size() + 1, 0);
   for (std::size_t n = 0; n < entries.size(); ++n)
@@ -99,91 +100,82 @@ RayCaster::MarkEmptyBlocks(TRangeOfBlock rangeOfBlock)
   }
   for (std::size_t a = 0; a < 3; ++a)
   {
-    m_Blocks[a] = (m_Geometry.size[a] + kBlock - 1) / kBlock;
+    m_Cells[a] = (m_Geometry.size[a] + kCell - 1) / kCell;
   }
-  m_EmptyBlock.assign(m_Blocks[0] * m_Blocks[1] * m_Blocks[2], 0);
-  for (std::size_t bz = 0; bz < m_Blocks[2]; ++bz)
-    for (std::size_t by = 0; by < m_Blocks[1]; ++by)
-      for (std::size_t bx = 0; bx < m_Blocks[0]; ++bx)
-      {
-        const ValueRange range = rangeOfBlock(bx, by, bz);
-        const int        low = std::clamp(range.low, m_Table.Low(), m_Table.High());
-        const int        high = std::clamp(range.high, m_Table.Low(), m_Table.High());
-        const std::uint32_t opaque =
-          opaqueBefore[std::size_t(high - m_Table.Low() + 1)] - opaqueBefore[std::size_t(low - m_Table.Low())];
-        m_EmptyBlock[(bz * m_Blocks[1] + by) * m_Blocks[0] + bx] = opaque == 0 ? 1 : 0;
-      }
+  m_EmptyCell.assign(m_Cells[0] * m_Cells[1] * m_Cells[2], 0);
+  ParallelFor(0, m_Cells[2] * m_Cells[1], [&](std::size_t slab) {
+    for (std::size_t cx = 0; cx < m_Cells[0]; ++cx)
+    {
+      const ValueRange range = rangeOfCell({ cx, slab % m_Cells[1], slab / m_Cells[1] });
+      const int        low = std::clamp(range.low, m_Table.Low(), m_Table.High());
+      const int        high = std::clamp(range.high, m_Table.Low(), m_Table.High());
+      const std::uint32_t opaque =
+        opaqueBefore[std::size_t(high - m_Table.Low() + 1)] - opaqueBefore[std::size_t(low - m_Table.Low())];
+      m_EmptyCell[slab * m_Cells[0] + cx] = opaque == 0 ? 1 : 0;
+    }
+  });
 }
 
-float
-RayCaster::Sample(double x, double y, double z) const
+namespace
 {
-  if (m_Interblock)
+/** The ray in continuous index coordinates, p(t) = a + t b, and what it needs of the cells it crosses. */
+struct IndexRay
+{
+  glm::dvec3 a, b, inverseB;
+
+  glm::dvec3 At(double t) const { return a + t * b; }
+  /** Where the ray leaves the box of `side` voxels with lower corner `low` (infinite beyond the volume's end boxes). */
+  double Leave(const std::array<std::size_t, 3> & box, std::size_t side, const std::array<std::size_t, 3> & boxes) const
   {
-    return (*m_Interblock)(x, y, z);
+    double leave = kInfinity;
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const auto c = std::size_t(axis);
+      if (b[axis] > 1e-12 && box[c] + 1 < boxes[c])
+      {
+        leave = std::min(leave, (double((box[c] + 1) * side) - a[axis]) * inverseB[axis]);
+      }
+      else if (b[axis] < -1e-12 && box[c] > 0)
+      {
+        leave = std::min(leave, (double(box[c] * side) - a[axis]) * inverseB[axis]);
+      }
+    }
+    return leave;
   }
-  const auto & n = m_Geometry.size;
-  // Clamp into the voxel centres' range; the +1 neighbour stays inside (step 0 on a 1-voxel axis).
-  const auto axis = [](double p, std::size_t count, std::size_t stride, std::size_t & offset, std::size_t & next) {
-    const double clamped = std::min(std::max(p, 0.0), double(count - 1));
-    const auto   i = static_cast<std::size_t>(clamped);
-    const auto   i0 = i < count - 1 ? i : (count > 1 ? count - 2 : 0);
-    offset = i0 * stride;
-    next = count > 1 ? stride : 0;
-    return static_cast<float>(clamped - double(i0));
-  };
-  std::size_t       ox, dx, oy, dy, oz, dz;
-  const float       fx = axis(x, n[0], 1, ox, dx);
-  const float       fy = axis(y, n[1], n[0], oy, dy);
-  const float       fz = axis(z, n[2], n[0] * n[1], oz, dz);
-  const std::int16_t * v = m_Volume + ox + oy + oz;
-  const float c00 = float(v[0]) + fx * float(v[dx] - v[0]);
-  const float c10 = float(v[dy]) + fx * float(v[dy + dx] - v[dy]);
-  const float c01 = float(v[dz]) + fx * float(v[dz + dx] - v[dz]);
-  const float c11 = float(v[dz + dy]) + fx * float(v[dz + dy + dx] - v[dz + dy]);
-  const float c0 = c00 + fy * (c10 - c00), c1 = c01 + fy * (c11 - c01);
-  return c0 + fz * (c1 - c0);
-}
+};
 
-glm::dvec3
-RayCaster::Gradient(double x, double y, double z) const
+/** The cell a sample lies in, what the march knows of it, and of its block. */
+struct CellContext
 {
-  ++m_Gradients;
-  const double gx = 0.5 * (Sample(x + 1, y, z) - Sample(x - 1, y, z)) / m_Geometry.spacing[0];
-  const double gy = 0.5 * (Sample(x, y + 1, z) - Sample(x, y - 1, z)) / m_Geometry.spacing[1];
-  const double gz = 0.5 * (Sample(x, y, z + 1) - Sample(x, y, z - 1)) / m_Geometry.spacing[2];
-  return gx * m_Geometry.axes[0] + gy * m_Geometry.axes[1] + gz * m_Geometry.axes[2];
-}
+  double      cellLeave = -kInfinity; ///< where the ray leaves the cell
+  double      blockLeave = -kInfinity;
+  std::size_t block = 0;
+  unsigned    stride = 1; ///< lattice points per sample in the block (adaptive sampling)
+  bool        empty = false;
+};
+} // namespace
 
-bool
-RayCaster::BlockIsEmpty(double x, double y, double z) const
-{
-  const auto block = [&](double p, std::size_t a) {
-    return std::min(m_Blocks[a] - 1, static_cast<std::size_t>(std::clamp(p, 0.0, double(m_Geometry.size[a] - 1))) / kBlock);
-  };
-  return m_EmptyBlock[(block(z, 2) * m_Blocks[1] + block(y, 1)) * m_Blocks[0] + block(x, 0)] != 0;
-}
-
-template <typename TClassifier>
+template <typename TSampler, typename TClassifier>
 void
-RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) const
+RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const
 {
-  // The ray in continuous index coordinates: p(t) = a + t b.
-  const glm::dvec3 a = m_Geometry.ContinuousIndex(ray.origin);
-  const glm::dvec3 b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - a;
-  double        tEnter = 0, tExit = std::numeric_limits<double>::infinity();
+  IndexRay ray3{ m_Geometry.ContinuousIndex(ray.origin), {}, {} };
+  ray3.b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - ray3.a;
+  double tEnter = 0, tExit = kInfinity;
   for (int axis = 0; axis < 3; ++axis)
   {
-    const double low = -0.5, high = double(m_Geometry.size[axis]) - 0.5; // the voxels' outer faces
-    if (std::abs(b[axis]) < 1e-12)
+    const double low = -0.5, high = double(m_Geometry.size[std::size_t(axis)]) - 0.5; // the voxels' outer faces
+    const double a = ray3.a[axis], b = ray3.b[axis];
+    ray3.inverseB[axis] = std::abs(b) > 1e-12 ? 1 / b : 0;
+    if (std::abs(b) <= 1e-12)
     {
-      if (a[axis] < low || a[axis] > high)
+      if (a < low || a > high)
       {
         return;
       }
       continue;
     }
-    double t0 = (low - a[axis]) / b[axis], t1 = (high - a[axis]) / b[axis];
+    double t0 = (low - a) / b, t1 = (high - a) / b;
     if (t0 > t1)
     {
       std::swap(t0, t1);
@@ -195,54 +187,70 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
   {
     return;
   }
-  const double step = m_Settings.step;
-  const double stop = m_Settings.earlyTermination;
-  const bool   adaptive = m_Settings.adaptiveSampling && m_Interblock;
-  double       r = 0, g = 0, bl = 0, alpha = 0;
-  double       tPrevious = tEnter;
-  const auto   at = [&](double t) { return a + t * b; };
-  // Where the ray leaves the 16^3 block around q (in t).
-  const auto leaveBlock = [&](const glm::dvec3 & q) {
-    double leave = tExit;
+  const std::array<std::size_t, 3> blocks{ (m_Cells[0] + 1) / 2, (m_Cells[1] + 1) / 2, (m_Cells[2] + 1) / 2 };
+  const auto                       locate = [&](const glm::dvec3 & p) {
+    std::array<std::size_t, 3> cell{}, block{};
     for (int axis = 0; axis < 3; ++axis)
     {
-      if (std::abs(b[axis]) > 1e-12)
-      {
-        const double lowFace =
-          std::floor(std::clamp(q[axis], 0.0, double(m_Geometry.size[axis] - 1)) / double(kBlock)) * double(kBlock);
-        leave = std::min(leave, ((b[axis] > 0 ? lowFace + double(kBlock) : lowFace) - a[axis]) / b[axis]);
-      }
+      const auto   c = std::size_t(axis);
+      const double voxel = std::clamp(std::floor(p[axis]), 0.0, double(m_Geometry.size[c] - 1));
+      cell[c] = std::size_t(voxel) / kCell;
+      block[c] = cell[c] / 2;
     }
-    return leave;
+    CellContext context;
+    context.cellLeave = ray3.Leave(cell, kCell, m_Cells);
+    context.blockLeave = ray3.Leave(block, kBlockSide, blocks);
+    context.block = (block[2] * blocks[1] + block[1]) * blocks[0] + block[0];
+    context.stride = m_Settings.adaptiveSampling ? sampler.Spacing(context.block) : 1;
+    context.empty = m_Settings.emptySpaceSkipping && m_EmptyCell[(cell[2] * m_Cells[1] + cell[1]) * m_Cells[0] + cell[0]];
+    return context;
   };
-  glm::dvec3    p = at(tEnter);
-  auto          previous = classify.Prepare(Sample(p[0], p[1], p[2]));
-  auto          k = static_cast<long long>(std::floor(tEnter / step)) + 1;
+  const auto sample = [&](const CellContext & context, const glm::dvec3 & p) {
+    return classify.Prepare(sampler.At(context.block, float(p[0]), float(p[1]), float(p[2])));
+  };
+  const double step = m_Settings.step;
+  const float  stop = float(m_Settings.earlyTermination);
+  float        r = 0, g = 0, bl = 0, alpha = 0;
+  double       tPrevious = tEnter;
+  glm::dvec3   p = ray3.At(tEnter);
+  CellContext  context = locate(p);
+  auto         previous = sample(context, p);
+  auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
   std::uint64_t samples = 1;
   while (tPrevious < tExit && alpha < stop)
   {
     // Fixed: every point k of the lattice of `step` mm. Adaptive: in a block of spacing r only
     // every r-th lattice point, but the first one past its face (where a finer block may
     // begin) too; all at L16 this is the fixed lattice.
-    if (adaptive)
+    if (context.stride > 1)
     {
-      const auto   stride = static_cast<long long>(m_Interblock->SpacingAt(p[0], p[1], p[2]));
-      const double leave = leaveBlock(p); // a face behind (outside the voxel centres) bounds nothing
-      k = ((k - 1) / stride + 1) * stride;
-      if (leave > tPrevious)
+      const long long stride = context.stride;
+      long long       next = ((k - 1) / stride + 1) * stride;
+      if (context.blockLeave < tExit)
       {
-        k = std::min(k, static_cast<long long>(std::floor(leave / step)) + 1);
+        next = std::min(next, static_cast<long long>(std::floor(context.blockLeave / step)) + 1);
       }
+      k = std::max(k, next); // a face rounded behind the sample bounds nothing
     }
     const double t = std::min(double(k) * step, tExit);
-    p = at(t);
+    p = ray3.At(t);
+    if (t >= context.cellLeave)
+    {
+      context = locate(p);
+    }
     ++samples;
-    const auto   value = classify.Prepare(Sample(p[0], p[1], p[2]));
+    const auto   value = sample(context, p);
     SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
     {
-      const glm::dvec3 gradient = Gradient(p[0], p[1], p[2]);
-      const double  length = glm::length(gradient);
+      // Central differences of the interpolated volume, in physical space.
+      ++m_Gradients;
+      const float x = float(p[0]), y = float(p[1]), z = float(p[2]);
+      const glm::dvec3 gradient =
+        0.5 * double(sampler(x + 1, y, z) - sampler(x - 1, y, z)) / m_Geometry.spacing[0] * m_Geometry.axes[0] +
+        0.5 * double(sampler(x, y + 1, z) - sampler(x, y - 1, z)) / m_Geometry.spacing[1] * m_Geometry.axes[1] +
+        0.5 * double(sampler(x, y, z + 1) - sampler(x, y, z - 1)) / m_Geometry.spacing[2] * m_Geometry.axes[2];
+      const double length = glm::length(gradient);
       if (length > 1e-6)
       {
         // A headlight: diffuse from the gradient's angle to the ray, a little specular.
@@ -254,7 +262,7 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
         segment.b = float(segment.b * shade + specular);
       }
     }
-    const double transparency = 1 - alpha;
+    const float transparency = 1 - alpha;
     r += transparency * segment.r;
     g += transparency * segment.g;
     bl += transparency * segment.b;
@@ -262,31 +270,33 @@ RayCaster::March(const Ray & ray, const TClassifier & classify, float * pixel) c
     previous = value;
     tPrevious = t;
     ++k;
-    if (m_Settings.emptySpaceSkipping && t < tExit && BlockIsEmpty(p[0], p[1], p[2]))
+    if (context.empty && t < tExit)
     {
-      // Jump to the last sample point inside this block: the segment up to there lies in the
-      // block, where no value has opacity, so it adds nothing.
-      const auto last = static_cast<long long>(std::floor(leaveBlock(p) / step));
+      // Jump to the last lattice point inside this cell: the segment up to there lies in the
+      // cell, where no value has opacity, so it adds nothing.
+      const auto last = static_cast<long long>(std::floor(std::min(context.cellLeave, tExit) / step));
       if (last >= k && double(last) * step < tExit)
       {
         k = last;
         tPrevious = double(k) * step;
-        p = at(tPrevious);
-        previous = classify.Prepare(Sample(p[0], p[1], p[2]));
+        p = ray3.At(tPrevious);
+        previous = sample(context, p);
         ++samples;
         ++k;
       }
     }
   }
   m_Samples += samples;
-  pixel[0] = float(r);
-  pixel[1] = float(g);
-  pixel[2] = float(bl);
-  pixel[3] = float(alpha);
+  pixel[0] = r;
+  pixel[1] = g;
+  pixel[2] = bl;
+  pixel[3] = alpha;
 }
 
+template <typename TSampler>
 void
-RayCaster::Render(const Camera & camera, const PixelRegion & region, float * rgba, std::size_t rowPitch) const
+RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
+                      std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
   for (std::size_t j = region.y0; j < region.y1; ++j)
@@ -298,13 +308,26 @@ RayCaster::Render(const Camera & camera, const PixelRegion & region, float * rgb
       std::fill(pixel, pixel + 4, 0.0f);
       if (m_Settings.preIntegration)
       {
-        March(ray, m_PreIntegrated, pixel);
+        March(sampler, ray, m_PreIntegrated, pixel);
       }
       else
       {
-        March(ray, m_Point, pixel);
+        March(sampler, ray, m_Point, pixel);
       }
     }
+  }
+}
+
+void
+RayCaster::Render(const Camera & camera, const PixelRegion & region, float * rgba, std::size_t rowPitch) const
+{
+  if (m_Interblock)
+  {
+    RenderWith(*m_Interblock, camera, region, rgba, rowPitch);
+  }
+  else
+  {
+    RenderWith(*m_Trilinear, camera, region, rgba, rowPitch);
   }
 }
 

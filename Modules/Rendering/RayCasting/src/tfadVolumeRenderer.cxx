@@ -39,24 +39,15 @@ TableFor(const std::int16_t * voxels, const ImageGeometry & geometry, const Tran
   return TransferFunctionTable(tf, encoding, low, high);
 }
 
-/** Over the resident samples and the stand-ins of the discarded blocks. */
+/** Over the blocks' value ranges: their resident samples and the stand-ins of the discarded ones. */
 TransferFunctionTable
 TableFor(const MultiresolutionVolume & volume, const TransferFunction & tf, const StoredValueEncoding & encoding)
 {
   int low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
-  if (volume.ResidentSamples() > 0)
-  {
-    const auto range = ValueRange(volume.Pool().data(), volume.Pool().size());
-    low = range.first;
-    high = range.second;
-  }
   for (std::size_t b = 0; b < volume.Grid().BlockCount(); ++b)
   {
-    if (volume.LevelOf(b) == Level::Discarded)
-    {
-      low = std::min<int>(low, volume.At(b).standIn);
-      high = std::max<int>(high, volume.At(b).standIn);
-    }
+    low = std::min<int>(low, volume.RangeOf(b).low);
+    high = std::max<int>(high, volume.RangeOf(b).high);
   }
   return TransferFunctionTable(tf, encoding, low, high);
 }
@@ -86,10 +77,14 @@ VolumeRenderer::VolumeRenderer(const MultiresolutionVolume & volume, const Image
 RgbaImage
 VolumeRenderer::Render(const Camera & camera) const
 {
-  RgbaImage image(m_Settings.width, m_Settings.height);
-  ParallelFor(0, image.height, [&](std::size_t row) {
-    m_Caster.Render(camera, { 0, image.width, row, row + 1 }, image.pixels.data() + 4 * row * image.width,
-                    4 * image.width);
+  // Tiles of neighbouring rays read neighbouring voxels: better for the caches than rows.
+  constexpr std::size_t tile = 16;
+  RgbaImage             image(m_Settings.width, m_Settings.height);
+  const std::size_t     across = (image.width + tile - 1) / tile, down = (image.height + tile - 1) / tile;
+  ParallelFor(0, across * down, [&](std::size_t t) {
+    const PixelRegion region{ (t % across) * tile, std::min(image.width, (t % across + 1) * tile), (t / across) * tile,
+                              std::min(image.height, (t / across + 1) * tile) };
+    m_Caster.Render(camera, region, image.pixels.data() + 4 * (region.y0 * image.width + region.x0), 4 * image.width);
   });
   return image;
 }

@@ -43,6 +43,13 @@ Make(const std::array<std::size_t, 3> & size, const std::vector<Level> & levels,
   return volume;
 }
 
+/** The sampler takes float coordinates, as the ray caster gives them. */
+float
+At(const tfad::InterblockSampler & sample, double x, double y, double z)
+{
+  return sample(float(x), float(y), float(z));
+}
+
 double
 Ramp(double x, double y, double z)
 {
@@ -56,11 +63,11 @@ LargestJump(const tfad::InterblockSampler & sample, const std::array<double, 3> 
 {
   const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
   const auto   steps = static_cast<std::size_t>(length / h);
-  double       largest = 0, previous = sample(a[0], a[1], a[2]);
+  double       largest = 0, previous = At(sample, a[0], a[1], a[2]);
   for (std::size_t s = 1; s <= steps; ++s)
   {
     const double t = double(s) / double(steps);
-    const double v = sample(a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
+    const double v = At(sample, a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]));
     EXPECT_TRUE(std::isfinite(v));
     largest = std::max(largest, std::abs(v - previous));
     previous = v;
@@ -92,7 +99,7 @@ TEST(InterblockSampler, AllBlocksAtL16IsPlainTrilinearInterpolation)
       const double w = ((c & 1) ? fx : 1 - fx) * ((c & 2) ? fy : 1 - fy) * ((c & 4) ? fz : 1 - fz);
       expected += w * hash(std::min(x0 + (c & 1), 36.0), std::min(y0 + ((c >> 1) & 1), 19.0), std::min(z0 + ((c >> 2) & 1), 17.0));
     }
-    ASSERT_NEAR(sample(x, y, z), expected, 1e-3 * (1 + std::abs(expected))) << x << "," << y << "," << z;
+    ASSERT_NEAR(At(sample, x, y, z), expected, 1e-3 * (1 + std::abs(expected))) << x << "," << y << "," << z;
   }
 }
 
@@ -105,10 +112,10 @@ TEST(InterblockSampler, InsideABlocksBoxItIsThatBlocksTrilinearAndARampIsExact)
   const tfad::InterblockSampler    sample(volume, size);
   for (double x = 0; x <= 16; x += 0.37)
   {
-    EXPECT_NEAR(sample(x, 5.5, 6.25), Ramp(x, 5.5, 6.25), 0.51) << x; // samples are rounded to integers
+    EXPECT_NEAR(At(sample, x, 5.5, 6.25), Ramp(x, 5.5, 6.25), 0.51) << x; // samples are rounded to integers
   }
   // Past the last L2 sample (voxel 24) the value holds: clamped into the box.
-  EXPECT_FLOAT_EQ(sample(28, 0, 0), sample(24, 0, 0));
+  EXPECT_FLOAT_EQ(At(sample, 28, 0, 0), At(sample, 24, 0, 0));
 }
 
 TEST(InterblockSampler, TheJumpAcrossABorderVanishesForEveryPairOfLevels)
@@ -158,11 +165,11 @@ TEST(InterblockSampler, ADiscardedBlockHoldsItsStandInBeyondTheGapOfItsNeighbour
   const std::array<std::size_t, 3> size{ 32, 16, 16 };
   const auto volume = Make(size, { Level::L16, Level::Discarded }, [](double, double, double) { return 2000.0; }, -1000);
   const tfad::InterblockSampler sample(volume, size);
-  EXPECT_FLOAT_EQ(sample(15, 8, 8), 2000.0f);
-  EXPECT_FLOAT_EQ(sample(15.5, 8, 8), 500.0f);
+  EXPECT_FLOAT_EQ(At(sample, 15, 8, 8), 2000.0f);
+  EXPECT_FLOAT_EQ(At(sample, 15.5, 8, 8), 500.0f);
   for (double x = 16; x < 32; x += 0.25)
   {
-    ASSERT_FLOAT_EQ(sample(x, 8.3, 2.7), -1000.0f) << x;
+    ASSERT_FLOAT_EQ(At(sample, x, 8.3, 2.7), -1000.0f) << x;
   }
 }
 

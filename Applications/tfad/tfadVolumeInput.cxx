@@ -3,13 +3,107 @@
 #include "tfadImageIOFactories.h"
 
 #include <itkImageFileReader.h>
+#include <itkImageIOFactory.h>
 
 #include <cmath>
+#include <cstdint>
+#include <stdexcept>
 
 namespace tfad::cli
 {
 namespace
 {
+template <typename TPixel>
+typename itk::Image<TPixel, 3>::Pointer
+ReadImage(const std::string & path)
+{
+  auto reader = itk::ImageFileReader<itk::Image<TPixel, 3>>::New();
+  reader->SetFileName(path);
+  try
+  {
+    reader->Update();
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    throw std::runtime_error(path + ": cannot read (" + std::string(e.GetDescription()) + ")");
+  }
+  return reader->GetOutput();
+}
+
+/** Voxels of another type into int16, refusing any value int16 does not hold exactly. */
+template <typename TPixel>
+StoredImage::Pointer
+ConvertToStored(const std::string & path)
+{
+  const auto        native = ReadImage<TPixel>(path);
+  auto              image = StoredImage::New();
+  image->CopyInformation(native);
+  image->SetRegions(native->GetLargestPossibleRegion());
+  image->Allocate();
+  const TPixel *    in = native->GetBufferPointer();
+  std::int16_t *    out = image->GetBufferPointer();
+  const std::size_t count = native->GetLargestPossibleRegion().GetNumberOfPixels();
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    const double value = double(in[n]);
+    if (!(value == std::round(value) && value >= -32768 && value <= 32767))
+    {
+      throw std::runtime_error(path + ": voxel value " + std::to_string(value) +
+                               " is not an integer that int16 can hold; not supported");
+    }
+    out[n] = static_cast<std::int16_t>(value);
+  }
+  return image;
+}
+
+/** \brief An image file's voxels as int16, read in their own type.
+ *
+ * Types whose every value int16 holds (int8, uint8, int16) are read straight into the int16
+ * image, holding the volume once; others are read as they are and converted with a check.
+ */
+StoredImage::Pointer
+ReadStoredImageFile(const std::string & path)
+{
+  RegisterImageIOFactories();
+  auto io = itk::ImageIOFactory::CreateImageIO(path.c_str(), itk::ImageIOFactory::FileModeEnum::ReadMode);
+  if (!io)
+  {
+    throw std::runtime_error(path + ": cannot read (no image reader recognises the file)");
+  }
+  try
+  {
+    io->SetFileName(path);
+    io->ReadImageInformation();
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    throw std::runtime_error(path + ": cannot read (" + std::string(e.GetDescription()) + ")");
+  }
+  if (io->GetNumberOfComponents() != 1)
+  {
+    throw std::runtime_error(path + ": " + std::to_string(io->GetNumberOfComponents()) +
+                             " components per voxel; a volume of one value per voxel is needed");
+  }
+  using IOComponent = itk::IOComponentEnum;
+  switch (io->GetComponentType())
+  {
+    case IOComponent::CHAR:
+    case IOComponent::UCHAR:
+    case IOComponent::SHORT:
+      return ReadImage<std::int16_t>(path);
+    case IOComponent::USHORT:
+      return ConvertToStored<std::uint16_t>(path);
+    case IOComponent::INT:
+      return ConvertToStored<std::int32_t>(path);
+    case IOComponent::UINT:
+      return ConvertToStored<std::uint32_t>(path);
+    case IOComponent::FLOAT:
+      return ConvertToStored<float>(path);
+    default:
+      return ConvertToStored<double>(path);
+  }
+}
+
 bool
 EndsWith(const std::string & text, const std::string & suffix)
 {
@@ -37,36 +131,7 @@ ReadInputVolume(const std::string & path, const SeriesOptions & options,
   InputVolume input;
   if (IsImageFile(path))
   {
-    RegisterImageIOFactories();
-    // Read as double first so values that int16 cannot hold are refused, not wrapped.
-    using Wide = itk::Image<double, 3>;
-    auto reader = itk::ImageFileReader<Wide>::New();
-    reader->SetFileName(path);
-    try
-    {
-      reader->Update();
-    }
-    catch (const itk::ExceptionObject & e)
-    {
-      throw std::runtime_error(path + ": cannot read (" + std::string(e.GetDescription()) + ")");
-    }
-    const Wide * wide = reader->GetOutput();
-    input.image = StoredImage::New();
-    input.image->CopyInformation(wide);
-    input.image->SetRegions(wide->GetLargestPossibleRegion());
-    input.image->Allocate();
-    const double *    in = wide->GetBufferPointer();
-    std::int16_t *    out = input.image->GetBufferPointer();
-    const std::size_t count = wide->GetLargestPossibleRegion().GetNumberOfPixels();
-    for (std::size_t n = 0; n < count; ++n)
-    {
-      if (in[n] != std::round(in[n]) || in[n] < -32768 || in[n] > 32767)
-      {
-        throw std::runtime_error(path + ": voxel value " + std::to_string(in[n]) +
-                                 " is not an integer that int16 can hold; not supported");
-      }
-      out[n] = static_cast<std::int16_t>(in[n]);
-    }
+    input.image = ReadStoredImageFile(path);
     // An image file carries no rescale: its values are stored values as they are.
     input.encoding.bitsStored = 16;
     input.encoding.highBit = 15;

@@ -2,6 +2,7 @@
 
 #include <itkImage.h>
 #include <itkImageFileReader.h>
+#include <itkImageFileWriter.h>
 
 #include "tfadTestFolder.h"
 
@@ -378,4 +379,54 @@ TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)
   const Result nothing = Tfad("experiment -o " + (folder / "none").string());
   EXPECT_NE(nothing.exitCode, 0);
   EXPECT_TRUE(Contains(nothing.err, "give INPUT")) << nothing.err;
+}
+
+namespace
+{
+/** A 5 x 4 x 3 image of `fill` with `special` at voxel (2, 1, 1), in the type of `fill`. */
+template <typename TPixel>
+void
+WriteSmallImage(const fs::path & path, TPixel fill, TPixel special)
+{
+  using Image = itk::Image<TPixel, 3>;
+  auto image = Image::New();
+  image->SetRegions(typename Image::SizeType{ { 5, 4, 3 } });
+  image->Allocate();
+  image->FillBuffer(fill);
+  image->SetPixel({ { 2, 1, 1 } }, special);
+  auto writer = itk::ImageFileWriter<Image>::New();
+  writer->SetFileName(path.string());
+  writer->SetInput(image);
+  writer->Update();
+}
+} // namespace
+
+TEST(CommandLine, ImageFilesAreReadInTheirOwnTypeAndRefusedWhereInt16CannotHoldAValue)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  tfad::RegisterImageIOFactories();
+  WriteSmallImage<std::uint8_t>(folder / "u8.mha", 7, 255);
+  WriteSmallImage<std::uint16_t>(folder / "u16.nrrd", 3, 32767);
+  WriteSmallImage<float>(folder / "f.nii.gz", -1024.0f, 3071.0f);
+  WriteSmallImage<std::uint16_t>(folder / "big.nrrd", 3, 40000);
+  WriteSmallImage<float>(folder / "half.mha", 0.0f, 2.5f);
+  for (const auto & [name, special] : std::vector<std::pair<std::string, int>>{ { "u8.mha", 255 }, { "u16.nrrd", 32767 }, { "f.nii.gz", 3071 } })
+  {
+    const fs::path sidecar = folder / (name + ".tfad"), back = folder / (name + ".back.nrrd");
+    ASSERT_EQ(Tfad("compress " + (folder / name).string() + " -o " + sidecar.string()).exitCode, 0) << name;
+    ASSERT_EQ(Tfad("decompress " + sidecar.string() + " --values stored -o " + back.string()).exitCode, 0) << name;
+    auto reader = itk::ImageFileReader<itk::Image<std::int16_t, 3>>::New();
+    reader->SetFileName(back.string());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetPixel({ { 2, 1, 1 } }), special) << name;
+    EXPECT_EQ(reader->GetOutput()->GetPixel({ { 0, 0, 0 } }), name == "f.nii.gz" ? -1024 : name == "u8.mha" ? 7 : 3) << name;
+  }
+  const Result big = Tfad("compress " + (folder / "big.nrrd").string() + " -o " + (folder / "big.tfad").string());
+  EXPECT_NE(big.exitCode, 0);
+  EXPECT_TRUE(Contains(big.err, "big.nrrd: voxel value 40000.000000 is not an integer that int16 can hold")) << big.err;
+  const Result half = Tfad("compress " + (folder / "half.mha").string() + " -o " + (folder / "half.tfad").string());
+  EXPECT_NE(half.exitCode, 0);
+  EXPECT_TRUE(Contains(half.err, "half.mha: voxel value 2.500000 is not an integer that int16 can hold")) << half.err;
+  EXPECT_FALSE(fs::exists(folder / "big.tfad"));
+  EXPECT_FALSE(fs::exists(folder / "half.tfad"));
 }

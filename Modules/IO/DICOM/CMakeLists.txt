@@ -6,10 +6,10 @@ tfad_module(tfadIODICOM
     src/tfadDicomSeriesReader.cxx
     src/tfadPhantomSeriesWriter.cxx
   DEPENDS tfadCore tfadPhantoms tfadITKBridge DCMTK::dcmdata)
-# GDCM (under ITK's GDCMImageIO) only to quieten its warnings about private tags.
+# GDCM decodes the slices' pixel data (every transfer syntax it knows) straight into int16.
 find_package(GDCM REQUIRED CONFIG)
 target_include_directories(tfadIODICOM SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})
-target_link_libraries(tfadIODICOM PRIVATE gdcmCommon)
+target_link_libraries(tfadIODICOM PRIVATE gdcmMSFF gdcmDSED gdcmCommon)
 
 tfad_module_test(tfadIODICOMTests
   SOURCES

@@ -48,8 +48,10 @@ struct DicomSeries
 
 /** \brief Reads a DICOM series (a folder, or a single file) into `itk::Image<int16_t,3>` of stored values.
  *
- * Pixels come through ITK's ImageSeriesReader and GDCMImageIO (which masks and sign-extends
- * 12-bit data); rescale is undone so stored values survive exactly. Geometry comes from
+ * Pixels are decoded by GDCM slice by slice (in parallel) straight into the int16 image:
+ * stored values as the files hold them, masked to Bits Stored and sign-extended, never
+ * rescaled, so they survive exactly and the volume is held once (twice only while a tilted
+ * or unevenly spaced stack is resampled). Geometry comes from
  * ImagePositionPatient and ImageOrientationPatient: tilted stacks are resampled onto the
  * orthogonal grid of their slice planes, and unevenly spaced ones to their median spacing
  * (or refused when `strict`), each with a warning. Throws std::runtime_error with a message

@@ -2,23 +2,22 @@
 
 #include "tfadParallel.h"
 
+#include <gdcmImageReader.h>
 #include <gdcmTrace.h>
-#include <itkCommand.h>
-#include <itkGDCMImageIO.h>
-#include <itkImageSeriesReader.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 
 namespace tfad
 {
 namespace
 {
-using ModalityImage = itk::Image<float, 3>;
-
 std::string
 FileName(const SliceHeader & slice)
 {
@@ -112,42 +111,107 @@ Analyze(const SeriesEntry & series)
                            first.rows);
 }
 
-/** Reads the pixels in stack order through ITK into modality values. */
-ModalityImage::Pointer
-ReadPixels(const SeriesEntry & series, const SliceStackGeometry & stack, const DicomReadOptions & options)
+/** Stored values from the raw pixel cells of one slice: shifted down to High Bit, masked to Bits
+ *  Stored (vendors leave junk, overlays, above it) and sign-extended when signed. */
+template <typename TCell>
+void
+StoredFromCells(const TCell * cells, std::size_t count, const StoredValueEncoding & encoding, std::int16_t * out,
+                int & low, int & high)
 {
-  using Reader = itk::ImageSeriesReader<ModalityImage>;
-  auto                     reader = Reader::New();
-  std::vector<std::string> files;
-  for (std::size_t k : stack.order)
+  const int      shift = encoding.highBit + 1 - encoding.bitsStored;
+  const unsigned mask = (1u << encoding.bitsStored) - 1u, sign = 1u << (encoding.bitsStored - 1);
+  int            lo = std::numeric_limits<int>::max(), hi = std::numeric_limits<int>::min();
+  for (std::size_t n = 0; n < count; ++n)
   {
-    files.push_back(series.slices[k].path);
+    const unsigned bits = (unsigned(cells[n]) >> shift) & mask;
+    const int      value = encoding.isSigned && (bits & sign) ? int(bits) - int(mask) - 1 : int(bits);
+    lo = std::min(lo, value);
+    hi = std::max(hi, value);
+    out[n] = static_cast<std::int16_t>(value);
   }
+  low = lo;
+  high = hi;
+}
+
+/** \brief Reads the slices' stored values in stack order straight into `voxels`, slices in parallel.
+ *
+ * Through GDCM's image reader, which decodes every transfer syntax GDCM knows, without a
+ * float or modality-valued intermediate. Pixel data shorter than rows x columns x Bits
+ * Allocated is refused, naming the file, before anything is decoded. Returns the range.
+ */
+std::pair<int, int>
+ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, std::int16_t * voxels,
+                 const DicomReadOptions & options)
+{
   // GDCM's complaints about vendors' private tags are noise to our users; real problems throw.
   gdcm::Trace::WarningOff();
   gdcm::Trace::DebugOff();
-  reader->SetImageIO(itk::GDCMImageIO::New());
-  reader->SetFileNames(files);
-  reader->SetSpacingWarningRelThreshold(std::numeric_limits<double>::infinity()); // we measure spacing ourselves
-  if (options.progress)
+  const std::size_t  pixels = stack.columns * stack.rows;
+  std::vector<int>   lows(stack.order.size()), highs(stack.order.size());
+  std::atomic<std::size_t> done{ 0 };
+  std::mutex         progressMutex;
+  ParallelFor(0, stack.order.size(), [&](std::size_t k) {
+    const SliceHeader &         slice = series.slices[stack.order[k]];
+    const StoredValueEncoding & encoding = slice.encoding;
+    gdcm::ImageReader           reader;
+    reader.SetFileName(slice.path.c_str());
+    if (!reader.Read())
+    {
+      Fail(slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");
+    }
+    const gdcm::Image &       image = reader.GetImage();
+    const gdcm::PixelFormat & format = image.GetPixelFormat();
+    if (image.GetDimension(0) != stack.columns || image.GetDimension(1) != stack.rows ||
+        format.GetSamplesPerPixel() != 1 || int(format.GetBitsAllocated()) != encoding.bitsAllocated)
+    {
+      Fail(slice.path, "the pixel data does not match the header (" + std::to_string(image.GetDimension(0)) + "x" +
+                         std::to_string(image.GetDimension(1)) + ", " + std::to_string(format.GetBitsAllocated()) +
+                         " bits allocated)");
+    }
+    const std::size_t bytes = pixels * std::size_t(encoding.bitsAllocated / 8);
+    if (image.GetBufferLength() != bytes)
+    {
+      Fail(slice.path, "GDCM decodes " + std::to_string(image.GetBufferLength()) + " bytes of pixel data; " +
+                         std::to_string(bytes) + " expected");
+    }
+    if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue(); native && native->GetLength() < bytes)
+    {
+      Fail(slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
+                         std::to_string(bytes) + " (a truncated file?)");
+    }
+    std::int16_t * out = voxels + k * pixels;
+    if (encoding.bitsAllocated == 16)
+    {
+      // Decoded in place: the raw cells are as wide as the stored values they become.
+      if (!image.GetBuffer(reinterpret_cast<char *>(out)))
+      {
+        Fail(slice.path, "cannot decode the pixel data");
+      }
+      StoredFromCells(reinterpret_cast<const std::uint16_t *>(out), pixels, encoding, out, lows[k], highs[k]);
+    }
+    else
+    {
+      std::vector<std::uint8_t> cells(bytes);
+      if (!image.GetBuffer(reinterpret_cast<char *>(cells.data())))
+      {
+        Fail(slice.path, "cannot decode the pixel data");
+      }
+      StoredFromCells(cells.data(), pixels, encoding, out, lows[k], highs[k]);
+    }
+    const std::size_t finished = ++done;
+    if (options.progress)
+    {
+      std::lock_guard<std::mutex> lock(progressMutex);
+      options.progress(double(finished) / double(stack.order.size()));
+    }
+  });
+  const int low = *std::min_element(lows.begin(), lows.end()), high = *std::max_element(highs.begin(), highs.end());
+  if (high > std::numeric_limits<std::int16_t>::max())
   {
-    auto observer = itk::CStyleCommand::New();
-    observer->SetClientData(const_cast<DicomReadOptions *>(&options));
-    observer->SetConstCallback([](const itk::Object * caller, const itk::EventObject &, void * data) {
-      static_cast<const DicomReadOptions *>(data)->progress(static_cast<const itk::ProcessObject *>(caller)->GetProgress());
-    });
-    reader->AddObserver(itk::ProgressEvent(), observer);
+    Fail(series.slices.front().path, "stored values range from " + std::to_string(low) + " to " + std::to_string(high) +
+                                       ", which int16 cannot hold; not supported");
   }
-  try
-  {
-    reader->Update();
-  }
-  catch (const itk::ExceptionObject & e)
-  {
-    Fail(std::filesystem::path(files.front()).parent_path().string(),
-         std::string("cannot read the pixel data: ") + e.GetDescription());
-  }
-  return reader->GetOutput();
+  return { low, high };
 }
 } // namespace
 
@@ -191,29 +255,11 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
     Fail(path, stack.DescribeSpacing() + "; refused (--strict)");
   }
 
-  const ModalityImage::Pointer modality = ReadPixels(series, stack, options);
-  const float *                values = modality->GetBufferPointer();
-  const std::size_t            count = modality->GetLargestPossibleRegion().GetNumberOfPixels();
-  std::vector<std::int16_t>    stored(count);
-  const double                 slope = meta.encoding.rescaleSlope, intercept = meta.encoding.rescaleIntercept;
-  double                       low = std::numeric_limits<double>::infinity(), high = -low;
-  for (std::size_t n = 0; n < count; ++n)
-  {
-    const double value = std::round((double(values[n]) - intercept) / slope);
-    low = std::min(low, value);
-    high = std::max(high, value);
-    stored[n] = static_cast<std::int16_t>(std::clamp(value, -32768.0, 32767.0));
-  }
-  if (low < -32768 || high > 32767)
-  {
-    Fail(path, "stored values range from " + std::to_string(long(low)) + " to " + std::to_string(long(high)) +
-                 ", which int16 cannot hold; not supported");
-  }
-  result.minimumValue = int(low);
-  result.maximumValue = int(high);
-
   if (stack.IsTilted() || !stack.IsUniform())
   {
+    // Resampled from the slices as read: the one case that holds the volume twice.
+    std::vector<std::int16_t> stored(stack.columns * stack.rows * stack.order.size());
+    std::tie(result.minimumValue, result.maximumValue) = ReadStoredPixels(series, stack, stored.data(), options);
     std::vector<const std::int16_t *> slices;
     for (std::size_t k = 0; k < stack.order.size(); ++k)
     {
@@ -236,7 +282,8 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
   else
   {
     result.image = MakeStoredImage(stack.NativeGeometry());
-    std::copy(stored.begin(), stored.end(), result.image->GetBufferPointer());
+    std::tie(result.minimumValue, result.maximumValue) =
+      ReadStoredPixels(series, stack, result.image->GetBufferPointer(), options);
   }
   return result;
 }

@@ -251,6 +251,23 @@ TEST(DicomSeries, TruncatedSliceIsNamed)
   EXPECT_NE(error.find("truncated"), std::string::npos) << error;
 }
 
+TEST(DicomSeries, ShortPixelDataIsRefusedNamingTheFileBeforeAnythingIsDecoded)
+{
+  // A well-formed file whose PixelData holds half the rows x columns x 2 bytes it needs:
+  // decoding it would read past the element (issue 14's heap overflow).
+  const auto          folder = FreshTestFolder("short-pixel-data");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(32, 32, 4), folder.string());
+  EditDicom(folder / "IM00002.dcm", [](DcmDataset & ds) {
+    const std::vector<Uint16> half(32 * 16, 1000);
+    ASSERT_TRUE(ds.putAndInsertUint16Array(DCM_PixelData, half.data(), static_cast<unsigned long>(half.size())).good());
+  });
+  const std::string error = ReadError(folder.string());
+  EXPECT_NE(error.find("IM00002.dcm: the pixel data holds 1024 bytes; rows x columns x bits allocated need 2048"),
+            std::string::npos)
+    << error;
+}
+
 TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
 {
   const auto          folder = FreshTestFolder("two");

@@ -49,10 +49,25 @@ public:
     x = std::clamp(x, 0.0f, m_Last[0]);
     y = std::clamp(y, 0.0f, m_Last[1]);
     z = std::clamp(z, 0.0f, m_Last[2]);
-    const Block & b = m_Block[block];
-    if (x <= b.aloneUpTo[0] && y <= b.aloneUpTo[1] && z <= b.aloneUpTo[2])
+    const Block &  b = m_Block[block];
+    const unsigned gaps = unsigned(x > b.aloneUpTo[0]) | unsigned(y > b.aloneUpTo[1]) << 1 | unsigned(z > b.aloneUpTo[2]) << 2;
+    if (gaps == 0)
     {
       return Own(b, x, y, z); // most points: no gap reaches them
+    }
+    if ((gaps & (gaps - 1)) == 0)
+    {
+      // In the gap along one axis only: the rows along the others give no weight past this
+      // block, so the blend is the ramp between it and its neighbour along that axis.
+      const std::size_t a = gaps == 1 ? 0 : gaps == 2 ? 1 : 2;
+      const float       p = a == 0 ? x : a == 1 ? y : z;
+      if (b.next[a] == kNone || p <= b.boxEnd[a])
+      {
+        return Own(b, x, y, z);
+      }
+      const float t = std::min((p - b.boxEnd[a]) * b.inverseGap[a], 1.0f);
+      const float own = Own(b, x, y, z);
+      return own + t * (Own(m_Block[b.next[a]], x, y, z) - own);
     }
     return Blend(block, { x, y, z });
   }
@@ -80,7 +95,11 @@ private:
     float                inverseSpacing;
     float                standIn;
     unsigned             side, spacing;
+    float                boxEnd[3];     ///< its last sample, in voxels
+    float                inverseGap[3]; ///< 1 / (voxels from its last sample to the next block's first)
+    std::size_t          next[3];       ///< the block after it along each axis, or kNone
   };
+  static constexpr std::size_t kNone = ~std::size_t(0);
 
   /** The block's trilinear interpolation at a point clamped into its sample box. */
   static float Own(const Block & b, float x, float y, float z)

@@ -18,9 +18,13 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
     block.spacing = level == Level::Discarded ? 1 : unsigned(kBlockSide / Side(level));
     block.inverseSpacing = 1.0f / float(block.spacing);
     block.standIn = float(volume.At(b).standIn);
+    const std::size_t stride[3] = { 1, m_Blocks[0], m_Blocks[0] * m_Blocks[1] };
     for (std::size_t a = 0; a < 3; ++a)
     {
       block.origin[a] = float(c[a] * kBlockSide);
+      block.boxEnd[a] = float(c[a] * kBlockSide + kBlockSide - block.spacing);
+      block.inverseGap[a] = 1.0f / float(block.spacing);
+      block.next[a] = c[a] + 1 < m_Blocks[a] ? b + stride[a] : kNone;
     }
   }
   // Along axis a a point of block b meets the gaps of the rows through b and its neighbours

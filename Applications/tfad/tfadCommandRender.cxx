@@ -42,7 +42,7 @@ struct RenderArguments
   std::string         sampling;                                    // "adaptive" / "fixed", empty = scene's
   LodOptions          lod;
   // For .tfad input. Expand stays the default until interblock rendering is as fast (issue 11).
-  std::string         interpolation = "expand";
+  std::string         interpolation = "interblock";
   unsigned            threads = 0;
 };
 
@@ -272,7 +272,7 @@ RegisterRenderCommand(CLI::App & app)
                       "fixed (every --step)")
     ->check(CLI::IsMember({ "adaptive", "fixed" }));
   command->add_option("--interpolation", args->interpolation,
-                      "For .tfad input: expand (blocks decoded to 16^3) or interblock (sampled at their own levels)")
+                      "For .tfad input: interblock (each block held and sampled at its own level) or expand (every block decoded back to 16^3)")
     ->check(CLI::IsMember({ "interblock", "expand" }))
     ->capture_default_str();
   AddThreadsOption(*command, args->threads);

@@ -335,8 +335,8 @@ TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
   ASSERT_EQ(Tfad("compress " + (folder / "dicom").string()).exitCode, 0);
   const std::string common = "render " + (folder / "dicom.tfad").string() + " --tf " + std::string(TFAD_SOURCE_DIR) +
                              "/ExampleData/TransferFunctions/abdomen.json --width 48 --height 48 ";
-  const Result interblock = Tfad(common + "--scheme full --interpolation interblock -o " + (folder / "interblock.exr").string());
-  const Result expand = Tfad(common + "--scheme full -o " + (folder / "expand.exr").string()); // the default
+  const Result interblock = Tfad(common + "--scheme full -o " + (folder / "interblock.exr").string()); // the default
+  const Result expand = Tfad(common + "--scheme full --interpolation expand -o " + (folder / "expand.exr").string());
   ASSERT_EQ(interblock.exitCode, 0) << interblock.err;
   ASSERT_EQ(expand.exitCode, 0) << expand.err;
   // All blocks at L16: both hold the whole volume (64 x 64 x 48 x 2 bytes, the interblock

@@ -51,6 +51,17 @@ struct RunRecord
   double                     step = 0;
   bool                       preIntegration = true;
   std::string                note;
+
+  /** The same selection rendered from the multiresolution volume (each block at its own
+   *  level, interblock interpolation), against the same reference as the expanded render. */
+  struct MultiresolutionRender
+  {
+    double deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
+    double renderMs = 0; ///< median
+  };
+  MultiresolutionRender interblockAdaptive; ///< each block sampled at its own spacing
+  MultiresolutionRender interblockFixed;    ///< every block at the render step
+  std::uint64_t         residentBytes = 0;  ///< of the multiresolution volume (the expanded one is the whole volume)
 };
 
 /** A square crop of the rendered image, in pixels, for the zoomed image panels. */

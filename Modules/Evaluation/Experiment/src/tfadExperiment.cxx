@@ -98,16 +98,19 @@ public:
   {}
 
   /** Renders `repeats` times; the image of the last, the median time. */
-  RgbaImage Render(const std::vector<std::int16_t> & volume, const RenderSettings & settings, unsigned repeats,
-                   double & milliseconds) const
+  template <typename TVolume>
+  RgbaImage Render(const TVolume & volume, const RenderSettings & settings, unsigned repeats, double & milliseconds) const
   {
-    const VolumeRenderer renderer(volume.data(), m_Geometry, m_TransferFunction, m_Encoding, settings);
+    const VolumeRenderer renderer(Voxels(volume), m_Geometry, m_TransferFunction, m_Encoding, settings);
     RgbaImage            image;
     milliseconds = MedianMilliseconds(repeats, [&] { image = renderer.Render(m_Camera); });
     return image;
   }
 
 private:
+  static const std::int16_t *          Voxels(const std::vector<std::int16_t> & volume) { return volume.data(); }
+  static const MultiresolutionVolume & Voxels(const MultiresolutionVolume & volume) { return volume; }
+
   const ImageGeometry &       m_Geometry;
   const StoredValueEncoding & m_Encoding;
   const TransferFunction &    m_TransferFunction;
@@ -418,6 +421,14 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
         blockBytes = DecodeSelection(reader, outcome.selection, decoded.data());
       });
       const RgbaImage image = renderer.Render(decoded, settings.render, repeats, run.renderMs);
+      MultiresolutionVolume resident;
+      UpdateMultiresolutionVolume(reader, outcome.selection, resident);
+      run.residentBytes = resident.MemoryBytes();
+      RenderSettings fixed = settings.render, adaptive = settings.render;
+      fixed.adaptiveSampling = false;
+      adaptive.adaptiveSampling = true;
+      const RgbaImage interblockAdaptive = renderer.Render(resident, adaptive, repeats, run.interblockAdaptive.renderMs);
+      const RgbaImage interblockFixed = renderer.Render(resident, fixed, repeats, run.interblockFixed.renderMs);
       run.step = settings.render.step;
       run.preIntegration = settings.render.preIntegration;
       run.occlusion = outcome.occlusionUsed;
@@ -431,9 +442,20 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
         reference = image; // the full run comes first
         result.crop = ChooseCrop(reference, settings.background);
       }
-      const ImageDifference d =
-        CompareImages(reference.pixels.data(), image.pixels.data(), image.width * image.height, settings.background);
+      const auto compare = [&](const RgbaImage & other) {
+        return CompareImages(reference.pixels.data(), other.pixels.data(), other.width * other.height,
+                             settings.background);
+      };
+      const ImageDifference d = compare(image);
       Measure(run, d);
+      for (auto [render, other] : { std::pair{ &run.interblockAdaptive, &interblockAdaptive },
+                                    std::pair{ &run.interblockFixed, &interblockFixed } })
+      {
+        const ImageDifference m = compare(*other);
+        render->deltaERms = m.rmsDeltaE;
+        render->deltaE6 = m.fractionAbove6;
+        render->maxDeltaE = m.maxDeltaE;
+      }
       const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
                          run.scheme == "wq" || run.targetRatio == result.panelRatio;
       WriteImages(folder, run.label, image, run.label == "full" ? nullptr : &d, panel ? &result.crop : nullptr,

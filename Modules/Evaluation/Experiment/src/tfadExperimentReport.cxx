@@ -107,7 +107,8 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
   std::ofstream out(file.TemporaryPath());
   out << "dataset,label,scheme,occlusion,quantization,target_ratio,achieved_ratio,bytes_read,dE_rms,dE6,max_dE,"
          "volume_psnr_db,L16,L8,L4,L2,L1,discarded,select_ms,decode_ms,render_ms,total_ms,repeats,threads,step_mm,"
-         "pre_integration,image,note\n";
+         "pre_integration,resident_bytes,interblock_dE_rms,interblock_dE6,interblock_max_dE,interblock_render_ms,"
+         "interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,interblock_fixed_render_ms,image,note\n";
   out << std::setprecision(10);
   for (const RunRecord & r : result.runs)
   {
@@ -125,7 +126,12 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
     }
     out << ',' << r.selectMs << ',' << r.decodeMs << ',' << r.renderMs << ',' << r.selectMs + r.decodeMs + r.renderMs
         << ',' << result.repeats << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
-        << ',' << r.label << ".png," << r.note << '\n';
+        << ',' << r.residentBytes;
+    for (const auto & m : { r.interblockAdaptive, r.interblockFixed })
+    {
+      out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.renderMs;
+    }
+    out << ',' << r.label << ".png," << r.note << '\n';
   }
   out.close();
   if (!out)
@@ -146,6 +152,17 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
     out << "  virtually lossless: " << vl->achievedRatio << ":1 (" << vl->achievedRatio / result.losslessRatio
         << "x lossless), dE_RMS " << std::setprecision(3) << vl->deltaERms << std::setprecision(2) << ", dE6 "
         << 100 * vl->deltaE6 << " %\n";
+  }
+  for (const RunRecord & run : result.runs)
+  {
+    if ((run.scheme == "hq" || run.scheme == "fast") && run.targetRatio == result.panelRatio && run.occlusion == result.occlusionApplies)
+    {
+      const double full = 2e-6 * double(result.size[0] * result.size[1] * result.size[2]);
+      out << "  " << run.label << " from its blocks at their levels: dE_RMS " << std::setprecision(3)
+          << run.interblockAdaptive.deltaERms << " (expanded " << run.deltaERms << ")" << std::setprecision(2) << ", render "
+          << run.interblockAdaptive.renderMs << " ms adaptive, " << run.interblockFixed.renderMs << " ms fixed (expanded "
+          << run.renderMs << " ms), resident " << 1e-6 * double(run.residentBytes) << " of " << full << " MB\n";
+    }
   }
   out << "  at equal dE_RMS    HQ     Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
   for (const EqualDeltaERow & row : CompareAtEqualDeltaE(result))

@@ -98,6 +98,36 @@ RunTable(std::ostream & html, const ExperimentResult & result)
   }
   html << "</table>\n";
 }
+/** Per selection run: dE and render time expanded, interblock adaptive and interblock fixed, and the memory. */
+void
+InterblockTable(std::ostream & html, const ExperimentResult & result)
+{
+  html << "<table><tr><th rowspan=\"2\">run</th><th rowspan=\"2\">ratio</th><th colspan=\"3\">expanded</th>"
+          "<th colspan=\"3\">interblock, adaptive</th><th colspan=\"3\">interblock, fixed</th>"
+          "<th rowspan=\"2\">resident MB</th></tr>\n<tr>";
+  for (int k = 0; k < 3; ++k)
+  {
+    html << "<th>&Delta;E<sub>RMS</sub></th><th>&Delta;E<sub>6</sub></th><th>render ms</th>";
+  }
+  html << "</tr>\n";
+  for (const RunRecord & r : result.runs)
+  {
+    if (r.scheme == "render")
+    {
+      continue;
+    }
+    html << "<tr><td>" << EscapeXml(r.label) << (r.occlusion ? " (occlusion)" : "") << "</td><td>"
+         << Fixed(r.achievedRatio, 2) << "</td><td>" << Fixed(r.deltaERms, 3) << "</td><td>" << Fixed(100 * r.deltaE6, 2)
+         << " %</td><td>" << Fixed(r.renderMs, 1) << "</td>";
+    for (const auto & m : { r.interblockAdaptive, r.interblockFixed })
+    {
+      html << "<td>" << Fixed(m.deltaERms, 3) << "</td><td>" << Fixed(100 * m.deltaE6, 2) << " %</td><td>"
+           << Fixed(m.renderMs, 1) << "</td>";
+    }
+    html << "<td>" << Fixed(1e-6 * double(r.residentBytes), 2) << "</td></tr>\n";
+  }
+  html << "</table>\n";
+}
 } // namespace
 
 void
@@ -128,6 +158,19 @@ WriteReportHtml(const ExperimentResult & result, const std::string & path)
                       SchemeSeries(result, [](const RunRecord & r) {
                         return std::make_pair(r.selectMs + r.decodeMs + r.renderMs, r.deltaERms);
                       }));
+
+  html << "<h2>Rendering from the reduced data</h2>\n<p>The same selections rendered from the multiresolution "
+          "volume: each block held and sampled at its own level, interblock interpolation, each block's step "
+          "following its sample spacing (adaptive) or the render step everywhere (fixed). The expanded render "
+          "decodes every block back to 16<sup>3</sup> and holds the whole volume ("
+       << Fixed(2e-6 * double(result.size[0] * result.size[1] * result.size[2]), 1) << " MB).</p>\n"
+       << SvgLinePlot({ "render time (interblock, adaptive) against ratio", "de facto ratio (log)", "milliseconds", true, false },
+                      SchemeSeries(result, [](const RunRecord & r) { return std::make_pair(r.achievedRatio, r.interblockAdaptive.renderMs); }))
+       << SvgLinePlot({ "resident volume memory against ratio", "de facto ratio (log)", "MB (log)", true, true },
+                      SchemeSeries(result, [](const RunRecord & r) { return std::make_pair(r.achievedRatio, 1e-6 * double(r.residentBytes)); }))
+       << SvgLinePlot({ "dE_RMS (interblock, adaptive) against ratio", "de facto ratio (log)", "dE_RMS (log)", true, true },
+                      SchemeSeries(result, [](const RunRecord & r) { return std::make_pair(r.achievedRatio, r.interblockAdaptive.deltaERms); }));
+  InterblockTable(html, result);
 
   std::vector<PlotBar> bars;
   for (const RunRecord & r : result.runs)

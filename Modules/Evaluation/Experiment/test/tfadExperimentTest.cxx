@@ -121,8 +121,31 @@ TEST(Experiment, EveryRunMeasuredAndReported)
       EXPECT_EQ(run.distribution[1], result.runs[0].distribution[0]); // every block at L8
     }
     EXPECT_GT(run.renderMs, 0) << run.label;
+    if (run.scheme != "render")
+    {
+      // The multiresolution volume holds exactly the selected samples and the index.
+      std::size_t samples = 0, blocks = 0;
+      for (std::size_t n = 0; n < 5; ++n)
+      {
+        samples += run.distribution[n] * tfad::SampleCount(tfad::kLevelsFinestFirst[n]);
+      }
+      for (std::size_t count : run.distribution)
+      {
+        blocks += count;
+      }
+      EXPECT_EQ(run.residentBytes, 2 * samples + blocks * (sizeof(tfad::MultiresolutionVolume::Entry) +
+                                                           sizeof(tfad::MultiresolutionVolume::ValueRange)))
+        << run.label;
+      EXPECT_GT(run.interblockAdaptive.renderMs, 0) << run.label;
+      EXPECT_GT(run.interblockFixed.renderMs, 0) << run.label;
+      EXPECT_TRUE(std::isfinite(run.interblockAdaptive.deltaERms) && std::isfinite(run.interblockFixed.deltaERms));
+    }
   }
   EXPECT_GE(targetsMet, 8u);
+  // All blocks at L16: the interblock render is the expanded one (trilinear everywhere).
+  EXPECT_LT(full.interblockAdaptive.maxDeltaE, 0.05);
+  EXPECT_LT(full.interblockFixed.maxDeltaE, 0.05);
+  EXPECT_LT(result.Find("fast-10")->residentBytes, full.residentBytes / 4);
 
   // The HTML: every file it references exists beside it, and nothing is fetched from anywhere.
   std::ifstream      in(report / "index.html");

@@ -254,3 +254,55 @@ TEST(InterblockRendering, HardCasesStayFinite)
     }
   }
 }
+
+TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
+{
+  // Mixed levels, discarded blocks included, a TF with a sharp edge; each halving of the step
+  // brings the image closer to a converged render (1/32 of the coarsest step), both ways of
+  // sampling.
+  const std::array<std::size_t, 3> size{ 48, 48, 32 };
+  std::vector<Level>               levels(3 * 3 * 2);
+  for (std::size_t b = 0; b < levels.size(); ++b)
+  {
+    levels[b] = std::array<Level, 6>{ Level::L16, Level::L4, Level::L1, Level::L8, Level::Discarded, Level::L2 }[b % 6];
+  }
+  const auto volume = Make(size, levels, [](double x, double y, double z) {
+    return 600 + 400 * std::sin(0.21 * x) * std::cos(0.17 * y) + 8 * z;
+  }, 100);
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  geometry.spacing = { 0.8, 0.8, 1.5 };
+  const tfad::TransferFunction tf("edge", { { 0, 0.2, 0.4, 0.9 }, { 800, 1, 0.8, 0.3 } },
+                                  { { 0, 0 }, { 650, 0 }, { 700, 0.4 }, { 1100, 0.6 } });
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  const tfad::Camera camera = tfad::Camera::Orbit(geometry, 35, 20, 0, 1.2);
+  for (const bool adaptive : { true, false })
+  {
+    tfad::RenderSettings settings;
+    settings.width = settings.height = 48;
+    settings.adaptiveSampling = adaptive;
+    settings.earlyTermination = 1;
+    const auto render = [&](double step) {
+      settings.step = step;
+      return tfad::VolumeRenderer(volume, geometry, tf, identity, settings).Render(camera);
+    };
+    const tfad::RgbaImage converged = render(2.0 / 32);
+    double                previous = std::numeric_limits<double>::infinity();
+    for (const double step : { 2.0, 1.0, 0.5, 0.25 })
+    {
+      const tfad::RgbaImage image = render(step);
+      double                squares = 0;
+      for (std::size_t n = 0; n < image.pixels.size(); ++n)
+      {
+        ASSERT_TRUE(std::isfinite(image.pixels[n]));
+        squares += (image.pixels[n] - converged.pixels[n]) * (image.pixels[n] - converged.pixels[n]);
+      }
+      const double rms = std::sqrt(squares / double(image.pixels.size()));
+      EXPECT_LT(rms, 0.8 * previous) << "step " << step << (adaptive ? " adaptive" : " fixed");
+      previous = rms;
+    }
+    EXPECT_LT(previous, 0.01) << (adaptive ? "adaptive" : "fixed");
+    EXPECT_GT(previous, 0.0);
+  }
+}

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package TFAD needs (as root, non-interactive, idempotent), then
-# configures and builds the Release tree in build/.
+# configures and builds the Release tree in build/. With --benchmarks also what the side-by-side
+# benchmark against VTK needs (python3-vtk9, xvfb: scripts/benchmark-vtk.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,9 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
 )
+if [[ "${1:-}" == "--benchmarks" ]]; then
+  packages+=(python3-vtk9 xvfb xauth)  # the VTK side of scripts/benchmark-vtk.sh
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -268,8 +268,8 @@ RegisterRenderCommand(CLI::App & app)
     ->check(CLI::IsMember({ "on", "off" }));
   args->lod.Add(*command);
   command->add_option("--sampling", args->sampling,
-                      "With --interpolation interblock: adaptive (default; each block at its own sample spacing) or "
-                      "fixed (every --step)")
+                      "With --interpolation interblock: fixed (default; every --step) or adaptive (each block at its "
+                      "own sample spacing: faster, coarser)")
     ->check(CLI::IsMember({ "adaptive", "fixed" }));
   command->add_option("--interpolation", args->interpolation,
                       "For .tfad input: interblock (each block held and sampled at its own level) or expand (every block decoded back to 16^3)")

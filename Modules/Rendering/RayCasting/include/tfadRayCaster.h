@@ -28,8 +28,10 @@ struct RenderSettings
   bool        emptySpaceSkipping = true;
   bool        shading = false;
   /** A multiresolution volume's blocks sampled at their own spacing (step x 16 / side), the
-   *  opacity corrected for each segment's length; off: every block at `step`. */
-  bool        adaptiveSampling = true;
+   *  opacity corrected for each segment's length; off (the default): every block at `step`.
+   *  Measured on philips-s2010 (docs/Multiresolution.md): 20-30% less render time for 15-50%
+   *  more dE_RMS at 8:1 to 30:1, so it is a choice, not the default. */
+  bool        adaptiveSampling = false;
 };
 
 /** A rectangle of image pixels: columns [x0, x1), rows [y0, y1). */

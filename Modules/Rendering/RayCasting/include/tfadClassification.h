@@ -50,7 +50,7 @@ public:
   /** The TF at a fractional stored value (linear between entries). */
   TransferFunctionTable::Entry At(float value) const
   {
-    const float u = std::clamp(value, m_Low, m_High) - m_Low;
+    const float u = std::min(std::max(value, m_Low), m_High) - m_Low;
     const auto  last = static_cast<int>(m_Table.Entries().size()) - 1;
     const int   i = std::min(static_cast<int>(u), std::max(last - 1, 0));
     const float f = u - float(i);
@@ -89,7 +89,7 @@ public:
   {
     const Cell       c = Locate(value);
     const Extinction a = m_Extinction[c.index], b = m_Extinction[c.index + 1];
-    return { value, a.integral + c.f * (a.tau + 0.5 * c.f * (b.tau - a.tau)) };
+    return { value, a.integral + double(c.f * (a.tau + 0.5f * c.f * (b.tau - a.tau))) };
   }
   SegmentColor Segment(const Prepared & front, const Prepared & back, float length) const
   {
@@ -114,7 +114,8 @@ private:
   /** Per stored value (and one past the last, a copy): T up to it and tau there; read once per sample. */
   struct Extinction
   {
-    double integral, tau;
+    double integral;
+    float  tau;
   };
   /** Per stored value (and a copy past the last): K up to it and the colour there; read where T moves. */
   struct Colour
@@ -124,21 +125,21 @@ private:
   struct Cell
   {
     std::size_t index;
-    double      f;
+    float       f; ///< within the unit after index, [0, 1]
   };
   Cell Locate(float value) const
   {
-    const double u = std::clamp(double(value) - m_Low, 0.0, m_Last);
-    const auto   i = std::min(static_cast<std::size_t>(u), m_LastCell);
-    return { i, u - double(i) };
+    const float u = std::min(std::max(value - m_Low, 0.0f), m_Last);
+    const int   i = std::min(static_cast<int>(u), m_LastCell);
+    return { std::size_t(i), u - float(i) };
   }
   /** The segment between two different values whose extinction integral differs. */
   SegmentColor Opaque(float front, float back, double extinction, float length) const;
 
   PointClassifier         m_Point;
-  double                  m_Low;
-  double                  m_Last; ///< the last stored value's offset from the first
-  std::size_t             m_LastCell; ///< the last stored value that starts a unit interval
+  float                   m_Low;
+  float                   m_Last;     ///< the last stored value's offset from the first
+  int                     m_LastCell; ///< the last stored value that starts a unit interval
   std::vector<Extinction> m_Extinction;
   std::vector<Colour>     m_Colour;
 };

@@ -46,9 +46,10 @@ public:
   /** The value at a point in (or on the faces of) `block`'s territory. */
   float At(std::size_t block, float x, float y, float z) const
   {
-    x = std::clamp(x, 0.0f, m_Last[0]);
-    y = std::clamp(y, 0.0f, m_Last[1]);
-    z = std::clamp(z, 0.0f, m_Last[2]);
+    // min/max rather than std::clamp: they compile to minss/maxss, not branches.
+    x = std::min(std::max(x, 0.0f), m_Last[0]);
+    y = std::min(std::max(y, 0.0f), m_Last[1]);
+    z = std::min(std::max(z, 0.0f), m_Last[2]);
     const Block &  b = m_Block[block];
     const unsigned gaps = unsigned(x > b.aloneUpTo[0]) | unsigned(y > b.aloneUpTo[1]) << 1 | unsigned(z > b.aloneUpTo[2]) << 2;
     if (gaps == 0)
@@ -110,9 +111,9 @@ private:
     }
     const int   n = int(b.side);
     const float top = float(n - 1);
-    const float u[3] = { std::clamp((x - b.origin[0]) * b.inverseSpacing, 0.0f, top),
-                         std::clamp((y - b.origin[1]) * b.inverseSpacing, 0.0f, top),
-                         std::clamp((z - b.origin[2]) * b.inverseSpacing, 0.0f, top) };
+    const float u[3] = { std::min(std::max((x - b.origin[0]) * b.inverseSpacing, 0.0f), top),
+                         std::min(std::max((y - b.origin[1]) * b.inverseSpacing, 0.0f), top),
+                         std::min(std::max((z - b.origin[2]) * b.inverseSpacing, 0.0f), top) };
     int   i[3];
     float f[3];
     for (int a = 0; a < 3; ++a)

@@ -27,7 +27,9 @@ public:
 
   float operator()(float x, float y, float z) const
   {
-    const float p[3] = { std::clamp(x, 0.0f, m_Last[0]), std::clamp(y, 0.0f, m_Last[1]), std::clamp(z, 0.0f, m_Last[2]) };
+    // min/max rather than std::clamp: they compile to minss/maxss, not branches.
+    const float p[3] = { std::min(std::max(x, 0.0f), m_Last[0]), std::min(std::max(y, 0.0f), m_Last[1]),
+                         std::min(std::max(z, 0.0f), m_Last[2]) };
     std::ptrdiff_t offset = 0;
     float          f[3];
     for (int a = 0; a < 3; ++a)

@@ -4,9 +4,9 @@ namespace tfad
 {
 PreIntegratedClassifier::PreIntegratedClassifier(const TransferFunctionTable & table)
   : m_Point(table)
-  , m_Low(table.Low())
-  , m_Last(double(table.Entries().size() - 1))
-  , m_LastCell(table.Entries().size() > 1 ? table.Entries().size() - 2 : 0)
+  , m_Low(float(table.Low()))
+  , m_Last(float(table.Entries().size() - 1))
+  , m_LastCell(table.Entries().size() > 1 ? int(table.Entries().size()) - 2 : 0)
   , m_Extinction(table.Entries().size() + 1)
   , m_Colour(table.Entries().size() + 1)
 {
@@ -43,7 +43,7 @@ PreIntegratedClassifier::Opaque(float front, float back, double extinction, floa
     const Cell            c = Locate(value);
     const Colour &        a = m_Colour[c.index];
     const Colour &        b = m_Colour[c.index + 1];
-    const double          ta = m_Extinction[c.index].tau, dt = m_Extinction[c.index + 1].tau - ta;
+    const double          ta = m_Extinction[c.index].tau, dt = double(m_Extinction[c.index + 1].tau) - ta;
     const double          f = c.f;
     std::array<double, 3> k{};
     for (std::size_t channel = 0; channel < 3; ++channel)

@@ -144,6 +144,13 @@ struct IndexRay
   }
 };
 
+/** The last lattice point at or before t >= 0 (truncation is the floor there, without a libm call). */
+long long
+LatticeBelow(double t, double step)
+{
+  return static_cast<long long>(t / step);
+}
+
 /** The cell a sample lies in, what the march knows of it, and of its block. */
 struct CellContext
 {
@@ -193,7 +200,8 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     for (int axis = 0; axis < 3; ++axis)
     {
       const auto   c = std::size_t(axis);
-      const double voxel = std::clamp(std::floor(p[axis]), 0.0, double(m_Geometry.size[c] - 1));
+      // Truncation is the floor here: a point below 0 lies in the first voxel's outer half.
+      const double voxel = std::min(std::max(p[axis], 0.0), double(m_Geometry.size[c] - 1));
       cell[c] = std::size_t(voxel) / kCell;
       block[c] = cell[c] / 2;
     }
@@ -215,7 +223,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
   glm::dvec3   p = ray3.At(tEnter);
   CellContext  context = locate(p);
   auto         previous = sample(context, p);
-  auto         k = static_cast<long long>(std::floor(tEnter / step)) + 1;
+  auto         k = LatticeBelow(tEnter, step) + 1;
   std::uint64_t samples = 1;
   while (tPrevious < tExit && alpha < stop)
   {
@@ -228,7 +236,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
       long long       next = ((k - 1) / stride + 1) * stride;
       if (context.blockLeave < tExit)
       {
-        next = std::min(next, static_cast<long long>(std::floor(context.blockLeave / step)) + 1);
+        next = std::min(next, LatticeBelow(context.blockLeave, step) + 1);
       }
       k = std::max(k, next); // a face rounded behind the sample bounds nothing
     }
@@ -274,7 +282,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     {
       // Jump to the last lattice point inside this cell: the segment up to there lies in the
       // cell, where no value has opacity, so it adds nothing.
-      const auto last = static_cast<long long>(std::floor(std::min(context.cellLeave, tExit) / step));
+      const auto last = LatticeBelow(std::min(context.cellLeave, tExit), step);
       if (last >= k && double(last) * step < tExit)
       {
         k = last;

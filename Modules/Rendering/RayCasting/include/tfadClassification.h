@@ -110,6 +110,22 @@ public:
     return Segment(Prepare(front), Prepare(back), length);
   }
 
+  /** \brief The same tables as float arrays, for the ray caster's packets of rays (one gather per lane).
+   *
+   * Per stored value, and one past the last (a copy) for tau and the colour. T is split into
+   * a high and a low float (T = high + low) so that the difference of two nearby running
+   * sums keeps its digits; K is float (its error divides out in K / T to 1e-6 for usual TFs).
+   */
+  struct FloatTables
+  {
+    std::vector<float>                extinctionHigh, extinctionLow, tau;
+    std::array<std::vector<float>, 3> colourIntegral, colour;
+  };
+  const FloatTables & Tables() const { return m_Tables; }
+  float               Low() const { return m_Low; }
+  float               Last() const { return m_Last; }
+  int                 LastCell() const { return m_LastCell; }
+
 private:
   /** Per stored value (and one past the last, a copy): T up to it and tau there; read once per sample. */
   struct Extinction
@@ -142,6 +158,7 @@ private:
   int                     m_LastCell; ///< the last stored value that starts a unit interval
   std::vector<Extinction> m_Extinction;
   std::vector<Colour>     m_Colour;
+  FloatTables             m_Tables;
 };
 
 } // namespace tfad

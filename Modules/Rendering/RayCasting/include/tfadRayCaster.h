@@ -4,6 +4,7 @@
 #include "tfadCamera.h"
 #include "tfadClassification.h"
 #include "tfadImageGeometry.h"
+#include "tfadIndexRay.h"
 #include "tfadInterblockSampler.h"
 #include "tfadLevel.h"
 #include "tfadTrilinearSampler.h"
@@ -32,6 +33,10 @@ struct RenderSettings
    *  Measured on philips-s2010 (docs/Multiresolution.md): 20-30% less render time for 15-50%
    *  more dE_RMS at 8:1 to 30:1, so it is a choice, not the default. */
   bool        adaptiveSampling = false;
+  /** Eight rays at a time in AVX2 registers where the CPU has it and the render is a
+   *  full-resolution, pre-integrated, unshaded one: the same image as one ray at a time
+   *  within 5e-4 per channel (float positions; tested), about twice as fast. */
+  bool        rayPackets = true;
 };
 
 /** A rectangle of image pixels: columns [x0, x1), rows [y0, y1). */
@@ -78,6 +83,8 @@ public:
 
   /** Voxels per side of the empty-space cells. */
   static constexpr std::size_t kCellSide = kBlockSide / 2;
+  /** Whether this CPU runs the eight-ray packets (AVX2 and FMA). */
+  static bool PacketsAvailable();
 
 private:
   struct ValueRange
@@ -89,8 +96,12 @@ private:
   template <typename TRangeOfCell>
   void MarkEmptyCells(TRangeOfCell rangeOfCell);
 
+  /** The ray in index coordinates and where it enters and leaves the volume; false if it misses. */
+  bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
   template <typename TSampler, typename TClassifier>
   void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
+  /** Up to eight rays of the full-resolution, pre-integrated, unshaded march at once (tfadRayCasterPackets.cxx). */
+  void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
   template <typename TSampler>
   void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
                   std::size_t rowPitch) const;

@@ -49,6 +49,7 @@ public:
     return c0 + f[2] * (c1 - c0);
   }
   float    At(std::size_t, float x, float y, float z) const { return (*this)(x, y, z); }
+  const std::int16_t * Voxels() const { return m_Voxels; }
   unsigned Spacing(std::size_t) const { return 1; }
 
 private:

@@ -33,6 +33,18 @@ PreIntegratedClassifier::PreIntegratedClassifier(const TransferFunctionTable & t
       m_Colour[n].integral = m_Colour[n - 1].integral;
     }
   }
+  for (std::size_t n = 0; n < m_Extinction.size(); ++n)
+  {
+    const double t = m_Extinction[n].integral;
+    m_Tables.extinctionHigh.push_back(float(t));
+    m_Tables.extinctionLow.push_back(float(t - double(float(t))));
+    m_Tables.tau.push_back(m_Extinction[n].tau);
+    for (std::size_t c = 0; c < 3; ++c)
+    {
+      m_Tables.colourIntegral[c].push_back(float(m_Colour[n].integral[c]));
+      m_Tables.colour[c].push_back(float(m_Colour[n].color[c]));
+    }
+  }
 }
 
 SegmentColor

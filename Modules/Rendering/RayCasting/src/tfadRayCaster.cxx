@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 
 namespace tfad
 {
@@ -118,39 +119,6 @@ RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
 
 namespace
 {
-/** The ray in continuous index coordinates, p(t) = a + t b, and what it needs of the cells it crosses. */
-struct IndexRay
-{
-  glm::dvec3 a, b, inverseB;
-
-  glm::dvec3 At(double t) const { return a + t * b; }
-  /** Where the ray leaves the box of `side` voxels with lower corner `low` (infinite beyond the volume's end boxes). */
-  double Leave(const std::array<std::size_t, 3> & box, std::size_t side, const std::array<std::size_t, 3> & boxes) const
-  {
-    double leave = kInfinity;
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const auto c = std::size_t(axis);
-      if (b[axis] > 1e-12 && box[c] + 1 < boxes[c])
-      {
-        leave = std::min(leave, (double((box[c] + 1) * side) - a[axis]) * inverseB[axis]);
-      }
-      else if (b[axis] < -1e-12 && box[c] > 0)
-      {
-        leave = std::min(leave, (double(box[c] * side) - a[axis]) * inverseB[axis]);
-      }
-    }
-    return leave;
-  }
-};
-
-/** The last lattice point at or before t >= 0 (truncation is the floor there, without a libm call). */
-long long
-LatticeBelow(double t, double step)
-{
-  return static_cast<long long>(t / step);
-}
-
 /** The cell a sample lies in, what the march knows of it, and of its block. */
 struct CellContext
 {
@@ -162,23 +130,23 @@ struct CellContext
 };
 } // namespace
 
-template <typename TSampler, typename TClassifier>
-void
-RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const
+bool
+RayCaster::Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const
 {
-  IndexRay ray3{ m_Geometry.ContinuousIndex(ray.origin), {}, {} };
-  ray3.b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - ray3.a;
-  double tEnter = 0, tExit = kInfinity;
+  indexRay.a = m_Geometry.ContinuousIndex(ray.origin);
+  indexRay.b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - indexRay.a;
+  tEnter = 0;
+  tExit = kInfinity;
   for (int axis = 0; axis < 3; ++axis)
   {
     const double low = -0.5, high = double(m_Geometry.size[std::size_t(axis)]) - 0.5; // the voxels' outer faces
-    const double a = ray3.a[axis], b = ray3.b[axis];
-    ray3.inverseB[axis] = std::abs(b) > 1e-12 ? 1 / b : 0;
+    const double a = indexRay.a[axis], b = indexRay.b[axis];
+    indexRay.inverseB[axis] = std::abs(b) > 1e-12 ? 1 / b : 0;
     if (std::abs(b) <= 1e-12)
     {
       if (a < low || a > high)
       {
-        return;
+        return false;
       }
       continue;
     }
@@ -190,7 +158,16 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     tEnter = std::max(tEnter, t0);
     tExit = std::min(tExit, t1);
   }
-  if (!(tEnter < tExit))
+  return tEnter < tExit;
+}
+
+template <typename TSampler, typename TClassifier>
+void
+RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const
+{
+  IndexRay ray3;
+  double   tEnter = 0, tExit = 0;
+  if (!Enter(ray, ray3, tEnter, tExit))
   {
     return;
   }
@@ -307,6 +284,29 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
+  if constexpr (std::is_same_v<TSampler, TrilinearSampler>)
+  {
+    if (m_Settings.rayPackets && m_Settings.preIntegration && !m_Settings.shading && PacketsAvailable())
+    {
+      for (std::size_t j = region.y0; j < region.y1; ++j)
+      {
+        for (std::size_t i = region.x0; i < region.x1; i += 8)
+        {
+          const std::size_t count = std::min<std::size_t>(8, region.x1 - i);
+          Ray               packet[8];
+          float *           pixels[8];
+          for (std::size_t lane = 0; lane < count; ++lane)
+          {
+            packet[lane] = rays(double(i + lane), double(j));
+            pixels[lane] = rgba + (j - region.y0) * rowPitch + 4 * (i + lane - region.x0);
+            std::fill(pixels[lane], pixels[lane] + 4, 0.0f);
+          }
+          MarchPacket(packet, count, pixels);
+        }
+      }
+      return;
+    }
+  }
   for (std::size_t j = region.y0; j < region.y1; ++j)
   {
     for (std::size_t i = region.x0; i < region.x1; ++i)

@@ -219,3 +219,53 @@ TEST(RayCaster, MarkerInACornerShowsInTheExpectedQuadrant)
     EXPECT_EQ(y / sum < 16, view.top) << "azimuth " << view.azimuth << " elevation " << view.elevation;
   }
 }
+
+TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
+{
+  if (!tfad::RayCaster::PacketsAvailable())
+  {
+    GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
+  }
+  // Odd sizes (cells and packets cut at the edges), a one-voxel slab, noise across a TF
+  // threshold, and views along axes, oblique, grazing and from inside, in images whose width
+  // is not a multiple of eight.
+  const auto noisy = [](auto x, auto y, auto z) {
+    const double r = std::hypot(double(x) - 18, double(y) - 14);
+    const auto   hash = (std::uint32_t(x) * 73856093u ^ std::uint32_t(y) * 19349663u ^ std::uint32_t(z) * 83492791u) % 97u;
+    return (r < 11 ? 320 : 20) + (r < 4 ? 600 : 0) + int(hash) - 48;
+  };
+  const tfad::TransferFunction tf("noisy", { { 0, 0.2, 0.4, 0.9 }, { 400, 1, 0.8, 0.3 }, { 900, 1, 1, 1 } },
+                                  { { 200, 0 }, { 300, 0.1 }, { 700, 0.9 } });
+  for (const Scene & s : { MakeScene({ 37, 29, 23 }, { 0.7, 0.7, 1.3 }, noisy), MakeScene({ 37, 29, 1 }, { 1, 1, 2 }, noisy) })
+  {
+    tfad::Camera inside;
+    inside.eye = s.geometry.PhysicalPoint(18, 3, 0);
+    inside.target = s.geometry.PhysicalPoint(18, 25, 0.2);
+    inside.up = { 0, 0, 1 };
+    inside.projection = tfad::Camera::Projection::Perspective;
+    for (const tfad::Camera & camera : { tfad::Camera::Orbit(s.geometry, 0, 0, 0, 1), tfad::Camera::Orbit(s.geometry, 90, 0, 0, 1.4),
+                                         tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1), tfad::Camera::Orbit(s.geometry, 33, 21, 7, 1.2),
+                                         inside })
+    {
+      for (const bool skipping : { true, false })
+      {
+        tfad::RenderSettings one = Small(61);
+        one.emptySpaceSkipping = skipping;
+        one.step = 0.37;
+        one.rayPackets = false;
+        tfad::RenderSettings packets = one;
+        packets.rayPackets = true;
+        const auto a = Render(s, tf, camera, one);
+        const auto b = Render(s, tf, camera, packets);
+        float      largest = 0, opaque = 0;
+        for (std::size_t n = 0; n < a.size(); ++n)
+        {
+          largest = std::max(largest, std::abs(a[n] - b[n]));
+          opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
+        }
+        EXPECT_LT(largest, 5e-4f) << "slab " << s.geometry.size[2] << ", skipping " << skipping;
+        EXPECT_GT(opaque, 0.3f); // every view shows something
+      }
+    }
+  }
+}

@@ -1,0 +1,406 @@
+// Eight rays at a time: the full-resolution, pre-integrated, unshaded march in AVX2 registers.
+// Only the functions marked TFAD_AVX2 use AVX2, and they run only where the CPU has it.
+#include "tfadRayCaster.h"
+
+#include <immintrin.h>
+
+#include <cmath>
+#include <cstring>
+
+#define TFAD_AVX2 __attribute__((target("avx2,fma")))
+
+namespace tfad
+{
+namespace
+{
+using Floats = __m256;
+using Ints = __m256i;
+constexpr int kLanes = 8;
+
+TFAD_AVX2 inline Floats
+Set(float v)
+{
+  return _mm256_set1_ps(v);
+}
+
+/** 1 - exp(-x) for x >= 0 per lane, as SegmentOpacity does for one (series below 0.125). */
+TFAD_AVX2 inline Floats
+OpacityOf(Floats x)
+{
+  x = _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), Set(87.0f));
+  const Floats one = Set(1.0f);
+  // Small depths: x (1 - x/2 (1 - x/3 (1 - x/4 (1 - x/5)))), no cancellation.
+  Floats small = _mm256_fnmadd_ps(Set(0.2f), x, one);
+  small = _mm256_fnmadd_ps(_mm256_mul_ps(Set(0.25f), x), small, one);
+  small = _mm256_fnmadd_ps(_mm256_mul_ps(Set(1.0f / 3.0f), x), small, one);
+  small = _mm256_fnmadd_ps(_mm256_mul_ps(Set(0.5f), x), small, one);
+  small = _mm256_mul_ps(x, small);
+  // Large: exp(-x) = 2^y, y = -x log2 e, as 2^round(y) times a degree-6 series of the rest.
+  const Floats y = _mm256_mul_ps(Set(-1.44269504088896f), x);
+  const Floats power = _mm256_round_ps(y, _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+  const Floats z = _mm256_mul_ps(_mm256_sub_ps(y, power), Set(0.693147180559945f));
+  Floats       series = _mm256_fmadd_ps(Set(1.0f / 720), z, Set(1.0f / 120));
+  series = _mm256_fmadd_ps(series, z, Set(1.0f / 24));
+  series = _mm256_fmadd_ps(series, z, Set(1.0f / 6));
+  series = _mm256_fmadd_ps(series, z, Set(0.5f));
+  series = _mm256_fmadd_ps(series, z, one);
+  series = _mm256_fmadd_ps(series, z, one);
+  const Ints   bits = _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(power), _mm256_set1_epi32(127)), 23);
+  const Floats large = _mm256_fnmadd_ps(series, _mm256_castsi256_ps(bits), one);
+  return _mm256_blendv_ps(large, small, _mm256_cmp_ps(x, Set(0.125f), _CMP_LT_OQ));
+}
+
+/** int16 voxels at `index` per lane, without reading past either end: 32-bit gathers, the
+ *  last voxel taken as the high half of the pair before it. */
+TFAD_AVX2 inline Floats
+GatherVoxels(const std::int16_t * voxels, Ints index, Ints lastIndex)
+{
+  const Ints atLast = _mm256_cmpeq_epi32(index, lastIndex); // -1 where the lane reads the last voxel
+  const Ints pairs = _mm256_i32gather_epi32(reinterpret_cast<const int *>(voxels), _mm256_add_epi32(index, atLast), 2);
+  const Ints low = _mm256_srai_epi32(_mm256_slli_epi32(pairs, 16), 16);
+  const Ints high = _mm256_srai_epi32(pairs, 16);
+  return _mm256_cvtepi32_ps(_mm256_blendv_epi8(low, high, atLast));
+}
+
+TFAD_AVX2 inline Floats
+Gather(const std::vector<float> & table, Ints index)
+{
+  return _mm256_i32gather_ps(table.data(), index, 4);
+}
+
+/** What the packet keeps of a sample: its value and the extinction integral T up to it (high, rest). */
+struct PreparedLanes
+{
+  Floats value, extinctionHigh, extinctionRest;
+};
+
+struct TablesView
+{
+  const PreIntegratedClassifier::FloatTables & t;
+  Floats                                       low, last;
+  Ints                                         lastCell;
+
+  /** The unit of the tables a value lies in and the fraction into it (PreIntegratedClassifier::Locate). */
+  TFAD_AVX2 void Locate(Floats value, Ints & index, Floats & f) const
+  {
+    const Floats u = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(value, low), _mm256_setzero_ps()), last);
+    index = _mm256_min_epi32(_mm256_cvttps_epi32(u), lastCell);
+    f = _mm256_sub_ps(u, _mm256_cvtepi32_ps(index));
+  }
+
+  TFAD_AVX2 PreparedLanes Prepare(Floats value) const
+  {
+    Ints   i;
+    Floats f;
+    Locate(value, i, f);
+    const Floats ta = Gather(t.tau, i), dt = _mm256_sub_ps(Gather(t.tau, _mm256_add_epi32(i, _mm256_set1_epi32(1))), ta);
+    // Within one unit tau is linear: T is a polynomial in f.
+    const Floats part = _mm256_mul_ps(f, _mm256_fmadd_ps(_mm256_mul_ps(Set(0.5f), f), dt, ta));
+    return { value, Gather(t.extinctionHigh, i), _mm256_add_ps(Gather(t.extinctionLow, i), part) };
+  }
+
+  /** K, the integral of colour x tau, up to each lane's value: only where a segment has opacity. */
+  TFAD_AVX2 void ColourIntegral(Floats value, Floats k[3]) const
+  {
+    Ints   i;
+    Floats f;
+    Locate(value, i, f);
+    const Ints   next = _mm256_add_epi32(i, _mm256_set1_epi32(1));
+    const Floats ta = Gather(t.tau, i), dt = _mm256_sub_ps(Gather(t.tau, next), ta);
+    const Floats f2 = _mm256_mul_ps(Set(0.5f), _mm256_mul_ps(f, f));
+    const Floats f3 = _mm256_mul_ps(Set(1.0f / 3.0f), _mm256_mul_ps(f, _mm256_mul_ps(f, f)));
+    for (int c = 0; c < 3; ++c)
+    {
+      const Floats ca = Gather(t.colour[c], i), dc = _mm256_sub_ps(Gather(t.colour[c], next), ca);
+      Floats       part = _mm256_mul_ps(f, _mm256_mul_ps(ca, ta));
+      part = _mm256_fmadd_ps(f2, _mm256_fmadd_ps(ca, dt, _mm256_mul_ps(ta, dc)), part);
+      part = _mm256_fmadd_ps(f3, _mm256_mul_ps(dc, dt), part);
+      k[c] = _mm256_add_ps(Gather(t.colourIntegral[c], i), part);
+    }
+  }
+
+  /** The TF at a value, linear between entries (PointClassifier::At): colour and tau. */
+  TFAD_AVX2 void PointAt(Floats value, Floats colour[3], Floats & tau) const
+  {
+    Ints   i;
+    Floats f;
+    Locate(value, i, f);
+    const Ints next = _mm256_add_epi32(i, _mm256_set1_epi32(1));
+    const auto lerp = [&](const std::vector<float> & table) TFAD_AVX2 {
+      const Floats a = Gather(table, i);
+      return _mm256_fmadd_ps(f, _mm256_sub_ps(Gather(table, next), a), a);
+    };
+    tau = lerp(t.tau);
+    for (int c = 0; c < 3; ++c)
+    {
+      colour[c] = lerp(t.colour[c]);
+    }
+  }
+};
+/** The full-resolution volume as TrilinearSampler sees it, eight points at a time. */
+class PacketVolume
+{
+public:
+  TFAD_AVX2 PacketVolume(const TrilinearSampler & sampler, const std::array<std::size_t, 3> & size,
+                         const std::array<std::size_t, 3> & cells)
+    : m_Voxels(sampler.Voxels())
+    , m_Dx(size[0] > 1 ? 1 : 0)
+    , m_Dy(size[1] > 1 ? int(size[0]) : 0)
+    , m_Dz(size[2] > 1 ? int(size[0] * size[1]) : 0)
+    , m_Nx(_mm256_set1_epi32(int(size[0])))
+    , m_Nxy(_mm256_set1_epi32(int(size[0] * size[1])))
+    , m_CellsX(_mm256_set1_epi32(int(cells[0])))
+    , m_CellsY(_mm256_set1_epi32(int(cells[1])))
+    , m_LastVoxel(_mm256_set1_epi32(int(size[0] * size[1] * size[2] - 1)))
+  {
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      m_Last[axis] = Set(float(size[axis] - 1));
+      m_LastCorner[axis] = _mm256_set1_epi32(std::max(int(size[axis]) - 2, 0));
+    }
+  }
+
+  /** Trilinear interpolation at each lane's point (clamped into the voxel centres), and the
+   *  linear index of the empty-space cell (RayCaster::kCellSide voxels) each point lies in. */
+  TFAD_AVX2 Floats Sample(Floats x, Floats y, Floats z, int * cellIndex) const
+  {
+    const Floats p[3] = { _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), m_Last[0]),
+                          _mm256_min_ps(_mm256_max_ps(y, _mm256_setzero_ps()), m_Last[1]),
+                          _mm256_min_ps(_mm256_max_ps(z, _mm256_setzero_ps()), m_Last[2]) };
+    Ints   whole[3], i[3];
+    Floats f[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      whole[axis] = _mm256_cvttps_epi32(p[axis]);
+      i[axis] = _mm256_min_epi32(whole[axis], m_LastCorner[axis]);
+      f[axis] = _mm256_sub_ps(p[axis], _mm256_cvtepi32_ps(i[axis]));
+    }
+    static_assert(RayCaster::kCellSide == 8, "cells are found by a shift");
+    const Ints cell = _mm256_add_epi32(
+      _mm256_srli_epi32(whole[0], 3),
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_srli_epi32(whole[1], 3), _mm256_mullo_epi32(_mm256_srli_epi32(whole[2], 3), m_CellsY)),
+                         m_CellsX));
+    _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
+    const Ints o = _mm256_add_epi32(_mm256_add_epi32(i[0], _mm256_mullo_epi32(i[1], m_Nx)), _mm256_mullo_epi32(i[2], m_Nxy));
+    Floats     v000, v100, v010, v110, v001, v101, v011, v111;
+    if (m_Dx == 1)
+    {
+      // x neighbours are adjacent: one 32-bit gather reads both (never the last voxel's pair:
+      // the lower corner is at most the next to last along x).
+      Pair(o, 0, v000, v100);
+      Pair(o, m_Dy, v010, v110);
+      Pair(o, m_Dz, v001, v101);
+      Pair(o, m_Dz + m_Dy, v011, v111);
+    }
+    else
+    {
+      v000 = v100 = At(o, 0);
+      v010 = v110 = At(o, m_Dy);
+      v001 = v101 = At(o, m_Dz);
+      v011 = v111 = At(o, m_Dz + m_Dy);
+    }
+    const Floats c00 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v100, v000), v000);
+    const Floats c10 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v110, v010), v010);
+    const Floats c01 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v101, v001), v001);
+    const Floats c11 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v111, v011), v011);
+    const Floats c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c10, c00), c00);
+    const Floats c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c11, c01), c01);
+    return _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+  }
+
+private:
+  TFAD_AVX2 void Pair(Ints offset, int delta, Floats & first, Floats & second) const
+  {
+    const Ints pairs = _mm256_i32gather_epi32(reinterpret_cast<const int *>(m_Voxels),
+                                              _mm256_add_epi32(offset, _mm256_set1_epi32(delta)), 2);
+    first = _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(pairs, 16), 16));
+    second = _mm256_cvtepi32_ps(_mm256_srai_epi32(pairs, 16));
+  }
+  TFAD_AVX2 Floats At(Ints offset, int delta) const
+  {
+    return GatherVoxels(m_Voxels, _mm256_add_epi32(offset, _mm256_set1_epi32(delta)), m_LastVoxel);
+  }
+
+  const std::int16_t * m_Voxels;
+  int                  m_Dx, m_Dy, m_Dz;
+  Ints                 m_Nx, m_Nxy, m_CellsX, m_CellsY, m_LastVoxel;
+  Floats               m_Last[3];
+  Ints                 m_LastCorner[3];
+};
+} // namespace
+
+bool
+RayCaster::PacketsAvailable()
+{
+  static const bool available = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return available;
+}
+
+TFAD_AVX2 void
+RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const
+{
+  const double             step = m_Settings.step;
+  // Per lane: the ray rebased at its entry, p = a + (t - tEnter) b; lanes without a ray stay done.
+  alignas(32) float          a[3][kLanes] = {}, b[3][kLanes] = {}, tEnter[kLanes] = {}, tExit[kLanes] = {};
+  alignas(32) float          firstLattice[kLanes] = {}; // as float: exact below 2^24
+  alignas(32) int            done[kLanes];
+  std::array<IndexRay, kLanes> indexRays{};
+  long long                    k = std::numeric_limits<long long>::max();
+  for (int lane = 0; lane < kLanes; ++lane)
+  {
+    double enter = 0, exit = 0;
+    done[lane] = -1;
+    if (std::size_t(lane) >= count || !Enter(rays[lane], indexRays[std::size_t(lane)], enter, exit))
+    {
+      continue;
+    }
+    done[lane] = 0;
+    const IndexRay & ray = indexRays[std::size_t(lane)];
+    const glm::dvec3 start = ray.At(enter);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      a[axis][lane] = float(start[axis]);
+      b[axis][lane] = float(ray.b[axis]);
+    }
+    tEnter[lane] = float(enter);
+    tExit[lane] = float(exit);
+    const long long first = LatticeBelow(enter, step) + 1;
+    firstLattice[lane] = float(first);
+    k = std::min(k, first);
+  }
+  if (k == std::numeric_limits<long long>::max())
+  {
+    return;
+  }
+  const Floats ax = _mm256_load_ps(a[0]), ay = _mm256_load_ps(a[1]), az = _mm256_load_ps(a[2]);
+  const Floats bx = _mm256_load_ps(b[0]), by = _mm256_load_ps(b[1]), bz = _mm256_load_ps(b[2]);
+  const Floats enter = _mm256_load_ps(tEnter), exit = _mm256_load_ps(tExit), first = _mm256_load_ps(firstLattice);
+  Floats       finished = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const Ints *>(done)));
+
+  const PacketVolume volume(*m_Trilinear, m_Geometry.size, m_Cells);
+  const TablesView   tables{ m_PreIntegrated.Tables(), Set(m_PreIntegrated.Low()), Set(m_PreIntegrated.Last()),
+                           _mm256_set1_epi32(m_PreIntegrated.LastCell()) };
+  alignas(32) int    cellIndex[kLanes];
+  const auto         sampleAt = [&](Floats t) TFAD_AVX2 {
+    const Floats relative = _mm256_sub_ps(t, enter);
+    return volume.Sample(_mm256_fmadd_ps(relative, bx, ax), _mm256_fmadd_ps(relative, by, ay),
+                         _mm256_fmadd_ps(relative, bz, az), cellIndex);
+  };
+
+  PreparedLanes previous = tables.Prepare(sampleAt(enter));
+  Floats        tPrevious = enter;
+  Floats        red = _mm256_setzero_ps(), green = red, blue = red, alpha = red;
+  const Floats  stop = Set(float(m_Settings.earlyTermination)), one = Set(1.0f);
+  const Floats  signMask = Set(-0.0f);
+  std::uint64_t samples = std::uint64_t(8 - __builtin_popcount(unsigned(_mm256_movemask_ps(finished))));
+  while (_mm256_movemask_ps(finished) != 0xff)
+  {
+    const Floats started = _mm256_cmp_ps(first, Set(float(k)), _CMP_LE_OQ);
+    const Floats active = _mm256_andnot_ps(finished, started);
+    const Floats t = _mm256_min_ps(Set(float(double(k) * step)), exit);
+    const PreparedLanes value = tables.Prepare(sampleAt(t));
+    samples += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(active))));
+    // The segment: pre-integrated, or the TF at the middle where front and back (nearly) agree.
+    const Floats length = _mm256_sub_ps(t, tPrevious);
+    const Floats span = _mm256_sub_ps(value.value, previous.value);
+    const Floats extinction = _mm256_add_ps(_mm256_sub_ps(value.extinctionHigh, previous.extinctionHigh),
+                                            _mm256_sub_ps(value.extinctionRest, previous.extinctionRest));
+    const Floats flat = _mm256_cmp_ps(_mm256_andnot_ps(signMask, span), Set(1e-2f), _CMP_LT_OQ);
+    const Floats moving = _mm256_cmp_ps(_mm256_andnot_ps(signMask, extinction), Set(1e-12f), _CMP_GT_OQ);
+    Floats       segmentAlpha = _mm256_setzero_ps(), colour[3] = { segmentAlpha, segmentAlpha, segmentAlpha };
+    if (_mm256_movemask_ps(_mm256_and_ps(moving, active)) != 0)
+    {
+      segmentAlpha = _mm256_and_ps(moving, OpacityOf(_mm256_mul_ps(_mm256_div_ps(extinction, span), length)));
+      const Floats scale = _mm256_and_ps(moving, _mm256_div_ps(segmentAlpha, extinction));
+      Floats       front[3], back[3];
+      tables.ColourIntegral(previous.value, front);
+      tables.ColourIntegral(value.value, back);
+      for (int c = 0; c < 3; ++c)
+      {
+        colour[c] = _mm256_mul_ps(_mm256_sub_ps(back[c], front[c]), scale);
+      }
+    }
+    if (_mm256_movemask_ps(_mm256_and_ps(flat, active)) != 0)
+    {
+      Floats pointColour[3], tau;
+      tables.PointAt(_mm256_mul_ps(Set(0.5f), _mm256_add_ps(value.value, previous.value)), pointColour, tau);
+      const Floats pointAlpha = OpacityOf(_mm256_mul_ps(tau, length));
+      for (int c = 0; c < 3; ++c)
+      {
+        colour[c] = _mm256_blendv_ps(colour[c], _mm256_mul_ps(pointColour[c], pointAlpha), flat);
+      }
+      segmentAlpha = _mm256_blendv_ps(segmentAlpha, pointAlpha, flat);
+    }
+    const Floats transparency = _mm256_and_ps(active, _mm256_sub_ps(one, alpha));
+    red = _mm256_fmadd_ps(transparency, colour[0], red);
+    green = _mm256_fmadd_ps(transparency, colour[1], green);
+    blue = _mm256_fmadd_ps(transparency, colour[2], blue);
+    alpha = _mm256_fmadd_ps(transparency, segmentAlpha, alpha);
+    const auto keep = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, active); };
+    keep(previous.value, value.value);
+    keep(previous.extinctionHigh, value.extinctionHigh);
+    keep(previous.extinctionRest, value.extinctionRest);
+    keep(tPrevious, t);
+    finished = _mm256_or_ps(finished, _mm256_and_ps(active, _mm256_or_ps(_mm256_cmp_ps(t, exit, _CMP_GE_OQ),
+                                                                           _mm256_cmp_ps(alpha, stop, _CMP_GE_OQ))));
+    ++k;
+    // Empty space: when every running lane's sample lies in an empty cell, jump all of them to
+    // the last lattice point that is still inside every one of those cells (and before any
+    // waiting lane's start); the segments skipped have no opacity.
+    const unsigned running = unsigned(_mm256_movemask_ps(_mm256_andnot_ps(finished, started)));
+    if (!m_Settings.emptySpaceSkipping || running == 0)
+    {
+      continue;
+    }
+    long long target = std::numeric_limits<long long>::max();
+    for (int lane = 0; lane < kLanes && target >= k; ++lane)
+    {
+      if (!(running >> lane & 1u))
+      {
+        if (!done[lane] && !((unsigned(_mm256_movemask_ps(finished)) >> lane) & 1u))
+        {
+          target = std::min(target, static_cast<long long>(firstLattice[lane]) - 1); // waiting to start
+        }
+        continue;
+      }
+      const auto cell = std::size_t(cellIndex[lane]);
+      if (!m_EmptyCell[cell])
+      {
+        target = std::numeric_limits<long long>::min();
+        break;
+      }
+      const std::array<std::size_t, 3> c{ cell % m_Cells[0], (cell / m_Cells[0]) % m_Cells[1], cell / (m_Cells[0] * m_Cells[1]) };
+      const double leave = std::min(indexRays[std::size_t(lane)].Leave(c, kCellSide, m_Cells), double(tExit[lane]));
+      target = std::min(target, LatticeBelow(leave, step));
+    }
+    if (target >= k && target != std::numeric_limits<long long>::max())
+    {
+      k = target;
+      const Floats jump = _mm256_min_ps(Set(float(double(k) * step)), exit);
+      const Floats moved = _mm256_andnot_ps(finished, started);
+      const PreparedLanes landed = tables.Prepare(sampleAt(jump));
+      const auto place = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, moved); };
+      place(previous.value, landed.value);
+      place(previous.extinctionHigh, landed.extinctionHigh);
+      place(previous.extinctionRest, landed.extinctionRest);
+      place(tPrevious, jump);
+      samples += unsigned(__builtin_popcount(running));
+      ++k;
+    }
+  }
+  m_Samples += samples;
+  alignas(32) float out[4][kLanes];
+  _mm256_store_ps(out[0], red);
+  _mm256_store_ps(out[1], green);
+  _mm256_store_ps(out[2], blue);
+  _mm256_store_ps(out[3], alpha);
+  for (std::size_t lane = 0; lane < count; ++lane)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      pixels[lane][c] = out[c][lane];
+    }
+  }
+}
+
+} // namespace tfad

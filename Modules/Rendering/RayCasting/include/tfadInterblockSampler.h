@@ -87,6 +87,21 @@ public:
   /** Along axis a, up to this coordinate no other block than `block` has weight at its points. */
   float AloneUpTo(std::size_t block, std::size_t a) const { return m_Block[block].aloneUpTo[a]; }
 
+  /** \brief The blocks' fields as arrays, one entry per block, for the ray caster's packets (gathered per lane). */
+  struct BlockArrays
+  {
+    const std::int16_t *  pool = nullptr;
+    std::size_t           poolSize = 0;
+    std::vector<int>      firstSample; ///< index into the pool; 0 for a discarded block
+    std::vector<int>      side;        ///< samples per axis; 1 for a discarded block
+    std::vector<int>      discarded;   ///< -1 for a discarded block, else 0
+    std::vector<float>    inverseSpacing, standIn;
+    std::array<std::vector<float>, 3> aloneUpTo;
+    std::array<std::size_t, 3>        blocks{};
+    std::array<float, 3>              last{};
+  };
+  const BlockArrays & Arrays() const { return m_Arrays; }
+
 private:
   struct Block
   {
@@ -136,6 +151,7 @@ private:
   std::vector<Block>         m_Block;
   std::array<std::size_t, 3> m_Blocks;
   std::array<float, 3>       m_Last; ///< the last voxel centre per axis
+  BlockArrays                m_Arrays;
 };
 
 } // namespace tfad

@@ -33,9 +33,10 @@ struct RenderSettings
    *  Measured on philips-s2010 (docs/Multiresolution.md): 20-30% less render time for 15-50%
    *  more dE_RMS at 8:1 to 30:1, so it is a choice, not the default. */
   bool        adaptiveSampling = false;
-  /** Eight rays at a time in AVX2 registers where the CPU has it and the render is a
-   *  full-resolution, pre-integrated, unshaded one: the same image as one ray at a time
-   *  within 5e-4 per channel (float positions; tested), about twice as fast. */
+  /** Eight rays at a time in AVX2 registers where the CPU has it and the render is
+   *  pre-integrated, unshaded and (for a multiresolution volume) at a fixed step: the same
+   *  image as one ray at a time within 5e-4 per channel (float positions; tested), about
+   *  twice as fast. */
   bool        rayPackets = true;
 };
 
@@ -100,8 +101,11 @@ private:
   bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
   template <typename TSampler, typename TClassifier>
   void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
-  /** Up to eight rays of the full-resolution, pre-integrated, unshaded march at once (tfadRayCasterPackets.cxx). */
+  /** Up to eight rays of the pre-integrated, unshaded, fixed-step march at once (tfadRayCasterPackets.cxx). */
   void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
+  template <typename TLanes>
+  __attribute__((target("avx2,fma"))) void MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count,
+                                                        float * const * pixels) const;
   template <typename TSampler>
   void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
                   std::size_t rowPitch) const;
@@ -113,6 +117,7 @@ private:
   PreIntegratedClassifier       m_PreIntegrated;
   std::array<std::size_t, 3>    m_Cells{};
   std::vector<std::uint8_t>     m_EmptyCell;
+  bool                          m_PacketIndexFits = false; ///< voxel (or pool) indices fit the packets' int32 lanes
   std::optional<TrilinearSampler>    m_Trilinear;
   std::optional<InterblockSampler>   m_Interblock;
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };

@@ -47,6 +47,23 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
       m_Block[b].aloneUpTo[a] = float(c[a] * kBlockSide + kBlockSide - widest);
     }
   }
+  m_Arrays.pool = volume.Pool().data();
+  m_Arrays.poolSize = volume.Pool().size();
+  m_Arrays.blocks = m_Blocks;
+  m_Arrays.last = m_Last;
+  for (std::size_t b = 0; b < m_Block.size(); ++b)
+  {
+    const Block & block = m_Block[b];
+    m_Arrays.firstSample.push_back(block.samples ? int(block.samples - m_Arrays.pool) : 0);
+    m_Arrays.side.push_back(int(block.side));
+    m_Arrays.discarded.push_back(block.samples ? 0 : -1);
+    m_Arrays.inverseSpacing.push_back(block.inverseSpacing);
+    m_Arrays.standIn.push_back(block.standIn);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      m_Arrays.aloneUpTo[a].push_back(block.aloneUpTo[a]);
+    }
+  }
 }
 
 float

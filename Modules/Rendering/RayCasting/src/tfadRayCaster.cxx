@@ -14,6 +14,7 @@ namespace
 {
 constexpr std::size_t kCell = RayCaster::kCellSide;
 constexpr double      kInfinity = std::numeric_limits<double>::infinity();
+constexpr std::size_t kLargestPacketIndex = std::size_t(1) << 31; // the packets index with int32 lanes
 } // namespace
 
 RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry, const TransferFunctionTable & table,
@@ -25,6 +26,7 @@ RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry
   , m_PreIntegrated(table)
   , m_Trilinear(std::in_place, volume, geometry.size)
 {
+  m_PacketIndexFits = geometry.VoxelCount() < kLargestPacketIndex;
   // A point of a cell interpolates the cell's voxels and the next one along each axis.
   const auto & size = geometry.size;
   MarkEmptyCells([&](const std::array<std::size_t, 3> & cell) {
@@ -56,6 +58,7 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
   , m_PreIntegrated(table)
   , m_Interblock(std::in_place, volume, geometry.size)
 {
+  m_PacketIndexFits = volume.Pool().size() < kLargestPacketIndex && volume.Grid().BlockCount() < kLargestPacketIndex;
   // A point of a cell takes values from its block and, along each axis where the cell reaches
   // past the point up to which its block is alone, from the blocks after it.
   const auto & counts = volume.Grid().BlockCounts();
@@ -284,9 +287,10 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
-  if constexpr (std::is_same_v<TSampler, TrilinearSampler>)
+  const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && !m_Settings.shading && PacketsAvailable() &&
+                       m_PacketIndexFits && (std::is_same_v<TSampler, TrilinearSampler> || !m_Settings.adaptiveSampling);
   {
-    if (m_Settings.rayPackets && m_Settings.preIntegration && !m_Settings.shading && PacketsAvailable())
+    if (packets)
     {
       for (std::size_t j = region.y0; j < region.y1; ++j)
       {

@@ -227,6 +227,169 @@ private:
   Floats               m_Last[3];
   Ints                 m_LastCorner[3];
 };
+/** A multiresolution volume as InterblockSampler sees it, eight points at a time: the points
+ *  alone in their block interpolate its samples here; points in a gap take the sampler's blend. */
+class PacketBlocks
+{
+public:
+  TFAD_AVX2 PacketBlocks(const InterblockSampler & sampler, const std::array<std::size_t, 3> & cells)
+    : m_Sampler(sampler)
+    , m_Arrays(sampler.Arrays())
+    , m_CellsX(_mm256_set1_epi32(int(cells[0])))
+    , m_CellsY(_mm256_set1_epi32(int(cells[1])))
+    , m_BlocksX(_mm256_set1_epi32(int(m_Arrays.blocks[0])))
+    , m_BlocksY(_mm256_set1_epi32(int(m_Arrays.blocks[1])))
+    , m_LastSample(_mm256_set1_epi32(int(m_Arrays.poolSize) - 1))
+  {
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      m_Last[axis] = Set(m_Arrays.last[axis]);
+      m_LastBlock[axis] = _mm256_set1_epi32(int(m_Arrays.blocks[axis]) - 1);
+    }
+  }
+
+  TFAD_AVX2 Floats Sample(Floats x, Floats y, Floats z, int * cellIndex) const
+  {
+    const Floats p[3] = { _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), m_Last[0]),
+                          _mm256_min_ps(_mm256_max_ps(y, _mm256_setzero_ps()), m_Last[1]),
+                          _mm256_min_ps(_mm256_max_ps(z, _mm256_setzero_ps()), m_Last[2]) };
+    Ints whole[3], block[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      whole[axis] = _mm256_cvttps_epi32(p[axis]);
+      block[axis] = _mm256_min_epi32(_mm256_srli_epi32(whole[axis], 4), m_LastBlock[axis]); // kBlockSide = 16
+    }
+    const Ints cell = _mm256_add_epi32(
+      _mm256_srli_epi32(whole[0], 3),
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_srli_epi32(whole[1], 3), _mm256_mullo_epi32(_mm256_srli_epi32(whole[2], 3), m_CellsY)),
+                         m_CellsX));
+    _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
+    const Ints b = _mm256_add_epi32(block[0], _mm256_mullo_epi32(_mm256_add_epi32(block[1], _mm256_mullo_epi32(block[2], m_BlocksY)), m_BlocksX));
+    Floats     gapAlong[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      gapAlong[axis] = _mm256_cmp_ps(p[axis], Gather(m_Arrays.aloneUpTo[std::size_t(axis)], b), _CMP_GT_OQ);
+    }
+    const Floats all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
+    Floats       value = Own(p, block, b, all);
+    const Floats gap = _mm256_or_ps(gapAlong[0], _mm256_or_ps(gapAlong[1], gapAlong[2]));
+    if (_mm256_movemask_ps(gap) == 0)
+    {
+      return value; // most packets: every point alone in its block
+    }
+    // In the gap along one axis only: the ramp from the block to the next along that axis
+    // (InterblockSampler::At's shortcut); the points past gaps of two or three axes below.
+    Floats single = _mm256_setzero_ps(), t = _mm256_setzero_ps();
+    Ints   next = b, nextBlock[3] = { block[0], block[1], block[2] };
+    const Ints one = _mm256_set1_epi32(1);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const Floats others = _mm256_or_ps(gapAlong[(axis + 1) % 3], gapAlong[(axis + 2) % 3]);
+      const Floats onlyThis = _mm256_andnot_ps(others, gapAlong[axis]);
+      const Floats hasNext = _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis]));
+      const Floats ramp = _mm256_and_ps(onlyThis, hasNext);
+      // The block's last sample is at 16 B + 16 - r, r = 1 / inverse spacing; the ramp spans r.
+      const Floats inverse = Gather(m_Arrays.inverseSpacing, b);
+      const Floats boxEnd = _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4)),
+                                          _mm256_div_ps(Set(1.0f), inverse));
+      const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), inverse), _mm256_setzero_ps()), Set(1.0f));
+      t = _mm256_blendv_ps(t, along, ramp);
+      const Ints step = _mm256_set1_epi32(axis == 0 ? 1 : axis == 1 ? int(m_Arrays.blocks[0]) : int(m_Arrays.blocks[0] * m_Arrays.blocks[1]));
+      next = _mm256_blendv_epi8(next, _mm256_add_epi32(b, step), _mm256_castps_si256(ramp));
+      nextBlock[axis] = _mm256_blendv_epi8(nextBlock[axis], _mm256_add_epi32(block[axis], one), _mm256_castps_si256(ramp));
+      single = _mm256_or_ps(single, onlyThis);
+    }
+    const Floats ramping = _mm256_and_ps(single, _mm256_cmp_ps(t, _mm256_setzero_ps(), _CMP_GT_OQ));
+    if (_mm256_movemask_ps(ramping) != 0)
+    {
+      const Floats other = Own(p, nextBlock, next, ramping);
+      value = _mm256_blendv_ps(value, _mm256_fmadd_ps(t, _mm256_sub_ps(other, value), value), ramping);
+    }
+    const int gaps = _mm256_movemask_ps(_mm256_andnot_ps(single, gap));
+    if (gaps == 0)
+    {
+      return value;
+    }
+    // In a gap: the sampler's blend, one lane at a time.
+    alignas(32) float values[kLanes], px[kLanes], py[kLanes], pz[kLanes];
+    alignas(32) int   blocks[kLanes];
+    _mm256_store_ps(values, value);
+    _mm256_store_ps(px, p[0]);
+    _mm256_store_ps(py, p[1]);
+    _mm256_store_ps(pz, p[2]);
+    _mm256_store_si256(reinterpret_cast<Ints *>(blocks), b);
+    for (int lane = 0; lane < kLanes; ++lane)
+    {
+      if (gaps >> lane & 1)
+      {
+        values[lane] = m_Sampler.At(std::size_t(blocks[lane]), px[lane], py[lane], pz[lane]);
+      }
+    }
+    return _mm256_load_ps(values);
+  }
+
+private:
+  /** Each lane's point interpolated in the samples of its block `b` (coordinates `block`),
+   *  clamped into the block's sample box (InterblockSampler::Own); samples are read only in
+   *  the lanes of `lanes`, a discarded block gives its stand-in. */
+  TFAD_AVX2 Floats Own(const Floats * p, const Ints * block, Ints b, Floats lanes) const
+  {
+    const Ints   side = GatherInts(m_Arrays.side, b), discarded = GatherInts(m_Arrays.discarded, b);
+    const Floats inverse = Gather(m_Arrays.inverseSpacing, b);
+    const Ints   one = _mm256_set1_epi32(1);
+    const Ints   dx = _mm256_min_epi32(_mm256_sub_epi32(side, one), one); // 0 in a one-sample block
+    const Floats top = _mm256_cvtepi32_ps(_mm256_sub_epi32(side, one));
+    const Ints   corner = _mm256_max_epi32(_mm256_sub_epi32(side, _mm256_set1_epi32(2)), _mm256_setzero_si256());
+    Ints         i[3];
+    Floats       f[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const Floats origin = _mm256_cvtepi32_ps(_mm256_slli_epi32(block[axis], 4));
+      const Floats u = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], origin), inverse), _mm256_setzero_ps()), top);
+      i[axis] = _mm256_min_epi32(_mm256_cvttps_epi32(u), corner);
+      f[axis] = _mm256_sub_ps(u, _mm256_cvtepi32_ps(i[axis]));
+    }
+    const Ints dy = _mm256_mullo_epi32(side, dx), dz = _mm256_mullo_epi32(side, dy);
+    const Ints o = _mm256_add_epi32(GatherInts(m_Arrays.firstSample, b),
+                                    _mm256_add_epi32(i[0], _mm256_mullo_epi32(side, _mm256_add_epi32(i[1], _mm256_mullo_epi32(side, i[2])))));
+    const Ints read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
+    Floats     v000, v100, v010, v110, v001, v101, v011, v111;
+    Pair(o, read, dx, v000, v100);
+    Pair(_mm256_add_epi32(o, dy), read, dx, v010, v110);
+    Pair(_mm256_add_epi32(o, dz), read, dx, v001, v101);
+    Pair(_mm256_add_epi32(o, _mm256_add_epi32(dy, dz)), read, dx, v011, v111);
+    const Floats c00 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v100, v000), v000);
+    const Floats c10 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v110, v010), v010);
+    const Floats c01 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v101, v001), v001);
+    const Floats c11 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v111, v011), v011);
+    const Floats c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c10, c00), c00);
+    const Floats c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c11, c01), c01);
+    const Floats value = _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+    return _mm256_blendv_ps(value, Gather(m_Arrays.standIn, b), _mm256_castsi256_ps(discarded));
+  }
+  TFAD_AVX2 static Ints GatherInts(const std::vector<int> & table, Ints index)
+  {
+    return _mm256_i32gather_epi32(table.data(), index, 4);
+  }
+  /** The samples at `index` and the next along x (the same one where dx is 0), in the lanes of
+   *  `read` only; the pool's last sample is read as the high half of the pair before it. */
+  TFAD_AVX2 void Pair(Ints index, Ints read, Ints dx, Floats & first, Floats & second) const
+  {
+    const Ints atLast = _mm256_cmpeq_epi32(index, m_LastSample);
+    const Ints pairs = _mm256_mask_i32gather_epi32(_mm256_setzero_si256(), reinterpret_cast<const int *>(m_Arrays.pool),
+                                                   _mm256_add_epi32(index, atLast), read, 2);
+    const Ints low = _mm256_srai_epi32(_mm256_slli_epi32(pairs, 16), 16), high = _mm256_srai_epi32(pairs, 16);
+    const Ints a = _mm256_blendv_epi8(low, high, atLast);
+    first = _mm256_cvtepi32_ps(a);
+    second = _mm256_cvtepi32_ps(_mm256_blendv_epi8(a, high, _mm256_cmpeq_epi32(dx, _mm256_set1_epi32(1))));
+  }
+
+  const InterblockSampler &              m_Sampler;
+  const InterblockSampler::BlockArrays & m_Arrays;
+  Ints                                   m_CellsX, m_CellsY, m_BlocksX, m_BlocksY, m_LastSample;
+  Floats                                 m_Last[3];
+  Ints                                   m_LastBlock[3];
+};
 } // namespace
 
 bool
@@ -238,6 +401,20 @@ RayCaster::PacketsAvailable()
 
 TFAD_AVX2 void
 RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const
+{
+  if (m_Interblock)
+  {
+    MarchLanes(PacketBlocks(*m_Interblock, m_Cells), rays, count, pixels);
+  }
+  else
+  {
+    MarchLanes(PacketVolume(*m_Trilinear, m_Geometry.size, m_Cells), rays, count, pixels);
+  }
+}
+
+template <typename TLanes>
+TFAD_AVX2 void
+RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count, float * const * pixels) const
 {
   const double             step = m_Settings.step;
   // Per lane: the ray rebased at its entry, p = a + (t - tEnter) b; lanes without a ray stay done.
@@ -277,7 +454,6 @@ RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixe
   const Floats enter = _mm256_load_ps(tEnter), exit = _mm256_load_ps(tExit), first = _mm256_load_ps(firstLattice);
   Floats       finished = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const Ints *>(done)));
 
-  const PacketVolume volume(*m_Trilinear, m_Geometry.size, m_Cells);
   const TablesView   tables{ m_PreIntegrated.Tables(), Set(m_PreIntegrated.Low()), Set(m_PreIntegrated.Last()),
                            _mm256_set1_epi32(m_PreIntegrated.LastCell()) };
   alignas(32) int    cellIndex[kLanes];

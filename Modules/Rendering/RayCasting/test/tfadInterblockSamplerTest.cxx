@@ -306,3 +306,51 @@ TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
     EXPECT_GT(previous, 0.0);
   }
 }
+
+TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
+{
+  if (!tfad::RayCaster::PacketsAvailable())
+  {
+    GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
+  }
+  // Every level beside every other, discarded blocks, an L1 block last in the pool (its one
+  // sample is the pool's last), and a volume of discarded blocks only (an empty pool).
+  const std::array<std::size_t, 3> size{ 45, 38, 29 };
+  const auto field = [](double x, double y, double z) { return 600 + 450 * std::sin(0.23 * x) * std::cos(0.19 * y + 0.1 * z); };
+  std::vector<Level> mixed(3 * 3 * 2);
+  for (std::size_t b = 0; b < mixed.size(); ++b)
+  {
+    mixed[b] = std::array<Level, 6>{ Level::L16, Level::L2, Level::Discarded, Level::L8, Level::L4, Level::L1 }[b % 6];
+  }
+  const tfad::TransferFunction tf("edge", { { 0, 0.2, 0.4, 0.9 }, { 800, 1, 0.8, 0.3 } },
+                                  { { 0, 0 }, { 450, 0 }, { 600, 0.3 }, { 1100, 0.7 } });
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  geometry.spacing = { 0.7, 0.7, 1.1 };
+  for (const auto & levels : { mixed, std::vector<Level>(mixed.size(), Level::Discarded) })
+  {
+    const auto volume = Make(size, levels, field, 700);
+    for (const tfad::Camera & camera : { tfad::Camera::Orbit(geometry, 0, 0, 0, 1), tfad::Camera::Orbit(geometry, 90, 0, 0, 1.3),
+                                         tfad::Camera::Orbit(geometry, 37, 24, 5, 1.1) })
+    {
+      tfad::RenderSettings one;
+      one.width = one.height = 59;
+      one.step = 0.41;
+      one.rayPackets = false;
+      tfad::RenderSettings packets = one;
+      packets.rayPackets = true;
+      const auto a = tfad::VolumeRenderer(volume, geometry, tf, identity, one).Render(camera).pixels;
+      const auto b = tfad::VolumeRenderer(volume, geometry, tf, identity, packets).Render(camera).pixels;
+      float      largest = 0, opaque = 0;
+      for (std::size_t n = 0; n < a.size(); ++n)
+      {
+        largest = std::max(largest, std::abs(a[n] - b[n]));
+        opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
+      }
+      EXPECT_LT(largest, 5e-4f) << (levels[0] == Level::Discarded ? "all discarded" : "mixed");
+      EXPECT_GT(opaque, 0.3f); // the stand-in 700 is opaque: every view shows something
+    }
+  }
+}

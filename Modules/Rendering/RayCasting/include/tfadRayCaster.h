@@ -34,9 +34,9 @@ struct RenderSettings
    *  more dE_RMS at 8:1 to 30:1, so it is a choice, not the default. */
   bool        adaptiveSampling = false;
   /** Eight rays at a time in AVX2 registers where the CPU has it and the render is
-   *  pre-integrated, unshaded and (for a multiresolution volume) at a fixed step: the same
-   *  image as one ray at a time within 5e-4 per channel (float positions; tested), about
-   *  twice as fast. */
+   *  pre-integrated and (for a multiresolution volume) at a fixed step: the same
+   *  image as one ray at a time within 5e-4 per channel (2e-3 shaded: float positions;
+   *  tested), about twice as fast. */
   bool        rayPackets = true;
 };
 
@@ -84,6 +84,10 @@ public:
 
   /** Voxels per side of the empty-space cells. */
   static constexpr std::size_t kCellSide = kBlockSide / 2;
+  /** Gradients shorter than this (stored values per mm) are flat: no shading. Below any edge in
+   *  CT (its noise alone is ~10 per mm), above the float rounding of interpolated values
+   *  (~1e-4), which would otherwise shade flat regions with random normals. */
+  static constexpr double kFlatGradient = 1e-2;
   /** Whether this CPU runs the eight-ray packets (AVX2 and FMA). */
   static bool PacketsAvailable();
 
@@ -101,7 +105,7 @@ private:
   bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
   template <typename TSampler, typename TClassifier>
   void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
-  /** Up to eight rays of the pre-integrated, unshaded, fixed-step march at once (tfadRayCasterPackets.cxx). */
+  /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
   void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
   template <typename TLanes>
   __attribute__((target("avx2,fma"))) void MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count,

@@ -239,7 +239,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
         0.5 * double(sampler(x, y + 1, z) - sampler(x, y - 1, z)) / m_Geometry.spacing[1] * m_Geometry.axes[1] +
         0.5 * double(sampler(x, y, z + 1) - sampler(x, y, z - 1)) / m_Geometry.spacing[2] * m_Geometry.axes[2];
       const double length = glm::length(gradient);
-      if (length > 1e-6)
+      if (length > kFlatGradient)
       {
         // A headlight: diffuse from the gradient's angle to the ray, a little specular.
         const double cosine = std::abs(glm::dot(gradient, ray.direction)) / length;
@@ -287,7 +287,7 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
-  const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && !m_Settings.shading && PacketsAvailable() &&
+  const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && PacketsAvailable() &&
                        m_PacketIndexFits && (std::is_same_v<TSampler, TrilinearSampler> || !m_Settings.adaptiveSampling);
   {
     if (packets)

@@ -457,17 +457,38 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
   const TablesView   tables{ m_PreIntegrated.Tables(), Set(m_PreIntegrated.Low()), Set(m_PreIntegrated.Last()),
                            _mm256_set1_epi32(m_PreIntegrated.LastCell()) };
   alignas(32) int    cellIndex[kLanes];
+  Floats             position[3];
+  const Floats       one = Set(1.0f), signMask = Set(-0.0f);
   const auto         sampleAt = [&](Floats t) TFAD_AVX2 {
     const Floats relative = _mm256_sub_ps(t, enter);
-    return volume.Sample(_mm256_fmadd_ps(relative, bx, ax), _mm256_fmadd_ps(relative, by, ay),
-                         _mm256_fmadd_ps(relative, bz, az), cellIndex);
+    position[0] = _mm256_fmadd_ps(relative, bx, ax);
+    position[1] = _mm256_fmadd_ps(relative, by, ay);
+    position[2] = _mm256_fmadd_ps(relative, bz, az);
+    return volume.Sample(position[0], position[1], position[2], cellIndex);
   };
+  // Shading: the physical ray directions, and the index axes scaled for central differences.
+  alignas(32) float direction[3][kLanes] = {};
+  for (std::size_t lane = 0; lane < count; ++lane)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      direction[c][lane] = float(rays[lane].direction[c]);
+    }
+  }
+  const Floats view[3] = { _mm256_load_ps(direction[0]), _mm256_load_ps(direction[1]), _mm256_load_ps(direction[2]) };
+  float        difference[3][3]; // physical gradient per unit of a central difference along each index axis
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      difference[axis][c] = float(0.5 * m_Geometry.axes[std::size_t(axis)][c] / m_Geometry.spacing[axis]);
+    }
+  }
 
   PreparedLanes previous = tables.Prepare(sampleAt(enter));
   Floats        tPrevious = enter;
   Floats        red = _mm256_setzero_ps(), green = red, blue = red, alpha = red;
-  const Floats  stop = Set(float(m_Settings.earlyTermination)), one = Set(1.0f);
-  const Floats  signMask = Set(-0.0f);
+  const Floats  stop = Set(float(m_Settings.earlyTermination));
   std::uint64_t samples = std::uint64_t(8 - __builtin_popcount(unsigned(_mm256_movemask_ps(finished))));
   while (_mm256_movemask_ps(finished) != 0xff)
   {
@@ -506,6 +527,42 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
         colour[c] = _mm256_blendv_ps(colour[c], _mm256_mul_ps(pointColour[c], pointAlpha), flat);
       }
       segmentAlpha = _mm256_blendv_ps(segmentAlpha, pointAlpha, flat);
+    }
+    if (m_Settings.shading)
+    {
+      const Floats lit = _mm256_and_ps(active, _mm256_cmp_ps(segmentAlpha, _mm256_setzero_ps(), _CMP_GT_OQ));
+      if (const int litLanes = _mm256_movemask_ps(lit); litLanes != 0)
+      {
+        // A headlight, as the one-ray march: central differences of the interpolated volume.
+        m_Gradients += unsigned(__builtin_popcount(unsigned(litLanes)));
+        alignas(32) int scratch[kLanes];
+        Floats          gradient[3] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() };
+        const Floats    at[3] = { position[0], position[1], position[2] };
+        for (int axis = 0; axis < 3; ++axis)
+        {
+          Floats up[3] = { at[0], at[1], at[2] }, down[3] = { at[0], at[1], at[2] };
+          up[axis] = _mm256_add_ps(at[axis], one);
+          down[axis] = _mm256_sub_ps(at[axis], one);
+          const Floats d = _mm256_sub_ps(volume.Sample(up[0], up[1], up[2], scratch), volume.Sample(down[0], down[1], down[2], scratch));
+          for (int c = 0; c < 3; ++c)
+          {
+            gradient[c] = _mm256_fmadd_ps(d, Set(difference[axis][c]), gradient[c]);
+          }
+        }
+        const Floats norm = _mm256_sqrt_ps(_mm256_fmadd_ps(gradient[0], gradient[0],
+                                                             _mm256_fmadd_ps(gradient[1], gradient[1], _mm256_mul_ps(gradient[2], gradient[2]))));
+        const Floats shaded = _mm256_and_ps(lit, _mm256_cmp_ps(norm, Set(float(kFlatGradient)), _CMP_GT_OQ));
+        const Floats along = _mm256_fmadd_ps(gradient[0], view[0], _mm256_fmadd_ps(gradient[1], view[1], _mm256_mul_ps(gradient[2], view[2])));
+        const Floats cosine = _mm256_div_ps(_mm256_andnot_ps(signMask, along), _mm256_max_ps(norm, Set(float(kFlatGradient))));
+        const Floats shade = _mm256_fmadd_ps(Set(0.7f), cosine, Set(0.3f));
+        const Floats c2 = _mm256_mul_ps(cosine, cosine), c4 = _mm256_mul_ps(c2, c2), c8 = _mm256_mul_ps(c4, c4);
+        const Floats c32 = _mm256_mul_ps(_mm256_mul_ps(c8, c8), _mm256_mul_ps(c8, c8));
+        const Floats specular = _mm256_mul_ps(_mm256_mul_ps(Set(0.2f), _mm256_mul_ps(c32, c8)), segmentAlpha);
+        for (int c = 0; c < 3; ++c)
+        {
+          colour[c] = _mm256_blendv_ps(colour[c], _mm256_fmadd_ps(colour[c], shade, specular), shaded);
+        }
+      }
     }
     const Floats transparency = _mm256_and_ps(active, _mm256_sub_ps(one, alpha));
     red = _mm256_fmadd_ps(transparency, colour[0], red);

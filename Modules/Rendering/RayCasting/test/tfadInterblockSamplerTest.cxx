@@ -332,10 +332,12 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
   for (const auto & levels : { mixed, std::vector<Level>(mixed.size(), Level::Discarded) })
   {
     const auto volume = Make(size, levels, field, 700);
-    for (const tfad::Camera & camera : { tfad::Camera::Orbit(geometry, 0, 0, 0, 1), tfad::Camera::Orbit(geometry, 90, 0, 0, 1.3),
-                                         tfad::Camera::Orbit(geometry, 37, 24, 5, 1.1) })
+    for (const auto & [camera, shaded] : { std::pair{ tfad::Camera::Orbit(geometry, 0, 0, 0, 1), false },
+                                           std::pair{ tfad::Camera::Orbit(geometry, 90, 0, 0, 1.3), false },
+                                           std::pair{ tfad::Camera::Orbit(geometry, 37, 24, 5, 1.1), true } })
     {
       tfad::RenderSettings one;
+      one.shading = shaded;
       one.width = one.height = 59;
       one.step = 0.41;
       one.rayPackets = false;
@@ -349,8 +351,10 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
         largest = std::max(largest, std::abs(a[n] - b[n]));
         opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
       }
-      EXPECT_LT(largest, 5e-4f) << (levels[0] == Level::Discarded ? "all discarded" : "mixed");
+      // Shaded, the specular's 40th power of the gradient's angle magnifies float rounding.
+      EXPECT_LT(largest, shaded ? 2e-3f : 5e-4f) << (levels[0] == Level::Discarded ? "all discarded" : "mixed");
       EXPECT_GT(opaque, 0.3f); // the stand-in 700 is opaque: every view shows something
     }
   }
 }
+

@@ -227,8 +227,8 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
     GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
   }
   // Odd sizes (cells and packets cut at the edges), a one-voxel slab, noise across a TF
-  // threshold, and views along axes, oblique, grazing and from inside, in images whose width
-  // is not a multiple of eight.
+  // threshold, views along axes, oblique and from inside, in images whose width is not a
+  // multiple of eight; with and without empty-space skipping, and shaded.
   const auto noisy = [](auto x, auto y, auto z) {
     const double r = std::hypot(double(x) - 18, double(y) - 14);
     const auto   hash = (std::uint32_t(x) * 73856093u ^ std::uint32_t(y) * 19349663u ^ std::uint32_t(z) * 83492791u) % 97u;
@@ -247,10 +247,11 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
                                          tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1), tfad::Camera::Orbit(s.geometry, 33, 21, 7, 1.2),
                                          inside })
     {
-      for (const bool skipping : { true, false })
+      for (const auto & [skipping, shading] : { std::pair{ true, false }, std::pair{ false, false }, std::pair{ true, true } })
       {
         tfad::RenderSettings one = Small(61);
         one.emptySpaceSkipping = skipping;
+        one.shading = shading;
         one.step = 0.37;
         one.rayPackets = false;
         tfad::RenderSettings packets = one;
@@ -263,7 +264,7 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
           largest = std::max(largest, std::abs(a[n] - b[n]));
           opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
         }
-        EXPECT_LT(largest, 5e-4f) << "slab " << s.geometry.size[2] << ", skipping " << skipping;
+        EXPECT_LT(largest, shading ? 2e-3f : 5e-4f) << "slab " << s.geometry.size[2] << ", skipping " << skipping;
         EXPECT_GT(opaque, 0.3f); // every view shows something
       }
     }

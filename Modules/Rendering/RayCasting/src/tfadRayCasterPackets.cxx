@@ -240,6 +240,8 @@ public:
     , m_BlocksX(_mm256_set1_epi32(int(m_Arrays.blocks[0])))
     , m_BlocksY(_mm256_set1_epi32(int(m_Arrays.blocks[1])))
     , m_LastSample(_mm256_set1_epi32(int(m_Arrays.poolSize) - 1))
+    , m_Stride{ _mm256_set1_epi32(1), _mm256_set1_epi32(int(m_Arrays.blocks[0])),
+                _mm256_set1_epi32(int(m_Arrays.blocks[0] * m_Arrays.blocks[1])) }
   {
     for (std::size_t axis = 0; axis < 3; ++axis)
     {
@@ -294,8 +296,7 @@ public:
                                           _mm256_div_ps(Set(1.0f), inverse));
       const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), inverse), _mm256_setzero_ps()), Set(1.0f));
       t = _mm256_blendv_ps(t, along, ramp);
-      const Ints step = _mm256_set1_epi32(axis == 0 ? 1 : axis == 1 ? int(m_Arrays.blocks[0]) : int(m_Arrays.blocks[0] * m_Arrays.blocks[1]));
-      next = _mm256_blendv_epi8(next, _mm256_add_epi32(b, step), _mm256_castps_si256(ramp));
+      next = _mm256_blendv_epi8(next, _mm256_add_epi32(b, m_Stride[axis]), _mm256_castps_si256(ramp));
       nextBlock[axis] = _mm256_blendv_epi8(nextBlock[axis], _mm256_add_epi32(block[axis], one), _mm256_castps_si256(ramp));
       single = _mm256_or_ps(single, onlyThis);
     }
@@ -310,22 +311,79 @@ public:
     {
       return value;
     }
-    // In a gap: the sampler's blend, one lane at a time.
-    alignas(32) float values[kLanes], px[kLanes], py[kLanes], pz[kLanes];
-    alignas(32) int   blocks[kLanes];
-    _mm256_store_ps(values, value);
-    _mm256_store_ps(px, p[0]);
-    _mm256_store_ps(py, p[1]);
-    _mm256_store_ps(pz, p[2]);
-    _mm256_store_si256(reinterpret_cast<Ints *>(blocks), b);
-    for (int lane = 0; lane < kLanes; ++lane)
+    // In the gaps of two or three axes: InterblockSampler::Blend in the lanes, the blocks at
+    // and after this one weighted by the ramps of their rows.
+    const Floats blended = _mm256_andnot_ps(single, gap);
+    const int    lanes = _mm256_movemask_ps(blended);
+    if (lanes == 0)
     {
-      if (gaps >> lane & 1)
+      return value;
+    }
+    if (__builtin_popcount(unsigned(lanes)) <= 2)
+    {
+      // A lane or two (at the edges of fine blocks): the sampler itself is cheaper than eight
+      // masked block reads.
+      alignas(32) float values[kLanes], px[kLanes], py[kLanes], pz[kLanes];
+      alignas(32) int   blocks[kLanes];
+      _mm256_store_ps(values, value);
+      _mm256_store_ps(px, p[0]);
+      _mm256_store_ps(py, p[1]);
+      _mm256_store_ps(pz, p[2]);
+      _mm256_store_si256(reinterpret_cast<Ints *>(blocks), b);
+      for (int lane = 0; lane < kLanes; ++lane)
       {
-        values[lane] = m_Sampler.At(std::size_t(blocks[lane]), px[lane], py[lane], pz[lane]);
+        if (lanes >> lane & 1)
+        {
+          values[lane] = m_Sampler.At(std::size_t(blocks[lane]), px[lane], py[lane], pz[lane]);
+        }
+      }
+      return _mm256_load_ps(values);
+    }
+    Ints   candidate[8], coordinates[8][3];
+    Floats inside[8], inverse[8];
+    for (unsigned corner = 0; corner < 8; ++corner)
+    {
+      candidate[corner] = b;
+      inside[corner] = blended;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        coordinates[corner][axis] = block[axis];
+        if (corner >> axis & 1u)
+        {
+          inside[corner] = _mm256_and_ps(inside[corner], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
+          candidate[corner] = _mm256_add_epi32(candidate[corner], m_Stride[axis]);
+          coordinates[corner][axis] = _mm256_add_epi32(block[axis], one);
+        }
+      }
+      // Outside the volume the candidate is never read: gather block 0's field instead.
+      candidate[corner] = _mm256_and_si256(candidate[corner], _mm256_castps_si256(inside[corner]));
+      inverse[corner] = Gather(m_Arrays.inverseSpacing, candidate[corner]);
+    }
+    Floats weighted = _mm256_setzero_ps(), total = _mm256_setzero_ps();
+    for (unsigned corner = 0; corner < 8; ++corner)
+    {
+      Floats weight = _mm256_and_ps(inside[corner], Set(1.0f));
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        // The ramp across the gap after the lower block of the candidate's row along this axis.
+        const bool   upper = corner >> axis & 1u;
+        const Floats lowerInverse = inverse[corner & ~(1u << axis)];
+        const Floats boxEnd = _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4)),
+                                            _mm256_div_ps(Set(1.0f), lowerInverse));
+        const Floats ramps = _mm256_and_ps(_mm256_cmp_ps(p[axis], boxEnd, _CMP_GT_OQ),
+                                           _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
+        const Floats across = _mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), lowerInverse), Set(1.0f));
+        const Floats w = upper ? _mm256_and_ps(ramps, across) : _mm256_blendv_ps(Set(1.0f), _mm256_sub_ps(Set(1.0f), across), ramps);
+        weight = _mm256_mul_ps(weight, w);
+      }
+      const Floats reads = _mm256_cmp_ps(weight, _mm256_setzero_ps(), _CMP_GT_OQ);
+      if (_mm256_movemask_ps(reads) != 0)
+      {
+        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], candidate[corner], reads), weighted);
+        total = _mm256_add_ps(total, weight);
       }
     }
-    return _mm256_load_ps(values);
+    return _mm256_blendv_ps(value, _mm256_div_ps(weighted, _mm256_max_ps(total, Set(1e-30f))), blended);
   }
 
 private:
@@ -387,6 +445,7 @@ private:
   const InterblockSampler &              m_Sampler;
   const InterblockSampler::BlockArrays & m_Arrays;
   Ints                                   m_CellsX, m_CellsY, m_BlocksX, m_BlocksY, m_LastSample;
+  Ints                                   m_Stride[3]; ///< to the next block along each axis
   Floats                                 m_Last[3];
   Ints                                   m_LastBlock[3];
 };

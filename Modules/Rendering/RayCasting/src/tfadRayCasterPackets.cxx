@@ -68,6 +68,19 @@ Gather(const std::vector<float> & table, Ints index)
   return _mm256_i32gather_ps(table.data(), index, 4);
 }
 
+/** Trilinear interpolation per lane of the corners v[dx + 2 dy + 4 dz] at fractions f. */
+TFAD_AVX2 inline Floats
+Trilinear(const Floats * f, const Floats * v)
+{
+  const Floats c00 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v[1], v[0]), v[0]);
+  const Floats c10 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v[3], v[2]), v[2]);
+  const Floats c01 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v[5], v[4]), v[4]);
+  const Floats c11 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v[7], v[6]), v[6]);
+  const Floats c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c10, c00), c00);
+  const Floats c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c11, c01), c01);
+  return _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+}
+
 /** What the packet keeps of a sample: its value and the extinction integral T up to it (high, rest). */
 struct PreparedLanes
 {
@@ -182,30 +195,22 @@ public:
                          m_CellsX));
     _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
     const Ints o = _mm256_add_epi32(_mm256_add_epi32(i[0], _mm256_mullo_epi32(i[1], m_Nx)), _mm256_mullo_epi32(i[2], m_Nxy));
-    Floats     v000, v100, v010, v110, v001, v101, v011, v111;
-    if (m_Dx == 1)
+    Floats     v[8]; // corner (dx, dy, dz) at dx + 2 dy + 4 dz
+    const int  rows[4] = { 0, m_Dy, m_Dz, m_Dz + m_Dy };
+    for (int row = 0; row < 4; ++row)
     {
-      // x neighbours are adjacent: one 32-bit gather reads both (never the last voxel's pair:
-      // the lower corner is at most the next to last along x).
-      Pair(o, 0, v000, v100);
-      Pair(o, m_Dy, v010, v110);
-      Pair(o, m_Dz, v001, v101);
-      Pair(o, m_Dz + m_Dy, v011, v111);
+      if (m_Dx == 1)
+      {
+        // x neighbours are adjacent: one 32-bit gather reads both (never the last voxel's pair:
+        // the lower corner is at most the next to last along x).
+        Pair(o, rows[row], v[2 * row], v[2 * row + 1]);
+      }
+      else
+      {
+        v[2 * row] = v[2 * row + 1] = At(o, rows[row]);
+      }
     }
-    else
-    {
-      v000 = v100 = At(o, 0);
-      v010 = v110 = At(o, m_Dy);
-      v001 = v101 = At(o, m_Dz);
-      v011 = v111 = At(o, m_Dz + m_Dy);
-    }
-    const Floats c00 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v100, v000), v000);
-    const Floats c10 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v110, v010), v010);
-    const Floats c01 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v101, v001), v001);
-    const Floats c11 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v111, v011), v011);
-    const Floats c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c10, c00), c00);
-    const Floats c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c11, c01), c01);
-    return _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+    return Trilinear(f, v);
   }
 
 private:
@@ -411,18 +416,13 @@ private:
     const Ints o = _mm256_add_epi32(GatherInts(m_Arrays.firstSample, b),
                                     _mm256_add_epi32(i[0], _mm256_mullo_epi32(side, _mm256_add_epi32(i[1], _mm256_mullo_epi32(side, i[2])))));
     const Ints read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
-    Floats     v000, v100, v010, v110, v001, v101, v011, v111;
-    Pair(o, read, dx, v000, v100);
-    Pair(_mm256_add_epi32(o, dy), read, dx, v010, v110);
-    Pair(_mm256_add_epi32(o, dz), read, dx, v001, v101);
-    Pair(_mm256_add_epi32(o, _mm256_add_epi32(dy, dz)), read, dx, v011, v111);
-    const Floats c00 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v100, v000), v000);
-    const Floats c10 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v110, v010), v010);
-    const Floats c01 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v101, v001), v001);
-    const Floats c11 = _mm256_fmadd_ps(f[0], _mm256_sub_ps(v111, v011), v011);
-    const Floats c0 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c10, c00), c00);
-    const Floats c1 = _mm256_fmadd_ps(f[1], _mm256_sub_ps(c11, c01), c01);
-    const Floats value = _mm256_fmadd_ps(f[2], _mm256_sub_ps(c1, c0), c0);
+    Floats     v[8]; // corner (dx, dy, dz) at dx + 2 dy + 4 dz
+    const Ints rows[4] = { o, _mm256_add_epi32(o, dy), _mm256_add_epi32(o, dz), _mm256_add_epi32(o, _mm256_add_epi32(dy, dz)) };
+    for (int row = 0; row < 4; ++row)
+    {
+      Pair(rows[row], read, dx, v[2 * row], v[2 * row + 1]);
+    }
+    const Floats value = Trilinear(f, v);
     return _mm256_blendv_ps(value, Gather(m_Arrays.standIn, b), _mm256_castsi256_ps(discarded));
   }
   TFAD_AVX2 static Ints GatherInts(const std::vector<int> & table, Ints index)

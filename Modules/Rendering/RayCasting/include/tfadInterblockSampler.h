@@ -26,10 +26,14 @@ namespace tfad
  * neighbour's row begins blending before this block's own box ends (a project decision; the
  * paper's min/max-distance variants move the ramps instead).
  *
- * A discarded block stands for a constant block at full resolution holding its stand-in
- * value (transparent for the TF it was discarded under): its box is the whole block, so the
- * blend into it spans the lower neighbour's gap only, as in an expanded volume, and no
- * visible block's values reach further into it.
+ * A block of one value stands for a constant block at full resolution, as its expanded
+ * reconstruction is (the 5/3 synthesis of a single low-pass value without details is
+ * constant): an L1 block holds its value, a discarded block its stand-in (transparent for the
+ * TF it was discarded under). Its box is the whole block, so the blend into it spans the
+ * lower neighbour's gap only, as in an expanded volume, and no neighbour's values reach
+ * further into it. (Taken as a sample at the block's first voxel, an L1 block would be one
+ * 16-voxel ramp between its neighbours, far from what HQ measured when it chose L1: on the
+ * abdomen phantom HQ 15:1 rendered at dE_RMS 5.0 instead of 0.85.)
  *
  * Points are continuous voxel indices of the full-resolution volume, clamped into it. The ray
  * caster knows the block around its samples (it walks the volume cell by cell), so it calls
@@ -82,7 +86,7 @@ public:
     return (along(z, 2) * m_Blocks[1] + along(y, 1)) * m_Blocks[0] + along(x, 0);
   }
 
-  /** Voxels between the samples of a block (1 for a discarded block: its box is the whole block). */
+  /** Voxels between the samples of a block (1 for a block of one value: its box is the whole block). */
   unsigned Spacing(std::size_t block) const { return m_Block[block].spacing; }
   /** Along axis a, up to this coordinate no other block than `block` has weight at its points. */
   float AloneUpTo(std::size_t block, std::size_t a) const { return m_Block[block].aloneUpTo[a]; }

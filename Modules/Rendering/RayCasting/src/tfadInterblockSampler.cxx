@@ -15,7 +15,9 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
     Block &     block = m_Block[b];
     block.samples = volume.Samples(b);
     block.side = level == Level::Discarded ? 1 : unsigned(Side(level));
-    block.spacing = level == Level::Discarded ? 1 : unsigned(kBlockSide / Side(level));
+    // A block of one value (L1, or discarded) is constant over the whole block, as its expanded
+    // reconstruction is: its box is the block, and the blend into the next spans one voxel.
+    block.spacing = block.side == 1 ? 1 : unsigned(kBlockSide / Side(level));
     block.inverseSpacing = 1.0f / float(block.spacing);
     block.standIn = float(volume.At(b).standIn);
     const std::size_t stride[3] = { 1, m_Blocks[0], m_Blocks[0] * m_Blocks[1] };

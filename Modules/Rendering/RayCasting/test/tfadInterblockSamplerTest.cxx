@@ -173,6 +173,22 @@ TEST(InterblockSampler, ADiscardedBlockHoldsItsStandInBeyondTheGapOfItsNeighbour
   }
 }
 
+TEST(InterblockSampler, AnL1BlockIsConstantOverTheWholeBlockAsItsExpandedReconstruction)
+{
+  // An L1 block of 500 before an L16 block of 2000: 500 up to its last voxel, then the
+  // one-voxel ramp, as the expanded volume has it (not a 16-voxel ramp from its one sample).
+  const std::array<std::size_t, 3> size{ 32, 16, 16 };
+  const auto volume = Make(size, { Level::L1, Level::L16 }, [](double x, double, double) { return x < 16 ? 500.0 : 2000.0; });
+  const tfad::InterblockSampler sample(volume, size);
+  for (double x = 0; x <= 15; x += 0.25)
+  {
+    ASSERT_FLOAT_EQ(At(sample, x, 8.3, 2.7), 500.0f) << x;
+  }
+  EXPECT_FLOAT_EQ(At(sample, 15.5, 8.3, 2.7), 1250.0f);
+  EXPECT_FLOAT_EQ(At(sample, 16, 8.3, 2.7), 2000.0f);
+  EXPECT_EQ(sample.Spacing(0), 1u);
+}
+
 TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
 {
   // A constant value at L4 everywhere: constant extinction, so any segmentation of the ray
@@ -257,9 +273,9 @@ TEST(InterblockRendering, HardCasesStayFinite)
 
 TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
 {
-  // Mixed levels, discarded blocks included, a TF with a sharp edge; each halving of the step
-  // brings the image closer to a converged render (1/32 of the coarsest step), both ways of
-  // sampling.
+  // Mixed levels, discarded blocks included, a TF with a sharp edge; each halving of the step,
+  // from about a voxel down, brings the image closer to a converged render (1/64 of the
+  // coarsest step), both ways of sampling.
   const std::array<std::size_t, 3> size{ 48, 48, 32 };
   std::vector<Level>               levels(3 * 3 * 2);
   for (std::size_t b = 0; b < levels.size(); ++b)
@@ -287,9 +303,9 @@ TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
       settings.step = step;
       return tfad::VolumeRenderer(volume, geometry, tf, identity, settings).Render(camera);
     };
-    const tfad::RgbaImage converged = render(2.0 / 32);
+    const tfad::RgbaImage converged = render(1.0 / 64);
     double                previous = std::numeric_limits<double>::infinity();
-    for (const double step : { 2.0, 1.0, 0.5, 0.25 })
+    for (const double step : { 1.0, 0.5, 0.25, 0.125 })
     {
       const tfad::RgbaImage image = render(step);
       double                squares = 0;

@@ -232,8 +232,16 @@ private:
   Floats               m_Last[3];
   Ints                 m_LastCorner[3];
 };
+/** What the packets read of a block, per lane. */
+struct BlockFields
+{
+  Ints   side, discarded, firstSample;
+  Floats inverseSpacing, standIn, aloneUpTo[3];
+};
+
 /** A multiresolution volume as InterblockSampler sees it, eight points at a time: the points
- *  alone in their block interpolate its samples here; points in a gap take the sampler's blend. */
+ *  alone in their block interpolate its samples here; points in a gap take the sampler's blend.
+ *  One per packet (it keeps the fields of the blocks its last samples lay in). */
 class PacketBlocks
 {
 public:
@@ -272,13 +280,20 @@ public:
                          m_CellsX));
     _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
     const Ints b = _mm256_add_epi32(block[0], _mm256_mullo_epi32(_mm256_add_epi32(block[1], _mm256_mullo_epi32(block[2], m_BlocksY)), m_BlocksX));
-    Floats     gapAlong[3];
+    // Consecutive samples of a packet mostly stay in the same blocks: their fields are kept.
+    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(b, m_CachedBlock)) != -1)
+    {
+      m_Cached = Fields(b);
+      m_CachedBlock = b;
+    }
+    const BlockFields & fields = m_Cached;
+    Floats              gapAlong[3];
     for (int axis = 0; axis < 3; ++axis)
     {
-      gapAlong[axis] = _mm256_cmp_ps(p[axis], Gather(m_Arrays.aloneUpTo[std::size_t(axis)], b), _CMP_GT_OQ);
+      gapAlong[axis] = _mm256_cmp_ps(p[axis], fields.aloneUpTo[axis], _CMP_GT_OQ);
     }
     const Floats all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
-    Floats       value = Own(p, block, b, all);
+    Floats       value = Own(p, block, fields, all);
     const Floats gap = _mm256_or_ps(gapAlong[0], _mm256_or_ps(gapAlong[1], gapAlong[2]));
     if (_mm256_movemask_ps(gap) == 0)
     {
@@ -296,7 +311,7 @@ public:
       const Floats hasNext = _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis]));
       const Floats ramp = _mm256_and_ps(onlyThis, hasNext);
       // The block's last sample is at 16 B + 16 - r, r = 1 / inverse spacing; the ramp spans r.
-      const Floats inverse = Gather(m_Arrays.inverseSpacing, b);
+      const Floats inverse = fields.inverseSpacing;
       const Floats boxEnd = _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4)),
                                           _mm256_div_ps(Set(1.0f), inverse));
       const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), inverse), _mm256_setzero_ps()), Set(1.0f));
@@ -308,7 +323,7 @@ public:
     const Floats ramping = _mm256_and_ps(single, _mm256_cmp_ps(t, _mm256_setzero_ps(), _CMP_GT_OQ));
     if (_mm256_movemask_ps(ramping) != 0)
     {
-      const Floats other = Own(p, nextBlock, next, ramping);
+      const Floats other = Own(p, nextBlock, Fields(next), ramping);
       value = _mm256_blendv_ps(value, _mm256_fmadd_ps(t, _mm256_sub_ps(other, value), value), ramping);
     }
     const int gaps = _mm256_movemask_ps(_mm256_andnot_ps(single, gap));
@@ -384,7 +399,7 @@ public:
       const Floats reads = _mm256_cmp_ps(weight, _mm256_setzero_ps(), _CMP_GT_OQ);
       if (_mm256_movemask_ps(reads) != 0)
       {
-        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], candidate[corner], reads), weighted);
+        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], Fields(candidate[corner]), reads), weighted);
         total = _mm256_add_ps(total, weight);
       }
     }
@@ -395,10 +410,25 @@ private:
   /** Each lane's point interpolated in the samples of its block `b` (coordinates `block`),
    *  clamped into the block's sample box (InterblockSampler::Own); samples are read only in
    *  the lanes of `lanes`, a discarded block gives its stand-in. */
-  TFAD_AVX2 Floats Own(const Floats * p, const Ints * block, Ints b, Floats lanes) const
+  TFAD_AVX2 BlockFields Fields(Ints b) const
   {
-    const Ints   side = GatherInts(m_Arrays.side, b), discarded = GatherInts(m_Arrays.discarded, b);
-    const Floats inverse = Gather(m_Arrays.inverseSpacing, b);
+    BlockFields f;
+    f.side = GatherInts(m_Arrays.side, b);
+    f.discarded = GatherInts(m_Arrays.discarded, b);
+    f.firstSample = GatherInts(m_Arrays.firstSample, b);
+    f.inverseSpacing = Gather(m_Arrays.inverseSpacing, b);
+    f.standIn = Gather(m_Arrays.standIn, b);
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      f.aloneUpTo[axis] = Gather(m_Arrays.aloneUpTo[axis], b);
+    }
+    return f;
+  }
+
+  TFAD_AVX2 Floats Own(const Floats * p, const Ints * block, const BlockFields & fields, Floats lanes) const
+  {
+    const Ints   side = fields.side, discarded = fields.discarded;
+    const Floats inverse = fields.inverseSpacing;
     const Ints   one = _mm256_set1_epi32(1);
     const Ints   dx = _mm256_min_epi32(_mm256_sub_epi32(side, one), one); // 0 in a one-sample block
     const Floats top = _mm256_cvtepi32_ps(_mm256_sub_epi32(side, one));
@@ -413,7 +443,7 @@ private:
       f[axis] = _mm256_sub_ps(u, _mm256_cvtepi32_ps(i[axis]));
     }
     const Ints dy = _mm256_mullo_epi32(side, dx), dz = _mm256_mullo_epi32(side, dy);
-    const Ints o = _mm256_add_epi32(GatherInts(m_Arrays.firstSample, b),
+    const Ints o = _mm256_add_epi32(fields.firstSample,
                                     _mm256_add_epi32(i[0], _mm256_mullo_epi32(side, _mm256_add_epi32(i[1], _mm256_mullo_epi32(side, i[2])))));
     const Ints read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
     Floats     v[8]; // corner (dx, dy, dz) at dx + 2 dy + 4 dz
@@ -423,7 +453,7 @@ private:
       Pair(rows[row], read, dx, v[2 * row], v[2 * row + 1]);
     }
     const Floats value = Trilinear(f, v);
-    return _mm256_blendv_ps(value, Gather(m_Arrays.standIn, b), _mm256_castsi256_ps(discarded));
+    return _mm256_blendv_ps(value, fields.standIn, _mm256_castsi256_ps(discarded));
   }
   TFAD_AVX2 static Ints GatherInts(const std::vector<int> & table, Ints index)
   {
@@ -448,6 +478,8 @@ private:
   Ints                                   m_Stride[3]; ///< to the next block along each axis
   Floats                                 m_Last[3];
   Ints                                   m_LastBlock[3];
+  mutable Ints                           m_CachedBlock = _mm256_set1_epi32(-1); ///< the blocks of m_Cached, per lane
+  mutable BlockFields                    m_Cached{};
 };
 } // namespace
 

@@ -287,29 +287,28 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
+  // Eight rays at a time where the CPU and the effects allow (MarchPacket reads the volume itself).
   const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && PacketsAvailable() &&
                        m_PacketIndexFits && (std::is_same_v<TSampler, TrilinearSampler> || !m_Settings.adaptiveSampling);
+  if (packets)
   {
-    if (packets)
+    for (std::size_t j = region.y0; j < region.y1; ++j)
     {
-      for (std::size_t j = region.y0; j < region.y1; ++j)
+      for (std::size_t i = region.x0; i < region.x1; i += 8)
       {
-        for (std::size_t i = region.x0; i < region.x1; i += 8)
+        const std::size_t count = std::min<std::size_t>(8, region.x1 - i);
+        Ray               packet[8];
+        float *           pixels[8];
+        for (std::size_t lane = 0; lane < count; ++lane)
         {
-          const std::size_t count = std::min<std::size_t>(8, region.x1 - i);
-          Ray               packet[8];
-          float *           pixels[8];
-          for (std::size_t lane = 0; lane < count; ++lane)
-          {
-            packet[lane] = rays(double(i + lane), double(j));
-            pixels[lane] = rgba + (j - region.y0) * rowPitch + 4 * (i + lane - region.x0);
-            std::fill(pixels[lane], pixels[lane] + 4, 0.0f);
-          }
-          MarchPacket(packet, count, pixels);
+          packet[lane] = rays(double(i + lane), double(j));
+          pixels[lane] = rgba + (j - region.y0) * rowPitch + 4 * (i + lane - region.x0);
+          std::fill(pixels[lane], pixels[lane] + 4, 0.0f);
         }
+        MarchPacket(packet, count, pixels);
       }
-      return;
     }
+    return;
   }
   for (std::size_t j = region.y0; j < region.y1; ++j)
   {

@@ -23,6 +23,7 @@ struct CompressArguments
   std::string                output;
   SeriesOptions              series;
   std::vector<std::uint16_t> quantize;
+  std::vector<unsigned>      layerShifts{ 3, 1, 0, 4, 2, 0 };
   unsigned                   threads = 0;
 };
 
@@ -76,6 +77,14 @@ RunCompress(const CompressArguments & args)
   {
     std::copy(args.quantize.begin(), args.quantize.end(), options.quantization.begin());
   }
+  for (std::size_t n = 0; n < args.layerShifts.size(); ++n)
+  {
+    options.layerShifts[n / kPrecisionCount][n % kPrecisionCount] = static_cast<std::uint8_t>(args.layerShifts[n]);
+  }
+  if (const std::string problem = CheckLayerShifts(options.layerShifts); !problem.empty())
+  {
+    throw std::invalid_argument("--layer-shifts: " + problem);
+  }
   const std::string output = args.output.empty() ? DefaultOutput(args.input) : args.output;
   CompressionResult result;
   {
@@ -117,6 +126,14 @@ RegisterCompressCommand(CLI::App & app)
     ->delimiter(',')
     ->expected(4)
     ->check(CLI::Range(1, 65535));
+  command
+    ->add_option("--layer-shifts", args->layerShifts,
+                 "Precision layers: the low bits of the L8 and then the L16 coefficients left out by the coarse, "
+                 "fine and exact layer, e.g. 3,1,0,4,2,0; 0,0,0,0,0,0 for none")
+    ->delimiter(',')
+    ->expected(6)
+    ->check(CLI::Range(0, 15))
+    ->capture_default_str();
   AddThreadsOption(*command, args->threads);
   command->callback([args] { RunCompress(*args); });
 }

@@ -125,6 +125,27 @@ PrintDicomInfo(const InfoArguments & args)
             << Optional(meta.windowWidth) << '\n';
 }
 
+/** "L8 drops 3, 1, 0 bits; L16 drops 4, 2, 0 bits (coarse, fine, exact)". */
+std::string
+LayerShiftsText(const LayerShifts & shifts)
+{
+  if (shifts == kNoLayerShifts)
+  {
+    return "none (L8 and L16 exact in one layer)";
+  }
+  std::string text;
+  for (std::size_t part = 3; part < kReadLevelCount; ++part)
+  {
+    text += (part == 3 ? "" : "; ") + LevelName(LevelOfPart(part)) + " drops ";
+    for (std::size_t layer = 0; layer < kPrecisionCount; ++layer)
+    {
+      text += (layer ? ", " : "") + std::to_string(ShiftAfter(shifts, part, layer));
+    }
+    text += " bits";
+  }
+  return text + " (coarse, fine, exact)";
+}
+
 void
 PrintSidecarInfo(const std::string & path)
 {
@@ -172,20 +193,29 @@ PrintSidecarInfo(const std::string & path)
             << std::setprecision(3) << "  Ratio:                " << RatioAgainstTwelveBits(voxels, fileBytes)
             << ":1 against 12 bits per voxel (" << fileBytes << " bytes; data alone "
             << RatioAgainstTwelveBits(voxels, reader.DataBytes()) << ":1)\n"
+            << "  Precision layers:     " << LayerShiftsText(h.layerShifts) << '\n'
             << "  Meta-data:            " << reader.MetadataBytes() << " bytes (header, tables, index, block meta-data)\n"
             << "  Bytes per level, summed over blocks (and the ratio of reading every block at that level):\n";
   std::uint64_t cumulative = 0;
   for (const Level level : kReadLevels)
   {
-    std::uint64_t bytes = 0;
+    const std::size_t                          part = PartIndex(level);
+    std::array<std::uint64_t, kPrecisionCount> layers{};
     for (std::size_t b = 0; b < h.blockCount; ++b)
-    {
-      bytes += reader.PartLength(b, PartIndex(level));
-    }
+      for (std::size_t s = 0; s < kSegmentCount; ++s)
+      {
+        layers[kSegments[s].layer] += kSegments[s].part == part ? reader.SegmentLength(b, s) : 0;
+      }
+    const std::uint64_t bytes = layers[0] + layers[1] + layers[2];
     cumulative += bytes;
     std::cout << "    " << std::left << std::setw(3) << LevelName(level) << std::right << " " << std::setw(10) << bytes
               << " bytes  (" << RatioAgainstTwelveBits(voxels, reader.MetadataBytes() + cumulative) << ":1 up to "
-              << LevelName(level) << ")\n";
+              << LevelName(level) << ")";
+    if (IsLayered(part))
+    {
+      std::cout << ", by precision layer " << layers[0] << " + " << layers[1] << " + " << layers[2];
+    }
+    std::cout << '\n';
   }
   std::cout << std::defaultfloat << std::setprecision(6);
 }

@@ -1,8 +1,9 @@
 // libFuzzer target: any bytes as a volume (three size bytes, then int16 voxels). Compression
 // followed by decoding must give every voxel back; otherwise abort.
-#include "tfadFuzzSupport.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarWriter.h"
+
+#include <unistd.h>
 
 #include <cstdlib>
 #include <cstring>

@@ -199,7 +199,8 @@ TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
 
   const Result info = Tfad("info " + (folder / "dicom.tfad").string());
   ASSERT_EQ(info.exitCode, 0) << info.err;
-  for (const char * line : { "TFAD sidecar, format version 1", "Dimensions:           17 x 33 x 5",
+  for (const char * line : { "TFAD sidecar, format version 2", "Dimensions:           17 x 33 x 5",
+                             "Precision layers:     L8 drops 3, 1, 0 bits; L16 drops 4, 2, 0 bits (coarse, fine, exact)",
                              "Stored values:        int16, 16 bits stored, signed", "Padding value:        -2000 (stored)",
                              "Quantization:         none (lossless)", "Blocks:               6 (2 x 3 x 1)", "L16" })
   {

@@ -1,6 +1,6 @@
 tfad_module(tfadEntropy
-  SOURCES src/tfadHuffman.cxx src/tfadCoefficientCoder.cxx)
+  SOURCES src/tfadRans.cxx src/tfadCoefficientCoder.cxx)
 
 tfad_module_test(tfadEntropyTests
-  SOURCES test/tfadHuffmanTest.cxx test/tfadCoefficientCoderTest.cxx
+  SOURCES test/tfadRansTest.cxx test/tfadCoefficientCoderTest.cxx
   DEPENDS tfadEntropy)

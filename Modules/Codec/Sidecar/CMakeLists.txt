@@ -3,6 +3,7 @@ find_package(ZLIB REQUIRED)
 tfad_module(tfadSidecar
   SOURCES
     src/tfadBlockMetadata.cxx
+    src/tfadByteSource.cxx
     src/tfadBlockCoder.cxx
     src/tfadSidecarFormat.cxx
     src/tfadSidecarWriter.cxx
@@ -16,6 +17,7 @@ tfad_module_test(tfadSidecarTests
     test/tfadSidecarRoundTripTest.cxx
     test/tfadSidecarCorruptionTest.cxx
     test/tfadSidecarGoldenTest.cxx
+    test/tfadPrecisionLayersTest.cxx
   DEPENDS tfadSidecar)
 if(TARGET tfadSidecarTests)
   target_compile_definitions(tfadSidecarTests PRIVATE TFAD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")

@@ -1,7 +1,7 @@
 #ifndef tfadCoefficientCoder_h
 #define tfadCoefficientCoder_h
 
-#include "tfadHuffman.h"
+#include "tfadRans.h"
 
 #include <array>
 #include <cstdint>
@@ -17,9 +17,15 @@ namespace tfad
  * which every coefficient of the part is zero. Any coefficient of an int16 block
  * (|c| < 2^23 for four 3D 5/3 levels) is representable, so coding is lossless.
  *
- * Each symbol is coded with one of kContexts Huffman tables, chosen by the magnitude of
+ * Each symbol is coded (rANS) with one of kValueContexts tables, chosen by the magnitude of
  * already coded neighbours: above, behind, above-left and above-right in the same subband,
- * and the parent in the coarser level. Smooth regions and edges get codes of their own.
+ * and the parent in the coarser level. Smooth regions and edges get tables of their own.
+ *
+ * Precision layers: a part may be coded coarse first, each coefficient c as
+ * sign(c) * (|c| >> t), then refined to a smaller shift t' by the t - t' bits below: for a
+ * coefficient already non-zero those bits alone, raw (they are nearly uniform, and a table
+ * lookup per bit group would halve decoding speed), for one still zero its signed new value,
+ * in the contexts of its neighbours as for values.
  * The left neighbour is left out on purpose: it would chain every symbol's table lookup to
  * the value decoded just before it, which halves decoding speed for almost no gain.
  */
@@ -35,7 +41,11 @@ constexpr unsigned kZeroRun7 = kZeroRun2 + 2;
 constexpr unsigned kEndOfPart = kZeroRun2 + 3;
 constexpr unsigned kSymbolCount = kEndOfPart + 1;
 constexpr std::int32_t kLimit = std::int32_t(1) << kLastCategory; ///< magnitudes must stay below
-constexpr unsigned     kContexts = 12;
+constexpr unsigned     kMagnitudeContexts = 12; ///< by the bit length of the neighbourhood
+constexpr unsigned     kBandClasses = 3;        ///< subbands with 1, 2 or 3 high-pass axes
+constexpr unsigned     kValueContexts = kBandClasses * kMagnitudeContexts;
+constexpr unsigned     kContexts = kValueContexts;
+constexpr unsigned     kMaxRefinementBits = 4;         ///< per layer: the refined values stay direct symbols
 
 using Histogram = std::array<std::uint32_t, kSymbolCount>;
 using ContextHistograms = std::array<Histogram, kContexts>;
@@ -49,6 +59,9 @@ struct ScanEntry
   std::uint16_t upLeft;
   std::uint16_t upRight;
   std::uint16_t parent;
+  /** kMagnitudeContexts times the subband's class (its high-pass axes - 1): white noise has
+   *  a variance per class, which the neighbours of a coarse layer (mostly zero) do not tell. */
+  std::uint8_t  contextBase = 0;
 };
 /** Neighbour position for "none": the block array has one extra slot there, always zero. */
 constexpr std::uint16_t kNoNeighbour = 4096;
@@ -61,20 +74,53 @@ Context(const std::int32_t * block, const ScanEntry & entry)
                                               std::abs(block[entry.upLeft]) + std::abs(block[entry.upRight]) +
                                               std::abs(block[entry.parent]));
   const unsigned length = sum ? 32u - static_cast<unsigned>(__builtin_clz(sum)) : 0u;
-  return length < kContexts ? length : kContexts - 1;
+  return entry.contextBase + (length < kMagnitudeContexts ? length : kMagnitudeContexts - 1);
 }
 
 /** Adds the symbols that code the part's coefficients (block[scan[i].position]) to the histograms. */
 void CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, ContextHistograms & histograms);
 
-/** Codes the part; every symbol must have a code in its context's table (codes[context]). */
-void Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const huffman::Encoder * codes,
-            BitWriter & out);
+/** Codes the part; every symbol must have a non-zero frequency in its context's table (tables[context]). */
+void Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const rans::FrequencyTable * tables,
+            rans::Encoder & out);
 
 /** \brief Decodes the part into block[scan[i].position]; the block must be zero there beforehand.
- *  Returns false on a bit pattern that is no code or a run past the end of the part. */
-bool Decode(BitReader & in, const huffman::Decoder * codes, const ScanEntry * scan, std::size_t count,
+ *  Returns false on a symbol that cannot occur or a run past the end of the part. */
+bool Decode(rans::Decoder & in, const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count,
             std::int32_t * block);
+
+/** The coefficient at shift t: sign(c) * (|c| >> t). */
+inline std::int32_t
+Shifted(std::int32_t c, unsigned t)
+{
+  return c < 0 ? -std::int32_t(std::uint32_t(-c) >> t) : std::int32_t(std::uint32_t(c) >> t);
+}
+
+/** \brief A refinement layer: the part's coefficients in `block`, at shift `from`, go to shift
+ *  `to` (1 <= from - to <= kMaxRefinementBits), taking the bits from `exact` (unshifted). */
+struct Refinement
+{
+  const ScanEntry * scan;
+  std::size_t       count;
+  unsigned          from;
+  unsigned          to;
+};
+
+/** True if every refined bit is zero: the layer then only rescales (Rescale) and is stored empty. */
+bool RefinementIsEmpty(const std::int32_t * block, const std::int32_t * exact, const Refinement & layer);
+/** What an empty layer does: every coefficient of the part shifted left by from - to. Returns
+ *  false, leaving the block as it is, if a coefficient would leave the coder's range (|c| < kLimit). */
+bool Rescale(std::int32_t * block, const Refinement & layer);
+/** Adds the layer's symbols to the histograms and refines `block`. */
+void CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
+                     ContextHistograms & histograms);
+/** Codes the layer and refines `block`. */
+void EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
+                      const rans::FrequencyTable * tables, rans::Encoder & out);
+/** Decodes the layer, refining `block`; false on a symbol that cannot occur or a coefficient
+ *  leaving the coder's range. */
+bool DecodeRefinement(rans::Decoder & in, const rans::FrequencyTable * tables, const Refinement & layer,
+                      std::int32_t * block);
 
 } // namespace coefficients
 } // namespace tfad

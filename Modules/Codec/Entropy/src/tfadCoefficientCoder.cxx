@@ -1,5 +1,6 @@
 #include "tfadCoefficientCoder.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -76,20 +77,41 @@ CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t cou
 }
 
 void
-Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const huffman::Encoder * codes,
-       BitWriter & out)
+Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const rans::FrequencyTable * tables,
+       rans::Encoder & out)
 {
   Symbolize(block, scan, count, [&](unsigned context, unsigned symbol, std::uint32_t bits, unsigned extra) {
-    codes[context].Write(out, symbol);
-    if (extra > 0)
+    out.Put(tables[context], symbol);
+    if (extra > rans::kMaxRawBits) // the high bits first, as the decoder reads them
     {
-      out.Write(bits, extra);
+      out.PutBits(bits >> rans::kMaxRawBits, extra - rans::kMaxRawBits);
+      out.PutBits(bits, rans::kMaxRawBits);
+    }
+    else if (extra > 0)
+    {
+      out.PutBits(bits, extra);
     }
   });
 }
 
 namespace
 {
+/** A copy of the decoder for the loop, written back at the end: stores to the block (int32)
+ *  could alias the decoder's state (uint32) and would force it through memory after each. */
+struct LocalDecoder
+{
+  explicit LocalDecoder(rans::Decoder & decoder)
+    : target(decoder)
+    , copy(decoder)
+  {}
+  ~LocalDecoder() { target = copy; }
+  LocalDecoder(const LocalDecoder &) = delete;
+  LocalDecoder & operator=(const LocalDecoder &) = delete;
+
+  rans::Decoder & target;
+  rans::Decoder   copy;
+};
+
 /** What each symbol does, so decoding needs no branch on the kind of symbol. */
 struct SymbolAction
 {
@@ -125,37 +147,32 @@ constexpr std::array<SymbolAction, kSymbolCount> kActions = MakeActions();
 } // namespace
 
 bool
-Decode(BitReader & reader, const huffman::Decoder * codes, const ScanEntry * scan, std::size_t count,
+Decode(rans::Decoder & decoder, const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count,
        std::int32_t * block)
 {
-  // A local copy keeps the bit buffer in registers: stores to the block (int32) could
-  // otherwise alias the reader's unsigned members and force a reload after each one.
-  BitReader in = reader;
-  struct WriteBack
-  {
-    BitReader & target;
-    BitReader & source;
-    ~WriteBack() { target = source; }
-  } writeBack{ reader, in };
+  LocalDecoder local(decoder);
+  rans::Decoder & in = local.copy;
   std::size_t i = 0;
   while (i < count)
   {
-    in.Ensure(huffman::kMaxLength + kLastCategory); // a code and its extra bits
-    const int symbol = codes[Context(block, scan[i])].Read(in);
-    if (symbol < 0)
+    const unsigned symbol = in.Symbol(tables[Context(block, scan[i])]);
+    if (symbol < kCategorySymbol) // the common case first: the branch predictor runs ahead on it
+    {
+      block[scan[i++].position] = std::int32_t(symbol) - kDirectMagnitude;
+      continue;
+    }
+    if (symbol >= kSymbolCount)
     {
       return false;
     }
-    if (symbol < int(kCategorySymbol)) // the common case first: the branch predictor runs ahead on it
-    {
-      block[scan[i++].position] = symbol - kDirectMagnitude;
-      continue;
-    }
-    const SymbolAction & action = kActions[std::size_t(symbol)];
+    const SymbolAction & action = kActions[symbol];
     if (action.high != 0)
     {
-      const std::uint32_t bits = in.Read(action.extra);
-      const auto          magnitude = static_cast<std::int32_t>(action.high | (bits & (action.high - 1)));
+      std::uint32_t bits = action.extra > rans::kMaxRawBits
+                             ? in.Bits(action.extra - rans::kMaxRawBits) << rans::kMaxRawBits
+                             : 0u;
+      bits |= in.Bits(std::min<unsigned>(action.extra, rans::kMaxRawBits));
+      const auto magnitude = static_cast<std::int32_t>(action.high | (bits & (action.high - 1)));
       block[scan[i++].position] = (bits & action.high) ? -magnitude : magnitude;
       continue;
     }
@@ -166,6 +183,128 @@ Decode(BitReader & reader, const huffman::Decoder * codes, const ScanEntry * sca
     i += action.advance;
   }
   return i == count;
+}
+
+namespace
+{
+constexpr unsigned kRawBits = kContexts; ///< not a context: the bits go in raw
+
+/** Calls emit(context, symbol) per coefficient of the layer and refines `block` to the new shift. */
+template <typename TEmit>
+void
+SymbolizeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer, TEmit && emit)
+{
+  const unsigned bits = layer.from - layer.to;
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    const std::uint16_t position = layer.scan[i].position;
+    const std::int32_t  coarse = block[position];
+    const std::int32_t  fine = Shifted(exact[position], layer.to);
+    if (coarse != 0)
+    {
+      const std::int32_t added = std::abs(fine) - (std::abs(coarse) << bits);
+      emit(kRawBits, unsigned(added));
+    }
+    else
+    {
+      emit(Context(block, layer.scan[i]), unsigned(fine + kDirectMagnitude));
+    }
+    block[position] = fine;
+  }
+}
+} // namespace
+
+bool
+RefinementIsEmpty(const std::int32_t * block, const std::int32_t * exact, const Refinement & layer)
+{
+  const unsigned bits = layer.from - layer.to;
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    const std::uint16_t position = layer.scan[i].position;
+    if (std::abs(Shifted(exact[position], layer.to)) != (std::abs(block[position]) << bits))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool
+Rescale(std::int32_t * block, const Refinement & layer)
+{
+  const unsigned bits = layer.from - layer.to;
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    if (std::abs(block[layer.scan[i].position]) >= (kLimit >> bits))
+    {
+      return false;
+    }
+  }
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    block[layer.scan[i].position] *= std::int32_t(1) << bits;
+  }
+  return true;
+}
+
+void
+CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
+                ContextHistograms & histograms)
+{
+  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
+    if (context != kRawBits)
+    {
+      ++histograms[context][symbol];
+    }
+  });
+}
+
+void
+EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
+                 const rans::FrequencyTable * tables, rans::Encoder & out)
+{
+  const unsigned bits = layer.from - layer.to;
+  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
+    if (context == kRawBits)
+    {
+      out.PutBits(symbol, bits);
+    }
+    else
+    {
+      out.Put(tables[context], symbol);
+    }
+  });
+}
+
+bool
+DecodeRefinement(rans::Decoder & decoder, const rans::FrequencyTable * tables, const Refinement & layer,
+                 std::int32_t * block)
+{
+  LocalDecoder    local(decoder);
+  rans::Decoder & in = local.copy;
+  const unsigned     bits = layer.from - layer.to;
+  const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
+  bool               ok = true;
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    const ScanEntry &  entry = layer.scan[i];
+    const std::int32_t coarse = block[entry.position];
+    if (coarse != 0)
+    {
+      const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(coarse));
+      const auto          refined = static_cast<std::int32_t>((magnitude << bits) + in.Bits(bits));
+      block[entry.position] = coarse < 0 ? -refined : refined;
+      ok &= magnitude < std::uint32_t(kLimit >> bits);
+    }
+    else
+    {
+      const std::int32_t fresh =
+        static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
+      block[entry.position] = fresh;
+      ok &= (fresh >= -limit) & (fresh <= limit);
+    }
+  }
+  return ok;
 }
 
 } // namespace tfad::coefficients

@@ -6,6 +6,7 @@
 #include "tfadLifting53.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,33 +16,73 @@ namespace tfad
 /** Coefficient buffer of one block: 16^3 values plus the always-zero neighbour slot. */
 using BlockCoefficients = std::array<std::int32_t, kBlockVoxels + 1>;
 
-/** \brief The Huffman tables of a file: one for the L1 part, one per context for each detail part. */
+/** \brief One stored piece of a block: a part (0..4, L1..L16) at a precision layer.
+ *
+ * Layer 0 of L8 and L16 is coarse, layers 1.. refine it; L1, L2 and L4 have layer 0 only.
+ * A block stores its segments in the order of kSegments, which is also the decoding order:
+ * every coarse part first, then layer by layer. So the contexts of a segment never depend on
+ * which later segments a reader takes, and a block at (L16, precision p) is one prefix.
+ */
+struct Segment
+{
+  std::size_t part;
+  std::size_t layer;
+};
+constexpr std::size_t                        kSegmentCount = 3 + 2 * kPrecisionCount;
+constexpr std::array<Segment, kSegmentCount> kSegments{ { { 0, 0 }, { 1, 0 }, { 2, 0 }, { 3, 0 }, { 4, 0 },
+                                                          { 3, 1 }, { 4, 1 }, { 3, 2 }, { 4, 2 } } };
+/** True for the parts that have precision layers (L8 and L16). */
+constexpr bool IsLayered(std::size_t part) { return part >= 3; }
+/** True if a block read at (level, precision) reads the segment. */
+constexpr bool
+Reads(const Segment & segment, Level level, std::size_t precision)
+{
+  return segment.part < PartCount(level) && segment.layer <= precision;
+}
+
+/** \brief The shift (low bits dropped) of L8's and L16's coefficients after each layer:
+ *  [0] for L8, [1] for L16, [.][layer]; non-increasing, ending at 0, steps of at most
+ *  coefficients::kMaxRefinementBits. All zero: no layers (everything in the coarse one). */
+using LayerShifts = std::array<std::array<std::uint8_t, kPrecisionCount>, 2>;
+constexpr LayerShifts kDefaultLayerShifts{ { { 3, 1, 0 }, { 4, 2, 0 } } };
+constexpr LayerShifts kNoLayerShifts{};
+/** The shift of a part after a layer; 0 for the parts without layers. */
+inline unsigned
+ShiftAfter(const LayerShifts & shifts, std::size_t part, std::size_t layer)
+{
+  return IsLayered(part) ? shifts[part - 3][layer] : 0u;
+}
+/** Empty if the shifts are valid, else what is wrong. */
+std::string CheckLayerShifts(const LayerShifts & shifts);
+
+/** \brief The rANS tables of a file: one for the L1 segment, kContexts for every other segment. */
 class CodeBook
 {
 public:
-  static constexpr std::size_t kTableCount = 1 + (kReadLevelCount - 1) * coefficients::kContexts;
+  static constexpr std::size_t kTableCount = 1 + (kSegmentCount - 1) * coefficients::kContexts;
 
   CodeBook() = default;
-  /** lengths[Index(part, context)]; throws CodecError ("tables") unless every table is a valid code. */
-  explicit CodeBook(std::vector<std::vector<std::uint8_t>> lengths, const std::string & file = "");
+  /** frequencies[Index(segment, context)]; throws CodecError ("tables") unless each is a valid table. */
+  explicit CodeBook(std::vector<std::vector<std::uint16_t>> frequencies, const std::string & file = "");
 
-  static std::size_t Index(std::size_t part, unsigned context)
+  static std::size_t Index(std::size_t segment, unsigned context)
   {
-    return part == 0 ? 0 : 1 + (part - 1) * coefficients::kContexts + context;
+    return segment == 0 ? 0 : 1 + (segment - 1) * coefficients::kContexts + context;
   }
-  /** The kContexts tables of a detail part (part 0: its single table, for every context). */
-  const huffman::Encoder *          Encoders(std::size_t part) const;
-  const huffman::Decoder *          Decoders(std::size_t part) const;
+  /** The kContexts tables of a segment (segment 0: its single table, for every context). */
+  const rans::FrequencyTable * Tables(std::size_t segment) const { return m_Tables.data() + segment * coefficients::kContexts; }
 
-  /** Table section bytes: the code lengths of every table, one byte per symbol (no CRC). */
+  /** Table section bytes before deflation: every table's frequencies as u16 (no CRC). */
   std::vector<std::uint8_t> Serialize() const;
   static CodeBook           Parse(const std::uint8_t * bytes, std::size_t size, const std::string & file);
 
 private:
-  std::vector<std::vector<std::uint8_t>> m_Lengths;
-  std::vector<huffman::Encoder>          m_Encoders; ///< part 0's table repeated kContexts times, then the rest
-  std::vector<huffman::Decoder>          m_Decoders;
+  std::vector<std::vector<std::uint16_t>> m_Frequencies;
+  std::vector<rans::FrequencyTable>       m_Tables; ///< segment 0's table repeated kContexts times, then the rest
 };
+
+/** Symbol histograms of every segment. */
+using SegmentHistograms = std::array<coefficients::ContextHistograms, kSegmentCount>;
 
 /** The coding order of a part with each coefficient's causal neighbours in its subband. */
 const std::vector<coefficients::ScanEntry> & PartCodingScan(std::size_t part);
@@ -51,25 +92,32 @@ bool PartIsZero(const BlockCoefficients & block, std::size_t part);
 
 /** Level-dependent uniform quantisation of the detail parts (steps[part], 1 = exact). */
 void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps);
-/** Midpoint reconstruction of quantised detail parts up to `lastPart`. */
-void Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart);
+/** Midpoint reconstruction of quantised detail parts up to `lastPart`; false, for corrupt data,
+ *  if a coefficient would leave the coder's range. */
+bool Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart);
 
-/** Adds the symbols of a part to the histograms of its contexts. */
-void CountPart(const BlockCoefficients & block, std::size_t part, coefficients::ContextHistograms & histograms);
+/** Adds the symbols of a block's segments to the histograms (quantised coefficients in). */
+void CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentHistograms & histograms);
 
-/** Appends one non-empty part as stored: [Huffman bits][CRC-32C of them]. */
-void EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & book, std::vector<std::uint8_t> & out);
+/** \brief Codes a block's segments, appending each non-empty one as [rANS stream][CRC-32C of it]
+ *  to `out`; lengths[s] gets the stored bytes of segment s (0: empty, nothing stored). */
+void EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book,
+                 std::vector<std::uint8_t> & out, std::array<std::uint16_t, kSegmentCount> & lengths);
 
-/** What is wrong with a stored part: its error code and a few words; no words, nothing. */
+/** What is wrong with a stored segment: its error code and a few words; no words, nothing. */
 struct PartProblem
 {
   CodecErrorCode code = CodecErrorCode::Corrupt;
   std::string    text;
 };
 
-/** \brief Decodes one stored part into `block` (zero there beforehand); checks its CRC first. */
-PartProblem DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
-                       BlockCoefficients & block);
+/** \brief Decodes the segments a block at (level, precision) reads, given in kSegments order
+ *  (segments[s] points at segment s's stored bytes, lengths[s] long; unread ones are ignored),
+ *  into quantised coefficients at full scale: layers undone to the midpoint of what is left. */
+PartProblem DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
+                        const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
+                        const LayerShifts & shifts, const CodeBook & book, BlockCoefficients & block,
+                        std::size_t * failedSegment);
 
 } // namespace tfad
 

@@ -1,6 +1,7 @@
 #ifndef tfadSidecarFormat_h
 #define tfadSidecarFormat_h
 
+#include "tfadBlockCoder.h"
 #include "tfadBlockMetadata.h"
 #include "tfadImageGeometry.h"
 #include "tfadStoredValueEncoding.h"
@@ -12,7 +13,7 @@
 
 namespace tfad
 {
-/** \brief The `.tfad` sidecar format, version 1: layout constants and (de)serialisation.
+/** \brief The `.tfad` sidecar format, version 2: layout constants and (de)serialisation.
  *
  * docs/SidecarFormat.md specifies every byte; this header is its implementation.
  * All integers and floats are little endian.
@@ -20,9 +21,9 @@ namespace tfad
 namespace sidecar
 {
 constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x1A, '\n' };
-constexpr std::uint32_t               kVersion = 1;
+constexpr std::uint32_t               kVersion = 2;
 constexpr std::size_t                 kHeaderSize = 416;
-constexpr std::size_t                 kIndexRecordSize = 10;    ///< five u16 part lengths
+constexpr std::size_t                 kIndexRecordSize = 2 * kSegmentCount; ///< a u16 length per segment
 constexpr std::size_t                 kMetadataRecordSize = 76;
 constexpr std::size_t                 kMaxDimension = 65535;
 
@@ -53,6 +54,7 @@ struct Header
   std::string                        seriesInstanceUID;
   std::uint32_t                      fingerprint = 0;               ///< CRC-32C of the source voxels
   std::array<std::uint16_t, kReadLevelCount>       quantization{ 1, 1, 1, 1, 1 }; ///< step per part; [0] (L1) always 1
+  LayerShifts                        layerShifts = kNoLayerShifts;  ///< precision layers of L8 and L16
   std::uint64_t                      blockCount = 0;
   std::array<SectionEntry, SectionCount> sections{};
 

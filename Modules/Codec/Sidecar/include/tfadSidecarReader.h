@@ -2,6 +2,7 @@
 #define tfadSidecarReader_h
 
 #include "tfadBlockCoder.h"
+#include "tfadByteSource.h"
 #include "tfadBlockGrid.h"
 #include "tfadBlockMetadata.h"
 #include "tfadLevel.h"
@@ -11,6 +12,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,14 +21,17 @@ namespace tfad
 /** \brief Random access to a `.tfad` sidecar.
  *
  * Opening reads and checks the header, the tables, the block index and the block
- * meta-data (nothing of the block data). Decoding reads only the prefixes of the blocks it
- * is asked for, each checked against its CRC. Every byte read is counted. All failures
+ * meta-data (nothing of the block data). Decoding reads only the segments a block needs at
+ * the level and precision asked for, each checked against its CRC. Every byte read is counted. All failures
  * throw CodecError naming the file and the section. Decoding is thread-safe.
  */
 class SidecarReader
 {
 public:
+  /** Opens a file. */
   explicit SidecarReader(const std::string & path);
+  /** Reads from any byte source (memory, later a network); errors name source->Name(). */
+  explicit SidecarReader(std::unique_ptr<ByteSource> source);
   ~SidecarReader();
   SidecarReader(const SidecarReader &) = delete;
   SidecarReader & operator=(const SidecarReader &) = delete;
@@ -36,23 +41,29 @@ public:
   const BlockGrid &                  Grid() const { return m_Grid; }
   const std::vector<BlockMetadata> & Metadata() const { return m_Metadata; }
 
-  /** Stored bytes of one part (0 = every coefficient of it is zero). */
-  std::uint32_t PartLength(std::size_t block, std::size_t part) const { return m_PartLengths[block * kReadLevelCount + part]; }
-  /** Bytes a block at `level` reads: its parts up to that level; 0 when discarded. */
-  std::uint64_t PrefixLength(std::size_t block, Level level) const;
+  /** Stored bytes of one segment (kSegments; 0 = nothing stored: all zero, or no bits to add). */
+  std::uint32_t SegmentLength(std::size_t block, std::size_t segment) const
+  {
+    return m_SegmentLengths[block * kSegmentCount + segment];
+  }
+  /** Stored bytes of one part, all its layers. */
+  std::uint64_t PartLength(std::size_t block, std::size_t part) const;
+  /** Bytes a block at (level, precision) reads; 0 when discarded. */
+  std::uint64_t PrefixLength(std::size_t block, Level level, std::size_t precision = kExactPrecision) const;
   /** Header, tables, index and meta-data as stored: what any selection reads. */
   std::uint64_t MetadataBytes() const { return m_Header.sections[sidecar::Data].offset; }
   std::uint64_t DataBytes() const { return m_Header.sections[sidecar::Data].storedLength; }
   std::uint64_t BytesRead() const { return m_BytesRead; }
 
-  /** One block at a read level, expanded to 16^3 stored values (clamped to int16). */
-  void DecodeBlock(std::size_t block, Level level, std::int16_t * out) const;
+  /** One block at a read level and precision, expanded to 16^3 stored values (clamped to int16). */
+  void DecodeBlock(std::size_t block, Level level, std::int16_t * out, std::size_t precision = kExactPrecision) const;
   /** One block at every read level (out[PartIndex(level)]), reading its data once. */
   void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const;
 
   /** One block's Side(level)^3 samples at a read level (x fastest; wavelet::InverseToSamples),
    *  clamped to int16. Returns the bytes read. */
-  std::uint64_t DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out) const;
+  std::uint64_t DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out,
+                                   std::size_t precision = kExactPrecision) const;
 
   /** Samples per axis of the volume at a read level: ceil(size / (16 / side)). */
   std::array<std::size_t, 3> SizeAt(Level level) const;
@@ -80,23 +91,33 @@ public:
   }
 
 private:
+  /** Where a block's segments lie in a buffer of read ranges. */
+  struct SegmentPlacement
+  {
+    std::array<std::uint64_t, kSegmentCount> position{};
+  };
+  class ReadPlan;
+
   void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
-  /** The stored bytes of a block's parts up to `level`, after checking that the block exists. */
-  std::vector<std::uint8_t> ReadPrefix(std::size_t block, Level level) const;
-  /** Decodes a block's prefix, already in memory, into 16^3 values. */
-  void DecodePrefix(const std::uint8_t * prefix, std::size_t block, Level level, std::int16_t * out) const;
-  /** The (dequantised) coefficients of parts 0..lastPart of a prefix in memory. */
-  void DecodeCoefficients(const std::uint8_t * prefix, std::size_t block, std::size_t lastPart,
-                          BlockCoefficients & coefficients) const;
+  /** Checks the block and level, and adds the segments it reads to the plan. */
+  SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
+  /** Reads a plan's ranges into one buffer. */
+  std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
+  /** Decodes a block's segments, already in memory, into (dequantised) coefficients. */
+  void DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
+                          std::size_t precision, BlockCoefficients & coefficients) const;
+  /** Reads and decodes one block's coefficients; returns the bytes read. */
+  std::uint64_t ReadCoefficients(std::size_t block, Level level, std::size_t precision,
+                                 BlockCoefficients & coefficients) const;
   /** Inverse transform at `level` (coefficients beyond it are zeroed) into clamped stored values. */
   static void Reconstruct(BlockCoefficients & coefficients, Level level, std::int16_t * out);
 
+  std::unique_ptr<ByteSource>  m_Source;
   std::string                  m_Path;
-  int                          m_File = -1;
   sidecar::Header              m_Header;
   BlockGrid                    m_Grid;
   CodeBook                     m_Book;
-  std::vector<std::uint32_t>   m_PartLengths;
+  std::vector<std::uint16_t>   m_SegmentLengths;
   std::vector<std::uint64_t>   m_BlockOffsets; ///< from the start of the file
   std::vector<BlockMetadata>   m_Metadata;
   mutable std::atomic<std::uint64_t> m_BytesRead{ 0 };

@@ -1,6 +1,7 @@
 #ifndef tfadSidecarWriter_h
 #define tfadSidecarWriter_h
 
+#include "tfadBlockCoder.h"
 #include "tfadImageGeometry.h"
 #include "tfadLevel.h"
 #include "tfadProgress.h"
@@ -25,6 +26,8 @@ struct CompressionOptions
 {
   /** Quantisation steps for the parts L2, L4, L8, L16 (WQ); all 1 is lossless. */
   std::array<std::uint16_t, 4> quantization{ 1, 1, 1, 1 };
+  /** Precision layers of L8 and L16 (applied after any quantisation); kNoLayerShifts: none. */
+  LayerShifts                  layerShifts = kDefaultLayerShifts;
   ProgressCallback             progress;
 };
 
@@ -35,6 +38,7 @@ struct CompressionResult
   std::uint64_t                dataBytes = 0;     ///< all block parts
   std::uint64_t                metadataBytes = 0; ///< header, tables, index and block meta-data
   std::array<std::uint64_t, kReadLevelCount> partBytes{}; ///< summed over blocks, per part (L1, L2, ..., L16)
+  std::array<std::uint64_t, kSegmentCount>   segmentBytes{}; ///< summed over blocks, per segment (kSegments)
   std::size_t                  blockCount = 0;
   std::size_t                  constantBlocks = 0;
 };

@@ -3,7 +3,8 @@
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
 
-#include <cstring>
+#include <stdexcept>
+
 
 namespace tfad
 {
@@ -36,6 +37,8 @@ MakeCodingScan(std::size_t part)
       entry.upRight = lx + 1 < k ? at(x + 1, y - 1, z) : none;
     }
     entry.back = lz > 0 ? at(x, y, z - 1) : none;
+    const unsigned highAxes = unsigned(x >= k) + unsigned(y >= k) + unsigned(z >= k);
+    entry.contextBase = static_cast<std::uint8_t>((highAxes - 1) * coefficients::kMagnitudeContexts);
     if (k >= 2)
     {
       // The same subband one level coarser: origin halves, offsets halve.
@@ -48,49 +51,60 @@ MakeCodingScan(std::size_t part)
 }
 } // namespace
 
-CodeBook::CodeBook(std::vector<std::vector<std::uint8_t>> lengths, const std::string & file)
-  : m_Lengths(std::move(lengths))
+std::string
+CheckLayerShifts(const LayerShifts & shifts)
 {
-  if (m_Lengths.size() != kTableCount)
+  for (const auto & part : shifts)
+  {
+    if (part[kExactPrecision] != 0)
+    {
+      return "the last layer must restore every bit (shift 0)";
+    }
+    for (std::size_t layer = 1; layer < kPrecisionCount; ++layer)
+    {
+      if (part[layer] > part[layer - 1] || part[layer - 1] - part[layer] > int(coefficients::kMaxRefinementBits))
+      {
+        return "each layer must restore 0 to " + std::to_string(coefficients::kMaxRefinementBits) + " bits";
+      }
+    }
+  }
+  return {};
+}
+
+CodeBook::CodeBook(std::vector<std::vector<std::uint16_t>> frequencies, const std::string & file)
+  : m_Frequencies(std::move(frequencies))
+{
+  if (m_Frequencies.size() != kTableCount)
   {
     throw CodecError(CodecErrorCode::Corrupt, file, "tables", "wrong number of tables");
   }
-  for (const auto & table : m_Lengths)
+  for (const auto & table : m_Frequencies)
   {
-    if (table.size() != coefficients::kSymbolCount || !huffman::ValidLengths(table))
+    if (table.size() != coefficients::kSymbolCount || !rans::FrequencyTable::IsValid(table))
     {
-      throw CodecError(CodecErrorCode::Corrupt, file, "tables", "a Huffman table is not a valid prefix code");
+      throw CodecError(CodecErrorCode::Corrupt, file, "tables", "a table's frequencies do not sum to the scale");
     }
   }
   for (std::size_t t = 0; t < kTableCount; ++t)
   {
     for (unsigned copies = (t == 0 ? coefficients::kContexts : 1); copies > 0; --copies)
     {
-      m_Encoders.emplace_back(m_Lengths[t]);
-      m_Decoders.emplace_back(m_Lengths[t]);
+      m_Tables.emplace_back(m_Frequencies[t], coefficients::kEndOfPart);
     }
   }
-}
-
-const huffman::Encoder *
-CodeBook::Encoders(std::size_t part) const
-{
-  return m_Encoders.data() + part * coefficients::kContexts;
-}
-
-const huffman::Decoder *
-CodeBook::Decoders(std::size_t part) const
-{
-  return m_Decoders.data() + part * coefficients::kContexts;
 }
 
 std::vector<std::uint8_t>
 CodeBook::Serialize() const
 {
   std::vector<std::uint8_t> bytes;
-  for (const auto & table : m_Lengths)
+  for (const auto & table : m_Frequencies)
   {
-    bytes.insert(bytes.end(), table.begin(), table.end());
+    for (std::uint16_t f : table)
+    {
+      bytes.push_back(static_cast<std::uint8_t>(f));
+      bytes.push_back(static_cast<std::uint8_t>(f >> 8));
+    }
   }
   return bytes;
 }
@@ -98,16 +112,21 @@ CodeBook::Serialize() const
 CodeBook
 CodeBook::Parse(const std::uint8_t * bytes, std::size_t size, const std::string & file)
 {
-  if (size != kTableCount * coefficients::kSymbolCount)
+  constexpr std::size_t tableBytes = 2 * coefficients::kSymbolCount;
+  if (size != kTableCount * tableBytes)
   {
     throw CodecError(CodecErrorCode::Corrupt, file, "tables", "section length does not match the table count");
   }
-  std::vector<std::vector<std::uint8_t>> lengths(kTableCount);
+  std::vector<std::vector<std::uint16_t>> frequencies(kTableCount, std::vector<std::uint16_t>(coefficients::kSymbolCount));
   for (std::size_t t = 0; t < kTableCount; ++t)
   {
-    lengths[t].assign(bytes + t * coefficients::kSymbolCount, bytes + (t + 1) * coefficients::kSymbolCount);
+    for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
+    {
+      const std::uint8_t * at = bytes + t * tableBytes + 2 * s;
+      frequencies[t][s] = static_cast<std::uint16_t>(at[0] | (at[1] << 8));
+    }
   }
-  return CodeBook(std::move(lengths), file);
+  return CodeBook(std::move(frequencies), file);
 }
 
 const std::vector<coefficients::ScanEntry> &
@@ -149,7 +168,7 @@ Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCo
   }
 }
 
-void
+bool
 Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart)
 {
   for (std::size_t part = 1; part <= lastPart; ++part)
@@ -160,53 +179,217 @@ Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevel
       continue;
     }
     const std::int32_t middle = (step - 1) / 2;
+    const std::int32_t largest = coefficients::kLimit / step;
     for (std::uint16_t position : wavelet::PartScan(part))
     {
       const std::int32_t q = block[position];
+      if (std::abs(q) > largest)
+      {
+        return false;
+      }
       block[position] = q > 0 ? q * step + middle : q < 0 ? q * step - middle : 0;
+    }
+  }
+  return true;
+}
+
+namespace
+{
+/** The refinement that segment s (layer >= 1) makes. */
+coefficients::Refinement
+RefinementOf(std::size_t s, const LayerShifts & shifts)
+{
+  const Segment & segment = kSegments[s];
+  const auto &    scan = PartCodingScan(segment.part);
+  return { scan.data(), scan.size(), ShiftAfter(shifts, segment.part, segment.layer - 1),
+           ShiftAfter(shifts, segment.part, segment.layer) };
+}
+
+/** \brief Walks a block's segments in order as the decoder will see them: visit.Values(s, work)
+ *  for a non-empty layer-0 segment, visit.Refine(s, work, layer) for a non-empty refinement
+ *  (which must refine `work`); empty ones are noted with visit.Empty(s). */
+template <typename TVisitor>
+void
+WalkSegments(const BlockCoefficients & exact, const LayerShifts & shifts, TVisitor && visit)
+{
+  BlockCoefficients work = exact;
+  for (std::size_t part = 3; part < kReadLevelCount; ++part)
+  {
+    for (std::uint16_t position : wavelet::PartScan(part))
+    {
+      work[position] = coefficients::Shifted(exact[position], ShiftAfter(shifts, part, 0));
+    }
+  }
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    if (kSegments[s].layer == 0)
+    {
+      if (PartIsZero(work, kSegments[s].part))
+      {
+        visit.Empty(s);
+      }
+      else
+      {
+        visit.Values(s, work);
+      }
+      continue;
+    }
+    const coefficients::Refinement layer = RefinementOf(s, shifts);
+    if (layer.from == layer.to)
+    {
+      visit.Empty(s);
+    }
+    else if (coefficients::RefinementIsEmpty(work.data(), exact.data(), layer))
+    {
+      if (!coefficients::Rescale(work.data(), layer))
+      {
+        throw std::out_of_range("a wavelet coefficient is beyond the coder's range");
+      }
+      visit.Empty(s);
+    }
+    else
+    {
+      visit.Refine(s, work, layer);
     }
   }
 }
 
 void
-CountPart(const BlockCoefficients & block, std::size_t part, coefficients::ContextHistograms & histograms)
+AppendCrc(std::vector<std::uint8_t> & out, std::size_t start)
 {
-  const auto & scan = PartCodingScan(part);
-  coefficients::CountSymbols(block.data(), scan.data(), scan.size(), histograms);
+  const std::uint32_t crc = Crc32c(out.data() + start, out.size() - start);
+  for (unsigned byte = 0; byte < 4; ++byte)
+  {
+    out.push_back(static_cast<std::uint8_t>(crc >> (8 * byte)));
+  }
+}
+} // namespace
+
+void
+CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentHistograms & histograms)
+{
+  struct Counter
+  {
+    const BlockCoefficients & exact;
+    SegmentHistograms &       histograms;
+    void                      Empty(std::size_t) {}
+    void                      Values(std::size_t s, const BlockCoefficients & work)
+    {
+      const auto & scan = PartCodingScan(kSegments[s].part);
+      coefficients::CountSymbols(work.data(), scan.data(), scan.size(), histograms[s]);
+    }
+    void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
+    {
+      coefficients::CountRefinement(work.data(), exact.data(), layer, histograms[s]);
+    }
+  };
+  WalkSegments(block, shifts, Counter{ block, histograms });
 }
 
 void
-EncodePart(const BlockCoefficients & block, std::size_t part, const CodeBook & book, std::vector<std::uint8_t> & out)
+EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book,
+            std::vector<std::uint8_t> & out, std::array<std::uint16_t, kSegmentCount> & lengths)
 {
-  const std::size_t start = out.size();
-  BitWriter         writer(out);
-  const auto &      scan = PartCodingScan(part);
-  coefficients::Encode(block.data(), scan.data(), scan.size(), book.Encoders(part), writer);
-  writer.Flush();
-  const std::uint32_t crc = Crc32c(out.data() + start, out.size() - start);
-  const auto *        crcBytes = reinterpret_cast<const std::uint8_t *>(&crc); // little endian
-  out.insert(out.end(), crcBytes, crcBytes + 4);
+  struct Coder
+  {
+    const BlockCoefficients &                  exact;
+    const CodeBook &                           book;
+    std::vector<std::uint8_t> &                out;
+    std::array<std::uint16_t, kSegmentCount> & lengths;
+    rans::Encoder                              encoder;
+
+    void Empty(std::size_t s) { lengths[s] = 0; }
+    void Values(std::size_t s, const BlockCoefficients & work)
+    {
+      const auto & scan = PartCodingScan(kSegments[s].part);
+      coefficients::Encode(work.data(), scan.data(), scan.size(), book.Tables(s), encoder);
+      Store(s);
+    }
+    void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
+    {
+      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), encoder);
+      Store(s);
+    }
+    void Store(std::size_t s)
+    {
+      const std::size_t start = out.size();
+      encoder.Finish(out);
+      AppendCrc(out, start);
+      lengths[s] = static_cast<std::uint16_t>(out.size() - start);
+    }
+  };
+  WalkSegments(block, shifts, Coder{ block, book, out, lengths, {} });
 }
 
 PartProblem
-DecodePart(const std::uint8_t * bytes, std::size_t length, std::size_t part, const CodeBook & book,
-           BlockCoefficients & block)
+DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
+            const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
+            const LayerShifts & shifts, const CodeBook & book, BlockCoefficients & block, std::size_t * failedSegment)
 {
-  if (length < 5)
+  block.fill(0);
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    return { CodecErrorCode::Corrupt, "too short" };
+    if (!Reads(kSegments[s], level, precision))
+    {
+      continue;
+    }
+    *failedSegment = s;
+    const std::uint32_t length = lengths[s];
+    if (length == 0)
+    {
+      if (kSegments[s].layer > 0 && !coefficients::Rescale(block.data(), RefinementOf(s, shifts)))
+      {
+        return { CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
+      }
+      continue;
+    }
+    if (length < 8) // a rANS stream is at least its 4-byte state
+    {
+      return { CodecErrorCode::Corrupt, "too short" };
+    }
+    const std::uint8_t * bytes = segments[s];
+    const std::uint32_t  stored = std::uint32_t(bytes[length - 4]) | (std::uint32_t(bytes[length - 3]) << 8) |
+                                 (std::uint32_t(bytes[length - 2]) << 16) | (std::uint32_t(bytes[length - 1]) << 24);
+    if (Crc32c(bytes, length - 4) != stored)
+    {
+      return { CodecErrorCode::Checksum, "checksum mismatch" };
+    }
+    rans::Decoder decoder(bytes, length - 4);
+    bool          ok;
+    if (kSegments[s].layer == 0)
+    {
+      const auto & scan = PartCodingScan(kSegments[s].part);
+      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data());
+    }
+    else
+    {
+      const coefficients::Refinement layer = RefinementOf(s, shifts);
+      ok = layer.from != layer.to && coefficients::DecodeRefinement(decoder, book.Tables(s), layer, block.data());
+    }
+    if (!ok || !decoder.Finished())
+    {
+      return { CodecErrorCode::Corrupt, "invalid entropy-coded data" };
+    }
   }
-  std::uint32_t stored;
-  std::memcpy(&stored, bytes + length - 4, 4);
-  if (Crc32c(bytes, length - 4) != stored)
+  // What the layers left out: the midpoint of the dropped bits (a dead zone at 0, as WQ).
+  for (std::size_t part = 3; part < PartCount(level); ++part)
   {
-    return { CodecErrorCode::Checksum, "checksum mismatch" };
-  }
-  const auto & scan = PartCodingScan(part);
-  BitReader    reader(bytes, length - 4);
-  if (!coefficients::Decode(reader, book.Decoders(part), scan.data(), scan.size(), block.data()) || reader.Overrun())
-  {
-    return { CodecErrorCode::Corrupt, "invalid Huffman data" };
+    const unsigned shift = ShiftAfter(shifts, part, precision);
+    if (shift == 0)
+    {
+      continue;
+    }
+    const std::int32_t middle = ((std::int32_t(1) << shift) - 1) / 2;
+    for (std::uint16_t position : wavelet::PartScan(part))
+    {
+      const std::int32_t v = block[position];
+      if (std::abs(v) >= (coefficients::kLimit >> shift))
+      {
+        *failedSegment = part; // the part's coarse segment: kSegments[part] is (part, 0) for L8 and L16
+        return { CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
+      }
+      block[position] = v > 0 ? (v << shift) + middle : v < 0 ? -((-v) << shift) - middle : 0;
+    }
   }
   return {};
 }

@@ -62,6 +62,7 @@ private:
 static_assert(sizeof(double) == 8 && sizeof(float) == 4, "IEEE 754 binary64/binary32 expected");
 
 constexpr std::size_t kSectionTable = 288;
+constexpr std::size_t kLayerShifts = 384;
 constexpr std::size_t kHeaderCrc = kHeaderSize - 4;
 } // namespace
 
@@ -121,7 +122,7 @@ SerializeHeader(const Header & h)
   {
     out.Put<std::uint16_t>(272 + 2 * (p - 1), h.quantization[p]);
   }
-  out.Put<std::uint32_t>(280, coefficients::kContexts);
+  out.Put<std::uint32_t>(280, std::uint32_t(kSegmentCount));
   out.Put<std::uint32_t>(284, std::uint32_t(h.blockCount));
   for (std::size_t s = 0; s < SectionCount; ++s)
   {
@@ -129,6 +130,11 @@ SerializeHeader(const Header & h)
     out.Put<std::uint64_t>(kSectionTable + 24 * s + 8, h.sections[s].storedLength);
     out.Put<std::uint64_t>(kSectionTable + 24 * s + 16, h.sections[s].rawLength);
   }
+  for (std::size_t part = 0; part < 2; ++part)
+    for (std::size_t layer = 0; layer < kPrecisionCount; ++layer)
+    {
+      out.Put<std::uint8_t>(kLayerShifts + kPrecisionCount * part + layer, h.layerShifts[part][layer]);
+    }
   out.Put<std::uint32_t>(kHeaderCrc, Crc32c(bytes.data(), kHeaderCrc));
   return bytes;
 }
@@ -150,14 +156,16 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   const ConstBytes in(bytes);
   Header           h;
   h.version = in.Get<std::uint32_t>(8);
-  if (h.version > kVersion)
+  if (h.version != kVersion)
   {
-    fail(CodecErrorCode::UnsupportedVersion, "format version " + std::to_string(h.version) +
-                                               " is newer than this reader (" + std::to_string(kVersion) + ")");
+    fail(CodecErrorCode::UnsupportedVersion,
+         "format version " + std::to_string(h.version) + (h.version > kVersion ? " is newer than" : " is older than") +
+           " this reader's (" + std::to_string(kVersion) + ")" +
+           (h.version < kVersion && h.version > 0 ? "; compress the series again" : ""));
   }
-  if (h.version == 0 || in.Get<std::uint32_t>(12) != kHeaderSize)
+  if (in.Get<std::uint32_t>(12) != kHeaderSize)
   {
-    fail(CodecErrorCode::Corrupt, "unknown version 0 or header size");
+    fail(CodecErrorCode::Corrupt, "unknown header size");
   }
   if (size < kHeaderSize)
   {
@@ -218,10 +226,19 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     }
   }
   h.blockCount = in.Get<std::uint32_t>(284);
-  if (const std::uint32_t contexts = in.Get<std::uint32_t>(280); contexts != coefficients::kContexts)
+  if (const std::uint32_t segments = in.Get<std::uint32_t>(280); segments != kSegmentCount)
   {
-    fail(CodecErrorCode::Corrupt, "coding context count " + std::to_string(contexts) + " (version 1 has " +
-                                    std::to_string(coefficients::kContexts) + ")");
+    fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (version 2 has " +
+                                    std::to_string(kSegmentCount) + ")");
+  }
+  for (std::size_t part = 0; part < 2; ++part)
+    for (std::size_t layer = 0; layer < kPrecisionCount; ++layer)
+    {
+      h.layerShifts[part][layer] = in.Get<std::uint8_t>(kLayerShifts + kPrecisionCount * part + layer);
+    }
+  if (const std::string problem = CheckLayerShifts(h.layerShifts); !problem.empty())
+  {
+    fail(CodecErrorCode::Corrupt, "layer shifts: " + problem);
   }
   if (h.blockCount != BlockGrid(h.geometry.size).BlockCount() || voxels == 0)
   {

@@ -4,13 +4,8 @@
 #include "tfadCrc32c.h"
 #include "tfadParallel.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <cstring>
 
 namespace tfad
@@ -37,141 +32,219 @@ CheckedSection(std::vector<std::uint8_t> bytes, const std::string & file, std::s
 } // namespace
 
 SidecarReader::SidecarReader(const std::string & path)
-  : m_Path(path)
+  : SidecarReader(OpenFileSource(path))
+{}
+
+SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
+  : m_Source(std::move(source))
+  , m_Path(m_Source->Name())
 {
-  m_File = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (m_File < 0)
+  const std::string & path = m_Path;
+  const std::uint64_t fileSize = m_Source->Size();
+  std::vector<std::uint8_t> header(std::min<std::uint64_t>(fileSize, sidecar::kHeaderSize));
+  ReadAt(0, header.size(), header.data(), "header");
+  m_Header = sidecar::ParseHeader(header.data(), header.size(), fileSize, path);
+  m_Grid = BlockGrid(m_Header.geometry.size);
+  const std::size_t blocks = m_Header.blockCount;
+
+  const auto section = [&](std::size_t s) {
+    const sidecar::SectionEntry & entry = m_Header.sections[s];
+    std::vector<std::uint8_t>     bytes(entry.storedLength);
+    ReadAt(entry.offset, bytes.size(), bytes.data(), sidecar::SectionName(s));
+    return CheckedSection(std::move(bytes), path, s);
+  };
+  const std::vector<std::uint8_t> tablesDeflated = section(sidecar::Tables);
+  constexpr std::size_t           tableBytes = CodeBook::kTableCount * 2 * coefficients::kSymbolCount;
+  if (m_Header.sections[sidecar::Tables].rawLength != tableBytes)
   {
-    throw CodecError(CodecErrorCode::Io, path, "file", std::string("cannot open (") + std::strerror(errno) + ")");
+    throw CodecError(CodecErrorCode::Corrupt, path, "tables", "length does not match the table count");
   }
-  try
+  const std::vector<std::uint8_t> tables =
+    sidecar::Inflate(tablesDeflated.data(), tablesDeflated.size(), tableBytes, path, "tables");
+  m_Book = CodeBook::Parse(tables.data(), tables.size(), path);
+
+  for (std::size_t s : { std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
   {
-    struct stat info;
-    if (::fstat(m_File, &info) != 0 || !S_ISREG(info.st_mode))
+    const std::size_t record = s == sidecar::Index ? sidecar::kIndexRecordSize : sidecar::kMetadataRecordSize;
+    if (m_Header.sections[s].rawLength != blocks * record)
     {
-      throw CodecError(CodecErrorCode::Io, path, "file", "not a regular file");
-    }
-    const auto fileSize = static_cast<std::uint64_t>(info.st_size);
-    std::vector<std::uint8_t> header(std::min<std::uint64_t>(fileSize, sidecar::kHeaderSize));
-    ReadAt(0, header.size(), header.data(), "header");
-    m_Header = sidecar::ParseHeader(header.data(), header.size(), fileSize, path);
-    m_Grid = BlockGrid(m_Header.geometry.size);
-    const std::size_t blocks = m_Header.blockCount;
-
-    const auto section = [&](std::size_t s) {
-      const sidecar::SectionEntry & entry = m_Header.sections[s];
-      std::vector<std::uint8_t>     bytes(entry.storedLength);
-      ReadAt(entry.offset, bytes.size(), bytes.data(), sidecar::SectionName(s));
-      return CheckedSection(std::move(bytes), path, s);
-    };
-    const std::vector<std::uint8_t> tables = section(sidecar::Tables);
-    m_Book = CodeBook::Parse(tables.data(), tables.size(), path);
-
-    for (std::size_t s : { std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
-    {
-      const std::size_t record = s == sidecar::Index ? sidecar::kIndexRecordSize : sidecar::kMetadataRecordSize;
-      if (m_Header.sections[s].rawLength != blocks * record)
-      {
-        throw CodecError(CodecErrorCode::Corrupt, path, sidecar::SectionName(s), "length does not match the block count");
-      }
-    }
-    const std::vector<std::uint8_t> indexDeflated = section(sidecar::Index);
-    const std::vector<std::uint8_t> index = sidecar::Inflate(indexDeflated.data(), indexDeflated.size(),
-                                                             blocks * sidecar::kIndexRecordSize, path, "index");
-    m_PartLengths.resize(blocks * 5);
-    m_BlockOffsets.resize(blocks + 1);
-    std::uint64_t offset = m_Header.sections[sidecar::Data].offset;
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      m_BlockOffsets[b] = offset;
-      for (std::size_t part = 0; part < kReadLevelCount; ++part)
-      {
-        std::uint16_t length;
-        std::memcpy(&length, index.data() + b * sidecar::kIndexRecordSize + 2 * part, 2);
-        m_PartLengths[b * kReadLevelCount + part] = length;
-        offset += length;
-      }
-    }
-    m_BlockOffsets[blocks] = offset;
-    if (offset != m_Header.sections[sidecar::Data].offset + m_Header.sections[sidecar::Data].storedLength)
-    {
-      throw CodecError(CodecErrorCode::Corrupt, path, "index", "part lengths do not add up to the data section");
-    }
-
-    const std::vector<std::uint8_t> metadataDeflated = section(sidecar::Metadata);
-    const std::vector<std::uint8_t> metadata = sidecar::Inflate(
-      metadataDeflated.data(), metadataDeflated.size(), blocks * sidecar::kMetadataRecordSize, path, "metadata");
-    m_Metadata.resize(blocks);
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b, path);
+      throw CodecError(CodecErrorCode::Corrupt, path, sidecar::SectionName(s), "length does not match the block count");
     }
   }
-  catch (...)
+  const std::vector<std::uint8_t> indexDeflated = section(sidecar::Index);
+  const std::vector<std::uint8_t> index = sidecar::Inflate(indexDeflated.data(), indexDeflated.size(),
+                                                           blocks * sidecar::kIndexRecordSize, path, "index");
+  m_SegmentLengths.resize(blocks * kSegmentCount);
+  m_BlockOffsets.resize(blocks + 1);
+  std::uint64_t offset = m_Header.sections[sidecar::Data].offset;
+  for (std::size_t b = 0; b < blocks; ++b)
   {
-    ::close(m_File);
-    throw;
+    m_BlockOffsets[b] = offset;
+    for (std::size_t s = 0; s < kSegmentCount; ++s)
+    {
+      const std::uint8_t * at = index.data() + b * sidecar::kIndexRecordSize + 2 * s;
+      const auto           length = static_cast<std::uint16_t>(at[0] | (at[1] << 8));
+      if (length > 0 && length < 8)
+      {
+        throw CodecError(CodecErrorCode::Corrupt, path, "index",
+                         "block " + std::to_string(b) + ": a segment shorter than its state and checksum");
+      }
+      m_SegmentLengths[b * kSegmentCount + s] = length;
+      offset += length;
+    }
+  }
+  m_BlockOffsets[blocks] = offset;
+  if (offset != m_Header.sections[sidecar::Data].offset + m_Header.sections[sidecar::Data].storedLength)
+  {
+    throw CodecError(CodecErrorCode::Corrupt, path, "index", "part lengths do not add up to the data section");
+  }
+
+  const std::vector<std::uint8_t> metadataDeflated = section(sidecar::Metadata);
+  const std::vector<std::uint8_t> metadata = sidecar::Inflate(
+    metadataDeflated.data(), metadataDeflated.size(), blocks * sidecar::kMetadataRecordSize, path, "metadata");
+  m_Metadata.resize(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b, path);
   }
 }
 
-SidecarReader::~SidecarReader()
-{
-  ::close(m_File);
-}
+SidecarReader::~SidecarReader() = default;
 
 void
 SidecarReader::ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const
 {
-  std::size_t done = 0;
-  while (done < length)
+  const ByteSource::Failure failure = m_Source->ReadAt(offset, length, out);
+  if (!failure.text.empty())
   {
-    const ssize_t n = ::pread(m_File, out + done, length - done, static_cast<off_t>(offset + done));
-    if (n < 0 && errno == EINTR)
-    {
-      continue;
-    }
-    if (n <= 0)
-    {
-      throw CodecError(n == 0 ? CodecErrorCode::Truncated : CodecErrorCode::Io, m_Path, section,
-                       n == 0 ? "the file ends early (truncated)" : std::string("read failed: ") + std::strerror(errno));
-    }
-    done += static_cast<std::size_t>(n);
+    throw CodecError(failure.code, m_Path, section, failure.text);
   }
   m_BytesRead += length;
 }
 
+/** Ranges of the file to read, adjacent ones merged, and the bytes they add up to. */
+class SidecarReader::ReadPlan
+{
+public:
+  /** Adds a range; returns where it will lie in the buffer that Read fills. */
+  std::uint64_t Add(std::uint64_t offset, std::uint64_t length)
+  {
+    if (!m_Ranges.empty() && m_Ranges.back().first + m_Ranges.back().second == offset)
+    {
+      m_Ranges.back().second += length;
+    }
+    else
+    {
+      m_Ranges.emplace_back(offset, length);
+    }
+    m_Bytes += length;
+    return m_Bytes - length;
+  }
+  std::uint64_t                                           Bytes() const { return m_Bytes; }
+  const std::vector<std::pair<std::uint64_t, std::uint64_t>> & Ranges() const { return m_Ranges; }
+
+private:
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> m_Ranges;
+  std::uint64_t                                        m_Bytes = 0;
+};
+
 std::uint64_t
-SidecarReader::PrefixLength(std::size_t block, Level level) const
+SidecarReader::PartLength(std::size_t block, std::size_t part) const
 {
   std::uint64_t length = 0;
-  for (std::size_t part = 0; part < PartCount(level); ++part)
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    length += PartLength(block, part);
+    length += kSegments[s].part == part ? SegmentLength(block, s) : 0;
   }
   return length;
 }
 
-void
-SidecarReader::DecodeCoefficients(const std::uint8_t * prefix, std::size_t block, std::size_t lastPart,
-                                  BlockCoefficients & coefficients) const
+std::uint64_t
+SidecarReader::PrefixLength(std::size_t block, Level level, std::size_t precision) const
 {
-  coefficients.fill(0);
-  for (std::size_t part = 0; part <= lastPart; ++part)
+  std::uint64_t length = 0;
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    const std::uint32_t length = PartLength(block, part);
-    if (length > 0)
-    {
-      const PartProblem problem = DecodePart(prefix, length, part, m_Book, coefficients);
-      if (!problem.text.empty())
-      {
-        throw CodecError(problem.code, m_Path, "data",
-                         "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(part)) + ": " +
-                           problem.text);
-      }
-    }
-    prefix += length;
+    length += Reads(kSegments[s], level, precision) ? SegmentLength(block, s) : 0;
   }
-  Dequantize(coefficients, m_Header.quantization, lastPart);
+  return length;
+}
+
+SidecarReader::SegmentPlacement
+SidecarReader::Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const
+{
+  if (block >= m_Header.blockCount || level == Level::Discarded || !IsLevel(unsigned(level)) ||
+      precision > kExactPrecision)
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                     "no block " + std::to_string(block) + " at " + LevelName(level) + ", precision " +
+                       std::to_string(precision));
+  }
+  SegmentPlacement placement;
+  std::uint64_t    offset = m_BlockOffsets[block];
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    const std::uint32_t length = SegmentLength(block, s);
+    if (length > 0 && Reads(kSegments[s], level, precision))
+    {
+      placement.position[s] = plan.Add(offset, length);
+    }
+    offset += length;
+  }
+  return placement;
+}
+
+std::vector<std::uint8_t>
+SidecarReader::Read(const ReadPlan & plan) const
+{
+  std::vector<std::uint8_t> buffer(plan.Bytes());
+  std::uint64_t             at = 0;
+  for (const auto & [offset, length] : plan.Ranges())
+  {
+    ReadAt(offset, length, buffer.data() + at, "data");
+    at += length;
+  }
+  return buffer;
+}
+
+void
+SidecarReader::DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
+                                  Level level, std::size_t precision, BlockCoefficients & coefficients) const
+{
+  std::array<const std::uint8_t *, kSegmentCount> segments{};
+  std::array<std::uint32_t, kSegmentCount>        lengths{};
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    segments[s] = buffer + placement.position[s];
+    lengths[s] = SegmentLength(block, s);
+  }
+  std::size_t       failed = 0;
+  const PartProblem problem =
+    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, m_Book, coefficients, &failed);
+  if (!problem.text.empty())
+  {
+    const Segment & segment = kSegments[failed];
+    throw CodecError(problem.code, m_Path, "data",
+                     "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(segment.part)) +
+                       (IsLayered(segment.part) ? " layer " + std::to_string(segment.layer) : std::string()) + ": " +
+                       problem.text);
+  }
+  if (!Dequantize(coefficients, m_Header.quantization, PartIndex(level)))
+  {
+    throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
+                     "block " + std::to_string(block) + ": a coefficient beyond the coder's range");
+  }
+}
+
+std::uint64_t
+SidecarReader::ReadCoefficients(std::size_t block, Level level, std::size_t precision,
+                                BlockCoefficients & coefficients) const
+{
+  ReadPlan                        plan;
+  const SegmentPlacement          placement = Plan(block, level, precision, plan);
+  const std::vector<std::uint8_t> buffer = Read(plan);
+  DecodeCoefficients(buffer.data(), placement, block, level, precision, coefficients);
+  return plan.Bytes();
 }
 
 void
@@ -185,39 +258,19 @@ SidecarReader::Reconstruct(BlockCoefficients & coefficients, Level level, std::i
 }
 
 void
-SidecarReader::DecodePrefix(const std::uint8_t * prefix, std::size_t block, Level level, std::int16_t * out) const
+SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out, std::size_t precision) const
 {
   BlockCoefficients coefficients;
-  DecodeCoefficients(prefix, block, PartIndex(level), coefficients);
+  ReadCoefficients(block, level, precision, coefficients);
   Reconstruct(coefficients, level, out);
-}
-
-std::vector<std::uint8_t>
-SidecarReader::ReadPrefix(std::size_t block, Level level) const
-{
-  if (block >= m_Header.blockCount || level == Level::Discarded)
-  {
-    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
-                     "no block " + std::to_string(block) + " at " + LevelName(level));
-  }
-  std::vector<std::uint8_t> prefix(PrefixLength(block, level));
-  ReadAt(m_BlockOffsets[block], prefix.size(), prefix.data(), "data");
-  return prefix;
-}
-
-void
-SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out) const
-{
-  DecodePrefix(ReadPrefix(block, level).data(), block, level, out);
 }
 
 void
 SidecarReader::DecodeBlockLevels(std::size_t block,
                                  std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const
 {
-  const std::vector<std::uint8_t> prefix = ReadPrefix(block, Level::L16);
-  BlockCoefficients               all;
-  DecodeCoefficients(prefix.data(), block, PartIndex(Level::L16), all);
+  BlockCoefficients all;
+  ReadCoefficients(block, Level::L16, kExactPrecision, all);
   for (const Level level : kReadLevels)
   {
     BlockCoefficients coefficients = all; // Reconstruct zeroes what lies beyond the level
@@ -226,11 +279,10 @@ SidecarReader::DecodeBlockLevels(std::size_t block,
 }
 
 std::uint64_t
-SidecarReader::DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out) const
+SidecarReader::DecodeBlockSamples(std::size_t block, Level level, std::int16_t * out, std::size_t precision) const
 {
-  const std::vector<std::uint8_t> prefix = ReadPrefix(block, level);
-  BlockCoefficients               coefficients;
-  DecodeCoefficients(prefix.data(), block, PartIndex(level), coefficients);
+  BlockCoefficients   coefficients;
+  const std::uint64_t read = ReadCoefficients(block, level, precision, coefficients);
   wavelet::InverseToSamples(coefficients.data(), level);
   const std::size_t side = Side(level);
   for (std::size_t z = 0; z < side; ++z)
@@ -240,7 +292,7 @@ SidecarReader::DecodeBlockSamples(std::size_t block, Level level, std::int16_t *
         out[(z * side + y) * side + x] =
           static_cast<std::int16_t>(std::clamp(coefficients[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
       }
-  return prefix.size();
+  return read;
 }
 
 std::array<std::size_t, 3>
@@ -320,43 +372,39 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, std::int16_t * vo
                        "level " + std::to_string(static_cast<unsigned>(level)) + " does not exist (0, 1, 2, 4, 8 or 16)");
     }
   }
-  const auto &             counts = m_Grid.BlockCounts();
-  const std::size_t        rows = counts[1] * counts[2];
+  const auto &               counts = m_Grid.BlockCounts();
+  const std::size_t          rows = counts[1] * counts[2];
   std::atomic<std::uint64_t> read{ 0 };
   std::atomic<std::size_t>   finished{ 0 };
-  // A work item is a row of blocks along x; prefixes that follow each other in the file
-  // (a block read whole, then the next) are read with one call.
+  // A work item is a row of blocks along x, read with one call per run of adjacent segments
+  // (blocks read whole one after the other make one run).
   ParallelFor(0, rows, [&](std::size_t row) {
-    const std::size_t         first = row * counts[0], end = first + counts[0];
-    std::vector<std::uint8_t> buffer;
-    std::int16_t              decoded[kBlockVoxels];
-    std::size_t               b = first;
-    while (b < end)
+    const std::size_t             first = row * counts[0], end = first + counts[0];
+    ReadPlan                      plan;
+    std::vector<SegmentPlacement> placements(counts[0]);
+    for (std::size_t b = first; b < end; ++b)
+    {
+      if (levels[b] != Level::Discarded)
+      {
+        placements[b - first] = Plan(b, levels[b], kExactPrecision, plan);
+      }
+    }
+    const std::vector<std::uint8_t> buffer = Read(plan);
+    read += plan.Bytes();
+    std::int16_t decoded[kBlockVoxels];
+    for (std::size_t b = first; b < end; ++b)
     {
       if (levels[b] == Level::Discarded)
       {
         std::fill(decoded, decoded + kBlockVoxels, fill);
-        m_Grid.Insert(decoded, b, volume);
-        ++b;
-        continue;
       }
-      std::size_t   runEnd = b + 1;
-      std::uint64_t runLength = PrefixLength(b, levels[b]);
-      while (runEnd < end && levels[runEnd] != Level::Discarded &&
-             m_BlockOffsets[runEnd - 1] + PrefixLength(runEnd - 1, levels[runEnd - 1]) == m_BlockOffsets[runEnd])
+      else
       {
-        runLength += PrefixLength(runEnd, levels[runEnd]);
-        ++runEnd;
+        BlockCoefficients coefficients;
+        DecodeCoefficients(buffer.data(), placements[b - first], b, levels[b], kExactPrecision, coefficients);
+        Reconstruct(coefficients, levels[b], decoded);
       }
-      const std::uint64_t runStart = m_BlockOffsets[b];
-      buffer.resize(runLength);
-      ReadAt(runStart, runLength, buffer.data(), "data");
-      read += runLength;
-      for (; b < runEnd; ++b)
-      {
-        DecodePrefix(buffer.data() + (m_BlockOffsets[b] - runStart), b, levels[b], decoded);
-        m_Grid.Insert(decoded, b, volume);
-      }
+      m_Grid.Insert(decoded, b, volume);
     }
     if (progress)
     {

@@ -22,8 +22,6 @@ namespace tfad
 {
 namespace
 {
-constexpr std::size_t kParts = kReadLevelCount;
-
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
@@ -44,8 +42,8 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
   Quantize(coefficients, steps);
   // C_RMS of what the decoder will reproduce: the dequantised coefficients.
   BlockCoefficients restored = coefficients;
-  Dequantize(restored, steps, kParts - 1);
-  for (std::size_t part = 1; part < kParts; ++part)
+  Dequantize(restored, steps, kReadLevelCount - 1);
+  for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
     double sum = 0;
     for (std::uint16_t position : wavelet::PartScan(part))
@@ -57,25 +55,25 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
   return metadata;
 }
 
-/** One Huffman table per part and context, from the symbol statistics of the whole volume. */
+/** One rANS table per segment and context, from the symbol statistics of the whole volume. */
 CodeBook
-BuildCodeBook(const std::array<coefficients::ContextHistograms, kParts> & histograms)
+BuildCodeBook(const SegmentHistograms & histograms)
 {
-  std::vector<std::vector<std::uint8_t>> tables(CodeBook::kTableCount);
-  for (std::size_t part = 0; part < kParts; ++part)
+  std::vector<std::vector<std::uint16_t>> tables(CodeBook::kTableCount);
+  for (std::size_t segment = 0; segment < kSegmentCount; ++segment)
   {
-    for (unsigned context = 0; context < (part == 0 ? 1u : coefficients::kContexts); ++context)
+    for (unsigned context = 0; context < (segment == 0 ? 1u : coefficients::kContexts); ++context)
     {
-      std::vector<std::uint64_t> frequencies(coefficients::kSymbolCount, 0);
-      // The L1 part has a single table whatever its (always empty) neighbourhood says.
-      for (unsigned c = (part == 0 ? 0 : context); c < (part == 0 ? coefficients::kContexts : context + 1); ++c)
+      std::vector<std::uint64_t> counts(coefficients::kSymbolCount, 0);
+      // The L1 segment has a single table whatever its (always empty) neighbourhood says.
+      for (unsigned c = (segment == 0 ? 0 : context); c < (segment == 0 ? coefficients::kContexts : context + 1); ++c)
       {
         for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
         {
-          frequencies[s] += histograms[part][c][s];
+          counts[s] += histograms[segment][c][s];
         }
       }
-      tables[CodeBook::Index(part, context)] = huffman::BuildLengths(frequencies);
+      tables[CodeBook::Index(segment, context)] = rans::FrequencyTable::Normalize(counts);
     }
   }
   return CodeBook(std::move(tables));
@@ -111,6 +109,10 @@ Validate(const VolumeDescription & volume, const CompressionOptions & options)
       throw std::invalid_argument("quantization steps must be at least 1");
     }
   }
+  if (const std::string problem = CheckLayerShifts(options.layerShifts); !problem.empty())
+  {
+    throw std::invalid_argument("precision layers: " + problem);
+  }
 }
 } // namespace
 
@@ -131,40 +133,32 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
     }
   };
 
-  // Pass 1: statistics, meta-data, which parts are empty, symbol histograms. Blocks go in
-  // chunks with histograms of their own, summed afterwards (integer sums: any order).
+  // Pass 1: statistics, meta-data, symbol histograms. Blocks go in chunks with histograms
+  // of their own, summed afterwards (integer sums: any order).
   constexpr std::size_t      kChunk = 64;
   std::vector<BlockMetadata> metadata(blocks);
-  std::vector<std::uint8_t>  present(blocks * kParts, 0);
-  std::array<coefficients::ContextHistograms, kParts> histograms{};
-  std::mutex                                          merge;
+  SegmentHistograms          histograms{};
+  std::mutex                 merge;
   ParallelFor(0, (blocks + kChunk - 1) / kChunk, [&](std::size_t chunk) {
-    auto              local = std::make_unique<std::array<coefficients::ContextHistograms, kParts>>();
+    auto              local = std::make_unique<SegmentHistograms>();
     BlockCoefficients coefficients;
     for (std::size_t b = chunk * kChunk; b < std::min(blocks, (chunk + 1) * kChunk); ++b)
     {
       metadata[b] = TransformBlock(grid, voxels, b, steps, coefficients);
-      for (std::size_t part = 0; part < kParts; ++part)
-      {
-        if (!PartIsZero(coefficients, part))
-        {
-          present[b * kParts + part] = 1;
-          CountPart(coefficients, part, (*local)[part]);
-        }
-      }
+      CountBlock(coefficients, options.layerShifts, *local);
       report(0.0, 0.45);
     }
     std::lock_guard<std::mutex> lock(merge);
-    for (std::size_t part = 0; part < kParts; ++part)
+    for (std::size_t segment = 0; segment < kSegmentCount; ++segment)
       for (unsigned c = 0; c < coefficients::kContexts; ++c)
         for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
-          histograms[part][c][s] += (*local)[part][c][s];
+          histograms[segment][c][s] += (*local)[segment][c][s];
   });
   const CodeBook book = BuildCodeBook(histograms);
 
-  // Pass 2: code every block's parts.
-  std::vector<std::vector<std::uint8_t>> coded(blocks);
-  std::vector<std::uint8_t>              index(blocks * sidecar::kIndexRecordSize, 0);
+  // Pass 2: code every block's segments.
+  std::vector<std::vector<std::uint8_t>>                coded(blocks);
+  std::vector<std::array<std::uint16_t, kSegmentCount>> lengths(blocks);
   done = 0;
   ParallelFor(0, blocks, [&](std::size_t b) {
     BlockCoefficients coefficients;
@@ -172,31 +166,25 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
     coefficients[kBlockVoxels] = 0;
     wavelet::Forward53(coefficients.data());
     Quantize(coefficients, steps);
-    for (std::size_t part = 0; part < kParts; ++part)
-    {
-      const std::size_t before = coded[b].size();
-      if (present[b * kParts + part])
-      {
-        EncodePart(coefficients, part, book, coded[b]);
-      }
-      const auto length = static_cast<std::uint16_t>(coded[b].size() - before);
-      std::memcpy(&index[b * sidecar::kIndexRecordSize + 2 * part], &length, 2);
-    }
+    EncodeBlock(coefficients, options.layerShifts, book, coded[b], lengths[b]);
     report(0.45, 0.45);
   });
 
   CompressionResult result;
   result.blockCount = blocks;
   std::vector<std::uint8_t> metadataBytes(blocks * sidecar::kMetadataRecordSize);
+  std::vector<std::uint8_t> index;
+  index.reserve(blocks * sidecar::kIndexRecordSize);
   for (std::size_t b = 0; b < blocks; ++b)
   {
     sidecar::WriteMetadataRecord(metadata[b], metadataBytes.data() + b * sidecar::kMetadataRecordSize);
     result.constantBlocks += metadata[b].IsConstant() ? 1 : 0;
-    for (std::size_t part = 0; part < kParts; ++part)
+    for (std::size_t s = 0; s < kSegmentCount; ++s)
     {
-      std::uint16_t length;
-      std::memcpy(&length, &index[b * sidecar::kIndexRecordSize + 2 * part], 2);
-      result.partBytes[part] += length;
+      index.push_back(static_cast<std::uint8_t>(lengths[b][s]));
+      index.push_back(static_cast<std::uint8_t>(lengths[b][s] >> 8));
+      result.segmentBytes[s] += lengths[b][s];
+      result.partBytes[kSegments[s].part] += lengths[b][s];
     }
   }
 
@@ -207,13 +195,15 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   header.seriesInstanceUID = volume.seriesInstanceUID;
   header.fingerprint = Crc32c(voxels, volume.geometry.VoxelCount() * sizeof(std::int16_t));
   header.quantization = steps;
+  header.layerShifts = options.layerShifts;
   header.blockCount = blocks;
 
   std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
-  AppendWithCrc(sections[sidecar::Tables], book.Serialize());
+  const std::vector<std::uint8_t> tables = book.Serialize();
+  AppendWithCrc(sections[sidecar::Tables], sidecar::Deflate(tables));
   AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index));
   AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes));
-  const std::array<std::size_t, sidecar::SectionCount> rawLengths{ sections[0].size(), index.size(),
+  const std::array<std::size_t, sidecar::SectionCount> rawLengths{ tables.size(), index.size(),
                                                                     metadataBytes.size(), 0 };
   std::uint64_t offset = sidecar::kHeaderSize;
   for (std::size_t s = 0; s < sidecar::Data; ++s)

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <fstream>
 
 namespace
@@ -57,7 +58,7 @@ protected:
     bytes = ReadFile(original);
     const tfad::SidecarReader reader(original.string());
     header = reader.Header();
-    partLength = reader.PartLength(0, 0);
+    partLength = reader.SegmentLength(0, 0);
   }
 
   std::string With(const Bytes & content)
@@ -131,7 +132,7 @@ TEST_F(SidecarCorruption, AFlippedBitInEachSectionIsCaught)
   const std::uint64_t data = header.sections[tfad::sidecar::Data].offset;
   EXPECT_EQ(flipped(data), file + ": data: block 0 part L1: checksum mismatch");
   EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 0 part L2: checksum mismatch");
-  EXPECT_EQ(flipped(bytes.size() - 1), file + ": data: block 11 part L16: checksum mismatch");
+  EXPECT_EQ(flipped(bytes.size() - 1), file + ": data: block 11 part L16 layer 2: checksum mismatch");
 }
 
 TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
@@ -140,12 +141,17 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   Bytes             magic = bytes;
   magic[1] = 'X';
   EXPECT_EQ(With(magic), file + ": header: bad magic: not a .tfad file");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 2), file + ": header: format version 2 is newer than this reader (1)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 3), file + ": header: format version 3 is newer than this reader's (2)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 1),
+            file + ": header: format version 1 is older than this reader's (2); compress the series again");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
   EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: spacing must be positive and finite, origin finite");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: coding context count 0 (version 1 has 12)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (version 2 has 9)");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(386, 1),
+            file + ": header: layer shifts: the last layer must restore every bit (shift 0)");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(384, 9), file + ": header: layer shifts: each layer must restore 0 to 4 bits");
   EXPECT_EQ(WithHeaderField<std::uint64_t>(288, 417), file + ": tables: section is not where the header says");
   EXPECT_EQ(With(Bytes{}), file + ": header: bad magic: not a .tfad file");
   EXPECT_EQ(OpenAndDecode(folder / "missing.tfad"), (folder / "missing.tfad").string() + ": file: cannot open (No such file or directory)");
@@ -193,7 +199,9 @@ TEST_F(SidecarCorruption, EachKindOfDamageHasItsCode)
   EXPECT_EQ(codeOf(Bytes(bytes.begin(), bytes.begin() + 100)), tfad::CodecErrorCode::Truncated);
   EXPECT_EQ(codeOf(magic), tfad::CodecErrorCode::BadMagic);
   EXPECT_EQ(codeOf(flipped), tfad::CodecErrorCode::Checksum);
-  WithHeaderField<std::uint32_t>(8, 2);
+  WithHeaderField<std::uint32_t>(8, 3);
+  EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
+  WithHeaderField<std::uint32_t>(8, 1);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
   WithHeaderField<std::uint32_t>(16, 0);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::Corrupt);

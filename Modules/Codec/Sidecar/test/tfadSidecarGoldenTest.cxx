@@ -1,5 +1,6 @@
 // Small files that pin the format (Testing/Data/golden-*.tfad). A change that alters them
 // is a format change: bump the version, or fix the change. TFAD_REGENERATE_GOLDEN=1 rewrites them.
+#include "tfadCrc32c.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarWriter.h"
 
@@ -58,6 +59,12 @@ struct Golden
 const Golden kGoldens[] = { { "golden-lossless.tfad", { 20, 18, 3 }, { 1, 1, 1, 1 } },
                             { "golden-wq.tfad", { 20, 18, 3 }, { 2, 4, 8, 16 } },
                             { "golden-voxel.tfad", { 1, 1, 1 }, { 1, 1, 1, 1 } } };
+/** CRC-32C of the decoded volume (int16 little endian, x fastest) at precisions 0, 1, 2. */
+const std::pair<const char *, std::array<std::uint32_t, tfad::kPrecisionCount>> kDecodedChecksums[] = {
+  { "golden-lossless.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
+  { "golden-wq.tfad", { 0xcb9b7700, 0x6f3ec3c3, 0x94a6ef29 } },
+  { "golden-voxel.tfad", { 0x22ffd5b6, 0x22ffd5b6, 0x22ffd5b6 } },
+};
 } // namespace
 
 TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
@@ -89,6 +96,25 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
     const fs::path again = folder / golden.name;
     tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2]), options, again.string());
     EXPECT_EQ(Bytes(again), Bytes(pinned)) << golden.name << ": the encoder no longer writes the pinned bytes";
+  }
+  // What each file decodes to at every precision is published (docs/SidecarFormat.md): the
+  // CRC-32C of the whole volume, every block at L16 and at that precision.
+  for (const auto & [name, expected] : kDecodedChecksums)
+  {
+    const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / name).string());
+    for (std::size_t precision = 0; precision < tfad::kPrecisionCount; ++precision)
+    {
+      const auto &              size = reader.Header().geometry.size;
+      std::vector<std::int16_t> volume(size[0] * size[1] * size[2]);
+      std::int16_t              block[tfad::kBlockVoxels];
+      for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+      {
+        reader.DecodeBlock(b, tfad::Level::L16, block, precision);
+        reader.Grid().Insert(block, b, volume.data());
+      }
+      EXPECT_EQ(tfad::Crc32c(volume.data(), volume.size() * 2), expected[precision])
+        << name << " precision " << precision << std::hex << ": 0x" << tfad::Crc32c(volume.data(), volume.size() * 2);
+    }
   }
   // The lossy file's reconstruction is pinned too: its first row, value by value.
   const tfad::SidecarReader wq((fs::path(TFAD_GOLDEN_DIR) / "golden-wq.tfad").string());

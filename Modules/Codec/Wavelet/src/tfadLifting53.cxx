@@ -42,6 +42,14 @@ ForwardRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
   }
 }
 
+/** Two's complement addition that wraps: the inverse runs on whatever a file decodes to, and a
+ *  crafted file (valid checksums, absurd coefficients) must give garbage, not undefined behaviour. */
+inline std::int32_t
+Wrap(std::uint32_t value)
+{
+  return static_cast<std::int32_t>(value);
+}
+
 /** Inverse of ForwardRows. */
 void
 InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
@@ -59,7 +67,7 @@ InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
     std::int32_t *       even = p + 2 * i * stride;
     for (std::size_t w = 0; w < width; ++w)
     {
-      even[w] = s[i][w] - ((left[w] + d[i][w] + 2) >> 2);
+      even[w] = Wrap(std::uint32_t(s[i][w]) - std::uint32_t(Wrap(std::uint32_t(left[w]) + std::uint32_t(d[i][w]) + 2u) >> 2));
     }
   }
   for (std::size_t i = 0; i < half; ++i)
@@ -69,7 +77,7 @@ InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
     std::int32_t *       odd = p + (2 * i + 1) * stride;
     for (std::size_t w = 0; w < width; ++w)
     {
-      odd[w] = d[i][w] + ((even[w] + next[w]) >> 1);
+      odd[w] = Wrap(std::uint32_t(d[i][w]) + std::uint32_t(Wrap(std::uint32_t(even[w]) + std::uint32_t(next[w])) >> 1));
     }
   }
 }

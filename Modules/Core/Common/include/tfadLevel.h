@@ -35,6 +35,15 @@ constexpr std::array<Level, 5>       kReadLevels{ Level::L1, Level::L2, Level::L
 constexpr std::array<Level, 6>       kLevelsFinestFirst{ Level::L16, Level::L8, Level::L4,
                                                    Level::L2,  Level::L1, Level::Discarded };
 
+/** \brief Precision layers of a block's L8 and L16 details (METHOD.md, "Precision layers").
+ *
+ * Precision 0 holds those details coarse (their low bits dropped), each further precision
+ * restores bits, kExactPrecision restores them all. L1, L2 and L4 are always exact. A block
+ * at (level, precision) reads its parts up to the level at layers up to the precision.
+ */
+constexpr std::size_t kPrecisionCount = 3;
+constexpr std::size_t kExactPrecision = kPrecisionCount - 1;
+
 /** Samples along each side (0 for Discarded). */
 constexpr std::size_t Side(Level level) { return static_cast<std::size_t>(level); }
 /** Samples of the block at this level (0 for Discarded). */

@@ -1,0 +1,143 @@
+#ifndef tfadRans_h
+#define tfadRans_h
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace tfad
+{
+/** \brief Range asymmetric numeral systems (rANS) with static frequency tables.
+ *
+ * One 32-bit state renormalised in 16-bit words; probabilities in units of 1 / kScale.
+ * Unlike Huffman codes a symbol costs a fraction of a bit, which matters for the skewed
+ * distributions of wavelet details and refinement bits (p(0) > 0.9 codes at 1 bit with
+ * Huffman, at 0.15 bit here). The encoder runs backwards, so it buffers a part's symbols
+ * and codes them at Finish(); the decoder reads forwards.
+ */
+namespace rans
+{
+constexpr unsigned      kScaleBits = 11;
+constexpr std::uint32_t kScale = 1u << kScaleBits;
+constexpr std::uint32_t kLow = 1u << 16; ///< the state stays in [kLow, kLow << 16)
+constexpr unsigned      kMaxRawBits = 12; ///< raw bits per call of PutBits / Bits
+
+/** \brief A distribution over a small alphabet, frequencies summing to kScale (or all zero: unused). */
+class FrequencyTable
+{
+public:
+  static constexpr std::size_t kMaxSymbols = 64;
+
+  FrequencyTable() = default;
+  /** The given frequencies; they must be IsValid. An all-zero (unused) table decodes any
+   *  slot as symbol `fallback`, so corrupt data stays harmless. */
+  explicit FrequencyTable(const std::vector<std::uint16_t> & frequencies, unsigned fallback = 0);
+
+  /** Frequencies proportional to the counts, every counted symbol at least 1, summing to kScale. */
+  static std::vector<std::uint16_t> Normalize(const std::vector<std::uint64_t> & counts);
+  /** True for at most kMaxSymbols frequencies that sum to kScale or are all zero. */
+  static bool IsValid(const std::vector<std::uint16_t> & frequencies);
+
+  std::uint16_t Frequency(unsigned symbol) const { return m_Frequency[symbol]; }
+  std::uint16_t Start(unsigned symbol) const { return m_Start[symbol]; }
+  unsigned      SymbolAt(std::uint32_t slot) const { return m_Symbol[slot]; }
+
+private:
+  std::array<std::uint16_t, kMaxSymbols> m_Frequency{};
+  std::array<std::uint16_t, kMaxSymbols> m_Start{};
+  std::array<std::uint8_t, kScale>       m_Symbol{};
+};
+
+/** \brief Collects symbols in coding order, then codes them backwards. */
+class Encoder
+{
+public:
+  /** A symbol of the table; it must have a non-zero frequency. */
+  void Put(const FrequencyTable & table, unsigned symbol)
+  {
+    m_Pending.push_back({ table.Start(symbol), table.Frequency(symbol), std::uint16_t(kScaleBits) });
+  }
+  /** `count` (1..kMaxRawBits) raw bits, the low bits of `value`. */
+  void PutBits(std::uint32_t value, unsigned count)
+  {
+    m_Pending.push_back({ std::uint16_t(value & ((1u << count) - 1)), 1, std::uint16_t(count) });
+  }
+  /** Codes everything put so far and appends the stream to `out`; the encoder is then empty. */
+  void Finish(std::vector<std::uint8_t> & out);
+
+private:
+  struct Pending
+  {
+    std::uint16_t start;
+    std::uint16_t frequency;
+    std::uint16_t scaleBits;
+  };
+  std::vector<Pending> m_Pending;
+};
+
+/** \brief Decodes a stream of Encoder. Reading past its end yields zero words and marks it overrun. */
+class Decoder
+{
+public:
+  Decoder(const std::uint8_t * bytes, std::size_t size)
+    : m_Next(bytes)
+    , m_End(bytes + (size & ~std::size_t(1)))
+  {
+    m_State = Word();
+    m_State = (m_State << 16) | Word();
+    m_Overrun = m_Overrun || (size & 1) != 0;
+  }
+
+  unsigned Symbol(const FrequencyTable & table)
+  {
+    const std::uint32_t slot = m_State & (kScale - 1);
+    const unsigned      symbol = table.SymbolAt(slot);
+    m_State = table.Frequency(symbol) * (m_State >> kScaleBits) + slot - table.Start(symbol);
+    Renormalize();
+    return symbol;
+  }
+
+  std::uint32_t Bits(unsigned count)
+  {
+    const std::uint32_t value = m_State & ((1u << count) - 1);
+    m_State >>= count;
+    Renormalize();
+    return value;
+  }
+
+  /** True when the stream was consumed exactly and the state came back to its start. */
+  bool Finished() const { return !m_Overrun && m_Next == m_End && m_State == kLow; }
+  bool Overrun() const { return m_Overrun; }
+
+private:
+  std::uint32_t Word()
+  {
+    if (m_Next == m_End)
+    {
+      m_Overrun = true;
+      return 0;
+    }
+    const std::uint32_t word = std::uint32_t(m_Next[0]) | (std::uint32_t(m_Next[1]) << 8);
+    m_Next += 2;
+    return word;
+  }
+  // One word always suffices for a valid stream: a step leaves the state >= kLow >> kMaxRawBits.
+  void Renormalize()
+  {
+    if (m_State < kLow)
+    {
+      m_State = (m_State << 16) | Word();
+    }
+  }
+
+  const std::uint8_t * m_Next;
+  const std::uint8_t * m_End;
+  std::uint32_t        m_State = 0;
+  bool                 m_Overrun = false;
+};
+
+} // namespace rans
+} // namespace tfad
+
+#endif

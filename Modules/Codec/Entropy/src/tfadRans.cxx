@@ -1,0 +1,119 @@
+#include "tfadRans.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tfad::rans
+{
+FrequencyTable::FrequencyTable(const std::vector<std::uint16_t> & frequencies, unsigned fallback)
+{
+  if (!IsValid(frequencies) || fallback >= kMaxSymbols)
+  {
+    throw std::invalid_argument("rANS frequencies must sum to the scale");
+  }
+  std::uint32_t start = 0;
+  for (std::size_t s = 0; s < frequencies.size(); ++s)
+  {
+    m_Frequency[s] = frequencies[s];
+    m_Start[s] = static_cast<std::uint16_t>(start);
+    std::fill(m_Symbol.begin() + start, m_Symbol.begin() + start + frequencies[s], static_cast<std::uint8_t>(s));
+    start += frequencies[s];
+  }
+  if (start == 0)
+  {
+    m_Frequency[fallback] = static_cast<std::uint16_t>(kScale);
+    m_Start[fallback] = 0;
+    m_Symbol.fill(static_cast<std::uint8_t>(fallback));
+  }
+}
+
+bool
+FrequencyTable::IsValid(const std::vector<std::uint16_t> & frequencies)
+{
+  std::uint32_t sum = 0;
+  for (std::uint16_t f : frequencies)
+  {
+    sum += f;
+  }
+  return frequencies.size() <= kMaxSymbols && (sum == kScale || sum == 0);
+}
+
+std::vector<std::uint16_t>
+FrequencyTable::Normalize(const std::vector<std::uint64_t> & counts)
+{
+  if (counts.size() > kMaxSymbols)
+  {
+    throw std::invalid_argument("too many symbols for a rANS table");
+  }
+  std::vector<std::uint16_t> frequencies(counts.size(), 0);
+  std::uint64_t              total = 0;
+  for (std::uint64_t c : counts)
+  {
+    total += c;
+  }
+  if (total == 0)
+  {
+    return frequencies;
+  }
+  std::int64_t sum = 0;
+  for (std::size_t s = 0; s < counts.size(); ++s)
+  {
+    if (counts[s] > 0)
+    {
+      const double share = double(counts[s]) * kScale / double(total);
+      frequencies[s] = static_cast<std::uint16_t>(std::max(1.0, share + 0.5));
+      sum += frequencies[s];
+    }
+  }
+  // Fix the rounding on the symbol whose cost changes least: the most frequent one, or, when
+  // it must give more than it can, the next ones (each keeps at least 1).
+  while (sum != kScale)
+  {
+    const auto largest = std::max_element(frequencies.begin(), frequencies.end());
+    if (sum < kScale)
+    {
+      *largest = static_cast<std::uint16_t>(*largest + (kScale - sum));
+      sum = kScale;
+      continue;
+    }
+    std::size_t best = counts.size();
+    for (std::size_t s = 0; s < counts.size(); ++s)
+    {
+      if (frequencies[s] > 1 && (best == counts.size() || frequencies[s] > frequencies[best]))
+      {
+        best = s;
+      }
+    }
+    const auto give = static_cast<std::uint16_t>(std::min<std::int64_t>(sum - kScale, frequencies[best] - 1));
+    frequencies[best] = static_cast<std::uint16_t>(frequencies[best] - give);
+    sum -= give;
+  }
+  return frequencies;
+}
+
+void
+Encoder::Finish(std::vector<std::uint8_t> & out)
+{
+  std::vector<std::uint16_t> words; // in reverse order of reading
+  std::uint32_t              state = kLow;
+  for (auto p = m_Pending.rbegin(); p != m_Pending.rend(); ++p)
+  {
+    const std::uint64_t limit = std::uint64_t((kLow >> p->scaleBits) << 16) * p->frequency; // 2^32 at probability 1
+    if (state >= limit)
+    {
+      words.push_back(static_cast<std::uint16_t>(state));
+      state >>= 16;
+    }
+    state = ((state / p->frequency) << p->scaleBits) + (state % p->frequency) + p->start;
+  }
+  words.push_back(static_cast<std::uint16_t>(state));
+  words.push_back(static_cast<std::uint16_t>(state >> 16));
+  for (auto w = words.rbegin(); w != words.rend(); ++w)
+  {
+    out.push_back(static_cast<std::uint8_t>(*w));
+    out.push_back(static_cast<std::uint8_t>(*w >> 8));
+  }
+  m_Pending.clear();
+}
+
+} // namespace tfad::rans

@@ -1,0 +1,64 @@
+// libFuzzer target, decode-only below the checksums: any bytes as a block's segments, with
+// valid CRCs added, decoded with the tables of a golden file at the level and precision the
+// first two bytes choose. DecodeSegments must return a result (ok or a problem) without a
+// crash or a sanitizer report: this reaches the rANS and coefficient decoders, which the
+// whole-file target rarely gets past the checksums to.
+#include "tfadBlockCoder.h"
+#include "tfadCrc32c.h"
+#include "tfadSidecarFormat.h"
+
+#include <fstream>
+#include <iterator>
+
+namespace
+{
+tfad::CodeBook
+GoldenCodeBook()
+{
+  const std::string         path = std::string(TFAD_GOLDEN_DIR) + "/golden-lossless.tfad";
+  std::ifstream             in(path, std::ios::binary);
+  std::vector<std::uint8_t> file{ std::istreambuf_iterator<char>(in), {} };
+  const auto header = tfad::sidecar::ParseHeader(file.data(), file.size(), file.size(), path);
+  const auto & tables = header.sections[tfad::sidecar::Tables];
+  const auto raw = tfad::sidecar::Inflate(file.data() + tables.offset, tables.storedLength - 4, tables.rawLength, path,
+                                          "tables");
+  return tfad::CodeBook::Parse(raw.data(), raw.size(), path);
+}
+} // namespace
+
+extern "C" int
+LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
+{
+  static const tfad::CodeBook book = GoldenCodeBook();
+  if (size < 2 + tfad::kSegmentCount)
+  {
+    return 0;
+  }
+  const tfad::Level level = tfad::kReadLevels[data[0] % tfad::kReadLevelCount];
+  const std::size_t precision = data[1] % tfad::kPrecisionCount;
+  // Segment s takes data[2 + s] bytes (0: empty) of what follows, with its CRC appended.
+  std::vector<std::vector<std::uint8_t>>                stored(tfad::kSegmentCount);
+  std::array<const std::uint8_t *, tfad::kSegmentCount> segments{};
+  std::array<std::uint32_t, tfad::kSegmentCount>        lengths{};
+  std::size_t                                           at = 2 + tfad::kSegmentCount;
+  for (std::size_t s = 0; s < tfad::kSegmentCount; ++s)
+  {
+    const std::size_t take = std::min<std::size_t>(data[2 + s], size - at);
+    if (take > 0)
+    {
+      stored[s].assign(data + at, data + at + take);
+      const std::uint32_t crc = tfad::Crc32c(stored[s].data(), stored[s].size());
+      for (unsigned n = 0; n < 4; ++n)
+      {
+        stored[s].push_back(static_cast<std::uint8_t>(crc >> (8 * n)));
+      }
+    }
+    at += take;
+    segments[s] = stored[s].data();
+    lengths[s] = static_cast<std::uint32_t>(stored[s].size());
+  }
+  tfad::BlockCoefficients block;
+  std::size_t             failed = 0;
+  tfad::DecodeSegments(segments, lengths, level, precision, tfad::kDefaultLayerShifts, book, block, &failed);
+  return 0;
+}

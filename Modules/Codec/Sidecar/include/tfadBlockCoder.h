@@ -52,6 +52,15 @@ ShiftAfter(const LayerShifts & shifts, std::size_t part, std::size_t layer)
 {
   return IsLayered(part) ? shifts[part - 3][layer] : 0u;
 }
+/** A coefficient held at a layer's shift put back at full scale: the midpoint of the bits left
+ *  out, 0 staying 0 (the dead-zone quantiser of WQ with step 2^shift). */
+inline std::int32_t
+FromLayer(std::int32_t v, unsigned shift)
+{
+  const std::int32_t middle = ((std::int32_t(1) << shift) - 1) / 2;
+  return v > 0 ? v * (std::int32_t(1) << shift) + middle : v < 0 ? v * (std::int32_t(1) << shift) - middle : 0;
+}
+
 /** Empty if the shifts are valid, else what is wrong. */
 std::string CheckLayerShifts(const LayerShifts & shifts);
 

@@ -36,6 +36,9 @@ struct BlockMetadata
   float        average = 0;
   /** C_RMS(λ): RMS of the coefficients raising the block to λ, indexed by part (1..4 = L2..L16); [0] unused. */
   std::array<float, kReadLevelCount>           rms{};
+  /** RMS of what the precision layers leave out of L8's ([0]) and L16's ([1]) coefficients when
+   *  read at precision 0 and 1 (exact precision leaves nothing out). */
+  std::array<std::array<float, kExactPrecision>, 2> layerErrorRms{};
   std::uint8_t                                 segmentCount = 0;
   std::array<HistogramSegment, kSegments> segments{};
 
@@ -52,7 +55,23 @@ std::vector<HistogramSegment> SimplifiedHistogram(const std::int16_t * values, s
                                                   std::size_t maxSegments = BlockMetadata::kSegments,
                                                   int segmentWidth = BlockMetadata::kSegmentWidth);
 
-/** Minimum, maximum, average and histogram of `values`; rms is left to the caller. */
+/** \brief At most kSegments bins of equal width from the minimum to the maximum of `values`
+ *  (one per value when the range is narrower), with their exact counts; empty bins kept.
+ *
+ * Equal widths need no boundaries in a file: the compact meta-data record (format version 2)
+ * stores only a 4-bit height per bin.
+ */
+std::vector<HistogramSegment> EqualWidthHistogram(const std::int16_t * values, std::size_t count);
+
+/** Bins of EqualWidthHistogram for a range: their count and width. */
+struct EqualWidthBins
+{
+  std::size_t count;
+  std::int32_t width;
+};
+EqualWidthBins EqualWidthBinsOf(std::int32_t minimum, std::int32_t maximum);
+
+/** Minimum, maximum, average and the paper's simplified histogram of `values`; rms is left to the caller. */
 BlockMetadata DescribeValues(const std::int16_t * values, std::size_t count);
 
 } // namespace tfad

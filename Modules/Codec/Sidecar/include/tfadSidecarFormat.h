@@ -24,7 +24,7 @@ constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x
 constexpr std::uint32_t               kVersion = 2;
 constexpr std::size_t                 kHeaderSize = 416;
 constexpr std::size_t                 kIndexRecordSize = 2 * kSegmentCount; ///< a u16 length per segment
-constexpr std::size_t                 kMetadataRecordSize = 76;
+constexpr std::size_t                 kMetadataRecordSize = 19;
 constexpr std::size_t                 kMaxDimension = 65535;
 
 enum Section : std::size_t
@@ -66,9 +66,17 @@ std::vector<std::uint8_t> SerializeHeader(const Header & header);
 /** Parses and validates the header; throws CodecError naming `file` and the "header" section. */
 Header ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file);
 
+/** \brief The compact record of a block's meta-data; its segments must be EqualWidthHistogram's.
+ *
+ * Rounds what it stores: C_RMS and the layer errors to 8-bit codes on a log scale (steps of
+ * 4.4%), the average to 1/255 of the range, each bin's count to a 4-bit code on a log scale
+ * (steps of √2 down to 1/128 of the block's voxels).
+ */
 void          WriteMetadataRecord(const BlockMetadata & metadata, std::uint8_t * record);
-/** Parses one record; throws CodecError if it cannot be a block's meta-data. */
-BlockMetadata ReadMetadataRecord(const std::uint8_t * record, std::size_t block, const std::string & file);
+/** \brief Parses one record of a block with `voxels` voxels inside the volume: the rounded values,
+ *  bin counts scaled to sum to `voxels`. Throws CodecError if it cannot be a block's meta-data. */
+BlockMetadata ReadMetadataRecord(const std::uint8_t * record, std::size_t block, std::size_t voxels,
+                                 const std::string & file);
 
 /** zlib deflate / inflate; Inflate throws CodecError unless exactly `rawLength` bytes come out. */
 std::vector<std::uint8_t> Deflate(const std::vector<std::uint8_t> & raw);

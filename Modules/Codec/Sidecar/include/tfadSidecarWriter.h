@@ -2,6 +2,7 @@
 #define tfadSidecarWriter_h
 
 #include "tfadBlockCoder.h"
+#include "tfadBlockMetadata.h"
 #include "tfadImageGeometry.h"
 #include "tfadLevel.h"
 #include "tfadProgress.h"
@@ -10,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace tfad
 {
@@ -42,6 +44,12 @@ struct CompressionResult
   std::size_t                  blockCount = 0;
   std::size_t                  constantBlocks = 0;
 };
+
+/** \brief The meta-data of every block before a file rounds it: exact C_RMS, layer errors and
+ *  average, and the paper's simplified histogram (format version 1's meta-data) instead of the
+ *  file's equal-width one. For comparing selections on both (the experiment's fast-exact). */
+std::vector<BlockMetadata> DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & volume,
+                                                 const CompressionOptions & options);
 
 /** \brief Compresses stored values (x fastest) into a `.tfad` sidecar, atomically.
  *

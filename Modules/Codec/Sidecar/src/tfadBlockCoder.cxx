@@ -307,13 +307,18 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
     }
     void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
     {
-      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), encoder);
-      Store(s);
+      const std::size_t start = out.size();
+      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), out);
+      Close(s, start);
     }
     void Store(std::size_t s)
     {
       const std::size_t start = out.size();
       encoder.Finish(out);
+      Close(s, start);
+    }
+    void Close(std::size_t s, std::size_t start)
+    {
       AppendCrc(out, start);
       lengths[s] = static_cast<std::uint16_t>(out.size() - start);
     }
@@ -354,19 +359,20 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
     {
       return { CodecErrorCode::Checksum, "checksum mismatch" };
     }
-    rans::Decoder decoder(bytes, length - 4);
-    bool          ok;
+    bool ok;
     if (kSegments[s].layer == 0)
     {
-      const auto & scan = PartCodingScan(kSegments[s].part);
-      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data());
+      const auto &  scan = PartCodingScan(kSegments[s].part);
+      rans::Decoder decoder(bytes, length - 4);
+      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data()) && decoder.Finished();
     }
     else
     {
       const coefficients::Refinement layer = RefinementOf(s, shifts);
-      ok = layer.from != layer.to && coefficients::DecodeRefinement(decoder, book.Tables(s), layer, block.data());
+      ok = layer.from != layer.to &&
+           coefficients::DecodeRefinement(bytes, length - 4, book.Tables(s), layer, block.data());
     }
-    if (!ok || !decoder.Finished())
+    if (!ok)
     {
       return { CodecErrorCode::Corrupt, "invalid entropy-coded data" };
     }
@@ -379,7 +385,6 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
     {
       continue;
     }
-    const std::int32_t middle = ((std::int32_t(1) << shift) - 1) / 2;
     for (std::uint16_t position : wavelet::PartScan(part))
     {
       const std::int32_t v = block[position];
@@ -388,7 +393,7 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
         *failedSegment = part; // the part's coarse segment: kSegments[part] is (part, 0) for L8 and L16
         return { CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
       }
-      block[position] = v > 0 ? (v << shift) + middle : v < 0 ? -((-v) << shift) - middle : 0;
+      block[position] = FromLayer(v, shift);
     }
   }
   return {};

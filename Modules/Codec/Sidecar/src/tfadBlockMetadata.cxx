@@ -95,6 +95,37 @@ SimplifiedHistogram(const std::int16_t * values, std::size_t count, std::size_t 
   return merged;
 }
 
+EqualWidthBins
+EqualWidthBinsOf(std::int32_t minimum, std::int32_t maximum)
+{
+  const std::int32_t values = maximum - minimum + 1;
+  const auto         most = static_cast<std::int32_t>(BlockMetadata::kSegments);
+  const std::int32_t width = (values + most - 1) / most;
+  return { static_cast<std::size_t>((values + width - 1) / width), width };
+}
+
+std::vector<HistogramSegment>
+EqualWidthHistogram(const std::int16_t * values, std::size_t count)
+{
+  if (count == 0)
+  {
+    throw std::invalid_argument("a histogram needs at least one value");
+  }
+  const auto [lowest, highest] = std::minmax_element(values, values + count);
+  const EqualWidthBins          bins = EqualWidthBinsOf(*lowest, *highest);
+  std::vector<HistogramSegment> segments(bins.count);
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    segments[k].low = *lowest + std::int32_t(k) * bins.width;
+    segments[k].high = std::min<std::int32_t>(*highest, segments[k].low + bins.width - 1);
+  }
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    ++segments[std::size_t((values[n] - *lowest) / bins.width)].count;
+  }
+  return segments;
+}
+
 BlockMetadata
 DescribeValues(const std::int16_t * values, std::size_t count)
 {

@@ -7,8 +7,10 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace tfad::sidecar
 {
@@ -267,72 +269,141 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   return h;
 }
 
+namespace
+{
+/** An RMS as 16 log2(1 + rms), 0..255. */
+std::uint8_t
+RmsCode(float rms)
+{
+  return static_cast<std::uint8_t>(std::min(255.0, std::round(16.0 * std::log2(1.0 + double(rms)))));
+}
+float
+RmsOfCode(std::uint8_t code)
+{
+  return static_cast<float>(std::exp2(double(code) / 16.0) - 1.0);
+}
+/** A bin's share of the voxels as 15 + 2 log2(share), 1..15; 0 for an empty bin. */
+std::uint32_t
+HeightCode(std::uint32_t count, std::size_t voxels)
+{
+  if (count == 0)
+  {
+    return 0;
+  }
+  const double code = std::round(15.0 + 2.0 * std::log2(double(count) / double(voxels)));
+  return static_cast<std::uint32_t>(std::clamp(code, 1.0, 15.0));
+}
+double
+ShareOfCode(std::uint32_t code)
+{
+  return code == 0 ? 0.0 : std::exp2((double(code) - 15.0) / 2.0);
+}
+
+constexpr std::size_t kRms = 5, kLayerErrors = 9, kBins = 13;
+constexpr unsigned    kHeightBits = 4;
+} // namespace
+
 void
 WriteMetadataRecord(const BlockMetadata & m, std::uint8_t * record)
 {
+  const EqualWidthBins bins = EqualWidthBinsOf(m.minimum, m.maximum);
+  if (m.segmentCount != bins.count)
+  {
+    throw std::logic_error("the meta-data record needs the equal-width histogram");
+  }
   std::memset(record, 0, kMetadataRecordSize);
-  const Bytes out(record);
+  const Bytes        out(record);
+  const std::int32_t range = m.maximum - m.minimum;
   out.Put<std::int16_t>(0, m.minimum);
-  out.Put<std::int16_t>(2, m.maximum);
-  out.Put<float>(4, m.average);
+  out.Put<std::uint16_t>(2, static_cast<std::uint16_t>(range));
+  out.Put<std::uint8_t>(4, range == 0 ? 0 : static_cast<std::uint8_t>(std::lround(255.0 * (m.average - m.minimum) / range)));
   for (std::size_t part = 4; part >= 1; --part)
   {
-    out.Put<float>(8 + 4 * (4 - part), m.rms[part]); // C_RMS(16), (8), (4), (2)
+    out.Put<std::uint8_t>(kRms + 4 - part, RmsCode(m.rms[part])); // C_RMS(16), (8), (4), (2)
   }
-  out.Put<std::uint8_t>(24, m.segmentCount);
-  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  for (std::size_t n = 0; n < 4; ++n)
   {
-    out.Put<std::uint16_t>(26 + 4 * k, std::uint16_t(m.segments[k].high - m.minimum));
-    out.Put<std::uint16_t>(28 + 4 * k, std::uint16_t(m.segments[k].count));
+    out.Put<std::uint8_t>(kLayerErrors + n, RmsCode(m.layerErrorRms[n / 2][n % 2]));
+  }
+  std::size_t voxels = 0;
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    voxels += m.segments[k].count;
+  }
+  std::uint64_t heights = 0; // 12 codes of 4 bits, bin 0 in the lowest bits
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    heights |= std::uint64_t(HeightCode(m.segments[k].count, voxels)) << (kHeightBits * k);
+  }
+  for (std::size_t n = 0; n < 6; ++n)
+  {
+    out.Put<std::uint8_t>(kBins + n, static_cast<std::uint8_t>(heights >> (8 * n)));
   }
 }
 
 BlockMetadata
-ReadMetadataRecord(const std::uint8_t * record, std::size_t block, const std::string & file)
+ReadMetadataRecord(const std::uint8_t * record, std::size_t block, std::size_t voxels, const std::string & file)
 {
   const ConstBytes in(record);
   BlockMetadata    m;
   const auto       fail = [&](const std::string & problem) {
     throw CodecError(CodecErrorCode::Corrupt, file, "metadata", "block " + std::to_string(block) + ": " + problem);
   };
-  m.minimum = in.Get<std::int16_t>(0);
-  m.maximum = in.Get<std::int16_t>(2);
-  m.average = in.Get<float>(4);
+  const std::int32_t minimum = in.Get<std::int16_t>(0), range = in.Get<std::uint16_t>(2);
+  if (minimum + range > 32767)
+  {
+    fail("maximum beyond the stored value range");
+  }
+  m.minimum = static_cast<std::int16_t>(minimum);
+  m.maximum = static_cast<std::int16_t>(minimum + range);
+  m.average = static_cast<float>(minimum + range * in.Get<std::uint8_t>(4) / 255.0);
   for (std::size_t part = 4; part >= 1; --part)
   {
-    m.rms[part] = in.Get<float>(8 + 4 * (4 - part));
-    if (!(m.rms[part] >= 0) || !std::isfinite(m.rms[part]))
-    {
-      fail("C_RMS must be finite and non-negative");
-    }
+    m.rms[part] = RmsOfCode(in.Get<std::uint8_t>(kRms + 4 - part));
   }
-  m.segmentCount = in.Get<std::uint8_t>(24);
-  if (m.minimum > m.maximum || !(m.average >= m.minimum && m.average <= m.maximum))
+  for (std::size_t n = 0; n < 4; ++n)
   {
-    fail("minimum, average and maximum out of order");
+    m.layerErrorRms[n / 2][n % 2] = RmsOfCode(in.Get<std::uint8_t>(kLayerErrors + n));
   }
-  if (m.segmentCount == 0 || m.segmentCount > BlockMetadata::kSegments)
+  const EqualWidthBins bins = EqualWidthBinsOf(m.minimum, m.maximum);
+  std::array<double, BlockMetadata::kSegments> shares{};
+  double                                        total = 0;
+  std::uint64_t heights = 0;
+  for (std::size_t n = 0; n < 6; ++n)
   {
-    fail("histogram with " + std::to_string(m.segmentCount) + " segments");
+    heights |= std::uint64_t(in.Get<std::uint8_t>(kBins + n)) << (8 * n);
   }
-  std::int32_t  low = m.minimum;
-  std::uint32_t total = 0;
-  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  if ((heights >> (kHeightBits * bins.count)) != 0)
+  {
+    fail("a histogram bin beyond the range");
+  }
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    shares[k] = ShareOfCode(static_cast<std::uint32_t>(heights >> (kHeightBits * k)) & 15u);
+    total += shares[k];
+  }
+  if (total == 0)
+  {
+    fail("the histogram is empty");
+  }
+  // Counts in proportion to the shares, summing to the block's voxels (largest remainders).
+  m.segmentCount = static_cast<std::uint8_t>(bins.count);
+  std::size_t assigned = 0;
+  for (std::size_t k = 0; k < bins.count; ++k)
   {
     HistogramSegment & s = m.segments[k];
-    s.low = low;
-    s.high = m.minimum + in.Get<std::uint16_t>(26 + 4 * k);
-    s.count = in.Get<std::uint16_t>(28 + 4 * k);
-    if (s.high < s.low || s.high > m.maximum)
-    {
-      fail("histogram segments out of order");
-    }
-    low = s.high + 1;
-    total += s.count;
+    s.low = m.minimum + std::int32_t(k) * bins.width;
+    s.high = std::min<std::int32_t>(m.maximum, s.low + bins.width - 1);
+    s.count = static_cast<std::uint32_t>(std::floor(shares[k] / total * double(voxels)));
+    assigned += s.count;
   }
-  if (m.segments[m.segmentCount - 1].high != m.maximum || total == 0 || total > kBlockVoxels)
+  for (std::size_t k = 0; assigned < voxels; k = (k + 1) % bins.count)
   {
-    fail("histogram does not cover the block's values");
+    if (shares[k] > 0)
+    {
+      ++m.segments[k].count;
+      ++assigned;
+    }
   }
   return m;
 }

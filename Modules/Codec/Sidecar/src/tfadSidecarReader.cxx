@@ -105,7 +105,9 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   m_Metadata.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b, path);
+    const auto valid = m_Grid.ValidExtent(b);
+    m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b,
+                                                valid[0] * valid[1] * valid[2], path);
   }
 }
 

@@ -22,10 +22,18 @@ namespace tfad
 {
 namespace
 {
+/** What the histogram of a block's meta-data is made of. */
+enum class HistogramKind
+{
+  EqualWidth, ///< the file's: EqualWidthHistogram
+  Simplified  ///< the paper's: SimplifiedHistogram, exact
+};
+
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
-               const std::array<std::uint16_t, kReadLevelCount> & steps, BlockCoefficients & coefficients)
+               const std::array<std::uint16_t, kReadLevelCount> & steps, const LayerShifts & shifts,
+               HistogramKind histogram, BlockCoefficients & coefficients)
 {
   grid.Extract(voxels, block, coefficients.data());
   coefficients[kBlockVoxels] = 0;
@@ -37,20 +45,41 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
       for (std::size_t x = 0; x < valid[0]; ++x)
         inside.push_back(static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]));
   BlockMetadata metadata = DescribeValues(inside.data(), inside.size());
+  if (histogram == HistogramKind::EqualWidth)
+  {
+    const std::vector<HistogramSegment> bins = EqualWidthHistogram(inside.data(), inside.size());
+    metadata.segmentCount = static_cast<std::uint8_t>(bins.size());
+    std::copy(bins.begin(), bins.end(), metadata.segments.begin());
+  }
 
   wavelet::Forward53(coefficients.data());
   Quantize(coefficients, steps);
-  // C_RMS of what the decoder will reproduce: the dequantised coefficients.
+  // C_RMS of what the decoder will reproduce: the dequantised coefficients; the layer errors
+  // likewise, between exact and each lower precision.
   BlockCoefficients restored = coefficients;
   Dequantize(restored, steps, kReadLevelCount - 1);
   for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
-    double sum = 0;
-    for (std::uint16_t position : wavelet::PartScan(part))
+    const auto & scan = wavelet::PartScan(part);
+    double       sum = 0;
+    std::array<double, kExactPrecision> errors{};
+    for (std::uint16_t position : scan)
     {
       sum += double(restored[position]) * double(restored[position]);
+      for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
+      {
+        const unsigned shift = ShiftAfter(shifts, part, precision);
+        const double   error = double(steps[part]) *
+                             double(coefficients[position] - FromLayer(coefficients::Shifted(coefficients[position], shift), shift));
+        errors[precision] += error * error;
+      }
     }
-    metadata.rms[part] = static_cast<float>(std::sqrt(sum / double(wavelet::PartScan(part).size())));
+    const double count = double(scan.size());
+    metadata.rms[part] = static_cast<float>(std::sqrt(sum / count));
+    for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
+    {
+      metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(errors[precision] / count));
+    }
   }
   return metadata;
 }
@@ -116,6 +145,21 @@ Validate(const VolumeDescription & volume, const CompressionOptions & options)
 }
 } // namespace
 
+std::vector<BlockMetadata>
+DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options)
+{
+  Validate(volume, options);
+  const BlockGrid                             grid(volume.geometry.size);
+  const std::array<std::uint16_t, kReadLevelCount> steps{ 1, options.quantization[0], options.quantization[1],
+                                                          options.quantization[2], options.quantization[3] };
+  std::vector<BlockMetadata> metadata(grid.BlockCount());
+  ParallelFor(0, metadata.size(), [&](std::size_t b) {
+    BlockCoefficients coefficients;
+    metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, HistogramKind::Simplified, coefficients);
+  });
+  return metadata;
+}
+
 CompressionResult
 CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options,
                const std::string & path)
@@ -144,7 +188,7 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
     BlockCoefficients coefficients;
     for (std::size_t b = chunk * kChunk; b < std::min(blocks, (chunk + 1) * kChunk); ++b)
     {
-      metadata[b] = TransformBlock(grid, voxels, b, steps, coefficients);
+      metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, HistogramKind::EqualWidth, coefficients);
       CountBlock(coefficients, options.layerShifts, *local);
       report(0.0, 0.45);
     }

@@ -95,3 +95,28 @@ TEST(BlockMetadata, DescribesMinimumMaximumAndAverage)
   EXPECT_FALSE(m.IsConstant());
   EXPECT_EQ(m.segmentCount, 5u);
 }
+
+TEST(EqualWidthHistogram, TwelveBinsOfEqualWidthCoverTheRangeWithExactCounts)
+{
+  std::vector<std::int16_t> values;
+  for (int v = -100; v <= 139; ++v) // 240 values: bins of 20
+  {
+    for (int n = 0; n < (v < 0 ? 1 : 3); ++n)
+    {
+      values.push_back(static_cast<std::int16_t>(v));
+    }
+  }
+  const auto bins = tfad::EqualWidthHistogram(values.data(), values.size());
+  ASSERT_EQ(bins.size(), 12u);
+  EXPECT_EQ(bins[0].low, -100);
+  EXPECT_EQ(bins[0].high, -81);
+  EXPECT_EQ(bins[11].high, 139);
+  EXPECT_EQ(bins[0].count, 20u);
+  EXPECT_EQ(bins[5].count, 60u);
+  // Narrow ranges: a bin per value; 13 values: bins of 2, the last one narrower.
+  const std::vector<std::int16_t> narrow{ 5, 5, 7 };
+  EXPECT_EQ(tfad::EqualWidthHistogram(narrow.data(), narrow.size()).size(), 3u);
+  EXPECT_EQ(tfad::EqualWidthBinsOf(0, 12).count, 7u);
+  EXPECT_EQ(tfad::EqualWidthBinsOf(0, 12).width, 2);
+  EXPECT_EQ(tfad::EqualWidthBinsOf(-32768, 32767).count, 12u);
+}

@@ -136,7 +136,7 @@ TEST(SidecarRoundTrip, MetadataIsReadWithoutTouchingBlockData)
       }
   EXPECT_EQ(m.minimum, low);
   EXPECT_EQ(m.maximum, high);
-  EXPECT_NEAR(m.average, sum / double(count), 1e-3);
+  EXPECT_NEAR(m.average, sum / double(count), (high - low) / 510.0 + 1e-3); // 1/255 of the range, rounded
   std::uint32_t total = 0;
   for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
@@ -299,4 +299,76 @@ TEST(SidecarRoundTrip, RegionsAtEveryLevelAreTheBlocksLowPassSamples)
   std::vector<std::int16_t> scratch(64);
   EXPECT_THROW(reader.DecodeRegion(tfad::Level::L8, { 18, 0, 0 }, { 2, 1, 1 }, scratch.data()), tfad::CodecError);
   EXPECT_THROW(reader.DecodeRegion(tfad::Level::L8, { 0, 0, 0 }, { 0, 1, 1 }, scratch.data()), tfad::CodecError);
+}
+
+TEST(SidecarRoundTrip, TheCompactMetadataRecordRoundsWithinItsStatedSteps)
+{
+  // A block: 3000 voxels of soft tissue, 60 of bone, 6 of metal (a bin below 1/128 of the voxels).
+  std::vector<std::int16_t> values;
+  std::mt19937              random(4);
+  std::normal_distribution<double> tissue(40, 15);
+  for (int n = 0; n < 3000; ++n)
+  {
+    values.push_back(static_cast<std::int16_t>(tissue(random)));
+  }
+  values.insert(values.end(), 60, 900);
+  values.insert(values.end(), 6, 3000);
+  tfad::BlockMetadata m = tfad::DescribeValues(values.data(), values.size());
+  const auto          bins = tfad::EqualWidthHistogram(values.data(), values.size());
+  m.segmentCount = static_cast<std::uint8_t>(bins.size());
+  std::copy(bins.begin(), bins.end(), m.segments.begin());
+  m.rms = { 0, 3.5f, 12.25f, 40, 0.4f };
+  m.layerErrorRms = { { { 2.3f, 0.5f }, { 4.6f, 1.1f } } };
+  std::uint8_t record[tfad::sidecar::kMetadataRecordSize];
+  tfad::sidecar::WriteMetadataRecord(m, record);
+  const tfad::BlockMetadata back = tfad::sidecar::ReadMetadataRecord(record, 0, values.size(), "x.tfad");
+  EXPECT_EQ(back.minimum, m.minimum);
+  EXPECT_EQ(back.maximum, m.maximum);
+  EXPECT_NEAR(back.average, m.average, (m.maximum - m.minimum) / 510.0);
+  for (std::size_t part = 1; part < tfad::kReadLevelCount; ++part) // 16 log2(1 + rms), rounded
+  {
+    EXPECT_NEAR(std::log2(1 + back.rms[part]), std::log2(1 + m.rms[part]), 1.0 / 32 + 1e-6) << part;
+  }
+  EXPECT_NEAR(std::log2(1 + back.layerErrorRms[1][0]), std::log2(1 + 4.6), 1.0 / 32 + 1e-6);
+  ASSERT_EQ(back.segmentCount, m.segmentCount);
+  std::uint32_t total = 0;
+  for (std::size_t k = 0; k < back.segmentCount; ++k)
+  {
+    EXPECT_EQ(back.segments[k].low, m.segments[k].low);
+    EXPECT_EQ(back.segments[k].high, m.segments[k].high);
+    EXPECT_EQ(back.segments[k].count == 0, m.segments[k].count == 0) << k; // empty stays empty
+    if (m.segments[k].count >= values.size() / 128)
+    {
+      EXPECT_LT(std::abs(std::log2(double(back.segments[k].count) / m.segments[k].count)), 0.5) << k;
+    }
+    total += back.segments[k].count;
+  }
+  EXPECT_EQ(total, values.size());
+  EXPECT_GT(back.segments[back.segmentCount - 1].count, 0u); // the metal keeps a share
+}
+
+TEST(SidecarRoundTrip, ACorruptMetadataRecordIsRefused)
+{
+  std::uint8_t record[tfad::sidecar::kMetadataRecordSize] = {};
+  const auto   refused = [&] {
+    try
+    {
+      tfad::sidecar::ReadMetadataRecord(record, 7, 100, "x.tfad");
+    }
+    catch (const tfad::CodecError & e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(refused(), "x.tfad: metadata: block 7: the histogram is empty");
+  record[13] = 0x0F; // one full bin: a constant block
+  EXPECT_EQ(refused(), "accepted");
+  record[14] = 0x01; // bin 2 of a range with one bin
+  EXPECT_EQ(refused(), "x.tfad: metadata: block 7: a histogram bin beyond the range");
+  record[14] = 0;
+  record[0] = 0xFF; // minimum 32767 ...
+  record[1] = 0x7F;
+  record[2] = 1; // ... and a range of 1
+  EXPECT_EQ(refused(), "x.tfad: metadata: block 7: maximum beyond the stored value range");
 }

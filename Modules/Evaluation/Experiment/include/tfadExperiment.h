@@ -18,7 +18,7 @@ const std::array<std::array<std::uint16_t, 4>, 3> & WaveletQuantizationSettings(
 struct ExperimentSettings
 {
   std::string              name = "volume";                             ///< the data set, for titles
-  std::vector<std::string> schemes{ "hq", "fast", "rece", "uni", "wq", "hq+wq" }; ///< full and VL always run
+  std::vector<std::string> schemes{ "hq", "fast", "fast-exact", "rece", "uni", "wq", "hq+wq" }; ///< full and VL always run
   std::vector<double>      ratios{ 4, 8, 15, 30, 60 };
   TransferFunction         transferFunction;
   CameraSpec               camera;

@@ -82,6 +82,10 @@ SelectionScheme(const std::string & scheme)
   {
     return LodScheme::HighQuality;
   }
+  if (scheme == "fast-exact")
+  {
+    return LodScheme::Fast;
+  }
   return ParseLodScheme(scheme);
 }
 
@@ -257,7 +261,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
   };
   for (const std::string & scheme : settings.schemes)
   {
-    if (scheme == "hq" || scheme == "fast")
+    if (scheme == "hq" || scheme == "fast" || scheme == "fast-exact")
     {
       targeted(scheme, scheme, occlusionApplies);
     }
@@ -289,7 +293,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
     }
     else
     {
-      throw std::invalid_argument("unknown scheme '" + scheme + "' (hq, fast, rece, uni, wq, hq+wq)");
+      throw std::invalid_argument("unknown scheme '" + scheme + "' (hq, fast, fast-exact, rece, uni, wq, hq+wq)");
     }
   }
   // The occlusion gain: the same selections without it.
@@ -377,6 +381,24 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
     throw std::logic_error("no WQ setting " + steps);
   };
 
+  // Fast on the meta-data before the file rounded it (format version 1's, exact): what the
+  // compact record costs in selection quality.
+  std::vector<BlockMetadata> exactMetadata;
+  const auto                 selector = [&](const SidecarReader & reader, const std::string & scheme) {
+    if (scheme != "fast-exact")
+    {
+      return LodSelector(reader);
+    }
+    if (exactMetadata.empty())
+    {
+      const VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID };
+      CompressionOptions      options;
+      options.layerShifts = header.layerShifts;
+      exactMetadata = DescribeBlocksExactly(original.data(), volume, options);
+    }
+    return LodSelector(reader, exactMetadata);
+  };
+
   RgbaImage       reference, sweepReference;
   const unsigned  repeats = result.repeats;
   std::size_t     done = 0;
@@ -415,7 +437,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       request.ratio = run.targetRatio > 0 ? run.targetRatio : 1;
       request.occlusion = run.occlusion ? OcclusionMode::On : OcclusionMode::Off;
       SelectionOutcome outcome;
-      run.selectMs = MedianMilliseconds(repeats, [&] { outcome = LodSelector(reader).Select(request); });
+      run.selectMs = MedianMilliseconds(repeats, [&] { outcome = selector(reader, run.scheme).Select(request); });
       std::uint64_t blockBytes = 0;
       run.decodeMs = MedianMilliseconds(repeats, [&] {
         blockBytes = DecodeSelection(reader, outcome.selection, decoded.data());

@@ -40,7 +40,8 @@ SchemeCurve(const ExperimentResult & result, const std::string & scheme, double 
 {
   std::vector<CurvePoint> curve;
   // The TF-driven schemes ran with occlusion when it applied, and again without for the gain.
-  const bool withOcclusion = result.occlusionApplies && (scheme == "hq" || scheme == "fast" || scheme == "hq+wq");
+  const bool withOcclusion =
+    result.occlusionApplies && (scheme == "hq" || scheme == "fast" || scheme == "fast-exact" || scheme == "hq+wq");
   for (const RunRecord & run : result.runs)
   {
     const bool targeted = run.targetRatio > 0 && run.occlusion == withOcclusion;

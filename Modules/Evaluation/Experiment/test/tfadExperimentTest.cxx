@@ -82,12 +82,13 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   tfad::WriteResultsCsv(result, (report / "results.csv").string());
   tfad::WriteReportHtml(result, (report / "index.html").string());
 
-  // The runs asked for, in order: full and VL, each scheme at each ratio, Uni, WQ1-3, WQ1 + HQ,
-  // HQ and Fast again without occlusion (this TF is opaque), and the render sweep.
+  // The runs asked for, in order: full and VL, each scheme at each ratio (HQ, Fast, Fast on the
+  // exact meta-data, RecE), Uni, WQ1-3, WQ1 + HQ, HQ and Fast again without occlusion (this TF
+  // is opaque), and the render sweep.
   ASSERT_TRUE(result.occlusionApplies);
   const std::vector<tfad::RunRecord> plan = tfad::PlanRuns(settings, true);
   ASSERT_EQ(result.runs.size(), plan.size());
-  EXPECT_EQ(plan.size(), 2u + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
+  EXPECT_EQ(plan.size(), 2u + 2 + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
   const auto rows = ReadCsv(report / "results.csv");
   ASSERT_EQ(rows.size(), plan.size() + 1);
   for (std::size_t k = 0; k < plan.size(); ++k)
@@ -188,7 +189,7 @@ TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
   }
   catch (const std::invalid_argument & e)
   {
-    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, rece, uni, wq, hq+wq)");
+    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, fast-exact, rece, uni, wq, hq+wq)");
   }
   settings.schemes = { "hq" };
   settings.ratios = {};

@@ -85,6 +85,9 @@ class LodSelector
 {
 public:
   explicit LodSelector(const SidecarReader & reader);
+  /** Selects on other meta-data than the file's (one record per block): for comparing the
+   *  file's rounded records with exact ones (DescribeBlocksExactly). */
+  LodSelector(const SidecarReader & reader, std::vector<BlockMetadata> metadata);
   ~LodSelector();
 
   SelectionOutcome Select(const SelectionRequest & request);
@@ -102,8 +105,10 @@ public:
 
 private:
   struct Cache;
-  const SidecarReader &  m_Reader;
-  std::vector<LevelBytes> m_Bytes;
+  const SidecarReader &             m_Reader;
+  std::vector<BlockMetadata>        m_OwnMetadata;
+  const std::vector<BlockMetadata> * m_Metadata; ///< the reader's or m_OwnMetadata
+  std::vector<LevelBytes>           m_Bytes;
   int                     m_Low = 0, m_High = 0; ///< stored value range of the volume
   std::unique_ptr<Cache> m_Cache;
   Counters               m_Counters;

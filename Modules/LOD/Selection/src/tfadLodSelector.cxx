@@ -173,13 +173,23 @@ struct LodSelector::Cache
 };
 
 LodSelector::LodSelector(const SidecarReader & reader)
+  : LodSelector(reader, {})
+{}
+
+LodSelector::LodSelector(const SidecarReader & reader, std::vector<BlockMetadata> metadata)
   : m_Reader(reader)
+  , m_OwnMetadata(std::move(metadata))
+  , m_Metadata(m_OwnMetadata.empty() ? &reader.Metadata() : &m_OwnMetadata)
   , m_Cache(std::make_unique<Cache>())
 {
   const std::size_t blocks = reader.Grid().BlockCount();
+  if (m_Metadata->size() != blocks)
+  {
+    throw std::invalid_argument("the meta-data must have one record per block of the file");
+  }
   m_Low = 32767;
   m_High = -32768;
-  for (const BlockMetadata & m : reader.Metadata())
+  for (const BlockMetadata & m : *m_Metadata)
   {
     m_Low = std::min<int>(m_Low, m.minimum);
     m_High = std::max<int>(m_High, m.maximum);
@@ -219,7 +229,7 @@ SelectionOutcome
 LodSelector::Select(const SelectionRequest & r)
 {
   Cache &                            c = *m_Cache;
-  const std::vector<BlockMetadata> & metadata = m_Reader.Metadata();
+  const std::vector<BlockMetadata> & metadata = *m_Metadata;
   const std::size_t                  blocks = metadata.size();
   const sidecar::Header &            header = m_Reader.Header();
   double                             significanceMs = 0, occlusionMs = 0, queueMs = 0;

@@ -6,7 +6,6 @@
 #include <array>
 #include <cstdint>
 #include <cstdlib>
-#include <vector>
 
 namespace tfad
 {
@@ -26,7 +25,7 @@ namespace tfad
  * sign(c) * (|c| >> t), then refined to a smaller shift t' by the t - t' bits below: for a
  * coefficient already non-zero those bits alone, raw (they are nearly uniform, and a table
  * lookup per bit group would halve decoding speed), for one still zero its signed new value,
- * in the contexts of its neighbours as for values (EncodeRefinement).
+ * in the contexts of its neighbours as for values.
  * The left neighbour is left out on purpose: it would chain every symbol's table lookup to
  * the value decoded just before it, which halves decoding speed for almost no gain.
  */
@@ -115,19 +114,13 @@ bool Rescale(std::int32_t * block, const Refinement & layer);
 /** Adds the layer's symbols to the histograms and refines `block`. */
 void CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
                      ContextHistograms & histograms);
-/** \brief Codes the layer, appending [raw bits][rANS stream] to `out`, and refines `block`.
- *
- * Two passes: every coefficient already non-zero takes its new bits raw, packed from the lowest
- * bit of each byte up; then every other one its signed new value as a table symbol, in the
- * contexts of the block after pass 1 (its neighbours' new bits included). The raw part's length
- * follows from pass 1, so the stream needs no length field.
- */
+/** Codes the layer and refines `block`. */
 void EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                      const rans::FrequencyTable * tables, std::vector<std::uint8_t> & out);
-/** Decodes a layer's stream (EncodeRefinement's, without CRC), refining `block`; false on a value
- *  that cannot occur, a coefficient leaving the coder's range, or a stream that does not end. */
-bool DecodeRefinement(const std::uint8_t * bytes, std::size_t size, const rans::FrequencyTable * tables,
-                      const Refinement & layer, std::int32_t * block);
+                      const rans::FrequencyTable * tables, rans::Encoder & out);
+/** Decodes the layer, refining `block`; false on a symbol that cannot occur or a coefficient
+ *  leaving the coder's range. */
+bool DecodeRefinement(rans::Decoder & in, const rans::FrequencyTable * tables, const Refinement & layer,
+                      std::int32_t * block);
 
 } // namespace coefficients
 } // namespace tfad

@@ -187,75 +187,31 @@ Decode(rans::Decoder & decoder, const rans::FrequencyTable * tables, const ScanE
 
 namespace
 {
-/** \brief Walks a layer in its two passes and refines `block`: first every coefficient already
- *  non-zero, raw(new bits); then, in the contexts of the block as it now is, every other one,
- *  symbol(context, symbol). */
-template <typename TRaw, typename TSymbol>
+constexpr unsigned kRawBits = kContexts; ///< not a context: the bits go in raw
+
+/** Calls emit(context, symbol) per coefficient of the layer and refines `block` to the new shift. */
+template <typename TEmit>
 void
-SymbolizeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer, TRaw && raw,
-                    TSymbol && symbol)
+SymbolizeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer, TEmit && emit)
 {
   const unsigned bits = layer.from - layer.to;
   for (std::size_t i = 0; i < layer.count; ++i)
   {
     const std::uint16_t position = layer.scan[i].position;
     const std::int32_t  coarse = block[position];
+    const std::int32_t  fine = Shifted(exact[position], layer.to);
     if (coarse != 0)
     {
-      const std::int32_t fine = Shifted(exact[position], layer.to);
-      raw(std::uint32_t(std::abs(fine) - (std::abs(coarse) << bits)));
-      block[position] = fine;
+      const std::int32_t added = std::abs(fine) - (std::abs(coarse) << bits);
+      emit(kRawBits, unsigned(added));
     }
-  }
-  // A coefficient non-zero before this layer is non-zero after pass 1, one that was zero is
-  // still zero until pass 2 reaches it.
-  for (std::size_t i = 0; i < layer.count; ++i)
-  {
-    const std::uint16_t position = layer.scan[i].position;
-    if (block[position] == 0)
+    else
     {
-      const std::int32_t fine = Shifted(exact[position], layer.to);
-      symbol(Context(block, layer.scan[i]), unsigned(fine + kDirectMagnitude));
-      block[position] = fine;
+      emit(Context(block, layer.scan[i]), unsigned(fine + kDirectMagnitude));
     }
+    block[position] = fine;
   }
 }
-
-/** Bits packed from the lowest of each byte up; reads past the end give zeros and are noted. */
-class RawBitReader
-{
-public:
-  RawBitReader(const std::uint8_t * bytes, std::size_t size)
-    : m_Next(bytes)
-    , m_End(bytes + size)
-  {}
-  /** The next `count` (<= 16) bits without taking them. */
-  std::uint32_t Peek(unsigned count)
-  {
-    while (m_Count <= 48)
-    {
-      const std::uint64_t byte = m_Next < m_End ? *m_Next : 0u;
-      m_Buffer |= byte << m_Count;
-      m_Count += 8;
-      ++m_Next;
-    }
-    return static_cast<std::uint32_t>(m_Buffer & ((std::uint64_t(1) << count) - 1));
-  }
-  void Skip(unsigned count)
-  {
-    m_Buffer >>= count;
-    m_Count -= count;
-    m_Taken += count;
-  }
-  std::size_t BitsTaken() const { return m_Taken; }
-
-private:
-  const std::uint8_t * m_Next;
-  const std::uint8_t * m_End;
-  std::uint64_t        m_Buffer = 0;
-  unsigned             m_Count = 0;
-  std::size_t          m_Taken = 0;
-};
 } // namespace
 
 bool
@@ -295,77 +251,60 @@ void
 CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
                 ContextHistograms & histograms)
 {
-  SymbolizeRefinement(
-    block, exact, layer, [](std::uint32_t) {}, [&](unsigned context, unsigned symbol) { ++histograms[context][symbol]; });
+  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
+    if (context != kRawBits)
+    {
+      ++histograms[context][symbol];
+    }
+  });
 }
 
 void
 EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                 const rans::FrequencyTable * tables, std::vector<std::uint8_t> & out)
+                 const rans::FrequencyTable * tables, rans::Encoder & out)
 {
   const unsigned bits = layer.from - layer.to;
-  std::uint64_t  buffer = 0;
-  unsigned       count = 0;
-  rans::Encoder  encoder;
-  SymbolizeRefinement(
-    block, exact, layer,
-    [&](std::uint32_t added) {
-      buffer |= std::uint64_t(added) << count;
-      count += bits;
-      for (; count >= 8; count -= 8, buffer >>= 8)
-      {
-        out.push_back(static_cast<std::uint8_t>(buffer));
-      }
-    },
-    [&](unsigned context, unsigned symbol) { encoder.Put(tables[context], symbol); });
-  if (count > 0)
-  {
-    out.push_back(static_cast<std::uint8_t>(buffer));
-  }
-  encoder.Finish(out);
+  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
+    if (context == kRawBits)
+    {
+      out.PutBits(symbol, bits);
+    }
+    else
+    {
+      out.Put(tables[context], symbol);
+    }
+  });
 }
 
 bool
-DecodeRefinement(const std::uint8_t * bytes, std::size_t size, const rans::FrequencyTable * tables,
-                 const Refinement & layer, std::int32_t * block)
+DecodeRefinement(rans::Decoder & decoder, const rans::FrequencyTable * tables, const Refinement & layer,
+                 std::int32_t * block)
 {
-  const unsigned bits = layer.from - layer.to;
-  // Pass 1, without a branch per coefficient: every coefficient takes `bits` raw bits if it is
-  // non-zero and none if not; the zero ones are listed for pass 2.
-  RawBitReader  raw(bytes, size);
-  std::uint16_t zeros[kNoNeighbour];
-  std::size_t   zeroCount = 0;
-  bool          ok = true;
+  LocalDecoder    local(decoder);
+  rans::Decoder & in = local.copy;
+  const unsigned     bits = layer.from - layer.to;
+  const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
+  bool               ok = true;
   for (std::size_t i = 0; i < layer.count; ++i)
   {
-    const std::uint16_t position = layer.scan[i].position;
-    const std::int32_t  coarse = block[position];
-    const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(coarse));
-    const std::uint32_t added = raw.Peek(bits);
-    const bool          nonZero = coarse != 0;
-    raw.Skip(nonZero ? bits : 0u);
-    const auto refined = static_cast<std::int32_t>((magnitude << bits) + added);
-    block[position] = coarse < 0 ? -refined : nonZero ? refined : 0;
-    ok &= magnitude < std::uint32_t(kLimit >> bits);
-    zeros[zeroCount] = static_cast<std::uint16_t>(i);
-    zeroCount += nonZero ? 0 : 1;
+    const ScanEntry &  entry = layer.scan[i];
+    const std::int32_t coarse = block[entry.position];
+    if (coarse != 0)
+    {
+      const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(coarse));
+      const auto          refined = static_cast<std::int32_t>((magnitude << bits) + in.Bits(bits));
+      block[entry.position] = coarse < 0 ? -refined : refined;
+      ok &= magnitude < std::uint32_t(kLimit >> bits);
+    }
+    else
+    {
+      const std::int32_t fresh =
+        static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
+      block[entry.position] = fresh;
+      ok &= (fresh >= -limit) & (fresh <= limit);
+    }
   }
-  const std::size_t rawBytes = (raw.BitsTaken() + 7) / 8;
-  if (rawBytes > size)
-  {
-    return false;
-  }
-  // Pass 2: the rANS stream after the raw bytes.
-  rans::Decoder      in(bytes + rawBytes, size - rawBytes);
-  const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
-  for (std::size_t z = 0; z < zeroCount; ++z)
-  {
-    const ScanEntry &  entry = layer.scan[zeros[z]];
-    const std::int32_t fresh = static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
-    block[entry.position] = fresh;
-    ok &= (fresh >= -limit) & (fresh <= limit);
-  }
-  return ok && in.Finished();
+  return ok;
 }
 
 } // namespace tfad::coefficients

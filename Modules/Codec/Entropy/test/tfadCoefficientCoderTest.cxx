@@ -176,9 +176,11 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
     std::vector<std::int32_t> counted = work;
     c::CountRefinement(counted.data(), full.data(), refinement, histograms);
     tables.push_back(Tables(histograms));
-    streams.emplace_back();
-    c::EncodeRefinement(work.data(), full.data(), refinement, tables.back().data(), streams.back());
+    tfad::rans::Encoder encoder;
+    c::EncodeRefinement(work.data(), full.data(), refinement, tables.back().data(), encoder);
     EXPECT_EQ(work, counted);
+    streams.emplace_back();
+    encoder.Finish(streams.back());
   }
   // Decoder: every prefix of the layers gives the coefficients at that layer's shift.
   std::vector<std::int32_t> decoded(c::kNoNeighbour + 1, 0);
@@ -190,12 +192,9 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
     if (layer > 0)
     {
       const c::Refinement refinement{ scan.data(), scan.size(), shifts[layer - 1], shifts[layer] };
-      ASSERT_TRUE(
-        c::DecodeRefinement(streams[layer].data(), streams[layer].size(), tables[layer].data(), refinement, decoded.data()));
-      // A stream cut short is noticed.
-      std::vector<std::int32_t> again = decoded;
-      EXPECT_FALSE(c::DecodeRefinement(streams[layer].data(), streams[layer].size() - 2, tables[layer].data(), refinement,
-                                       again.data()));
+      tfad::rans::Decoder decoder(streams[layer].data(), streams[layer].size());
+      ASSERT_TRUE(c::DecodeRefinement(decoder, tables[layer].data(), refinement, decoded.data()));
+      EXPECT_TRUE(decoder.Finished());
     }
     for (std::size_t i = 0; i < exact.size(); ++i)
     {
@@ -253,9 +252,9 @@ TEST(CoefficientCoder, ARefinedValueBeyondTheLayerIsCorruption)
   std::vector<std::uint16_t> frequencies(c::kSymbolCount, 0);
   frequencies[15 + c::kDirectMagnitude] = tfad::rans::kScale;
   const std::vector<tfad::rans::FrequencyTable> tables(c::kContexts, tfad::rans::FrequencyTable(frequencies));
-  // [2 raw bits of the non-zero coefficient, padded to a byte][the rANS state]
-  const std::vector<std::uint8_t> bytes{ 0x00, 0x01, 0x00, 0x00, 0x00 };
-  std::vector<std::int32_t>       block = Block({ 3, 0 });
-  const auto                      scan = Line(2);
-  EXPECT_FALSE(c::DecodeRefinement(bytes.data(), bytes.size(), tables.data(), { scan.data(), 2, 2, 0 }, block.data()));
+  const std::vector<std::uint8_t>               bytes{ 0x01, 0x00, 0x00, 0x00 };
+  tfad::rans::Decoder                           decoder(bytes.data(), bytes.size());
+  std::vector<std::int32_t>                     block = Block({ 3, 0 });
+  const auto                                    scan = Line(2);
+  EXPECT_FALSE(c::DecodeRefinement(decoder, tables.data(), { scan.data(), 2, 2, 0 }, block.data()));
 }

@@ -307,18 +307,13 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
     }
     void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
     {
-      const std::size_t start = out.size();
-      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), out);
-      Close(s, start);
+      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), encoder);
+      Store(s);
     }
     void Store(std::size_t s)
     {
       const std::size_t start = out.size();
       encoder.Finish(out);
-      Close(s, start);
-    }
-    void Close(std::size_t s, std::size_t start)
-    {
       AppendCrc(out, start);
       lengths[s] = static_cast<std::uint16_t>(out.size() - start);
     }
@@ -359,20 +354,19 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
     {
       return { CodecErrorCode::Checksum, "checksum mismatch" };
     }
-    bool ok;
+    rans::Decoder decoder(bytes, length - 4);
+    bool          ok;
     if (kSegments[s].layer == 0)
     {
-      const auto &  scan = PartCodingScan(kSegments[s].part);
-      rans::Decoder decoder(bytes, length - 4);
-      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data()) && decoder.Finished();
+      const auto & scan = PartCodingScan(kSegments[s].part);
+      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data());
     }
     else
     {
       const coefficients::Refinement layer = RefinementOf(s, shifts);
-      ok = layer.from != layer.to &&
-           coefficients::DecodeRefinement(bytes, length - 4, book.Tables(s), layer, block.data());
+      ok = layer.from != layer.to && coefficients::DecodeRefinement(decoder, book.Tables(s), layer, block.data());
     }
-    if (!ok)
+    if (!ok || !decoder.Finished())
     {
       return { CodecErrorCode::Corrupt, "invalid entropy-coded data" };
     }

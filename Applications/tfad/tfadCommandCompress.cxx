@@ -17,13 +17,25 @@ namespace tfad::cli
 {
 namespace
 {
+/** The writer's default layer shifts as the option lists them: L8's three, then L16's. */
+std::vector<unsigned>
+DefaultLayerShifts()
+{
+  std::vector<unsigned> shifts;
+  for (const auto & part : kDefaultLayerShifts)
+  {
+    shifts.insert(shifts.end(), part.begin(), part.end());
+  }
+  return shifts;
+}
+
 struct CompressArguments
 {
   std::string                input;
   std::string                output;
   SeriesOptions              series;
   std::vector<std::uint16_t> quantize;
-  std::vector<unsigned>      layerShifts{ 3, 1, 0, 4, 2, 0 };
+  std::vector<unsigned>      layerShifts = DefaultLayerShifts();
   unsigned                   threads = 0;
 };
 
@@ -129,7 +141,7 @@ RegisterCompressCommand(CLI::App & app)
   command
     ->add_option("--layer-shifts", args->layerShifts,
                  "Precision layers: the low bits of the L8 and then the L16 coefficients left out by the coarse, "
-                 "fine and exact layer, e.g. 3,1,0,4,2,0; 0,0,0,0,0,0 for none")
+                 "fine and exact layer; 0,0,0,0,0,0 for none")
     ->delimiter(',')
     ->expected(6)
     ->check(CLI::Range(0, 15))

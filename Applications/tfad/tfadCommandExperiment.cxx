@@ -33,6 +33,7 @@ struct ExperimentArguments
   double                   azimuth = 30, elevation = 15, zoom = 1.3, step = 0.5;
   std::size_t              size = 512;
   std::string              occlusion = "auto";
+  std::string              realCt = TFAD_REAL_CT_DIR; ///< where --paper finds the real CT series
   unsigned                 repeats = 3;
   bool                     noSweep = false, paper = false, quick = false;
   SeriesOptions            series;
@@ -74,22 +75,14 @@ PhantomSidecar(const std::string & name, bool quick, const fs::path & folder)
   return path;
 }
 
-/** The sidecar the experiment runs on: the input itself, or the input compressed into the report folder. */
+/** A DICOM folder or image file compressed losslessly into `folder`. */
 std::string
-SidecarFor(const ExperimentArguments & args, const fs::path & folder)
+CompressedInput(const std::string & source, const SeriesOptions & series, const fs::path & folder)
 {
-  if (!args.phantom.empty())
-  {
-    return PhantomSidecar(args.phantom, args.quick, folder);
-  }
-  if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
-  {
-    return args.input;
-  }
   InputVolume input;
   {
-    ProgressBar progress("reading " + args.input);
-    input = ReadInputVolume(args.input, args.series, progress.Callback());
+    ProgressBar progress("reading " + source);
+    input = ReadInputVolume(source, series, progress.Callback());
   }
   for (const std::string & warning : input.warnings)
   {
@@ -102,6 +95,21 @@ SidecarFor(const ExperimentArguments & args, const fs::path & folder)
   options.progress = progress.Callback();
   CompressVolume(input.image->GetBufferPointer(), volume, options, path);
   return path;
+}
+
+/** The sidecar the experiment runs on: the input itself, or the input compressed into the report folder. */
+std::string
+SidecarFor(const ExperimentArguments & args, const fs::path & folder)
+{
+  if (!args.phantom.empty())
+  {
+    return PhantomSidecar(args.phantom, args.quick, folder);
+  }
+  if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
+  {
+    return args.input;
+  }
+  return CompressedInput(args.input, args.series, folder);
 }
 
 /** Runs one experiment into `folder` and writes its CSV and report. */
@@ -163,6 +171,25 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
     fs::remove(sidecar);
     PrintHeadline(results.back(), std::cout);
   }
+  // The shared real CT series too, with a TF for their anatomy, when they are there.
+  std::vector<std::string> realCt;
+  for (const std::string & series : RealCtSeries())
+  {
+    const fs::path dicom = fs::path(args.realCt) / series;
+    if (!fs::is_directory(dicom))
+    {
+      std::cerr << "warning: " << dicom.string() << " not found: the real CT series is left out (--real-ct DIR)\n";
+      continue;
+    }
+    const fs::path sub = folder / series;
+    fs::create_directories(sub);
+    ExperimentSettings settings = RealCtSettings(series, TransferFunction::Load(ExampleTransferFunction("ct-soft-tissue-bone")));
+    ApplyArguments(args, command, settings);
+    const std::string sidecar = CompressedInput(dicom.string(), {}, sub);
+    PrintHeadline(RunInto(sidecar, settings, sub), std::cout);
+    fs::remove(sidecar);
+    realCt.push_back(series);
+  }
   std::ostringstream tables;
   PrintPaperTables(results[0], results[1], results[2], tables);
   const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
@@ -175,6 +202,10 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
   for (const char * name : { "heart", "chest", "abdomen" })
   {
     index << "<li><a href=\"" << name << "/index.html\">" << name << "</a></li>\n";
+  }
+  for (const std::string & series : realCt)
+  {
+    index << "<li><a href=\"" << series << "/index.html\">" << series << "</a> (real CT)</li>\n";
   }
   index << "</ul>\n<pre>" << EscapeXml(tables.str()) << "</pre>\n</body></html>\n";
   std::cout << '\n' << tables.str() << "report: " << (folder / "index.html").string() << '\n';
@@ -226,7 +257,8 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--tf", args->transferFunction, "Transfer function (default for a phantom: its example TF)");
   command->add_option("-o,--output", args->output, "Report folder (index.html, results.csv, images)")->required();
   command->add_option("--ratios", args->ratios, "Target ratios (default 4,8,15,30,60)")->delimiter(',');
-  command->add_option("--schemes", args->schemes, "Of hq,fast,fast-exact,rece,uni,wq,hq+wq (default all; fast-exact: Fast on unrounded meta-data); full and VL always run")
+  command->add_option("--schemes", args->schemes, "Of hq,fast,hq-levels,fast-levels,fast-exact,rece,uni,wq,hq+wq (default all; -levels: without precision "
+                      "layers; fast-exact: Fast on unrounded meta-data); full and VL always run")
     ->delimiter(',');
   command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
   command->add_option("--elevation", args->elevation, "Viewpoint, degrees");
@@ -237,7 +269,10 @@ RegisterExperimentCommand(CLI::App & app)
     ->check(CLI::IsMember(OcclusionModeNames()));
   command->add_option("--repeats", args->repeats, "Timings are medians of this many runs")->check(CLI::Range(1, 100));
   command->add_flag("--no-sweep", args->noSweep, "Leave out the step-length and pre-integration sweep");
-  command->add_flag("--paper", args->paper, "The paper's setting: heart, chest, abdomen at the paper's sizes; tables 1-4");
+  command->add_flag("--paper", args->paper,
+                    "The paper's setting: heart, chest, abdomen at the paper's sizes, tables 1-4; and the real CT series");
+  command->add_option("--real-ct", args->realCt, "Where --paper finds philips-s2010 and philips-tilt-s3010")
+    ->capture_default_str();
   command->add_flag("--quick", args->quick, "Phantoms at a quarter of their size, 256x256 images (alone: --paper --quick)");
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read");
   AddThreadsOption(*command, args->threads);

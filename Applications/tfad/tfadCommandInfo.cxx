@@ -125,7 +125,7 @@ PrintDicomInfo(const InfoArguments & args)
             << Optional(meta.windowWidth) << '\n';
 }
 
-/** "L8 drops 3, 1, 0 bits; L16 drops 4, 2, 0 bits (coarse, fine, exact)". */
+/** "L8 drops 5, 2, 0 bits; L16 drops 6, 3, 0 bits (coarse, fine, exact)". */
 std::string
 LayerShiftsText(const LayerShifts & shifts)
 {

@@ -18,6 +18,8 @@ LodOptions::Add(CLI::App & command)
   command.add_option("--occlusion", m_Occlusion, "auto (on when the TF reaches opacity 0.25 per mm), on or off")
     ->check(CLI::IsMember(OcclusionModeNames()))
     ->capture_default_str();
+  command.add_flag("--no-precision-layers", m_NoPrecisionLayers,
+                   "Read L8 and L16 exact only (the paper's levels), not at a lower precision");
   command.add_option("--c-alpha", m_Given.occlusionParameters.cAlpha, "Occlusion constant c_alpha (eq. 7)")
     ->check(CLI::PositiveNumber)
     ->capture_default_str();
@@ -36,6 +38,8 @@ LodOptions::Override(LodSettings & lod, const CLI::App & command) const
     lod.ratio = m_Given.ratio;
   if (given("--occlusion"))
     lod.occlusion = ParseOcclusionMode(m_Occlusion);
+  if (m_NoPrecisionLayers)
+    lod.precisionLayers = false;
   if (given("--c-alpha"))
     lod.occlusionParameters.cAlpha = m_Given.occlusionParameters.cAlpha;
   if (given("--c-n"))
@@ -53,7 +57,7 @@ PrintSelection(std::ostream & out, const SelectionOutcome & o, const LodSettings
   {
     out << (level == Level::L16 ? " " : ", ") << LevelName(level) << ' ' << d[level];
   }
-  out << " (of " << blocks << ")\n"
+  out << " (of " << blocks << "; " << o.selection.ReducedPrecisionCount() << " of them at L8 or L16 below exact precision)\n"
       << "  bytes     " << o.bytes << " (block data " << o.selection.dataBytes << ")\n"
       << "  ratio     " << o.achievedRatio << ":1 against 12 bits per voxel\n"
       << "  stages    significance " << o.significanceMs << " ms, occlusion " << o.occlusionMs << " ms, queue "

@@ -22,6 +22,7 @@ private:
   LodSettings m_Given; ///< scheme and occlusion parsed from the names below when given
   std::string m_Scheme = LodSchemeName(LodSettings{}.scheme);
   std::string m_Occlusion = OcclusionModeName(LodSettings{}.occlusion);
+  bool        m_NoPrecisionLayers = false;
 };
 
 /** The LOD distribution (as the paper's table 4), bytes, achieved ratio and stage times. */

@@ -200,7 +200,7 @@ TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
   const Result info = Tfad("info " + (folder / "dicom.tfad").string());
   ASSERT_EQ(info.exitCode, 0) << info.err;
   for (const char * line : { "TFAD sidecar, format version 2", "Dimensions:           17 x 33 x 5",
-                             "Precision layers:     L8 drops 3, 1, 0 bits; L16 drops 4, 2, 0 bits (coarse, fine, exact)",
+                             "Precision layers:     L8 drops 5, 2, 0 bits; L16 drops 6, 3, 0 bits (coarse, fine, exact)",
                              "Stored values:        int16, 16 bits stored, signed", "Padding value:        -2000 (stored)",
                              "Quantization:         none (lossless)", "Blocks:               6 (2 x 3 x 1)", "L16" })
   {
@@ -310,6 +310,10 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
   {
     EXPECT_TRUE(Contains(select.out, part)) << part << "\n" << select.out;
   }
+  EXPECT_FALSE(Contains(select.out, "; 0 of them at L8 or L16 below exact precision")) << select.out;
+  const Result levels = Tfad("select " + sidecar + " --tf " + tf + " --scheme hq --ratio 10 --no-precision-layers");
+  ASSERT_EQ(levels.exitCode, 0) << levels.err;
+  EXPECT_TRUE(Contains(levels.out, "; 0 of them at L8 or L16 below exact precision")) << levels.out;
   const Result render = Tfad("render " + sidecar + " --tf " + tf + " --scheme virtually-lossless --width 48 --height 48 -o " +
                              (folder / "vl.exr").string());
   ASSERT_EQ(render.exitCode, 0) << render.err;
@@ -367,8 +371,9 @@ TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)
   {
     EXPECT_TRUE(Contains(run.out, part)) << part << "\n" << run.out;
   }
-  // full, VL, HQ and Fast at two ratios, Uni, then HQ and Fast without occlusion: 11 runs.
-  EXPECT_TRUE(Contains(run.out, "(11 runs;")) << run.out;
+  // full, VL with and without precision layers, HQ and Fast at two ratios, Uni, then HQ and
+  // Fast without occlusion: 12 runs.
+  EXPECT_TRUE(Contains(run.out, "(12 runs;")) << run.out;
   EXPECT_TRUE(fs::exists(folder / "report" / "index.html"));
   EXPECT_TRUE(fs::exists(folder / "report" / "volume.tfad")); // the series, compressed for the run
 

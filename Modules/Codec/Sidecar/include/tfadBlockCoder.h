@@ -44,7 +44,9 @@ Reads(const Segment & segment, Level level, std::size_t precision)
  *  [0] for L8, [1] for L16, [.][layer]; non-increasing, ending at 0, steps of at most
  *  coefficients::kMaxRefinementBits. All zero: no layers (everything in the coarse one). */
 using LayerShifts = std::array<std::array<std::uint8_t, kPrecisionCount>, 2>;
-constexpr LayerShifts kDefaultLayerShifts{ { { 3, 1, 0 }, { 4, 2, 0 } } };
+/** The writer's default: precision 0 reads L8's and L16's details at steps 32 and 64, precision 1
+ *  at 4 and 8 (measured against 3,1,0 / 4,2,0 on real CT, docs/Lod.md). */
+constexpr LayerShifts kDefaultLayerShifts{ { { 5, 2, 0 }, { 6, 3, 0 } } };
 constexpr LayerShifts kNoLayerShifts{};
 /** The shift of a part after a layer; 0 for the parts without layers. */
 inline unsigned
@@ -104,6 +106,11 @@ void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLe
 /** Midpoint reconstruction of quantised detail parts up to `lastPart`; false, for corrupt data,
  *  if a coefficient would leave the coder's range. */
 bool Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart);
+
+/** \brief What a block read at (level, precision) holds, made from its quantised coefficients
+ *  held exactly or at a finer precision: L8's and L16's up to the level taken to the
+ *  precision's shift, at the midpoint, as DecodeSegments gives them. */
+void ApplyPrecision(BlockCoefficients & block, const LayerShifts & shifts, Level level, std::size_t precision);
 
 /** Adds the symbols of a block's segments to the histograms (quantised coefficients in). */
 void CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentHistograms & histograms);

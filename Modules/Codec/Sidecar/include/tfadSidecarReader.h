@@ -57,8 +57,8 @@ public:
 
   /** One block at a read level and precision, expanded to 16^3 stored values (clamped to int16). */
   void DecodeBlock(std::size_t block, Level level, std::int16_t * out, std::size_t precision = kExactPrecision) const;
-  /** One block at every read level (out[PartIndex(level)]), reading its data once. */
-  void DecodeBlockLevels(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const;
+  /** One block at every read state (out[n] at kReadStates[n]), expanded to 16^3, reading its data once. */
+  void DecodeBlockStates(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount> & out) const;
 
   /** One block's Side(level)^3 samples at a read level (x fastest; wavelet::InverseToSamples),
    *  clamped to int16. Returns the bytes read. */
@@ -79,11 +79,16 @@ public:
                              const std::array<std::size_t, 3> & size, std::int16_t * out,
                              const ProgressCallback & progress = {}) const;
 
-  /** \brief The whole volume (x fastest) with block b at levels[b]; discarded blocks are not
-   *  read and their voxels get `fill`. Runs on the shared thread pool. Returns the bytes read
-   *  for the blocks. */
+  /** \brief The whole volume (x fastest) with block b at (levels[b], precisions[b]), every
+   *  precision exact when `precisions` is empty; discarded blocks are not read and their
+   *  voxels get `fill`. Runs on the shared thread pool. Returns the bytes read for the blocks. */
+  std::uint64_t DecodeVolume(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
+                             std::int16_t * volume, std::int16_t fill, const ProgressCallback & progress = {}) const;
   std::uint64_t DecodeVolume(const std::vector<Level> & levels, std::int16_t * volume, std::int16_t fill,
-                             const ProgressCallback & progress = {}) const;
+                             const ProgressCallback & progress = {}) const
+  {
+    return DecodeVolume(levels, {}, volume, fill, progress);
+  }
   /** The whole volume with every block at one read level (L16: the stored volume). */
   std::uint64_t DecodeVolume(Level level, std::int16_t * volume, const ProgressCallback & progress = {}) const
   {
@@ -103,6 +108,11 @@ private:
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
+  /** Decodes a block's segments, already in memory, into quantised coefficients at full scale. */
+  void DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
+                       std::size_t precision, BlockCoefficients & coefficients) const;
+  /** Undoes the file's quantisation up to a level; CodecError for a coefficient out of range. */
+  void Dequantized(BlockCoefficients & coefficients, std::size_t block, Level level) const;
   /** Decodes a block's segments, already in memory, into (dequantised) coefficients. */
   void DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                           std::size_t precision, BlockCoefficients & coefficients) const;

@@ -193,6 +193,19 @@ Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevel
   return true;
 }
 
+void
+ApplyPrecision(BlockCoefficients & block, const LayerShifts & shifts, Level level, std::size_t precision)
+{
+  for (std::size_t part = 3; part < PartCount(level); ++part)
+  {
+    const unsigned shift = ShiftAfter(shifts, part, precision);
+    for (std::uint16_t position : wavelet::PartScan(part))
+    {
+      block[position] = FromLayer(coefficients::Shifted(block[position], shift), shift);
+    }
+  }
+}
+
 namespace
 {
 /** The refinement that segment s (layer >= 1) makes. */

@@ -210,7 +210,7 @@ SidecarReader::Read(const ReadPlan & plan) const
 }
 
 void
-SidecarReader::DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
+SidecarReader::DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
                                   Level level, std::size_t precision, BlockCoefficients & coefficients) const
 {
   std::array<const std::uint8_t *, kSegmentCount> segments{};
@@ -231,11 +231,24 @@ SidecarReader::DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlac
                        (IsLayered(segment.part) ? " layer " + std::to_string(segment.layer) : std::string()) + ": " +
                        problem.text);
   }
+}
+
+void
+SidecarReader::Dequantized(BlockCoefficients & coefficients, std::size_t block, Level level) const
+{
   if (!Dequantize(coefficients, m_Header.quantization, PartIndex(level)))
   {
     throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
                      "block " + std::to_string(block) + ": a coefficient beyond the coder's range");
   }
+}
+
+void
+SidecarReader::DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
+                                  Level level, std::size_t precision, BlockCoefficients & coefficients) const
+{
+  DecodeQuantized(buffer, placement, block, level, precision, coefficients);
+  Dequantized(coefficients, block, level);
 }
 
 std::uint64_t
@@ -268,15 +281,21 @@ SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out, s
 }
 
 void
-SidecarReader::DecodeBlockLevels(std::size_t block,
-                                 std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount> & out) const
+SidecarReader::DecodeBlockStates(std::size_t block,
+                                 std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount> & out) const
 {
-  BlockCoefficients all;
-  ReadCoefficients(block, Level::L16, kExactPrecision, all);
-  for (const Level level : kReadLevels)
+  ReadPlan                        plan;
+  const SegmentPlacement          placement = Plan(block, Level::L16, kExactPrecision, plan);
+  const std::vector<std::uint8_t> buffer = Read(plan);
+  BlockCoefficients               all;
+  DecodeQuantized(buffer.data(), placement, block, Level::L16, kExactPrecision, all);
+  for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
+    const BlockState  state = kReadStates[n];
     BlockCoefficients coefficients = all; // Reconstruct zeroes what lies beyond the level
-    Reconstruct(coefficients, level, out[PartIndex(level)].data());
+    ApplyPrecision(coefficients, m_Header.layerShifts, state.level, state.precision);
+    Dequantized(coefficients, block, state.level);
+    Reconstruct(coefficients, state.level, out[n].data());
   }
 }
 
@@ -359,13 +378,21 @@ SidecarReader::DecodeRegion(Level level, const std::array<std::size_t, 3> & star
 }
 
 std::uint64_t
-SidecarReader::DecodeVolume(const std::vector<Level> & levels, std::int16_t * volume, std::int16_t fill,
-                            const ProgressCallback & progress) const
+SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
+                            std::int16_t * volume, std::int16_t fill, const ProgressCallback & progress) const
 {
   if (levels.size() != m_Header.blockCount)
   {
     throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "the level map does not have one level per block");
   }
+  if (!precisions.empty() && precisions.size() != m_Header.blockCount)
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                     "the precision map does not have one precision per block");
+  }
+  const auto precisionOf = [&](std::size_t b) -> std::size_t {
+    return precisions.empty() ? kExactPrecision : precisions[b];
+  };
   for (const Level level : levels)
   {
     if (!IsLevel(static_cast<unsigned>(level)))
@@ -388,7 +415,7 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, std::int16_t * vo
     {
       if (levels[b] != Level::Discarded)
       {
-        placements[b - first] = Plan(b, levels[b], kExactPrecision, plan);
+        placements[b - first] = Plan(b, levels[b], precisionOf(b), plan);
       }
     }
     const std::vector<std::uint8_t> buffer = Read(plan);
@@ -403,7 +430,7 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, std::int16_t * vo
       else
       {
         BlockCoefficients coefficients;
-        DecodeCoefficients(buffer.data(), placements[b - first], b, levels[b], kExactPrecision, coefficients);
+        DecodeCoefficients(buffer.data(), placements[b - first], b, levels[b], precisionOf(b), coefficients);
         Reconstruct(coefficients, levels[b], decoded);
       }
       m_Grid.Insert(decoded, b, volume);

@@ -55,7 +55,32 @@ ExpectEveryStateDecodes(const std::vector<std::int16_t> & voxels, const std::arr
   tfad::CompressVolume(voxels.data(), Describe(size[0], size[1], size[2]), options, path);
   const tfad::SidecarReader reader(path);
   EXPECT_EQ(reader.Header().layerShifts, shifts);
-  for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+  const std::size_t                 blocks = reader.Grid().BlockCount();
+  std::vector<tfad::Level>          levels(blocks);
+  std::vector<std::uint8_t>         precisions(blocks);
+  std::vector<std::int16_t>         expectedVolume(voxels.size());
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadStateCount> states;
+    reader.DecodeBlockStates(b, states);
+    for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
+    {
+      const tfad::BlockState state = tfad::kReadStates[n];
+      ASSERT_EQ(tfad::StateIndex(state), n);
+      ASSERT_TRUE(std::equal(states[n].begin(), states[n].end(),
+                             Expected(voxels, reader.Grid(), b, state.level, state.precision, shifts).begin()))
+        << name << " block " << b << " state " << n;
+    }
+    // A volume with a different state in every block.
+    const tfad::BlockState state = tfad::kReadStates[(b * 5 + 2) % tfad::kReadStateCount];
+    levels[b] = state.level;
+    precisions[b] = state.precision;
+    reader.Grid().Insert(states[(b * 5 + 2) % tfad::kReadStateCount].data(), b, expectedVolume.data());
+  }
+  std::vector<std::int16_t> volume(voxels.size());
+  reader.DecodeVolume(levels, precisions, volume.data(), 0);
+  ASSERT_EQ(volume, expectedVolume) << name;
+  for (std::size_t b = 0; b < blocks; ++b)
     for (const tfad::Level level : tfad::kReadLevels)
       for (std::size_t precision = 0; precision < tfad::kPrecisionCount; ++precision)
       {
@@ -106,13 +131,15 @@ TEST(PrecisionLayers, EveryLevelAndPrecisionOfHardVolumesDecodesToItsStatedRecon
 
 TEST(PrecisionLayers, CoarseAndFineLayersReadAsTheWqFilesOfTheirSteps)
 {
-  // Layers drop 3, 1, 0 bits of L8 and 4, 2, 0 of L16: at precision 0 the lossless file reads
-  // as a WQ file with steps 1, 1, 8, 16 (L2, L4, L8, L16), at precision 1 as one with 1, 1, 2, 4.
+  // Layers drop 5, 2, 0 bits of L8 and 6, 3, 0 of L16 (the default): at precision 0 the
+  // lossless file reads as a WQ file with steps 1, 1, 32, 64 (L2, L4, L8, L16), at precision 1
+  // as one with 1, 1, 4, 8.
+  ASSERT_EQ(tfad::kDefaultLayerShifts, (tfad::LayerShifts{ { { 5, 2, 0 }, { 6, 3, 0 } } }));
   const auto folder = FreshTestFolder();
   const auto voxels = tfad::test::SmoothWithNoise({ 40, 24, 20 }, 6);
   tfad::CompressVolume(voxels.data(), Describe(40, 24, 20), {}, (folder / "layers.tfad").string());
   const tfad::SidecarReader layers((folder / "layers.tfad").string());
-  const std::array<std::array<std::uint16_t, 4>, 2> steps{ { { 1, 1, 8, 16 }, { 1, 1, 2, 4 } } };
+  const std::array<std::array<std::uint16_t, 4>, 2> steps{ { { 1, 1, 32, 64 }, { 1, 1, 4, 8 } } };
   for (std::size_t precision = 0; precision < 2; ++precision)
   {
     tfad::CompressionOptions wq;

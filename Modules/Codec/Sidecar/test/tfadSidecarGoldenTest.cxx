@@ -77,6 +77,7 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
     const auto   voxels = GoldenVolume(s[0], s[1], s[2]);
     tfad::CompressionOptions options;
     options.quantization = golden.quantization;
+    options.layerShifts = { { { 3, 1, 0 }, { 4, 2, 0 } } }; // the goldens pin the format, not the default
     const fs::path pinned = fs::path(TFAD_GOLDEN_DIR) / golden.name;
     if (std::getenv("TFAD_REGENERATE_GOLDEN"))
     {

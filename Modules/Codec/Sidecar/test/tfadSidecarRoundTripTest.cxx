@@ -98,12 +98,13 @@ TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
     tfad::wavelet::Inverse53(expected, level);
     std::int16_t decoded[tfad::kBlockVoxels];
     reader.DecodeBlock(1, level, decoded);
-    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadLevelCount> all;
-    reader.DecodeBlockLevels(1, all);
+    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadStateCount> all;
+    reader.DecodeBlockStates(1, all);
     for (std::size_t n = 0; n < tfad::kBlockVoxels; ++n)
     {
       ASSERT_EQ(decoded[n], expected[n]) << tfad::LevelName(level) << " voxel " << n;
-      ASSERT_EQ(all[tfad::PartIndex(level)][n], expected[n]) << tfad::LevelName(level) << " voxel " << n;
+      ASSERT_EQ(all[tfad::StateIndex({ level, tfad::kExactPrecision })][n], expected[n])
+        << tfad::LevelName(level) << " voxel " << n;
     }
   }
 }

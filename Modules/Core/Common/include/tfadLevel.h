@@ -44,6 +44,32 @@ constexpr std::array<Level, 6>       kLevelsFinestFirst{ Level::L16, Level::L8, 
 constexpr std::size_t kPrecisionCount = 3;
 constexpr std::size_t kExactPrecision = kPrecisionCount - 1;
 
+/** True for the levels whose details have precision layers (L8 and L16). */
+constexpr bool HasPrecisionLayers(Level level) { return level == Level::L8 || level == Level::L16; }
+
+/** \brief What of a block is read: a level and, for L8 and L16, a precision (exact otherwise).
+ *
+ * The read states, coarse to fine, are kReadStates; the selection moves a block between them.
+ */
+struct BlockState
+{
+  Level         level = Level::Discarded;
+  std::uint8_t  precision = kExactPrecision;
+
+  constexpr bool operator==(const BlockState & other) const
+  {
+    return level == other.level && precision == other.precision;
+  }
+  constexpr bool operator!=(const BlockState & other) const { return !(*this == other); }
+};
+constexpr std::size_t kReadStateCount = 3 + 2 * kPrecisionCount;
+/** Every state a block can be read at: L1, L2, L4, then L8 and L16 at each precision. */
+constexpr std::array<BlockState, kReadStateCount> kReadStates{ {
+  { Level::L1, kExactPrecision }, { Level::L2, kExactPrecision }, { Level::L4, kExactPrecision },
+  { Level::L8, 0 }, { Level::L8, 1 }, { Level::L8, 2 }, { Level::L16, 0 }, { Level::L16, 1 }, { Level::L16, 2 } } };
+/** The read state holding everything: L16 exact. */
+constexpr std::size_t kFullState = kReadStateCount - 1;
+
 /** Samples along each side (0 for Discarded). */
 constexpr std::size_t Side(Level level) { return static_cast<std::size_t>(level); }
 /** Samples of the block at this level (0 for Discarded). */
@@ -73,6 +99,14 @@ PartCount(Level level)
 
 /** The part that completes a read level (L1: 0, ..., L16: 4). */
 constexpr std::size_t PartIndex(Level level) { return PartCount(level) - 1; }
+
+/** The place of a read state in kReadStates. */
+constexpr std::size_t
+StateIndex(const BlockState & state)
+{
+  return HasPrecisionLayers(state.level) ? 3 + kPrecisionCount * (PartIndex(state.level) - 3) + state.precision
+                                         : PartIndex(state.level);
+}
 
 /** The level that part `part` (0..4) completes. */
 constexpr Level LevelOfPart(std::size_t part) { return kReadLevels[part]; }

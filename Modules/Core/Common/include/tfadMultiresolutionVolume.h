@@ -24,6 +24,7 @@ public:
     std::uint64_t offset = 0; ///< of the block's first sample in the pool
     Level         level = Level::Discarded;
     std::int16_t  standIn = 0; ///< the value a discarded block stands for
+    std::uint8_t  precision = kExactPrecision; ///< of L8's and L16's details (tfadLevel.h)
   };
 
   /** The smallest and largest value a block holds (its stand-in for a discarded block). */
@@ -42,6 +43,7 @@ public:
   const BlockGrid &            Grid() const { return m_Grid; }
   const Entry &                At(std::size_t block) const { return m_Index[block]; }
   Level                        LevelOf(std::size_t block) const { return m_Index[block].level; }
+  BlockState                   StateOf(std::size_t block) const { return { m_Index[block].level, m_Index[block].precision }; }
   /** The block's samples, or null for a discarded block. */
   const std::int16_t *         Samples(std::size_t block) const
   {

@@ -18,7 +18,8 @@ const std::array<std::array<std::uint16_t, 4>, 3> & WaveletQuantizationSettings(
 struct ExperimentSettings
 {
   std::string              name = "volume";                             ///< the data set, for titles
-  std::vector<std::string> schemes{ "hq", "fast", "fast-exact", "rece", "uni", "wq", "hq+wq" }; ///< full and VL always run
+  /** full, virtually-lossless and virtually-lossless-levels always run; "-levels": without precision layers. */
+  std::vector<std::string> schemes{ "hq", "fast", "hq-levels", "fast-levels", "fast-exact", "rece", "uni", "wq", "hq+wq" };
   std::vector<double>      ratios{ 4, 8, 15, 30, 60 };
   TransferFunction         transferFunction;
   CameraSpec               camera;
@@ -38,7 +39,7 @@ struct ExperimentSettings
 struct RunRecord
 {
   std::string                label;  ///< unique, also the stem of its image files: "hq-15", "wq2", "step-1-pi-off"
-  std::string                scheme; ///< full, virtually-lossless, hq, fast, rece, uni, wq, hq+wq, render
+  std::string                scheme; ///< full, virtually-lossless[-levels], hq[-levels], fast[-levels], fast-exact, rece, uni, wq, hq+wq, render
   bool                       occlusion = false;
   std::string                quantization; ///< "2/4/8/16" for a WQ file; empty when lossless
   double                     targetRatio = 0; ///< 0: the scheme takes no target
@@ -47,6 +48,7 @@ struct RunRecord
   double                     deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
   double                     volumePsnr = 0; ///< of the decoded volume against the original; infinite if equal
   std::array<std::size_t, 6> distribution{}; ///< blocks per level, finest first (kLevelsFinestFirst)
+  std::size_t                reducedPrecision = 0; ///< blocks read at L8 or L16 below exact precision
   double                     selectMs = 0, decodeMs = 0, renderMs = 0; ///< medians
   double                     step = 0;
   bool                       preIntegration = true;
@@ -100,6 +102,11 @@ struct ExperimentResult
  */
 ExperimentResult RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settings,
                                const std::string & directory);
+
+/** A scheme name without its "-levels" suffix (hq-levels: hq). */
+std::string BaseScheme(const std::string & scheme);
+/** False for the "-levels" schemes: L8 and L16 exact only, as in the paper. */
+bool UsesPrecisionLayers(const std::string & scheme);
 
 /** The runs RunExperiment makes, in order, without running them (labels and schemes). */
 std::vector<RunRecord> PlanRuns(const ExperimentSettings & settings, bool occlusionApplies);

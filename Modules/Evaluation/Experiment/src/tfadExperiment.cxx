@@ -60,6 +60,24 @@ StepsText(const std::array<std::uint16_t, 4> & steps)
          std::to_string(steps[3]);
 }
 
+} // namespace
+
+std::string
+BaseScheme(const std::string & scheme)
+{
+  const std::string suffix = "-levels";
+  const bool        levels = scheme.size() > suffix.size() && scheme.compare(scheme.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return levels ? scheme.substr(0, scheme.size() - suffix.size()) : scheme;
+}
+
+bool
+UsesPrecisionLayers(const std::string & scheme)
+{
+  return BaseScheme(scheme) == scheme;
+}
+
+namespace
+{
 RunRecord
 Run(std::string label, std::string scheme, double ratio = 0)
 {
@@ -72,8 +90,9 @@ Run(std::string label, std::string scheme, double ratio = 0)
 
 /** The selection scheme a run uses (WQ files are decoded in full). */
 LodScheme
-SelectionScheme(const std::string & scheme)
+SelectionScheme(const std::string & name)
 {
+  const std::string scheme = BaseScheme(name);
   if (scheme == "wq")
   {
     return LodScheme::Full;
@@ -250,7 +269,8 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
       throw std::invalid_argument("ratio " + Number(ratio) + " is below 1");
     }
   }
-  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless") };
+  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless"),
+                               Run("virtually-lossless-levels", "virtually-lossless-levels") };
   const auto             targeted = [&](const std::string & prefix, const std::string & scheme, bool occlusion) {
     for (double ratio : settings.ratios)
     {
@@ -261,7 +281,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
   };
   for (const std::string & scheme : settings.schemes)
   {
-    if (scheme == "hq" || scheme == "fast" || scheme == "fast-exact")
+    if (scheme == "hq" || scheme == "fast" || scheme == "hq-levels" || scheme == "fast-levels" || scheme == "fast-exact")
     {
       targeted(scheme, scheme, occlusionApplies);
     }
@@ -293,7 +313,8 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
     }
     else
     {
-      throw std::invalid_argument("unknown scheme '" + scheme + "' (hq, fast, fast-exact, rece, uni, wq, hq+wq)");
+      throw std::invalid_argument("unknown scheme '" + scheme +
+                                  "' (hq, fast, hq-levels, fast-levels, fast-exact, rece, uni, wq, hq+wq)");
     }
   }
   // The occlusion gain: the same selections without it.
@@ -434,6 +455,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       const SidecarReader & reader = run.quantization.empty() ? lossless : wqReader(run.quantization);
       SelectionRequest      request = base;
       request.scheme = SelectionScheme(run.scheme);
+      request.precisionLayers = UsesPrecisionLayers(run.scheme);
       request.ratio = run.targetRatio > 0 ? run.targetRatio : 1;
       request.occlusion = run.occlusion ? OcclusionMode::On : OcclusionMode::Off;
       SelectionOutcome outcome;
@@ -457,6 +479,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       run.achievedRatio = outcome.achievedRatio;
       run.bytesRead = reader.MetadataBytes() + blockBytes;
       run.distribution = outcome.selection.distribution.FinestFirst();
+      run.reducedPrecision = outcome.selection.ReducedPrecisionCount();
       run.note = outcome.note;
       run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
       if (reference.pixels.empty())

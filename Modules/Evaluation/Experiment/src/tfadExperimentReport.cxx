@@ -40,8 +40,9 @@ SchemeCurve(const ExperimentResult & result, const std::string & scheme, double 
 {
   std::vector<CurvePoint> curve;
   // The TF-driven schemes ran with occlusion when it applied, and again without for the gain.
-  const bool withOcclusion =
-    result.occlusionApplies && (scheme == "hq" || scheme == "fast" || scheme == "fast-exact" || scheme == "hq+wq");
+  const std::string base = BaseScheme(scheme);
+  const bool        withOcclusion =
+    result.occlusionApplies && (base == "hq" || base == "fast" || base == "fast-exact" || base == "hq+wq");
   for (const RunRecord & run : result.runs)
   {
     const bool targeted = run.targetRatio > 0 && run.occlusion == withOcclusion;
@@ -101,19 +102,38 @@ OcclusionGains(const ExperimentResult & result)
   return gains;
 }
 
+namespace
+{
+/** A CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break. */
+std::string
+CsvField(const std::string & text)
+{
+  if (text.find_first_of(",\"\r\n") == std::string::npos)
+  {
+    return text;
+  }
+  std::string quoted = "\"";
+  for (const char c : text)
+  {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quoted + '"';
+}
+} // namespace
+
 void
 WriteResultsCsv(const ExperimentResult & result, const std::string & path)
 {
   AtomicFile    file(path);
   std::ofstream out(file.TemporaryPath());
   out << "dataset,label,scheme,occlusion,quantization,target_ratio,achieved_ratio,bytes_read,dE_rms,dE6,max_dE,"
-         "volume_psnr_db,L16,L8,L4,L2,L1,discarded,select_ms,decode_ms,render_ms,total_ms,repeats,threads,step_mm,"
+         "volume_psnr_db,L16,L8,L4,L2,L1,discarded,reduced_precision,select_ms,decode_ms,render_ms,total_ms,repeats,threads,step_mm,"
          "pre_integration,resident_bytes,interblock_dE_rms,interblock_dE6,interblock_max_dE,interblock_render_ms,"
          "interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,interblock_fixed_render_ms,image,note\n";
   out << std::setprecision(10);
   for (const RunRecord & r : result.runs)
   {
-    out << result.name << ',' << r.label << ',' << r.scheme << ',' << (r.occlusion ? "on" : "off") << ','
+    out << CsvField(result.name) << ',' << r.label << ',' << r.scheme << ',' << (r.occlusion ? "on" : "off") << ','
         << r.quantization << ',';
     if (r.targetRatio > 0)
     {
@@ -125,14 +145,14 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
     {
       out << ',' << count;
     }
-    out << ',' << r.selectMs << ',' << r.decodeMs << ',' << r.renderMs << ',' << r.selectMs + r.decodeMs + r.renderMs
+    out << ',' << r.reducedPrecision << ',' << r.selectMs << ',' << r.decodeMs << ',' << r.renderMs << ',' << r.selectMs + r.decodeMs + r.renderMs
         << ',' << result.repeats << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
         << ',' << r.residentBytes;
     for (const auto & m : { r.interblockAdaptive, r.interblockFixed })
     {
       out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.renderMs;
     }
-    out << ',' << r.label << ".png," << r.note << '\n';
+    out << ',' << r.label << ".png," << CsvField(r.note) << '\n';
   }
   out.close();
   if (!out)

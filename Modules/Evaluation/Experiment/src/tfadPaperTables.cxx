@@ -174,15 +174,26 @@ TableFour(const ExperimentResult & chest, std::ostream & out)
 }
 } // namespace
 
+namespace
+{
+/** A data set's settings with the view every paper-setting run shares. */
 ExperimentSettings
-PaperSettings(const std::string & phantom, const TransferFunction & tf)
+ViewedSettings(const std::string & name, const TransferFunction & tf)
 {
   ExperimentSettings settings;
-  settings.name = phantom;
+  settings.name = name;
   settings.transferFunction = tf;
   settings.camera.azimuth = 30;
   settings.camera.elevation = 15;
   settings.camera.zoom = 1.3;
+  return settings;
+}
+} // namespace
+
+ExperimentSettings
+PaperSettings(const std::string & phantom, const TransferFunction & tf)
+{
+  ExperimentSettings settings = ViewedSettings(phantom, tf);
   if (phantom == "heart")
   {
     settings.schemes = { "hq", "wq", "hq+wq" };
@@ -200,6 +211,23 @@ PaperSettings(const std::string & phantom, const TransferFunction & tf)
     settings.ratios = { 4, 6, 8, 17.5, 40.3, 100 };
     settings.panelRatioIndex = 3;
   }
+  return settings;
+}
+
+const std::vector<std::string> &
+RealCtSeries()
+{
+  static const std::vector<std::string> series{ "philips-s2010", "philips-tilt-s3010" };
+  return series;
+}
+
+ExperimentSettings
+RealCtSettings(const std::string & series, const TransferFunction & tf)
+{
+  ExperimentSettings settings = ViewedSettings(series, tf);
+  settings.schemes = { "hq", "fast", "hq-levels", "fast-levels", "rece", "uni", "wq" };
+  settings.ratios = { 8, 15, 30, 60 };
+  settings.panelRatioIndex = 1;
   return settings;
 }
 

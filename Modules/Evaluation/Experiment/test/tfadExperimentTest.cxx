@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -82,13 +83,13 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   tfad::WriteResultsCsv(result, (report / "results.csv").string());
   tfad::WriteReportHtml(result, (report / "index.html").string());
 
-  // The runs asked for, in order: full and VL, each scheme at each ratio (HQ, Fast, Fast on the
-  // exact meta-data, RecE), Uni, WQ1-3, WQ1 + HQ, HQ and Fast again without occlusion (this TF
-  // is opaque), and the render sweep.
+  // The runs asked for, in order: full and VL with and without precision layers, each scheme at
+  // each ratio (HQ, Fast, both without precision layers, Fast on the exact meta-data, RecE), Uni,
+  // WQ1-3, WQ1 + HQ, HQ and Fast again without occlusion (this TF is opaque), the render sweep.
   ASSERT_TRUE(result.occlusionApplies);
   const std::vector<tfad::RunRecord> plan = tfad::PlanRuns(settings, true);
   ASSERT_EQ(result.runs.size(), plan.size());
-  EXPECT_EQ(plan.size(), 2u + 2 + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
+  EXPECT_EQ(plan.size(), 3u + 2 + 2 + 2 + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
   const auto rows = ReadCsv(report / "results.csv");
   ASSERT_EQ(rows.size(), plan.size() + 1);
   for (std::size_t k = 0; k < plan.size(); ++k)
@@ -146,7 +147,10 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   // All blocks at L16: the interblock render is the expanded one (trilinear everywhere).
   EXPECT_LT(full.interblockAdaptive.maxDeltaE, 0.05);
   EXPECT_LT(full.interblockFixed.maxDeltaE, 0.05);
-  EXPECT_LT(result.Find("fast-10")->residentBytes, full.residentBytes / 4);
+  // Levels alone hold a quarter of the samples at 10:1; precision states spend the same bytes
+  // on more samples at coarser precision (measured 39 %).
+  EXPECT_LT(result.Find("fast-levels-10")->residentBytes, full.residentBytes / 4);
+  EXPECT_LT(result.Find("fast-10")->residentBytes, full.residentBytes / 2);
 
   // The HTML: every file it references exists beside it, and nothing is fetched from anywhere.
   std::ifstream      in(report / "index.html");
@@ -189,7 +193,7 @@ TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
   }
   catch (const std::invalid_argument & e)
   {
-    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, fast-exact, rece, uni, wq, hq+wq)");
+    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, hq-levels, fast-levels, fast-exact, rece, uni, wq, hq+wq)");
   }
   settings.schemes = { "hq" };
   settings.ratios = {};
@@ -201,9 +205,10 @@ TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
   settings.schemes = { "hq", "fast" };
   settings.renderSweep = false;
   const auto runs = tfad::PlanRuns(settings, false);
-  ASSERT_EQ(runs.size(), 4u);
-  EXPECT_EQ(runs[2].label, "hq-8");
-  EXPECT_EQ(runs[3].label, "fast-8");
+  ASSERT_EQ(runs.size(), 5u);
+  EXPECT_EQ(runs[2].label, "virtually-lossless-levels");
+  EXPECT_EQ(runs[3].label, "hq-8");
+  EXPECT_EQ(runs[4].label, "fast-8");
 }
 
 TEST(Experiment, SummaryTablesFromHandMadeRuns)
@@ -272,4 +277,24 @@ TEST(Experiment, PaperTablesPutOursBesideThePapers)
   EXPECT_NE(text.find("50% |"), std::string::npos) << text;
   EXPECT_NE(text.find("38%"), std::string::npos) << text;
   EXPECT_NE(text.find("    11    22    33    44    55    66"), std::string::npos) << text;
+}
+
+TEST(Experiment, ThePaperSettingAddsTheRealCtSeriesWithEverySchemeWithAndWithoutPrecisionLayers)
+{
+  EXPECT_EQ(tfad::RealCtSeries(), (std::vector<std::string>{ "philips-s2010", "philips-tilt-s3010" }));
+  const tfad::ExperimentSettings settings = tfad::RealCtSettings("philips-s2010", tfad::TransferFunction());
+  EXPECT_EQ(settings.name, "philips-s2010");
+  const auto runs = tfad::PlanRuns(settings, true);
+  // full, VL twice; HQ, Fast, both levels-only, RecE at 8, 15, 30, 60; Uni; WQ1-3; HQ and Fast
+  // without occlusion; the sweep.
+  EXPECT_EQ(runs.size(), 3u + 5 * 4 + 1 + 3 + 2 * 4 + 8);
+  const auto has = [&](const std::string & label) {
+    return std::any_of(runs.begin(), runs.end(), [&](const tfad::RunRecord & run) { return run.label == label; });
+  };
+  EXPECT_TRUE(has("hq-levels-60"));
+  EXPECT_TRUE(has("fast-levels-8"));
+  EXPECT_TRUE(has("virtually-lossless-levels"));
+  EXPECT_TRUE(tfad::UsesPrecisionLayers("hq"));
+  EXPECT_FALSE(tfad::UsesPrecisionLayers("hq-levels"));
+  EXPECT_EQ(tfad::BaseScheme("fast-levels"), "fast");
 }

@@ -15,7 +15,7 @@ namespace tfad
 enum class LodScheme
 {
   Full,              ///< every block at L16: the reference
-  VirtuallyLossless, ///< every block with significance at L16
+  VirtuallyLossless, ///< every block at its cheapest state within kVirtuallyLosslessDeltaE of L16 exact
   HighQuality,       ///< HQ significance, iterative queue
   Fast,              ///< Fast significance, single pass
   ReconstructionError, ///< RecE baseline: TF-blind, nothing discarded, iterative queue
@@ -40,6 +40,10 @@ std::string              OcclusionModeName(OcclusionMode mode); ///< auto, on, o
 std::vector<std::string> OcclusionModeNames();
 OcclusionMode            ParseOcclusionMode(const std::string & name); ///< throws std::invalid_argument naming the choices
 
+/** Virtually lossless keeps every voxel's TF content, and every midpoint across a border, within
+ *  this ΔE of L16 exact (chosen by measurement on real CT and the phantoms, docs/Lod.md). */
+constexpr double kVirtuallyLosslessDeltaE = 4.0;
+
 /** \brief What a user chooses about the selection: the CLI's LOD flags and a scene's "lod", typed. */
 struct LodSettings
 {
@@ -47,6 +51,7 @@ struct LodSettings
   double              ratio = 15; ///< target de facto ratio against 12 bits per voxel
   OcclusionMode       occlusion = OcclusionMode::Auto;
   OcclusionParameters occlusionParameters;
+  bool                precisionLayers = true; ///< false: L8 and L16 exact only (the paper's levels)
 };
 
 struct SelectionRequest
@@ -56,6 +61,9 @@ struct SelectionRequest
   TransferFunction    transferFunction;
   OcclusionMode       occlusion = OcclusionMode::Auto;
   OcclusionParameters occlusionParameters;
+  bool                precisionLayers = true; ///< false: L8 and L16 exact only (the paper's levels)
+  /** Read the transparent neighbours of content at L1 (InterpolationApron) instead of discarding them. */
+  bool                interpolationApron = true;
   glm::dvec3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
   double              renderStep = 0.5;
 };
@@ -108,7 +116,7 @@ private:
   const SidecarReader &             m_Reader;
   std::vector<BlockMetadata>        m_OwnMetadata;
   const std::vector<BlockMetadata> * m_Metadata; ///< the reader's or m_OwnMetadata
-  std::vector<LevelBytes>           m_Bytes;
+  std::vector<StateBytes>           m_Bytes;
   int                     m_Low = 0, m_High = 0; ///< stored value range of the volume
   std::unique_ptr<Cache> m_Cache;
   Counters               m_Counters;

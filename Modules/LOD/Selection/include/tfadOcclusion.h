@@ -10,11 +10,16 @@
 
 namespace tfad
 {
-/** The paper's occlusion constants (sec. 3.3): 1.3 and 0.5 for the abdomen, 1.2 and 0.1 for the heart. */
+/** \brief The occlusion constants of eq. 7, fitted against HQ renders (Testing/Benchmarks/tfadOcclusionFit).
+ *
+ * The fit over philips-s2010, philips-tilt-s3010 and the abdomen and chest phantoms at 15:1
+ * and 30:1 (docs/Lod.md): c_α 0.5, c_n 1.0, ΔE_RMS 24% lower than without occlusion on average;
+ * the paper's hand-set 1.3 and 0.5 (abdomen; 1.2 and 0.1 for the heart) give 22%.
+ */
 struct OcclusionParameters
 {
-  double cAlpha = 1.3;
-  double cN = 0.5;
+  double cAlpha = 0.5;
+  double cN = 1.0;
 };
 
 /** A block's opacity as occlusion sees it, from its histogram and the TF. */

@@ -1,6 +1,7 @@
 #ifndef tfadPriorityScheme_h
 #define tfadPriorityScheme_h
 
+#include "tfadBlockGrid.h"
 #include "tfadLevel.h"
 #include "tfadSignificance.h"
 
@@ -10,51 +11,74 @@
 
 namespace tfad
 {
-/** Bytes a block reads at each read level (its prefix), indexed by PartIndex. */
-using LevelBytes = std::array<std::uint64_t, kReadLevelCount>;
+/** Bytes a block reads at each read state (its segments), indexed as kReadStates. */
+using StateBytes = std::array<std::uint64_t, kReadStateCount>;
 
-/** \brief A per-block level map and what it costs; distribution counts the blocks per level. */
+/** \brief A per-block state map (level and precision) and what it costs; distribution counts the blocks per level. */
 struct LevelSelection
 {
   std::vector<Level>         levels;
-  std::vector<std::int16_t>  standIns; ///< per block, the value a discarded one is filled with (LodSelector sets them)
+  std::vector<std::uint8_t>  precisions; ///< per block; kExactPrecision for the levels without layers
+  std::vector<std::int16_t>  standIns;   ///< per block, the value a discarded one is filled with (LodSelector sets them)
   LevelCounts                distribution;
-  std::uint64_t              dataBytes = 0; ///< of the selected block prefixes
+  std::uint64_t              dataBytes = 0; ///< of the selected blocks' segments
   bool                       budgetMet = true;
 
-  void Count();
+  BlockState StateOf(std::size_t block) const { return { levels[block], precisions[block] }; }
+  void       Set(std::size_t block, BlockState state)
+  {
+    levels[block] = state.level;
+    precisions[block] = state.precision;
+  }
+  /** Blocks whose L8 or L16 is read below exact precision. */
+  std::size_t ReducedPrecisionCount() const;
+  void        Count();
 };
 
-/** The start of every scheme: no content discarded, the rest at L1. */
-LevelSelection InitialSelection(const std::vector<BlockClass> & classes, const std::vector<LevelBytes> & bytes);
+/** \brief The states a selection may choose: all, or (without precision layers) only the exact ones. */
+struct StateChoice
+{
+  bool precisionLayers = true;
 
-/** \brief The HQ priority scheme (sec. 3.2), iterative.
+  bool Allows(std::size_t state) const { return precisionLayers || kReadStates[state].precision == kExactPrecision; }
+};
+
+/** \brief The blocks without content that touch a block with content (26 neighbours): what the
+ *  renderer's interpolation reaches across a kept block's faces, edges and corners. */
+std::vector<bool> InterpolationApron(const BlockGrid & grid, const std::vector<BlockClass> & classes);
+
+/** \brief The start of every scheme: blocks without content discarded, the rest at L1.
  *
- * Each varying block has one queue entry, its best transition from its current level to
- * any higher one by Δs = (s(from) - s(to)) / (N_to - N_from), N the voxels of a level. The
- * best entry is applied while its bytes fit the budget; the block's next best transition is
- * then queued. Ties go to the lower block index and, within a block, to the smaller jump.
+ * A discarded block in `apron` (a neighbour of content, whose values the renderer's
+ * interpolation reaches) is read at L1 instead, so borders blend with its own coarse values.
  */
-LevelSelection PrioritizeHighQuality(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
-                                     const std::vector<LevelBytes> & bytes, std::uint64_t dataBudget);
+LevelSelection InitialSelection(const std::vector<BlockClass> & classes, const std::vector<StateBytes> & bytes,
+                                const std::vector<bool> & apron = {});
 
-/** \brief The Fast priority scheme (sec. 3.2), one pass.
+/** \brief HQ and Fast priority (sec. 3.2, with precision states): the best gain per byte first.
  *
- * All six transitions without L2 (1->4, 1->8, 1->16, 4->8, 4->16, 8->16) of every varying
- * block are sorted by Δs once; a transition whose predecessor (a transition reaching its
- * start level) could come later is given a Δs just below its predecessor's. The sorted list
- * is traversed, skipping transitions that do not start at the block's current level, until
- * the next one does not fit the budget.
+ * The states that the choice allows of each block read from the start (InitialSelection) form
+ * points (bytes read, s); from L1 the
+ * block can only profit along the lower convex hull of those points, whose steps have falling
+ * gains Δs / Δbytes (METHOD.md, "Precision as a level of detail"). Every step of every block
+ * is sorted once by gain (ties: lower block first); the sorted steps are applied in order, a
+ * block's in its hull's order, while they fit the budget; a step that does not fit ends its
+ * block's rise, the others go on. This is the paper's HQ queue (each block's best transition
+ * from its current state, states skipped where they do not pay) for any number of states, in
+ * one sort as its Fast scheme; the schemes differ in their significance.
  */
-LevelSelection PrioritizeFast(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
-                              const std::vector<LevelBytes> & bytes, std::uint64_t dataBudget);
+LevelSelection Prioritize(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
+                          const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, StateChoice choice = {},
+                          const std::vector<bool> & apron = {});
 
-/** Virtually lossless: every block with non-zero significance at L16, constant ones at L1. */
-LevelSelection VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
-                                 const std::vector<LevelBytes> & bytes);
+/** \brief Virtually lossless: each block read from the start (InitialSelection) at its cheapest
+ *  allowed state whose largest voxel ΔE (`peak`, HighQualitySignificance) is at most `threshold`. */
+LevelSelection VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Significance> & peak,
+                                 const std::vector<StateBytes> & bytes, double threshold, StateChoice choice = {},
+                                 const std::vector<bool> & apron = {});
 
-/** Every block at one level (Uni: 8; full: 16), nothing discarded. */
-LevelSelection Uniform(std::size_t blocks, Level level, const std::vector<LevelBytes> & bytes);
+/** Every block at one level, exact (Uni: 8; full: 16), nothing discarded. */
+LevelSelection Uniform(std::size_t blocks, Level level, const std::vector<StateBytes> & bytes);
 
 } // namespace tfad
 

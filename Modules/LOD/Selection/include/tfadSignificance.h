@@ -10,28 +10,61 @@
 
 namespace tfad
 {
-/** s(λ) for λ = L1, L2, L4, L8, L16, indexed by PartIndex; s(L16) = 0. */
-using Significance = std::array<double, kReadLevelCount>;
+/** s of every read state, indexed as kReadStates; s(L16 exact) = 0. */
+using Significance = std::array<double, kReadStateCount>;
 
-/** A block reconstructed at every read level, 16^3 stored values each, indexed by PartIndex. */
-using BlockLevels = std::array<std::array<std::int16_t, kBlockVoxels>, kReadLevelCount>;
+/** A block reconstructed at every read state, 16^3 stored values each, indexed as kReadStates. */
+using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount>;
+
+/** One face of a block: its outermost 16 x 16 voxels towards a neighbour, the lower of the
+ *  two other axes fastest. */
+using BlockFace = std::array<std::int16_t, kBlockSide * kBlockSide>;
+/** A block's faces towards -x, +x, -y, +y, -z, +z (face f lies on axis f / 2). */
+using BlockFaces = std::array<BlockFace, 6>;
+/** The faces of a block of 16^3 stored values. */
+BlockFaces FacesOf(const std::int16_t * block);
+/** For each face f of a block, the face (f ^ 1) of the neighbour across it, exact; null at the
+ *  volume's edge and beside a block no selection reads (its stand-in is what borders then). */
+using NeighbourFaces = std::array<const BlockFace *, 6>;
+
+/** The averages of a block's face neighbours that a selection reads (at most six). */
+struct NeighbourAverages
+{
+  std::array<double, 6> averages{};
+  std::size_t           count = 0;
+};
 
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *
  * s_F(1) = sum over the histogram, sampled at intervals of width 10 (midpoint x_i, the
  * voxels of the interval as weight), of ΔE(T(x_i), T(average)); s_F(λ) = s_F(1) C_acc(λ) /
- * C_acc(1) with C_acc(λ) the sum of C_RMS above λ. C_acc(1) = 0 (no detail at all): every
- * level shows the block exactly, s = 0.
+ * C_acc(1) with C_acc(λ) the sum of C_RMS above λ. A precision is a state like a level: for
+ * (L8, p) and (L16, p) C_acc counts, instead of the C_RMS of L8's (and L16's) details, the RMS
+ * of what precision p leaves out of them (the layer errors of the meta-data). C_acc(1) = 0 (no
+ * detail at all): every state shows the block exactly, s = 0.
+ *
+ * As HQ's, s_F(1) also counts the render's interpolation across borders: for each neighbour
+ * read, a face's share (1/16) of the histogram at the midpoints with the neighbour's average,
+ * against the block's average at the midpoint.
  */
-Significance FastSignificance(const BlockMetadata & metadata, const TransferFunctionContent & content);
+Significance FastSignificance(const BlockMetadata & metadata, const TransferFunctionContent & content,
+                              const NeighbourAverages & neighbours = {});
 
-/** \brief High-quality significance (eq. 1): the summed ΔE of TF content between each level and L16,
- *  over the block's voxels inside the volume. */
-Significance HighQualitySignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid,
-                                     const TransferFunctionContent & content);
+/** \brief High-quality significance (eq. 1) and what the render's interpolation adds to it.
+ *
+ * The summed ΔE of TF content between each state and L16 exact over the block's voxels inside
+ * the volume, plus over each pair of a face voxel and the neighbour's voxel beside it, the ΔE
+ * of the content at their midpoint (the neighbour taken exact): the renderer interpolates
+ * across block borders, so a block whose own voxels are all transparent or all of one colour
+ * still changes what its neighbours' border looks like. `peak`, if given, gets each state's
+ * largest ΔE of one voxel or pair.
+ */
+Significance HighQualitySignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid,
+                                     const TransferFunctionContent & content, const NeighbourFaces & neighbours = {},
+                                     Significance * peak = nullptr);
 
-/** RecE, TF-blind: the RMS difference of stored values between each level and L16. */
-Significance ReconstructionErrorSignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid);
+/** RecE, TF-blind: the RMS difference of stored values between each state and L16 exact. */
+Significance ReconstructionErrorSignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid);
 
 } // namespace tfad
 

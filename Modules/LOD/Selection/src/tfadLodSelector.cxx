@@ -22,11 +22,25 @@ Milliseconds(Clock::time_point start)
 /** The significance a scheme needs (what the significance cache depends on besides the TF). */
 enum class SignificanceKind
 {
-  Fast,                ///< also tells the significant blocks for virtually lossless
-  HighQuality,
+  Fast,
+  HighQuality,         ///< with each state's largest voxel ΔE, for virtually lossless
   ReconstructionError, ///< TF-blind: every block is ranked
   None                 ///< full and Uni: fixed levels
 };
+
+/** The block across face f of `block` (axis f / 2, towards + for odd f); none at the volume's edge. */
+std::optional<std::size_t>
+FaceNeighbour(const BlockGrid & grid, std::size_t block, std::size_t f)
+{
+  const auto &      counts = grid.BlockCounts();
+  const auto        at = grid.BlockCoordinates(block);
+  const std::size_t axis = f / 2, stride = axis == 0 ? 1 : axis == 1 ? counts[0] : counts[0] * counts[1];
+  if (f % 2 ? at[axis] + 1 >= counts[axis] : at[axis] == 0)
+  {
+    return std::nullopt;
+  }
+  return f % 2 ? block + stride : block - stride;
+}
 
 SignificanceKind
 SignificanceKindOf(LodScheme scheme)
@@ -34,6 +48,7 @@ SignificanceKindOf(LodScheme scheme)
   switch (scheme)
   {
     case LodScheme::HighQuality:
+    case LodScheme::VirtuallyLossless:
       return SignificanceKind::HighQuality;
     case LodScheme::ReconstructionError:
       return SignificanceKind::ReconstructionError;
@@ -41,7 +56,6 @@ SignificanceKindOf(LodScheme scheme)
     case LodScheme::Uniform:
       return SignificanceKind::None;
     case LodScheme::Fast:
-    case LodScheme::VirtuallyLossless:
       break;
   }
   return SignificanceKind::Fast;
@@ -151,6 +165,7 @@ MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf, const
   request.transferFunction = tf;
   request.occlusion = lod.occlusion;
   request.occlusionParameters = lod.occlusionParameters;
+  request.precisionLayers = lod.precisionLayers;
   request.viewDirection = viewDirection;
   request.renderStep = renderStep;
   return request;
@@ -162,6 +177,8 @@ struct LodSelector::Cache
   std::string               significanceKey;
   std::vector<BlockClass>   classes;
   std::vector<Significance> significance;
+  std::vector<Significance> peak; ///< HQ only: each state's largest voxel ΔE
+  std::vector<bool>         apron;
   std::unique_ptr<TransferFunctionContent> content;
   std::vector<BlockOpacity> opacity; ///< made when occlusion first needs it
   // Occlusion stage
@@ -197,9 +214,9 @@ LodSelector::LodSelector(const SidecarReader & reader, std::vector<BlockMetadata
   m_Bytes.resize(blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    for (const Level level : kReadLevels)
+    for (std::size_t n = 0; n < kReadStateCount; ++n)
     {
-      m_Bytes[b][PartIndex(level)] = reader.PrefixLength(b, level);
+      m_Bytes[b][n] = reader.PrefixLength(b, kReadStates[n].level, kReadStates[n].precision);
     }
   }
 }
@@ -246,27 +263,72 @@ LodSelector::Select(const SelectionRequest & r)
     const TransferFunctionContent & content = *c.content;
     c.classes.assign(blocks, BlockClass::Varying);
     c.significance.assign(blocks, Significance{});
-    ParallelFor(0, blocks, [&](std::size_t b) {
-      if (kind != SignificanceKind::ReconstructionError)
-      {
+    c.peak.assign(kind == SignificanceKind::HighQuality ? blocks : 0, Significance{});
+    if (kind != SignificanceKind::ReconstructionError)
+    {
+      ParallelFor(0, blocks, [&](std::size_t b) {
         c.classes[b] = content.Classify(metadata[b].minimum, metadata[b].maximum);
-      }
-      if (c.classes[b] != BlockClass::Varying || kind == SignificanceKind::None)
-      {
-        return;
-      }
-      if (kind == SignificanceKind::Fast)
-      {
-        c.significance[b] = FastSignificance(metadata[b], content);
-        return;
-      }
-      BlockLevels levels;
-      m_Reader.DecodeBlockLevels(b, levels);
-      const auto valid = m_Reader.Grid().ValidExtent(b);
-      c.significance[b] =
-        kind == SignificanceKind::HighQuality ? HighQualitySignificance(levels, valid, content)
-                                              : ReconstructionErrorSignificance(levels, valid);
-    });
+      });
+    }
+    c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
+    // What a selection can read: content, and the apron around it.
+    const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
+    if (kind == SignificanceKind::Fast)
+    {
+      ParallelFor(0, blocks, [&](std::size_t b) {
+        if (!read(b))
+        {
+          return;
+        }
+        NeighbourAverages neighbours;
+        for (std::size_t f = 0; f < 6; ++f)
+        {
+          const auto n = FaceNeighbour(m_Reader.Grid(), b, f);
+          if (n && read(*n))
+          {
+            neighbours.averages[neighbours.count++] = metadata[*n].average;
+          }
+        }
+        c.significance[b] = FastSignificance(metadata[b], content, neighbours);
+      });
+    }
+    else if (kind == SignificanceKind::HighQuality)
+    {
+      // The exact faces of every block read, for its neighbours' interpolation across borders.
+      std::vector<BlockFaces> faces(blocks);
+      ParallelFor(0, blocks, [&](std::size_t b) {
+        if (read(b))
+        {
+          std::int16_t exact[kBlockVoxels];
+          m_Reader.DecodeBlock(b, Level::L16, exact);
+          faces[b] = FacesOf(exact);
+        }
+      });
+      const BlockGrid & grid = m_Reader.Grid();
+      ParallelFor(0, blocks, [&](std::size_t b) {
+        if (!read(b))
+        {
+          return;
+        }
+        NeighbourFaces neighbours{};
+        for (std::size_t f = 0; f < 6; ++f)
+        {
+          const auto n = FaceNeighbour(grid, b, f);
+          neighbours[f] = n && read(*n) ? &faces[*n][f ^ 1] : nullptr;
+        }
+        BlockStates states;
+        m_Reader.DecodeBlockStates(b, states);
+        c.significance[b] = HighQualitySignificance(states, grid.ValidExtent(b), content, neighbours, &c.peak[b]);
+      });
+    }
+    else if (kind == SignificanceKind::ReconstructionError)
+    {
+      ParallelFor(0, blocks, [&](std::size_t b) {
+        BlockStates states;
+        m_Reader.DecodeBlockStates(b, states);
+        c.significance[b] = ReconstructionErrorSignificance(states, m_Reader.Grid().ValidExtent(b));
+      });
+    }
     c.opacity.clear();
 
     c.significanceKey = key.str();
@@ -307,7 +369,7 @@ LodSelector::Select(const SelectionRequest & r)
 
   // Stage 3: the queue (depends on all of the above and the ratio).
   key.str("");
-  key << LodSchemeName(r.scheme) << '|' << r.ratio;
+  key << LodSchemeName(r.scheme) << '|' << r.ratio << '|' << r.precisionLayers << r.interpolationApron;
   if (key.str() != c.queueKey)
   {
     const auto start = Clock::now();
@@ -322,7 +384,10 @@ LodSelector::Select(const SelectionRequest & r)
         s *= c.weights[b];
       }
     }
-    SelectionOutcome outcome;
+    SelectionOutcome         outcome;
+    const StateChoice        choice{ r.precisionLayers };
+    const std::vector<bool>  none;
+    const std::vector<bool> & apron = r.interpolationApron ? c.apron : none;
     switch (r.scheme)
     {
       case LodScheme::Full:
@@ -332,14 +397,12 @@ LodSelector::Select(const SelectionRequest & r)
         outcome.selection = Uniform(blocks, Level::L8, m_Bytes);
         break;
       case LodScheme::VirtuallyLossless:
-        outcome.selection = VirtuallyLossless(c.classes, weighted, m_Bytes);
+        outcome.selection = VirtuallyLossless(c.classes, c.peak, m_Bytes, kVirtuallyLosslessDeltaE, choice, apron);
         break;
       case LodScheme::Fast:
-        outcome.selection = PrioritizeFast(c.classes, weighted, m_Bytes, dataBudget);
-        break;
       case LodScheme::HighQuality:
       case LodScheme::ReconstructionError:
-        outcome.selection = PrioritizeHighQuality(c.classes, weighted, m_Bytes, dataBudget);
+        outcome.selection = Prioritize(c.classes, weighted, m_Bytes, dataBudget, choice, apron);
         break;
     }
     if (outcome.selection.distribution[Level::Discarded] > 0)

@@ -1,5 +1,6 @@
 #include "tfadSelectionDecoding.h"
 
+#include "tfadBlockCoder.h"
 #include "tfadLifting53.h"
 #include "tfadParallel.h"
 
@@ -20,7 +21,7 @@ DecodeSelection(const SidecarReader & reader, const LevelSelection & selection, 
   {
     throw std::invalid_argument("a selection that discards blocks needs their stand-in values");
   }
-  const std::uint64_t       bytes = reader.DecodeVolume(selection.levels, volume, 0, progress);
+  const std::uint64_t bytes = reader.DecodeVolume(selection.levels, selection.precisions, volume, 0, progress);
   std::vector<std::int16_t> standIn(kBlockVoxels);
   for (std::size_t b = 0; b < blocks && discards; ++b)
   {
@@ -33,6 +34,40 @@ DecodeSelection(const SidecarReader & reader, const LevelSelection & selection, 
   return bytes;
 }
 
+namespace
+{
+/** Whether a block's resident samples hold all that state `to` reads: a level no finer, and the
+ *  details of L8 and L16 it keeps at no finer a precision. */
+bool
+ReducibleFrom(BlockState from, BlockState to)
+{
+  return from.level != Level::Discarded && Side(to.level) <= Side(from.level) &&
+         (!HasPrecisionLayers(to.level) || to.precision <= from.precision);
+}
+
+/** Samples at `to` made from resident ones at `from` (ReducibleFrom): forward lifting gives
+ *  back the coefficients read at `from`, exactly for a lossless file; the precision is then
+ *  lowered as a read at `to` has it, and the samples synthesised at `to`'s level. */
+void
+Reduce(const std::int16_t * resident, BlockState from, BlockState to, const LayerShifts & shifts, std::int16_t * out)
+{
+  BlockCoefficients block{};
+  const std::size_t n = Side(from.level), m = Side(to.level);
+  for (std::size_t k = 0; k < n * n * n; ++k)
+  {
+    block[((k / (n * n)) * kBlockSide + (k / n) % n) * kBlockSide + k % n] = resident[k];
+  }
+  wavelet::ForwardToSamples(block.data(), from.level, Level::L1);
+  ApplyPrecision(block, shifts, to.level, to.precision);
+  wavelet::InverseToSamples(block.data(), to.level);
+  for (std::size_t z = 0; z < m; ++z)
+    for (std::size_t y = 0; y < m; ++y)
+      for (std::size_t x = 0; x < m; ++x)
+        out[(z * m + y) * m + x] =
+          static_cast<std::int16_t>(std::clamp(block[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
+}
+} // namespace
+
 ResidentUpdate
 UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
                             MultiresolutionVolume & volume)
@@ -41,6 +76,10 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   if (selection.levels.size() != blocks)
   {
     throw std::invalid_argument("the selection does not have one level per block of the volume");
+  }
+  if (!selection.precisions.empty() && selection.precisions.size() != blocks)
+  {
+    throw std::invalid_argument("the selection does not have one precision per block of the volume");
   }
   if (volume.Grid().BlockCount() != blocks)
   {
@@ -51,6 +90,7 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   for (std::size_t b = 0; b < blocks; ++b)
   {
     index[b].level = selection.levels[b];
+    index[b].precision = selection.precisions.empty() ? kExactPrecision : selection.precisions[b];
     index[b].offset = samples;
     index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
     samples += SampleCount(selection.levels[b]);
@@ -60,37 +100,26 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   std::atomic<std::size_t>   decoded{ 0 }, reduced{ 0 }, dropped{ 0 }, kept{ 0 };
   std::atomic<std::uint64_t> bytes{ 0 };
   ParallelFor(0, blocks, [&](std::size_t b) {
-    const Level          from = volume.LevelOf(b), to = index[b].level;
+    const BlockState     from = volume.StateOf(b), to{ index[b].level, index[b].precision };
     std::int16_t *       out = pool.data() + index[b].offset;
     const std::int16_t * resident = volume.Samples(b);
-    if (to == from)
+    if (to.level == Level::Discarded)
     {
-      std::copy(resident, resident + SampleCount(to), out);
+      ++(from.level == Level::Discarded ? kept : dropped);
+    }
+    else if (to == from)
+    {
+      std::copy(resident, resident + SampleCount(to.level), out);
       ++kept;
     }
-    else if (to == Level::Discarded)
+    else if (exact && ReducibleFrom(from, to))
     {
-      ++dropped;
-    }
-    else if (from != Level::Discarded && Side(to) < Side(from) && exact)
-    {
-      std::int32_t block[kBlockVoxels];
-      const std::size_t n = Side(from), m = Side(to);
-      for (std::size_t k = 0; k < n * n * n; ++k)
-      {
-        block[((k / (n * n)) * kBlockSide + (k / n) % n) * kBlockSide + k % n] = resident[k];
-      }
-      wavelet::ForwardToSamples(block, from, to);
-      for (std::size_t z = 0; z < m; ++z)
-        for (std::size_t y = 0; y < m; ++y)
-          for (std::size_t x = 0; x < m; ++x)
-            out[(z * m + y) * m + x] =
-              static_cast<std::int16_t>(std::clamp(block[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
+      Reduce(resident, from, to, reader.Header().layerShifts, out);
       ++reduced;
     }
     else
     {
-      bytes += reader.DecodeBlockSamples(b, to, out);
+      bytes += reader.DecodeBlockSamples(b, to.level, out, to.precision);
       ++decoded;
     }
   });

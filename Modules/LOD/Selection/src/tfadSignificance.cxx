@@ -7,7 +7,6 @@ namespace tfad
 {
 namespace
 {
-constexpr std::size_t kFull = PartIndex(Level::L16);
 
 /** Calls visit(n) for every voxel index of the block inside the volume. */
 template <typename TVisit>
@@ -22,13 +21,23 @@ ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
 } // namespace
 
 Significance
-FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content)
+FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content, const NeighbourAverages & neighbours)
 {
   Significance  s{};
   double        sF1 = 0;
   constexpr int w = BlockMetadata::kSegmentWidth;
   // T(x̄) once; the interval midpoints are taken at the nearest stored value, a table lookup.
   const Luv average = content.ContentAtValue(m.average);
+  // A face holds 1/16 of the block's voxels, taken with the block's histogram; midpoints at
+  // whole stored values, table lookups like the rest.
+  constexpr double                kFaceShare = 1.0 / kBlockSide;
+  std::array<int, 6>              beside{};
+  std::array<Luv, 6>              averageBeside{};
+  for (std::size_t n = 0; n < neighbours.count; ++n)
+  {
+    beside[n] = int(std::lround(neighbours.averages[n]));
+    averageBeside[n] = content.ContentAt((int(std::lround(m.average)) + beside[n]) / 2);
+  }
   for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
     const HistogramSegment & segment = m.segments[k];
@@ -37,55 +46,134 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
       const int end = std::min(segment.high, start + w - 1);
       sF1 += DeltaE(content.ContentAt((start + end + 1) / 2), average) * segment.Height() * double(end - start + 1);
     }
+    // The border, coarser: each bin at its middle (the midpoints halve its width anyway).
+    for (std::size_t n = 0; n < neighbours.count; ++n)
+    {
+      const int middle = (segment.low + segment.high + 1) / 2;
+      sF1 += kFaceShare * double(segment.count) * DeltaE(content.ContentAt((middle + beside[n]) / 2), averageBeside[n]);
+    }
   }
-  // C_acc(λ) sums C_RMS of every part above λ's (rms[part] raises the level below to part's).
-  std::array<double, kReadLevelCount> cAcc{};
-  for (std::size_t part = kFull; part-- > 0;)
+  // C_acc sums the RMS of every detail a state leaves out: whole parts above its level, and
+  // what its precision drops of L8's and L16's (rms[part] raises the level below to part's).
+  const auto left = [&](std::size_t layered, std::size_t precision) {
+    return precision == kExactPrecision ? 0.0 : double(m.layerErrorRms[layered][precision]);
+  };
+  std::array<double, kReadStateCount> cAcc{};
+  for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
-    cAcc[part] = cAcc[part + 1] + m.rms[part + 1];
+    const BlockState state = kReadStates[n];
+    for (std::size_t part = PartCount(state.level); part < kReadLevelCount; ++part)
+    {
+      cAcc[n] += m.rms[part];
+    }
+    if (HasPrecisionLayers(state.level))
+    {
+      cAcc[n] += left(0, state.precision) + (state.level == Level::L16 ? left(1, state.precision) : 0.0);
+    }
   }
   if (cAcc[0] <= 0)
   {
-    return s; // nothing but the L1 coefficient: every level is exact
+    return s; // nothing but the L1 coefficient: every state is exact
   }
-  for (std::size_t part = 0; part < kFull; ++part)
+  for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
-    s[part] = sF1 * cAcc[part] / cAcc[0];
+    s[n] = sF1 * cAcc[n] / cAcc[0];
   }
   return s;
 }
 
-Significance
-HighQualitySignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid,
-                        const TransferFunctionContent & content)
+namespace
 {
-  Significance s{};
-  for (std::size_t part = 0; part < kFull; ++part)
+/** Block index of voxel (i, j) of face f: i and j run along the lower and the higher other axis. */
+std::size_t
+FaceVoxel(std::size_t face, std::size_t i, std::size_t j)
+{
+  const std::size_t axis = face / 2, layer = face % 2 ? kBlockSide - 1 : 0;
+  std::array<std::size_t, 3> at{};
+  at[axis] = layer;
+  at[axis == 0 ? 1 : 0] = i;
+  at[axis == 2 ? 1 : 2] = j;
+  return (at[2] * kBlockSide + at[1]) * kBlockSide + at[0];
+}
+
+/** The extents of face f's two axes inside the volume. */
+std::array<std::size_t, 2>
+FaceExtent(std::size_t face, const std::array<std::size_t, 3> & valid)
+{
+  const std::size_t axis = face / 2;
+  return { valid[axis == 0 ? 1 : 0], valid[axis == 2 ? 1 : 2] };
+}
+} // namespace
+
+BlockFaces
+FacesOf(const std::int16_t * block)
+{
+  BlockFaces faces;
+  for (std::size_t f = 0; f < 6; ++f)
+    for (std::size_t j = 0; j < kBlockSide; ++j)
+      for (std::size_t i = 0; i < kBlockSide; ++i)
+        faces[f][j * kBlockSide + i] = block[FaceVoxel(f, i, j)];
+  return faces;
+}
+
+Significance
+HighQualitySignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid,
+                        const TransferFunctionContent & content, const NeighbourFaces & neighbours, Significance * peak)
+{
+  Significance s{}, largest{};
+  const auto   add = [&](std::size_t n, const Luv & a, const Luv & b) {
+    const double d = DeltaE(a, b);
+    s[n] += d;
+    largest[n] = std::max(largest[n], d);
+  };
+  const auto & exact = states[kFullState];
+  for (std::size_t n = 0; n < kFullState; ++n)
   {
-    ForValidVoxels(valid, [&](std::size_t n) {
-      const int a = levels[part][n], b = levels[kFull][n];
-      if (a != b)
+    ForValidVoxels(valid, [&](std::size_t v) {
+      if (states[n][v] != exact[v])
       {
-        s[part] += DeltaE(content.ContentAt(a), content.ContentAt(b));
+        add(n, content.ContentAt(states[n][v]), content.ContentAt(exact[v]));
       }
     });
+    for (std::size_t f = 0; f < 6; ++f)
+    {
+      if (!neighbours[f])
+      {
+        continue;
+      }
+      const auto extent = FaceExtent(f, valid);
+      for (std::size_t j = 0; j < extent[1]; ++j)
+        for (std::size_t i = 0; i < extent[0]; ++i)
+        {
+          const std::size_t v = FaceVoxel(f, i, j);
+          const int         u = (*neighbours[f])[j * kBlockSide + i];
+          if (states[n][v] != exact[v])
+          {
+            add(n, content.ContentAt((states[n][v] + u) / 2), content.ContentAt((exact[v] + u) / 2));
+          }
+        }
+    }
+  }
+  if (peak)
+  {
+    *peak = largest;
   }
   return s;
 }
 
 Significance
-ReconstructionErrorSignificance(const BlockLevels & levels, const std::array<std::size_t, 3> & valid)
+ReconstructionErrorSignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid)
 {
   Significance s{};
   const double voxels = double(valid[0] * valid[1] * valid[2]);
-  for (std::size_t part = 0; part < kFull; ++part)
+  for (std::size_t n = 0; n < kFullState; ++n)
   {
     double squared = 0;
-    ForValidVoxels(valid, [&](std::size_t n) {
-      const double d = double(levels[part][n]) - double(levels[kFull][n]);
+    ForValidVoxels(valid, [&](std::size_t v) {
+      const double d = double(states[n][v]) - double(states[kFullState][v]);
       squared += d * d;
     });
-    s[part] = std::sqrt(squared / voxels);
+    s[n] = std::sqrt(squared / voxels);
   }
   return s;
 }

@@ -91,7 +91,7 @@ TEST(LodSelector, TargetRatioIsMetWithinOneBlockPart)
     std::uint64_t bytes = reader.MetadataBytes();
     for (std::size_t b = 0; b < outcome.selection.levels.size(); ++b)
     {
-      bytes += reader.PrefixLength(b, outcome.selection.levels[b]);
+      bytes += reader.PrefixLength(b, outcome.selection.levels[b], outcome.selection.precisions[b]);
     }
     EXPECT_EQ(outcome.bytes, bytes) << tfad::LodSchemeName(scheme);
     EXPECT_LE(double(outcome.bytes), budget) << tfad::LodSchemeName(scheme);
@@ -117,9 +117,23 @@ TEST(LodSelector, HardCasesHaveDefinedResults)
   EXPECT_EQ(opaque.selection.distribution[tfad::Level::L1], reader.Grid().BlockCount()); // constant content: all at L1
   request.scheme = tfad::LodScheme::VirtuallyLossless;
   request.transferFunction = Bone();
+  request.interpolationApron = false;
   const auto lossless = selector.Select(request);
   EXPECT_GT(lossless.selection.distribution[tfad::Level::L16], 0u);
   EXPECT_GT(lossless.selection.distribution[tfad::Level::Discarded], 0u); // the air is dropped
+  // With the apron the air beside the bone is read (at the state its border needs) instead;
+  // the blocks with content keep theirs.
+  request.interpolationApron = true;
+  const auto apron = selector.Select(request);
+  EXPECT_LT(apron.selection.distribution[tfad::Level::Discarded], lossless.selection.distribution[tfad::Level::Discarded]);
+  for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+  {
+    if (lossless.selection.levels[b] != tfad::Level::Discarded)
+    {
+      EXPECT_EQ(apron.selection.StateOf(b), lossless.selection.StateOf(b)) << b;
+    }
+  }
+  EXPECT_GT(apron.bytes, lossless.bytes);
   request.scheme = tfad::LodScheme::Full;
   EXPECT_EQ(selector.Select(request).selection.distribution[tfad::Level::L16], reader.Grid().BlockCount());
   request.scheme = tfad::LodScheme::Uniform;

@@ -35,10 +35,11 @@ Sidecar(const std::filesystem::path & folder, const std::array<std::uint16_t, 4>
 }
 
 tfad::LevelSelection
-Selection(const std::vector<Level> & levels)
+Selection(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions = {})
 {
   tfad::LevelSelection selection;
   selection.levels = levels;
+  selection.precisions = precisions;
   selection.standIns.assign(levels.size(), -7);
   selection.Count();
   return selection;
@@ -62,7 +63,7 @@ ExpectResidentIsDecoded(const tfad::SidecarReader & reader, const tfad::Multires
       continue;
     }
     std::vector<std::int16_t> expected(tfad::SampleCount(level));
-    reader.DecodeBlockSamples(b, level, expected.data());
+    reader.DecodeBlockSamples(b, level, expected.data(), volume.At(b).precision);
     ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << "block " << b;
     const auto [low, high] = std::minmax_element(expected.begin(), expected.end());
     ASSERT_EQ(volume.RangeOf(b).low, *low) << "block " << b;
@@ -144,4 +145,33 @@ TEST(MultiresolutionVolume, AQuantisedFileIsDecodedAgainRatherThanReduced)
   EXPECT_EQ(update.reduced, 0u);
   EXPECT_EQ(update.decoded, 18u);
   ExpectResidentIsDecoded(reader, volume);
+}
+
+TEST(MultiresolutionVolume, PrecisionsAreReducedWhereTheResidentSamplesHoldThemAndDecodedElsewhere)
+{
+  const tfad::SidecarReader   reader(Sidecar(tfad::test::FreshTestFolder()));
+  tfad::MultiresolutionVolume volume;
+  std::vector<Level>          levels(18, Level::L16);
+  std::vector<std::uint8_t>   precisions(18, 2);
+  precisions[0] = 1;
+  precisions[1] = 0;
+  levels[2] = Level::L8;
+  precisions[2] = 0;
+  tfad::UpdateMultiresolutionVolume(reader, Selection(levels, precisions), volume);
+  ExpectResidentIsDecoded(reader, volume);
+
+  std::vector<Level>        next = levels;
+  std::vector<std::uint8_t> finer = precisions;
+  finer[0] = 0;                         // (16, 1) -> (16, 0): reduced, the layer dropped again
+  finer[1] = 2;                         // (16, 0) -> (16, 2): decoded, the layers were never read
+  next[2] = Level::L16;                 // (8, 0) -> (16, 0): decoded
+  next[3] = Level::L8;                  // (16, 2) -> (8, 1): reduced
+  finer[3] = 1;
+  next[4] = Level::L4;                  // (16, 2) -> L4: reduced
+  const tfad::ResidentUpdate update = tfad::UpdateMultiresolutionVolume(reader, Selection(next, finer), volume);
+  EXPECT_EQ(update.reduced, 3u);
+  EXPECT_EQ(update.decoded, 2u);
+  EXPECT_EQ(update.kept, 13u);
+  EXPECT_EQ(update.bytesRead, reader.PrefixLength(1, Level::L16, 2) + reader.PrefixLength(2, Level::L16, 0));
+  ExpectResidentIsDecoded(reader, volume); // every reduction is exactly the decoded state
 }

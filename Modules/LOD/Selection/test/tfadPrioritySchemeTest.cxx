@@ -4,114 +4,165 @@
 
 namespace
 {
-const tfad::LevelBytes kBytes{ 10, 20, 40, 80, 160 }; // prefix bytes at L1, L2, L4, L8, L16
+using tfad::Level;
+// Bytes at L1, L2, L4, (L8, 0), (L8, 1), (L8, 2), (L16, 0), (L16, 1), (L16, 2).
+const tfad::StateBytes kBytes{ 10, 20, 40, 50, 65, 80, 100, 130, 160 };
 
-/** Levels as their sides (0 discarded), to write expectations compactly. */
-using Levels = std::vector<std::size_t>;
-Levels
-Sides(const std::vector<tfad::Level> & levels)
+/** States as "side/precision" (0 discarded), to write expectations compactly. */
+using States = std::vector<std::string>;
+States
+Names(const tfad::LevelSelection & selection)
 {
-  Levels sides;
-  for (const tfad::Level level : levels)
+  States names;
+  for (std::size_t b = 0; b < selection.levels.size(); ++b)
   {
-    sides.push_back(tfad::Side(level));
+    const tfad::BlockState state = selection.StateOf(b);
+    names.push_back(std::to_string(tfad::Side(state.level)) +
+                    (tfad::HasPrecisionLayers(state.level) ? "/" + std::to_string(state.precision) : ""));
   }
-  return sides;
+  return names;
 }
 
-Levels
-HighQualityLevels(const std::vector<tfad::Significance> & s, std::uint64_t budget)
+tfad::LevelSelection
+Prioritized(const std::vector<tfad::Significance> & s, std::uint64_t budget, bool precisionLayers = true)
 {
   const std::vector<tfad::BlockClass> varying(s.size(), tfad::BlockClass::Varying);
-  return Sides(tfad::PrioritizeHighQuality(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels);
-}
-
-Levels
-FastLevels(const std::vector<tfad::Significance> & s, std::uint64_t budget)
-{
-  const std::vector<tfad::BlockClass> varying(s.size(), tfad::BlockClass::Varying);
-  return Sides(tfad::PrioritizeFast(varying, s, std::vector<tfad::LevelBytes>(s.size(), kBytes), budget).levels);
+  return tfad::Prioritize(varying, s, std::vector<tfad::StateBytes>(s.size(), kBytes), budget,
+                          tfad::StateChoice{ precisionLayers });
 }
 } // namespace
 
-TEST(HighQualityScheme, AppliesBestTransitionsInOrderAndSkipsLevels)
+TEST(PriorityScheme, BestGainPerByteFirstSkippingStatesThatDoNotPay)
 {
-  // Block 0: s(1) = s(2) = s(4) with a large drop at L8, so its best move skips to L8.
-  // Block 1: its best moves go up one level at a time.
-  const std::vector<tfad::Significance> s{ { 100, 100, 100, 1, 0 }, { 50, 10, 5, 1, 0 } };
-  // Expected order: b1 1->2 (+10 bytes), b0 1->8 (+70), b1 2->4 (+20), b1 4->8 (+40),
-  // b0 8->16 (+80, ties with b1 and goes first by block), b1 8->16 (+80); 20 bytes at the start.
-  EXPECT_EQ(HighQualityLevels(s, 20), (Levels{ 1, 1 }));
-  EXPECT_EQ(HighQualityLevels(s, 30), (Levels{ 1, 2 }));
-  EXPECT_EQ(HighQualityLevels(s, 99), (Levels{ 1, 2 })); // the next move does not fit: stop
-  EXPECT_EQ(HighQualityLevels(s, 100), (Levels{ 8, 2 }));
-  EXPECT_EQ(HighQualityLevels(s, 120), (Levels{ 8, 4 }));
-  EXPECT_EQ(HighQualityLevels(s, 160), (Levels{ 8, 8 }));
-  EXPECT_EQ(HighQualityLevels(s, 240), (Levels{ 16, 8 }));
-  EXPECT_EQ(HighQualityLevels(s, 320), (Levels{ 16, 16 }));
-  EXPECT_EQ(HighQualityLevels(s, 100000), (Levels{ 16, 16 }));
+  // Levels only. Block 0: s(1) = s(2) = s(4) with a large drop at L8, so its first step goes
+  // straight to L8 (99 / 70 bytes). Block 1 rises one level at a time: 40/10, 5/20, 4/40, 1/80.
+  const std::vector<tfad::Significance> s{ { 100, 100, 100, 99, 99, 1, 99, 99, 0 },
+                                           { 50, 10, 5, 9, 9, 1, 9, 9, 0 } };
+  // Order: b1 1->2 (+10), b0 1->8 (+70), b1 2->4 (+20), b1 4->8 (+40), then 8->16 (+80) of b0
+  // and b1 (a tie: lower block first); 20 bytes at the start.
+  const auto at = [&](std::uint64_t budget) { return Names(Prioritized(s, budget, false)); };
+  EXPECT_EQ(at(20), (States{ "1", "1" }));
+  EXPECT_EQ(at(30), (States{ "1", "2" }));
+  // b0's step to L8 does not fit and ends its rise; b1's smaller steps still do.
+  EXPECT_EQ(at(99), (States{ "1", "8/2" }));
+  EXPECT_EQ(at(100), (States{ "8/2", "2" }));
+  EXPECT_EQ(at(120), (States{ "8/2", "4" }));
+  EXPECT_EQ(at(160), (States{ "8/2", "8/2" }));
+  EXPECT_EQ(at(240), (States{ "16/2", "8/2" }));
+  EXPECT_EQ(at(320), (States{ "16/2", "16/2" }));
+  EXPECT_EQ(at(100000), (States{ "16/2", "16/2" }));
+  EXPECT_EQ(Prioritized(s, 240, false).dataBytes, 240u);
 }
 
-TEST(FastScheme, SingleSortedPassWithoutL2)
+TEST(PriorityScheme, PrecisionStepsRankBesideLevelSteps)
 {
-  // 1->4 (0.952) first, then 1->8 and 1->16 are skipped (the block is at L4), 8->16 is
-  // skipped too, 4->16 (0.0099) applies, 4->8 comes after it and is skipped.
-  const std::vector<tfad::Significance> s{ { 100, 50, 40, 39, 0 } };
-  EXPECT_EQ(FastLevels(s, 29), (Levels{ 1 }));
-  EXPECT_EQ(FastLevels(s, 40), (Levels{ 4 }));
-  EXPECT_EQ(FastLevels(s, 159), (Levels{ 4 }));
-  EXPECT_EQ(FastLevels(s, 160), (Levels{ 16 }));
+  // The lower convex hull of (bytes, s): L1 -> (L8, 0) gains 80/40, -> (L8, 1) 5/15,
+  // -> (L16, 0) 10/35 (dropping L8's fine layer for L16's coarse one), -> (L16, 1) 4/30,
+  // -> (L16, 2) 1/30. L2, L4, (L8, 2) lie above the hull.
+  const std::vector<tfad::Significance> s{ { 100, 90, 80, 20, 15, 14, 5, 1, 0 } };
+  const auto at = [&](std::uint64_t budget) { return Names(Prioritized(s, budget)).front(); };
+  EXPECT_EQ(at(49), "1");
+  EXPECT_EQ(at(50), "8/0");
+  EXPECT_EQ(at(64), "8/0");
+  EXPECT_EQ(at(65), "8/1");
+  EXPECT_EQ(at(99), "8/1");
+  EXPECT_EQ(at(100), "16/0");
+  EXPECT_EQ(at(130), "16/1");
+  EXPECT_EQ(at(160), "16/2");
+  const auto selection = Prioritized(s, 100);
+  EXPECT_EQ(selection.dataBytes, 100u);
+  EXPECT_EQ(selection.ReducedPrecisionCount(), 1u);
+  // Without precision layers: L1 -> L8 exact (86/70) -> L16 exact (14/80).
+  const auto levels = [&](std::uint64_t budget) { return Names(Prioritized(s, budget, false)).front(); };
+  EXPECT_EQ(levels(79), "1");
+  EXPECT_EQ(levels(80), "8/2");
+  EXPECT_EQ(levels(159), "8/2");
+  EXPECT_EQ(levels(160), "16/2");
 }
 
-TEST(FastScheme, ATransitionIsNeverQueuedBeforeItsPredecessor)
+TEST(PriorityScheme, StatesOfEqualBytesTakeTheCoarserOne)
 {
-  // 4->8 by itself (0.199) would come before 1->4 (0.0159) and be skipped; the rule puts it
-  // just below 1->4. 1->8 (0.176) comes first anyway, so the block goes 1 -> 8 -> 16.
-  const std::vector<tfad::Significance> s{ { 100, 90, 99, 10, 0 } };
-  EXPECT_EQ(FastLevels(s, 80), (Levels{ 8 }));
-  EXPECT_EQ(FastLevels(s, 159), (Levels{ 8 }));
-  EXPECT_EQ(FastLevels(s, 160), (Levels{ 16 }));
-  // Without 1->8 being attractive the rule lets 1->4 then 4->8 happen in that order.
-  const std::vector<tfad::Significance> t{ { 100, 95, 90, 1, 0 } };
-  // 1->4 = 10/63 = 0.159; 4->8 = 89/448 = 0.199 -> just below 0.159; 1->8 = 99/511 = 0.194 first.
-  EXPECT_EQ(FastLevels(t, 80), (Levels{ 8 }));
-  const std::vector<tfad::Significance> u{ { 100, 60, 50, 1, 0 } };
-  // 1->4 = 50/63 = 0.794 first; 4->8 = 49/448 = 0.109 after it (1->8 = 0.194 is skipped then).
-  EXPECT_EQ(FastLevels(u, 40), (Levels{ 4 }));
-  EXPECT_EQ(FastLevels(u, 80), (Levels{ 8 }));
+  // A block whose L16 details are all zero: L16 costs what L8 does and shows the same.
+  tfad::StateBytes bytes = kBytes;
+  bytes[6] = bytes[3];
+  bytes[7] = bytes[4];
+  bytes[8] = bytes[5];
+  const std::vector<tfad::Significance> s{ { 100, 90, 80, 2, 1, 0, 2, 1, 0 } };
+  const auto selection = tfad::Prioritize({ tfad::BlockClass::Varying }, s, { bytes }, 1000);
+  EXPECT_EQ(Names(selection), (States{ "8/2" }));
+  EXPECT_EQ(selection.dataBytes, 80u);
 }
 
-TEST(Schemes, ClassesBudgetsAndReferences)
+TEST(PriorityScheme, VirtuallyLosslessTakesTheCheapestStateWithinTheThreshold)
+{
+  const std::vector<tfad::BlockClass>   classes{ tfad::BlockClass::Varying, tfad::BlockClass::Varying,
+                                               tfad::BlockClass::Constant, tfad::BlockClass::NoContent };
+  const std::vector<tfad::Significance> peak{ { 9, 8, 7, 0.5, 0.2, 0.1, 0.3, 0.1, 0 },
+                                              { 9, 8, 7, 6, 5, 4, 3, 2, 0 },
+                                              {},
+                                              {} };
+  const std::vector<tfad::StateBytes> bytes(4, kBytes);
+  const auto                          lossless = tfad::VirtuallyLossless(classes, peak, bytes, 1.0);
+  EXPECT_EQ(Names(lossless), (States{ "8/0", "16/2", "1", "0" }));
+  EXPECT_EQ(lossless.dataBytes, 50u + 160u + 10u);
+  const auto levels = tfad::VirtuallyLossless(classes, peak, bytes, 1.0, tfad::StateChoice{ false });
+  EXPECT_EQ(Names(levels), (States{ "8/2", "16/2", "1", "0" }));
+  EXPECT_EQ(levels.distribution[Level::L8], 1u);
+  EXPECT_EQ(levels.distribution[Level::L16], 1u);
+  EXPECT_EQ(levels.distribution[Level::L1], 1u);
+  EXPECT_EQ(levels.distribution[Level::Discarded], 1u);
+}
+
+TEST(PriorityScheme, TheApronIsWhatTouchesContent)
+{
+  // 3 x 3 x 2 blocks; content only in block (0, 0, 0) and (2, 2, 1).
+  const tfad::BlockGrid         grid({ 48, 48, 32 });
+  std::vector<tfad::BlockClass> classes(18, tfad::BlockClass::NoContent);
+  classes[0] = tfad::BlockClass::Varying;
+  classes[17] = tfad::BlockClass::Constant;
+  const std::vector<bool> apron = tfad::InterpolationApron(grid, classes);
+  std::vector<std::size_t> blocks;
+  for (std::size_t b = 0; b < apron.size(); ++b)
+  {
+    if (apron[b])
+    {
+      blocks.push_back(b);
+    }
+  }
+  // Around block 0: 1, 3, 4, 9, 10, 12, 13; around block 17: 4, 5, 7, 8, 13, 14, 16.
+  EXPECT_EQ(blocks, (std::vector<std::size_t>{ 1, 3, 4, 5, 7, 8, 9, 10, 12, 13, 14, 16 }));
+  const std::vector<tfad::StateBytes> bytes(18, kBytes);
+  const auto                          initial = tfad::InitialSelection(classes, bytes, apron);
+  EXPECT_EQ(initial.distribution[Level::L1], 14u);
+  EXPECT_EQ(initial.distribution[Level::Discarded], 4u); // 2, 6, 11, 15
+  EXPECT_EQ(initial.levels[11], Level::Discarded);
+  EXPECT_EQ(initial.dataBytes, 140u);
+}
+
+TEST(PriorityScheme, ClassesBudgetsAndReferences)
 {
   const std::vector<tfad::BlockClass> classes{ tfad::BlockClass::NoContent, tfad::BlockClass::Constant,
                                               tfad::BlockClass::Varying, tfad::BlockClass::Varying };
-  const std::vector<tfad::Significance> s{ { 0, 0, 0, 0, 0 }, { 0, 0, 0, 0, 0 }, { 9, 8, 7, 6, 0 }, { 0, 0, 0, 0, 0 } };
-  const std::vector<tfad::LevelBytes>   bytes(4, kBytes);
-  const auto initial = tfad::InitialSelection(classes, bytes);
-  EXPECT_EQ(Sides(initial.levels), (Levels{ 0, 1, 1, 1 }));
+  const std::vector<tfad::Significance> s{ {}, {}, { 9, 8, 7, 6, 6, 6, 5, 5, 0 }, {} };
+  const std::vector<tfad::StateBytes>   bytes(4, kBytes);
+  const auto                            initial = tfad::InitialSelection(classes, bytes);
+  EXPECT_EQ(Names(initial), (States{ "0", "1", "1", "1" }));
   EXPECT_EQ(initial.dataBytes, 30u);
 
-  const auto lossless = tfad::VirtuallyLossless(classes, s, bytes);
-  EXPECT_EQ(Sides(lossless.levels), (Levels{ 0, 1, 16, 1 })); // a varying block with zero significance stays at L1
-  EXPECT_EQ(lossless.dataBytes, 180u);
-  EXPECT_EQ(lossless.distribution[tfad::Level::L16], 1u);
-  EXPECT_EQ(lossless.distribution[tfad::Level::L1], 2u);
-  EXPECT_EQ(lossless.distribution[tfad::Level::Discarded], 1u);
-  EXPECT_EQ(lossless.distribution[tfad::Level::L8] + lossless.distribution[tfad::Level::L4] +
-              lossless.distribution[tfad::Level::L2],
-            0u);
+  // A varying block with zero significance stays at L1 whatever the budget.
+  EXPECT_EQ(Names(tfad::Prioritize(classes, s, bytes, 100000)), (States{ "0", "1", "16/2", "1" }));
 
-  const auto uni = tfad::Uniform(4, tfad::Level::L8, bytes);
-  EXPECT_EQ(Sides(uni.levels), (Levels{ 8, 8, 8, 8 }));
+  const auto uni = tfad::Uniform(4, Level::L8, bytes);
+  EXPECT_EQ(Names(uni), (States{ "8/2", "8/2", "8/2", "8/2" }));
   EXPECT_EQ(uni.dataBytes, 320u);
 
   // A budget below what must be read anyway: nothing is raised and the miss is reported.
-  const auto tight = tfad::PrioritizeHighQuality(classes, s, bytes, 10);
+  const auto tight = tfad::Prioritize(classes, s, bytes, 10);
   EXPECT_FALSE(tight.budgetMet);
   EXPECT_EQ(tight.levels, initial.levels);
   // Everything transparent: everything discarded, nothing read.
   const std::vector<tfad::BlockClass> none(4, tfad::BlockClass::NoContent);
-  const auto empty = tfad::PrioritizeFast(none, s, bytes, 1000);
+  const auto                          empty = tfad::Prioritize(none, s, bytes, 1000);
   EXPECT_EQ(empty.dataBytes, 0u);
-  EXPECT_EQ(empty.distribution[tfad::Level::Discarded], 4u);
+  EXPECT_EQ(empty.distribution[Level::Discarded], 4u);
 }

@@ -65,35 +65,101 @@ TEST(FastSignificance, TheBlockAcrossATfEdgeRanksAboveAFlatOne)
   const auto flat = tfad::FastSignificance(Uniform(400, 520), content);
   EXPECT_GT(straddling[0], 100.0);
   EXPECT_EQ(flat[0], 0.0);
-  // s(λ) scales with the detail above λ: C_acc = 15, 14, 12, 8 for L1, L2, L4, L8.
+  // s scales with the detail a state leaves out: C_acc = 15, 14, 12, 8 for L1, L2, L4, L8.
   EXPECT_NEAR(straddling[1], straddling[0] * 14 / 15, 1e-9);
   EXPECT_NEAR(straddling[2], straddling[0] * 12 / 15, 1e-9);
-  EXPECT_NEAR(straddling[3], straddling[0] * 8 / 15, 1e-9);
-  EXPECT_EQ(straddling[4], 0.0);
+  EXPECT_NEAR(straddling[tfad::StateIndex({ tfad::Level::L8, 2 })], straddling[0] * 8 / 15, 1e-9);
+  EXPECT_EQ(straddling[tfad::kFullState], 0.0);
+}
+
+TEST(FastSignificance, APrecisionCountsWhatItsLayersLeaveOut)
+{
+  auto m = Uniform(90, 210);
+  // L8 leaves 3 and 1 out at precision 0 and 1, L16 leaves 5 and 2: C_acc(L8, 0) = 8 + 3,
+  // (L8, 1) = 8 + 1, (L16, 0) = 3 + 5, (L16, 1) = 1 + 2; C_acc(L1) = 15.
+  m.layerErrorRms = { { { 3, 1 }, { 5, 2 } } };
+  const auto s = tfad::FastSignificance(m, EdgeContent());
+  const auto at = [&](tfad::Level level, std::size_t precision) { return s[tfad::StateIndex({ level, std::uint8_t(precision) })]; };
+  EXPECT_NEAR(at(tfad::Level::L8, 0), s[0] * 11 / 15, 1e-9);
+  EXPECT_NEAR(at(tfad::Level::L8, 1), s[0] * 9 / 15, 1e-9);
+  EXPECT_NEAR(at(tfad::Level::L8, 2), s[0] * 8 / 15, 1e-9);
+  EXPECT_NEAR(at(tfad::Level::L16, 0), s[0] * 8 / 15, 1e-9);
+  EXPECT_NEAR(at(tfad::Level::L16, 1), s[0] * 3 / 15, 1e-9);
+  EXPECT_EQ(at(tfad::Level::L16, 2), 0.0);
 }
 
 TEST(FastSignificance, NoDetailAtAllMeansNoDistortion)
 {
   auto m = Uniform(90, 210);
   m.rms = { 0, 0, 0, 0, 0 }; // C_acc(1) = 0
-  EXPECT_EQ(tfad::FastSignificance(m, EdgeContent()), (tfad::Significance{ 0, 0, 0, 0, 0 }));
+  EXPECT_EQ(tfad::FastSignificance(m, EdgeContent()), tfad::Significance{});
 }
 
 TEST(HighQualitySignificance, SumsTheDeltaEOfTheVoxelsThatChange)
 {
   const auto        content = EdgeContent();
-  tfad::BlockLevels levels;
-  for (auto & level : levels)
+  tfad::BlockStates states;
+  for (auto & state : states)
   {
-    level.fill(150);
+    state.fill(150);
   }
-  levels[0][5] = 300;   // L1 differs in one voxel
-  levels[1][4095] = 300; // L2 differs in a voxel outside the valid part
-  const auto s = tfad::HighQualitySignificance(levels, { 16, 16, 15 }, content);
-  EXPECT_NEAR(s[0], content.DeltaE(300, 150), 1e-12);
+  states[0][5] = 300;    // L1 differs in one voxel
+  states[0][6] = 200;    // and in another, by less
+  states[1][4095] = 300; // L2 differs in a voxel outside the valid part
+  tfad::Significance peak;
+  const auto         s = tfad::HighQualitySignificance(states, { 16, 16, 15 }, content, {}, &peak);
+  EXPECT_NEAR(s[0], content.DeltaE(300, 150) + content.DeltaE(200, 150), 1e-12);
+  EXPECT_NEAR(peak[0], content.DeltaE(300, 150), 1e-12);
   EXPECT_EQ(s[1], 0.0);
-  EXPECT_EQ(s[4], 0.0);
-  const auto r = tfad::ReconstructionErrorSignificance(levels, { 16, 16, 16 });
-  EXPECT_NEAR(r[0], std::sqrt(150.0 * 150.0 / 4096), 1e-12);
-  EXPECT_NEAR(r[1], r[0], 1e-12);
+  EXPECT_EQ(peak[1], 0.0);
+  EXPECT_EQ(s[tfad::kFullState], 0.0);
+  const auto r = tfad::ReconstructionErrorSignificance(states, { 16, 16, 16 });
+  EXPECT_NEAR(r[0], std::sqrt((150.0 * 150.0 + 50.0 * 50.0) / 4096), 1e-12);
+  EXPECT_NEAR(r[1], std::sqrt(150.0 * 150.0 / 4096), 1e-12);
+}
+
+TEST(HighQualitySignificance, FacesAreTheOutermostLayers)
+{
+  std::vector<std::int16_t> block(tfad::kBlockVoxels);
+  for (std::size_t n = 0; n < block.size(); ++n)
+  {
+    block[n] = static_cast<std::int16_t>(n);
+  }
+  const tfad::BlockFaces faces = tfad::FacesOf(block.data());
+  const auto             at = [](std::size_t x, std::size_t y, std::size_t z) { return std::int16_t((z * 16 + y) * 16 + x); };
+  EXPECT_EQ(faces[0][3 * 16 + 2], at(0, 2, 3));   // -x: (y, z)
+  EXPECT_EQ(faces[1][3 * 16 + 2], at(15, 2, 3));  // +x
+  EXPECT_EQ(faces[2][3 * 16 + 2], at(2, 0, 3));   // -y: (x, z)
+  EXPECT_EQ(faces[3][3 * 16 + 2], at(2, 15, 3));  // +y
+  EXPECT_EQ(faces[4][3 * 16 + 2], at(2, 3, 0));   // -z: (x, y)
+  EXPECT_EQ(faces[5][15 * 16 + 15], at(15, 15, 15));
+}
+
+TEST(HighQualitySignificance, ATransparentBlockCountsWhereItsNeighbourInterpolatesIntoIt)
+{
+  // Stored = HU, opaque from 101 on. The block is transparent (50 exact, 0 at L1) and its +x
+  // neighbour's face is 200: the render interpolates 125 (exact) or 100 (L1) at their
+  // midpoint, so L1 costs ΔE(100, 125) for each of the 16 x 16 face pairs, and nothing inside.
+  const auto        content = EdgeContent();
+  tfad::BlockStates states;
+  for (auto & state : states)
+  {
+    state.fill(50);
+  }
+  states[0].fill(0);
+  tfad::BlockFace neighbour;
+  neighbour.fill(200);
+  tfad::NeighbourFaces neighbours{};
+  neighbours[1] = &neighbour;
+  tfad::Significance peak;
+  const auto         s = tfad::HighQualitySignificance(states, { 16, 16, 16 }, content, neighbours, &peak);
+  EXPECT_NEAR(s[0], 256 * content.DeltaE(100, 125), 1e-6 * s[0]);
+  EXPECT_NEAR(peak[0], content.DeltaE(100, 125), 1e-6 * peak[0]);
+  EXPECT_GT(peak[0], 1.0);
+  EXPECT_EQ(s[1], 0.0);
+  // Without the neighbour, L1 of a transparent block costs nothing; a partial block counts
+  // only the face pairs inside the volume.
+  EXPECT_EQ(tfad::HighQualitySignificance(states, { 16, 16, 16 }, content)[0], 0.0);
+  EXPECT_NEAR(tfad::HighQualitySignificance(states, { 16, 10, 3 }, content, neighbours)[0],
+              30 * content.DeltaE(100, 125), 1e-6 * 30 * peak[0]);
 }

@@ -12,7 +12,7 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
     "background": [0.1, 0.2, 0.3],
     "step": 0.75,
     "effects": {"preIntegration": false, "shading": true, "earlyTermination": 0.98, "emptySpaceSkipping": false},
-    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1}
+    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1, "precisionLayers": false}
   })",
                                                   "/data/scenes");
   EXPECT_EQ(scene.volume, "/data/scenes/abdomen-dicom");
@@ -33,6 +33,7 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
   EXPECT_EQ(scene.lod.occlusion, tfad::OcclusionMode::Off);
   EXPECT_EQ(scene.lod.occlusionParameters.cAlpha, 1.2);
   EXPECT_EQ(scene.lod.occlusionParameters.cN, 0.1);
+  EXPECT_FALSE(scene.lod.precisionLayers);
 }
 
 TEST(Scene, DefaultsInlineTransferFunctionAndErrors)

@@ -1,0 +1,161 @@
+// Fits the occlusion constants c_alpha and c_n (eq. 7) against HQ renders: for every data set
+// (a lossless sidecar and its TF) and every ratio, HQ selects with each pair of a grid, the
+// selection is decoded and rendered, and its ΔE_RMS against the full render is divided by the
+// ΔE_RMS of the same HQ selection without occlusion. The fit is the pair with the least mean of
+// that quotient; it prints the grid, the fit and its figures per data set (docs/Lod.md).
+//
+//   tfadOcclusionFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
+#include "tfadImageDifference.h"
+#include "tfadLodSelector.h"
+#include "tfadScene.h"
+#include "tfadSelectionDecoding.h"
+#include "tfadVolumeRenderer.h"
+
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+namespace
+{
+constexpr std::array<double, 2> kRatios{ 15, 30 };
+constexpr std::array<double, 7> kCAlpha{ 0.1, 0.25, 0.5, 0.75, 1.0, 1.3, 1.6 };
+constexpr std::array<double, 7> kCN{ 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0 };
+
+/** One data set with its reference render, rendered the way the experiment renders it. */
+class DataSet
+{
+public:
+  DataSet(const std::string & sidecar, const std::string & tf)
+    : m_Name(sidecar)
+    , m_Reader(sidecar)
+    , m_TransferFunction(tfad::TransferFunction::Load(tf))
+    , m_Selector(m_Reader)
+  {
+    tfad::CameraSpec spec;
+    spec.azimuth = 30;
+    spec.elevation = 15;
+    spec.zoom = 1.3;
+    m_Camera = spec.Resolve(m_Reader.Header().geometry);
+    m_Settings.width = m_Settings.height = 256;
+    m_Reference = Render(m_Selector.Select(Request(tfad::LodScheme::Full, 1, false, {})).selection);
+  }
+
+  const std::string & Name() const { return m_Name; }
+
+  /** ΔE_RMS of HQ at `ratio` with the given constants (occlusion off: `occlusion` false). */
+  double DeltaE(double ratio, bool occlusion, const tfad::OcclusionParameters & parameters)
+  {
+    const tfad::RgbaImage image = Render(m_Selector.Select(Request(tfad::LodScheme::HighQuality, ratio, occlusion, parameters)).selection);
+    return tfad::CompareImages(m_Reference.pixels.data(), image.pixels.data(), image.width * image.height).rmsDeltaE;
+  }
+
+private:
+  tfad::SelectionRequest Request(tfad::LodScheme scheme, double ratio, bool occlusion,
+                                 const tfad::OcclusionParameters & parameters) const
+  {
+    tfad::LodSettings lod;
+    lod.scheme = scheme;
+    lod.ratio = ratio;
+    lod.occlusion = occlusion ? tfad::OcclusionMode::On : tfad::OcclusionMode::Off;
+    lod.occlusionParameters = parameters;
+    return tfad::MakeSelectionRequest(lod, m_TransferFunction, m_Camera.ViewDirection(), m_Settings.step);
+  }
+
+  tfad::RgbaImage Render(const tfad::LevelSelection & selection) const
+  {
+    const auto &              geometry = m_Reader.Header().geometry;
+    std::vector<std::int16_t> voxels(geometry.VoxelCount());
+    tfad::DecodeSelection(m_Reader, selection, voxels.data());
+    return tfad::VolumeRenderer(voxels.data(), geometry, m_TransferFunction, m_Reader.Header().encoding, m_Settings)
+      .Render(m_Camera);
+  }
+
+  std::string            m_Name;
+  tfad::SidecarReader    m_Reader;
+  tfad::TransferFunction m_TransferFunction;
+  tfad::LodSelector      m_Selector;
+  tfad::Camera           m_Camera;
+  tfad::RenderSettings   m_Settings;
+  tfad::RgbaImage        m_Reference;
+};
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: tfadOcclusionFit SIDECAR:TF.json ...\n";
+    return 2;
+  }
+  try
+  {
+    std::vector<std::unique_ptr<DataSet>> sets;
+    for (int a = 1; a < argc; ++a)
+    {
+      const std::string argument = argv[a];
+      const std::size_t colon = argument.rfind(':');
+      if (colon == std::string::npos)
+      {
+        throw std::invalid_argument(argument + ": expected SIDECAR:TF.json");
+      }
+      sets.push_back(std::make_unique<DataSet>(argument.substr(0, colon), argument.substr(colon + 1)));
+    }
+    // quotient[set][ratio][alpha][n]: ΔE with occlusion over ΔE without.
+    std::vector<std::array<double, kRatios.size()>> without(sets.size());
+    std::vector<std::array<std::array<std::array<double, kCN.size()>, kCAlpha.size()>, kRatios.size()>> quotient(
+      sets.size());
+    for (std::size_t s = 0; s < sets.size(); ++s)
+      for (std::size_t r = 0; r < kRatios.size(); ++r)
+      {
+        without[s][r] = sets[s]->DeltaE(kRatios[r], false, {});
+        for (std::size_t i = 0; i < kCAlpha.size(); ++i)
+          for (std::size_t j = 0; j < kCN.size(); ++j)
+          {
+            quotient[s][r][i][j] = sets[s]->DeltaE(kRatios[r], true, { kCAlpha[i], kCN[j] }) / without[s][r];
+          }
+      }
+    std::cout << std::fixed << std::setprecision(3) << "mean ΔE_RMS with occlusion / without, over "
+              << sets.size() << " data sets at 15:1 and 30:1 (rows c_alpha, columns c_n)\n        ";
+    for (double n : kCN)
+    {
+      std::cout << std::setw(8) << n;
+    }
+    std::cout << '\n';
+    std::size_t bestI = 0, bestJ = 0;
+    double      best = 1e300;
+    for (std::size_t i = 0; i < kCAlpha.size(); ++i)
+    {
+      std::cout << std::setw(8) << kCAlpha[i];
+      for (std::size_t j = 0; j < kCN.size(); ++j)
+      {
+        double mean = 0;
+        for (std::size_t s = 0; s < sets.size(); ++s)
+          for (std::size_t r = 0; r < kRatios.size(); ++r)
+            mean += quotient[s][r][i][j] / double(sets.size() * kRatios.size());
+        std::cout << std::setw(8) << mean;
+        if (mean < best)
+        {
+          best = mean;
+          bestI = i;
+          bestJ = j;
+        }
+      }
+      std::cout << '\n';
+    }
+    std::cout << "fit: c_alpha " << kCAlpha[bestI] << ", c_n " << kCN[bestJ] << " (mean quotient " << best << ")\n";
+    for (std::size_t s = 0; s < sets.size(); ++s)
+      for (std::size_t r = 0; r < kRatios.size(); ++r)
+      {
+        std::cout << "  " << sets[s]->Name() << " at " << kRatios[r] << ":1: ΔE_RMS " << without[s][r] << " without, "
+                  << without[s][r] * quotient[s][r][bestI][bestJ] << " with the fit ("
+                  << 100 * (1 - quotient[s][r][bestI][bestJ]) << "% lower)\n";
+      }
+  }
+  catch (const std::exception & e)
+  {
+    std::cerr << "tfadOcclusionFit: error: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

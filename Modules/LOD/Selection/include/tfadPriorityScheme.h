@@ -71,6 +71,25 @@ LevelSelection Prioritize(const std::vector<BlockClass> & classes, const std::ve
                           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, StateChoice choice = {},
                           const std::vector<bool> & apron = {});
 
+/** \brief Every block's steps along its hull, gains falling: block b's are [first[b], first[b + 1]).
+ *
+ * Weighting a block's significance (occlusion) scales its gains and keeps its hull, so a
+ * viewpoint change ranks the same steps again without rebuilding them.
+ */
+struct BlockHulls
+{
+  std::vector<std::uint32_t> first;
+  std::vector<double>        gains;
+  std::vector<std::uint8_t>  states; ///< the state each step reaches (kReadStates)
+};
+BlockHulls Hulls(const std::vector<Significance> & s, const std::vector<StateBytes> & bytes, StateChoice choice = {});
+
+/** Prioritize with the hulls made already and each block's gains times weights[b] (none: 1);
+ *  a step of weighted gain 0 is never applied. */
+LevelSelection Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls,
+                          const std::vector<float> & weights, const std::vector<StateBytes> & bytes,
+                          std::uint64_t dataBudget, const std::vector<bool> & apron = {});
+
 /** \brief Virtually lossless: each block read from the start (InitialSelection) at its cheapest
  *  allowed state whose largest voxel ΔE (`peak`, HighQualitySignificance) is at most `threshold`. */
 LevelSelection VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Significance> & peak,

@@ -179,6 +179,8 @@ struct LodSelector::Cache
   std::vector<Significance> significance;
   std::vector<Significance> peak; ///< HQ only: each state's largest voxel ΔE
   std::vector<bool>         apron;
+  BlockHulls                hulls; ///< of the significance, for the queue; rebuilt with it
+  bool                      hullsChoice = true;
   std::unique_ptr<TransferFunctionContent> content;
   std::vector<BlockOpacity> opacity; ///< made when occlusion first needs it
   // Occlusion stage
@@ -271,6 +273,7 @@ LodSelector::Select(const SelectionRequest & r)
       });
     }
     c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
+    c.hulls = {};
     // What a selection can read: content, and the apron around it.
     const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
     if (kind == SignificanceKind::Fast)
@@ -376,16 +379,8 @@ LodSelector::Select(const SelectionRequest & r)
     const std::uint64_t voxels = header.geometry.VoxelCount();
     const double        budget = TwelveBitBytes(voxels) / r.ratio - double(m_Reader.MetadataBytes());
     const auto   dataBudget = static_cast<std::uint64_t>(std::max(0.0, budget));
-    std::vector<Significance> weighted = c.significance;
-    for (std::size_t b = 0; b < blocks && !c.weights.empty(); ++b)
-    {
-      for (double & s : weighted[b])
-      {
-        s *= c.weights[b];
-      }
-    }
+    const StateChoice choice{ r.precisionLayers };
     SelectionOutcome         outcome;
-    const StateChoice        choice{ r.precisionLayers };
     const std::vector<bool>  none;
     const std::vector<bool> & apron = r.interpolationApron ? c.apron : none;
     switch (r.scheme)
@@ -402,7 +397,12 @@ LodSelector::Select(const SelectionRequest & r)
       case LodScheme::Fast:
       case LodScheme::HighQuality:
       case LodScheme::ReconstructionError:
-        outcome.selection = Prioritize(c.classes, weighted, m_Bytes, dataBudget, choice, apron);
+        if (c.hulls.first.empty() || c.hullsChoice != choice.precisionLayers)
+        {
+          c.hulls = Hulls(c.significance, m_Bytes, choice);
+          c.hullsChoice = choice.precisionLayers;
+        }
+        outcome.selection = Prioritize(c.classes, c.hulls, c.weights, m_Bytes, dataBudget, apron);
         break;
     }
     if (outcome.selection.distribution[Level::Discarded] > 0)

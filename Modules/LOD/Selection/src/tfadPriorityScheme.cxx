@@ -4,18 +4,21 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 
 namespace tfad
 {
 namespace
 {
 constexpr std::size_t kL1 = StateIndex({ Level::L1, kExactPrecision });
+/** Blocks a selection can rank: 25 bits of a sort key. */
+constexpr std::size_t kMaxBlocks = std::size_t(1) << 25;
 
-/** One step along a block's hull: from state `from` to state `to`, gaining `gain` per byte. */
+/** One step along a block's hull: to state `to` from the one before, gaining `gain` per byte. */
 struct HullStep
 {
   double       gain;
-  std::uint8_t from, to;
+  std::uint8_t to;
 };
 
 /** \brief The steps of a block's lower convex hull of (bytes, s) from L1, gains falling.
@@ -72,7 +75,7 @@ HullSteps(const Significance & s, const StateBytes & bytes, StateChoice choice, 
   for (std::size_t k = 1; k < size; ++k)
   {
     const std::uint8_t a = hull[k - 1], b = hull[k];
-    steps[k - 1] = { (s[a] - s[b]) / (double(bytes[b]) - double(bytes[a])), a, b };
+    steps[k - 1] = { (s[a] - s[b]) / (double(bytes[b]) - double(bytes[a])), b };
   }
   return size - 1;
 }
@@ -148,60 +151,98 @@ InitialSelection(const std::vector<BlockClass> & classes, const std::vector<Stat
   return selection;
 }
 
-LevelSelection
-Prioritize(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
-           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, StateChoice choice,
-           const std::vector<bool> & apron)
+BlockHulls
+Hulls(const std::vector<Significance> & s, const std::vector<StateBytes> & bytes, StateChoice choice)
 {
-  LevelSelection selection = InitialSelection(classes, bytes, apron);
-  // Each step is one 64-bit key: the gain as a float (descending), then block and the step's
-  // place on its hull. Sorting plain integers keeps a viewpoint change cheap for 512^3.
-  const std::size_t                                  blocks = classes.size();
-  std::vector<std::array<HullStep, kReadStateCount>> hulls(blocks);
-  std::vector<std::uint8_t>                          counts(blocks, 0);
+  const std::size_t blocks = s.size();
+  BlockHulls        hulls;
+  hulls.first.assign(blocks + 1, 0);
   ParallelFor(0, blocks, [&](std::size_t b) {
-    if (selection.levels[b] != Level::Discarded)
-    {
-      counts[b] = static_cast<std::uint8_t>(HullSteps(s[b], bytes[b], choice, hulls[b]));
-    }
+    std::array<HullStep, kReadStateCount> steps{};
+    hulls.first[b + 1] = static_cast<std::uint32_t>(HullSteps(s[b], bytes[b], choice, steps));
   });
-  std::vector<std::uint64_t> keys;
-  keys.reserve(4 * blocks);
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    for (std::uint64_t k = 0; k < counts[b]; ++k)
+    hulls.first[b + 1] += hulls.first[b];
+  }
+  hulls.gains.resize(hulls.first[blocks]);
+  hulls.states.resize(hulls.first[blocks]);
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    std::array<HullStep, kReadStateCount> steps{};
+    const std::size_t                     count = HullSteps(s[b], bytes[b], choice, steps);
+    for (std::size_t k = 0; k < count; ++k)
     {
-      const auto    gain = static_cast<float>(hulls[b][k].gain);
+      hulls.gains[hulls.first[b] + k] = steps[k].gain;
+      hulls.states[hulls.first[b] + k] = steps[k].to;
+    }
+  });
+  return hulls;
+}
+
+LevelSelection
+Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls, const std::vector<float> & weights,
+           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, const std::vector<bool> & apron)
+{
+  LevelSelection selection = InitialSelection(classes, bytes, apron);
+  // Each step is one self-contained 64-bit key: the weighted gain as a float (descending), the
+  // block, the step's place on its hull and the state it reaches. Sorting plain integers, with
+  // nothing else to look up, keeps a viewpoint change cheap for 512^3.
+  const std::size_t blocks = classes.size();
+  if (blocks > kMaxBlocks)
+  {
+    throw std::length_error("LOD selection: more than 2^25 blocks");
+  }
+  std::vector<std::uint64_t> keys(hulls.gains.size());
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    const double weight = weights.empty() ? 1.0 : double(weights[b]);
+    for (std::uint64_t n = hulls.first[b], k = 0; n < hulls.first[b + 1]; ++n, ++k)
+    {
+      const auto    gain = static_cast<float>(hulls.gains[n] * weight);
       std::uint32_t bits;
       std::memcpy(&bits, &gain, 4); // positive floats order like their bits
-      keys.push_back((std::uint64_t(~bits) << 32) | (std::uint64_t(b) << 3) | k);
+      keys[n] = gain > 0 && selection.levels[b] != Level::Discarded
+                  ? (std::uint64_t(~bits) << 32) | (std::uint64_t(b) << 7) | (k << 4) | hulls.states[n]
+                  : ~std::uint64_t(0); // no gain (occluded) or not read: never applied
     }
-  }
+  });
   std::sort(keys.begin(), keys.end());
   if (selection.dataBytes > dataBudget)
   {
     selection.budgetMet = false;
   }
-  std::vector<bool> stopped(classes.size(), false);
+  std::vector<bool> stopped(blocks, false);
   for (const std::uint64_t key : keys)
   {
-    const std::size_t block = (key & 0xFFFFFFFFu) >> 3;
-    const HullStep &  step = hulls[block][key & 7u];
+    if (key == ~std::uint64_t(0))
+    {
+      break;
+    }
+    const std::size_t block = (key & 0xFFFFFFFFu) >> 7, to = key & 15u;
     if (stopped[block])
     {
       continue;
     }
-    const std::uint64_t cost = bytes[block][step.to] - bytes[block][step.from];
+    // The block's steps come in hull order, so it stands where its previous step left it.
+    const std::size_t   from = StateIndex(selection.StateOf(block));
+    const std::uint64_t cost = bytes[block][to] - bytes[block][from];
     if (selection.dataBytes + cost > dataBudget)
     {
       stopped[block] = true;
       continue;
     }
-    selection.dataBytes -= bytes[block][step.from];
-    Apply(selection, block, step.to, bytes[block]);
+    selection.dataBytes -= bytes[block][from];
+    Apply(selection, block, to, bytes[block]);
   }
   selection.Count();
   return selection;
+}
+
+LevelSelection
+Prioritize(const std::vector<BlockClass> & classes, const std::vector<Significance> & s,
+           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, StateChoice choice,
+           const std::vector<bool> & apron)
+{
+  return Prioritize(classes, Hulls(s, bytes, choice), {}, bytes, dataBudget, apron);
 }
 
 LevelSelection

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
 namespace tfad::cli
@@ -27,6 +28,9 @@ UseThreads(unsigned requested)
 int
 main(int argc, char ** argv)
 {
+  // Past a file size limit (ulimit -f) a write must fail and be reported, not kill the process
+  // and leave its temporary behind.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{ "TFAD: lossless blocked wavelet storage of CT series and transfer-function based adaptive "
                 "decompression for volume rendering." };
   app.require_subcommand(1);

@@ -66,7 +66,7 @@ RunDecompress(const DecompressArguments & args)
   const Level         level = LevelOfSide(args.level);
   const SidecarReader reader(args.input);
   const bool          toImageFile = IsWritableImageFile(args.output);
-  const auto          image = MakeStoredImage(reader.Header().geometry);
+  const auto          image = MakeStoredImage(reader.Header().geometry, reader.Path());
   {
     ProgressBar progress("decoding at " + LevelName(level));
     reader.DecodeVolume(level, image->GetBufferPointer(), progress.Callback());

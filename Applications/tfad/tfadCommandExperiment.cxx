@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadSceneValidation.h"
 #include "tfadExperimentReport.h"
 #include "tfadPaperTables.h"
 #include "tfadPhantomSeriesWriter.h"
@@ -153,6 +154,14 @@ ApplyArguments(const ExperimentArguments & args, const CLI::App & command, Exper
   settings.occlusion = ParseOcclusionMode(args.occlusion);
   settings.renderSweep = !args.noSweep;
   settings.repeats = args.repeats;
+  ValidateCamera(settings.camera);
+  ValidateRenderSettings(settings.render);
+  for (const double ratio : settings.ratios)
+  {
+    LodSettings lod;
+    lod.ratio = ratio;
+    ValidateLodSettings(lod);
+  }
 }
 
 void

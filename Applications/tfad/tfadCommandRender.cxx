@@ -15,11 +15,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace tfad::cli
 {
@@ -45,6 +48,71 @@ struct RenderArguments
   std::string         interpolation = "interblock";
   unsigned            threads = 0;
 };
+
+/** The images a render writes: chosen by -o's extension before anything is rendered. */
+struct RenderOutputs
+{
+  std::string exr; ///< empty: none
+  std::string png;
+};
+
+std::string
+LowerExtension(const std::string & path)
+{
+  std::string extension = std::filesystem::path(path).extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  return extension;
+}
+
+/** -o x.exr: OpenEXR, with a PNG beside it (or at --png); -o x.png: the PNG alone. */
+RenderOutputs
+PlanOutputs(const RenderArguments & args)
+{
+  const std::string extension = LowerExtension(args.output);
+  if (extension != ".exr" && extension != ".png")
+  {
+    throw std::runtime_error(args.output + ": unknown image format '" + extension + "' (use .exr, or .png for a PNG alone)");
+  }
+  if (!args.png.empty() && LowerExtension(args.png) != ".png")
+  {
+    throw std::runtime_error(args.png + ": --png needs a .png file name");
+  }
+  if (extension == ".png")
+  {
+    if (!args.png.empty())
+    {
+      throw std::runtime_error(args.png + ": --png goes with an .exr output; -o " + args.output + " is the PNG already");
+    }
+    return { "", args.output };
+  }
+  RenderOutputs outputs{ args.output, args.png.empty()
+                                        ? std::filesystem::path(args.output).replace_extension(".png").string()
+                                        : args.png };
+  if (std::filesystem::weakly_canonical(outputs.exr) == std::filesystem::weakly_canonical(outputs.png))
+  {
+    throw std::runtime_error(outputs.png + ": the OpenEXR and the PNG output are the same file");
+  }
+  return outputs;
+}
+
+/** Both images written before either appears: a failure leaves neither. */
+void
+WriteOutputs(const RgbaImage & image, const std::array<double, 3> & background, const RenderOutputs & outputs)
+{
+  std::optional<AtomicFile> exr;
+  if (!outputs.exr.empty())
+  {
+    exr.emplace(outputs.exr);
+    WriteExr(image, *exr);
+  }
+  AtomicFile png(outputs.png);
+  WritePng(image, background, png);
+  if (exr)
+  {
+    exr->Commit();
+  }
+  png.Commit();
+}
 
 bool
 OnOff(const std::string & value)
@@ -109,6 +177,7 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     }
     scene.transferFunction = TransferFunction::Load(scene.transferFunctionPath);
   }
+  scene.Validate();
   return scene;
 }
 
@@ -182,6 +251,7 @@ RenderImage(const InputVolume & input, const Scene & scene, const Camera & camer
 void
 RunRender(const RenderArguments & args, const CLI::App & command)
 {
+  const RenderOutputs outputs = PlanOutputs(args);
   const Scene    scene = ComposeScene(args, command);
   const unsigned threads = UseThreads(args.threads);
   InputVolume input;
@@ -226,14 +296,12 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   {
     image = RenderImage(input, scene, camera, threads, milliseconds);
   }
-  WriteExr(image, args.output);
-  const std::string png =
-    args.png.empty() ? std::filesystem::path(args.output).replace_extension(".png").string() : args.png;
-  WritePng(image, scene.background, png);
+  WriteOutputs(image, scene.background, outputs);
   std::cout << "rendered " << image.width << "x" << image.height << " in " << milliseconds << " ms ("
             << threads << " threads, step " << scene.settings.step << " mm, pre-integration "
             << (scene.settings.preIntegration ? "on" : "off") << ", shading " << (scene.settings.shading ? "on" : "off")
-            << ", sampling " << (scene.settings.adaptiveSampling ? "adaptive" : "fixed") << ")\nwrote " << args.output << " and " << png << '\n';
+            << ", sampling " << (scene.settings.adaptiveSampling ? "adaptive" : "fixed") << ")\nwrote "
+            << (outputs.exr.empty() ? outputs.png : outputs.exr + " and " + outputs.png) << '\n';
 }
 
 } // namespace
@@ -246,8 +314,10 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("input", args->input, "DICOM folder or file, image file, or .tfad (default: the scene's volume)");
   command->add_option("--scene", args->scene, "Scene file (docs/SceneFormat.md); flags override it");
   command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME (3D Slicer)");
-  command->add_option("-o,--output", args->output, "OpenEXR image to write (float RGBA, linear)")->required();
-  command->add_option("--png", args->png, "PNG to write beside it (default: the output with .png)");
+  command->add_option("-o,--output", args->output,
+                      "Image to write: .exr (float RGBA, linear; a PNG is written beside it) or .png (that alone)")
+    ->required();
+  command->add_option("--png", args->png, "Where the PNG beside an .exr goes (default: the output with .png)");
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read");
   command->add_option("--azimuth", args->azimuth, "Degrees about the head-foot axis (0: from the front)");
   command->add_option("--elevation", args->elevation, "Degrees towards the head");

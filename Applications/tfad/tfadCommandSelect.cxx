@@ -1,6 +1,6 @@
 #include "tfadCommands.h"
 #include "tfadLodOptions.h"
-#include "tfadCamera.h"
+#include "tfadSceneValidation.h"
 
 #include <CLI/CLI.hpp>
 
@@ -28,7 +28,15 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   LodSelector         selector(reader);
   LodSettings         lod;
   args.lod.Override(lod, command);
-  const Camera           camera = Camera::Orbit(reader.Header().geometry, args.azimuth, args.elevation, 0, 1);
+  CameraSpec view;
+  view.azimuth = args.azimuth;
+  view.elevation = args.elevation;
+  RenderSettings render;
+  render.step = args.step;
+  ValidateCamera(view);
+  ValidateRenderSettings(render);
+  ValidateLodSettings(lod);
+  const Camera           camera = view.Resolve(reader.Header().geometry);
   const SelectionOutcome outcome = selector.Select(
     MakeSelectionRequest(lod, TransferFunction::Load(args.transferFunction), camera.ViewDirection(), args.step));
   PrintSelection(std::cout, outcome, lod, reader.Grid().BlockCount());

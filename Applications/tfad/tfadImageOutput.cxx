@@ -1,7 +1,9 @@
 #include "tfadImageOutput.h"
 
 #include "tfadAtomicFile.h"
+#include "tfadImageFileCompleteness.h"
 #include "tfadImageIOFactories.h"
+#include "tfadItkErrors.h"
 
 #include <itkImageFileWriter.h>
 
@@ -33,7 +35,24 @@ WriteAtomically(const TImage * image, const std::string & path)
   }
   catch (const itk::ExceptionObject & e)
   {
-    throw std::runtime_error(path + ": cannot write (" + e.GetDescription() + ")");
+    throw std::runtime_error(path + ": cannot write (" + ItkProblem(e) + ")");
+  }
+  // ITK's writers do not report a full disk: read back what reached the file.
+  try
+  {
+    RequireCompleteImageFile(file.TemporaryPath(), image->GetLargestPossibleRegion().GetNumberOfPixels() *
+                                                     sizeof(typename TImage::PixelType));
+  }
+  catch (const std::runtime_error & e)
+  {
+    // The problem without the temporary's name, which the user never sees.
+    std::string problem = e.what();
+    problem = problem.substr(problem.find(": ") + 2);
+    if (const auto at = problem.find(file.TemporaryPath() + ": "); at != std::string::npos)
+    {
+      problem.erase(at, file.TemporaryPath().size() + 2);
+    }
+    throw std::runtime_error(path + ": cannot write; read back, the file " + problem);
   }
   file.Commit();
 }

@@ -1,6 +1,9 @@
 #include "tfadVolumeInput.h"
 
+#include "tfadImageFileCompleteness.h"
 #include "tfadImageIOFactories.h"
+#include "tfadItkErrors.h"
+#include "tfadMemoryLimit.h"
 
 #include <itkImageFileReader.h>
 #include <itkImageIOFactory.h>
@@ -25,7 +28,7 @@ ReadImage(const std::string & path)
   }
   catch (const itk::ExceptionObject & e)
   {
-    throw std::runtime_error(path + ": cannot read (" + std::string(e.GetDescription()) + ")");
+    throw std::runtime_error(path + ": cannot read (" + ItkProblem(e) + ")");
   }
   return reader->GetOutput();
 }
@@ -77,8 +80,11 @@ ReadStoredImageFile(const std::string & path)
   }
   catch (const itk::ExceptionObject & e)
   {
-    throw std::runtime_error(path + ": cannot read (" + std::string(e.GetDescription()) + ")");
+    throw std::runtime_error(path + ": cannot read (" + ItkProblem(e) + ")");
   }
+  RequireCompleteImageFile(path, io->GetImageSizeInBytes());
+  // Read in its own type, then (unless int16 holds it as read) converted into int16.
+  RequireMemory({ io->GetImageSizeInBytes() + io->GetImageSizeInPixels() * sizeof(std::int16_t) }, path + ": the volume");
   if (io->GetNumberOfComponents() != 1)
   {
     throw std::runtime_error(path + ": " + std::to_string(io->GetNumberOfComponents()) +

@@ -1,6 +1,6 @@
 # Command-line tests: run the real executable and check output, exit codes and messages.
 tfad_module_test(tfadCommandLineTests
-  SOURCES tfadCommandLineTest.cxx
+  SOURCES tfadCommandLineTest.cxx tfadBadInputTest.cxx
   DEPENDS tfadIODICOM)
 if(TARGET tfadCommandLineTests)
   target_compile_definitions(tfadCommandLineTests PRIVATE

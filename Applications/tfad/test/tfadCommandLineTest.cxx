@@ -4,6 +4,7 @@
 #include <itkImageFileReader.h>
 #include <itkImageFileWriter.h>
 
+#include "tfadCommandLineTestSupport.h"
 #include "tfadTestFolder.h"
 
 #include <gtest/gtest.h>
@@ -16,53 +17,10 @@
 
 namespace fs = std::filesystem;
 
-namespace
-{
-struct Result
-{
-  int         exitCode = -1;
-  std::string out;
-  std::string err;
-};
-
-std::string
-Slurp(const fs::path & path)
-{
-  std::ifstream      in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-/** Runs `tfad <arguments>` with stdin closed; stdout and stderr kept apart. */
-Result
-Tfad(const std::string & arguments)
-{
-  // One stderr file per test: ctest runs tests in parallel processes.
-  const auto *   info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path errors =
-    fs::path(TFAD_TEST_OUTPUT_DIR) / (std::string(info->test_suite_name()) + "." + info->name() + ".stderr");
-  const std::string command = std::string(TFAD_EXECUTABLE) + " " + arguments + " 2>" + errors.string() + " </dev/null";
-  Result       result;
-  FILE *       pipe = ::popen(command.c_str(), "r");
-  char         buffer[4096];
-  std::size_t  n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
-  {
-    result.out.append(buffer, n);
-  }
-  const int status = ::pclose(pipe);
-  result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = Slurp(errors);
-  return result;
-}
-
-bool
-Contains(const std::string & text, const std::string & part)
-{
-  return text.find(part) != std::string::npos;
-}
-} // namespace
+using tfad::test::Contains;
+using tfad::test::Result;
+using tfad::test::Slurp;
+using tfad::test::Tfad;
 
 TEST(CommandLine, HelpListsTheSubcommands)
 {

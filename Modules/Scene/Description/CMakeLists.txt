@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 tfad_module(tfadScene
-  SOURCES src/tfadScene.cxx
+  SOURCES src/tfadScene.cxx src/tfadSceneValidation.cxx
   DEPENDS tfadLOD tfadRendering
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 

@@ -18,7 +18,9 @@ ImageGeometry GeometryOf(const itk::ImageBase<3> & image);
 void SetGeometry(itk::ImageBase<3> & image, const ImageGeometry & geometry);
 
 /** A new, allocated ITK image with this geometry. */
-StoredImage::Pointer MakeStoredImage(const ImageGeometry & geometry);
+/** An allocated image of the geometry; refuses (std::runtime_error "<source>: the volume needs ...")
+ *  an allocation past the memory limit (tfadMemoryLimit.h). */
+StoredImage::Pointer MakeStoredImage(const ImageGeometry & geometry, const std::string & source);
 
 /** An ITK image holding a copy of a plain volume. */
 StoredImage::Pointer ToStoredImage(const Volume<std::int16_t> & volume);

@@ -1,5 +1,7 @@
 #include "tfadItkImageAdapters.h"
 
+#include "tfadMemoryLimit.h"
+
 #include <algorithm>
 
 namespace tfad
@@ -46,8 +48,9 @@ SetGeometry(itk::ImageBase<3> & image, const ImageGeometry & geometry)
 }
 
 StoredImage::Pointer
-MakeStoredImage(const ImageGeometry & geometry)
+MakeStoredImage(const ImageGeometry & geometry, const std::string & source)
 {
+  RequireMemory({ geometry.size[0], geometry.size[1], geometry.size[2], sizeof(std::int16_t) }, source + ": the volume");
   auto image = StoredImage::New();
   SetGeometry(*image, geometry);
   image->SetBufferedRegion(image->GetLargestPossibleRegion());
@@ -59,7 +62,7 @@ MakeStoredImage(const ImageGeometry & geometry)
 StoredImage::Pointer
 ToStoredImage(const Volume<std::int16_t> & volume)
 {
-  auto image = MakeStoredImage(volume.geometry);
+  auto image = MakeStoredImage(volume.geometry, "the resampled grid");
   std::copy(volume.voxels.begin(), volume.voxels.end(), image->GetBufferPointer());
   return image;
 }

@@ -81,7 +81,9 @@ public:
 
   /** \brief The whole volume (x fastest) with block b at (levels[b], precisions[b]), every
    *  precision exact when `precisions` is empty; discarded blocks are not read and their
-   *  voxels get `fill`. Runs on the shared thread pool. Returns the bytes read for the blocks. */
+   *  voxels get `fill`. Runs on the shared thread pool. Returns the bytes read for the blocks.
+   *  Reading a lossless file whole (every block at L16, exact) checks the result against the
+   *  header's fingerprint of the source voxels: CodecError (Corrupt) if they differ. */
   std::uint64_t DecodeVolume(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
                              std::int16_t * volume, std::int16_t fill, const ProgressCallback & progress = {}) const;
   std::uint64_t DecodeVolume(const std::vector<Level> & levels, std::int16_t * volume, std::int16_t fill,

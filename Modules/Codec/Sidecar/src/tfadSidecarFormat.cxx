@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <stdexcept>
 
 namespace tfad::sidecar
@@ -194,11 +195,11 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
                                       std::to_string(in.Get<std::uint32_t>(20)) + "x" +
                                       std::to_string(in.Get<std::uint32_t>(24)));
     }
-    if (!(h.geometry.spacing[a] > 0) || !std::isfinite(h.geometry.spacing[a]) || !std::isfinite(h.geometry.origin[a]))
-    {
-      fail(CodecErrorCode::Corrupt, "spacing must be positive and finite, origin finite");
-    }
     voxels *= h.geometry.size[a];
+  }
+  if (const std::string problem = GeometryProblem(h.geometry); !problem.empty())
+  {
+    fail(CodecErrorCode::Corrupt, "geometry: " + problem);
   }
   StoredValueEncoding & e = h.encoding;
   if (in.Get<std::uint8_t>(148) != 1)
@@ -213,8 +214,21 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   {
     e.paddingValue = in.Get<std::int16_t>(154);
   }
+  if (!((e.bitsAllocated == 8 || e.bitsAllocated == 16) && e.bitsStored >= 1 && e.bitsStored <= e.bitsAllocated &&
+        e.highBit + 1 >= e.bitsStored && e.highBit < e.bitsAllocated))
+  {
+    fail(CodecErrorCode::Corrupt, "stored value encoding: " + std::to_string(e.bitsStored) + " bits stored, high bit " +
+                                    std::to_string(e.highBit) + ", " + std::to_string(e.bitsAllocated) + " allocated");
+  }
   e.rescaleSlope = in.Get<double>(156);
   e.rescaleIntercept = in.Get<double>(164);
+  if (!(std::isfinite(e.rescaleSlope) && e.rescaleSlope != 0 && std::isfinite(e.rescaleIntercept)))
+  {
+    std::ostringstream text;
+    text << "rescale slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept
+         << ": the slope must be finite and not 0, the intercept finite";
+    fail(CodecErrorCode::Corrupt, text.str());
+  }
   e.rescaleType = in.Text(172, 16);
   h.modality = in.Text(188, 16);
   h.seriesInstanceUID = in.Text(204, 64);
@@ -425,6 +439,14 @@ std::vector<std::uint8_t>
 Inflate(const std::uint8_t * bytes, std::size_t size, std::size_t rawLength, const std::string & file,
         const std::string & section)
 {
+  // Deflate compresses at most 1032:1; a longer stated length is a lie that would be allocated.
+  constexpr std::size_t kMaximumDeflateRatio = 1032;
+  if (rawLength / kMaximumDeflateRatio > size + 64)
+  {
+    throw CodecError(CodecErrorCode::Corrupt, file, section,
+                     std::to_string(size) + " compressed bytes cannot inflate to the stated " +
+                       std::to_string(rawLength));
+  }
   std::vector<std::uint8_t> out(rawLength);
   uLongf                    length = static_cast<uLongf>(rawLength);
   const int status = uncompress(out.data(), &length, bytes, static_cast<uLong>(size));

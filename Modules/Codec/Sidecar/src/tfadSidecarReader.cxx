@@ -2,6 +2,7 @@
 
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
+#include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 
 #include <algorithm>
@@ -46,6 +47,17 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   m_Header = sidecar::ParseHeader(header.data(), header.size(), fileSize, path);
   m_Grid = BlockGrid(m_Header.geometry.size);
   const std::size_t blocks = m_Header.blockCount;
+  // What this reader holds per block, with the inflated sections, before any of it is made.
+  constexpr std::size_t perBlock = sidecar::kIndexRecordSize + sidecar::kMetadataRecordSize +
+                                   kSegmentCount * sizeof(std::uint16_t) + sizeof(std::uint64_t) + sizeof(BlockMetadata);
+  try
+  {
+    RequireMemory({ blocks, perBlock }, "the block index and meta-data (" + std::to_string(blocks) + " blocks)");
+  }
+  catch (const std::runtime_error & e)
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, path, "header", e.what());
+  }
 
   const auto section = [&](std::size_t s) {
     const sidecar::SectionEntry & entry = m_Header.sections[s];
@@ -440,6 +452,17 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
       progress(double(++finished) / double(rows));
     }
   });
+  const bool whole = std::all_of(levels.begin(), levels.end(), [](Level l) { return l == Level::L16; }) &&
+                     std::all_of(precisions.begin(), precisions.end(), [](std::uint8_t p) { return p == kExactPrecision; });
+  // Every part's CRC matched, but a header with a recomputed CRC can still change what the
+  // parts mean (steps, sizes): the lossless volume must be the one the file was made from.
+  if (whole && m_Header.IsLossless() &&
+      Crc32c(volume, m_Header.geometry.VoxelCount() * sizeof(std::int16_t)) != m_Header.fingerprint)
+  {
+    throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
+                     "the decoded volume does not match the fingerprint of the series it was made from (a "
+                     "damaged or altered header?)");
+  }
   return read;
 }
 

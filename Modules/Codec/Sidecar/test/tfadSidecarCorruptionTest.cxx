@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 
@@ -147,7 +148,7 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
-  EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: spacing must be positive and finite, origin finite");
+  EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: geometry: spacing [-1, 0.8, 1.25] is not positive and finite");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (version 2 has 9)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(386, 1),
             file + ": header: layer shifts: the last layer must restore every bit (shift 0)");
@@ -155,6 +156,27 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   EXPECT_EQ(WithHeaderField<std::uint64_t>(288, 417), file + ": tables: section is not where the header says");
   EXPECT_EQ(With(Bytes{}), file + ": header: bad magic: not a .tfad file");
   EXPECT_EQ(OpenAndDecode(folder / "missing.tfad"), (folder / "missing.tfad").string() + ": file: cannot open (No such file or directory)");
+}
+
+TEST_F(SidecarCorruption, HeaderValuesWithARepairedChecksumAreCheckedNotTrusted)
+{
+  const std::string file = damaged.string();
+  // The second axis's y component (axes at 76, 24 bytes each).
+  EXPECT_EQ(WithHeaderField<double>(76 + 24 + 8, std::nan("")),
+            file + ": header: geometry: direction [0, nan, 0] is not a finite unit vector");
+  EXPECT_EQ(WithHeaderField<double>(76 + 24, 0.5),
+            file + ": header: geometry: direction [0.5, 1, 0] is not a finite unit vector");
+  EXPECT_EQ(WithHeaderField<double>(52, INFINITY), file + ": header: geometry: origin [inf, 20.5, 300] is not finite");
+  EXPECT_EQ(WithHeaderField<double>(156, 0.0),
+            file + ": header: rescale slope 0, intercept -1024: the slope must be finite and not 0, the intercept finite");
+  EXPECT_EQ(WithHeaderField<double>(156, std::nan("")),
+            file + ": header: rescale slope nan, intercept -1024: the slope must be finite and not 0, the intercept finite");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(150, 17), file + ": header: stored value encoding: 17 bits stored, high bit 11, 16 allocated");
+  // Values the format cannot check on their own: caught by the fingerprint of a whole decode.
+  const std::string altered = file + ": data: the decoded volume does not match the fingerprint of the series it was "
+                                     "made from (a damaged or altered header?)";
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 18), altered); // z size 20 -> 18, the same two block layers
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(268, header.fingerprint ^ 1u), altered);
 }
 
 TEST_F(SidecarCorruption, EveryTruncationAndEveryByteFlipIsAnErrorNotACrash)

@@ -5,12 +5,14 @@
 
 namespace tfad
 {
-/** \brief An output file that appears complete or not at all.
+/** \brief An output file (or folder of files) that appears complete or not at all.
  *
  * Write to TemporaryPath() (same folder, same extension, so format detection by name still
- * works), then Commit(): the data is flushed to disk and renamed over the final path. If
- * Commit() is never reached, the destructor removes the temporary file and any existing
- * file at the final path is left untouched.
+ * works; create it as a folder for a DICOM series), then Commit(): the data is flushed to
+ * disk and renamed over the final path. If Commit() is never reached, the destructor removes
+ * the temporary and any existing file at the final path is left untouched. Temporaries are
+ * named ".<stem>.part<pid>-<n><extension>"; those a killed run left for the same output (their
+ * process is gone) are removed when the next one is made.
  */
 class AtomicFile
 {
@@ -20,6 +22,7 @@ public:
   AtomicFile(const AtomicFile &) = delete;
   AtomicFile & operator=(const AtomicFile &) = delete;
 
+  const std::string & FinalPath() const { return m_FinalPath; }
   const std::string & TemporaryPath() const { return m_TemporaryPath; }
   /** fsync and rename; throws std::runtime_error naming the file if either fails. */
   void Commit();

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 
 namespace tfad
 {
@@ -35,6 +36,11 @@ struct ImageGeometry
     return { glm::dot(d, axes[0]) / spacing[0], glm::dot(d, axes[1]) / spacing[1], glm::dot(d, axes[2]) / spacing[2] };
   }
 };
+
+/** What is wrong with a geometry where it enters (DICOM, image files, the sidecar header), or
+ *  empty: every size positive, spacing positive and finite, origin finite, axes finite unit
+ *  vectors orthogonal to each other (within 1e-3, what DICOM's decimal strings hold). */
+std::string GeometryProblem(const ImageGeometry & geometry);
 
 } // namespace tfad
 

@@ -1,6 +1,7 @@
 #include "tfadAtomicFile.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -31,6 +32,36 @@ Extension(const fs::path & path)
   return path.extension().string();
 }
 
+/** Removes the temporary files that killed runs (their process is gone) left for `name`:
+ *  ".<stem>.part<pid>-<n><extension>" beside it. */
+void
+RemoveStaleTemporaries(const fs::path & folder, const std::string & stem, const std::string & extension)
+{
+  const std::string prefix = "." + stem + ".part";
+  std::error_code   error;
+  for (const auto & entry : fs::directory_iterator(folder.empty() ? fs::path(".") : folder, error))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= prefix.size() + extension.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - extension.size(), extension.size(), extension) != 0)
+    {
+      continue;
+    }
+    const std::string tag = name.substr(prefix.size(), name.size() - prefix.size() - extension.size());
+    const auto        dash = tag.find('-');
+    if (dash == 0 || dash == std::string::npos || tag.find_first_not_of("0123456789-") != std::string::npos)
+    {
+      continue;
+    }
+    const long pid = std::stol(tag.substr(0, dash));
+    if (pid != long(::getpid()) && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH)
+    {
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+    }
+  }
+}
+
 void
 SyncPath(const std::string & path, int flags)
 {
@@ -56,6 +87,7 @@ AtomicFile::AtomicFile(std::string finalPath)
   const std::string extension = Extension(target);
   const std::string name = target.filename().string();
   const std::string stem = name.substr(0, name.size() - extension.size());
+  RemoveStaleTemporaries(target.parent_path(), stem, extension);
   m_TemporaryPath = (target.parent_path() / ("." + stem + ".part" + std::to_string(::getpid()) + "-" +
                                              std::to_string(counter++) + extension))
                       .string();
@@ -66,7 +98,7 @@ AtomicFile::~AtomicFile()
   if (!m_Committed)
   {
     std::error_code ignored;
-    fs::remove(m_TemporaryPath, ignored);
+    fs::remove_all(m_TemporaryPath, ignored);
   }
 }
 
@@ -77,7 +109,18 @@ AtomicFile::Commit()
   {
     throw std::runtime_error(m_FinalPath + ": nothing was written");
   }
-  SyncPath(m_TemporaryPath, O_RDONLY);
+  if (fs::is_directory(m_TemporaryPath))
+  {
+    for (const auto & entry : fs::directory_iterator(m_TemporaryPath))
+    {
+      SyncPath(entry.path().string(), O_RDONLY);
+    }
+    SyncPath(m_TemporaryPath, O_RDONLY | O_DIRECTORY);
+  }
+  else
+  {
+    SyncPath(m_TemporaryPath, O_RDONLY);
+  }
   std::error_code error;
   fs::rename(m_TemporaryPath, m_FinalPath, error);
   if (error)

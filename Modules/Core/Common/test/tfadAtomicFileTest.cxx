@@ -62,3 +62,46 @@ TEST(AtomicFile, CommitWithoutDataIsAnError)
   tfad::AtomicFile file((tfad::test::FreshTestFolder() / "empty.nrrd").string());
   EXPECT_THROW(file.Commit(), std::runtime_error);
 }
+
+TEST(AtomicFile, TemporariesOfKilledRunsAreRemovedAndLiveOnesKept)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  // No process has pid 2^22 + 1 (above Linux's pid_max limit); pid 1 always runs.
+  const fs::path stale = folder / ".volume.part4194305-0.nii.gz";
+  const fs::path live = folder / ".volume.part1-0.nii.gz";
+  const fs::path other = folder / ".other.part4194305-0.nii.gz";
+  for (const fs::path & path : { stale, live, other })
+  {
+    std::ofstream(path) << "half";
+  }
+  fs::create_directory(folder / ".series.part4194305-3");
+  std::ofstream(folder / ".series.part4194305-3" / "IM00001.dcm") << "half";
+  {
+    tfad::AtomicFile file((folder / "volume.nii.gz").string());
+    tfad::AtomicFile series((folder / "series").string());
+  }
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(folder / ".series.part4194305-3"));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+}
+
+TEST(AtomicFile, AFolderAppearsWithAllItsFilesOrNotAtAll)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  {
+    tfad::AtomicFile series((folder / "series").string());
+    fs::create_directory(series.TemporaryPath());
+    std::ofstream(fs::path(series.TemporaryPath()) / "IM00001.dcm") << "slice";
+    EXPECT_FALSE(fs::exists(folder / "series"));
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 0);
+  {
+    tfad::AtomicFile series((folder / "series").string());
+    fs::create_directory(series.TemporaryPath());
+    std::ofstream(fs::path(series.TemporaryPath()) / "IM00001.dcm") << "slice";
+    series.Commit();
+  }
+  EXPECT_EQ(Contents(folder / "series" / "IM00001.dcm"), "slice");
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 1);
+}

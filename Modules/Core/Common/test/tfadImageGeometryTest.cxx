@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 TEST(ImageGeometry, ContinuousIndexInvertsPhysicalPoint)
 {
   tfad::ImageGeometry g;
@@ -16,4 +18,23 @@ TEST(ImageGeometry, ContinuousIndexInvertsPhysicalPoint)
   EXPECT_NEAR(idx[1], 7.25, 1e-12);
   EXPECT_NEAR(idx[2], 11, 1e-12);
   EXPECT_EQ(g.VoxelCount(), 6000u);
+}
+
+TEST(ImageGeometry, ProblemsAreNamed)
+{
+  tfad::ImageGeometry g;
+  g.size = { 4, 4, 4 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "");
+  g.axes[1] = { 0, std::nan(""), 0 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "direction [0, nan, 0] is not a finite unit vector");
+  g.axes[1] = { 0.1, 1, 0 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "direction [0.1, 1, 0] is not a finite unit vector");
+  g.axes[1] = { 0.6, 0.8, 0 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "directions [1, 0, 0] and [0.6, 0.8, 0] are not orthogonal");
+  g.axes[1] = { 0, 1, 0 };
+  g.spacing = { 1, 0, 1 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "spacing [1, 0, 1] is not positive and finite");
+  g.spacing = { 1, 1, 1 };
+  g.origin = { 0, 0, INFINITY };
+  EXPECT_EQ(tfad::GeometryProblem(g), "origin [0, 0, inf] is not finite");
 }

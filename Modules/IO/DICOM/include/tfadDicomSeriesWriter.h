@@ -1,6 +1,7 @@
 #ifndef tfadDicomSeriesWriter_h
 #define tfadDicomSeriesWriter_h
 
+#include "tfadAtomicFile.h"
 #include "tfadSliceGrid.h"
 #include "tfadStoredValueEncoding.h"
 
@@ -32,16 +33,15 @@ struct SeriesAttributes
 
 /** \brief Writes a CT series slice by slice with DCMTK (CT Image Storage, explicit little endian).
  *
- * WriteSlice may be called from several threads. Each file is written under a temporary
- * name and renamed when complete. Unless Commit() is called, the destructor removes every
- * file this writer wrote, so a failed run leaves no partial series behind.
+ * WriteSlice may be called from several threads. The slices go into a hidden folder beside
+ * `directory` that Commit() renames to it, so the series appears whole or not at all: a failed
+ * run removes it, a killed one leaves it hidden (and the next writer of the same folder removes it).
  */
 class DicomSeriesWriter
 {
 public:
-  /** Creates `directory` if needed; throws std::runtime_error if it cannot. */
+  /** `directory` must not exist or be an empty folder; throws std::runtime_error otherwise. */
   DicomSeriesWriter(std::string directory, SeriesAttributes attributes);
-  ~DicomSeriesWriter();
   DicomSeriesWriter(const DicomSeriesWriter &) = delete;
   DicomSeriesWriter & operator=(const DicomSeriesWriter &) = delete;
 
@@ -52,12 +52,11 @@ public:
   const SeriesAttributes & Attributes() const { return m_Attributes; }
 
 private:
-  std::string              m_Directory;
-  SeriesAttributes         m_Attributes;
-  std::string              m_FrameOfReferenceUID;
-  std::mutex               m_Mutex;
-  std::vector<std::string> m_Written;
-  bool                     m_Committed = false;
+  std::string      m_Directory;
+  AtomicFile       m_Folder;
+  SeriesAttributes m_Attributes;
+  std::string      m_FrameOfReferenceUID;
+  std::mutex       m_Mutex;
 };
 
 } // namespace tfad

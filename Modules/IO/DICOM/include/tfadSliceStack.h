@@ -10,6 +10,13 @@
 
 namespace tfad
 {
+/** Scanners tilt the gantry by at most 30 degrees; a larger measured tilt means positions that
+ *  are wrong (or a series that is not an axial stack), and resampling it would take a grid far
+ *  larger than the slices. */
+constexpr double kMaximumTiltDegrees = 45;
+/** A resampled grid as large as the sidecar format allows per side. */
+constexpr std::size_t kMaximumResampledSide = 65535;
+
 /** \brief Where the slices of a series lie, measured from their ImagePositionPatient alone.
  *
  * The slice normal is row x column of ImageOrientationPatient. Slices are ordered by their
@@ -43,7 +50,8 @@ struct SliceStackGeometry
   std::string DescribeSpacing() const;
 };
 
-/** Measures a stack; throws std::runtime_error if two slices share a position or axes are degenerate. */
+/** Measures a stack; throws std::runtime_error if two slices share a position, axes are degenerate,
+ *  a position is not finite or the tilt exceeds kMaximumTiltDegrees. */
 SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis,
                                      const glm::dvec3 & columnAxis, double columnSpacing, double rowSpacing,
                                      std::size_t columns, std::size_t rows);
@@ -54,7 +62,8 @@ SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, 
  * spacing. In-plane it covers every slice after its sideways shift; between slices it
  * interpolates linearly along the normal. Each input pixel keeps its physical position.
  * `slices[k]` holds ordered slice k (rows * columns stored values); points outside every
- * slice get `fill`.
+ * slice get `fill`. Throws std::runtime_error before allocating a grid larger than
+ * kMaximumResampledSide per side or the memory limit (tfadMemoryLimit.h).
  */
 Volume<std::int16_t> ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
                                         std::int16_t fill);

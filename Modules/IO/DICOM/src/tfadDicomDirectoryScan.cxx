@@ -41,6 +41,29 @@ Decimal(DcmDataset & ds, const DcmTagKey & tag, unsigned long position = 0)
   return end != text.c_str() && std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
 }
 
+/** A DS value the geometry or the voxel values depend on: absent is nullopt, but a value that is
+ *  there and not a finite decimal number ("nan", "1.5abc") is an error, never a default. */
+std::optional<double>
+CheckedDecimal(DcmDataset & ds, const DcmTagKey & tag, const fs::path & file, unsigned long position = 0)
+{
+  OFString text;
+  if (ds.findAndGetOFString(tag, text, position).bad() || text.empty())
+  {
+    return std::nullopt;
+  }
+  std::string trimmed = text.c_str();
+  trimmed.erase(0, trimmed.find_first_not_of(' '));
+  trimmed.erase(trimmed.find_last_not_of(' ') + 1);
+  char *       end = nullptr;
+  const double value = std::strtod(trimmed.c_str(), &end);
+  if (trimmed.empty() || end != trimmed.c_str() + trimmed.size() || !std::isfinite(value))
+  {
+    throw std::runtime_error(file.string() + ": " + DcmTag(tag).getTagName() + " '" + text.c_str() +
+                             "' is not a finite decimal number");
+  }
+  return value;
+}
+
 bool
 HasDicomMagic(const fs::path & file)
 {
@@ -59,12 +82,12 @@ UnsignedShort(DcmDataset & ds, const DcmTagKey & tag, int fallback)
 
 template <std::size_t N>
 std::optional<std::array<double, N>>
-Decimals(DcmDataset & ds, const DcmTagKey & tag)
+Decimals(DcmDataset & ds, const DcmTagKey & tag, const fs::path & file)
 {
   std::array<double, N> values{};
   for (std::size_t n = 0; n < N; ++n)
   {
-    const auto value = Decimal(ds, tag, n);
+    const auto value = CheckedDecimal(ds, tag, file, n);
     if (!value)
     {
       return std::nullopt;
@@ -119,12 +142,12 @@ ReadHeader(const fs::path & file, std::string & note)
   h.columns = static_cast<std::size_t>(UnsignedShort(ds, DCM_Columns, 0));
   h.samplesPerPixel = UnsignedShort(ds, DCM_SamplesPerPixel, 1);
   h.numberOfFrames = static_cast<int>(Decimal(ds, DCM_NumberOfFrames).value_or(1));
-  if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient))
+  if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient, file))
   {
     h.imagePosition = glm::dvec3{ (*p)[0], (*p)[1], (*p)[2] };
   }
-  h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient);
-  h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing);
+  h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient, file);
+  h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing, file);
   h.sliceThickness = Decimal(ds, DCM_SliceThickness).value_or(0);
   h.windowCenter = Decimal(ds, DCM_WindowCenter);
   h.windowWidth = Decimal(ds, DCM_WindowWidth);
@@ -135,8 +158,8 @@ ReadHeader(const fs::path & file, std::string & note)
   e.bitsStored = UnsignedShort(ds, DCM_BitsStored, e.bitsAllocated);
   e.highBit = UnsignedShort(ds, DCM_HighBit, e.bitsStored - 1);
   e.isSigned = UnsignedShort(ds, DCM_PixelRepresentation, 0) == 1;
-  e.rescaleSlope = Decimal(ds, DCM_RescaleSlope).value_or(1.0);
-  e.rescaleIntercept = Decimal(ds, DCM_RescaleIntercept).value_or(0.0);
+  e.rescaleSlope = CheckedDecimal(ds, DCM_RescaleSlope, file).value_or(1.0);
+  e.rescaleIntercept = CheckedDecimal(ds, DCM_RescaleIntercept, file).value_or(0.0);
   e.rescaleType = String(ds, DCM_RescaleType);
   if (Uint16 raw = 0; ds.findAndGetUint16(DCM_PixelPaddingValue, raw).good())
   {

@@ -1,5 +1,6 @@
 #include "tfadDicomSeriesReader.h"
 
+#include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 
 #include <gdcmImageReader.h>
@@ -11,6 +12,8 @@
 #include <filesystem>
 #include <limits>
 #include <mutex>
+#include <numeric>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
@@ -111,6 +114,50 @@ Analyze(const SeriesEntry & series)
                            first.rows);
 }
 
+/** \brief What the instance numbers say about slices missing where positions cannot tell.
+ *
+ * A slice missing inside the stack shows in the positions (a spacing step, reported as such);
+ * one missing at either end does not. Instance numbers show it when they start above 1, or leave
+ * gaps while the positions are evenly spaced. Slices missing after the last instance number, with
+ * numbering from 1 and no gap, cannot be detected.
+ */
+std::optional<std::string>
+InstanceNumberWarning(const SeriesEntry & series, bool evenlySpaced)
+{
+  std::vector<int> numbers;
+  for (const SliceHeader & s : series.slices)
+  {
+    if (s.instanceNumber <= 0)
+    {
+      return std::nullopt; // not numbered: nothing to go by
+    }
+    numbers.push_back(s.instanceNumber);
+  }
+  std::sort(numbers.begin(), numbers.end());
+  if (std::adjacent_find(numbers.begin(), numbers.end()) != numbers.end())
+  {
+    return std::nullopt; // numbered per acquisition, not per slice: nothing to go by
+  }
+  const long span = long(numbers.back()) - long(numbers.front()) + 1;
+  const bool gaps = evenlySpaced && span > long(numbers.size());
+  if (numbers.front() == 1 && !gaps)
+  {
+    return std::nullopt;
+  }
+  std::string text = "instance numbers run from " + std::to_string(numbers.front()) + " to " +
+                     std::to_string(numbers.back()) + " over " + std::to_string(numbers.size()) + " slices";
+  if (gaps)
+  {
+    text += ": " + std::to_string(span - long(numbers.size())) + " numbers are missing";
+  }
+  if (numbers.front() > 1)
+  {
+    text += gaps ? ", and " : ": ";
+    text += "slices before number " + std::to_string(numbers.front()) + " may be missing";
+  }
+  return text + " (an incompletely copied or written series?)";
+}
+
 /** Stored values from the raw pixel cells of one slice: shifted down to High Bit, masked to Bits
  *  Stored (vendors leave junk, overlays, above it) and sign-extended when signed. */
 template <typename TCell>
@@ -133,13 +180,39 @@ StoredFromCells(const TCell * cells, std::size_t count, const StoredValueEncodin
   high = hi;
 }
 
+/** Cells of native little-endian 16-bit pixel data with bits set outside Bits Stored: neither
+ *  zero nor (signed) the sign extension, the two that writers use. Counted from the file's bytes: GDCM clears those bits as
+ *  it decodes. */
+std::size_t
+CountOutsideBitsStored(const char * bytes, std::size_t cells, const StoredValueEncoding & encoding)
+{
+  const unsigned shift = unsigned(encoding.highBit + 1 - encoding.bitsStored);
+  const unsigned kept = ((1u << encoding.bitsStored) - 1u) << shift;
+  const unsigned above = 0xFFFFu & ~((2u << encoding.highBit) - 1u);
+  const unsigned sign = 1u << encoding.highBit;
+  std::size_t    outside = 0;
+  for (std::size_t n = 0; n < cells; ++n)
+  {
+    const unsigned cell = unsigned(std::uint8_t(bytes[2 * n])) | unsigned(std::uint8_t(bytes[2 * n + 1])) << 8;
+    const unsigned extra = cell & ~kept;
+    outside += extra != 0 && !(encoding.isSigned && (cell & sign) && extra == above);
+  }
+  return outside;
+}
+
 /** \brief Reads the slices' stored values in stack order straight into `voxels`, slices in parallel.
  *
  * Through GDCM's image reader, which decodes every transfer syntax GDCM knows, without a
  * float or modality-valued intermediate. Pixel data shorter than rows x columns x Bits
  * Allocated is refused, naming the file, before anything is decoded. Returns the range.
  */
-std::pair<int, int>
+struct StoredPixelSummary
+{
+  int         low = 0, high = 0;
+  std::size_t outsideBitsStored = 0; ///< voxels with bits set above High Bit or below the stored bits
+};
+
+StoredPixelSummary
 ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, std::int16_t * voxels,
                  const DicomReadOptions & options)
 {
@@ -148,6 +221,7 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
   gdcm::Trace::DebugOff();
   const std::size_t  pixels = stack.columns * stack.rows;
   std::vector<int>   lows(stack.order.size()), highs(stack.order.size());
+  std::vector<std::size_t> outside(stack.order.size());
   std::atomic<std::size_t> done{ 0 };
   std::mutex         progressMutex;
   ParallelFor(0, stack.order.size(), [&](std::size_t k) {
@@ -178,6 +252,13 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
     {
       Fail(slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
                          std::to_string(bytes) + " (a truncated file?)");
+    }
+    const gdcm::TransferSyntax & syntax = image.GetTransferSyntax();
+    if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue();
+        native && encoding.bitsAllocated == 16 && encoding.bitsStored < 16 &&
+        (syntax == gdcm::TransferSyntax::ImplicitVRLittleEndian || syntax == gdcm::TransferSyntax::ExplicitVRLittleEndian))
+    {
+      outside[k] = CountOutsideBitsStored(native->GetPointer(), pixels, encoding);
     }
     std::int16_t * out = voxels + k * pixels;
     if (encoding.bitsAllocated == 16)
@@ -211,7 +292,20 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
     Fail(series.slices.front().path, "stored values range from " + std::to_string(low) + " to " + std::to_string(high) +
                                        ", which int16 cannot hold; not supported");
   }
-  return { low, high };
+  return { low, high, std::accumulate(outside.begin(), outside.end(), std::size_t{ 0 }) };
+}
+
+/** The warning for bits outside Bits Stored, which DICOM says to ignore (overlays, vendor junk). */
+void
+NoteBitsOutsideBitsStored(const StoredPixelSummary & summary, const StoredValueEncoding & encoding,
+                          std::vector<std::string> & warnings)
+{
+  if (summary.outsideBitsStored > 0)
+  {
+    warnings.push_back(std::to_string(summary.outsideBitsStored) + " voxels have bits set outside Bits Stored (" +
+                       std::to_string(encoding.bitsStored) + " bits, High Bit " + std::to_string(encoding.highBit) +
+                       "): ignored as DICOM requires (overlay planes or vendor data in the unused bits)");
+  }
 }
 } // namespace
 
@@ -250,6 +344,10 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
     Fail(path, e.what());
   }
   const SliceStackGeometry & stack = result.stack;
+  if (const auto warning = InstanceNumberWarning(series, stack.IsUniform()))
+  {
+    result.warnings.push_back(*warning);
+  }
   if (!stack.IsUniform() && options.strict)
   {
     Fail(path, stack.DescribeSpacing() + "; refused (--strict)");
@@ -258,15 +356,27 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
   if (stack.IsTilted() || !stack.IsUniform())
   {
     // Resampled from the slices as read: the one case that holds the volume twice.
-    std::vector<std::int16_t> stored(stack.columns * stack.rows * stack.order.size());
-    std::tie(result.minimumValue, result.maximumValue) = ReadStoredPixels(series, stack, stored.data(), options);
+    std::vector<std::int16_t> stored(
+      RequireMemory({ stack.columns, stack.rows, stack.order.size(), sizeof(std::int16_t) }, path + ": the slices") /
+      sizeof(std::int16_t));
+    const StoredPixelSummary summary = ReadStoredPixels(series, stack, stored.data(), options);
+    result.minimumValue = summary.low;
+    result.maximumValue = summary.high;
+    NoteBitsOutsideBitsStored(summary, meta.encoding, result.warnings);
     std::vector<const std::int16_t *> slices;
     for (std::size_t k = 0; k < stack.order.size(); ++k)
     {
       slices.push_back(stored.data() + k * stack.columns * stack.rows);
     }
     const auto fill = static_cast<std::int16_t>(meta.encoding.paddingValue.value_or(result.minimumValue));
-    result.image = ToStoredImage(ResampleSliceStack(stack, slices, fill));
+    try
+    {
+      result.image = ToStoredImage(ResampleSliceStack(stack, slices, fill));
+    }
+    catch (const std::runtime_error & e)
+    {
+      Fail(path, e.what());
+    }
     result.resampled = true;
     if (stack.IsTilted())
     {
@@ -281,9 +391,11 @@ ReadDicomSeries(const std::string & path, const DicomReadOptions & options)
   }
   else
   {
-    result.image = MakeStoredImage(stack.NativeGeometry());
-    std::tie(result.minimumValue, result.maximumValue) =
-      ReadStoredPixels(series, stack, result.image->GetBufferPointer(), options);
+    result.image = MakeStoredImage(stack.NativeGeometry(), path);
+    const StoredPixelSummary summary = ReadStoredPixels(series, stack, result.image->GetBufferPointer(), options);
+    result.minimumValue = summary.low;
+    result.maximumValue = summary.high;
+    NoteBitsOutsideBitsStored(summary, meta.encoding, result.warnings);
   }
   return result;
 }

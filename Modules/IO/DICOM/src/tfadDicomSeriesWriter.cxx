@@ -71,15 +71,21 @@ PutXS(DcmDataset & dataset, const DcmTagKey & tag, bool isSigned, int value)
 
 DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes attributes)
   : m_Directory(std::move(directory))
+  , m_Folder(m_Directory)
   , m_Attributes(std::move(attributes))
   , m_FrameOfReferenceUID(NewUID())
 {
   std::error_code error;
-  fs::create_directories(m_Directory, error);
-  if (error || !fs::is_directory(m_Directory))
+  if (fs::exists(m_Directory, error) &&
+      (!fs::is_directory(m_Directory, error) || !fs::is_empty(m_Directory, error)))
   {
-    throw std::runtime_error(m_Directory + ": cannot create the output folder" +
-                             (error ? " (" + error.message() + ")" : std::string()));
+    throw std::runtime_error(m_Directory + ": exists and is not an empty folder; a series is written into a new "
+                                           "one (remove it or choose another)");
+  }
+  fs::create_directory(m_Folder.TemporaryPath(), error);
+  if (error)
+  {
+    throw std::runtime_error(m_Directory + ": cannot create the output folder (" + error.message() + ")");
   }
   if (m_Attributes.studyInstanceUID.empty())
   {
@@ -91,22 +97,10 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
   }
 }
 
-DicomSeriesWriter::~DicomSeriesWriter()
-{
-  if (!m_Committed)
-  {
-    for (const std::string & path : m_Written)
-    {
-      std::error_code ignored;
-      fs::remove(path, ignored);
-    }
-  }
-}
-
 void
 DicomSeriesWriter::Commit()
 {
-  m_Committed = true;
+  m_Folder.Commit();
 }
 
 void
@@ -209,23 +203,11 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
 
   char name[32];
   std::snprintf(name, sizeof name, "IM%05d.dcm", instanceNumber);
-  const std::string path = (fs::path(m_Directory) / name).string();
-  const std::string temporary = path + ".part";
-  {
-    std::lock_guard<std::mutex> lock(m_Mutex);
-    m_Written.push_back(temporary);
-    m_Written.push_back(path);
-  }
-  const OFCondition saved = file.saveFile(temporary.c_str(), EXS_LittleEndianExplicit);
+  const std::string path = (fs::path(m_Folder.TemporaryPath()) / name).string();
+  const OFCondition saved = file.saveFile(path.c_str(), EXS_LittleEndianExplicit);
   if (saved.bad())
   {
-    throw std::runtime_error(temporary + ": cannot write (" + saved.text() + ")");
-  }
-  std::error_code error;
-  fs::rename(temporary, path, error);
-  if (error)
-  {
-    throw std::runtime_error(path + ": cannot rename into place (" + error.message() + ")");
+    throw std::runtime_error((fs::path(m_Directory) / name).string() + ": cannot write (" + saved.text() + ")");
   }
 }
 

@@ -1,9 +1,11 @@
 #include "tfadSliceStack.h"
 
+#include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -94,14 +96,22 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
     throw std::runtime_error("no slices");
   }
   const glm::dvec3 normal = glm::cross(rowAxis, columnAxis);
-  if (std::abs(glm::length(rowAxis) - 1) > 1e-3 || std::abs(glm::length(columnAxis) - 1) > 1e-3 ||
-      std::abs(glm::dot(rowAxis, columnAxis)) > 1e-3)
+  // Written so that NaN fails each test.
+  if (!(std::abs(glm::length(rowAxis) - 1) <= 1e-3 && std::abs(glm::length(columnAxis) - 1) <= 1e-3 &&
+        std::abs(glm::dot(rowAxis, columnAxis)) <= 1e-3))
   {
     throw std::runtime_error("ImageOrientationPatient does not hold two orthogonal unit vectors");
   }
-  if (!(columnSpacing > 0) || !(rowSpacing > 0))
+  if (!(columnSpacing > 0 && std::isfinite(columnSpacing) && rowSpacing > 0 && std::isfinite(rowSpacing)))
   {
-    throw std::runtime_error("PixelSpacing must be positive");
+    throw std::runtime_error("PixelSpacing must be positive and finite");
+  }
+  for (const glm::dvec3 & p : positions)
+  {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+    {
+      throw std::runtime_error("ImagePositionPatient is not three finite numbers");
+    }
   }
   SliceStackGeometry stack;
   stack.rowAxis = glm::normalize(rowAxis);
@@ -156,6 +166,15 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
   }
   const auto & last = stack.offsets.back();
   stack.tiltDegrees = std::atan2(std::hypot(last[0], last[1]), stack.heights.back()) * 180.0 / 3.14159265358979323846;
+  if (stack.tiltDegrees > kMaximumTiltDegrees)
+  {
+    std::ostringstream text;
+    text.precision(4);
+    text << "the slice positions step " << std::hypot(last[0], last[1]) << " mm sideways over " << stack.heights.back()
+         << " mm, a gantry tilt of " << stack.tiltDegrees << " degrees; more than " << kMaximumTiltDegrees
+         << " degrees is refused (wrong ImagePositionPatient?)";
+    throw std::runtime_error(text.str());
+  }
   return stack;
 }
 
@@ -171,14 +190,27 @@ ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std
     lowColumn = std::min(lowColumn, offset[1]);
     highColumn = std::max(highColumn, offset[1]);
   }
-  const auto extra = [](double span, double spacing) {
-    return static_cast<std::size_t>(std::ceil(span / spacing - 1e-6));
-  };
+  // Sizes in double first: positions are decimal strings a file may set to anything.
+  const std::array<double, 3> sizes{ double(stack.columns) + std::ceil((highRow - lowRow) / stack.columnSpacing - 1e-6),
+                                     double(stack.rows) + std::ceil((highColumn - lowColumn) / stack.rowSpacing - 1e-6),
+                                     std::round(stack.heights.back() / stack.sliceSpacing) + 1 };
+  for (const double side : sizes)
+  {
+    if (!(side <= double(kMaximumResampledSide)))
+    {
+      std::ostringstream text;
+      text << std::fixed << std::setprecision(0) << "the resampled grid would be " << sizes[0] << "x" << sizes[1] << "x" << sizes[2]
+           << " voxels; at most " << kMaximumResampledSide << " per side (are the slice positions right?)";
+      throw std::runtime_error(text.str());
+    }
+  }
   Volume<std::int16_t> out;
   ImageGeometry &      g = out.geometry;
-  const std::size_t    planes = static_cast<std::size_t>(std::lround(stack.heights.back() / stack.sliceSpacing)) + 1;
-  g.size = { stack.columns + extra(highRow - lowRow, stack.columnSpacing),
-             stack.rows + extra(highColumn - lowColumn, stack.rowSpacing), planes };
+  const auto           planes = std::size_t(sizes[2]);
+  g.size = { std::size_t(sizes[0]), std::size_t(sizes[1]), planes };
+  RequireMemory({ g.size[0], g.size[1], g.size[2], sizeof(std::int16_t) },
+                "the resampled grid (" + std::to_string(g.size[0]) + "x" + std::to_string(g.size[1]) + "x" +
+                  std::to_string(g.size[2]) + ")");
   g.spacing = { stack.columnSpacing, stack.rowSpacing, stack.sliceSpacing };
   g.axes = { stack.rowAxis, stack.columnAxis, stack.normal };
   g.origin = stack.firstPosition + lowRow * stack.rowAxis + lowColumn * stack.columnAxis;

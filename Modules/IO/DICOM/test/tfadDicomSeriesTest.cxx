@@ -358,3 +358,74 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
             std::string::npos)
     << error;
 }
+
+TEST(DicomSeries, InstanceNumbersShowSlicesMissingAtTheEnds)
+{
+  const auto          folder = FreshTestFolder("ends");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(16, 16, 8), folder.string());
+  EXPECT_TRUE(tfad::ReadDicomSeries(folder.string(), {}).warnings.empty());
+  // The last slices gone, numbering from 1 without a gap: nothing can tell (documented).
+  fs::remove(folder / "IM00008.dcm");
+  EXPECT_TRUE(tfad::ReadDicomSeries(folder.string(), {}).warnings.empty());
+  fs::remove(folder / "IM00001.dcm");
+  fs::remove(folder / "IM00002.dcm");
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  ASSERT_EQ(series.warnings.size(), 1u);
+  EXPECT_EQ(series.warnings[0], "instance numbers run from 3 to 7 over 5 slices: slices before number 3 may be "
+                                "missing (an incompletely copied or written series?)");
+}
+
+TEST(DicomSeries, MalformedDecimalsAbsurdPositionsAndBitsOutsideBitsStoredAreNotTakenSilently)
+{
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto          edited = [&](const char * name, const std::function<void(DcmDataset &, int)> & edit) {
+    const auto folder = FreshTestFolder(name);
+    tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
+    for (int k = 1; k <= 3; ++k)
+    {
+      char file[32];
+      std::snprintf(file, sizeof file, "IM%05d.dcm", k);
+      EditDicom(folder / file, [&](DcmDataset & ds) { edit(ds, k); });
+    }
+    return folder;
+  };
+  const auto nanSlope = edited("nan-slope", [](DcmDataset & ds, int) { ds.putAndInsertString(DCM_RescaleSlope, "nan"); });
+  EXPECT_EQ(ReadError(nanSlope.string()),
+            (nanSlope / "IM00001.dcm").string() + ": RescaleSlope 'nan' is not a finite decimal number");
+  const auto badPosition = edited("bad-position", [](DcmDataset & ds, int) {
+    ds.putAndInsertString(DCM_ImagePositionPatient, "0\\1e999\\0");
+  });
+  EXPECT_NE(ReadError(badPosition.string()).find("ImagePositionPatient '1e999' is not a finite decimal number"),
+            std::string::npos);
+
+  // Slices stepping 1e7 mm sideways per 1 mm: an 89.99999 degree "tilt" whose grid would need terabytes.
+  const auto sideways = edited("sideways", [](DcmDataset & ds, int k) {
+    ds.putAndInsertString(DCM_ImagePositionPatient, (std::to_string(1e7 * k) + "\\0\\" + std::to_string(k)).c_str());
+  });
+  EXPECT_NE(ReadError(sideways.string()).find("degrees; more than 45 degrees is refused"), std::string::npos)
+    << ReadError(sideways.string());
+  // Evenly placed except one slice 1e6 mm away: the uniform grid would have 10^6 planes.
+  const auto far = edited("far", [](DcmDataset & ds, int k) {
+    ds.putAndInsertString(DCM_ImagePositionPatient, ("0\\0\\" + std::to_string(k == 3 ? 1e6 : double(k))).c_str());
+  });
+  EXPECT_NE(ReadError(far.string()).find("the resampled grid would be 8x8x1000000 voxels; at most 65535 per side"),
+            std::string::npos)
+    << ReadError(far.string());
+
+  // 12 bits stored, an overlay bit (15) set in 5 voxels of each slice: ignored, and said.
+  const auto overlay = edited("overlay", [](DcmDataset & ds, int) {
+    const Uint16 * cells = nullptr;
+    ASSERT_TRUE(ds.findAndGetUint16Array(DCM_PixelData, cells).good());
+    std::vector<Uint16> pixels(cells, cells + 64);
+    for (int n = 0; n < 5; ++n)
+    {
+      pixels[std::size_t(n)] |= 0x8000;
+    }
+    ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), 64);
+  });
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(overlay.string(), {});
+  ASSERT_EQ(series.warnings.size(), 1u);
+  EXPECT_EQ(series.warnings[0], "15 voxels have bits set outside Bits Stored (12 bits, High Bit 11): ignored as DICOM "
+                                "requires (overlay planes or vendor data in the unused bits)");
+}

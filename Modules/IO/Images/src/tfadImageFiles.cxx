@@ -10,16 +10,18 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <stdexcept>
 
 namespace tfad
 {
 void
-WriteExr(const RgbaImage & image, const std::string & path)
+WriteExr(const RgbaImage & image, AtomicFile & file)
 {
-  AtomicFile file(path);
+  const std::string & path = file.FinalPath();
   try
   {
     Imf::Header header(int(image.width), int(image.height));
@@ -42,6 +44,13 @@ WriteExr(const RgbaImage & image, const std::string & path)
   {
     throw std::runtime_error(path + ": cannot write OpenEXR (" + e.what() + ")");
   }
+}
+
+void
+WriteExr(const RgbaImage & image, const std::string & path)
+{
+  AtomicFile file(path);
+  WriteExr(image, file);
   file.Commit();
 }
 
@@ -77,13 +86,13 @@ ReadExr(const std::string & path)
 }
 
 void
-WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::size_t height, const std::string & path)
+WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::size_t height, AtomicFile & file)
 {
-  AtomicFile file(path);
-  FILE *     out = std::fopen(file.TemporaryPath().c_str(), "wb");
+  const std::string & path = file.FinalPath();
+  FILE *              out = std::fopen(file.TemporaryPath().c_str(), "wb");
   if (out == nullptr)
   {
-    throw std::runtime_error(path + ": cannot create the PNG file");
+    throw std::runtime_error(path + ": cannot create the PNG file (" + std::strerror(errno) + ")");
   }
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop   info = png ? png_create_info_struct(png) : nullptr;
@@ -106,13 +115,20 @@ WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::siz
   png_destroy_write_struct(&png, &info);
   if (std::fclose(out) != 0)
   {
-    throw std::runtime_error(path + ": cannot write PNG");
+    throw std::runtime_error(path + ": cannot write PNG (" + std::strerror(errno) + ")");
   }
+}
+
+void
+WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::size_t height, const std::string & path)
+{
+  AtomicFile file(path);
+  WritePngRgb8(rgb, width, height, file);
   file.Commit();
 }
 
 void
-WritePng(const RgbaImage & image, const std::array<double, 3> & background, const std::string & path)
+WritePng(const RgbaImage & image, const std::array<double, 3> & background, AtomicFile & file)
 {
   std::vector<unsigned char> rgb(image.width * image.height * 3);
   for (std::size_t n = 0; n < image.width * image.height; ++n)
@@ -120,7 +136,15 @@ WritePng(const RgbaImage & image, const std::array<double, 3> & background, cons
     const auto srgb = CompositeToSrgb8(image.pixels.data() + 4 * n, background);
     std::copy(srgb.begin(), srgb.end(), rgb.begin() + std::ptrdiff_t(3 * n));
   }
-  WritePngRgb8(rgb, image.width, image.height, path);
+  WritePngRgb8(rgb, image.width, image.height, file);
+}
+
+void
+WritePng(const RgbaImage & image, const std::array<double, 3> & background, const std::string & path)
+{
+  AtomicFile file(path);
+  WritePng(image, background, file);
+  file.Commit();
 }
 
 } // namespace tfad

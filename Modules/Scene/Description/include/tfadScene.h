@@ -44,6 +44,10 @@ struct Scene
   std::array<double, 3>           background{ 0, 0, 0 };
   LodSettings                     lod;
 
+  /** Throws std::runtime_error naming the field for any value outside docs/SceneFormat.md's ranges
+   *  (tfadSceneValidation.h); Load and FromJson call it, the command line after its flags. */
+  void Validate() const;
+
   /** Parses a scene file; relative paths in it are taken from the file's folder. */
   static Scene Load(const std::string & path);
   static Scene FromJson(const std::string & text, const std::string & folder = ".");

@@ -163,20 +163,7 @@ Scene::FromJson(const std::string & text, const std::string & folder)
   {
     throw std::runtime_error(std::string("scene JSON: ") + e.what());
   }
-  if (scene.settings.width == 0 || scene.settings.height == 0 || scene.settings.width > 16384 ||
-      scene.settings.height > 16384)
-  {
-    throw std::runtime_error("image width and height must be 1..16384");
-  }
-  if (!(scene.settings.step > 0))
-  {
-    throw std::runtime_error("the step must be positive");
-  }
-  const LodSettings & lod = scene.lod;
-  if (!(lod.ratio >= 1) || !(lod.occlusionParameters.cAlpha > 0) || !(lod.occlusionParameters.cN > 0))
-  {
-    throw std::runtime_error("lod: the ratio must be at least 1, cAlpha and cN positive");
-  }
+  scene.Validate();
   return scene;
 }
 

@@ -1,4 +1,5 @@
 #include "tfadScene.h"
+#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -69,4 +70,40 @@ TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
   tfad::CameraSpec partial;
   partial.eye = glm::dvec3{ 1, 2, 3 };
   EXPECT_THROW(partial.Resolve(volume), std::runtime_error);
+}
+
+TEST(Scene, ValuesThatGiveBlankImagesOrEndlessRendersAreRefusedNamingTheField)
+{
+  const auto error = [](const std::string & json) {
+    try
+    {
+      tfad::Scene::FromJson(json);
+    }
+    catch (const std::runtime_error & e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(R"({"camera": {"zoom": 0}})"), "camera.zoom 0: must be a number from 0.001 to 1000");
+  EXPECT_EQ(error(R"({"camera": {"viewAngle": 0}})"), "camera.viewAngle 0: must be a number from 1 to 170");
+  EXPECT_EQ(error(R"({"camera": {"viewAngle": 180}})"), "camera.viewAngle 180: must be a number from 1 to 170");
+  EXPECT_EQ(error(R"({"camera": {"azimuth": 1e300}})"), "camera.azimuth 1e+300: must be a number from -1e+06 to 1e+06");
+  EXPECT_EQ(error(R"({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0], "up": [0, 0, 1]}})"),
+            "camera.eye and camera.target: the same point, no view direction");
+  EXPECT_EQ(error(R"({"camera": {"eye": [0, -1, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 0}})"),
+            "camera.fieldHeight 0: must be a positive number of mm");
+  EXPECT_EQ(error(R"({"effects": {"earlyTermination": 0}})"), "effects.earlyTermination 0: must be a number from 0.5 to 1");
+  EXPECT_EQ(error(R"({"step": 1e-300})"), "step 1e-300: must be a number from 0.01 to 100");
+  EXPECT_EQ(error(R"({"background": [0, 2, 0]})"), "background 2: must be a number from 0 to 1");
+  EXPECT_EQ(error(R"({"lod": {"cN": 0}})"), "lod.cN 0: must be a number from 1e-06 to 1e+06");
+  // JSON has no NaN; the command line does, and goes through the same checks.
+  tfad::Scene scene;
+  scene.camera.zoom = std::nan("");
+  EXPECT_THROW(scene.Validate(), std::runtime_error);
+  scene.camera.zoom = 1;
+  scene.settings.step = std::nan("");
+  EXPECT_THROW(scene.Validate(), std::runtime_error);
+  scene.settings.step = 0.5;
+  EXPECT_NO_THROW(scene.Validate());
 }

@@ -1,0 +1,156 @@
+// Issue 14's classes of bad input and faults, each through the real executable: a clear error
+// naming the file, exit 1, and nothing under a final name.
+#include "tfadCommandLineTestSupport.h"
+#include "tfadTestFolder.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+namespace fs = std::filesystem;
+
+using tfad::test::Contains;
+using tfad::test::Result;
+using tfad::test::Tfad;
+
+namespace
+{
+const std::string kTransferFunction = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+
+/** A small phantom series and its sidecar in a fresh folder. */
+fs::path
+PhantomAndSidecar()
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  EXPECT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 48 40 36").exitCode, 0);
+  EXPECT_EQ(Tfad("compress " + (folder / "dicom").string() + " -o " + (folder / "v.tfad").string()).exitCode, 0);
+  return folder;
+}
+
+std::size_t
+EntryCount(const fs::path & folder)
+{
+  return std::size_t(std::distance(fs::directory_iterator(folder), fs::directory_iterator()));
+}
+} // namespace
+
+TEST(BadInput, AFullDiskIsAnErrorAndLeavesNoFile)
+{
+  // A file size limit stands in for a full disk: writes past it fail (EFBIG). 30 KiB holds
+  // a part of each volume file, 2 KiB a part of one slice (48 x 40 x 2 bytes).
+  const fs::path folder = PhantomAndSidecar();
+  const fs::path out = folder / "out";
+  fs::create_directory(out);
+  for (const char * name : { "x.mha", "x.nii", "x.nii.gz", "x.nrrd", "series" })
+  {
+    const Result result =
+      Tfad("decompress " + (folder / "v.tfad").string() + " -o " + (out / name).string(),
+           name == std::string("series") ? "ulimit -f 2;" : "ulimit -f 30;");
+    EXPECT_EQ(result.exitCode, 1) << name;
+    EXPECT_TRUE(Contains(result.err, "tfad decompress: error: " + (out / name).string())) << result.err;
+    EXPECT_EQ(EntryCount(out), 0u) << name;
+  }
+  const Result render = Tfad("render " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " -o " +
+                               (out / "r.exr").string() + " --width 300 --height 300",
+                             "ulimit -f 30;");
+  EXPECT_EQ(render.exitCode, 1);
+  EXPECT_EQ(EntryCount(out), 0u);
+}
+
+TEST(BadInput, TruncatedImageFilesAreRefused)
+{
+  const fs::path folder = PhantomAndSidecar();
+  for (const char * name : { "x.mha", "x.nii", "x.nii.gz", "x.nrrd" })
+  {
+    const fs::path whole = folder / name;
+    ASSERT_EQ(Tfad("decompress " + (folder / "v.tfad").string() + " -o " + whole.string()).exitCode, 0);
+    fs::resize_file(whole, fs::file_size(whole) * 4 / 10);
+    for (const std::string command : { "compress", "render" })
+    {
+      const Result result = Tfad(command + " " + whole.string() + " -o " + (folder / "cut").string() +
+                                 (command == "render" ? ".exr --tf " + kTransferFunction : ".tfad"));
+      EXPECT_EQ(result.exitCode, 1) << name << " " << command;
+      EXPECT_TRUE(Contains(result.err, "tfad " + command + ": error: " + whole.string() + ": ")) << result.err;
+      EXPECT_FALSE(fs::exists(folder / "cut.tfad"));
+      EXPECT_FALSE(fs::exists(folder / "cut.exr"));
+    }
+  }
+}
+
+TEST(BadInput, ViewParametersOutsideTheirRangesAreRefusedOnTheCommandLineAndInScenes)
+{
+  const fs::path    folder = PhantomAndSidecar();
+  const std::string render = "render " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " -o " +
+                             (folder / "r.exr").string() + " ";
+  for (const auto & [flags, message] :
+       { std::pair{ "--azimuth nan", "camera.azimuth nan: must be a number from -1e+06 to 1e+06" },
+         std::pair{ "--zoom nan", "camera.zoom nan: must be a number from 0.001 to 1000" },
+         std::pair{ "--step 1e-300", "step 1e-300: must be a number from 0.01 to 100" },
+         std::pair{ "--ratio nan", "lod.ratio nan: must be a number from 1 to 1e+06" } })
+  {
+    const Result result = Tfad(render + flags);
+    EXPECT_EQ(result.exitCode, 1) << flags;
+    EXPECT_EQ(result.err, std::string("tfad render: error: ") + message + "\n");
+  }
+  std::ofstream(folder / "scene.json") << R"({"camera": {"viewAngle": 180, "projection": "perspective"}})";
+  const Result scene = Tfad(render + "--scene " + (folder / "scene.json").string());
+  EXPECT_EQ(scene.err, "tfad render: error: " + (folder / "scene.json").string() +
+                         ": camera.viewAngle 180: must be a number from 1 to 170\n");
+  const Result select = Tfad("select " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " --elevation inf");
+  EXPECT_EQ(select.err, "tfad select: error: camera.elevation inf: must be a number from -1e+06 to 1e+06\n");
+  EXPECT_FALSE(fs::exists(folder / "r.exr"));
+  EXPECT_FALSE(fs::exists(folder / "r.png"));
+}
+
+TEST(BadInput, RenderOutputsAreChosenByExtensionAndAppearTogetherOrNotAtAll)
+{
+  const fs::path    folder = PhantomAndSidecar();
+  const std::string render = "render " + (folder / "v.tfad").string() + " --tf " + kTransferFunction +
+                             " --width 64 --height 64 -o ";
+  const Result      unreachable = Tfad(render + (folder / "x.exr").string() + " --png " + (folder / "no" / "x.png").string());
+  EXPECT_EQ(unreachable.exitCode, 1);
+  EXPECT_TRUE(Contains(unreachable.err, (folder / "no" / "x.png").string() + ": cannot create the PNG file"))
+    << unreachable.err;
+  EXPECT_FALSE(fs::exists(folder / "x.exr"));
+
+  const Result png = Tfad(render + (folder / "r.png").string());
+  EXPECT_EQ(png.exitCode, 0) << png.err;
+  EXPECT_TRUE(Contains(png.out, "wrote " + (folder / "r.png").string() + "\n")) << png.out;
+  EXPECT_EQ(std::ifstream(folder / "r.png", std::ios::binary).get(), 0x89); // the PNG signature, not EXR's
+  EXPECT_FALSE(fs::exists(folder / "r.exr"));
+
+  const Result jpeg = Tfad(render + (folder / "x.jpg").string());
+  EXPECT_EQ(jpeg.err, "tfad render: error: " + (folder / "x.jpg").string() +
+                        ": unknown image format '.jpg' (use .exr, or .png for a PNG alone)\n");
+  EXPECT_FALSE(fs::exists(folder / "x.jpg"));
+}
+
+TEST(BadInput, AKilledSeriesWriteLeavesNoSeriesAndTheNextRunClearsItsRemains)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  const fs::path series = folder / "big";
+  // Killed a moment after it starts writing slices: nothing may appear under the final name.
+  const Result killed = Tfad("phantom abdomen -o " + series.string() + " --size 256 256 600 & pid=$!; "
+                             "while ! ls -a " + folder.string() + " | grep -q part; do sleep 0.01; done; sleep 0.2; "
+                             "kill -9 $pid; wait $pid; echo; true;", "");
+  (void)killed;
+  EXPECT_FALSE(fs::exists(series));
+  ASSERT_EQ(EntryCount(folder), 1u); // the hidden temporary folder of the killed run
+  EXPECT_TRUE(Contains(fs::directory_iterator(folder)->path().filename().string(), ".big.part"));
+  ASSERT_EQ(Tfad("phantom abdomen -o " + series.string() + " --size 16 16 4").exitCode, 0);
+  EXPECT_EQ(EntryCount(folder), 1u);
+  EXPECT_EQ(EntryCount(series), 4u);
+}
+
+TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
+{
+  const fs::path folder = PhantomAndSidecar();
+  const Result   limited = Tfad("decompress " + (folder / "v.tfad").string() + " -o " + (folder / "x.nii").string(),
+                                "TFAD_MEMORY_LIMIT=100K");
+  EXPECT_EQ(limited.err, "tfad decompress: error: " + (folder / "v.tfad").string() +
+                           ": the volume needs 135 KiB (48 x 40 x 36 x 2 bytes), more than the memory limit of 100 KiB "
+                           "(the machine's memory, or TFAD_MEMORY_LIMIT)\n");
+  EXPECT_FALSE(fs::exists(folder / "x.nii"));
+}

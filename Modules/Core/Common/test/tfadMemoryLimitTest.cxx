@@ -1,0 +1,57 @@
+#include "tfadMemoryLimit.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace
+{
+/** Sets TFAD_MEMORY_LIMIT for one scope. */
+class LimitScope
+{
+public:
+  explicit LimitScope(const char * value) { ::setenv("TFAD_MEMORY_LIMIT", value, 1); }
+  ~LimitScope() { ::unsetenv("TFAD_MEMORY_LIMIT"); }
+};
+
+std::string
+ErrorOf(std::initializer_list<std::uint64_t> factors)
+{
+  try
+  {
+    tfad::RequireMemory(factors, "the volume");
+  }
+  catch (const std::runtime_error & e)
+  {
+    return e.what();
+  }
+  return "";
+}
+} // namespace
+
+TEST(MemoryLimit, ComesFromTheEnvironmentOrTheMachine)
+{
+  EXPECT_GT(tfad::MemoryLimit(), std::uint64_t(1) << 26);
+  {
+    LimitScope limit("3G");
+    EXPECT_EQ(tfad::MemoryLimit(), std::uint64_t(3) << 30);
+  }
+  {
+    LimitScope limit("1000");
+    EXPECT_EQ(tfad::MemoryLimit(), 1000u);
+  }
+  LimitScope limit("lots");
+  EXPECT_THROW(tfad::MemoryLimit(), std::runtime_error);
+}
+
+TEST(MemoryLimit, AllocationsPastItOrPast64BitsAreRefusedWithTheirSize)
+{
+  LimitScope limit("1M");
+  EXPECT_EQ(tfad::RequireMemory({ 512, 512, 2 }, "the volume"), 524288u);
+  EXPECT_EQ(ErrorOf({ 512, 512, 3, 2 }),
+            "the volume needs 1.5 MiB (512 x 512 x 3 x 2 bytes), more than the memory limit of 1 MiB (the machine's "
+            "memory, or TFAD_MEMORY_LIMIT)");
+  EXPECT_EQ(ErrorOf({ 1u << 31, 1u << 31, 1u << 31, 2 }).rfind("the volume needs more than 2^64 bytes", 0), 0u);
+  EXPECT_EQ(tfad::ByteCountText(std::uint64_t(4.8 * 1024 * 1024 * 1024)), "4.8 GiB");
+}

@@ -1,0 +1,119 @@
+#include "tfadSceneValidation.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+// The ranges of docs/SceneFormat.md. The step's lower end keeps a ray across a 500 mm
+// volume below 50,000 samples.
+constexpr double kMinimumZoom = 1e-3, kMaximumZoom = 1e3;
+constexpr double kMinimumViewAngle = 1, kMaximumViewAngle = 170;
+constexpr double kMinimumStep = 0.01, kMaximumStep = 100;
+constexpr double kMaximumAngle = 1e6; // degrees; beyond, a double no longer resolves a degree's fraction
+constexpr double kMaximumRatio = 1e6;
+constexpr std::size_t kMaximumImageSide = 16384;
+
+std::string
+Text(double value)
+{
+  std::ostringstream text;
+  text.precision(6);
+  text << value;
+  return text.str();
+}
+
+void
+RequireWithin(const char * field, double value, double low, double high)
+{
+  if (!(value >= low && value <= high))
+  {
+    throw std::runtime_error(std::string(field) + " " + Text(value) + ": must be a number from " + Text(low) +
+                             " to " + Text(high));
+  }
+}
+
+void
+RequireFinite(const char * field, const glm::dvec3 & v)
+{
+  if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
+  {
+    throw std::runtime_error(std::string(field) + " [" + Text(v.x) + ", " + Text(v.y) + ", " + Text(v.z) +
+                             "]: must be three finite numbers");
+  }
+}
+} // namespace
+
+void
+ValidateCamera(const CameraSpec & camera)
+{
+  RequireWithin("camera.azimuth", camera.azimuth, -kMaximumAngle, kMaximumAngle);
+  RequireWithin("camera.elevation", camera.elevation, -kMaximumAngle, kMaximumAngle);
+  RequireWithin("camera.roll", camera.roll, -kMaximumAngle, kMaximumAngle);
+  RequireWithin("camera.zoom", camera.zoom, kMinimumZoom, kMaximumZoom);
+  RequireWithin("camera.viewAngle", camera.viewAngle, kMinimumViewAngle, kMaximumViewAngle);
+  for (const auto & [field, vector] : { std::pair{ "camera.eye", &camera.eye }, std::pair{ "camera.target", &camera.target },
+                                        std::pair{ "camera.up", &camera.up } })
+  {
+    if (*vector)
+    {
+      RequireFinite(field, **vector);
+    }
+  }
+  if (camera.eye && camera.target && glm::length(*camera.target - *camera.eye) < 1e-9)
+  {
+    throw std::runtime_error("camera.eye and camera.target: the same point, no view direction");
+  }
+  if (camera.up && glm::length(*camera.up) < 1e-9)
+  {
+    throw std::runtime_error("camera.up: a zero vector");
+  }
+  if (camera.fieldHeight && !(*camera.fieldHeight > 0 && std::isfinite(*camera.fieldHeight)))
+  {
+    throw std::runtime_error("camera.fieldHeight " + Text(*camera.fieldHeight) + ": must be a positive number of mm");
+  }
+}
+
+void
+ValidateRenderSettings(const RenderSettings & settings)
+{
+  if (settings.width == 0 || settings.height == 0 || settings.width > kMaximumImageSide ||
+      settings.height > kMaximumImageSide)
+  {
+    throw std::runtime_error("image " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                             ": width and height must be 1 to " + std::to_string(kMaximumImageSide));
+  }
+  RequireWithin("step", settings.step, kMinimumStep, kMaximumStep);
+  RequireWithin("effects.earlyTermination", settings.earlyTermination, 0.5, 1.0);
+}
+
+void
+ValidateLodSettings(const LodSettings & lod)
+{
+  RequireWithin("lod.ratio", lod.ratio, 1, kMaximumRatio);
+  RequireWithin("lod.cAlpha", lod.occlusionParameters.cAlpha, 1e-6, 1e6);
+  RequireWithin("lod.cN", lod.occlusionParameters.cN, 1e-6, 1e6);
+}
+
+void
+ValidateBackground(const std::array<double, 3> & background)
+{
+  for (const double channel : background)
+  {
+    RequireWithin("background", channel, 0, 1);
+  }
+}
+
+void
+Scene::Validate() const
+{
+  ValidateCamera(camera);
+  ValidateRenderSettings(settings);
+  ValidateLodSettings(lod);
+  ValidateBackground(background);
+}
+
+} // namespace tfad

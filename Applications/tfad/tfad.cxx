@@ -1,10 +1,12 @@
 // tfad: transfer-function based adaptive decompression, from the command line.
 #include "tfadCommands.h"
+#include "tfadItkErrors.h"
 #include "tfadItkThreads.h"
 #include "tfadParallel.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <csignal>
 #include <iostream>
 
@@ -18,12 +20,38 @@ AddThreadsOption(CLI::App & command, unsigned & threads)
     ->check(CLI::Range(1u, 1024u));
 }
 
+const CLI::Validator &
+PositiveNumber()
+{
+  static const CLI::Validator positive(
+    [](std::string & text) {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(text, value) || !(value > 0) || !std::isfinite(value))
+      {
+        return "'" + text + "' is not a positive number";
+      }
+      return std::string();
+    },
+    "POSITIVE");
+  return positive;
+}
+
 unsigned
 UseThreads(unsigned requested)
 {
   return requested > 0 ? SetNumberOfThreads(requested) : ThreadCount();
 }
 } // namespace tfad::cli
+
+namespace
+{
+/** " <subcommand>" as the user gave it, or nothing. */
+std::string
+CommandName(const CLI::App & app)
+{
+  return app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
+}
+} // namespace
 
 int
 main(int argc, char ** argv)
@@ -49,12 +77,33 @@ main(int argc, char ** argv)
   }
   catch (const CLI::ParseError & e)
   {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) // --help
+    {
+      return app.exit(e);
+    }
+    const std::string command = CommandName(app);
+    if (command.empty() && argc > 1 && argv[1][0] != '-')
+    {
+      std::string commands;
+      for (const CLI::App * sub : app.get_subcommands({}))
+      {
+        commands += (commands.empty() ? "" : ", ") + sub->get_name();
+      }
+      std::cerr << "tfad: '" << argv[1] << "' is not a tfad command; the commands are " << commands << ".\n";
+      return 2;
+    }
+    std::cerr << "tfad" << command << ": error: " << e.what() << "\nRun 'tfad" << command
+              << " --help' for the options.\n";
+    return 2;
+  }
+  catch (const itk::ExceptionObject & e)
+  {
+    std::cerr << "tfad" << CommandName(app) << ": error: " << tfad::cli::ItkProblem(e) << '\n';
+    return 1;
   }
   catch (const std::exception & e)
   {
-    const std::string command = app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
-    std::cerr << "tfad" << command << ": error: " << e.what() << '\n';
+    std::cerr << "tfad" << CommandName(app) << ": error: " << e.what() << '\n';
     return 1;
   }
   return 0;

@@ -271,9 +271,9 @@ RegisterExperimentCommand(CLI::App & app)
     ->delimiter(',');
   command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
   command->add_option("--elevation", args->elevation, "Viewpoint, degrees");
-  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(CLI::PositiveNumber);
+  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(PositiveNumber());
   command->add_option("--size", args->size, "Image width and height")->check(CLI::Range(16, 4096));
-  command->add_option("--step", args->step, "Render step in mm")->check(CLI::PositiveNumber);
+  command->add_option("--step", args->step, "Render step in mm")->check(PositiveNumber());
   command->add_option("--occlusion", args->occlusion, "auto, on or off (HQ and Fast; also rerun without it)")
     ->check(CLI::IsMember(OcclusionModeNames()));
   command->add_option("--repeats", args->repeats, "Timings are medians of this many runs")->check(CLI::Range(1, 100));

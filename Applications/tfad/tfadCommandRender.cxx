@@ -322,13 +322,13 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--azimuth", args->azimuth, "Degrees about the head-foot axis (0: from the front)");
   command->add_option("--elevation", args->elevation, "Degrees towards the head");
   command->add_option("--roll", args->roll, "Degrees about the view direction");
-  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(CLI::PositiveNumber);
+  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(PositiveNumber());
   command->add_option("--projection", args->projection, "orthographic or perspective")
     ->check(CLI::IsMember({ "orthographic", "perspective" }));
   command->add_option("--view-angle", args->viewAngle, "Perspective field of view, degrees")->check(CLI::Range(1.0, 170.0));
   command->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
   command->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
-  command->add_option("--step", args->step, "Sampling step in mm")->check(CLI::PositiveNumber);
+  command->add_option("--step", args->step, "Sampling step in mm")->check(PositiveNumber());
   command->add_option("--background", args->background, "Background r,g,b (linear, 0..1)")->delimiter(',')->expected(3);
   command->add_option("--pre-integration", args->preIntegration, "on (default) or off")->check(CLI::IsMember({ "on", "off" }));
   command->add_option("--shading", args->shading, "on or off (default)")->check(CLI::IsMember({ "on", "off" }));

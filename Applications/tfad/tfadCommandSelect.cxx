@@ -52,7 +52,7 @@ RegisterSelectCommand(CLI::App & app)
   command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME")->required();
   command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
   command->add_option("--elevation", args->elevation, "Viewpoint, degrees (as for render)");
-  command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(CLI::PositiveNumber);
+  command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(PositiveNumber());
   args->lod.Add(*command);
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunSelect(*args, *command); });

@@ -7,6 +7,10 @@
 
 namespace tfad::cli
 {
+/** A number above 0 and finite, with a short message: CLI::PositiveNumber prints its range
+ *  up to the largest double, 309 digits. */
+const CLI::Validator & PositiveNumber();
+
 /** Adds `--threads N` to a subcommand; the default (0) keeps ITK's global default. */
 void AddThreadsOption(CLI::App & command, unsigned & threads);
 /** Applies a `--threads` value (0: the default) to ITK and TFAD; returns the thread count in force. */

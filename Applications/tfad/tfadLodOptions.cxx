@@ -1,5 +1,7 @@
 #include "tfadLodOptions.h"
 
+#include "tfadCommands.h"
+
 #include <CLI/CLI.hpp>
 
 #include <iomanip>
@@ -21,10 +23,10 @@ LodOptions::Add(CLI::App & command)
   command.add_flag("--no-precision-layers", m_NoPrecisionLayers,
                    "Read L8 and L16 exact only (the paper's levels), not at a lower precision");
   command.add_option("--c-alpha", m_Given.occlusionParameters.cAlpha, "Occlusion constant c_alpha (eq. 7)")
-    ->check(CLI::PositiveNumber)
+    ->check(PositiveNumber())
     ->capture_default_str();
   command.add_option("--c-n", m_Given.occlusionParameters.cN, "Occlusion constant c_n (eq. 7)")
-    ->check(CLI::PositiveNumber)
+    ->check(PositiveNumber())
     ->capture_default_str();
 }
 

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <filesystem>
 #include <thread>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -84,14 +85,16 @@ TEST(BadInput, ViewParametersOutsideTheirRangesAreRefusedOnTheCommandLineAndInSc
   const fs::path    folder = PhantomAndSidecar();
   const std::string render = "render " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " -o " +
                              (folder / "r.exr").string() + " ";
-  for (const auto & [flags, message] :
-       { std::pair{ "--azimuth nan", "camera.azimuth nan: must be a number from -1e+06 to 1e+06" },
-         std::pair{ "--zoom nan", "camera.zoom nan: must be a number from 0.001 to 1000" },
-         std::pair{ "--step 1e-300", "step 1e-300: must be a number from 0.01 to 100" },
-         std::pair{ "--ratio nan", "lod.ratio nan: must be a number from 1 to 1e+06" } })
+  // Usage errors (exit 2) from the flags' own checks, the rest (exit 1) from the scene's validation.
+  for (const auto & [flags, exitCode, message] :
+       { std::tuple{ "--azimuth nan", 1, "camera.azimuth nan: must be a number from -1e+06 to 1e+06" },
+         std::tuple{ "--zoom nan", 2, "--zoom: 'nan' is not a positive number\nRun 'tfad render --help' for the options." },
+         std::tuple{ "--step 1e-300", 1, "step 1e-300: must be a number from 0.01 to 100" },
+         std::tuple{ "--step -1", 2, "--step: '-1' is not a positive number\nRun 'tfad render --help' for the options." },
+         std::tuple{ "--ratio nan", 1, "lod.ratio nan: must be a number from 1 to 1e+06" } })
   {
     const Result result = Tfad(render + flags);
-    EXPECT_EQ(result.exitCode, 1) << flags;
+    EXPECT_EQ(result.exitCode, exitCode) << flags;
     EXPECT_EQ(result.err, std::string("tfad render: error: ") + message + "\n");
   }
   std::ofstream(folder / "scene.json") << R"({"camera": {"viewAngle": 180, "projection": "perspective"}})";
@@ -153,4 +156,27 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
                            ": the volume needs 135 KiB (48 x 40 x 36 x 2 bytes), more than the memory limit of 100 KiB "
                            "(the machine's memory, or TFAD_MEMORY_LIMIT)\n");
   EXPECT_FALSE(fs::exists(folder / "x.nii"));
+}
+
+TEST(BadInput, MessagesHaveOneFormAndSayWhy)
+{
+  const fs::path folder = PhantomAndSidecar();
+  std::ofstream(folder / "damaged.tfad") << "TFAX and then nothing a sidecar would hold";
+  for (const std::string command : { "info", "decompress", "render" })
+  {
+    const std::string output = command == "info"     ? ""
+                               : command == "render" ? " -o " + (folder / "x.exr").string() + " --tf " + kTransferFunction
+                                                     : " -o " + (folder / "x.nii").string();
+    const Result      result = Tfad(command + " " + (folder / "damaged.tfad").string() + output);
+    EXPECT_EQ(result.err, "tfad " + command + ": error: " + (folder / "damaged.tfad").string() +
+                            ": header: bad magic: not a .tfad file\n")
+      << command;
+  }
+  const Result create = Tfad("compress " + (folder / "dicom").string() + " -o " + (folder / "none" / "x.tfad").string());
+  EXPECT_EQ(create.err, "tfad compress: error: " + (folder / "none" / "x.tfad").string() +
+                          ": file: cannot create the file (No such file or directory)\n");
+  const Result unknown = Tfad("bogus");
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_EQ(unknown.err, "tfad: 'bogus' is not a tfad command; the commands are phantom, info, convert, compress, "
+                         "decompress, render, diff, select, experiment.\n");
 }

@@ -7,6 +7,8 @@
 
 #include <itkMetaDataObject.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <fstream>
 
@@ -55,6 +57,18 @@ TFADImageIO::GetBytesRead() const
 bool
 TFADImageIO::CanReadFile(const char * fileName)
 {
+  // A file named .tfad is ours even when damaged: reading it then says what is wrong
+  // (bad magic, truncated) instead of every other reader declining it.
+  const std::string name = fileName;
+  if (name.size() > 5)
+  {
+    std::string extension = name.substr(name.size() - 5);
+    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (extension == ".tfad")
+    {
+      return true;
+    }
+  }
   std::ifstream in(fileName, std::ios::binary);
   char          magic[sidecar::kMagic.size()];
   return in.read(magic, sizeof magic) && std::memcmp(magic, sidecar::kMagic.data(), sizeof magic) == 0;

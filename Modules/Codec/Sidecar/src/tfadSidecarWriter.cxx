@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -267,7 +268,7 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   FILE *     out = std::fopen(file.TemporaryPath().c_str(), "wb");
   if (out == nullptr)
   {
-    throw CodecError(CodecErrorCode::Io, path, "file", "cannot create the file");
+    throw CodecError(CodecErrorCode::Io, path, "file", std::string("cannot create the file (") + std::strerror(errno) + ")");
   }
   bool       ok = true;
   const auto write = [&](const std::vector<std::uint8_t> & bytes) {

@@ -58,17 +58,20 @@ SlicerList(const std::string & element, const std::string & attribute, const std
   }
   const auto          end = element.find('"', start + key.size());
   std::istringstream  in(element.substr(start + key.size(), end - start - key.size()));
-  std::size_t         count = 0;
+  long long           count = -1;
   std::vector<double> values;
-  in >> count;
+  if (!(in >> count) || count < 0)
+  {
+    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " does not start with a count of numbers");
+  }
   for (double v; in >> v;)
   {
     values.push_back(v);
   }
-  if (values.size() != count)
+  if (!in.eof() || values.size() != std::size_t(count))
   {
     throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " announces " + std::to_string(count) +
-                             " numbers but has " + std::to_string(values.size()));
+                             " numbers but has " + std::to_string(values.size()) + (in.eof() ? "" : " and text that is not a number"));
   }
   return values;
 }

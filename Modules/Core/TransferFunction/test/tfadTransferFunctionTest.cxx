@@ -68,6 +68,21 @@ TEST(TransferFunction, ImportsSlicerPresets)
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"), std::runtime_error);
   const std::string bad = R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)";
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(bad, "X"), std::runtime_error);
+  const auto error = [](const std::string & preset) {
+    try
+    {
+      tfad::TransferFunction::FromSlicerPresets(preset, "X");
+    }
+    catch (const std::runtime_error & e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(R"(<VolumeProperty name="X" scalarOpacity="-2 0 1" colorTransfer="4 0 1 1 1" />)"),
+            "Slicer preset X: scalarOpacity does not start with a count of numbers");
+  EXPECT_EQ(error(R"(<VolumeProperty name="X" scalarOpacity="2 0 one" colorTransfer="4 0 1 1 1" />)"),
+            "Slicer preset X: scalarOpacity announces 2 numbers but has 1 and text that is not a number");
 
   const auto path = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "presets.xml";
   std::filesystem::create_directories(path.parent_path());

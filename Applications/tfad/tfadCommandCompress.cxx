@@ -108,7 +108,10 @@ RunCompress(const CompressArguments & args)
   const std::uint64_t count = volume.geometry.VoxelCount();
   const double        voxels = double(count);
   std::cout << std::fixed << std::setprecision(3) << "wrote " << output << " in " << std::setprecision(2) << seconds
-            << " s (" << (options.quantization == std::array<std::uint16_t, 4>{ 1, 1, 1, 1 } ? "lossless" : "lossy, WQ")
+            << " s ("
+            << (options.quantization != std::array<std::uint16_t, 4>{ 1, 1, 1, 1 } ? "lossy, WQ"
+                : input.resampled ? "lossless against the resampled grid, not the slices as stored"
+                                  : "lossless")
             << ")\n"
             << "  voxels:         " << volume.geometry.size[0] << " x " << volume.geometry.size[1] << " x "
             << volume.geometry.size[2] << " (" << result.blockCount << " blocks, "

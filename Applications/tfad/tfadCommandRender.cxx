@@ -286,6 +286,12 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   {
     ProgressBar progress("reading " + scene.volume);
     input = ReadInputVolume(scene.volume, args.series, progress.Callback());
+    if (const std::string lod = args.lod.Given(command); !lod.empty())
+    {
+      input.warnings.insert(input.warnings.begin(), lod + ": for .tfad input only; " + scene.volume +
+                                                      " is not a sidecar and is rendered from all its voxels (tfad "
+                                                      "compress makes one)");
+    }
     camera = scene.camera.Resolve(GeometryOf(*input.image));
   }
   for (const std::string & warning : input.warnings)

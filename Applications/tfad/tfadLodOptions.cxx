@@ -48,6 +48,20 @@ LodOptions::Override(LodSettings & lod, const CLI::App & command) const
     lod.occlusionParameters.cN = m_Given.occlusionParameters.cN;
 }
 
+std::string
+LodOptions::Given(const CLI::App & command) const
+{
+  std::string given;
+  for (const char * option : { "--scheme", "--ratio", "--occlusion", "--no-precision-layers", "--c-alpha", "--c-n" })
+  {
+    if (command.get_option(option)->count() > 0)
+    {
+      given += (given.empty() ? "" : ", ") + std::string(option);
+    }
+  }
+  return given;
+}
+
 void
 PrintSelection(std::ostream & out, const SelectionOutcome & o, const LodSettings & lod, std::size_t blocks)
 {

@@ -17,6 +17,8 @@ public:
   void Add(CLI::App & command);
   /** The flags given on the command line, over `lod` (a scene's, or the defaults). */
   void Override(LodSettings & lod, const CLI::App & command) const;
+  /** The LOD flags given on the command line ("--scheme, --ratio"), empty if none. */
+  std::string Given(const CLI::App & command) const;
 
 private:
   LodSettings m_Given; ///< scheme and occlusion parsed from the names below when given

@@ -157,6 +157,7 @@ ReadInputVolume(const std::string & path, const SeriesOptions & options,
   input.modality = series.metadata.modality;
   input.seriesInstanceUID = series.metadata.seriesInstanceUID;
   input.warnings = series.warnings;
+  input.resampled = series.resampled;
   return input;
 }
 

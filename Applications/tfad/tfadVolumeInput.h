@@ -23,6 +23,7 @@ struct InputVolume
   std::string              modality;
   std::string              seriesInstanceUID;
   std::vector<std::string> warnings;
+  bool                     resampled = false; ///< a tilted or unevenly spaced series, not the slices as stored
 };
 
 /** True for the image-file extensions ITK reads for us (.nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz). */

@@ -1,7 +1,11 @@
-# libFuzzer targets for the codec (clang only): -DTFAD_FUZZ=ON. See docs/Fuzzing.md.
-foreach(target tfadFuzzDecode tfadFuzzRoundTrip tfadFuzzSegments)
+# libFuzzer targets (clang only): -DTFAD_FUZZ=ON. See docs/Fuzzing.md.
+foreach(target tfadFuzzDecode tfadFuzzRoundTrip tfadFuzzSegments tfadFuzzDicomFolder tfadFuzzScene)
   add_executable(${target} ${target}.cxx)
-  target_link_libraries(${target} PRIVATE tfadSidecar)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+foreach(target tfadFuzzDecode tfadFuzzRoundTrip tfadFuzzSegments)
+  target_link_libraries(${target} PRIVATE tfadSidecar)
+endforeach()
+target_link_libraries(tfadFuzzDicomFolder PRIVATE tfadIODICOMCore)
+target_link_libraries(tfadFuzzScene PRIVATE tfadScene)
 target_compile_definitions(tfadFuzzSegments PRIVATE TFAD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")

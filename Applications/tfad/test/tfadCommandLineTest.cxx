@@ -68,7 +68,7 @@ TEST(CommandLine, TiltGapAndPaddingVariantsAreReported)
 
   ASSERT_EQ(Tfad("phantom heart -o " + (folder / "gap").string() + " --size 16 16 8 --gap 4").exitCode, 0);
   const Result gap = Tfad("info " + (folder / "gap").string());
-  EXPECT_TRUE(Contains(gap.out, "about 1 missing slice")) << gap.out;
+  EXPECT_TRUE(Contains(gap.out, "looks like 1 missing slice")) << gap.out;
   const Result strict = Tfad("info --strict " + (folder / "gap").string());
   EXPECT_EQ(strict.exitCode, 1);
   EXPECT_TRUE(Contains(strict.err, "tfad info: error: " + (folder / "gap").string() + ": slice spacing is not uniform"))

@@ -59,6 +59,11 @@ std::vector<BlockMetadata> DescribeBlocksExactly(const std::int16_t * voxels, co
 CompressionResult CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume,
                                  const CompressionOptions & options, const std::string & path);
 
+/** The same file's bytes into `bytes` (read them with MakeMemorySource): for fuzzing and for
+ *  callers that store sidecars elsewhere. */
+CompressionResult CompressVolumeToMemory(const std::int16_t * voxels, const VolumeDescription & volume,
+                                         const CompressionOptions & options, std::vector<std::uint8_t> & bytes);
+
 } // namespace tfad
 
 #endif

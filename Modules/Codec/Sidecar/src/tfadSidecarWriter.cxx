@@ -161,9 +161,17 @@ DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & vol
   return metadata;
 }
 
-CompressionResult
-CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options,
-               const std::string & path)
+namespace
+{
+/** A compressed volume in the order of the file: header, sections, block parts. */
+struct EncodedSidecar
+{
+  CompressionResult                      result;
+  std::vector<std::vector<std::uint8_t>> pieces;
+};
+
+EncodedSidecar
+Encode(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options)
 {
   Validate(volume, options);
   const BlockGrid             grid(volume.geometry.size);
@@ -264,36 +272,72 @@ CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, co
   result.metadataBytes = offset;
   result.fileBytes = offset + result.dataBytes;
 
-  AtomicFile file(path);
-  FILE *     out = std::fopen(file.TemporaryPath().c_str(), "wb");
+  EncodedSidecar encoded{ result, {} };
+  encoded.pieces.reserve(1 + sidecar::Data + blocks);
+  encoded.pieces.push_back(sidecar::SerializeHeader(header));
+  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  {
+    encoded.pieces.push_back(std::move(sections[s]));
+  }
+  for (auto & block : coded)
+  {
+    encoded.pieces.push_back(std::move(block));
+  }
+  return encoded;
+}
+} // namespace
+
+CompressionResult
+CompressVolume(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options,
+               const std::string & path)
+{
+  const EncodedSidecar encoded = Encode(voxels, volume, options);
+  AtomicFile           file(path);
+  FILE *               out = std::fopen(file.TemporaryPath().c_str(), "wb");
   if (out == nullptr)
   {
     throw CodecError(CodecErrorCode::Io, path, "file", std::string("cannot create the file (") + std::strerror(errno) + ")");
   }
-  bool       ok = true;
-  const auto write = [&](const std::vector<std::uint8_t> & bytes) {
-    ok = ok && (bytes.empty() || std::fwrite(bytes.data(), 1, bytes.size(), out) == bytes.size());
-  };
-  write(sidecar::SerializeHeader(header));
-  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  int error = 0;
+  for (const auto & piece : encoded.pieces)
   {
-    write(sections[s]);
+    if (error == 0 && !piece.empty() && std::fwrite(piece.data(), 1, piece.size(), out) != piece.size())
+    {
+      error = errno;
+    }
   }
-  for (const auto & block : coded)
+  if (std::fclose(out) != 0 && error == 0)
   {
-    write(block);
+    error = errno;
   }
-  ok = (std::fclose(out) == 0) && ok;
-  if (!ok)
+  if (error != 0)
   {
-    throw CodecError(CodecErrorCode::Io, path, "file", "cannot write (disk full?)");
+    throw CodecError(CodecErrorCode::Io, path, "file", std::string("cannot write (") + std::strerror(error) + ")");
   }
   file.Commit();
   if (options.progress)
   {
     options.progress(1.0);
   }
-  return result;
+  return encoded.result;
+}
+
+CompressionResult
+CompressVolumeToMemory(const std::int16_t * voxels, const VolumeDescription & volume,
+                       const CompressionOptions & options, std::vector<std::uint8_t> & bytes)
+{
+  const EncodedSidecar encoded = Encode(voxels, volume, options);
+  bytes.clear();
+  bytes.reserve(encoded.result.fileBytes);
+  for (const auto & piece : encoded.pieces)
+  {
+    bytes.insert(bytes.end(), piece.begin(), piece.end());
+  }
+  if (options.progress)
+  {
+    options.progress(1.0);
+  }
+  return encoded.result;
 }
 
 } // namespace tfad

@@ -373,3 +373,20 @@ TEST(SidecarRoundTrip, ACorruptMetadataRecordIsRefused)
   record[2] = 1; // ... and a range of 1
   EXPECT_EQ(refused(), "x.tfad: metadata: block 7: maximum beyond the stored value range");
 }
+
+TEST(SidecarRoundTrip, InMemoryCompressionGivesTheFileBytes)
+{
+  const auto                    folder = FreshTestFolder();
+  const auto                    voxels = tfad::test::SmoothWithNoise({ 37, 20, 18 }, 5);
+  const tfad::VolumeDescription description = Describe(37, 20, 18);
+  const std::string             path = (folder / "v.tfad").string();
+  const auto                    onDisk = tfad::CompressVolume(voxels.data(), description, {}, path);
+  std::vector<std::uint8_t>     bytes;
+  const auto                    inMemory = tfad::CompressVolumeToMemory(voxels.data(), description, {}, bytes);
+  std::ifstream                 in(path, std::ios::binary);
+  const std::vector<std::uint8_t> file(std::istreambuf_iterator<char>(in), {});
+  EXPECT_EQ(bytes, file);
+  EXPECT_EQ(inMemory.fileBytes, onDisk.fileBytes);
+  const tfad::SidecarReader reader(tfad::MakeMemorySource(std::move(bytes), "memory"));
+  EXPECT_EQ(DecodeAll(reader), voxels);
+}

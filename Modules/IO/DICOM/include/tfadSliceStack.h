@@ -5,6 +5,7 @@
 #include "tfadVolume.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,12 +62,14 @@ SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, 
  * The output axes are (row, column, normal) with the in-plane spacings and the median slice
  * spacing. In-plane it covers every slice after its sideways shift; between slices it
  * interpolates linearly along the normal. Each input pixel keeps its physical position.
- * `slices[k]` holds ordered slice k (rows * columns stored values); points outside every
- * slice get `fill`. Throws std::runtime_error before allocating a grid larger than
+ * `slices[k]` holds ordered slice k (rows * columns stored values). Pixels equal to `padding`
+ * are no data, as points outside the slices are: a point where data make less than half the
+ * interpolation weight gets `fill` (the padding value, if there is one), others the weighted
+ * mean of the data alone, so padding never blends with tissue. Throws std::runtime_error before allocating a grid larger than
  * kMaximumResampledSide per side or the memory limit (tfadMemoryLimit.h).
  */
 Volume<std::int16_t> ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
-                                        std::int16_t fill);
+                                        std::int16_t fill, std::optional<std::int16_t> padding = std::nullopt);
 
 } // namespace tfad
 

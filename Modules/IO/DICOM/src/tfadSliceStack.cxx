@@ -7,6 +7,7 @@
 #include <cmath>
 #include <iomanip>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -18,14 +19,19 @@ namespace
 constexpr double kPositionTolerance = 0.01;   // mm
 constexpr double kRelativeSpacingTolerance = 0.01;
 
-/** Bilinear sample of one slice at continuous pixel (x, y); false outside it. */
-bool
-SampleSlice(const std::int16_t * slice, std::size_t columns, std::size_t rows, double x, double y, double & value)
+/** \brief Adds one slice's bilinear contribution at continuous pixel (x, y), scaled by `share`.
+ *
+ * Only data counts: pixels equal to `padding` carry no weight, like points outside the slice,
+ * so padding never blends with tissue into values that occur nowhere in the source.
+ */
+void
+AccumulateSlice(const std::int16_t * slice, std::size_t columns, std::size_t rows, double x, double y,
+                std::optional<std::int16_t> padding, double share, double & sum, double & weight)
 {
   constexpr double edge = 1e-6;
   if (x < -edge || y < -edge || x > double(columns - 1) + edge || y > double(rows - 1) + edge)
   {
-    return false;
+    return;
   }
   x = std::clamp(x, 0.0, double(columns - 1));
   y = std::clamp(y, 0.0, double(rows - 1));
@@ -33,10 +39,16 @@ SampleSlice(const std::int16_t * slice, std::size_t columns, std::size_t rows, d
   const auto   j = std::min(static_cast<std::size_t>(y), rows > 1 ? rows - 2 : 0);
   const double fx = columns > 1 ? x - double(i) : 0, fy = rows > 1 ? y - double(j) : 0;
   const std::size_t i1 = columns > 1 ? i + 1 : i, j1 = rows > 1 ? j + 1 : j;
-  const double top = (1 - fx) * slice[j * columns + i] + fx * slice[j * columns + i1];
-  const double bottom = (1 - fx) * slice[j1 * columns + i] + fx * slice[j1 * columns + i1];
-  value = (1 - fy) * top + fy * bottom;
-  return true;
+  for (const auto & [index, w] : { std::pair{ j * columns + i, (1 - fx) * (1 - fy) },
+                                   std::pair{ j * columns + i1, fx * (1 - fy) },
+                                   std::pair{ j1 * columns + i, (1 - fx) * fy }, std::pair{ j1 * columns + i1, fx * fy } })
+  {
+    if (w > 0 && !(padding && slice[index] == *padding))
+    {
+      sum += share * w * slice[index];
+      weight += share * w;
+    }
+  }
 }
 } // namespace
 
@@ -73,17 +85,50 @@ SliceStackGeometry::NativeGeometry() const
 std::string
 SliceStackGeometry::DescribeSpacing() const
 {
+  // Runs of equal steps, as they come: "20 steps of 4 mm, then 1 of 1.08 mm, then 15 of 7 mm".
+  struct Run
+  {
+    double      step;
+    std::size_t count;
+  };
+  std::vector<Run> runs;
+  for (std::size_t k = 1; k < heights.size(); ++k)
+  {
+    const double step = heights[k] - heights[k - 1];
+    if (!runs.empty() && std::abs(step - runs.back().step) <= std::max(kPositionTolerance, kRelativeSpacingTolerance * step))
+    {
+      ++runs.back().count;
+    }
+    else
+    {
+      runs.push_back({ step, 1 });
+    }
+  }
   std::ostringstream text;
   text.precision(4);
-  const double step = heights[deviationAt] - heights[deviationAt - 1];
-  text << "slice spacing is not uniform: median " << sliceSpacing << " mm, largest deviation " << largestDeviation
-       << " mm (a step of " << step << " mm between slices " << deviationAt - 1 << " and " << deviationAt;
-  const long missing = std::lround(step / sliceSpacing) - 1;
-  if (missing > 0)
+  text << "slice spacing is not uniform: ";
+  constexpr std::size_t kMostRuns = 6;
+  if (runs.size() <= kMostRuns)
   {
-    text << ", about " << missing << " missing slice" << (missing > 1 ? "s" : "");
+    for (std::size_t r = 0; r < runs.size(); ++r)
+    {
+      text << (r == 0 ? "" : ", then ") << runs[r].count << (r == 0 ? (runs[r].count == 1 ? " step" : " steps") : "")
+           << " of " << runs[r].step << " mm";
+    }
   }
-  text << ")";
+  else
+  {
+    const auto [low, high] = std::minmax_element(runs.begin(), runs.end(), [](const Run & a, const Run & b) { return a.step < b.step; });
+    text << "steps from " << low->step << " to " << high->step << " mm in " << runs.size() << " runs";
+  }
+  text << " (median " << sliceSpacing << " mm)";
+  const double step = heights[deviationAt] - heights[deviationAt - 1];
+  const long   missing = std::lround(step / sliceSpacing) - 1;
+  if (missing > 0 && std::abs(step - double(missing + 1) * sliceSpacing) <= kRelativeSpacingTolerance * step + kPositionTolerance)
+  {
+    text << "; the " << step << " mm step between slices " << deviationAt - 1 << " and " << deviationAt << " looks like "
+         << missing << " missing slice" << (missing > 1 ? "s" : "");
+  }
   return text.str();
 }
 
@@ -180,7 +225,7 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
 
 Volume<std::int16_t>
 ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,
-                   std::int16_t fill)
+                   std::int16_t fill, std::optional<std::int16_t> padding)
 {
   double lowRow = 0, highRow = 0, lowColumn = 0, highColumn = 0;
   for (const auto & offset : stack.offsets)
@@ -233,17 +278,11 @@ ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std
         double sum = 0, weight = 0;
         for (const auto & [k, share] : { std::pair{ k0, 1 - t }, std::pair{ k1, t } })
         {
-          double value = 0;
-          if (share <= 0)
+          if (share > 0)
           {
-            continue;
-          }
-          const double x = double(u) + (lowRow - stack.offsets[k][0]) / stack.columnSpacing;
-          const double y = double(v) + (lowColumn - stack.offsets[k][1]) / stack.rowSpacing;
-          if (SampleSlice(slices[k], stack.columns, stack.rows, x, y, value))
-          {
-            sum += share * value;
-            weight += share;
+            const double x = double(u) + (lowRow - stack.offsets[k][0]) / stack.columnSpacing;
+            const double y = double(v) + (lowColumn - stack.offsets[k][1]) / stack.rowSpacing;
+            AccumulateSlice(slices[k], stack.columns, stack.rows, x, y, padding, share, sum, weight);
           }
         }
         if (weight > 0.5)

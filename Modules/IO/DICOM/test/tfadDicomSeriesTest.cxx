@@ -206,7 +206,7 @@ TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
   EXPECT_TRUE(series.resampled);
   EXPECT_EQ(series.image->GetLargestPossibleRegion().GetSize()[2], 8u);
   ASSERT_EQ(series.warnings.size(), 1u);
-  EXPECT_NE(series.warnings[0].find("about 1 missing slice"), std::string::npos) << series.warnings[0];
+  EXPECT_NE(series.warnings[0].find("looks like 1 missing slice"), std::string::npos) << series.warnings[0];
 
   tfad::DicomReadOptions strict;
   strict.strict = true;
@@ -339,6 +339,13 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
     ds.putAndInsertUint16Array(DCM_PixelData, pixels.data(), 64);
   });
   EXPECT_NE(wide.find("stored values range from 0 to 40000, which int16 cannot hold"), std::string::npos) << wide;
+  // Found by tfadFuzzDicomFolder: shifts by these were undefined behaviour.
+  EXPECT_NE(edited("high-bit", [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_HighBit, 39); })
+              .find("Bits Stored 12 and High Bit 39 do not fit in Bits Allocated 16"),
+            std::string::npos);
+  EXPECT_NE(edited("bits-stored", [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_BitsStored, 171); })
+              .find("Bits Stored 171 and High Bit 11 do not fit in Bits Allocated 16"),
+            std::string::npos);
 
   const auto single = FreshTestFolder("single");
   tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 1), single.string());

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace
@@ -40,8 +41,19 @@ TEST(SliceStack, DetectsAMissingSlice)
   EXPECT_DOUBLE_EQ(stack.sliceSpacing, 1.25);
   EXPECT_DOUBLE_EQ(stack.largestDeviation, 1.25);
   EXPECT_EQ(stack.deviationAt, 4u);
-  EXPECT_EQ(stack.DescribeSpacing(), "slice spacing is not uniform: median 1.25 mm, largest deviation 1.25 mm (a step "
-                                     "of 2.5 mm between slices 3 and 4, about 1 missing slice)");
+  EXPECT_EQ(stack.DescribeSpacing(), "slice spacing is not uniform: 3 steps of 1.25 mm, then 1 of 2.5 mm, then 2 of "
+                                     "1.25 mm (median 1.25 mm); the 2.5 mm step between slices 3 and 4 looks like 1 "
+                                     "missing slice");
+}
+
+TEST(SliceStack, DescribesSpacingAsItIsNotAsMissingSlices)
+{
+  // 4 mm slices, then 7 mm, with one 1.08 mm step between: no slice is missing.
+  const std::vector<glm::dvec3> positions{ { 0, 0, 0 },     { 0, 0, 4 },     { 0, 0, 8 },     { 0, 0, 12 },
+                                           { 0, 0, 13.08 }, { 0, 0, 20.08 }, { 0, 0, 27.08 }, { 0, 0, 34.08 } };
+  const auto stack = tfad::AnalyzeSliceStack(positions, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 4, 4);
+  EXPECT_EQ(stack.DescribeSpacing(),
+            "slice spacing is not uniform: 3 steps of 4 mm, then 1 of 1.08 mm, then 3 of 7 mm (median 4 mm)");
 }
 
 TEST(SliceStack, MeasuresGantryTiltFromPositionsAlone)
@@ -75,4 +87,18 @@ TEST(SliceStack, ResamplingFillsAGapByLinearInterpolation)
   EXPECT_EQ(volume.At(1, 1, 1), 10);
   EXPECT_EQ(volume.At(0, 1, 2), 20);
   EXPECT_EQ(volume.At(1, 0, 3), 30);
+}
+
+TEST(SliceStack, ResamplingKeepsPaddingAsPadding)
+{
+  // Two slices, the second shifted half a pixel sideways (a tilt): every resampled point between
+  // the padding half (-2000) and the tissue half (1000) interpolates across their border.
+  const std::vector<glm::dvec3> positions{ { 0, 0, 0 }, { 0.5, 0, 1 } };
+  const auto                    stack = tfad::AnalyzeSliceStack(positions, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 4, 2);
+  std::vector<std::int16_t>     slice{ -2000, -2000, 1000, 1000, -2000, -2000, 1000, 1000 };
+  const auto blended = tfad::ResampleSliceStack(stack, { slice.data(), slice.data() }, -2000);
+  const auto kept = tfad::ResampleSliceStack(stack, { slice.data(), slice.data() }, -2000, std::int16_t(-2000));
+  const auto between = [](std::int16_t v) { return v != -2000 && v != 1000; };
+  EXPECT_TRUE(std::any_of(blended.voxels.begin(), blended.voxels.end(), between));
+  EXPECT_FALSE(std::any_of(kept.voxels.begin(), kept.voxels.end(), between));
 }

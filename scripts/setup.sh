@@ -11,6 +11,7 @@ packages=(
   libopenexr-dev libglm-dev libpng-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
+  dicom3tools                     # dciodvfy: the tests check written series against the CT IOD
 )
 if [[ "${1:-}" == "--benchmarks" ]]; then
   packages+=(python3-vtk9 xvfb xauth)  # the VTK side of scripts/benchmark-vtk.sh

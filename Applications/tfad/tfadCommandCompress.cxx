@@ -79,12 +79,8 @@ RunCompress(const CompressArguments & args)
   {
     std::cerr << "warning: " << warning << '\n';
   }
-  VolumeDescription volume;
-  volume.geometry = GeometryOf(*input.image);
-  volume.encoding = input.encoding;
-  volume.modality = input.modality;
-  volume.seriesInstanceUID = input.seriesInstanceUID;
-  CompressionOptions options;
+  const VolumeDescription volume = DescribeInput(input);
+  CompressionOptions      options;
   if (!args.quantize.empty())
   {
     std::copy(args.quantize.begin(), args.quantize.end(), options.quantization.begin());

@@ -37,10 +37,17 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level 
   SeriesAttributes        attributes;
   attributes.encoding = h.encoding;
   attributes.modality = h.modality.empty() ? "OT" : h.modality;
+  // The source's patient, study and frame of reference (kept by tfad compress from DICOM);
+  // a sidecar made from an image file has none, and the placeholders stay.
   attributes.patientName = "TFAD^Decompressed";
-  // An exact reconstruction is the same series; anything else is a derived one.
+  attributes.sourceAttributes = reader.SourceAttributes();
+  // New instances always get new UIDs; pixels other than the source's are a derived series.
   const bool exact = level == Level::L16 && h.IsLossless();
-  attributes.seriesInstanceUID = exact ? h.seriesInstanceUID : std::string();
+  if (h.resampled || !exact)
+  {
+    attributes.derivation = std::string("TFAD ") + (exact ? "lossless" : LevelName(level) + " reconstruction") +
+                            (h.resampled ? " of the slices resampled onto an orthogonal grid" : "");
+  }
   attributes.seriesDescription = exact ? "TFAD lossless" : "TFAD " + LevelName(level) + " reconstruction";
   attributes.sliceThickness = h.geometry.spacing[2];
   DicomSeriesWriter writer(folder, attributes);

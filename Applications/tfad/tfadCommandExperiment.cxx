@@ -89,7 +89,7 @@ CompressedInput(const std::string & source, const SeriesOptions & series, const 
   {
     std::cerr << "warning: " << warning << '\n';
   }
-  VolumeDescription volume{ GeometryOf(*input.image), input.encoding, input.modality, input.seriesInstanceUID };
+  const VolumeDescription volume = DescribeInput(input);
   CompressionOptions options;
   const std::string path = (folder / "volume.tfad").string();
   ProgressBar       progress("compressing");

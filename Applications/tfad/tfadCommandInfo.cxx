@@ -176,6 +176,14 @@ PrintSidecarInfo(const std::string & path)
             << "  Padding value:        "
             << (e.paddingValue ? std::to_string(*e.paddingValue) + " (stored)" : std::string("none")) << '\n'
             << "  Fingerprint:          CRC-32C " << std::hex << h.fingerprint << std::dec << " of the stored voxels\n"
+            << "  Grid:                 "
+            << (h.resampled ? "resampled from the source's slices (tilt or uneven spacing)" : "the source's slices as stored")
+            << '\n'
+            << "  Source attributes:    "
+            << (reader.SourceAttributes().empty()
+                  ? std::string("none (not from DICOM, or an older tfad)")
+                  : std::to_string(reader.SourceAttributes().size()) + " bytes of patient, study and series attributes")
+            << '\n'
             << "  Quantization:         ";
   if (h.IsLossless())
   {

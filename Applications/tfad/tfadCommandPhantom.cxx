@@ -1,6 +1,7 @@
 #include "tfadCommands.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadProgressBar.h"
+#include "tfadSliceStack.h"
 
 #include <chrono>
 #include <filesystem>
@@ -70,7 +71,7 @@ RegisterPhantomCommand(CLI::App & app)
     ->check(CLI::Range(std::size_t{ 1 }, std::size_t{ 4096 }));
   command->add_option("--seed", args->seed, "Seed of the noise and random anatomy");
   command->add_option("--tilt", args->tilt, "Gantry tilt in degrees (slices tilt about x; positions step along z)")
-    ->check(CLI::Range(-59.0, 59.0));
+    ->check(CLI::Range(-kMaximumTiltDegrees, kMaximumTiltDegrees));
   command->add_option("--gap", args->gap, "Leave out slice K (0-based), making a gap")->check(CLI::NonNegativeNumber);
   command->add_flag("--signed-padding", args->signedPadding,
                     "Signed 16-bit storage with PixelPaddingValue -2000 outside a circular field of view");

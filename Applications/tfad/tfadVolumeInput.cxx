@@ -83,6 +83,22 @@ ReadStoredImageFile(const std::string & path)
     throw std::runtime_error(path + ": cannot read (" + ItkProblem(e) + ")");
   }
   RequireCompleteImageFile(path, io->GetImageSizeInBytes());
+  if (io->GetNumberOfDimensions() == 3)
+  {
+    ImageGeometry geometry;
+    for (unsigned a = 0; a < 3; ++a)
+    {
+      geometry.size[a] = io->GetDimensions(a);
+      geometry.spacing[int(a)] = io->GetSpacing(a);
+      geometry.origin[int(a)] = io->GetOrigin(a);
+      const std::vector<double> direction = io->GetDirection(a);
+      geometry.axes[a] = { direction[0], direction[1], direction[2] };
+    }
+    if (const std::string problem = GeometryProblem(geometry); !problem.empty())
+    {
+      throw std::runtime_error(path + ": geometry: " + problem);
+    }
+  }
   // Read in its own type, then (unless int16 holds it as read) converted into int16.
   RequireMemory({ io->GetImageSizeInBytes() + io->GetImageSizeInPixels() * sizeof(std::int16_t) }, path + ": the volume");
   if (io->GetNumberOfComponents() != 1)
@@ -116,6 +132,19 @@ EndsWith(const std::string & text, const std::string & suffix)
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 } // namespace
+
+VolumeDescription
+DescribeInput(const InputVolume & input)
+{
+  VolumeDescription volume;
+  volume.geometry = GeometryOf(*input.image);
+  volume.encoding = input.encoding;
+  volume.modality = input.modality;
+  volume.seriesInstanceUID = input.seriesInstanceUID;
+  volume.resampled = input.resampled;
+  volume.sourceAttributes = input.sourceAttributes;
+  return volume;
+}
 
 bool
 IsImageFile(const std::string & path)
@@ -158,6 +187,7 @@ ReadInputVolume(const std::string & path, const SeriesOptions & options,
   input.seriesInstanceUID = series.metadata.seriesInstanceUID;
   input.warnings = series.warnings;
   input.resampled = series.resampled;
+  input.sourceAttributes = series.metadata.sourceAttributes;
   return input;
 }
 

@@ -2,6 +2,7 @@
 #define tfadVolumeInput_h
 
 #include "tfadDicomSeriesReader.h"
+#include "tfadSidecarWriter.h"
 
 #include <string>
 #include <vector>
@@ -24,7 +25,11 @@ struct InputVolume
   std::string              seriesInstanceUID;
   std::vector<std::string> warnings;
   bool                     resampled = false; ///< a tilted or unevenly spaced series, not the slices as stored
+  std::vector<std::uint8_t> sourceAttributes;  ///< a DICOM series' patient, study and series attributes
 };
+
+/** What a sidecar of the input records besides its voxels. */
+VolumeDescription DescribeInput(const InputVolume & input);
 
 /** True for the image-file extensions ITK reads for us (.nrrd, .nhdr, .mha, .mhd, .nii, .nii.gz). */
 bool IsImageFile(const std::string & path);

@@ -3,6 +3,8 @@
 #include "tfadCommandLineTestSupport.h"
 #include "tfadTestFolder.h"
 
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -179,4 +181,79 @@ TEST(BadInput, MessagesHaveOneFormAndSayWhy)
   EXPECT_EQ(unknown.exitCode, 2);
   EXPECT_EQ(unknown.err, "tfad: 'bogus' is not a tfad command; the commands are phantom, info, convert, compress, "
                          "decompress, render, diff, select, experiment.\n");
+}
+
+namespace
+{
+/** One attribute of a DICOM file, as DCMTK reads it. */
+std::string
+Attribute(const fs::path & file, const DcmTagKey & tag)
+{
+  DcmFileFormat format;
+  OFString      value;
+  EXPECT_TRUE(format.loadFile(file.string().c_str()).good()) << file;
+  format.getDataset()->findAndGetOFStringArray(tag, value);
+  return value.c_str();
+}
+} // namespace
+
+TEST(BadInput, DecompressedSeriesCarryTheSourceIdentityUnderNewUidsAndPassTheIodCheck)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  for (const std::string variant : { "straight", "tilted" })
+  {
+    const fs::path source = folder / variant, out = folder / (variant + "-back");
+    ASSERT_EQ(Tfad("phantom abdomen -o " + source.string() + " --size 24 24 6" + (variant == "tilted" ? " --tilt 12" : ""))
+                .exitCode,
+              0);
+    ASSERT_EQ(Tfad("compress " + source.string() + " -o " + (folder / (variant + ".tfad")).string()).exitCode, 0);
+    const Result back = Tfad("decompress " + (folder / (variant + ".tfad")).string() + " -o " + out.string());
+    ASSERT_EQ(back.exitCode, 0) << back.err;
+    const fs::path a = source / "IM00001.dcm", b = out / "IM00001.dcm";
+    for (const DcmTagKey & same : { DCM_PatientName, DCM_PatientID, DCM_StudyInstanceUID, DCM_FrameOfReferenceUID,
+                                    DCM_StudyDescription })
+    {
+      EXPECT_EQ(Attribute(b, same), Attribute(a, same)) << variant << " " << DcmTag(same).getTagName();
+    }
+    for (const DcmTagKey & fresh : { DCM_SeriesInstanceUID, DCM_SOPInstanceUID })
+    {
+      EXPECT_NE(Attribute(b, fresh), Attribute(a, fresh)) << variant << " " << DcmTag(fresh).getTagName();
+    }
+    if (variant == "tilted")
+    {
+      EXPECT_EQ(Attribute(b, DCM_ImageType), "DERIVED\\SECONDARY\\AXIAL");
+      EXPECT_EQ(Attribute(b, DCM_DerivationDescription),
+                "TFAD lossless of the slices resampled onto an orthogonal grid from series " +
+                  Attribute(a, DCM_SeriesInstanceUID));
+    }
+    else
+    {
+      EXPECT_EQ(Attribute(b, DCM_ImageType), "ORIGINAL\\PRIMARY\\AXIAL");
+    }
+    // David Clunie's IOD checker (dicom3tools): warnings may stay, errors may not.
+    const Result check = tfad::test::Shell("dciodvfy " + b.string());
+    EXPECT_EQ(check.exitCode, 0) << "dciodvfy (dicom3tools) is missing: scripts/setup.sh installs it";
+    EXPECT_FALSE(Contains(check.err, "Error")) << variant << ":\n" << check.err;
+  }
+}
+
+TEST(BadInput, ImageFileGeometryIsValidatedWhereItEnters)
+{
+  const fs::path folder = PhantomAndSidecar();
+  ASSERT_EQ(Tfad("decompress " + (folder / "v.tfad").string() + " -o " + (folder / "v.mha").string()).exitCode, 0);
+  std::ifstream     in(folder / "v.mha", std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)), {});
+  const auto        edited = [&](const std::string & key, const std::string & line) {
+    const auto  start = original.find(key), end = original.find('\n', start);
+    std::string text = original;
+    text.replace(start, end - start, line);
+    const fs::path path = folder / (key + ".mha");
+    std::ofstream(path, std::ios::binary) << text;
+    return Tfad("compress " + path.string() + " -o " + (folder / "x.tfad").string()).err;
+  };
+  EXPECT_TRUE(Contains(edited("TransformMatrix", "TransformMatrix = 1 0 0 0.6 0.8 0 0 0 1"),
+                       "TransformMatrix.mha: geometry: directions [1, 0, 0] and [0.6, 0.8, 0] are not orthogonal"));
+  EXPECT_TRUE(Contains(edited("ElementSpacing", "ElementSpacing = 1 0 1"),
+                       "ElementSpacing.mha: geometry: spacing [1, 0, 1] is not positive and finite"));
+  EXPECT_FALSE(fs::exists(folder / "x.tfad"));
 }

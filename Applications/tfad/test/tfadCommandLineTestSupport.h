@@ -28,19 +28,16 @@ Slurp(const std::filesystem::path & path)
   return text.str();
 }
 
-/** Runs `<shellPrefix> tfad <arguments>` through /bin/sh with stdin closed; stdout and stderr
- *  kept apart. The prefix sets up the shell (e.g. "ulimit -f 50;"). */
+/** Runs a shell command with stdin closed; stdout and stderr kept apart. */
 inline Result
-Tfad(const std::string & arguments, const std::string & shellPrefix = "")
+Shell(const std::string & command)
 {
   // One stderr file per test: ctest runs tests in parallel processes.
   const auto *                info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path errors = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) /
                                        (std::string(info->test_suite_name()) + "." + info->name() + ".stderr");
-  const std::string command =
-    shellPrefix + " " + std::string(TFAD_EXECUTABLE) + " " + arguments + " 2>" + errors.string() + " </dev/null";
   Result      result;
-  FILE *      pipe = ::popen(command.c_str(), "r");
+  FILE *      pipe = ::popen((command + " 2>" + errors.string() + " </dev/null").c_str(), "r");
   char        buffer[4096];
   std::size_t n;
   while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0)
@@ -51,6 +48,13 @@ Tfad(const std::string & arguments, const std::string & shellPrefix = "")
   result.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   result.err = Slurp(errors);
   return result;
+}
+
+/** Runs `<shellPrefix> tfad <arguments>`; the prefix sets up the shell (e.g. "ulimit -f 50;"). */
+inline Result
+Tfad(const std::string & arguments, const std::string & shellPrefix = "")
+{
+  return Shell(shellPrefix + " " + std::string(TFAD_EXECUTABLE) + " " + arguments);
 }
 
 inline bool

@@ -8,6 +8,7 @@ add_library(tfadIODICOMCore OBJECT
   src/tfadDicomDirectoryScan.cxx
   src/tfadSliceStack.cxx
   src/tfadDicomVolumeReader.cxx
+  src/tfadDicomSourceAttributes.cxx
   src/tfadPhantomSeriesWriter.cxx)
 target_include_directories(tfadIODICOMCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(tfadIODICOMCore SYSTEM PRIVATE ${GDCM_INCLUDE_DIRS})

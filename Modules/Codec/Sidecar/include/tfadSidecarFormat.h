@@ -13,7 +13,7 @@
 
 namespace tfad
 {
-/** \brief The `.tfad` sidecar format, version 2: layout constants and (de)serialisation.
+/** \brief The `.tfad` sidecar format, version 3: layout constants and (de)serialisation.
  *
  * docs/SidecarFormat.md specifies every byte; this header is its implementation.
  * All integers and floats are little endian.
@@ -21,7 +21,8 @@ namespace tfad
 namespace sidecar
 {
 constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x1A, '\n' };
-constexpr std::uint32_t               kVersion = 2;
+constexpr std::uint32_t               kVersion = 3;
+constexpr std::uint32_t               kOldestReadableVersion = 2; ///< version 2: no attributes, no flags
 constexpr std::size_t                 kHeaderSize = 416;
 constexpr std::size_t                 kIndexRecordSize = 2 * kSegmentCount; ///< a u16 length per segment
 constexpr std::size_t                 kMetadataRecordSize = 19;
@@ -57,6 +58,10 @@ struct Header
   LayerShifts                        layerShifts = kNoLayerShifts;  ///< precision layers of L8 and L16
   std::uint64_t                      blockCount = 0;
   std::array<SectionEntry, SectionCount> sections{};
+  /** The source series' DICOM attributes (zlib, CRC) between the metadata and the data;
+   *  storedLength 0: none. Opaque to the codec: IO/DICOM writes and reads them. */
+  SectionEntry                       attributes;
+  bool                               resampled = false; ///< the voxels were resampled from the slices (tilt, spacing)
 
   bool IsLossless() const;
 };

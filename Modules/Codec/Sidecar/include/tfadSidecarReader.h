@@ -40,6 +40,8 @@ public:
   const sidecar::Header &            Header() const { return m_Header; }
   const BlockGrid &                  Grid() const { return m_Grid; }
   const std::vector<BlockMetadata> & Metadata() const { return m_Metadata; }
+  /** The source series' DICOM attributes as stored (empty: none; see VolumeDescription). */
+  const std::vector<std::uint8_t> &  SourceAttributes() const { return m_SourceAttributes; }
 
   /** Stored bytes of one segment (kSegments; 0 = nothing stored: all zero, or no bits to add). */
   std::uint32_t SegmentLength(std::size_t block, std::size_t segment) const
@@ -132,6 +134,7 @@ private:
   std::vector<std::uint16_t>   m_SegmentLengths;
   std::vector<std::uint64_t>   m_BlockOffsets; ///< from the start of the file
   std::vector<BlockMetadata>   m_Metadata;
+  std::vector<std::uint8_t>    m_SourceAttributes;
   mutable std::atomic<std::uint64_t> m_BytesRead{ 0 };
 };
 

@@ -22,6 +22,10 @@ struct VolumeDescription
   StoredValueEncoding encoding;
   std::string         modality = "CT";
   std::string         seriesInstanceUID;
+  bool                resampled = false; ///< the voxels were resampled from the source's slices
+  /** The source's DICOM attributes (patient, study, series, frame of reference, equipment) as
+   *  IO/DICOM serialises them; stored as they are, empty for none. */
+  std::vector<std::uint8_t> sourceAttributes;
 };
 
 struct CompressionOptions

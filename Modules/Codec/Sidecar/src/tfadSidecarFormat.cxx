@@ -66,6 +66,9 @@ static_assert(sizeof(double) == 8 && sizeof(float) == 4, "IEEE 754 binary64/bina
 
 constexpr std::size_t kSectionTable = 288;
 constexpr std::size_t kLayerShifts = 384;
+constexpr std::size_t kFlags = 390;
+constexpr std::size_t kAttributes = 392;
+constexpr std::uint8_t kResampledFlag = 1;
 constexpr std::size_t kHeaderCrc = kHeaderSize - 4;
 } // namespace
 
@@ -138,6 +141,9 @@ SerializeHeader(const Header & h)
     {
       out.Put<std::uint8_t>(kLayerShifts + kPrecisionCount * part + layer, h.layerShifts[part][layer]);
     }
+  out.Put<std::uint8_t>(kFlags, h.resampled ? kResampledFlag : 0);
+  out.Put<std::uint64_t>(kAttributes, h.attributes.storedLength);
+  out.Put<std::uint64_t>(kAttributes + 8, h.attributes.rawLength);
   out.Put<std::uint32_t>(kHeaderCrc, Crc32c(bytes.data(), kHeaderCrc));
   return bytes;
 }
@@ -159,12 +165,12 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   const ConstBytes in(bytes);
   Header           h;
   h.version = in.Get<std::uint32_t>(8);
-  if (h.version != kVersion)
+  if (h.version < kOldestReadableVersion || h.version > kVersion)
   {
     fail(CodecErrorCode::UnsupportedVersion,
          "format version " + std::to_string(h.version) + (h.version > kVersion ? " is newer than" : " is older than") +
            " this reader's (" + std::to_string(kVersion) + ")" +
-           (h.version < kVersion && h.version > 0 ? "; compress the series again" : ""));
+           (h.version < kOldestReadableVersion && h.version > 0 ? "; compress the series again" : ""));
   }
   if (in.Get<std::uint32_t>(12) != kHeaderSize)
   {
@@ -244,7 +250,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   h.blockCount = in.Get<std::uint32_t>(284);
   if (const std::uint32_t segments = in.Get<std::uint32_t>(280); segments != kSegmentCount)
   {
-    fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (version 2 has " +
+    fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 and 3 have " +
                                     std::to_string(kSegmentCount) + ")");
   }
   for (std::size_t part = 0; part < 2; ++part)
@@ -260,9 +266,26 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   {
     fail(CodecErrorCode::Corrupt, "block count does not match the dimensions");
   }
+  const std::uint8_t flags = in.Get<std::uint8_t>(kFlags);
+  if ((flags & ~kResampledFlag) != 0)
+  {
+    fail(CodecErrorCode::Corrupt, "unknown flags " + std::to_string(flags));
+  }
+  h.resampled = (flags & kResampledFlag) != 0;
+  h.attributes.storedLength = in.Get<std::uint64_t>(kAttributes);
+  h.attributes.rawLength = in.Get<std::uint64_t>(kAttributes + 8);
   std::uint64_t expectedOffset = kHeaderSize;
   for (std::size_t s = 0; s < SectionCount; ++s)
   {
+    if (s == Data) // the attributes lie between the metadata and the data
+    {
+      h.attributes.offset = expectedOffset;
+      if (h.attributes.storedLength > fileSize - std::min(fileSize, expectedOffset))
+      {
+        throw CodecError(CodecErrorCode::Truncated, file, "attributes", "section extends past the end of the file (truncated)");
+      }
+      expectedOffset += h.attributes.storedLength;
+    }
     SectionEntry & entry = h.sections[s];
     entry.offset = in.Get<std::uint64_t>(kSectionTable + 24 * s);
     entry.storedLength = in.Get<std::uint64_t>(kSectionTable + 24 * s + 8);

@@ -15,18 +15,18 @@ namespace
 {
 /** A section's bytes without their trailing CRC, after checking it. */
 std::vector<std::uint8_t>
-CheckedSection(std::vector<std::uint8_t> bytes, const std::string & file, std::size_t section)
+CheckedSection(std::vector<std::uint8_t> bytes, const std::string & file, const char * section)
 {
   if (bytes.size() < 4)
   {
-    throw CodecError(CodecErrorCode::Corrupt, file, sidecar::SectionName(section), "too short for its checksum");
+    throw CodecError(CodecErrorCode::Corrupt, file, section, "too short for its checksum");
   }
   std::uint32_t stored;
   std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
   bytes.resize(bytes.size() - 4);
   if (Crc32c(bytes.data(), bytes.size()) != stored)
   {
-    throw CodecError(CodecErrorCode::Checksum, file, sidecar::SectionName(section), "checksum mismatch");
+    throw CodecError(CodecErrorCode::Checksum, file, section, "checksum mismatch");
   }
   return bytes;
 }
@@ -59,12 +59,12 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
     throw CodecError(CodecErrorCode::InvalidArgument, path, "header", e.what());
   }
 
-  const auto section = [&](std::size_t s) {
-    const sidecar::SectionEntry & entry = m_Header.sections[s];
-    std::vector<std::uint8_t>     bytes(entry.storedLength);
-    ReadAt(entry.offset, bytes.size(), bytes.data(), sidecar::SectionName(s));
-    return CheckedSection(std::move(bytes), path, s);
+  const auto read = [&](const sidecar::SectionEntry & entry, const char * name) {
+    std::vector<std::uint8_t> bytes(entry.storedLength);
+    ReadAt(entry.offset, bytes.size(), bytes.data(), name);
+    return CheckedSection(std::move(bytes), path, name);
   };
+  const auto section = [&](std::size_t s) { return read(m_Header.sections[s], sidecar::SectionName(s)); };
   const std::vector<std::uint8_t> tablesDeflated = section(sidecar::Tables);
   constexpr std::size_t           tableBytes = CodeBook::kTableCount * 2 * coefficients::kSymbolCount;
   if (m_Header.sections[sidecar::Tables].rawLength != tableBytes)
@@ -120,6 +120,12 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
     const auto valid = m_Grid.ValidExtent(b);
     m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b,
                                                 valid[0] * valid[1] * valid[2], path);
+  }
+  if (m_Header.attributes.storedLength > 0)
+  {
+    const std::vector<std::uint8_t> deflated = read(m_Header.attributes, "attributes");
+    m_SourceAttributes =
+      sidecar::Inflate(deflated.data(), deflated.size(), std::size_t(m_Header.attributes.rawLength), path, "attributes");
   }
 }
 

@@ -264,6 +264,14 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
     header.sections[s] = { offset, sections[s].size(), rawLengths[s] };
     offset += sections[s].size();
   }
+  std::vector<std::uint8_t> attributes;
+  if (!volume.sourceAttributes.empty())
+  {
+    AppendWithCrc(attributes, sidecar::Deflate(volume.sourceAttributes));
+    header.attributes = { offset, attributes.size(), volume.sourceAttributes.size() };
+    offset += attributes.size();
+  }
+  header.resampled = volume.resampled;
   for (const auto & block : coded)
   {
     result.dataBytes += block.size();
@@ -273,12 +281,13 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
   result.fileBytes = offset + result.dataBytes;
 
   EncodedSidecar encoded{ result, {} };
-  encoded.pieces.reserve(1 + sidecar::Data + blocks);
+  encoded.pieces.reserve(2 + sidecar::Data + blocks);
   encoded.pieces.push_back(sidecar::SerializeHeader(header));
   for (std::size_t s = 0; s < sidecar::Data; ++s)
   {
     encoded.pieces.push_back(std::move(sections[s]));
   }
+  encoded.pieces.push_back(std::move(attributes));
   for (auto & block : coded)
   {
     encoded.pieces.push_back(std::move(block));

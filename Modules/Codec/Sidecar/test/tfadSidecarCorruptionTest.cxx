@@ -142,14 +142,15 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   Bytes             magic = bytes;
   magic[1] = 'X';
   EXPECT_EQ(With(magic), file + ": header: bad magic: not a .tfad file");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 3), file + ": header: format version 3 is newer than this reader's (2)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 4), file + ": header: format version 4 is newer than this reader's (3)");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 1),
-            file + ": header: format version 1 is older than this reader's (2); compress the series again");
+            file + ": header: format version 1 is older than this reader's (3); compress the series again");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(390, 2), file + ": header: unknown flags 2");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
   EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: geometry: spacing [-1, 0.8, 1.25] is not positive and finite");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (version 2 has 9)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (versions 2 and 3 have 9)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(386, 1),
             file + ": header: layer shifts: the last layer must restore every bit (shift 0)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(384, 9), file + ": header: layer shifts: each layer must restore 0 to 4 bits");
@@ -221,7 +222,7 @@ TEST_F(SidecarCorruption, EachKindOfDamageHasItsCode)
   EXPECT_EQ(codeOf(Bytes(bytes.begin(), bytes.begin() + 100)), tfad::CodecErrorCode::Truncated);
   EXPECT_EQ(codeOf(magic), tfad::CodecErrorCode::BadMagic);
   EXPECT_EQ(codeOf(flipped), tfad::CodecErrorCode::Checksum);
-  WithHeaderField<std::uint32_t>(8, 3);
+  WithHeaderField<std::uint32_t>(8, 4);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
   WithHeaderField<std::uint32_t>(8, 1);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);

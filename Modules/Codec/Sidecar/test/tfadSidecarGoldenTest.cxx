@@ -33,9 +33,16 @@ GoldenVolume(std::size_t nx, std::size_t ny, std::size_t nz)
 }
 
 tfad::VolumeDescription
-GoldenDescription(std::size_t nx, std::size_t ny, std::size_t nz)
+GoldenDescription(std::size_t nx, std::size_t ny, std::size_t nz, bool withAttributes = false)
 {
   tfad::VolumeDescription d;
+  if (withAttributes)
+  {
+    // Opaque to the codec: any bytes stand for IO/DICOM's data set.
+    const std::string attributes = "patient, study and series attributes of the source";
+    d.sourceAttributes.assign(attributes.begin(), attributes.end());
+    d.resampled = true;
+  }
   d.geometry.size = { nx, ny, nz };
   d.geometry.spacing = { 0.5, 0.5, 2.0 };
   d.geometry.origin = { -5, -4.5, 10 };
@@ -55,15 +62,19 @@ struct Golden
   const char *                 name;
   std::array<std::size_t, 3>   size;
   std::array<std::uint16_t, 4> quantization;
+  bool                         withAttributes = false;
 };
 const Golden kGoldens[] = { { "golden-lossless.tfad", { 20, 18, 3 }, { 1, 1, 1, 1 } },
                             { "golden-wq.tfad", { 20, 18, 3 }, { 2, 4, 8, 16 } },
-                            { "golden-voxel.tfad", { 1, 1, 1 }, { 1, 1, 1, 1 } } };
+                            { "golden-voxel.tfad", { 1, 1, 1 }, { 1, 1, 1, 1 } },
+                            { "golden-attributes.tfad", { 20, 18, 3 }, { 1, 1, 1, 1 }, true } };
 /** CRC-32C of the decoded volume (int16 little endian, x fastest) at precisions 0, 1, 2. */
 const std::pair<const char *, std::array<std::uint32_t, tfad::kPrecisionCount>> kDecodedChecksums[] = {
   { "golden-lossless.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
   { "golden-wq.tfad", { 0xcb9b7700, 0x6f3ec3c3, 0x94a6ef29 } },
   { "golden-voxel.tfad", { 0x22ffd5b6, 0x22ffd5b6, 0x22ffd5b6 } },
+  { "golden-attributes.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } }, // the lossless file's voxels
+  { "golden-lossless-v2.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
 };
 } // namespace
 
@@ -81,7 +92,7 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
     const fs::path pinned = fs::path(TFAD_GOLDEN_DIR) / golden.name;
     if (std::getenv("TFAD_REGENERATE_GOLDEN"))
     {
-      tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2]), options, pinned.string());
+      tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2], golden.withAttributes), options, pinned.string());
     }
     ASSERT_TRUE(fs::exists(pinned)) << pinned;
 
@@ -93,9 +104,11 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
       EXPECT_EQ(decoded, voxels) << golden.name;
     }
     EXPECT_EQ(reader.Header().seriesInstanceUID, "1.2.3.4.5.6.7.8.9");
+    EXPECT_EQ(reader.SourceAttributes(), GoldenDescription(1, 1, 1, golden.withAttributes).sourceAttributes);
+    EXPECT_EQ(reader.Header().resampled, golden.withAttributes);
 
     const fs::path again = folder / golden.name;
-    tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2]), options, again.string());
+    tfad::CompressVolume(voxels.data(), GoldenDescription(s[0], s[1], s[2], golden.withAttributes), options, again.string());
     EXPECT_EQ(Bytes(again), Bytes(pinned)) << golden.name << ": the encoder no longer writes the pinned bytes";
   }
   // What each file decodes to at every precision is published (docs/SidecarFormat.md): the
@@ -129,4 +142,16 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
   }
   EXPECT_GT(largest, 0);
   EXPECT_LE(largest, 24);
+}
+
+TEST(SidecarGolden, VersionTwoFilesStillRead)
+{
+  // Format version 2 (before attributes and flags), as version 2 writers made it.
+  const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / "golden-lossless-v2.tfad").string());
+  EXPECT_EQ(reader.Header().version, 2u);
+  EXPECT_TRUE(reader.SourceAttributes().empty());
+  EXPECT_FALSE(reader.Header().resampled);
+  std::vector<std::int16_t> decoded(20 * 18 * 3);
+  reader.DecodeVolume(tfad::Level::L16, decoded.data());
+  EXPECT_EQ(decoded, GoldenVolume(20, 18, 3));
 }

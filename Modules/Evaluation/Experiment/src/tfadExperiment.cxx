@@ -390,7 +390,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       if (!quantized[k])
       {
         const std::string path = (folder / (".wq" + std::to_string(k + 1) + ".tfad")).string();
-        VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID };
+        VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
         CompressionOptions options;
         options.quantization = WaveletQuantizationSettings()[k];
         CompressVolume(original.data(), volume, options, path);
@@ -412,7 +412,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
     }
     if (exactMetadata.empty())
     {
-      const VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID };
+      const VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
       CompressionOptions      options;
       options.layerShifts = header.layerShifts;
       exactMetadata = DescribeBlocksExactly(original.data(), volume, options);

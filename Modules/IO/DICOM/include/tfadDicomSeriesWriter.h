@@ -29,6 +29,13 @@ struct SeriesAttributes
   std::optional<double> gantryTiltTag;     ///< GantryDetectorTilt, informative only
   std::optional<double> windowCenter;
   std::optional<double> windowWidth;
+  /** The source series' attributes (CaptureSourceAttributes): its patient, study, frame of
+   *  reference and equipment replace the fields above; its SeriesInstanceUID never becomes this
+   *  series' (a new series always gets a new UID) but is named as the source. Empty: none. */
+  std::vector<std::uint8_t> sourceAttributes;
+  /** Not the source's pixels as acquired (resampled, reduced, lossy): ImageType DERIVED\SECONDARY
+   *  and a DerivationDescription saying this. */
+  std::optional<std::string> derivation;
 };
 
 /** \brief Writes a CT series slice by slice with DCMTK (CT Image Storage, explicit little endian).
@@ -56,6 +63,7 @@ private:
   AtomicFile       m_Folder;
   SeriesAttributes m_Attributes;
   std::string      m_FrameOfReferenceUID;
+  std::string      m_SourceSeriesUID;
   std::mutex       m_Mutex;
 };
 

@@ -25,6 +25,7 @@ struct SeriesMetadata
   std::optional<double> windowWidth;
   std::optional<double> gantryTiltTag; ///< as the file says; geometry never uses it
   std::size_t           fileCount = 0;
+  std::vector<std::uint8_t> sourceAttributes; ///< the first file's (CaptureSourceAttributes)
 };
 
 struct DicomReadOptions

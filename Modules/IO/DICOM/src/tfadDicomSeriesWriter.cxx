@@ -1,5 +1,7 @@
 #include "tfadDicomSeriesWriter.h"
 
+#include "tfadDicomSourceAttributes.h"
+
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcuid.h>
@@ -87,11 +89,29 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
   {
     throw std::runtime_error(m_Directory + ": cannot create the output folder (" + error.message() + ")");
   }
+  if (!m_Attributes.sourceAttributes.empty())
+  {
+    DcmDataset source;
+    ParseSourceAttributes(m_Attributes.sourceAttributes, source);
+    OFString value;
+    if (source.findAndGetOFString(DCM_StudyInstanceUID, value).good() && !value.empty())
+    {
+      m_Attributes.studyInstanceUID = value.c_str();
+    }
+    if (source.findAndGetOFString(DCM_FrameOfReferenceUID, value).good() && !value.empty())
+    {
+      m_FrameOfReferenceUID = value.c_str(); // the same patient coordinates, resampled or not
+    }
+    if (source.findAndGetOFString(DCM_SeriesInstanceUID, value).good())
+    {
+      m_SourceSeriesUID = value.c_str();
+    }
+  }
   if (m_Attributes.studyInstanceUID.empty())
   {
     m_Attributes.studyInstanceUID = NewUID();
   }
-  if (m_Attributes.seriesInstanceUID.empty())
+  if (m_Attributes.seriesInstanceUID.empty() || m_Attributes.seriesInstanceUID == m_SourceSeriesUID)
   {
     m_Attributes.seriesInstanceUID = NewUID();
   }
@@ -136,7 +156,7 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
 
   Put(ds, DCM_SOPClassUID, UID_CTImageStorage);
   Put(ds, DCM_SOPInstanceUID, sopInstanceUID);
-  Put(ds, DCM_ImageType, "ORIGINAL\\PRIMARY\\AXIAL");
+  Put(ds, DCM_ImageType, m_Attributes.derivation ? "DERIVED\\SECONDARY\\AXIAL" : "ORIGINAL\\PRIMARY\\AXIAL");
   Put(ds, DCM_SpecificCharacterSet, "ISO_IR 100");
   // Patient and study
   Put(ds, DCM_PatientName, m_Attributes.patientName);
@@ -157,10 +177,16 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);
   Put(ds, DCM_SeriesDate, date);
   Put(ds, DCM_Manufacturer, "TFAD");
+  // Type 2 and 2C of the CT IOD that nothing here knows: present and empty, as DICOM allows;
+  // a source series' values replace them below.
+  Put(ds, DCM_PatientPosition, "");
+  Put(ds, DCM_Laterality, "");
+  Put(ds, DCM_KVP, "");
   Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
   Put(ds, DCM_PositionReferenceIndicator, "");
   // Image plane
   Put(ds, DCM_InstanceNumber, std::to_string(instanceNumber));
+  Put(ds, DCM_AcquisitionNumber, ""); // type 2: known to be unknown
   Put(ds, DCM_ImagePositionPatient, DecimalString({ grid.origin[0], grid.origin[1], grid.origin[2] }));
   Put(ds, DCM_ImageOrientationPatient,
       DecimalString({ grid.rowAxis[0], grid.rowAxis[1], grid.rowAxis[2], grid.columnAxis[0], grid.columnAxis[1],
@@ -183,7 +209,10 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   ds.putAndInsertUint16(DCM_PixelRepresentation, encoding.isSigned ? 1 : 0);
   Put(ds, DCM_RescaleIntercept, DecimalString({ encoding.rescaleIntercept }));
   Put(ds, DCM_RescaleSlope, DecimalString({ encoding.rescaleSlope }));
-  Put(ds, DCM_RescaleType, encoding.rescaleType);
+  if (!encoding.rescaleType.empty()) // type 1C: present with a value, or absent
+  {
+    Put(ds, DCM_RescaleType, encoding.rescaleType);
+  }
   if (encoding.paddingValue)
   {
     PutXS(ds, DCM_PixelPaddingValue, encoding.isSigned, *encoding.paddingValue);
@@ -192,6 +221,21 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   {
     Put(ds, DCM_WindowCenter, DecimalString({ *m_Attributes.windowCenter }));
     Put(ds, DCM_WindowWidth, DecimalString({ *m_Attributes.windowWidth }));
+  }
+  if (!m_Attributes.sourceAttributes.empty())
+  {
+    // The source's patient, study, equipment over the placeholders; this series stays itself.
+    ParseSourceAttributes(m_Attributes.sourceAttributes, ds);
+    Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
+    Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
+    Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);
+    Put(ds, DCM_StudyInstanceUID, m_Attributes.studyInstanceUID);
+    Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
+  }
+  if (m_Attributes.derivation)
+  {
+    Put(ds, DCM_DerivationDescription,
+        *m_Attributes.derivation + (m_SourceSeriesUID.empty() ? "" : " from series " + m_SourceSeriesUID));
   }
   // Same bits for signed and unsigned storage: OW carries the 16-bit pattern.
   const OFCondition pixels =

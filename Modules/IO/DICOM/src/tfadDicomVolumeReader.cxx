@@ -1,5 +1,6 @@
 #include "tfadDicomVolumeReader.h"
 
+#include "tfadDicomSourceAttributes.h"
 #include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 
@@ -341,6 +342,7 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
   meta.windowWidth = first.windowWidth;
   meta.gantryTiltTag = first.gantryTiltTag;
   meta.fileCount = series.slices.size();
+  meta.sourceAttributes = CaptureSourceAttributes(first.path);
 
   try
   {

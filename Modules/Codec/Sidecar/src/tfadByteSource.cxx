@@ -82,7 +82,10 @@ public:
     {
       return { CodecErrorCode::Truncated, kTruncated };
     }
-    std::memcpy(out, m_Bytes.data() + offset, length);
+    if (length > 0) // memcpy from an empty vector's null data is undefined even for 0 bytes
+    {
+      std::memcpy(out, m_Bytes.data() + offset, length);
+    }
     return {};
   }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <filesystem>
@@ -97,6 +98,53 @@ Decimals(DcmDataset & ds, const DcmTagKey & tag, const fs::path & file)
   return values;
 }
 
+/** \brief What is wrong with a Part 10 file's meta information group, or empty.
+ *
+ * PS3.10 7.1: after the 128-byte preamble and "DICM", group 0002 in explicit VR little endian.
+ * DCMTK reads a damaged group leniently, GDCM (which decodes the pixels) aborts on an invalid
+ * VR there (found by tfadFuzzDicomFolder): such a file is refused before GDCM sees it.
+ */
+std::string
+FileMetaProblem(const fs::path & file)
+{
+  static const std::string kVrs = "AE AS AT CS DA DS DT FL FD IS LO LT OB OD OF OL OV OW PN SH SL SQ SS ST SV TM UC UI UL UN UR US UT UV";
+  std::ifstream in(file, std::ios::binary);
+  in.seekg(132);
+  for (int element = 0; element < 1000; ++element)
+  {
+    unsigned char head[8];
+    if (!in.read(reinterpret_cast<char *>(head), 8))
+    {
+      return "the file ends inside its meta information";
+    }
+    if (head[0] != 0x02 || head[1] != 0x00)
+    {
+      return {}; // the group ended: the data set follows
+    }
+    const std::string vr(reinterpret_cast<const char *>(head + 4), 2);
+    if (vr[0] < 'A' || vr[0] > 'Z' || vr[1] < 'A' || vr[1] > 'Z' || kVrs.find(vr) == std::string::npos)
+    {
+      char tag[16];
+      std::snprintf(tag, sizeof tag, "(0002,%02X%02X)", head[3], head[2]);
+      return std::string("invalid VR in the meta information at ") + tag;
+    }
+    std::uint64_t length = std::uint64_t(head[6]) | std::uint64_t(head[7]) << 8;
+    if (vr == "OB" || vr == "OD" || vr == "OF" || vr == "OL" || vr == "OV" || vr == "OW" || vr == "SQ" ||
+        vr == "SV" || vr == "UC" || vr == "UN" || vr == "UR" || vr == "UT" || vr == "UV")
+    {
+      unsigned char wide[4];
+      if (!in.read(reinterpret_cast<char *>(wide), 4))
+      {
+        return "the file ends inside its meta information";
+      }
+      length = std::uint64_t(wide[0]) | std::uint64_t(wide[1]) << 8 | std::uint64_t(wide[2]) << 16 |
+               std::uint64_t(wide[3]) << 24;
+    }
+    in.seekg(std::streamoff(length), std::ios::cur);
+  }
+  return "the meta information does not end";
+}
+
 /** Reads one file's header; returns a note instead when it is not an image we can use. */
 std::optional<SliceHeader>
 ReadHeader(const fs::path & file, std::string & note)
@@ -113,6 +161,13 @@ ReadHeader(const fs::path & file, std::string & note)
     }
     note = "skipped " + name + ": not a readable DICOM file (" + loaded.text() + ")";
     return std::nullopt;
+  }
+  if (HasDicomMagic(file))
+  {
+    if (const std::string problem = FileMetaProblem(file); !problem.empty())
+    {
+      throw std::runtime_error(file.string() + ": damaged DICOM file (" + problem + ")");
+    }
   }
   DcmDataset &      ds = *format.getDataset();
   const std::string mediaClass = String(*format.getMetaInfo(), DCM_MediaStorageSOPClassUID);

@@ -4,6 +4,10 @@
 #include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 
+#include <dcmtk/dcmdata/dcdeftag.h>
+#include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcostrmb.h>
+#include <dcmtk/dcmdata/dcuid.h>
 #include <gdcmImageReader.h>
 #include <gdcmTrace.h>
 
@@ -15,6 +19,7 @@
 #include <mutex>
 #include <numeric>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -214,6 +219,63 @@ CountOutsideBitsStored(const char * bytes, std::size_t cells, const StoredValueE
  * float or modality-valued intermediate. Pixel data shorter than rows x columns x Bits
  * Allocated is refused, naming the file, before anything is decoded. Returns the range.
  */
+/** \brief One slice as a minimal, well-formed DICOM stream for GDCM to decode: its pixel data
+ *  and the pixel module's attributes, re-encoded by DCMTK from values already validated.
+ *
+ * Debian's GDCM is built with assertions and aborts on attributes it interprets with an
+ * unexpected VR or on a damaged meta group (found by tfadFuzzDicomFolder); given only these,
+ * it sees nothing a file could have damaged but the pixel data, which it decodes with checks.
+ */
+std::string
+PixelStream(const SliceHeader & slice)
+{
+  DcmFileFormat source;
+  if (const OFCondition loaded = source.loadFile(slice.path.c_str()); loaded.bad())
+  {
+    Fail(slice.path, std::string("cannot read the pixel data (") + loaded.text() + ")");
+  }
+  DcmDataset &           in = *source.getDataset();
+  const E_TransferSyntax syntax = in.getOriginalXfer();
+  DcmElement *           pixels = nullptr;
+  if (in.findAndGetElement(DCM_PixelData, pixels).bad() || pixels == nullptr)
+  {
+    Fail(slice.path, "no pixel data");
+  }
+  DcmFileFormat               minimal;
+  DcmDataset &                out = *minimal.getDataset();
+  const StoredValueEncoding & e = slice.encoding;
+  out.putAndInsertString(DCM_SOPClassUID, UID_CTImageStorage);
+  out.putAndInsertString(DCM_SOPInstanceUID, "1.2.3");
+  out.putAndInsertUint16(DCM_SamplesPerPixel, 1);
+  out.putAndInsertString(DCM_PhotometricInterpretation, "MONOCHROME2");
+  out.putAndInsertUint16(DCM_Rows, Uint16(slice.rows));
+  out.putAndInsertUint16(DCM_Columns, Uint16(slice.columns));
+  out.putAndInsertUint16(DCM_BitsAllocated, Uint16(e.bitsAllocated));
+  out.putAndInsertUint16(DCM_BitsStored, Uint16(e.bitsStored));
+  out.putAndInsertUint16(DCM_HighBit, Uint16(e.highBit));
+  out.putAndInsertUint16(DCM_PixelRepresentation, e.isSigned ? 1 : 0);
+  out.insert(static_cast<DcmElement *>(pixels->clone()), true);
+  std::string             bytes;
+  std::vector<char>       buffer(1 << 20);
+  DcmOutputBufferStream   stream(buffer.data(), offile_off_t(buffer.size()));
+  OFCondition             written;
+  minimal.transferInit();
+  do
+  {
+    written = minimal.write(stream, syntax, EET_ExplicitLength, nullptr);
+    void *       data = nullptr;
+    offile_off_t length = 0;
+    stream.flushBuffer(data, length);
+    bytes.append(static_cast<const char *>(data), std::size_t(length));
+  } while (written == EC_StreamNotifyClient);
+  minimal.transferEnd();
+  if (written.bad())
+  {
+    Fail(slice.path, std::string("cannot re-encode the pixel data (") + written.text() + ")");
+  }
+  return bytes;
+}
+
 struct StoredPixelSummary
 {
   int         low = 0, high = 0;
@@ -235,8 +297,9 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
   ParallelFor(0, stack.order.size(), [&](std::size_t k) {
     const SliceHeader &         slice = series.slices[stack.order[k]];
     const StoredValueEncoding & encoding = slice.encoding;
+    std::istringstream          stream(PixelStream(slice));
     gdcm::ImageReader           reader;
-    reader.SetFileName(slice.path.c_str());
+    reader.SetStream(stream);
     if (!reader.Read())
     {
       Fail(slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");

@@ -4,6 +4,7 @@
 
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
+#include <dcmtk/dcmdata/dcvrsh.h>
 
 #include <gtest/gtest.h>
 
@@ -435,4 +436,42 @@ TEST(DicomSeries, MalformedDecimalsAbsurdPositionsAndBitsOutsideBitsStoredAreNot
   ASSERT_EQ(series.warnings.size(), 1u);
   EXPECT_EQ(series.warnings[0], "15 voxels have bits set outside Bits Stored (12 bits, High Bit 11): ignored as DICOM "
                                 "requires (overlay planes or vendor data in the unused bits)");
+}
+
+TEST(DicomSeries, ADamagedMetaInformationGroupIsRefusedBeforeGdcmAbortsOnIt)
+{
+  // Found by tfadFuzzDicomFolder: an invalid VR (here "]I") in group 0002 made GDCM assert.
+  const auto          folder = FreshTestFolder("bad-meta");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 2), folder.string());
+  const fs::path victim = folder / "IM00001.dcm";
+  std::fstream   file(victim, std::ios::in | std::ios::out | std::ios::binary);
+  std::string    bytes((std::istreambuf_iterator<char>(file)), {});
+  const auto     at = bytes.find(std::string("\x02\x00\x12\x00UI", 6));
+  ASSERT_NE(at, std::string::npos);
+  file.seekp(std::streamoff(at + 4));
+  file.write("]I", 2);
+  file.close();
+  EXPECT_EQ(ReadError(folder.string()),
+            victim.string() + ": damaged DICOM file (invalid VR in the meta information at (0002,0012))");
+}
+
+TEST(DicomSeries, AttributesWithUnexpectedVrsDoNotReachGdcm)
+{
+  // Found by tfadFuzzDicomFolder: GDCM asserted (aborting the process) on a RescaleSlope stored as
+  // SH instead of DS. The pixels are decoded from a stream of validated attributes only.
+  const auto          folder = FreshTestFolder("odd-vr");
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 2), folder.string());
+  for (const char * name : { "IM00001.dcm", "IM00002.dcm" })
+  {
+    EditDicom(folder / name, [](DcmDataset & ds) {
+      auto * slope = new DcmShortString(DcmTag(DCM_RescaleSlope, EVR_SH));
+      slope->putString("1");
+      ASSERT_TRUE(ds.insert(slope, true).good());
+    });
+  }
+  const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
+  EXPECT_EQ(series.image->GetLargestPossibleRegion().GetSize()[2], 2u);
+  EXPECT_EQ(series.metadata.encoding.rescaleSlope, 1.0);
 }

@@ -113,13 +113,14 @@ RunCompress(const CompressArguments & args)
             << volume.geometry.size[2] << " (" << result.blockCount << " blocks, "
             << std::setprecision(1) << 100.0 * double(result.constantBlocks) / double(result.blockCount)
             << "% constant)\n"
-            << std::setprecision(3) << "  ratio:          " << RatioAgainstTwelveBits(count, result.fileBytes)
+            << std::setprecision(3) << "  ratio:          " << RatioAgainstTwelveBits(count, result.CodedBytes())
             << ":1 against 12 bits per voxel (data alone " << RatioAgainstTwelveBits(count, result.dataBytes) << ":1)\n"
             << "  bits per voxel: " << 8.0 * double(result.dataBytes) / voxels << " data + "
             << 8.0 * double(result.metadataBytes) / voxels << " meta-data = "
-            << 8.0 * double(result.fileBytes) / voxels << '\n'
+            << 8.0 * double(result.CodedBytes()) / voxels << '\n'
             << "  bytes:          " << result.dataBytes << " data, " << result.metadataBytes
-            << " header, tables, index and meta-data\n";
+            << " header, tables, index and meta-data, " << result.attributeBytes
+            << " DICOM attributes (not counted)\n";
 }
 } // namespace
 

@@ -50,6 +50,7 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level 
   }
   attributes.seriesDescription = exact ? "TFAD lossless" : "TFAD " + LevelName(level) + " reconstruction";
   attributes.sliceThickness = h.geometry.spacing[2];
+  attributes.sliceCount = h.geometry.size[2];
   DicomSeriesWriter writer(folder, attributes);
   const ImageGeometry & g = h.geometry;
   ParallelFor(0, g.size[2], [&](std::size_t k) {

@@ -182,7 +182,9 @@ PrintSidecarInfo(const std::string & path)
             << "  Source attributes:    "
             << (reader.SourceAttributes().empty()
                   ? std::string("none (not from DICOM, or an older tfad)")
-                  : std::to_string(reader.SourceAttributes().size()) + " bytes of patient, study and series attributes")
+                  : std::to_string(reader.SourceAttributes().size()) +
+                      " bytes of patient, study and series attributes (" +
+                      std::to_string(h.attributes.storedLength) + " stored, not counted in the ratios)")
             << '\n'
             << "  Quantization:         ";
   if (h.IsLossless())

@@ -82,7 +82,7 @@ TfadEncode(benchmark::State & state, const TestVolume * v, unsigned threads)
     result = tfad::CompressVolume(v->voxels.data(), Describe(*v), options, SidecarPath(*v));
   }
   state.SetBytesProcessed(std::int64_t(state.iterations() * v->voxels.size() * 2));
-  state.counters["ratio"] = v->TwelveBitBytes() / double(result.fileBytes);
+  state.counters["ratio"] = v->TwelveBitBytes() / double(result.CodedBytes());
   state.counters["ratio_data"] = v->TwelveBitBytes() / double(result.dataBytes);
 }
 

@@ -225,6 +225,17 @@ TEST(BadInput, DecompressedSeriesCarryTheSourceIdentityUnderNewUidsAndPassTheIod
       EXPECT_EQ(Attribute(b, DCM_DerivationDescription),
                 "TFAD lossless of the slices resampled onto an orthogonal grid from series " +
                   Attribute(a, DCM_SeriesInstanceUID));
+      // Each plane names its nearest source slice: the first plane the first, the last the last.
+      for (const char * name : { "IM00001.dcm", "IM00006.dcm" })
+      {
+        DcmFileFormat format;
+        ASSERT_TRUE(format.loadFile((out / name).string().c_str()).good());
+        DcmItem * item = nullptr;
+        ASSERT_TRUE(format.getDataset()->findAndGetSequenceItem(DCM_SourceImageSequence, item, 0).good()) << name;
+        OFString referenced;
+        item->findAndGetOFString(DCM_ReferencedSOPInstanceUID, referenced);
+        EXPECT_EQ(std::string(referenced.c_str()), Attribute(source / name, DCM_SOPInstanceUID)) << name;
+      }
     }
     else
     {

@@ -52,8 +52,12 @@ public:
   std::uint64_t PartLength(std::size_t block, std::size_t part) const;
   /** Bytes a block at (level, precision) reads; 0 when discarded. */
   std::uint64_t PrefixLength(std::size_t block, Level level, std::size_t precision = kExactPrecision) const;
-  /** Header, tables, index and meta-data as stored: what any selection reads. */
-  std::uint64_t MetadataBytes() const { return m_Header.sections[sidecar::Data].offset; }
+  /** Header, tables, index and meta-data as stored: what any selection reads (not the source's
+   *  DICOM attributes, which no render needs and ratios do not count). */
+  std::uint64_t MetadataBytes() const
+  {
+    return m_Header.sections[sidecar::Data].offset - m_Header.attributes.storedLength;
+  }
   std::uint64_t DataBytes() const { return m_Header.sections[sidecar::Data].storedLength; }
   std::uint64_t BytesRead() const { return m_BytesRead; }
 

@@ -40,9 +40,12 @@ struct CompressionOptions
 /** Sizes of a written sidecar, in bytes. */
 struct CompressionResult
 {
-  std::uint64_t                fileBytes = 0;
-  std::uint64_t                dataBytes = 0;     ///< all block parts
-  std::uint64_t                metadataBytes = 0; ///< header, tables, index and block meta-data
+  std::uint64_t                fileBytes = 0;      ///< the whole file
+  std::uint64_t                dataBytes = 0;      ///< all block parts
+  std::uint64_t                metadataBytes = 0;  ///< header, tables, index and block meta-data
+  std::uint64_t                attributeBytes = 0; ///< the source's DICOM attributes, stored
+  /** What the ratios count: meta-data and data, not the attributes (no render reads them). */
+  std::uint64_t CodedBytes() const { return metadataBytes + dataBytes; }
   std::array<std::uint64_t, kReadLevelCount> partBytes{}; ///< summed over blocks, per part (L1, L2, ..., L16)
   std::array<std::uint64_t, kSegmentCount>   segmentBytes{}; ///< summed over blocks, per segment (kSegments)
   std::size_t                  blockCount = 0;

@@ -277,7 +277,8 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
     result.dataBytes += block.size();
   }
   header.sections[sidecar::Data] = { offset, result.dataBytes, result.dataBytes };
-  result.metadataBytes = offset;
+  result.attributeBytes = attributes.size();
+  result.metadataBytes = offset - result.attributeBytes;
   result.fileBytes = offset + result.dataBytes;
 
   EncodedSidecar encoded{ result, {} };

@@ -144,6 +144,16 @@ TEST(SidecarGolden, FilesDecodeToTheirVolumesAndEncodingReproducesThem)
   EXPECT_LE(largest, 24);
 }
 
+TEST(SidecarGolden, AttributesAreNotCountedAsWhatASelectionReads)
+{
+  const tfad::SidecarReader plain((fs::path(TFAD_GOLDEN_DIR) / "golden-lossless.tfad").string());
+  const tfad::SidecarReader with((fs::path(TFAD_GOLDEN_DIR) / "golden-attributes.tfad").string());
+  EXPECT_EQ(with.MetadataBytes(), plain.MetadataBytes());
+  EXPECT_EQ(with.DataBytes(), plain.DataBytes());
+  EXPECT_EQ(fs::file_size(fs::path(TFAD_GOLDEN_DIR) / "golden-attributes.tfad"),
+            with.MetadataBytes() + with.Header().attributes.storedLength + with.DataBytes());
+}
+
 TEST(SidecarGolden, VersionTwoFilesStillRead)
 {
   // Format version 2 (before attributes and flags), as version 2 writers made it.

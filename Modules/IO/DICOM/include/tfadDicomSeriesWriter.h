@@ -2,6 +2,7 @@
 #define tfadDicomSeriesWriter_h
 
 #include "tfadAtomicFile.h"
+#include "tfadDicomSourceAttributes.h"
 #include "tfadSliceGrid.h"
 #include "tfadStoredValueEncoding.h"
 
@@ -33,9 +34,11 @@ struct SeriesAttributes
    *  reference and equipment replace the fields above; its SeriesInstanceUID never becomes this
    *  series' (a new series always gets a new UID) but is named as the source. Empty: none. */
   std::vector<std::uint8_t> sourceAttributes;
-  /** Not the source's pixels as acquired (resampled, reduced, lossy): ImageType DERIVED\SECONDARY
-   *  and a DerivationDescription saying this. */
+  /** Not the source's pixels as acquired (resampled, reduced, lossy): ImageType DERIVED\SECONDARY,
+   *  a DerivationDescription saying this, and a Source Image Sequence naming the source slice
+   *  nearest along the stack (of `sliceCount` slices written). */
   std::optional<std::string> derivation;
+  std::size_t                sliceCount = 0;
 };
 
 /** \brief Writes a CT series slice by slice with DCMTK (CT Image Storage, explicit little endian).
@@ -64,6 +67,7 @@ private:
   SeriesAttributes m_Attributes;
   std::string      m_FrameOfReferenceUID;
   std::string      m_SourceSeriesUID;
+  std::vector<SourceInstance> m_SourceInstances;
   std::mutex       m_Mutex;
 };
 

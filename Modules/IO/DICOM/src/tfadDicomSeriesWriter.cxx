@@ -93,6 +93,7 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
   {
     DcmDataset source;
     ParseSourceAttributes(m_Attributes.sourceAttributes, source);
+    m_SourceInstances = TakeSourceInstances(source);
     OFString value;
     if (source.findAndGetOFString(DCM_StudyInstanceUID, value).good() && !value.empty())
     {
@@ -226,6 +227,7 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   {
     // The source's patient, study, equipment over the placeholders; this series stays itself.
     ParseSourceAttributes(m_Attributes.sourceAttributes, ds);
+    TakeSourceInstances(ds);
     Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
     Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
     Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);
@@ -236,6 +238,21 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   {
     Put(ds, DCM_DerivationDescription,
         *m_Attributes.derivation + (m_SourceSeriesUID.empty() ? "" : " from series " + m_SourceSeriesUID));
+    if (!m_SourceInstances.empty())
+    {
+      // The source slice nearest to this one along the stack (the same one when not resampled).
+      const std::size_t sources = m_SourceInstances.size(), slices = std::max(m_Attributes.sliceCount, std::size_t(1));
+      const std::size_t nearest = slices > 1 ? std::size_t(std::lround(double(instanceNumber - 1) *
+                                                                         double(sources - 1) / double(slices - 1)))
+                                             : 0;
+      const SourceInstance & source = m_SourceInstances[std::min(nearest, sources - 1)];
+      DcmItem *              item = nullptr;
+      if (ds.findOrCreateSequenceItem(DCM_SourceImageSequence, item, 0).good() && item != nullptr)
+      {
+        item->putAndInsertString(DCM_ReferencedSOPClassUID, source.sopClassUID.c_str());
+        item->putAndInsertString(DCM_ReferencedSOPInstanceUID, source.sopInstanceUID.c_str());
+      }
+    }
   }
   // Same bits for signed and unsigned storage: OW carries the 16-bit pattern.
   const OFCondition pixels =

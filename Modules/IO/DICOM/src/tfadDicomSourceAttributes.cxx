@@ -4,6 +4,7 @@
 #include <dcmtk/dcmdata/dcfilefo.h>
 #include <dcmtk/dcmdata/dcistrmb.h>
 #include <dcmtk/dcmdata/dcostrmb.h>
+#include <dcmtk/dcmdata/dcsequen.h>
 
 #include <stdexcept>
 
@@ -29,7 +30,7 @@ const DcmTagKey kSourceTags[] = {
 } // namespace
 
 std::vector<std::uint8_t>
-CaptureSourceAttributes(const std::string & file)
+CaptureSourceAttributes(const std::string & file, const std::vector<std::string> & instanceUIDs)
 {
   DcmFileFormat format;
   if (const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, 4096); status.bad())
@@ -44,6 +45,17 @@ CaptureSourceAttributes(const std::string & file)
     if (source.findAndGetElement(tag, element).good() && element != nullptr)
     {
       kept.insert(static_cast<DcmElement *>(element->clone()), true);
+    }
+  }
+  OFString sopClass;
+  source.findAndGetOFString(DCM_SOPClassUID, sopClass);
+  for (const std::string & uid : instanceUIDs)
+  {
+    DcmItem * item = nullptr;
+    if (kept.findOrCreateSequenceItem(DCM_ReferencedInstanceSequence, item, -2).good() && item != nullptr)
+    {
+      item->putAndInsertString(DCM_ReferencedSOPClassUID, sopClass.c_str());
+      item->putAndInsertString(DCM_ReferencedSOPInstanceUID, uid.c_str());
     }
   }
   const E_TransferSyntax syntax = EXS_LittleEndianExplicit;
@@ -81,6 +93,25 @@ ParseSourceAttributes(const std::vector<std::uint8_t> & bytes, DcmDataset & data
   {
     dataset.insert(element, true);
   }
+}
+
+std::vector<SourceInstance>
+TakeSourceInstances(DcmDataset & dataset)
+{
+  std::vector<SourceInstance> instances;
+  DcmSequenceOfItems *        sequence = nullptr;
+  if (dataset.findAndGetSequence(DCM_ReferencedInstanceSequence, sequence).good() && sequence != nullptr)
+  {
+    for (unsigned long n = 0; n < sequence->card(); ++n)
+    {
+      OFString sopClass, sopInstance;
+      sequence->getItem(n)->findAndGetOFString(DCM_ReferencedSOPClassUID, sopClass);
+      sequence->getItem(n)->findAndGetOFString(DCM_ReferencedSOPInstanceUID, sopInstance);
+      instances.push_back({ sopClass.c_str(), sopInstance.c_str() });
+    }
+    delete dataset.remove(DCM_ReferencedInstanceSequence);
+  }
+  return instances;
 }
 
 } // namespace tfad

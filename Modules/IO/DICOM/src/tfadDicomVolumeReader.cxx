@@ -405,7 +405,6 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
   meta.windowWidth = first.windowWidth;
   meta.gantryTiltTag = first.gantryTiltTag;
   meta.fileCount = series.slices.size();
-  meta.sourceAttributes = CaptureSourceAttributes(first.path);
 
   try
   {
@@ -416,6 +415,12 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
     Fail(path, e.what());
   }
   const SliceStackGeometry & stack = result.stack;
+  std::vector<std::string>   instanceUIDs;
+  for (const std::size_t k : stack.order)
+  {
+    instanceUIDs.push_back(series.slices[k].sopInstanceUID);
+  }
+  meta.sourceAttributes = CaptureSourceAttributes(first.path, instanceUIDs);
   if (const auto warning = InstanceNumberWarning(series, stack.IsUniform()))
   {
     result.warnings.push_back(*warning);

@@ -43,6 +43,14 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level 
   attributes.sourceAttributes = reader.SourceAttributes();
   // New instances always get new UIDs; pixels other than the source's are a derived series.
   const bool exact = level == Level::L16 && h.IsLossless();
+  if (!exact)
+  {
+    // A reduced level or a lossy file overshoots the source's stored range at edges (the
+    // wavelet's ringing): stored as the int16 values they are.
+    attributes.encoding.bitsStored = 16;
+    attributes.encoding.highBit = 15;
+    attributes.encoding.isSigned = true;
+  }
   if (h.resampled || !exact)
   {
     attributes.derivation = std::string("TFAD ") + (exact ? "lossless" : LevelName(level) + " reconstruction") +

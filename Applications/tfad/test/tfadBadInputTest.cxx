@@ -195,7 +195,17 @@ Attribute(const fs::path & file, const DcmTagKey & tag)
   format.getDataset()->findAndGetOFStringArray(tag, value);
   return value.c_str();
 }
+
+/** David Clunie's IOD checker (dicom3tools): warnings may stay, errors may not. */
+void
+ExpectNoIodErrors(const fs::path & file)
+{
+  const Result check = tfad::test::Shell("dciodvfy " + file.string());
+  EXPECT_EQ(check.exitCode, 0) << "dciodvfy (dicom3tools) is missing: scripts/setup.sh installs it";
+  EXPECT_FALSE(Contains(check.err, "Error")) << file << ":\n" << check.err;
+}
 } // namespace
+
 
 TEST(BadInput, DecompressedSeriesCarryTheSourceIdentityUnderNewUidsAndPassTheIodCheck)
 {
@@ -240,11 +250,32 @@ TEST(BadInput, DecompressedSeriesCarryTheSourceIdentityUnderNewUidsAndPassTheIod
     else
     {
       EXPECT_EQ(Attribute(b, DCM_ImageType), "ORIGINAL\\PRIMARY\\AXIAL");
+      // A reduced level overshoots the 12 stored bits at edges: a derived series of int16 values.
+      const fs::path l8 = folder / "straight-l8";
+      const Result   reduced = Tfad("decompress " + (folder / "straight.tfad").string() + " --level 8 -o " + l8.string());
+      ASSERT_EQ(reduced.exitCode, 0) << reduced.err;
+      EXPECT_EQ(Attribute(l8 / "IM00001.dcm", DCM_ImageType), "DERIVED\\SECONDARY\\AXIAL");
+      EXPECT_EQ(Attribute(l8 / "IM00001.dcm", DCM_BitsStored), "16");
+      ExpectNoIodErrors(l8 / "IM00001.dcm");
     }
-    // David Clunie's IOD checker (dicom3tools): warnings may stay, errors may not.
-    const Result check = tfad::test::Shell("dciodvfy " + b.string());
-    EXPECT_EQ(check.exitCode, 0) << "dciodvfy (dicom3tools) is missing: scripts/setup.sh installs it";
-    EXPECT_FALSE(Contains(check.err, "Error")) << variant << ":\n" << check.err;
+    ExpectNoIodErrors(b);
+  }
+}
+
+TEST(BadInput, ADecompressedRealTiltedSeriesPassesTheIodCheck)
+{
+  const fs::path series = fs::path(TFAD_SHARED_DATA_DIR) / "dcm_qa_ct" / "philips-tilt-s3010";
+  if (!fs::exists(series))
+  {
+    GTEST_SKIP() << "shared test data dcm_qa_ct is absent";
+  }
+  const fs::path folder = tfad::test::FreshTestFolder();
+  ASSERT_EQ(Tfad("compress " + series.string() + " -o " + (folder / "tilt.tfad").string()).exitCode, 0);
+  ASSERT_EQ(Tfad("decompress " + (folder / "tilt.tfad").string() + " -o " + (folder / "back").string()).exitCode, 0);
+  for (const char * name : { "IM00001.dcm", "IM00058.dcm" })
+  {
+    ExpectNoIodErrors(folder / "back" / name);
+    EXPECT_EQ(Attribute(folder / "back" / name, DCM_ImageType), "DERIVED\\SECONDARY\\AXIAL");
   }
 }
 

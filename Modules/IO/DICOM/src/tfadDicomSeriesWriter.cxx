@@ -134,7 +134,7 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
     const bool isPadding = encoding.paddingValue && stored[n] == *encoding.paddingValue;
     if (!isPadding && (stored[n] < encoding.SmallestStoredValue() || stored[n] > encoding.LargestStoredValue()))
     {
-      throw std::runtime_error("slice " + std::to_string(instanceNumber) + ": stored value " +
+      throw std::runtime_error(m_Directory + ": slice " + std::to_string(instanceNumber) + ": stored value " +
                                std::to_string(stored[n]) + " does not fit in " +
                                std::to_string(encoding.bitsStored) + " bits stored");
     }
@@ -228,6 +228,14 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
     // The source's patient, study, equipment over the placeholders; this series stays itself.
     ParseSourceAttributes(m_Attributes.sourceAttributes, ds);
     TakeSourceInstances(ds);
+    // Laterality (2C) is for paired body parts: with a body part and no laterality from the
+    // source, the empty placeholder must go.
+    OFString bodyPart, laterality;
+    if (ds.findAndGetOFString(DCM_BodyPartExamined, bodyPart).good() && !bodyPart.empty() &&
+        !(ds.findAndGetOFString(DCM_Laterality, laterality).good() && !laterality.empty()))
+    {
+      delete ds.remove(DCM_Laterality);
+    }
     Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
     Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
     Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);

@@ -21,7 +21,7 @@ const DcmTagKey kSourceTags[] = {
   DCM_StudyInstanceUID, DCM_StudyDate, DCM_StudyTime, DCM_AccessionNumber, DCM_ReferringPhysicianName,
   DCM_StudyID, DCM_StudyDescription,
   DCM_SeriesInstanceUID, DCM_SeriesNumber, DCM_SeriesDate, DCM_SeriesTime, DCM_SeriesDescription,
-  DCM_BodyPartExamined, DCM_PatientPosition, DCM_ProtocolName,
+  DCM_BodyPartExamined, DCM_Laterality, DCM_PatientPosition, DCM_ProtocolName,
   DCM_FrameOfReferenceUID, DCM_PositionReferenceIndicator,
   DCM_Manufacturer, DCM_InstitutionName, DCM_StationName, DCM_ManufacturerModelName, DCM_DeviceSerialNumber,
   DCM_SoftwareVersions,

@@ -147,6 +147,9 @@ TEST(BadInput, AKilledSeriesWriteLeavesNoSeriesAndTheNextRunClearsItsRemains)
   ASSERT_EQ(Tfad("phantom abdomen -o " + series.string() + " --size 16 16 4").exitCode, 0);
   EXPECT_EQ(EntryCount(folder), 1u);
   EXPECT_EQ(EntryCount(series), 4u);
+  // The folders above a new series are made, as before the series became atomic.
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "new" / "deep").string() + " --size 16 16 2").exitCode, 0);
+  EXPECT_EQ(EntryCount(folder / "new" / "deep"), 2u);
 }
 
 TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)

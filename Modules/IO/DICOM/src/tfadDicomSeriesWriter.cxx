@@ -84,6 +84,10 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
     throw std::runtime_error(m_Directory + ": exists and is not an empty folder; a series is written into a new "
                                            "one (remove it or choose another)");
   }
+  if (const fs::path parent = fs::path(m_Directory).parent_path(); !parent.empty())
+  {
+    fs::create_directories(parent, error); // as `mkdir -p` would, for the folders above the series
+  }
   fs::create_directory(m_Folder.TemporaryPath(), error);
   if (error)
   {

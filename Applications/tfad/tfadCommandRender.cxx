@@ -85,14 +85,8 @@ PlanOutputs(const RenderArguments & args)
     }
     return { "", args.output };
   }
-  RenderOutputs outputs{ args.output, args.png.empty()
-                                        ? std::filesystem::path(args.output).replace_extension(".png").string()
-                                        : args.png };
-  if (std::filesystem::weakly_canonical(outputs.exr) == std::filesystem::weakly_canonical(outputs.png))
-  {
-    throw std::runtime_error(outputs.png + ": the OpenEXR and the PNG output are the same file");
-  }
-  return outputs;
+  return { args.output,
+           args.png.empty() ? std::filesystem::path(args.output).replace_extension(".png").string() : args.png };
 }
 
 /** Both images written before either appears: a failure leaves neither. */

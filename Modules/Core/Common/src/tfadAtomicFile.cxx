@@ -32,8 +32,8 @@ Extension(const fs::path & path)
   return path.extension().string();
 }
 
-/** Removes the temporary files that killed runs (their process is gone) left for `name`:
- *  ".<stem>.part<pid>-<n><extension>" beside it. */
+/** Removes the temporaries that killed runs (their process is gone) left for the same output:
+ *  ".<stem>.part<pid>-<n><extension>" in `folder`. */
 void
 RemoveStaleTemporaries(const fs::path & folder, const std::string & stem, const std::string & extension)
 {
@@ -49,7 +49,7 @@ RemoveStaleTemporaries(const fs::path & folder, const std::string & stem, const 
     }
     const std::string tag = name.substr(prefix.size(), name.size() - prefix.size() - extension.size());
     const auto        dash = tag.find('-');
-    if (dash == 0 || dash == std::string::npos || tag.find_first_not_of("0123456789-") != std::string::npos)
+    if (dash == 0 || dash == std::string::npos || dash > 9 || tag.find_first_not_of("0123456789-") != std::string::npos)
     {
       continue;
     }

@@ -1,13 +1,19 @@
 // tfad: transfer-function based adaptive decompression, from the command line.
 #include "tfadCommands.h"
+#include "tfadDicomVolumeReader.h"
+#include "tfadImageFiles.h"
 #include "tfadItkErrors.h"
+#include "tfadSidecarFormat.h"
 #include "tfadItkThreads.h"
 #include "tfadParallel.h"
+
+#include <itkVersion.h>
 
 #include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 
 namespace tfad::cli
@@ -17,7 +23,8 @@ AddThreadsOption(CLI::App & command, unsigned & threads)
 {
   command.add_option("--threads", threads, "Worker threads, for ITK and TFAD alike (default: "
                                             "ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS, else the hardware's)")
-    ->check(CLI::Range(1u, 1024u));
+    ->check(CLI::Range(1u, 1024u))
+    ->default_str("");
 }
 
 const CLI::Validator &
@@ -36,6 +43,41 @@ PositiveNumber()
   return positive;
 }
 
+void
+AddForceOption(CLI::App & command, bool & force)
+{
+  command.add_flag("-f,--force", force, "Replace output files that exist (a new file replaces the old once complete)");
+}
+
+void
+RequireFileOutput(const std::string & path, bool force)
+{
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+  {
+    throw std::runtime_error(path + ": is a folder; give a file name");
+  }
+  if (!force && std::filesystem::exists(path, error))
+  {
+    throw std::runtime_error(path + ": exists; --force replaces it");
+  }
+}
+
+void
+HideEmptyDefaults(CLI::App & app)
+{
+  for (CLI::App * command : app.get_subcommands({}))
+  {
+    for (CLI::Option * option : command->get_options())
+    {
+      if (option->get_default_str() == "[]")
+      {
+        option->default_str("");
+      }
+    }
+  }
+}
+
 unsigned
 UseThreads(unsigned requested)
 {
@@ -45,6 +87,15 @@ UseThreads(unsigned requested)
 
 namespace
 {
+/** What `tfad --version` prints: this build and the libraries it reads and writes with. */
+std::string
+VersionText()
+{
+  return std::string("tfad " TFAD_VERSION " (" TFAD_BUILD_TYPE " build, sidecar format ") +
+         std::to_string(tfad::sidecar::kVersion) + ")\nITK " + itk::Version::GetITKVersion() + "\n" +
+         tfad::DicomLibraryVersions() + "\n" + tfad::ImageLibraryVersions();
+}
+
 /** " <subcommand>" as the user gave it, or nothing. */
 std::string
 CommandName(const CLI::App & app)
@@ -62,6 +113,9 @@ main(int argc, char ** argv)
   CLI::App app{ "TFAD: lossless blocked wavelet storage of CT series and transfer-function based adaptive "
                 "decompression for volume rendering." };
   app.require_subcommand(1);
+  app.set_version_flag("-V,--version", VersionText(), "Print the version of tfad and its libraries and exit");
+  // Every option bound to a variable shows its default in --help.
+  app.option_defaults()->always_capture_default();
   tfad::cli::RegisterPhantomCommand(app);
   tfad::cli::RegisterInfoCommand(app);
   tfad::cli::RegisterConvertCommand(app);
@@ -71,6 +125,7 @@ main(int argc, char ** argv)
   tfad::cli::RegisterDiffCommand(app);
   tfad::cli::RegisterSelectCommand(app);
   tfad::cli::RegisterExperimentCommand(app);
+  tfad::cli::HideEmptyDefaults(app);
   try
   {
     app.parse(argc, argv);

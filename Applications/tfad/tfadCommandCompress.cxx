@@ -36,6 +36,7 @@ struct CompressArguments
   SeriesOptions              series;
   std::vector<std::uint16_t> quantize;
   std::vector<unsigned>      layerShifts = DefaultLayerShifts();
+  bool                       force = false;
   unsigned                   threads = 0;
 };
 
@@ -68,6 +69,8 @@ DefaultOutput(const std::string & input)
 void
 RunCompress(const CompressArguments & args)
 {
+  const std::string output = args.output.empty() ? DefaultOutput(args.input) : args.output;
+  RequireFileOutput(output, args.force);
   UseThreads(args.threads);
   const auto     start = std::chrono::steady_clock::now();
   InputVolume    input;
@@ -93,7 +96,6 @@ RunCompress(const CompressArguments & args)
   {
     throw std::invalid_argument("--layer-shifts: " + problem);
   }
-  const std::string output = args.output.empty() ? DefaultOutput(args.input) : args.output;
   CompressionResult result;
   {
     ProgressBar progress("compressing");
@@ -133,8 +135,9 @@ RegisterCompressCommand(CLI::App & app)
   command->add_option("-o,--output", args->output, "Sidecar to write (default: beside the series, <input>.tfad)");
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
   command->add_flag("--strict", args->series.strict, "Refuse non-uniform slice spacing instead of resampling");
+  AddForceOption(*command, args->force);
   command->add_option("--quantize", args->quantize,
-                      "WQ quantisation steps for the L2, L4, L8, L16 coefficients, e.g. 1,1,2,4 (lossy)")
+                      "WQ quantisation steps for the L2, L4, L8, L16 coefficients, e.g. 1,1,2,4 (lossy; default: none, lossless)")
     ->delimiter(',')
     ->expected(4)
     ->check(CLI::Range(1, 65535));

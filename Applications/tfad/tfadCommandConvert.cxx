@@ -17,6 +17,7 @@ struct ConvertArguments
   std::string series;
   std::string values = "modality";
   bool        strict = false;
+  bool        force = false;
   unsigned    threads = 0;
 };
 
@@ -24,6 +25,7 @@ void
 RunConvert(const ConvertArguments & args)
 {
   RequireWritableImageFile(args.output);
+  RequireFileOutput(args.output, args.force);
   UseThreads(args.threads);
   DicomReadOptions options;
   options.seriesUID = args.series;
@@ -52,6 +54,7 @@ RegisterConvertCommand(CLI::App & app)
   command->add_option("--values", args->values, "modality (HU for CT; the default) or stored")
     ->check(CLI::IsMember({ "modality", "stored" }));
   command->add_flag("--strict", args->strict, "Refuse non-uniform slice spacing instead of resampling");
+  AddForceOption(*command, args->force);
   AddThreadsOption(*command, args->threads);
   command->callback([args] { RunConvert(*args); });
 }

@@ -21,6 +21,7 @@ struct DecompressArguments
   std::string output;
   unsigned    level = 16;
   std::string values = "modality";
+  bool        force = false;
   unsigned    threads = 0;
 };
 
@@ -28,11 +29,6 @@ struct DecompressArguments
 void
 WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level level, const std::string & folder)
 {
-  namespace fs = std::filesystem;
-  if (fs::exists(folder) && (!fs::is_directory(folder) || !fs::is_empty(folder)))
-  {
-    throw std::runtime_error(folder + ": exists and is not an empty folder; choose a new one");
-  }
   const sidecar::Header & h = reader.Header();
   SeriesAttributes        attributes;
   attributes.encoding = h.encoding;
@@ -82,6 +78,14 @@ RunDecompress(const DecompressArguments & args)
   const Level         level = LevelOfSide(args.level);
   const SidecarReader reader(args.input);
   const bool          toImageFile = IsWritableImageFile(args.output);
+  if (toImageFile)
+  {
+    RequireFileOutput(args.output, args.force);
+  }
+  else
+  {
+    RequireNewOrEmptyFolder(args.output);
+  }
   const auto          image = MakeStoredImage(reader.Header().geometry, reader.Path());
   {
     ProgressBar progress("decoding at " + LevelName(level));
@@ -113,6 +117,7 @@ RegisterDecompressCommand(CLI::App & app)
     ->check(CLI::IsMember({ 1u, 2u, 4u, 8u, 16u }));
   command->add_option("--values", args->values, "For image files: modality (default) or stored")
     ->check(CLI::IsMember({ "modality", "stored" }));
+  AddForceOption(*command, args->force);
   AddThreadsOption(*command, args->threads);
   command->callback([args] { RunDecompress(*args); });
 }

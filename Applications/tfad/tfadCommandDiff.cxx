@@ -18,12 +18,17 @@ struct DiffArguments
 {
   std::string         a, b, map;
   std::vector<double> background;
+  bool                force = false;
   unsigned            threads = 0;
 };
 
 void
 RunDiff(const DiffArguments & args)
 {
+  if (!args.map.empty())
+  {
+    RequireFileOutput(args.map, args.force);
+  }
   const RgbaImage a = ReadExr(args.a), b = ReadExr(args.b);
   if (a.width != b.width || a.height != b.height)
   {
@@ -34,8 +39,8 @@ RunDiff(const DiffArguments & args)
     args.background.empty() ? std::array<double, 3>{ 0, 0, 0 }
                             : std::array<double, 3>{ args.background[0], args.background[1], args.background[2] };
   const ImageDifference d = CompareImages(a.pixels.data(), b.pixels.data(), a.width * a.height, background);
-  std::cout << std::fixed << std::setprecision(4) << "dE_RMS " << d.rmsDeltaE << "\ndE6    " << 100 * d.fractionAbove6
-            << " %\nmax dE " << d.maxDeltaE << "\nPSNR   " << std::setprecision(2) << d.psnr << " dB\n";
+  std::cout << std::fixed << std::setprecision(4) << "ΔE_RMS " << d.rmsDeltaE << "\nΔE6    " << 100 * d.fractionAbove6
+            << " %\nmax ΔE " << d.maxDeltaE << "\nPSNR   " << std::setprecision(2) << d.psnr << " dB\n";
   if (!args.map.empty())
   {
     WritePngRgb8(DeltaEMapRgb8(d.deltaE), a.width, a.height, args.map);
@@ -50,10 +55,11 @@ RegisterDiffCommand(CLI::App & app)
   auto * command = app.add_subcommand("diff", "Compare two renders: ΔE_RMS, ΔE6, max ΔE, PSNR, and a ΔE map");
   command->add_option("a", args->a, "Reference OpenEXR image")->required();
   command->add_option("b", args->b, "OpenEXR image to compare")->required();
-  command->add_option("-o,--output", args->map, "ΔE map as PNG (below 6: black to blue; above: green to red)");
-  command->add_option("--background", args->background, "Background r,g,b the images are composited over")
+  command->add_option("-o,--output", args->map, "ΔE map as PNG (below 6: black to blue; above: green to red; default: none)");
+  command->add_option("--background", args->background, "Background r,g,b the images are composited over (default: black)")
     ->delimiter(',')
     ->expected(3);
+  AddForceOption(*command, args->force);
   AddThreadsOption(*command, args->threads); // accepted everywhere; comparing runs on one
   command->callback([args] { RunDiff(*args); });
 }

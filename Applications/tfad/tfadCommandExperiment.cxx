@@ -36,7 +36,7 @@ struct ExperimentArguments
   std::string              occlusion = "auto";
   std::string              realCt = TFAD_REAL_CT_DIR; ///< where --paper finds the real CT series
   unsigned                 repeats = 3;
-  bool                     noSweep = false, paper = false, quick = false;
+  bool                     noSweep = false, paper = false, quick = false, force = false;
   SeriesOptions            series;
   unsigned                 threads = 0;
 };
@@ -225,6 +225,10 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
 {
   UseThreads(args.threads);
   const fs::path folder(args.output);
+  if (!args.force)
+  {
+    RequireNewOrEmptyFolder(args.output);
+  }
   fs::create_directories(folder);
   if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
   {
@@ -261,7 +265,7 @@ RegisterExperimentCommand(CLI::App & app)
   auto   args = std::make_shared<ExperimentArguments>();
   auto * command = app.add_subcommand("experiment", "What accuracy costs: every scheme at every ratio, measured; a report");
   command->add_option("input", args->input, "Lossless .tfad, DICOM folder or image file");
-  command->add_option("--phantom", args->phantom, "Run on a built-in phantom instead (abdomen, chest, heart)")
+  command->add_option("--phantom", args->phantom, "Run on a built-in phantom instead of INPUT (default: none)")
     ->check(CLI::IsMember(Phantom::Names()));
   command->add_option("--tf", args->transferFunction, "Transfer function (default for a phantom: its example TF)");
   command->add_option("-o,--output", args->output, "Report folder (index.html, results.csv, images)")->required();
@@ -283,7 +287,9 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--real-ct", args->realCt, "Where --paper finds philips-s2010 and philips-tilt-s3010")
     ->capture_default_str();
   command->add_flag("--quick", args->quick, "Phantoms at a quarter of their size, 256x256 images (alone: --paper --quick)");
-  command->add_option("--series", args->series.series, "SeriesInstanceUID to read");
+  command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
+  command->add_flag("-f,--force", args->force,
+                    "Write into a report folder that holds files, replacing the report's own (default: new or empty)");
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunExperimentCommand(*args, *command); });
 }

@@ -28,11 +28,7 @@ struct PhantomArguments
 void
 RunPhantom(const PhantomArguments & args)
 {
-  namespace fs = std::filesystem;
-  if (fs::exists(args.output) && (!fs::is_directory(args.output) || !fs::is_empty(args.output)))
-  {
-    throw std::runtime_error(args.output + ": exists and is not an empty folder; choose a new one");
-  }
+  RequireNewOrEmptyFolder(args.output);
   const Phantom        phantom = Phantom::Create(args.name, args.seed);
   PhantomSeriesOptions options;
   if (!args.size.empty())
@@ -72,7 +68,9 @@ RegisterPhantomCommand(CLI::App & app)
   command->add_option("--seed", args->seed, "Seed of the noise and random anatomy");
   command->add_option("--tilt", args->tilt, "Gantry tilt in degrees (slices tilt about x; positions step along z)")
     ->check(CLI::Range(-kMaximumTiltDegrees, kMaximumTiltDegrees));
-  command->add_option("--gap", args->gap, "Leave out slice K (0-based), making a gap")->check(CLI::NonNegativeNumber);
+  command->add_option("--gap", args->gap, "Leave out slice K (0-based), making a gap (default: none)")
+    ->check(CLI::NonNegativeNumber)
+    ->default_str("");
   command->add_flag("--signed-padding", args->signedPadding,
                     "Signed 16-bit storage with PixelPaddingValue -2000 outside a circular field of view");
   AddThreadsOption(*command, args->threads);

@@ -46,6 +46,7 @@ struct RenderArguments
   LodOptions          lod;
   // For .tfad input. Expand stays the default until interblock rendering is as fast (issue 11).
   std::string         interpolation = "interblock";
+  bool                force = false;
   unsigned            threads = 0;
 };
 
@@ -77,16 +78,24 @@ PlanOutputs(const RenderArguments & args)
   {
     throw std::runtime_error(args.png + ": --png needs a .png file name");
   }
+  RenderOutputs outputs{ args.output, args.png.empty() ? std::filesystem::path(args.output).replace_extension(".png").string()
+                                                      : args.png };
   if (extension == ".png")
   {
     if (!args.png.empty())
     {
       throw std::runtime_error(args.png + ": --png goes with an .exr output; -o " + args.output + " is the PNG already");
     }
-    return { "", args.output };
+    outputs = { "", args.output };
   }
-  return { args.output,
-           args.png.empty() ? std::filesystem::path(args.output).replace_extension(".png").string() : args.png };
+  for (const std::string & path : { outputs.exr, outputs.png })
+  {
+    if (!path.empty())
+    {
+      RequireFileOutput(path, args.force);
+    }
+  }
+  return outputs;
 }
 
 /** Both images written before either appears: a failure leaves neither. */
@@ -189,6 +198,18 @@ PrintResident(std::size_t bytes, const ImageGeometry & geometry)
             << std::defaultfloat << std::setprecision(6);
 }
 
+/** The filter's progress events on `bar` (which must outlive the filter's updates). */
+void
+ShowProgress(itk::ProcessObject & filter, ProgressBar & bar)
+{
+  auto observer = itk::CStyleCommand::New();
+  observer->SetClientData(&bar);
+  observer->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
+    static_cast<ProgressBar *>(data)->Update(static_cast<itk::ProcessObject *>(caller)->GetProgress());
+  });
+  filter.AddObserver(itk::ProgressEvent(), observer);
+}
+
 /** A sidecar rendered from its blocks at their own levels: select, decode the samples, ray cast. */
 RgbaImage
 RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const Camera & camera, double & milliseconds)
@@ -200,12 +221,16 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
   PrintSelection(std::cout, outcome, scene.lod, reader.Grid().BlockCount());
   MultiresolutionVolume volume;
   const auto            start = std::chrono::steady_clock::now();
-  UpdateMultiresolutionVolume(reader, outcome.selection, volume);
+  {
+    ProgressBar progress("decoding");
+    UpdateMultiresolutionVolume(reader, outcome.selection, volume, progress.Callback());
+  }
   std::cout << "  decoding  " << MillisecondsSince(start) << " ms\n";
   PrintResident(volume.MemoryBytes(), geometry);
   const VolumeRenderer renderer(volume, geometry, *scene.transferFunction, reader.Header().encoding, scene.settings);
+  ProgressBar          progress("rendering");
   const auto           renderStart = std::chrono::steady_clock::now();
-  RgbaImage            image = renderer.Render(camera);
+  RgbaImage            image = renderer.Render(camera, progress.Callback());
   milliseconds = MillisecondsSince(renderStart);
   return image;
 }
@@ -228,12 +253,7 @@ RenderImage(const InputVolume & input, const Scene & scene, const Camera & camer
   filter->SetShading(scene.settings.shading);
   filter->SetNumberOfWorkUnits(threads);
   ProgressBar progress("rendering");
-  auto        observer = itk::CStyleCommand::New();
-  observer->SetClientData(&progress);
-  observer->SetCallback([](itk::Object * caller, const itk::EventObject &, void * data) {
-    static_cast<ProgressBar *>(data)->Update(static_cast<itk::ProcessObject *>(caller)->GetProgress());
-  });
-  filter->AddObserver(itk::ProgressEvent(), observer);
+  ShowProgress(*filter, progress);
   const auto start = std::chrono::steady_clock::now();
   filter->Update();
   milliseconds = MillisecondsSince(start);
@@ -269,7 +289,12 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     decoder->SetLodSettings(scene.lod);
     decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
     decoder->SetRenderStep(scene.settings.step);
-    decoder->Update();
+    {
+      ProgressBar progress("decoding");
+      ShowProgress(*decoder, progress);
+      decoder->Update();
+      decoder->RemoveAllObservers();
+    }
     PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
     std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
     PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);
@@ -312,13 +337,13 @@ RegisterRenderCommand(CLI::App & app)
   auto   args = std::make_shared<RenderArguments>();
   auto * command = app.add_subcommand("render", "Render a volume with a transfer function (OpenEXR and PNG)");
   command->add_option("input", args->input, "DICOM folder or file, image file, or .tfad (default: the scene's volume)");
-  command->add_option("--scene", args->scene, "Scene file (docs/SceneFormat.md); flags override it");
-  command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME (3D Slicer)");
+  command->add_option("--scene", args->scene, "Scene file (docs/SceneFormat.md); flags override it (default: none)");
+  command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME (3D Slicer; default: the scene's)");
   command->add_option("-o,--output", args->output,
                       "Image to write: .exr (float RGBA, linear; a PNG is written beside it) or .png (that alone)")
     ->required();
   command->add_option("--png", args->png, "Where the PNG beside an .exr goes (default: the output with .png)");
-  command->add_option("--series", args->series.series, "SeriesInstanceUID to read");
+  command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
   command->add_option("--azimuth", args->azimuth, "Degrees about the head-foot axis (0: from the front)");
   command->add_option("--elevation", args->elevation, "Degrees towards the head");
   command->add_option("--roll", args->roll, "Degrees about the view direction");
@@ -329,16 +354,18 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
   command->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
   command->add_option("--step", args->step, "Sampling step in mm")->check(PositiveNumber());
-  command->add_option("--background", args->background, "Background r,g,b (linear, 0..1)")->delimiter(',')->expected(3);
-  command->add_option("--pre-integration", args->preIntegration, "on (default) or off")->check(CLI::IsMember({ "on", "off" }));
-  command->add_option("--shading", args->shading, "on or off (default)")->check(CLI::IsMember({ "on", "off" }));
+  command->add_option("--background", args->background, "Background r,g,b (linear, 0..1; default: the scene's, else black)")->delimiter(',')->expected(3);
+  command->add_option("--pre-integration", args->preIntegration, "on or off (default: the scene's, else on)")
+    ->check(CLI::IsMember({ "on", "off" }));
+  command->add_option("--shading", args->shading, "on or off (default: the scene's, else off)")->check(CLI::IsMember({ "on", "off" }));
   command->add_option("--early-termination", args->earlyTermination, "Opacity at which rays stop (1 = never)")
     ->check(CLI::Range(0.5, 1.0));
-  command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on (default) or off")
+  command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on or off (default: the scene's, else on)")
     ->check(CLI::IsMember({ "on", "off" }));
   args->lod.Add(*command);
+  AddForceOption(*command, args->force);
   command->add_option("--sampling", args->sampling,
-                      "With --interpolation interblock: fixed (default; every --step) or adaptive (each block at its "
+                      "With --interpolation interblock: fixed (every --step; default: the scene's, else fixed) or adaptive (each block at its "
                       "own sample spacing: faster, coarser)")
     ->check(CLI::IsMember({ "adaptive", "fixed" }));
   command->add_option("--interpolation", args->interpolation,

@@ -17,6 +17,7 @@ struct SelectArguments
   std::string transferFunction;
   double      azimuth = 0, elevation = 0, step = 0.5;
   LodOptions  lod;
+  bool        json = false;
   unsigned    threads = 0;
 };
 
@@ -39,7 +40,14 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   const Camera           camera = view.Resolve(reader.Header().geometry);
   const SelectionOutcome outcome = selector.Select(
     MakeSelectionRequest(lod, TransferFunction::Load(args.transferFunction), camera.ViewDirection(), args.step));
-  PrintSelection(std::cout, outcome, lod, reader.Grid().BlockCount());
+  if (args.json)
+  {
+    std::cout << SelectionJson(outcome, lod, reader.Grid().BlockCount()).dump(2) << '\n';
+  }
+  else
+  {
+    PrintSelection(std::cout, outcome, lod, reader.Grid().BlockCount());
+  }
 }
 } // namespace
 
@@ -54,6 +62,7 @@ RegisterSelectCommand(CLI::App & app)
   command->add_option("--elevation", args->elevation, "Viewpoint, degrees (as for render)");
   command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(PositiveNumber());
   args->lod.Add(*command);
+  command->add_flag("--json", args->json, "Print the selection as JSON (docs/JsonOutput.md) instead of text");
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunSelect(*args, *command); });
 }

@@ -13,6 +13,15 @@ const CLI::Validator & PositiveNumber();
 
 /** Adds `--threads N` to a subcommand; the default (0) keeps ITK's global default. */
 void AddThreadsOption(CLI::App & command, unsigned & threads);
+/** Adds `--force`: output files that exist are replaced (folders never are). */
+void AddForceOption(CLI::App & command, bool & force);
+/** Before any work: throws std::runtime_error if `path` is a folder, or a file that exists without --force.
+ *  The rule of every command: an output file is replaced only with --force, and then only once the new
+ *  one is complete; an output folder must be new or empty (RequireNewOrEmptyFolder). */
+void RequireFileOutput(const std::string & path, bool force);
+
+/** Clears the "[]" CLI11 shows as the default of an empty list: such options say their default in words. */
+void HideEmptyDefaults(CLI::App & app);
 /** Applies a `--threads` value (0: the default) to ITK and TFAD; returns the thread count in force. */
 unsigned UseThreads(unsigned requested);
 

@@ -66,9 +66,12 @@ void
 PrintSelection(std::ostream & out, const SelectionOutcome & o, const LodSettings & lod, std::size_t blocks)
 {
   const LevelCounts & d = o.selection.distribution;
-  out << std::fixed << std::setprecision(2) << "scheme " << LodSchemeName(lod.scheme) << ", target ratio " << lod.ratio
-      << ", occlusion " << (o.occlusionUsed ? "on" : "off") << '\n'
-      << "  blocks   ";
+  out << std::fixed << std::setprecision(2) << "scheme " << LodSchemeName(lod.scheme);
+  if (TakesTargetRatio(lod.scheme))
+  {
+    out << ", target ratio " << lod.ratio;
+  }
+  out << ", occlusion " << (o.occlusionUsed ? "on" : "off") << '\n' << "  blocks   ";
   for (const Level level : kLevelsFinestFirst)
   {
     out << (level == Level::L16 ? " " : ", ") << LevelName(level) << ' ' << d[level];
@@ -83,6 +86,26 @@ PrintSelection(std::ostream & out, const SelectionOutcome & o, const LodSettings
     out << "  note: " << o.note << '\n';
   }
   out << std::defaultfloat << std::setprecision(6);
+}
+
+nlohmann::ordered_json
+SelectionJson(const SelectionOutcome & o, const LodSettings & lod, std::size_t blocks)
+{
+  nlohmann::ordered_json levels = nlohmann::ordered_json::object();
+  for (const Level level : kLevelsFinestFirst)
+  {
+    levels[LevelName(level)] = o.selection.distribution[level];
+  }
+  return { { "schema", "tfad-select/1" },
+           { "scheme", LodSchemeName(lod.scheme) },
+           { "targetRatio", TakesTargetRatio(lod.scheme) ? nlohmann::ordered_json(lod.ratio) : nlohmann::ordered_json() },
+           { "occlusion", o.occlusionUsed },
+           { "precisionLayers", lod.precisionLayers },
+           { "blocks", { { "total", blocks }, { "levels", levels }, { "reducedPrecision", o.selection.ReducedPrecisionCount() } } },
+           { "bytes", { { "total", o.bytes }, { "blockData", o.selection.dataBytes } } },
+           { "achievedRatio", o.achievedRatio },
+           { "milliseconds", { { "significance", o.significanceMs }, { "occlusion", o.occlusionMs }, { "queue", o.queueMs } } },
+           { "note", o.note } };
 }
 
 } // namespace tfad::cli

@@ -4,6 +4,7 @@
 #include "tfadLodSelector.h"
 
 #include <CLI/App.hpp>
+#include <nlohmann/json.hpp>
 
 #include <ostream>
 #include <string>
@@ -29,6 +30,8 @@ private:
 
 /** The LOD distribution (as the paper's table 4), bytes, achieved ratio and stage times. */
 void PrintSelection(std::ostream & out, const SelectionOutcome & outcome, const LodSettings & lod, std::size_t blocks);
+/** The same as JSON (docs/JsonOutput.md, "tfad-select/1"). */
+nlohmann::ordered_json SelectionJson(const SelectionOutcome & outcome, const LodSettings & lod, std::size_t blocks);
 
 } // namespace tfad::cli
 

@@ -7,17 +7,18 @@
 
 namespace tfad
 {
-ProgressBar::ProgressBar(std::string label)
+ProgressBar::ProgressBar(std::string label, std::FILE * out, std::chrono::milliseconds quiet)
   : m_Label(std::move(label))
-  , m_Start(std::chrono::steady_clock::now())
-  , m_Terminal(::isatty(STDERR_FILENO) == 1)
+  , m_Out(out)
+  , m_ShowFrom(std::chrono::steady_clock::now() + quiet)
+  , m_Terminal(::isatty(::fileno(out)) == 1)
 {}
 
 ProgressBar::~ProgressBar()
 {
   if (m_Shown && m_Terminal)
   {
-    std::fputc('\n', stderr);
+    std::fputc('\n', m_Out);
   }
 }
 
@@ -25,7 +26,12 @@ void
 ProgressBar::Update(double fraction)
 {
   std::lock_guard<std::mutex> lock(m_Mutex);
-  if (std::chrono::steady_clock::now() - m_Start < std::chrono::seconds(1))
+  if (fraction < m_Highest)
+  {
+    return;
+  }
+  m_Highest = fraction;
+  if (std::chrono::steady_clock::now() < m_ShowFrom)
   {
     return;
   }
@@ -39,7 +45,7 @@ ProgressBar::Update(double fraction)
     }
     constexpr int width = 40;
     const int     filled = percent * width / 100;
-    std::fprintf(stderr, "\r%s [%s%s] %3d%%", m_Label.c_str(), std::string(filled, '#').c_str(),
+    std::fprintf(m_Out, "\r%s [%s%s] %3d%%", m_Label.c_str(), std::string(filled, '#').c_str(),
                  std::string(width - filled, ' ').c_str(), percent);
   }
   else
@@ -48,10 +54,10 @@ ProgressBar::Update(double fraction)
     {
       return;
     }
-    std::fprintf(stderr, "%s: %d%%\n", m_Label.c_str(), percent / 10 * 10);
+    std::fprintf(m_Out, "%s: %d%%\n", m_Label.c_str(), percent / 10 * 10);
   }
   m_LastShown = percent;
-  std::fflush(stderr);
+  std::fflush(m_Out);
 }
 
 ProgressCallback

@@ -235,12 +235,12 @@ TEST(CommandLine, RenderThenDiff)
 
   const Result same = Tfad("diff " + (folder / "a.exr").string() + " " + (folder / "a.exr").string());
   ASSERT_EQ(same.exitCode, 0) << same.err;
-  EXPECT_TRUE(Contains(same.out, "dE_RMS 0.0000")) << same.out;
+  EXPECT_TRUE(Contains(same.out, "ΔE_RMS 0.0000")) << same.out;
   EXPECT_TRUE(Contains(same.out, "PSNR   inf dB")) << same.out;
   const Result differ = Tfad("diff " + (folder / "a.exr").string() + " " + (folder / "b.exr").string() + " -o " +
                              (folder / "map.png").string());
   ASSERT_EQ(differ.exitCode, 0) << differ.err;
-  EXPECT_FALSE(Contains(differ.out, "dE_RMS 0.0000")) << differ.out;
+  EXPECT_FALSE(Contains(differ.out, "ΔE_RMS 0.0000")) << differ.out;
   EXPECT_TRUE(fs::exists(folder / "map.png"));
 
   const Result noTf = Tfad("render " + (folder / "dicom").string() + " -o " + (folder / "c.exr").string());
@@ -309,7 +309,7 @@ TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
   EXPECT_TRUE(Contains(interblock.out, "resident  394176 bytes")) << interblock.out;
   const Result same = Tfad("diff " + (folder / "expand.exr").string() + " " + (folder / "interblock.exr").string());
   ASSERT_EQ(same.exitCode, 0) << same.err;
-  EXPECT_TRUE(Contains(same.out, "dE_RMS 0.0000")) << same.out;
+  EXPECT_TRUE(Contains(same.out, "ΔE_RMS 0.0000")) << same.out;
   // At 15:1 the interblock volume holds only the selected samples.
   const Result reduced = Tfad(common + "--scheme fast --ratio 15 --interpolation interblock -o " + (folder / "fast.exr").string());
   ASSERT_EQ(reduced.exitCode, 0) << reduced.err;
@@ -326,7 +326,7 @@ TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)
                                " --schemes hq,fast,uni --ratios 5,10 --size 64 --repeats 1 --no-sweep -o " +
                                (folder / "report").string());
   ASSERT_EQ(run.exitCode, 0) << run.err;
-  for (const char * part : { "virtually lossless: ", "at equal dE_RMS", "report: " })
+  for (const char * part : { "virtually lossless: ", "at equal ΔE_RMS", "report: " })
   {
     EXPECT_TRUE(Contains(run.out, part)) << part << "\n" << run.out;
   }

@@ -33,6 +33,10 @@ private:
   bool        m_Committed = false;
 };
 
+/** Throws std::runtime_error unless `path` is new or an empty folder: outputs made of many
+ *  files (a DICOM series, a report) never mix with what a folder holds. */
+void RequireNewOrEmptyFolder(const std::string & path);
+
 } // namespace tfad
 
 #endif

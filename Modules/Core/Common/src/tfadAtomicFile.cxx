@@ -132,4 +132,16 @@ AtomicFile::Commit()
   SyncPath(folder.empty() ? "." : folder.string(), O_RDONLY | O_DIRECTORY);
 }
 
+void
+RequireNewOrEmptyFolder(const std::string & path)
+{
+  std::error_code error;
+  if (std::filesystem::exists(path, error) &&
+      (!std::filesystem::is_directory(path, error) || !std::filesystem::is_empty(path, error)))
+  {
+    throw std::runtime_error(path + ": exists and is not an empty folder; choose a new one (tfad never writes into "
+                                    "or deletes a folder that holds files)");
+  }
+}
+
 } // namespace tfad

@@ -31,13 +31,16 @@ struct EqualDeltaERow
 std::vector<EqualDeltaERow> CompareAtEqualDeltaE(const ExperimentResult & result,
                                                  const std::vector<double> & levels = { 0.5, 1, 2, 4 });
 
-/** ΔE_RMS with and without occlusion at one ratio. */
+/** ΔE_RMS with and without occlusion at one target ratio (and the ratios each run achieved). */
 struct OcclusionGain
 {
   std::string scheme;
   double      ratio = 0;
   double      withOcclusion = 0, without = 0;
+  double      achievedWith = 0, achievedWithout = 0;
   double      Gain() const { return without > 0 ? 1 - withOcclusion / without : 0; }
+  /** "27.1 % lower", or "1.06 % higher" when occlusion made it worse. */
+  std::string GainText() const;
 };
 std::vector<OcclusionGain> OcclusionGains(const ExperimentResult & result);
 

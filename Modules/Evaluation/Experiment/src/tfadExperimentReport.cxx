@@ -81,6 +81,15 @@ CompareAtEqualDeltaE(const ExperimentResult & result, const std::vector<double> 
   return rows;
 }
 
+std::string
+OcclusionGain::GainText() const
+{
+  std::ostringstream text;
+  text << std::fixed << std::setprecision(Gain() > -0.1 && Gain() < 0.1 ? 2 : 1) << 100 * std::abs(Gain()) << " % "
+       << (Gain() >= 0 ? "lower" : "higher");
+  return text.str();
+}
+
 std::vector<OcclusionGain>
 OcclusionGains(const ExperimentResult & result)
 {
@@ -95,7 +104,7 @@ OcclusionGains(const ExperimentResult & result)
     {
       if (off.scheme == on.scheme && !off.occlusion && off.quantization.empty() && off.targetRatio == on.targetRatio)
       {
-        gains.push_back({ on.scheme, on.targetRatio, on.deltaERms, off.deltaERms });
+        gains.push_back({ on.scheme, on.targetRatio, on.deltaERms, off.deltaERms, on.achievedRatio, off.achievedRatio });
       }
     }
   }
@@ -171,7 +180,7 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   if (const RunRecord * vl = result.Find("virtually-lossless"))
   {
     out << "  virtually lossless: " << vl->achievedRatio << ":1 (" << vl->achievedRatio / result.losslessRatio
-        << "x lossless), dE_RMS " << std::setprecision(3) << vl->deltaERms << std::setprecision(2) << ", dE6 "
+        << "x lossless), ΔE_RMS " << std::setprecision(3) << vl->deltaERms << std::setprecision(2) << ", ΔE6 "
         << 100 * vl->deltaE6 << " %\n";
   }
   for (const RunRecord & run : result.runs)
@@ -179,13 +188,13 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
     if ((run.scheme == "hq" || run.scheme == "fast") && run.targetRatio == result.panelRatio && run.occlusion == result.occlusionApplies)
     {
       const double full = 2e-6 * double(result.size[0] * result.size[1] * result.size[2]);
-      out << "  " << run.label << " from its blocks at their levels: dE_RMS " << std::setprecision(3)
+      out << "  " << run.label << " (" << run.achievedRatio << ":1) from its blocks at their levels: ΔE_RMS " << std::setprecision(3)
           << run.interblockAdaptive.deltaERms << " (expanded " << run.deltaERms << ")" << std::setprecision(2) << ", render "
           << run.interblockAdaptive.renderMs << " ms adaptive, " << run.interblockFixed.renderMs << " ms fixed (expanded "
           << run.renderMs << " ms), resident " << 1e-6 * double(run.residentBytes) << " of " << full << " MB\n";
     }
   }
-  out << "  at equal dE_RMS    HQ     Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
+  out << "  ratio at equal ΔE_RMS HQ  Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
   for (const EqualDeltaERow & row : CompareAtEqualDeltaE(result))
   {
     std::ostringstream level;
@@ -198,8 +207,9 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   }
   for (const OcclusionGain & gain : OcclusionGains(result))
   {
-    out << "  occlusion, " << gain.scheme << " at " << gain.ratio << ":1: dE_RMS " << gain.withOcclusion << " vs "
-        << gain.without << " without (" << 100 * gain.Gain() << " % lower)\n";
+    out << "  occlusion, " << gain.scheme << " at target " << gain.ratio << ":1 (achieved " << gain.achievedWith
+        << " with, " << gain.achievedWithout << " without): ΔE_RMS " << gain.withOcclusion << " vs " << gain.without
+        << " (" << gain.GainText() << ")\n";
   }
   double hqMs = 0, fastMs = 0;
   int    hqRuns = 0, fastRuns = 0;

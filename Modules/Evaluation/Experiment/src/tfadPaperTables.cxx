@@ -58,7 +58,7 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
                           { 28.2, 4.20, 12.9, 24.6, 4.32, 34.0, 46.4 } };
   out << "Table 1 (heart): HQ against WQ at the ratios WQ reaches (HQ interpolated on its curve; <= below its\n"
          "  lowest ratio, where HQ already reads everything significant)\n"
-      << "  setting        ours: ratio  HQ dE  HQ dE6  HQ PSNR  WQ dE  WQ dE6  WQ PSNR | paper: ratio  HQ dE  HQ dE6  WQ dE  WQ dE6\n";
+      << "  setting        ours: ratio  HQ ΔE  HQ ΔE6  HQ PSNR  WQ ΔE  WQ ΔE6  WQ PSNR | paper: ratio  HQ ΔE  HQ ΔE6  WQ ΔE  WQ ΔE6\n";
   const auto hqE = SchemeCurve(heart, "hq", &RunRecord::deltaERms), hq6 = SchemeCurve(heart, "hq", &RunRecord::deltaE6),
              hqP = SchemeCurve(heart, "hq", &RunRecord::volumePsnr);
   for (std::size_t k = 0; k < 3; ++k)
@@ -81,8 +81,8 @@ TableOne(const ExperimentResult & heart, std::ostream & out)
   {
     const auto combined = SchemeCurve(heart, "hq+wq", &RunRecord::deltaERms);
     const auto combined6 = SchemeCurve(heart, "hq+wq", &RunRecord::deltaE6);
-    out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: dE " << AtRatio(combined, wq3->achievedRatio, 2, "<=")
-        << ", dE6 " << AtRatio(combined6, wq3->achievedRatio, 2, "<=", 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
+    out << "  WQ1 + HQ at " << Cell(wq3->achievedRatio, 2) << ":1: ΔE " << AtRatio(combined, wq3->achievedRatio, 2, "<=")
+        << ", ΔE6 " << AtRatio(combined6, wq3->achievedRatio, 2, "<=", 100) << "% | paper at 28.2:1: 3.65, 14.7%\n";
   }
 }
 
@@ -91,14 +91,14 @@ TableTwo(const ExperimentResult & result, const std::vector<std::array<double, 5
          double paperVlE, std::ostream & out)
 {
   const RunRecord * vl = result.Find("virtually-lossless");
-  out << "Table 2 (" << result.name << "): ratio at equal dE_RMS\n";
+  out << "Table 2 (" << result.name << "): ratio at equal ΔE_RMS\n";
   if (vl)
   {
-    out << "  virtually lossless: ours " << Cell(vl->achievedRatio, 2) << ":1 at dE " << Cell(vl->deltaERms, 2) << " ("
+    out << "  virtually lossless: ours " << Cell(vl->achievedRatio, 2) << ":1 at ΔE " << Cell(vl->deltaERms, 2) << " ("
         << Cell(vl->achievedRatio / result.losslessRatio, 2) << "x lossless " << Cell(result.losslessRatio, 2)
-        << ":1) | paper " << paperVl << ":1 at dE " << paperVlE << '\n';
+        << ":1) | paper " << paperVl << ":1 at ΔE " << paperVlE << '\n';
   }
-  out << "  dE_RMS   ours: HQ    Fast   RecE    Uni | paper: HQ   Fast   RecE    Uni\n";
+  out << "  ΔE_RMS   ours: HQ    Fast   RecE    Uni | paper: HQ   Fast   RecE    Uni\n";
   std::vector<double> levels;
   for (const auto & row : paper)
   {

@@ -67,6 +67,9 @@ using VolumeAllocator = std::function<std::int16_t *(const ImageGeometry & geome
  */
 DicomVolume ReadDicomVolume(const std::string & path, const DicomReadOptions & options, const VolumeAllocator & allocate);
 
+/** "DCMTK 3.6.7, GDCM 3.0.21": the libraries that read and write DICOM here. */
+std::string DicomLibraryVersions();
+
 } // namespace tfad
 
 #endif

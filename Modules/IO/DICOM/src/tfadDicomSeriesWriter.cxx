@@ -77,13 +77,8 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
   , m_Attributes(std::move(attributes))
   , m_FrameOfReferenceUID(NewUID())
 {
+  RequireNewOrEmptyFolder(m_Directory);
   std::error_code error;
-  if (fs::exists(m_Directory, error) &&
-      (!fs::is_directory(m_Directory, error) || !fs::is_empty(m_Directory, error)))
-  {
-    throw std::runtime_error(m_Directory + ": exists and is not an empty folder; a series is written into a new "
-                                           "one (remove it or choose another)");
-  }
   if (const fs::path parent = fs::path(m_Directory).parent_path(); !parent.empty())
   {
     fs::create_directories(parent, error); // as `mkdir -p` would, for the folders above the series

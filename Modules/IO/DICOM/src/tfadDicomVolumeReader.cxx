@@ -10,6 +10,7 @@
 #include <dcmtk/dcmdata/dcuid.h>
 #include <gdcmImageReader.h>
 #include <gdcmTrace.h>
+#include <gdcmVersion.h>
 
 #include <algorithm>
 #include <atomic>
@@ -483,6 +484,12 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
     NoteBitsOutsideBitsStored(summary, meta.encoding, result.warnings);
   }
   return result;
+}
+
+std::string
+DicomLibraryVersions()
+{
+  return std::string("DCMTK " OFFIS_DCMTK_VERSION_STRING ", GDCM ") + gdcm::Version::GetVersion();
 }
 
 } // namespace tfad

@@ -26,6 +26,9 @@ void WritePng(const RgbaImage & image, const std::array<double, 3> & background,
 void WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::size_t height, const std::string & path);
 void WritePngRgb8(const std::vector<unsigned char> & rgb, std::size_t width, std::size_t height, AtomicFile & file);
 
+/** "OpenEXR 3.1.5, libpng 1.6.39, zlib 1.2.13": the libraries these files are written with, as linked. */
+std::string ImageLibraryVersions();
+
 } // namespace tfad
 
 #endif

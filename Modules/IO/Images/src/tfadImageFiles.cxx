@@ -7,7 +7,9 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <OpenEXRConfig.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -145,6 +147,13 @@ WritePng(const RgbaImage & image, const std::array<double, 3> & background, cons
   AtomicFile file(path);
   WritePng(image, background, file);
   file.Commit();
+}
+
+std::string
+ImageLibraryVersions()
+{
+  return std::string("OpenEXR " OPENEXR_VERSION_STRING ", libpng ") + png_get_libpng_ver(nullptr) + ", zlib " +
+         zlibVersion();
 }
 
 } // namespace tfad

@@ -27,6 +27,8 @@ constexpr std::array<LodScheme, 6> kLodSchemes{ LodScheme::Full, LodScheme::Virt
 std::string              LodSchemeName(LodScheme scheme); ///< full, virtually-lossless, hq, fast, rece, uni
 std::vector<std::string> LodSchemeNames();
 LodScheme                ParseLodScheme(const std::string & name); ///< throws std::invalid_argument naming the choices
+/** HQ, Fast and RecE fill a byte budget (LodSettings::ratio); full, virtually lossless and Uni take none. */
+bool TakesTargetRatio(LodScheme scheme);
 
 enum class OcclusionMode
 {

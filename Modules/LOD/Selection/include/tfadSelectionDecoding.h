@@ -41,7 +41,7 @@ struct ResidentUpdate
  * the shared thread pool.
  */
 ResidentUpdate UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
-                                           MultiresolutionVolume & volume);
+                                           MultiresolutionVolume & volume, const ProgressCallback & progress = {});
 
 } // namespace tfad
 

@@ -107,6 +107,12 @@ ParseLodScheme(const std::string & name)
   return ParseName(name, kLodSchemes, LodSchemeName, "scheme");
 }
 
+bool
+TakesTargetRatio(LodScheme scheme)
+{
+  return scheme == LodScheme::HighQuality || scheme == LodScheme::Fast || scheme == LodScheme::ReconstructionError;
+}
+
 std::string
 OcclusionModeName(OcclusionMode mode)
 {

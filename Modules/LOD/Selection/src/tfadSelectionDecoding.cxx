@@ -70,7 +70,7 @@ Reduce(const std::int16_t * resident, BlockState from, BlockState to, const Laye
 
 ResidentUpdate
 UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
-                            MultiresolutionVolume & volume)
+                            MultiresolutionVolume & volume, const ProgressCallback & progress)
 {
   const std::size_t blocks = reader.Grid().BlockCount();
   if (selection.levels.size() != blocks)
@@ -99,6 +99,7 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   const bool                 exact = reader.Header().IsLossless();
   std::atomic<std::size_t>   decoded{ 0 }, reduced{ 0 }, dropped{ 0 }, kept{ 0 };
   std::atomic<std::uint64_t> bytes{ 0 };
+  std::atomic<std::size_t>   finished{ 0 };
   ParallelFor(0, blocks, [&](std::size_t b) {
     const BlockState     from = volume.StateOf(b), to{ index[b].level, index[b].precision };
     std::int16_t *       out = pool.data() + index[b].offset;
@@ -121,6 +122,10 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
     {
       bytes += reader.DecodeBlockSamples(b, to.level, out, to.precision);
       ++decoded;
+    }
+    if (progress)
+    {
+      progress(double(++finished) / double(blocks));
     }
   });
   volume.Assign(std::move(index), std::move(pool));

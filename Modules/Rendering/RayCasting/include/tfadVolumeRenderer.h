@@ -1,6 +1,7 @@
 #ifndef tfadVolumeRenderer_h
 #define tfadVolumeRenderer_h
 
+#include "tfadProgress.h"
 #include "tfadRayCaster.h"
 #include "tfadRgbaImage.h"
 #include "tfadStoredValueEncoding.h"
@@ -29,8 +30,8 @@ public:
 
   /** The pixels of `region`; `rgba` points at its first pixel, rows `rowPitch` floats apart. */
   void Render(const Camera & camera, const PixelRegion & region, float * rgba, std::size_t rowPitch) const;
-  /** The whole image, rows over the shared thread pool. */
-  RgbaImage Render(const Camera & camera) const;
+  /** The whole image, tiles over the shared thread pool; `progress` hears the fraction of tiles done. */
+  RgbaImage Render(const Camera & camera, const ProgressCallback & progress = {}) const;
 
   const RayCaster & Caster() const { return m_Caster; }
 

@@ -3,6 +3,7 @@
 #include "tfadParallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -75,16 +76,21 @@ VolumeRenderer::VolumeRenderer(const MultiresolutionVolume & volume, const Image
 {}
 
 RgbaImage
-VolumeRenderer::Render(const Camera & camera) const
+VolumeRenderer::Render(const Camera & camera, const ProgressCallback & progress) const
 {
   // Tiles of neighbouring rays read neighbouring voxels: better for the caches than rows.
   constexpr std::size_t tile = 16;
   RgbaImage             image(m_Settings.width, m_Settings.height);
   const std::size_t     across = (image.width + tile - 1) / tile, down = (image.height + tile - 1) / tile;
+  std::atomic<std::size_t> finished{ 0 };
   ParallelFor(0, across * down, [&](std::size_t t) {
     const PixelRegion region{ (t % across) * tile, std::min(image.width, (t % across + 1) * tile), (t / across) * tile,
                               std::min(image.height, (t / across + 1) * tile) };
     m_Caster.Render(camera, region, image.pixels.data() + 4 * (region.y0 * image.width + region.x0), 4 * image.width);
+    if (progress)
+    {
+      progress(double(++finished) / double(across * down));
+    }
   });
   return image;
 }

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
   libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
   dicom3tools                     # dciodvfy: the tests check written series against the CT IOD
+  chromium fonts-dejavu-core      # a test renders the experiment's report headless and checks every figure
 )
 if [[ "${1:-}" == "--benchmarks" ]]; then
   packages+=(python3-vtk9 xvfb xauth)  # the VTK side of scripts/benchmark-vtk.sh

@@ -35,7 +35,7 @@ struct ExperimentArguments
   std::size_t              size = 512;
   std::string              occlusion = "auto";
   std::string              realCt = TFAD_REAL_CT_DIR; ///< where --paper finds the real CT series
-  unsigned                 repeats = 3;
+  unsigned                 repeats = ExperimentSettings{}.repeats;
   bool                     noSweep = false, paper = false, quick = false, force = false;
   SeriesOptions            series;
   unsigned                 threads = 0;
@@ -280,7 +280,8 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--step", args->step, "Render step in mm")->check(PositiveNumber());
   command->add_option("--occlusion", args->occlusion, "auto, on or off (HQ and Fast; also rerun without it)")
     ->check(CLI::IsMember(OcclusionModeNames()));
-  command->add_option("--repeats", args->repeats, "Timings are medians of this many runs")->check(CLI::Range(1, 100));
+  command->add_option("--repeats", args->repeats, "Timing rounds, each visiting every run once (up to twice as many while a spread exceeds 20%)")
+    ->check(CLI::Range(1, 100));
   command->add_flag("--no-sweep", args->noSweep, "Leave out the step-length and pre-integration sweep");
   command->add_flag("--paper", args->paper,
                     "The paper's setting: heart, chest, abdomen at the paper's sizes, tables 1-4; and the real CT series");

@@ -31,8 +31,23 @@ struct ExperimentSettings
   bool                     renderSweep = true;   ///< step length and pre-integration on the full volume
   std::vector<double>      sweepSteps{ 0.25, 0.5, 1, 2 };
   std::size_t              panelRatioIndex = 2;  ///< the ratio of the image panels (15 of the defaults)
-  unsigned                 repeats = 3;          ///< timings are medians of this many runs
+  /** Timing rounds: every run once per round, so a load spike hits all runs alike; more rounds
+   *  (up to twice this) while some stage's spread exceeds kLargeSpread. */
+  unsigned                 repeats = 5;
   ProgressCallback         progress;
+};
+
+/** Above this spread a timing is flagged in the report: the machine was not quiet enough. */
+constexpr double kLargeSpread = 0.2;
+
+/** Wall times of one stage over the timing rounds, in milliseconds. */
+struct Timing
+{
+  double   median = 0, min = 0, max = 0;
+  unsigned rounds = 0;
+  /** (max - min) / median: 0.25 means the slowest round took a quarter of the median longer than the fastest. */
+  double Spread() const { return median > 0 ? (max - min) / median : 0; }
+  static Timing Of(std::vector<double> milliseconds);
 };
 
 /** One run: a scheme at a ratio (or a render setting), what it read, cost and looked like. */
@@ -49,7 +64,9 @@ struct RunRecord
   double                     volumePsnr = 0; ///< of the decoded volume against the original; infinite if equal
   std::array<std::size_t, 6> distribution{}; ///< blocks per level, finest first (kLevelsFinestFirst)
   std::size_t                reducedPrecision = 0; ///< blocks read at L8 or L16 below exact precision
-  double                     selectMs = 0, decodeMs = 0, renderMs = 0; ///< medians
+  Timing                     select, decode, render; ///< render: of the expanded volume
+  /** select + decode + render, round by round. */
+  Timing                     total;
   double                     step = 0;
   bool                       preIntegration = true;
   std::string                note;
@@ -59,7 +76,7 @@ struct RunRecord
   struct MultiresolutionRender
   {
     double deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
-    double renderMs = 0; ///< median
+    Timing render;
   };
   MultiresolutionRender interblockAdaptive; ///< each block sampled at its own spacing
   MultiresolutionRender interblockFixed;    ///< every block at the render step
@@ -77,8 +94,10 @@ struct ExperimentResult
   std::string                name;
   std::array<std::size_t, 3> size{};
   double                     losslessRatio = 0;
-  unsigned                   repeats = 1;
+  unsigned                   rounds = 1;  ///< timing rounds made
   unsigned                   threads = 1; ///< of the shared pool, as the runs were timed
+  /** /proc/loadavg's 1, 5 and 15 minute averages before and after the runs (zeros where unknown). */
+  std::array<double, 3>      loadBefore{}, loadAfter{};
   double                     panelRatio = 0;
   bool                       occlusionApplies = false; ///< HQ and Fast ran with occlusion (and again without)
   ImageCrop                  crop;
@@ -88,13 +107,16 @@ struct ExperimentResult
 
   /** The run with this label, or null. */
   const RunRecord * Find(const std::string & label) const;
+  /** The largest spread of any stage of any run. */
+  double LargestSpread() const;
 };
 
 /** \brief Runs every scheme at every ratio on a lossless sidecar and measures each.
  *
  * The full-quality render (every block at L16) is the reference; each run selects (a fresh
  * selection session, so the time is that of a first selection), decodes, renders and is
- * compared with it. WQ files are written into `directory` from the decoded original and
+ * compared with it. Timing goes in rounds, each visiting every run once (select, decode,
+ * render expanded, render interblock adaptive and fixed), the first round also measuring. WQ files are written into `directory` from the decoded original and
  * removed at the end. Every render is written into `directory` as LABEL.exr, LABEL.png and
  * its ΔE map LABEL-dE.png; the runs at the panel ratio also get the crop (LABEL-crop.png,
  * LABEL-crop-dE.png), as does the reference. Throws std::invalid_argument for settings that

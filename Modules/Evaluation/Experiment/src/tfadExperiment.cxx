@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -22,27 +23,24 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-double
-Median(std::vector<double> values)
-{
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-/** Runs `work` `repeats` times and returns the median wall time in milliseconds. */
+/** The wall time of `work` in milliseconds. */
 template <typename TWork>
 double
-MedianMilliseconds(unsigned repeats, TWork && work)
+Milliseconds(TWork && work)
 {
-  std::vector<double> times;
-  for (unsigned k = 0; k < std::max(1u, repeats); ++k)
-  {
-    const auto start = Clock::now();
-    work();
-    times.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
-  }
-  return Median(times);
+  const auto start = Clock::now();
+  work();
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/** The load averages of /proc/loadavg; zeros where the system has none. */
+std::array<double, 3>
+LoadAverage()
+{
+  std::array<double, 3> load{};
+  std::ifstream         in("/proc/loadavg");
+  in >> load[0] >> load[1] >> load[2];
+  return in ? load : std::array<double, 3>{};
 }
 
 std::string
@@ -120,13 +118,13 @@ public:
     , m_Camera(camera)
   {}
 
-  /** Renders `repeats` times; the image of the last, the median time. */
+  /** Renders once; the time excludes building the pipeline (value range, TF table, empty-space map). */
   template <typename TVolume>
-  RgbaImage Render(const TVolume & volume, const RenderSettings & settings, unsigned repeats, double & milliseconds) const
+  RgbaImage Render(const TVolume & volume, const RenderSettings & settings, std::vector<double> & milliseconds) const
   {
     const VolumeRenderer renderer(Voxels(volume), m_Geometry, m_TransferFunction, m_Encoding, settings);
     RgbaImage            image;
-    milliseconds = MedianMilliseconds(repeats, [&] { image = renderer.Render(m_Camera); });
+    milliseconds.push_back(Milliseconds([&] { image = renderer.Render(m_Camera); }));
     return image;
   }
 
@@ -241,11 +239,42 @@ Measure(RunRecord & run, const ImageDifference & d)
 }
 } // namespace
 
+Timing
+Timing::Of(std::vector<double> milliseconds)
+{
+  Timing timing;
+  if (milliseconds.empty())
+  {
+    return timing;
+  }
+  std::sort(milliseconds.begin(), milliseconds.end());
+  const std::size_t n = milliseconds.size();
+  timing.median = n % 2 ? milliseconds[n / 2] : 0.5 * (milliseconds[n / 2 - 1] + milliseconds[n / 2]);
+  timing.min = milliseconds.front();
+  timing.max = milliseconds.back();
+  timing.rounds = static_cast<unsigned>(n);
+  return timing;
+}
+
 const RunRecord *
 ExperimentResult::Find(const std::string & label) const
 {
   const auto run = std::find_if(runs.begin(), runs.end(), [&](const RunRecord & r) { return r.label == label; });
   return run == runs.end() ? nullptr : &*run;
+}
+
+double
+ExperimentResult::LargestSpread() const
+{
+  double largest = 0;
+  for (const RunRecord & r : runs)
+  {
+    for (const Timing * t : { &r.select, &r.decode, &r.render, &r.interblockAdaptive.render, &r.interblockFixed.render })
+    {
+      largest = std::max(largest, t->Spread());
+    }
+  }
+  return largest;
 }
 
 const std::array<std::array<std::uint16_t, 4>, 3> &
@@ -366,7 +395,6 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   const std::vector<RunRecord> plan = PlanRuns(settings, result.occlusionApplies);
   result.name = settings.name;
   result.size = geometry.size;
-  result.repeats = std::max(1u, settings.repeats);
   result.threads = ThreadCount();
   result.losslessRatio =
     RatioAgainstTwelveBits(geometry.VoxelCount(), lossless.MetadataBytes() + lossless.DataBytes());
@@ -420,28 +448,42 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
     return LodSelector(reader, exactMetadata);
   };
 
-  RgbaImage       reference, sweepReference;
-  const unsigned  repeats = result.repeats;
-  std::size_t     done = 0;
-  for (RunRecord run : plan)
+  // The wall times of each run's stages, round by round.
+  struct Rounds
   {
-    if (run.scheme == "render")
+    std::vector<double> select, decode, render, adaptive, fixed, total;
+  };
+  std::vector<Rounds> times(plan.size());
+  std::vector<RunRecord> runs = plan;
+  RgbaImage           reference, sweepReference;
+  // One visit of run k: times every stage as planned; with `measure` (the first round) also
+  // compares, counts and writes the images into its record.
+  const auto visit = [&](std::size_t k, bool measure) {
+    const RunRecord & planned = plan[k];
+    RunRecord &       run = runs[k];
+    Rounds &          t = times[k];
+    if (planned.scheme == "render")
     {
-      if (sweepReference.pixels.empty())
+      if (measure && sweepReference.pixels.empty())
       {
         // Converged: a quarter of the finest step, pre-integrated.
         RenderSettings converged = settings.render;
         converged.step = *std::min_element(settings.sweepSteps.begin(), settings.sweepSteps.end()) / 4;
         converged.preIntegration = true;
-        double ms = 0;
-        sweepReference = renderer.Render(original, converged, 1, ms);
+        std::vector<double> untimed;
+        sweepReference = renderer.Render(original, converged, untimed);
         result.sweepReferenceLabel = "step-" + Number(converged.step) + "-pi-on-converged";
         WriteImages(folder, result.sweepReferenceLabel, sweepReference, nullptr, nullptr, settings.background);
       }
       RenderSettings sweep = settings.render;
-      sweep.step = run.step;
-      sweep.preIntegration = run.preIntegration;
-      const RgbaImage image = renderer.Render(original, sweep, repeats, run.renderMs);
+      sweep.step = planned.step;
+      sweep.preIntegration = planned.preIntegration;
+      const RgbaImage image = renderer.Render(original, sweep, t.render);
+      t.total.push_back(t.render.back());
+      if (!measure)
+      {
+        return;
+      }
       const ImageDifference d =
         CompareImages(sweepReference.pixels.data(), image.pixels.data(), image.width * image.height, settings.background);
       Measure(run, d);
@@ -449,69 +491,104 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       run.bytesRead = lossless.MetadataBytes() + lossless.DataBytes();
       run.volumePsnr = std::numeric_limits<double>::infinity();
       WriteImages(folder, run.label, image, &d, nullptr, settings.background);
+      return;
     }
-    else
+    const SidecarReader & reader = planned.quantization.empty() ? lossless : wqReader(planned.quantization);
+    SelectionRequest      request = base;
+    request.scheme = SelectionScheme(planned.scheme);
+    request.precisionLayers = UsesPrecisionLayers(planned.scheme);
+    request.ratio = planned.targetRatio > 0 ? planned.targetRatio : 1;
+    request.occlusion = planned.occlusion ? OcclusionMode::On : OcclusionMode::Off;
+    SelectionOutcome outcome;
+    t.select.push_back(Milliseconds([&] { outcome = selector(reader, planned.scheme).Select(request); }));
+    std::uint64_t blockBytes = 0;
+    t.decode.push_back(Milliseconds([&] { blockBytes = DecodeSelection(reader, outcome.selection, decoded.data()); }));
+    const RgbaImage image = renderer.Render(decoded, settings.render, t.render);
+    t.total.push_back(t.select.back() + t.decode.back() + t.render.back());
+    MultiresolutionVolume resident;
+    UpdateMultiresolutionVolume(reader, outcome.selection, resident);
+    RenderSettings fixed = settings.render, adaptive = settings.render;
+    fixed.adaptiveSampling = false;
+    adaptive.adaptiveSampling = true;
+    const RgbaImage interblockAdaptive = renderer.Render(resident, adaptive, t.adaptive);
+    const RgbaImage interblockFixed = renderer.Render(resident, fixed, t.fixed);
+    if (!measure)
     {
-      const SidecarReader & reader = run.quantization.empty() ? lossless : wqReader(run.quantization);
-      SelectionRequest      request = base;
-      request.scheme = SelectionScheme(run.scheme);
-      request.precisionLayers = UsesPrecisionLayers(run.scheme);
-      request.ratio = run.targetRatio > 0 ? run.targetRatio : 1;
-      request.occlusion = run.occlusion ? OcclusionMode::On : OcclusionMode::Off;
-      SelectionOutcome outcome;
-      run.selectMs = MedianMilliseconds(repeats, [&] { outcome = selector(reader, run.scheme).Select(request); });
-      std::uint64_t blockBytes = 0;
-      run.decodeMs = MedianMilliseconds(repeats, [&] {
-        blockBytes = DecodeSelection(reader, outcome.selection, decoded.data());
-      });
-      const RgbaImage image = renderer.Render(decoded, settings.render, repeats, run.renderMs);
-      MultiresolutionVolume resident;
-      UpdateMultiresolutionVolume(reader, outcome.selection, resident);
-      run.residentBytes = resident.MemoryBytes();
-      RenderSettings fixed = settings.render, adaptive = settings.render;
-      fixed.adaptiveSampling = false;
-      adaptive.adaptiveSampling = true;
-      const RgbaImage interblockAdaptive = renderer.Render(resident, adaptive, repeats, run.interblockAdaptive.renderMs);
-      const RgbaImage interblockFixed = renderer.Render(resident, fixed, repeats, run.interblockFixed.renderMs);
-      run.step = settings.render.step;
-      run.preIntegration = settings.render.preIntegration;
-      run.occlusion = outcome.occlusionUsed;
-      run.achievedRatio = outcome.achievedRatio;
-      run.bytesRead = reader.MetadataBytes() + blockBytes;
-      run.distribution = outcome.selection.distribution.FinestFirst();
-      run.reducedPrecision = outcome.selection.ReducedPrecisionCount();
-      run.note = outcome.note;
-      run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
-      if (reference.pixels.empty())
-      {
-        reference = image; // the full run comes first
-        result.crop = ChooseCrop(reference, settings.background);
-      }
-      const auto compare = [&](const RgbaImage & other) {
-        return CompareImages(reference.pixels.data(), other.pixels.data(), other.width * other.height,
-                             settings.background);
-      };
-      const ImageDifference d = compare(image);
-      Measure(run, d);
-      for (auto [render, other] : { std::pair{ &run.interblockAdaptive, &interblockAdaptive },
-                                    std::pair{ &run.interblockFixed, &interblockFixed } })
-      {
-        const ImageDifference m = compare(*other);
-        render->deltaERms = m.rmsDeltaE;
-        render->deltaE6 = m.fractionAbove6;
-        render->maxDeltaE = m.maxDeltaE;
-      }
-      const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
-                         run.scheme == "wq" || run.targetRatio == result.panelRatio;
-      WriteImages(folder, run.label, image, run.label == "full" ? nullptr : &d, panel ? &result.crop : nullptr,
-                  settings.background);
+      return;
     }
-    result.runs.push_back(run);
-    if (settings.progress)
+    run.residentBytes = resident.MemoryBytes();
+    run.step = settings.render.step;
+    run.preIntegration = settings.render.preIntegration;
+    run.occlusion = outcome.occlusionUsed;
+    run.achievedRatio = outcome.achievedRatio;
+    run.bytesRead = reader.MetadataBytes() + blockBytes;
+    run.distribution = outcome.selection.distribution.FinestFirst();
+    run.reducedPrecision = outcome.selection.ReducedPrecisionCount();
+    run.note = outcome.note;
+    run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
+    if (reference.pixels.empty())
     {
-      settings.progress(double(++done) / double(plan.size()));
+      reference = image; // the full run comes first
+      result.crop = ChooseCrop(reference, settings.background);
+    }
+    const auto compare = [&](const RgbaImage & other) {
+      return CompareImages(reference.pixels.data(), other.pixels.data(), other.width * other.height, settings.background);
+    };
+    const ImageDifference d = compare(image);
+    Measure(run, d);
+    for (auto [render, other] : { std::pair{ &run.interblockAdaptive, &interblockAdaptive },
+                                  std::pair{ &run.interblockFixed, &interblockFixed } })
+    {
+      const ImageDifference m = compare(*other);
+      render->deltaERms = m.rmsDeltaE;
+      render->deltaE6 = m.fractionAbove6;
+      render->maxDeltaE = m.maxDeltaE;
+    }
+    const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
+                       run.scheme == "wq" || run.targetRatio == result.panelRatio;
+    WriteImages(folder, run.label, image, run.label == "full" ? nullptr : &d, panel ? &result.crop : nullptr,
+                settings.background);
+  };
+
+  const unsigned minimumRounds = std::max(1u, settings.repeats), mostRounds = 2 * minimumRounds;
+  const auto     spreadLarge = [&] {
+    for (const Rounds & t : times)
+      for (const std::vector<double> * stage : { &t.select, &t.decode, &t.render, &t.adaptive, &t.fixed })
+      {
+        if (Timing::Of(*stage).Spread() > kLargeSpread)
+        {
+          return true;
+        }
+      }
+    return false;
+  };
+  result.loadBefore = LoadAverage();
+  unsigned round = 0;
+  for (; round < minimumRounds || (round < mostRounds && spreadLarge()); ++round)
+  {
+    for (std::size_t k = 0; k < runs.size(); ++k)
+    {
+      visit(k, round == 0);
+      if (settings.progress)
+      {
+        const double planned = std::max(minimumRounds, round + 1);
+        settings.progress(std::min(1.0, (double(round) + double(k + 1) / double(runs.size())) / planned));
+      }
     }
   }
+  result.loadAfter = LoadAverage();
+  result.rounds = round;
+  for (std::size_t k = 0; k < runs.size(); ++k)
+  {
+    RunRecord & run = runs[k];
+    run.select = Timing::Of(times[k].select);
+    run.decode = Timing::Of(times[k].decode);
+    run.render = Timing::Of(times[k].render);
+    run.total = Timing::Of(times[k].total);
+    run.interblockAdaptive.render = Timing::Of(times[k].adaptive);
+    run.interblockFixed.render = Timing::Of(times[k].fixed);
+  }
+  result.runs = std::move(runs);
   return result;
 }
 

@@ -136,7 +136,8 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
   AtomicFile    file(path);
   std::ofstream out(file.TemporaryPath());
   out << "dataset,label,scheme,occlusion,quantization,target_ratio,achieved_ratio,bytes_read,dE_rms,dE6,max_dE,"
-         "volume_psnr_db,L16,L8,L4,L2,L1,discarded,reduced_precision,select_ms,decode_ms,render_ms,total_ms,repeats,threads,step_mm,"
+         "volume_psnr_db,L16,L8,L4,L2,L1,discarded,reduced_precision,select_ms,decode_ms,render_ms,total_ms,total_ms_min,"
+         "total_ms_max,rounds,threads,step_mm,"
          "pre_integration,resident_bytes,interblock_dE_rms,interblock_dE6,interblock_max_dE,interblock_render_ms,"
          "interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,interblock_fixed_render_ms,image,note\n";
   out << std::setprecision(10);
@@ -154,12 +155,12 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
     {
       out << ',' << count;
     }
-    out << ',' << r.reducedPrecision << ',' << r.selectMs << ',' << r.decodeMs << ',' << r.renderMs << ',' << r.selectMs + r.decodeMs + r.renderMs
-        << ',' << result.repeats << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
+    out << ',' << r.reducedPrecision << ',' << r.select.median << ',' << r.decode.median << ',' << r.render.median << ','
+        << r.total.median << ',' << r.total.min << ',' << r.total.max << ',' << r.total.rounds << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
         << ',' << r.residentBytes;
     for (const auto & m : { r.interblockAdaptive, r.interblockFixed })
     {
-      out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.renderMs;
+      out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.render.median;
     }
     out << ',' << r.label << ".png," << CsvField(r.note) << '\n';
   }
@@ -175,8 +176,15 @@ void
 PrintHeadline(const ExperimentResult & result, std::ostream & out)
 {
   out << std::fixed << std::setprecision(2) << result.name << " " << result.size[0] << "x" << result.size[1] << "x"
-      << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << result.repeats
-      << " on " << result.threads << " threads\n";
+      << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << result.rounds
+      << " rounds on " << result.threads << " threads, load average " << result.loadBefore[0] << " before, "
+      << result.loadAfter[0] << " after\n";
+  if (result.LargestSpread() > kLargeSpread)
+  {
+    out << "  warning: timings spread up to " << std::setprecision(0) << 100 * result.LargestSpread()
+        << " % (max - min over the median): the machine was busy; compare times with care\n"
+        << std::setprecision(2);
+  }
   if (const RunRecord * vl = result.Find("virtually-lossless"))
   {
     out << "  virtually lossless: " << vl->achievedRatio << ":1 (" << vl->achievedRatio / result.losslessRatio
@@ -190,8 +198,8 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
       const double full = 2e-6 * double(result.size[0] * result.size[1] * result.size[2]);
       out << "  " << run.label << " (" << run.achievedRatio << ":1) from its blocks at their levels: ΔE_RMS " << std::setprecision(3)
           << run.interblockAdaptive.deltaERms << " (expanded " << run.deltaERms << ")" << std::setprecision(2) << ", render "
-          << run.interblockAdaptive.renderMs << " ms adaptive, " << run.interblockFixed.renderMs << " ms fixed (expanded "
-          << run.renderMs << " ms), resident " << 1e-6 * double(run.residentBytes) << " of " << full << " MB\n";
+          << run.interblockAdaptive.render.median << " ms adaptive, " << run.interblockFixed.render.median << " ms fixed (expanded "
+          << run.render.median << " ms), resident " << 1e-6 * double(run.residentBytes) << " of " << full << " MB\n";
     }
   }
   out << "  ratio at equal ΔE_RMS HQ  Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
@@ -217,11 +225,11 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
   {
     if (run.scheme == "hq")
     {
-      hqMs += run.selectMs, ++hqRuns;
+      hqMs += run.select.median, ++hqRuns;
     }
     if (run.scheme == "fast")
     {
-      fastMs += run.selectMs, ++fastRuns;
+      fastMs += run.select.median, ++fastRuns;
     }
   }
   if (hqRuns > 0 && fastRuns > 0)

@@ -248,8 +248,8 @@ PrintPaperTables(const ExperimentResult & heart, const ExperimentResult & chest,
   TableFour(chest, out);
   if (const RunRecord * fast = chest.Find("fast-15"))
   {
-    out << "\nFast selection, chest at 15:1 from a fresh session: ours " << Cell(fast->selectMs, 1)
-        << " ms (median of " << chest.repeats << ", " << chest.threads << " threads) | paper 370 ms (2.4 GHz, 2004)\n";
+    out << "\nFast selection, chest at 15:1 from a fresh session: ours " << Cell(fast->select.median, 1)
+        << " ms (median of " << chest.rounds << ", " << chest.threads << " threads) | paper 370 ms (2.4 GHz, 2004)\n";
   }
 }
 

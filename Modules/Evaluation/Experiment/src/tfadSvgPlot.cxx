@@ -9,9 +9,12 @@ namespace tfad
 {
 namespace
 {
-const char * const kColours[] = { "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
-                                  "#e377c2", "#7f7f7f", "#bcbd22", "#17becf" };
-constexpr double kWidth = 640, kHeight = 400, kLeft = 70, kRight = 170, kTop = 36, kBottom = 52;
+// Okabe and Ito's colour-blind-safe palette, yellow last (weak on white).
+const char * const kColours[] = { "#000000", "#E69F00", "#56B4E9", "#009E73", "#0072B2",
+                                  "#D55E00", "#CC79A7", "#999999", "#F0E442" };
+const char * const kDashes[] = { "", "7,3", "2,3", "9,3,2,3", "4,2,1,2" };
+constexpr std::size_t kMarkers = 7;
+constexpr double kWidth = 680, kHeight = 400, kLeft = 70, kRight = 210, kTop = 36, kBottom = 52;
 
 /** Round tick values in [low, high]: about six on a linear axis; 1, 2, 5 per decade on a log one (in log10). */
 std::vector<double>
@@ -42,15 +45,68 @@ Ticks(double low, double high, bool log)
   return ticks;
 }
 
+/** Marker `kind` (circle, square, triangle, diamond, inverted triangle, plus, cross) at (x, y);
+ *  `role` is its class: "point" on the plot, "key" in the legend. */
 std::string
-TickText(double value, bool log)
+Marker(std::size_t kind, double x, double y, const char * colour, const char * role)
 {
-  std::ostringstream text;
-  text.precision(4);
-  text << (log ? std::pow(10, value) : value);
-  return text.str();
+  constexpr double   r = 4;
+  std::ostringstream svg;
+  svg.precision(5);
+  const auto path = [&](const std::vector<std::pair<double, double>> & corners) {
+    svg << "<path class=\"" << role << "\" fill=\"" << colour << "\" d=\"";
+    for (std::size_t n = 0; n < corners.size(); ++n)
+    {
+      svg << (n ? 'L' : 'M') << x + corners[n].first << ',' << y + corners[n].second;
+    }
+    svg << "Z\"/>\n";
+  };
+  const auto strokes = [&](double a, double b, double c, double d) {
+    svg << "<path class=\"" << role << "\" stroke=\"" << colour << "\" stroke-width=\"2\" d=\"M" << x - a << ',' << y - b << 'L'
+        << x + a << ',' << y + b << 'M' << x - c << ',' << y - d << 'L' << x + c << ',' << y + d << "\"/>\n";
+  };
+  switch (kind % kMarkers)
+  {
+    case 0:
+      svg << "<circle class=\"" << role << "\" cx=\"" << x << "\" cy=\"" << y << "\" r=\"" << r << "\" fill=\"" << colour << "\"/>\n";
+      break;
+    case 1:
+      path({ { -r, -r }, { r, -r }, { r, r }, { -r, r } });
+      break;
+    case 2:
+      path({ { 0, -1.2 * r }, { 1.1 * r, r }, { -1.1 * r, r } });
+      break;
+    case 3:
+      path({ { 0, -1.3 * r }, { 1.3 * r, 0 }, { 0, 1.3 * r }, { -1.3 * r, 0 } });
+      break;
+    case 4:
+      path({ { 0, 1.2 * r }, { 1.1 * r, -r }, { -1.1 * r, -r } });
+      break;
+    case 5:
+      strokes(1.3 * r, 0, 0, 1.3 * r);
+      break;
+    default:
+      strokes(r, r, r, -r);
+  }
+  return svg.str();
 }
 } // namespace
+
+std::string
+TickText(double value)
+{
+  std::ostringstream text;
+  if (std::abs(value) >= 1 && std::abs(value) < 1e9 && std::abs(value - std::round(value)) < 1e-9 * std::abs(value))
+  {
+    text << static_cast<long long>(std::llround(value));
+  }
+  else
+  {
+    text.precision(4);
+    text << value;
+  }
+  return text.str();
+}
 
 std::string
 EscapeXml(const std::string & text)
@@ -90,12 +146,13 @@ SvgLinePlot(const PlotAxes & axes, const std::vector<PlotSeries> & series)
   double xLow = std::numeric_limits<double>::max(), xHigh = -xLow, yLow = xLow, yHigh = -xLow;
   for (const PlotSeries & s : series)
   {
-    for (const auto & [px, py] : s.points)
+    for (const PlotPoint & p : s.points)
     {
-      if (shown(px, py))
+      if (shown(p.x, p.y))
       {
-        xLow = std::min(xLow, x(px)), xHigh = std::max(xHigh, x(px));
-        yLow = std::min(yLow, y(py)), yHigh = std::max(yHigh, y(py));
+        const bool xRange = p.xLow < p.xHigh && shown(p.xLow, p.y), yRange = p.yLow < p.yHigh && shown(p.x, p.yLow);
+        xLow = std::min(xLow, x(xRange ? p.xLow : p.x)), xHigh = std::max(xHigh, x(xRange ? p.xHigh : p.x));
+        yLow = std::min(yLow, y(yRange ? p.yLow : p.y)), yHigh = std::max(yHigh, y(yRange ? p.yHigh : p.y));
       }
     }
   }
@@ -125,44 +182,74 @@ SvgLinePlot(const PlotAxes & axes, const std::vector<PlotSeries> & series)
       << "<text x=\"" << kLeft << "\" y=\"20\" font-size=\"14\" font-weight=\"bold\">" << EscapeXml(axes.title)
       << "</text>\n<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << plotW << "\" height=\"" << plotH
       << "\" fill=\"none\" stroke=\"#444\"/>\n";
+  const auto tick = [&](double t, bool log) { return TickText(log ? std::pow(10, t) : t); };
   for (double t : xTicks)
   {
     const double px = sxRaw(t);
     svg << "<line x1=\"" << px << "\" y1=\"" << kTop << "\" x2=\"" << px << "\" y2=\"" << kTop + plotH
         << "\" stroke=\"#ddd\"/><text x=\"" << px << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
-        << TickText(t, axes.logX) << "</text>\n";
+        << tick(t, axes.logX) << "</text>\n";
   }
   for (double t : yTicks)
   {
     svg << "<line x1=\"" << kLeft << "\" y1=\"" << syRaw(t) << "\" x2=\"" << kLeft + plotW << "\" y2=\"" << syRaw(t)
         << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << syRaw(t) + 4 << "\" text-anchor=\"end\">"
-        << TickText(t, axes.logY) << "</text>\n";
+        << tick(t, axes.logY) << "</text>\n";
   }
   svg << "<text x=\"" << kLeft + plotW / 2 << "\" y=\"" << kHeight - 12 << "\" text-anchor=\"middle\">"
       << EscapeXml(axes.xLabel) << "</text>\n<text transform=\"translate(16," << kTop + plotH / 2
       << ") rotate(-90)\" text-anchor=\"middle\">" << EscapeXml(axes.yLabel) << "</text>\n";
+  // Lines and bars first, then every marker and label above them.
+  std::ostringstream markers;
+  markers.precision(5);
   for (std::size_t k = 0; k < series.size(); ++k)
   {
     const char * colour = kColours[k % std::size(kColours)];
+    const char * dash = kDashes[k % std::size(kDashes)];
     auto         points = series[k].points;
-    std::sort(points.begin(), points.end());
+    std::sort(points.begin(), points.end(), [](const PlotPoint & a, const PlotPoint & b) {
+      return a.x < b.x || (a.x == b.x && a.y < b.y);
+    });
     std::ostringstream line;
     line.precision(5);
-    for (const auto & [px, py] : points)
+    for (const PlotPoint & p : points)
     {
-      if (!shown(px, py))
+      if (!shown(p.x, p.y))
       {
         continue;
       }
-      line << sx(px) << ',' << sy(py) << ' ';
-      svg << "<circle cx=\"" << sx(px) << "\" cy=\"" << sy(py) << "\" r=\"3.5\" fill=\"" << colour << "\"/>\n";
+      line << sx(p.x) << ',' << sy(p.y) << ' ';
+      if (p.xLow < p.xHigh && shown(p.xLow, p.y))
+      {
+        const double y0 = sy(p.y), x0 = sx(p.xLow), x1 = sx(p.xHigh);
+        svg << "<path class=\"range\" stroke=\"" << colour << "\" stroke-width=\"1.2\" d=\"M" << x0 << ',' << y0 << 'L' << x1
+            << ',' << y0 << 'M' << x0 << ',' << y0 - 4 << 'L' << x0 << ',' << y0 + 4 << 'M' << x1 << ',' << y0 - 4 << 'L'
+            << x1 << ',' << y0 + 4 << "\"/>\n";
+      }
+      if (p.yLow < p.yHigh && shown(p.x, p.yLow))
+      {
+        const double x0 = sx(p.x), y0 = sy(p.yLow), y1 = sy(p.yHigh);
+        svg << "<path class=\"range\" stroke=\"" << colour << "\" stroke-width=\"1.2\" d=\"M" << x0 << ',' << y0 << 'L' << x0
+            << ',' << y1 << 'M' << x0 - 4 << ',' << y0 << 'L' << x0 + 4 << ',' << y0 << 'M' << x0 - 4 << ',' << y1 << 'L'
+            << x0 + 4 << ',' << y1 << "\"/>\n";
+      }
+      markers << Marker(k, sx(p.x), sy(p.y), colour, "point");
+      if (!p.label.empty())
+      {
+        markers << "<text x=\"" << sx(p.x) + 6 << "\" y=\"" << sy(p.y) - 6 << "\" font-size=\"10\" fill=\"" << colour
+                << "\">" << EscapeXml(p.label) << "</text>\n";
+      }
     }
-    svg << "<polyline points=\"" << line.str() << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\"/>\n";
+    svg << "<polyline points=\"" << line.str() << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\""
+        << (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>\n";
     const double ly = kTop + 14 + 18 * double(k);
-    svg << "<line x1=\"" << kWidth - kRight + 14 << "\" y1=\"" << ly - 4 << "\" x2=\"" << kWidth - kRight + 34
-        << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"3\"/><text x=\""
-        << kWidth - kRight + 40 << "\" y=\"" << ly << "\">" << EscapeXml(series[k].name) << "</text>\n";
+    markers << "<line x1=\"" << kWidth - kRight + 10 << "\" y1=\"" << ly - 4 << "\" x2=\"" << kWidth - kRight + 38
+            << "\" y2=\"" << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+            << (*dash ? std::string(" stroke-dasharray=\"") + dash + "\"" : "") << "/>"
+            << Marker(k, kWidth - kRight + 24, ly - 4, colour, "key") << "<text x=\"" << kWidth - kRight + 44 << "\" y=\"" << ly
+            << "\">" << EscapeXml(series[k].name) << "</text>\n";
   }
+  svg << markers.str();
   svg << "</svg>\n";
   return svg.str();
 }

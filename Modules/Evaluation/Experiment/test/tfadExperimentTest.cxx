@@ -1,8 +1,7 @@
 #include "tfadExperiment.h"
 #include "tfadExperimentReport.h"
 #include "tfadPaperTables.h"
-#include "tfadPhantomSeriesWriter.h"
-#include "tfadSidecarWriter.h"
+#include "tfadExperimentTestData.h"
 #include "tfadTestFolder.h"
 
 #include <gtest/gtest.h>
@@ -36,48 +35,13 @@ ReadCsv(const std::filesystem::path & path)
   return rows;
 }
 
-/** A small abdomen phantom as a lossless sidecar, and the experiment's settings for it. */
-std::string
-SmallAbdomen(const std::filesystem::path & folder)
-{
-  const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 3);
-  tfad::PhantomSeriesOptions options;
-  options.size = { 128, 128, 96 };
-  const tfad::PhantomScan scan(phantom, options);
-  tfad::VolumeDescription volume;
-  volume.geometry = scan.VolumeGeometry();
-  volume.encoding = scan.Encoding();
-  tfad::CompressionOptions compression;
-  const std::string path = (folder / "abdomen.tfad").string();
-  tfad::CompressVolume(scan.RenderVolume().data(), volume, compression, path);
-  return path;
-}
-
-tfad::ExperimentSettings
-QuickSettings()
-{
-  tfad::ExperimentSettings settings;
-  settings.name = "abdomen 128";
-  settings.ratios = { 6, 10 };
-  settings.panelRatioIndex = 1;
-  settings.transferFunction =
-    tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json");
-  settings.camera.azimuth = 30;
-  settings.camera.elevation = 15;
-  settings.camera.zoom = 1.5;
-  settings.render.width = settings.render.height = 128;
-  settings.render.step = 1;
-  settings.sweepSteps = { 1, 2 };
-  settings.repeats = 1;
-  return settings;
-}
 } // namespace
 
 TEST(Experiment, EveryRunMeasuredAndReported)
 {
   const auto                     folder = tfad::test::FreshTestFolder();
-  const std::string              sidecar = SmallAbdomen(folder);
-  const tfad::ExperimentSettings settings = QuickSettings();
+  const std::string              sidecar = tfad::test::SmallAbdomen(folder);
+  const tfad::ExperimentSettings settings = tfad::test::QuickSettings();
   const auto                     report = folder / "report";
   const tfad::ExperimentResult   result = tfad::RunExperiment(sidecar, settings, report.string());
   tfad::WriteResultsCsv(result, (report / "results.csv").string());
@@ -122,7 +86,7 @@ TEST(Experiment, EveryRunMeasuredAndReported)
     {
       EXPECT_EQ(run.distribution[1], result.runs[0].distribution[0]); // every block at L8
     }
-    EXPECT_GT(run.renderMs, 0) << run.label;
+    EXPECT_GT(run.render.median, 0) << run.label;
     if (run.scheme != "render")
     {
       // The multiresolution volume holds exactly the selected samples and the index.
@@ -138,8 +102,8 @@ TEST(Experiment, EveryRunMeasuredAndReported)
       EXPECT_EQ(run.residentBytes, 2 * samples + blocks * (sizeof(tfad::MultiresolutionVolume::Entry) +
                                                            sizeof(tfad::MultiresolutionVolume::ValueRange)))
         << run.label;
-      EXPECT_GT(run.interblockAdaptive.renderMs, 0) << run.label;
-      EXPECT_GT(run.interblockFixed.renderMs, 0) << run.label;
+      EXPECT_GT(run.interblockAdaptive.render.median, 0) << run.label;
+      EXPECT_GT(run.interblockFixed.render.median, 0) << run.label;
       EXPECT_TRUE(std::isfinite(run.interblockAdaptive.deltaERms) && std::isfinite(run.interblockFixed.deltaERms));
     }
   }
@@ -171,6 +135,20 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   }
   EXPECT_GT(references, 2 * plan.size());
   EXPECT_NE(html.find("<svg"), std::string::npos);
+  // ΔE written as ΔE; the crop outlined on the full render; the ΔE maps' colour bar; the sweep's
+  // rows without LOD counts (it selects nothing); the load average.
+  EXPECT_EQ(html.find("dE_RMS"), std::string::npos);
+  EXPECT_NE(html.find("ΔE_RMS against select + decode + render time"), std::string::npos);
+  EXPECT_NE(html.find("<div class=\"crop\" style=\"left:" + std::to_string(result.crop.x) + "px;top:" +
+                      std::to_string(result.crop.y) + "px;width:" + std::to_string(result.crop.side) + "px"),
+            std::string::npos);
+  EXPECT_NE(html.find("<svg class=\"colourbar\""), std::string::npos);
+  const std::size_t sweepRow = html.find("<tr><td>step-1-pi-on</td>");
+  ASSERT_NE(sweepRow, std::string::npos);
+  EXPECT_NE(html.substr(sweepRow, html.find("</tr>", sweepRow) - sweepRow).find("<td></td><td></td><td></td><td></td><td></td><td></td>"),
+            std::string::npos);
+  EXPECT_NE(html.find("Load average (1, 5, 15 minutes)"), std::string::npos);
+  EXPECT_NE(html.find("Only 1 timing round(s)"), std::string::npos); // QuickSettings: one round
   // Every render as EXR and PNG; no WQ file is left behind.
   for (const tfad::RunRecord & run : result.runs)
   {
@@ -182,9 +160,56 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   }
 }
 
+TEST(Experiment, TimingsComeFromInterleavedRounds)
+{
+  const auto               folder = tfad::test::FreshTestFolder();
+  const std::string        sidecar = tfad::test::SmallAbdomen(folder);
+  tfad::ExperimentSettings settings = tfad::test::QuickSettings();
+  settings.schemes = { "fast" };
+  settings.ratios = { 8 };
+  settings.renderSweep = false;
+  settings.render.width = settings.render.height = 48;
+  settings.repeats = 3;
+  const tfad::ExperimentResult result = tfad::RunExperiment(sidecar, settings, (folder / "report").string());
+  // At least the rounds asked for; more (up to twice) only while a spread exceeds 20%.
+  EXPECT_GE(result.rounds, 3u);
+  EXPECT_LE(result.rounds, 6u);
+  for (const tfad::RunRecord & run : result.runs)
+  {
+    for (const tfad::Timing * t : { &run.select, &run.decode, &run.render, &run.total, &run.interblockAdaptive.render,
+                                    &run.interblockFixed.render })
+    {
+      EXPECT_EQ(t->rounds, result.rounds) << run.label; // every run in every round
+      EXPECT_LE(t->min, t->median) << run.label;
+      EXPECT_LE(t->median, t->max) << run.label;
+      EXPECT_GT(t->min, 0) << run.label;
+    }
+    // Round by round the total is the sum of its stages.
+    EXPECT_GE(run.total.max, run.select.min + run.decode.min + run.render.min) << run.label;
+    EXPECT_LE(run.total.min, run.select.max + run.decode.max + run.render.max) << run.label;
+  }
+  EXPECT_GE(result.loadBefore[0], 0);
+  EXPECT_GE(result.loadAfter[0], 0);
+  EXPECT_GE(result.LargestSpread(), 0);
+}
+
+TEST(Experiment, TimingOfRoundsIsMedianMinAndMax)
+{
+  const tfad::Timing odd = tfad::Timing::Of({ 12, 10, 30, 11, 9 });
+  EXPECT_EQ(odd.median, 11);
+  EXPECT_EQ(odd.min, 9);
+  EXPECT_EQ(odd.max, 30);
+  EXPECT_EQ(odd.rounds, 5u);
+  EXPECT_DOUBLE_EQ(odd.Spread(), 21.0 / 11.0);
+  const tfad::Timing even = tfad::Timing::Of({ 4, 2, 3, 1 });
+  EXPECT_EQ(even.median, 2.5);
+  EXPECT_EQ(tfad::Timing::Of({}).rounds, 0u);
+  EXPECT_EQ(tfad::Timing::Of({}).Spread(), 0);
+}
+
 TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
 {
-  tfad::ExperimentSettings settings = QuickSettings();
+  tfad::ExperimentSettings settings = tfad::test::QuickSettings();
   settings.schemes = { "hq", "best" };
   try
   {

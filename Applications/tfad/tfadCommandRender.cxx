@@ -23,6 +23,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace tfad::cli
 {
@@ -42,6 +43,7 @@ struct RenderArguments
   std::size_t         width = 512, height = 512;
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
+  std::string         compositing;                                 // empty = scene's, else the TF's
   std::string         sampling;                                    // "adaptive" / "fixed", empty = scene's
   LodOptions          lod;
   // For .tfad input. Expand stays the default until interblock rendering is as fast (issue 11).
@@ -160,7 +162,15 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
   if (!args.preIntegration.empty())
     scene.settings.preIntegration = OnOff(args.preIntegration);
   if (!args.shading.empty())
+  {
     scene.settings.shading = OnOff(args.shading);
+    scene.shadingGiven = true;
+  }
+  if (!args.compositing.empty())
+  {
+    scene.settings.compositing = ParseCompositing(args.compositing);
+    scene.compositingGiven = true;
+  }
   if (!args.emptySpaceSkipping.empty())
     scene.settings.emptySpaceSkipping = OnOff(args.emptySpaceSkipping);
   if (!args.sampling.empty())
@@ -180,8 +190,33 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     }
     scene.transferFunction = TransferFunction::Load(scene.transferFunctionPath);
   }
+  scene.ApplyTransferFunctionAppearance();
   scene.Validate();
   return scene;
+}
+
+/** "off", "on", "on (ambient 0.1, diffuse 0.9, specular 0.2, power 10)" for a preset's coefficients,
+ *  or what a projection does instead. */
+std::string
+ShadingText(const Scene & scene)
+{
+  if (scene.settings.compositing != Compositing::Emission)
+  {
+    return "none (" + CompositingName(scene.settings.compositing) + ": the TF at the ray's extreme value)";
+  }
+  if (!scene.settings.shading)
+  {
+    return "off";
+  }
+  const Lighting & l = scene.settings.lighting;
+  if (l == Lighting{})
+  {
+    return "on";
+  }
+  std::ostringstream text;
+  text << "on (ambient " << l.ambient << ", diffuse " << l.diffuse << ", specular " << l.specular << ", power "
+       << l.specularPower << ")";
+  return text.str();
 }
 
 double
@@ -217,7 +252,8 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
   const ImageGeometry &  geometry = reader.Header().geometry;
   LodSelector            selector(reader);
   const SelectionOutcome outcome = selector.Select(
-    MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(), scene.settings.step));
+    MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(), scene.settings.step,
+                         scene.settings.compositing));
   PrintSelection(std::cout, outcome, scene.lod, reader.Grid().BlockCount());
   MultiresolutionVolume volume;
   const auto            start = std::chrono::steady_clock::now();
@@ -251,6 +287,8 @@ RenderImage(const InputVolume & input, const Scene & scene, const Camera & camer
   filter->SetEarlyTermination(scene.settings.earlyTermination);
   filter->SetEmptySpaceSkipping(scene.settings.emptySpaceSkipping);
   filter->SetShading(scene.settings.shading);
+  filter->SetLighting(scene.settings.lighting);
+  filter->SetCompositing(scene.settings.compositing);
   filter->SetNumberOfWorkUnits(threads);
   ProgressBar progress("rendering");
   ShowProgress(*filter, progress);
@@ -289,6 +327,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     decoder->SetLodSettings(scene.lod);
     decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
     decoder->SetRenderStep(scene.settings.step);
+    decoder->SetCompositing(scene.settings.compositing);
     {
       ProgressBar progress("decoding");
       ShowProgress(*decoder, progress);
@@ -324,7 +363,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   WriteOutputs(image, scene.background, outputs);
   std::cout << "rendered " << image.width << "x" << image.height << " in " << milliseconds << " ms ("
             << threads << " threads, step " << scene.settings.step << " mm, pre-integration "
-            << (scene.settings.preIntegration ? "on" : "off") << ", shading " << (scene.settings.shading ? "on" : "off")
+            << (scene.settings.preIntegration ? "on" : "off") << ", shading " << ShadingText(scene)
             << ", sampling " << (scene.settings.adaptiveSampling ? "adaptive" : "fixed") << ")\nwrote "
             << (outputs.exr.empty() ? outputs.png : outputs.exr + " and " + outputs.png) << '\n';
 }
@@ -357,7 +396,11 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--background", args->background, "Background r,g,b (linear, 0..1; default: the scene's, else black)")->delimiter(',')->expected(3);
   command->add_option("--pre-integration", args->preIntegration, "on or off (default: the scene's, else on)")
     ->check(CLI::IsMember({ "on", "off" }));
-  command->add_option("--shading", args->shading, "on or off (default: the scene's, else off)")->check(CLI::IsMember({ "on", "off" }));
+  command->add_option("--shading", args->shading,
+                      "on or off (default: the scene's, else the TF's (a Slicer preset's shade), else off)")->check(CLI::IsMember({ "on", "off" }));
+  command->add_option("--compositing", args->compositing,
+                      "composite, mip or minip (default: the scene's, else mip for a Slicer *-MIP preset, else composite)")
+    ->check(CLI::IsMember(CompositingNames()));
   command->add_option("--early-termination", args->earlyTermination, "Opacity at which rays stop (1 = never)")
     ->check(CLI::Range(0.5, 1.0));
   command->add_option("--empty-space-skipping", args->emptySpaceSkipping, "on or off (default: the scene's, else on)")

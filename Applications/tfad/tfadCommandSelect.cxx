@@ -17,6 +17,7 @@ struct SelectArguments
   std::string transferFunction;
   double      azimuth = 0, elevation = 0, step = 0.5;
   LodOptions  lod;
+  std::string compositing; // empty: the TF's
   bool        json = false;
   unsigned    threads = 0;
 };
@@ -38,8 +39,10 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   ValidateRenderSettings(render);
   ValidateLodSettings(lod);
   const Camera           camera = view.Resolve(reader.Header().geometry);
-  const SelectionOutcome outcome = selector.Select(
-    MakeSelectionRequest(lod, TransferFunction::Load(args.transferFunction), camera.ViewDirection(), args.step));
+  const TransferFunction tf = TransferFunction::Load(args.transferFunction);
+  const Compositing      compositing = args.compositing.empty() ? tf.IntendedCompositing() : ParseCompositing(args.compositing);
+  const SelectionOutcome outcome =
+    selector.Select(MakeSelectionRequest(lod, tf, camera.ViewDirection(), args.step, compositing));
   if (args.json)
   {
     std::cout << SelectionJson(outcome, lod, reader.Grid().BlockCount()).dump(2) << '\n';
@@ -62,6 +65,10 @@ RegisterSelectCommand(CLI::App & app)
   command->add_option("--elevation", args->elevation, "Viewpoint, degrees (as for render)");
   command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(PositiveNumber());
   args->lod.Add(*command);
+  command->add_option("--compositing", args->compositing,
+                      "composite, mip or minip, as the render will (MIP and MinIP take no occlusion; default: mip for a "
+                      "Slicer *-MIP preset, else composite)")
+    ->check(CLI::IsMember(CompositingNames()));
   command->add_flag("--json", args->json, "Print the selection as JSON (docs/JsonOutput.md) instead of text");
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunSelect(*args, *command); });

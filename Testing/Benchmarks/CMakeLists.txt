@@ -23,6 +23,9 @@ endif()
 # The occlusion fit (docs/Lod.md): a measurement, not a benchmark; needs no library beyond ours.
 add_executable(tfadOcclusionFit tfadOcclusionFit.cxx)
 target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)
+# The selection for MIP and MinIP (docs/Lod.md): a measurement too.
+add_executable(tfadProjectionSelection tfadProjectionSelection.cxx)
+target_link_libraries(tfadProjectionSelection PRIVATE tfadLOD tfadRendering tfadMetrics)
 if(NOT (benchmark_FOUND AND charls_FOUND AND OpenJPEG_FOUND))
   message(STATUS "tfadCodecBenchmark not built: needs libbenchmark-dev, libcharls-dev and libopenjp2-7-dev")
 endif()

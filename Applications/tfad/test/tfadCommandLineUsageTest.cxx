@@ -265,3 +265,36 @@ TEST(CommandLineUsage, ProgressNeverGoesBackwards)
   std::fclose(log);
   EXPECT_EQ(text, "decoding: 10%\ndecoding: 30%\ndecoding: 50%\ndecoding: 90%\ndecoding: 100%\n");
 }
+
+TEST(CommandLineUsage, SlicerPresetsRenderAsTheyAsk)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  MakeSeriesAndSidecar(folder);
+  // Two presets in the shape of Slicer's presets.xml (values made up): a shaded CT one, a MIP one.
+  std::ofstream(folder / "presets.xml")
+    << R"(<MRML><VolumeProperty name="Test-Bone" shade="1" ambient="0.1" diffuse="0.9" specular="0.2" specularPower="10" )"
+       R"(scalarOpacity="6 -2000 0 100 0 600 0.6" colorTransfer="8 -2000 0 0 0 600 1 0.9 0.8"/>)"
+       R"(<VolumeProperty name="Test-MIP" shade="1" ambient="0.1" diffuse="0.9" specular="0.2" specularPower="10" )"
+       R"(scalarOpacity="6 -2000 0 -500 0 800 1" colorTransfer="4 0 1 1 1"/></MRML>)";
+  const std::string presets = (folder / "presets.xml").string();
+  const std::string render = "render " + (folder / "v.tfad").string() + " --width 48 --height 48 -f -o " +
+                             (folder / "r.png").string() + " --tf " + presets;
+  const Result bone = Tfad(render + ":Test-Bone");
+  ASSERT_EQ(bone.exitCode, 0) << bone.err;
+  EXPECT_TRUE(Contains(bone.out, "shading on (ambient 0.1, diffuse 0.9, specular 0.2, power 10)")) << bone.out;
+  const Result flat = Tfad(render + ":Test-Bone --shading off");
+  EXPECT_TRUE(Contains(flat.out, "shading off")) << flat.out;
+
+  const Result mip = Tfad(render + ":Test-MIP");
+  ASSERT_EQ(mip.exitCode, 0) << mip.err;
+  EXPECT_TRUE(Contains(mip.out, "occlusion off")) << mip.out; // a projection has none
+  EXPECT_TRUE(Contains(mip.out, "shading none (mip: the TF at the ray's extreme value)")) << mip.out;
+  const Result composite = Tfad(render + ":Test-MIP --compositing composite");
+  EXPECT_TRUE(Contains(composite.out, "shading on (ambient 0.1")) << composite.out;
+  const Result select = Tfad("select --json " + (folder / "v.tfad").string() + " --tf " + presets + ":Test-MIP --occlusion on");
+  ASSERT_EQ(select.exitCode, 0) << select.err;
+  EXPECT_EQ(nlohmann::json::parse(select.out)["occlusion"], false);
+  const Result bad = Tfad(render + ":Test-MIP --compositing average");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(Contains(bad.err, "tfad render: error: --compositing: average not in {composite,mip,minip}")) << bad.err;
+}

@@ -1,7 +1,7 @@
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 tfad_module(tfadTransferFunction
-  SOURCES src/tfadTransferFunction.cxx
+  SOURCES src/tfadTransferFunction.cxx src/tfadAppearance.cxx
   DEPENDS tfadCore
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json)
 

@@ -56,6 +56,9 @@ public:
   /** The render's sampling step in mm, which occlusion counts samples with (default 0.5). */
   itkSetClampMacro(RenderStep, double, 1e-6, itk::NumericTraits<double>::max());
   itkGetConstMacro(RenderStep, double);
+  /** How the render composites (default emission): MIP and MinIP take no occlusion. */
+  itkSetEnumMacro(Compositing, Compositing);
+  itkGetEnumMacro(Compositing, Compositing);
 
   LevelMapType * GetLevelMap();
 
@@ -81,6 +84,7 @@ private:
   LodSettings                          m_LodSettings;
   VectorType                           m_ViewDirection;
   double                               m_RenderStep = 0.5;
+  Compositing                          m_Compositing = Compositing::Emission;
   SelectionOutcome                     m_Outcome;
   double                               m_DecodeMilliseconds = 0;
 };

@@ -93,6 +93,12 @@ public:
   itkSetMacro(Shading, bool);
   itkGetConstMacro(Shading, bool);
   itkBooleanMacro(Shading);
+  /** The Phong coefficients of the shading (default: TFAD's 0.3, 0.7, 0.2, 40). */
+  itkSetMacro(Lighting, Lighting);
+  itkGetConstMacro(Lighting, Lighting);
+  /** Emission (default), MIP or MinIP. */
+  itkSetEnumMacro(Compositing, Compositing);
+  itkGetEnumMacro(Compositing, Compositing);
 
 protected:
   RayCastImageFilter();
@@ -120,6 +126,8 @@ private:
   double                              m_EarlyTermination = 0.995;
   bool                                m_EmptySpaceSkipping = true;
   bool                                m_Shading = false;
+  Lighting                            m_Lighting;
+  Compositing                         m_Compositing = Compositing::Emission;
   Camera                              m_Camera; ///< of the members above, for the update in progress
   std::unique_ptr<VolumeRenderer>     m_Renderer;
   std::unique_ptr<SharedProgress>     m_Progress;

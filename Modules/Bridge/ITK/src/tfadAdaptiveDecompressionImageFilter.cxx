@@ -117,7 +117,7 @@ AdaptiveDecompressionImageFilter::GenerateData()
   try
   {
     const SelectionRequest request =
-      MakeSelectionRequest(m_LodSettings, m_TransferFunction, FromItk(m_ViewDirection), m_RenderStep);
+      MakeSelectionRequest(m_LodSettings, m_TransferFunction, FromItk(m_ViewDirection), m_RenderStep, m_Compositing);
     m_Outcome = m_Selector->Select(request);
     this->UpdateProgress(0.1f);
     SharedProgress progress(this, 0.1f, 1.0f); // decoding runs on the shared pool
@@ -144,6 +144,7 @@ AdaptiveDecompressionImageFilter::PrintSelf(std::ostream & os, itk::Indent inden
      << ", occlusion " << OcclusionModeName(m_LodSettings.occlusion) << '\n'
      << indent << "ViewDirection: " << m_ViewDirection << '\n'
      << indent << "RenderStep: " << m_RenderStep << '\n'
+     << indent << "Compositing: " << CompositingName(m_Compositing) << '\n'
      << indent << "Achieved ratio: " << m_Outcome.achievedRatio << '\n';
 }
 

@@ -93,6 +93,8 @@ RayCastImageFilter::BeforeThreadedGenerateData()
   settings.earlyTermination = m_EarlyTermination;
   settings.emptySpaceSkipping = m_EmptySpaceSkipping;
   settings.shading = m_Shading;
+  settings.lighting = m_Lighting;
+  settings.compositing = m_Compositing;
   const StoredValueEncoding encoding = m_Encoding.value_or(EncodingOf(input->GetMetaDataDictionary()));
   m_PixelsDone = 0;
   m_Progress = std::make_unique<SharedProgress>(this);
@@ -148,7 +150,9 @@ RayCastImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) const
      << indent << "PreIntegration: " << m_PreIntegration << '\n'
      << indent << "EarlyTermination: " << m_EarlyTermination << '\n'
      << indent << "EmptySpaceSkipping: " << m_EmptySpaceSkipping << '\n'
-     << indent << "Shading: " << m_Shading << '\n';
+     << indent << "Shading: " << m_Shading << " (ambient " << m_Lighting.ambient << ", diffuse " << m_Lighting.diffuse
+     << ", specular " << m_Lighting.specular << ", specular power " << m_Lighting.specularPower << ")\n"
+     << indent << "Compositing: " << CompositingName(m_Compositing) << '\n';
 }
 
 } // namespace tfad

@@ -1,10 +1,12 @@
 #ifndef tfadTransferFunction_h
 #define tfadTransferFunction_h
 
+#include "tfadAppearance.h"
 #include "tfadStoredValueEncoding.h"
 
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,12 @@ public:
   TransferFunction(std::string name, std::vector<ColorPoint> color, std::vector<OpacityPoint> opacity);
 
   const std::string &               Name() const { return m_Name; }
+  /** The shading the TF's source asks for (a Slicer preset's), or none: then the scene decides. */
+  const std::optional<PresetShading> & Shading() const { return m_Shading; }
+  void                                SetShading(std::optional<PresetShading> shading) { m_Shading = shading; }
+  /** How the TF is meant to be composited: Maximum for Slicer's MIP presets (their names end in
+   *  "-MIP"; Slicer keeps the blend mode in the view, not the preset), else Emission. */
+  Compositing IntendedCompositing() const;
   const std::vector<ColorPoint> &   Color() const { return m_Color; }
   const std::vector<OpacityPoint> & Opacity() const { return m_Opacity; }
 
@@ -58,13 +66,15 @@ public:
   std::string             ToJson() const;
   /** A TF file: JSON, or "presets.xml:NAME" for a 3D Slicer volume rendering preset. */
   static TransferFunction Load(const std::string & path);
-  /** The VolumeProperty `name` of a 3D Slicer presets.xml (scalarOpacity and colorTransfer lists). */
+  /** The VolumeProperty `name` of a 3D Slicer presets.xml: scalarOpacity and colorTransfer lists,
+   *  and shade, ambient, diffuse, specular, specularPower as its Shading(). */
   static TransferFunction FromSlicerPresets(const std::string & xml, const std::string & name);
 
 private:
-  std::string               m_Name;
-  std::vector<ColorPoint>   m_Color;
-  std::vector<OpacityPoint> m_Opacity;
+  std::string                  m_Name;
+  std::vector<ColorPoint>      m_Color;
+  std::vector<OpacityPoint>    m_Opacity;
+  std::optional<PresetShading> m_Shading;
 };
 
 /** \brief A transfer function sampled at every stored value of a volume's range.

@@ -1,9 +1,12 @@
 #include "tfadTransferFunction.h"
 
+#include "tfadDisplayColor.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
+#include <tuple>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,6 +77,42 @@ SlicerList(const std::string & element, const std::string & attribute, const std
                              " numbers but has " + std::to_string(values.size()) + (in.eof() ? "" : " and text that is not a number"));
   }
   return values;
+}
+
+/** A single-number attribute of a preset (shade, ambient, ...), or none when absent. */
+std::optional<double>
+SlicerNumber(const std::string & element, const std::string & attribute, const std::string & preset)
+{
+  const std::string key = " " + attribute + "=\"";
+  const auto        start = element.find(key);
+  if (start == std::string::npos)
+  {
+    return std::nullopt;
+  }
+  const auto         end = element.find('"', start + key.size());
+  std::istringstream in(element.substr(start + key.size(), end - start - key.size()));
+  double             value = 0;
+  if (!(in >> value) || !(in >> std::ws).eof() || !std::isfinite(value))
+  {
+    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " is not a number");
+  }
+  return value;
+}
+
+/** Checks shading coefficients: reflectances in [0, 1], a specular power in [0, 128] (VTK's range). */
+void
+CheckLighting(const Lighting & l, const std::string & where)
+{
+  for (const auto & [name, value, most] : { std::tuple{ "ambient", l.ambient, 1.0 }, std::tuple{ "diffuse", l.diffuse, 1.0 },
+                                            std::tuple{ "specular", l.specular, 1.0 },
+                                            std::tuple{ "specularPower", l.specularPower, 128.0 } })
+  {
+    if (!(value >= 0 && value <= most))
+    {
+      throw std::runtime_error(where + ": " + name + " must lie in [0, " + (most == 1.0 ? "1" : "128") + "], not " +
+                               std::to_string(value));
+    }
+  }
 }
 } // namespace
 
@@ -157,7 +196,21 @@ TransferFunction::FromJson(const std::string & text)
       }
       opacity.push_back({ p[0].get<double>(), p[1].get<double>() });
     }
-    return TransferFunction(j.value("name", std::string()), std::move(color), std::move(opacity));
+    TransferFunction tf(j.value("name", std::string()), std::move(color), std::move(opacity));
+    if (j.contains("shading"))
+    {
+      const auto &  s = j["shading"];
+      PresetShading shading;
+      Lighting &    l = shading.lighting;
+      shading.shade = s.at("shade").get<bool>();
+      l.ambient = s.value("ambient", l.ambient);
+      l.diffuse = s.value("diffuse", l.diffuse);
+      l.specular = s.value("specular", l.specular);
+      l.specularPower = s.value("specularPower", l.specularPower);
+      CheckLighting(l, "transfer function shading");
+      tf.SetShading(shading);
+    }
+    return tf;
   }
   catch (const nlohmann::json::exception & e)
   {
@@ -184,7 +237,23 @@ TransferFunction::ToJson() const
   {
     j["opacity"].push_back({ o.value, o.alpha });
   }
+  if (m_Shading)
+  {
+    const Lighting & l = m_Shading->lighting;
+    j["shading"] = { { "shade", m_Shading->shade },        { "ambient", l.ambient },
+                     { "diffuse", l.diffuse },             { "specular", l.specular },
+                     { "specularPower", l.specularPower } };
+  }
   return j.dump(2);
+}
+
+Compositing
+TransferFunction::IntendedCompositing() const
+{
+  const auto endsWith = [&](const std::string & suffix) {
+    return m_Name.size() >= suffix.size() && m_Name.compare(m_Name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return endsWith("-MIP") ? Compositing::Maximum : endsWith("-MinIP") ? Compositing::Minimum : Compositing::Emission;
 }
 
 TransferFunction
@@ -237,11 +306,27 @@ TransferFunction::FromSlicerPresets(const std::string & xml, const std::string &
       opacity.push_back({ opacityList[n], opacityList[n + 1] });
     }
     std::vector<ColorPoint> color;
+    // VTK (and so Slicer) composites a preset's colours as the display values they are; TFAD's
+    // colours are linear and its PNGs sRGB-encoded: decoded here, an opaque surface shows in the
+    // PNG the colour it shows in Slicer (measured against VTK's ray caster: docs/TransferFunctionFormat.md).
     for (std::size_t n = 0; n < colorList.size(); n += 4)
     {
-      color.push_back({ colorList[n], colorList[n + 1], colorList[n + 2], colorList[n + 3] });
+      color.push_back({ colorList[n], SrgbDecode(colorList[n + 1]), SrgbDecode(colorList[n + 2]), SrgbDecode(colorList[n + 3]) });
     }
-    return TransferFunction(name, std::move(color), std::move(opacity));
+    TransferFunction tf(name, std::move(color), std::move(opacity));
+    if (const std::optional<double> shade = SlicerNumber(element, "shade", name))
+    {
+      PresetShading shading;
+      shading.shade = *shade != 0;
+      Lighting & l = shading.lighting;
+      l.ambient = SlicerNumber(element, "ambient", name).value_or(l.ambient);
+      l.diffuse = SlicerNumber(element, "diffuse", name).value_or(l.diffuse);
+      l.specular = SlicerNumber(element, "specular", name).value_or(l.specular);
+      l.specularPower = SlicerNumber(element, "specularPower", name).value_or(l.specularPower);
+      CheckLighting(l, "Slicer preset " + name);
+      tf.SetShading(shading);
+    }
+    return tf;
   }
   throw std::runtime_error("no Slicer preset named " + name);
 }

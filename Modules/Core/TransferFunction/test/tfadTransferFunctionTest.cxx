@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 
@@ -21,6 +23,20 @@ const char * kSlicer = R"(<?xml version="1.0" encoding="UTF-8"?>
     colorTransfer="8 -1000 0 0 0 500 1 0.5 0.25" />
   <VolumeProperty name="CT-Other" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />
 </VolumeProperties>)";
+/** The message of importing preset "X" from `xml`, or "no error". */
+std::string
+SlicerError(const std::string & xml)
+{
+  try
+  {
+    tfad::TransferFunction::FromSlicerPresets(xml, "X");
+  }
+  catch (const std::runtime_error & e)
+  {
+    return std::string(e.what());
+  }
+  return std::string("no error");
+}
 } // namespace
 
 TEST(TransferFunction, InterpolatesLinearlyAndHoldsTheEnds)
@@ -64,30 +80,52 @@ TEST(TransferFunction, ImportsSlicerPresets)
   EXPECT_EQ(tf.Opacity().size(), 3u);
   EXPECT_EQ(tf.Color().size(), 2u);
   EXPECT_FLOAT_EQ(tf.Evaluate(100).alpha, 0.2f);
-  EXPECT_FLOAT_EQ(tf.Evaluate(500).b, 0.25f);
+  // Slicer's colours are display (sRGB) values: linear here.
+  EXPECT_FLOAT_EQ(tf.Evaluate(500).b, float(std::pow((0.25 + 0.055) / 1.055, 2.4)));
+  EXPECT_FLOAT_EQ(tf.Evaluate(500).r, 1.0f);
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"), std::runtime_error);
   const std::string bad = R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)";
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(bad, "X"), std::runtime_error);
-  const auto error = [](const std::string & preset) {
-    try
-    {
-      tfad::TransferFunction::FromSlicerPresets(preset, "X");
-    }
-    catch (const std::runtime_error & e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(error(R"(<VolumeProperty name="X" scalarOpacity="-2 0 1" colorTransfer="4 0 1 1 1" />)"),
+  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" scalarOpacity="-2 0 1" colorTransfer="4 0 1 1 1" />)"),
             "Slicer preset X: scalarOpacity does not start with a count of numbers");
-  EXPECT_EQ(error(R"(<VolumeProperty name="X" scalarOpacity="2 0 one" colorTransfer="4 0 1 1 1" />)"),
+  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" scalarOpacity="2 0 one" colorTransfer="4 0 1 1 1" />)"),
             "Slicer preset X: scalarOpacity announces 2 numbers but has 1 and text that is not a number");
 
   const auto path = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "presets.xml";
   std::filesystem::create_directories(path.parent_path());
   std::ofstream(path) << kSlicer;
   EXPECT_FLOAT_EQ(tfad::TransferFunction::Load(path.string() + ":CT-Other").Evaluate(3).alpha, 1.0f);
+}
+
+TEST(TransferFunction, SlicerPresetsBringTheirShadingAndMipTheirCompositing)
+{
+  // CT-Test gives shade, ambient and diffuse; specular and its power are TFAD's defaults.
+  const tfad::TransferFunction shaded = tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Test");
+  ASSERT_TRUE(shaded.Shading());
+  EXPECT_TRUE(shaded.Shading()->shade);
+  EXPECT_EQ(shaded.Shading()->lighting, (tfad::Lighting{ 0.1, 0.9, 0.2, 40 }));
+  EXPECT_EQ(shaded.IntendedCompositing(), tfad::Compositing::Emission);
+  // No shade attribute: the TF says nothing of shading; the scene decides.
+  EXPECT_FALSE(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Other").Shading());
+
+  const std::string mip = R"(<VolumeProperty name="CT-MIP" shade="0" specular="0.5" specularPower="1" )"
+                          R"(scalarOpacity="4 -600 0 700 1" colorTransfer="4 0 1 1 1" />)";
+  const tfad::TransferFunction projection = tfad::TransferFunction::FromSlicerPresets(mip, "CT-MIP");
+  EXPECT_EQ(projection.IntendedCompositing(), tfad::Compositing::Maximum);
+  EXPECT_FALSE(projection.Shading()->shade);
+  EXPECT_EQ(projection.Shading()->lighting, (tfad::Lighting{ 0.3, 0.7, 0.5, 1 }));
+
+  // The JSON format carries the same (docs/TransferFunctionFormat.md).
+  const tfad::TransferFunction again = tfad::TransferFunction::FromJson(shaded.ToJson());
+  EXPECT_EQ(again.Shading(), shaded.Shading());
+  EXPECT_FALSE(tfad::TransferFunction::FromJson(kJson).Shading());
+
+  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="1" ambient="1.5" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
+            "Slicer preset X: ambient must lie in [0, 1], not 1.500000");
+  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="yes" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
+            "Slicer preset X: shade is not a number");
+  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="1" specularPower="300" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
+            "Slicer preset X: specularPower must lie in [0, 128], not 300.000000");
 }
 
 TEST(TransferFunctionTable, EveryStoredValueHasItsEntryWithStepCorrectedOpacity)

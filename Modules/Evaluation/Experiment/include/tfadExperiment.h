@@ -32,7 +32,8 @@ struct ExperimentSettings
   std::vector<double>      sweepSteps{ 0.25, 0.5, 1, 2 };
   std::size_t              panelRatioIndex = 2;  ///< the ratio of the image panels (15 of the defaults)
   /** Timing rounds: every run once per round, so a load spike hits all runs alike; more rounds
-   *  (up to twice this) while some stage's spread exceeds kLargeSpread. */
+   *  (up to twice this) while the spread of a plotted time (a run's total, its interblock
+   *  render) exceeds kLargeSpread. */
   unsigned                 repeats = 5;
   ProgressCallback         progress;
 };
@@ -107,7 +108,7 @@ struct ExperimentResult
 
   /** The run with this label, or null. */
   const RunRecord * Find(const std::string & label) const;
-  /** The largest spread of any stage of any run. */
+  /** The largest spread of a plotted time: a run's total, its interblock (adaptive) render. */
   double LargestSpread() const;
 };
 

@@ -269,10 +269,7 @@ ExperimentResult::LargestSpread() const
   double largest = 0;
   for (const RunRecord & r : runs)
   {
-    for (const Timing * t : { &r.select, &r.decode, &r.render, &r.interblockAdaptive.render, &r.interblockFixed.render })
-    {
-      largest = std::max(largest, t->Spread());
-    }
+    largest = std::max({ largest, r.total.Spread(), r.interblockAdaptive.render.Spread() });
   }
   return largest;
 }
@@ -551,16 +548,11 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   };
 
   const unsigned minimumRounds = std::max(1u, settings.repeats), mostRounds = 2 * minimumRounds;
-  const auto     spreadLarge = [&] {
-    for (const Rounds & t : times)
-      for (const std::vector<double> * stage : { &t.select, &t.decode, &t.render, &t.adaptive, &t.fixed })
-      {
-        if (Timing::Of(*stage).Spread() > kLargeSpread)
-        {
-          return true;
-        }
-      }
-    return false;
+  // The plotted times decide (a stage of a millisecond spreads widely and matters little).
+  const auto spreadLarge = [&] {
+    return std::any_of(times.begin(), times.end(), [](const Rounds & t) {
+      return Timing::Of(t.total).Spread() > kLargeSpread || Timing::Of(t.adaptive).Spread() > kLargeSpread;
+    });
   };
   result.loadBefore = LoadAverage();
   unsigned round = 0;
@@ -571,8 +563,11 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       visit(k, round == 0);
       if (settings.progress)
       {
-        const double planned = std::max(minimumRounds, round + 1);
-        settings.progress(std::min(1.0, (double(round) + double(k + 1) / double(runs.size())) / planned));
+        // The rounds asked for fill 90%; rounds added for a large spread the rest.
+        const double within = double(k + 1) / double(runs.size());
+        settings.progress(round < minimumRounds
+                            ? 0.9 * (double(round) + within) / double(minimumRounds)
+                            : 0.9 + 0.1 * (double(round - minimumRounds) + within) / double(mostRounds - minimumRounds));
       }
     }
   }

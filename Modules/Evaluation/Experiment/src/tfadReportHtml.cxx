@@ -206,7 +206,7 @@ WriteReportHtml(const ExperimentResult & result, const std::string & path)
   std::ostringstream html;
   const std::string  title = "TFAD experiment: " + result.name;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << EscapeXml(title)
-       << "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1300px}table{border-collapse:collapse;"
+       << "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1450px}table{border-collapse:collapse;"
           "font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}td.spread{background:#fde0c5}"
           "figure{display:inline-block;margin:6px;text-align:center;vertical-align:top}figure img{display:block;"
           "margin:2px auto;image-rendering:pixelated}.framed{position:relative;display:inline-block}.crop{position:"

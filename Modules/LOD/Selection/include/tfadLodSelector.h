@@ -68,11 +68,15 @@ struct SelectionRequest
   bool                interpolationApron = true;
   glm::dvec3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
   double              renderStep = 0.5;
+  /** How the render composites: occlusion is an effect of emission and absorption, so MIP and
+   *  MinIP never apply it (a MIP pixel shows the largest value on its ray, whatever lies before). */
+  Compositing         compositing = Compositing::Emission;
 };
 
 /** The request of LOD settings for a TF, a view direction and the render's step. */
 SelectionRequest MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf,
-                                      const glm::dvec3 & viewDirection, double renderStep);
+                                      const glm::dvec3 & viewDirection, double renderStep,
+                                      Compositing compositing = Compositing::Emission);
 
 /** What a selection chose and what it cost. */
 struct SelectionOutcome
@@ -108,7 +112,7 @@ public:
   struct Counters
   {
     std::size_t significance = 0;
-    std::size_t occlusion = 0;
+    std::size_t occlusion = 0; ///< the view-dependent stage: occlusion, or a projection's weights
     std::size_t queue = 0;
   };
   const Counters & StageCounts() const { return m_Counters; }

@@ -1,6 +1,7 @@
 #include "tfadLodSelector.h"
 
 #include "tfadParallel.h"
+#include "tfadProjectionVisibility.h"
 
 #include <algorithm>
 #include <chrono>
@@ -163,7 +164,7 @@ LodSchemeName(LodScheme scheme)
 
 SelectionRequest
 MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf, const glm::dvec3 & viewDirection,
-                     double renderStep)
+                     double renderStep, Compositing compositing)
 {
   SelectionRequest request;
   request.scheme = lod.scheme;
@@ -174,6 +175,7 @@ MakeSelectionRequest(const LodSettings & lod, const TransferFunction & tf, const
   request.precisionLayers = lod.precisionLayers;
   request.viewDirection = viewDirection;
   request.renderStep = renderStep;
+  request.compositing = compositing;
   return request;
 }
 
@@ -237,9 +239,10 @@ namespace
 constexpr double kOpaqueAlphaPerMm = 0.25;
 
 bool
-Applies(OcclusionMode mode, const TransferFunctionContent & content)
+Applies(OcclusionMode mode, const TransferFunctionContent & content, Compositing compositing)
 {
-  return mode == OcclusionMode::On || (mode == OcclusionMode::Auto && content.MaxAlpha() >= kOpaqueAlphaPerMm);
+  return compositing == Compositing::Emission &&
+         (mode == OcclusionMode::On || (mode == OcclusionMode::Auto && content.MaxAlpha() >= kOpaqueAlphaPerMm));
 }
 } // namespace
 
@@ -247,7 +250,8 @@ bool
 LodSelector::OcclusionApplies(const SelectionRequest & request) const
 {
   return Applies(request.occlusion,
-                 TransferFunctionContent(request.transferFunction, m_Reader.Header().encoding, m_Low, m_High));
+                 TransferFunctionContent(request.transferFunction, m_Reader.Header().encoding, m_Low, m_High),
+                 request.compositing);
 }
 
 SelectionOutcome
@@ -346,13 +350,15 @@ LodSelector::Select(const SelectionRequest & r)
     significanceMs = Milliseconds(start);
   }
 
-  // Stage 2: occlusion (depends on the TF and the viewpoint).
-  const bool useOcclusion = Applies(r.occlusion, *c.content);
-  // Occlusion weighs the priority queues; virtually lossless keeps every significant block whole.
-  const bool needsOcclusion = useOcclusion && (r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality);
+  // Stage 2: the view's weights (depend on the TF and the viewpoint): occlusion for emission;
+  // for a projection, which blocks' extremes another block's range hides (the significance
+  // stays emission's: the extreme alone measured worse, docs/Lod.md).
+  const bool weighted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality;
+  const bool needsOcclusion = weighted && Applies(r.occlusion, *c.content, r.compositing);
+  const bool needsProjectionWeights = weighted && r.compositing != Compositing::Emission;
   key.str("");
-  key << needsOcclusion;
-  if (needsOcclusion) // without occlusion the viewpoint changes nothing
+  key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing);
+  if (needsOcclusion || needsProjectionWeights) // else the viewpoint changes nothing
   {
     key << '|' << r.viewDirection[0] << ',' << r.viewDirection[1] << ',' << r.viewDirection[2] << '|'
         << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN;
@@ -369,6 +375,12 @@ LodSelector::Select(const SelectionRequest & r)
       }
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, glm::normalize(r.viewDirection),
                                    r.occlusionParameters, r.renderStep);
+      ++m_Counters.occlusion;
+      occlusionMs = Milliseconds(start);
+    }
+    else if (needsProjectionWeights)
+    {
+      c.weights = ProjectionWeights(m_Reader.Grid(), header.geometry, metadata, glm::normalize(r.viewDirection), r.compositing);
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }
@@ -425,7 +437,7 @@ LodSelector::Select(const SelectionRequest & r)
     }
     outcome.bytes = m_Reader.MetadataBytes() + outcome.selection.dataBytes;
     outcome.achievedRatio = RatioAgainstTwelveBits(voxels, outcome.bytes);
-    outcome.occlusionUsed = !c.weights.empty();
+    outcome.occlusionUsed = needsOcclusion;
     const bool targeted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality ||
                           r.scheme == LodScheme::ReconstructionError;
     if (targeted && !outcome.selection.budgetMet)

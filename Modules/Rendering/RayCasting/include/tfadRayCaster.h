@@ -28,6 +28,10 @@ struct RenderSettings
   double      earlyTermination = 0.995; ///< a ray stops at this opacity; 1 or more never stops early
   bool        emptySpaceSkipping = true;
   bool        shading = false;
+  Lighting    lighting;    ///< the coefficients of `shading`
+  /** Emission (front to back) or the TF at the ray's largest (MIP) or smallest value (MinIP);
+   *  MIP and MinIP take no shading, early termination or empty-space skipping, as in VTK. */
+  Compositing compositing = Compositing::Emission;
   /** A multiresolution volume's blocks sampled at their own spacing (step x 16 / side), the
    *  opacity corrected for each segment's length; off (the default): every block at `step`.
    *  Measured on philips-s2010 (docs/Multiresolution.md): 20-30% less render time for 15-50%
@@ -59,7 +63,7 @@ struct PixelRegion
  * voxels and the next one along each axis; for interblock interpolation the blocks whose
  * weight reaches into the cell) have no opacity: exactly, since a segment inside such a cell
  * cannot have any. Gradients (central differences of the interpolated volume) are computed
- * only with shading on.
+ * only with shading on, lit as RenderSettings::lighting says.
  */
 class RayCaster
 {
@@ -105,6 +109,10 @@ private:
   bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
   template <typename TSampler, typename TClassifier>
   void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
+  /** MIP or MinIP: the largest or smallest sample on the ray's lattice, then the TF there (its
+   *  opacity per unit distance, 1 mm, as VTK's). */
+  template <typename TSampler>
+  void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
   /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
   void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
   template <typename TLanes>

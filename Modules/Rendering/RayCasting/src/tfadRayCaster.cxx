@@ -241,10 +241,11 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
       const double length = glm::length(gradient);
       if (length > kFlatGradient)
       {
-        // A headlight: diffuse from the gradient's angle to the ray, a little specular.
-        const double cosine = std::abs(glm::dot(gradient, ray.direction)) / length;
-        const double shade = 0.3 + 0.7 * cosine;
-        const double specular = 0.2 * std::pow(cosine, 40) * segment.a;
+        // A headlight (Phong, two-sided): diffuse from the gradient's angle to the ray, specular along it.
+        const Lighting & light = m_Settings.lighting;
+        const double     cosine = std::abs(glm::dot(gradient, ray.direction)) / length;
+        const double     shade = light.ambient + light.diffuse * cosine;
+        const double     specular = light.specular * std::pow(cosine, light.specularPower) * segment.a;
         segment.r = float(segment.r * shade + specular);
         segment.g = float(segment.g * shade + specular);
         segment.b = float(segment.b * shade + specular);
@@ -283,12 +284,52 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
 
 template <typename TSampler>
 void
+RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const
+{
+  IndexRay ray3;
+  double   tEnter = 0, tExit = 0;
+  if (!Enter(ray, ray3, tEnter, tExit))
+  {
+    return;
+  }
+  const bool    maximum = m_Settings.compositing == Compositing::Maximum;
+  const auto    at = [&](double t) {
+    const glm::dvec3 p = ray3.At(t);
+    return sampler(float(p[0]), float(p[1]), float(p[2]));
+  };
+  float         extreme = at(tEnter);
+  std::uint64_t samples = 1;
+  for (auto k = LatticeBelow(tEnter, m_Settings.step) + 1;; ++k)
+  {
+    const double t = std::min(double(k) * m_Settings.step, tExit);
+    const float  value = at(t);
+    extreme = maximum ? std::max(extreme, value) : std::min(extreme, value);
+    ++samples;
+    if (t >= tExit)
+    {
+      break;
+    }
+  }
+  m_Samples += samples;
+  const TransferFunctionTable::Entry e = m_Point.At(extreme);
+  const float                        a = 1.0f - std::exp(-e.tau);
+  pixel[0] = e.r * a;
+  pixel[1] = e.g * a;
+  pixel[2] = e.b * a;
+  pixel[3] = a;
+}
+
+template <typename TSampler>
+void
 RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
   // Eight rays at a time where the CPU and the effects allow (MarchPacket reads the volume itself).
+  // (The packets raise the specular cosine to whole powers only.)
   const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && PacketsAvailable() &&
+                       m_Settings.compositing == Compositing::Emission &&
+                       m_Settings.lighting.specularPower == std::round(m_Settings.lighting.specularPower) &&
                        m_PacketIndexFits && (std::is_same_v<TSampler, TrilinearSampler> || !m_Settings.adaptiveSampling);
   if (packets)
   {
@@ -317,7 +358,11 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
       float *   pixel = rgba + (j - region.y0) * rowPitch + 4 * (i - region.x0);
       const Ray ray = rays(double(i), double(j));
       std::fill(pixel, pixel + 4, 0.0f);
-      if (m_Settings.preIntegration)
+      if (m_Settings.compositing != Compositing::Emission)
+      {
+        MarchExtremum(sampler, ray, pixel);
+      }
+      else if (m_Settings.preIntegration)
       {
         March(sampler, ray, m_PreIntegrated, pixel);
       }

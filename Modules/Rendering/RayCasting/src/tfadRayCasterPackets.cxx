@@ -645,10 +645,16 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
         const Floats shaded = _mm256_and_ps(lit, _mm256_cmp_ps(norm, Set(float(kFlatGradient)), _CMP_GT_OQ));
         const Floats along = _mm256_fmadd_ps(gradient[0], view[0], _mm256_fmadd_ps(gradient[1], view[1], _mm256_mul_ps(gradient[2], view[2])));
         const Floats cosine = _mm256_div_ps(_mm256_andnot_ps(signMask, along), _mm256_max_ps(norm, Set(float(kFlatGradient))));
-        const Floats shade = _mm256_fmadd_ps(Set(0.7f), cosine, Set(0.3f));
-        const Floats c2 = _mm256_mul_ps(cosine, cosine), c4 = _mm256_mul_ps(c2, c2), c8 = _mm256_mul_ps(c4, c4);
-        const Floats c32 = _mm256_mul_ps(_mm256_mul_ps(c8, c8), _mm256_mul_ps(c8, c8));
-        const Floats specular = _mm256_mul_ps(_mm256_mul_ps(Set(0.2f), _mm256_mul_ps(c32, c8)), segmentAlpha);
+        const Lighting & light = m_Settings.lighting;
+        const Floats     shade = _mm256_fmadd_ps(Set(float(light.diffuse)), cosine, Set(float(light.ambient)));
+        // cosine^power for a whole power, by squaring (RenderWith sends other powers one ray at a time).
+        Floats raised = one, square = cosine;
+        for (auto power = static_cast<unsigned long>(light.specularPower); power > 0; power >>= 1)
+        {
+          raised = (power & 1) ? _mm256_mul_ps(raised, square) : raised;
+          square = _mm256_mul_ps(square, square);
+        }
+        const Floats specular = _mm256_mul_ps(_mm256_mul_ps(Set(float(light.specular)), raised), segmentAlpha);
         for (int c = 0; c < 3; ++c)
         {
           colour[c] = _mm256_blendv_ps(colour[c], _mm256_fmadd_ps(colour[c], shade, specular), shaded);

@@ -247,11 +247,14 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
                                          tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1), tfad::Camera::Orbit(s.geometry, 33, 21, 7, 1.2),
                                          inside })
     {
-      for (const auto & [skipping, shading] : { std::pair{ true, false }, std::pair{ false, false }, std::pair{ true, true } })
+      // The last case: a Slicer CT preset's lighting (specular power 10, not TFAD's 40).
+      for (const auto & [skipping, shading, preset] : { std::tuple{ true, false, false }, std::tuple{ false, false, false },
+                                                        std::tuple{ true, true, false }, std::tuple{ true, true, true } })
       {
         tfad::RenderSettings one = Small(61);
         one.emptySpaceSkipping = skipping;
         one.shading = shading;
+        one.lighting = preset ? tfad::Lighting{ 0.1, 0.9, 0.2, 10 } : tfad::Lighting{};
         one.step = 0.37;
         one.rayPackets = false;
         tfad::RenderSettings packets = one;
@@ -268,5 +271,74 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
         EXPECT_GT(opaque, 0.3f); // every view shows something
       }
     }
+  }
+}
+
+TEST(RayCaster, LightingCoefficientsAreThoseOfTheSettings)
+{
+  const Scene s = MakeScene({ 32, 32, 32 }, { 1, 1, 1 }, [](auto x, auto, auto) { return x > 16 ? 1000 : 0; });
+  const auto  camera = tfad::Camera::Orbit(s.geometry, 60, 20, 0, 1);
+  for (bool packets : { false, true })
+  {
+    auto settings = Small(24);
+    settings.rayPackets = packets;
+    const auto flat = Render(s, Step(500, 0.5), camera, settings);
+    settings.shading = true;
+    settings.lighting = { 1, 0, 0, 10 }; // ambient alone: the unshaded colour
+    EXPECT_EQ(Render(s, Step(500, 0.5), camera, settings), flat) << "packets " << packets;
+    settings.lighting = { 0.5, 0, 0, 10 }; // half of it where the gradient is not flat
+    const auto half = Render(s, Step(500, 0.5), camera, settings);
+    double     darkest = 1;
+    for (std::size_t n = 0; n < flat.size(); n += 4)
+    {
+      EXPECT_EQ(half[n + 3], flat[n + 3]); // shading leaves opacity alone
+      darkest = flat[n] > 0.1f ? std::min(darkest, double(half[n]) / flat[n]) : darkest;
+    }
+    EXPECT_NEAR(darkest, 0.5, 1e-3) << "packets " << packets; // the slab's face, lit by ambient alone
+  }
+}
+
+TEST(RayCaster, MaximumAndMinimumIntensityShowTheTfAtTheExtremeValueOnTheRay)
+{
+  // Background 100; along the central rays down z a bright box (900) and a dark one (-500).
+  const Scene s = MakeScene({ 24, 24, 24 }, { 1, 1, 1 }, [](auto x, auto y, auto z) {
+    const bool central = x >= 8 && x <= 15 && y >= 8 && y <= 15;
+    return central && z >= 14 && z <= 18 ? 900 : central && z >= 4 && z <= 7 ? -500 : 100;
+  });
+  // Red rises and blue falls with the value; opacity per mm from 0.2 to 0.8.
+  const tfad::TransferFunction tf("ramp", { { -1000, 0, 0, 1 }, { 1000, 1, 0, 0 } }, { { -1000, 0.2 }, { 1000, 0.8 } });
+  const auto                   expected = [](double v) {
+    const double t = (v + 1000) / 2000, alpha = 0.2 + 0.6 * t;
+    return std::array<double, 4>{ t * alpha, 0, (1 - t) * alpha, alpha };
+  };
+  const auto camera = tfad::Camera::Orbit(s.geometry, 0, 90, 0, 1); // down the z axis
+  for (const auto & [compositing, extreme] : { std::pair{ tfad::Compositing::Maximum, 900.0 },
+                                               std::pair{ tfad::Compositing::Minimum, -500.0 } })
+  {
+    auto settings = Small(24);
+    settings.compositing = compositing;
+    const auto image = Render(s, tf, camera, settings);
+    const auto centre = expected(extreme);
+    for (std::size_t c = 0; c < 4; ++c)
+    {
+      EXPECT_NEAR(image[4 * (12 * 24 + 12) + c], centre[c], 1e-5) << tfad::CompositingName(compositing) << " channel " << c;
+    }
+    // Every ray that meets the volume shows a value between the extremes, none more opaque.
+    const double low = expected(std::min(extreme, 100.0))[3], high = expected(std::max(extreme, 100.0))[3];
+    std::size_t  hits = 0;
+    for (std::size_t n = 3; n < image.size(); n += 4)
+    {
+      if (image[n] > 0)
+      {
+        ++hits;
+        EXPECT_GE(image[n], low - 1e-5);
+        EXPECT_LE(image[n], high + 1e-5);
+      }
+    }
+    EXPECT_GT(hits, 150u);
+    // Shading and early termination are effects of emission: a projection ignores them.
+    settings.shading = true;
+    settings.earlyTermination = 0.5;
+    EXPECT_EQ(Render(s, tf, camera, settings), image) << tfad::CompositingName(compositing);
   }
 }

@@ -43,6 +43,16 @@ struct Scene
   RenderSettings                  settings;
   std::array<double, 3>           background{ 0, 0, 0 };
   LodSettings                     lod;
+  /** Whether the scene (or a flag over it) said shading and compositing; where it did not, the
+   *  TF's own apply (ApplyTransferFunctionAppearance). */
+  bool                            shadingGiven = false, compositingGiven = false;
+
+  /** \brief What the TF asks of the render where the scene is silent, as 3D Slicer shows a preset.
+   *
+   * A preset's lighting coefficients always (they are the look of its shading); its shade
+   * flag unless shadingGiven; a MIP preset's compositing unless compositingGiven.
+   */
+  void ApplyTransferFunctionAppearance();
 
   /** Throws std::runtime_error naming the field for any value outside docs/SceneFormat.md's ranges
    *  (tfadSceneValidation.h); Load and FromJson call it, the command line after its flags. */

@@ -133,7 +133,20 @@ Scene::FromJson(const std::string & text, const std::string & folder)
     {
       const auto & e = j["effects"];
       scene.settings.preIntegration = e.value("preIntegration", scene.settings.preIntegration);
+      scene.shadingGiven = e.contains("shading");
       scene.settings.shading = e.value("shading", scene.settings.shading);
+      if (e.contains("compositing"))
+      {
+        try
+        {
+          scene.settings.compositing = ParseCompositing(e["compositing"].get<std::string>());
+        }
+        catch (const std::invalid_argument & error)
+        {
+          throw std::runtime_error(std::string("effects: ") + error.what());
+        }
+        scene.compositingGiven = true;
+      }
       scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
       scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
       scene.settings.adaptiveSampling = e.value("adaptiveSampling", scene.settings.adaptiveSampling);
@@ -163,8 +176,27 @@ Scene::FromJson(const std::string & text, const std::string & folder)
   {
     throw std::runtime_error(std::string("scene JSON: ") + e.what());
   }
+  scene.ApplyTransferFunctionAppearance();
   scene.Validate();
   return scene;
+}
+
+void
+Scene::ApplyTransferFunctionAppearance()
+{
+  if (!transferFunction)
+  {
+    return;
+  }
+  if (const std::optional<PresetShading> & preset = transferFunction->Shading())
+  {
+    settings.lighting = preset->lighting;
+    settings.shading = shadingGiven ? settings.shading : preset->shade;
+  }
+  if (!compositingGiven)
+  {
+    settings.compositing = transferFunction->IntendedCompositing();
+  }
 }
 
 } // namespace tfad

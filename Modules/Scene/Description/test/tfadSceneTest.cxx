@@ -107,3 +107,31 @@ TEST(Scene, ValuesThatGiveBlankImagesOrEndlessRendersAreRefusedNamingTheField)
   scene.settings.step = 0.5;
   EXPECT_NO_THROW(scene.Validate());
 }
+
+TEST(Scene, ATransferFunctionsShadingAndCompositingApplyWhereTheSceneIsSilent)
+{
+  const char * inline_ = R"({"transferFunction": {"name": "CT-Bone-MIP", "color": [[0, 1, 1, 1]], "opacity": [[0, 0], [500, 1]],
+                           "shading": {"shade": true, "ambient": 0.1, "diffuse": 0.9, "specular": 0.2, "specularPower": 10}})";
+  const tfad::Scene silent = tfad::Scene::FromJson(std::string(inline_) + "}");
+  EXPECT_TRUE(silent.settings.shading);
+  EXPECT_EQ(silent.settings.lighting, (tfad::Lighting{ 0.1, 0.9, 0.2, 10 }));
+  EXPECT_EQ(silent.settings.compositing, tfad::Compositing::Maximum);
+
+  const tfad::Scene says = tfad::Scene::FromJson(std::string(inline_) + R"(, "effects": {"shading": false, "compositing": "composite"}})");
+  EXPECT_FALSE(says.settings.shading);
+  EXPECT_EQ(says.settings.lighting, (tfad::Lighting{ 0.1, 0.9, 0.2, 10 })); // the coefficients still the preset's
+  EXPECT_EQ(says.settings.compositing, tfad::Compositing::Emission);
+
+  const tfad::Scene minimum = tfad::Scene::FromJson(R"({"effects": {"compositing": "minip"}})");
+  EXPECT_EQ(minimum.settings.compositing, tfad::Compositing::Minimum);
+  EXPECT_EQ(minimum.settings.lighting, tfad::Lighting{}); // no TF: TFAD's own
+  try
+  {
+    tfad::Scene::FromJson(R"({"effects": {"compositing": "average"}})");
+    FAIL() << "no exception";
+  }
+  catch (const std::runtime_error & e)
+  {
+    EXPECT_STREQ(e.what(), "effects: unknown compositing 'average' (composite, mip or minip)");
+  }
+}

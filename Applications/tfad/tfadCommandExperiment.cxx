@@ -151,6 +151,7 @@ ApplyArguments(const ExperimentArguments & args, const CLI::App & command, Exper
   }
   settings.render.step = args.step;
   settings.render.width = settings.render.height = args.quick ? std::min<std::size_t>(args.size, 256) : args.size;
+  ApplyTransferFunctionAppearance(settings.transferFunction, settings.render, false, false); // as tfad render would
   settings.occlusion = ParseOcclusionMode(args.occlusion);
   settings.renderSweep = !args.noSweep;
   settings.repeats = args.repeats;

@@ -387,6 +387,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   base.occlusionParameters = settings.occlusionParameters;
   base.viewDirection = glm::normalize(camera.target - camera.eye);
   base.renderStep = settings.render.step;
+  base.compositing = settings.render.compositing;
   ExperimentResult result;
   result.occlusionApplies = LodSelector(lossless).OcclusionApplies(base);
   const std::vector<RunRecord> plan = PlanRuns(settings, result.occlusionApplies);

@@ -29,6 +29,11 @@ struct CameraSpec
   Camera Resolve(const ImageGeometry & volume) const;
 };
 
+/** A TF's own shading (a Slicer preset's lighting always, its shade flag unless shadingGiven)
+ *  and compositing (MIP for a "*-MIP" preset, unless compositingGiven) on render settings. */
+void ApplyTransferFunctionAppearance(const TransferFunction & tf, RenderSettings & settings, bool shadingGiven,
+                                     bool compositingGiven);
+
 /** \brief Everything a render needs besides the voxels (docs/SceneFormat.md).
  *
  * Parsed once into typed fields; the command line overrides them field by field and the
@@ -47,11 +52,8 @@ struct Scene
    *  TF's own apply (ApplyTransferFunctionAppearance). */
   bool                            shadingGiven = false, compositingGiven = false;
 
-  /** \brief What the TF asks of the render where the scene is silent, as 3D Slicer shows a preset.
-   *
-   * A preset's lighting coefficients always (they are the look of its shading); its shade
-   * flag unless shadingGiven; a MIP preset's compositing unless compositingGiven.
-   */
+  /** What the TF asks of the render where the scene is silent, as 3D Slicer shows a preset
+   *  (the free function of that name, with the scene's flags). */
   void ApplyTransferFunctionAppearance();
 
   /** Throws std::runtime_error naming the field for any value outside docs/SceneFormat.md's ranges

@@ -182,20 +182,26 @@ Scene::FromJson(const std::string & text, const std::string & folder)
 }
 
 void
-Scene::ApplyTransferFunctionAppearance()
+ApplyTransferFunctionAppearance(const TransferFunction & tf, RenderSettings & settings, bool shadingGiven,
+                                bool compositingGiven)
 {
-  if (!transferFunction)
-  {
-    return;
-  }
-  if (const std::optional<PresetShading> & preset = transferFunction->Shading())
+  if (const std::optional<PresetShading> & preset = tf.Shading())
   {
     settings.lighting = preset->lighting;
     settings.shading = shadingGiven ? settings.shading : preset->shade;
   }
   if (!compositingGiven)
   {
-    settings.compositing = transferFunction->IntendedCompositing();
+    settings.compositing = tf.IntendedCompositing();
+  }
+}
+
+void
+Scene::ApplyTransferFunctionAppearance()
+{
+  if (transferFunction)
+  {
+    tfad::ApplyTransferFunctionAppearance(*transferFunction, settings, shadingGiven, compositingGiven);
   }
 }
 

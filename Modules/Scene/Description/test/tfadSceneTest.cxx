@@ -122,6 +122,12 @@ TEST(Scene, ATransferFunctionsShadingAndCompositingApplyWhereTheSceneIsSilent)
   EXPECT_EQ(says.settings.lighting, (tfad::Lighting{ 0.1, 0.9, 0.2, 10 })); // the coefficients still the preset's
   EXPECT_EQ(says.settings.compositing, tfad::Compositing::Emission);
 
+  // The same for render settings alone (the experiment's), with the flags the caller has.
+  tfad::RenderSettings settings;
+  tfad::ApplyTransferFunctionAppearance(*silent.transferFunction, settings, false, true);
+  EXPECT_TRUE(settings.shading);
+  EXPECT_EQ(settings.compositing, tfad::Compositing::Emission); // given: left alone
+
   const tfad::Scene minimum = tfad::Scene::FromJson(R"({"effects": {"compositing": "minip"}})");
   EXPECT_EQ(minimum.settings.compositing, tfad::Compositing::Minimum);
   EXPECT_EQ(minimum.settings.lighting, tfad::Lighting{}); // no TF: TFAD's own

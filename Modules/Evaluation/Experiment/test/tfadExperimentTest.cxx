@@ -188,9 +188,15 @@ TEST(Experiment, TimingsComeFromInterleavedRounds)
     EXPECT_GE(run.total.max, run.select.min + run.decode.min + run.render.min) << run.label;
     EXPECT_LE(run.total.min, run.select.max + run.decode.max + run.render.max) << run.label;
   }
-  EXPECT_GE(result.loadBefore[0], 0);
-  EXPECT_GE(result.loadAfter[0], 0);
-  EXPECT_GE(result.LargestSpread(), 0);
+  // The warning's spread is that of the plotted times: each run's total and interblock render.
+  double largest = 0;
+  for (const tfad::RunRecord & run : result.runs)
+  {
+    largest = std::max({ largest, (run.total.max - run.total.min) / run.total.median,
+                         (run.interblockAdaptive.render.max - run.interblockAdaptive.render.min) /
+                           run.interblockAdaptive.render.median });
+  }
+  EXPECT_DOUBLE_EQ(result.LargestSpread(), largest);
 }
 
 TEST(Experiment, TimingOfRoundsIsMedianMinAndMax)

@@ -13,6 +13,8 @@ packages=(
   libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
   dicom3tools                     # dciodvfy: the tests check written series against the CT IOD
   chromium fonts-dejavu-core      # a test renders the experiment's report headless and checks every figure
+  libcurl4-openssl-dev            # reading a sidecar over HTTP(S)
+  nginx-light                     # the remote-reading tests serve sidecars from a loopback nginx
 )
 if [[ "${1:-}" == "--benchmarks" ]]; then
   packages+=(python3-vtk9 xvfb xauth)  # the VTK side of scripts/benchmark-vtk.sh

@@ -3,6 +3,7 @@
 #include "tfadImageOutput.h"
 #include "tfadParallel.h"
 #include "tfadProgressBar.h"
+#include "tfadSidecarLocation.h"
 #include "tfadSidecarReader.h"
 
 #include <CLI/CLI.hpp>
@@ -76,7 +77,7 @@ RunDecompress(const DecompressArguments & args)
 {
   UseThreads(args.threads);
   const Level         level = LevelOfSide(args.level);
-  const SidecarReader reader(args.input);
+  const SidecarReader reader(OpenSidecarSource(args.input));
   const bool          toImageFile = IsWritableImageFile(args.output);
   if (toImageFile)
   {
@@ -100,7 +101,8 @@ RunDecompress(const DecompressArguments & args)
     WriteDicomSeries(reader, *image, level, args.output);
   }
   std::cout << "wrote " << args.output << " at " << LevelName(level) << " (read " << reader.BytesRead() << " of "
-            << std::filesystem::file_size(args.input) << " bytes)\n";
+            << reader.FileBytes() << " bytes)\n";
+  PrintTransfer(std::cout, reader);
 }
 } // namespace
 

@@ -1,6 +1,7 @@
 #include "tfadCommands.h"
 #include "tfadDicomSeriesReader.h"
 #include "tfadProgressBar.h"
+#include "tfadSidecarLocation.h"
 #include "tfadSidecarReader.h"
 #include "tfadTFADImageIO.h"
 
@@ -397,7 +398,7 @@ RunInfo(const InfoArguments & args)
 {
   if (TFADImageIO::New()->CanReadFile(args.input.c_str()))
   {
-    const SidecarReader reader(args.input);
+    const SidecarReader reader(OpenSidecarSource(args.input));
     if (args.json)
     {
       std::cout << SidecarInfoJson(reader, args.input).dump(2) << '\n';
@@ -405,6 +406,7 @@ RunInfo(const InfoArguments & args)
     else
     {
       PrintSidecarInfo(reader, args.input);
+      PrintTransfer(std::cout, reader);
     }
     return;
   }

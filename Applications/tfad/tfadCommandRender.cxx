@@ -8,6 +8,7 @@
 #include "tfadImageFiles.h"
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
+#include "tfadSidecarLocation.h"
 #include "tfadVolumeInput.h"
 #include "tfadVolumeRenderer.h"
 
@@ -262,6 +263,7 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
     UpdateMultiresolutionVolume(reader, outcome.selection, volume, progress.Callback());
   }
   std::cout << "  decoding  " << MillisecondsSince(start) << " ms\n";
+  PrintTransfer(std::cout, reader);
   PrintResident(volume.MemoryBytes(), geometry);
   const VolumeRenderer renderer(volume, geometry, *scene.transferFunction, reader.Header().encoding, scene.settings);
   ProgressBar          progress("rendering");
@@ -312,14 +314,14 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   double      milliseconds = 0;
   if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()) && args.interpolation == "interblock")
   {
-    const SidecarReader reader(scene.volume);
+    const SidecarReader reader(OpenSidecarSource(scene.volume));
     camera = scene.camera.Resolve(reader.Header().geometry);
     image = RenderMultiresolution(reader, scene, camera, milliseconds);
   }
   else if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()))
   {
     // Expanded: every selected block decoded back to 16^3 into a full-resolution volume.
-    const auto reader = std::make_shared<const SidecarReader>(scene.volume);
+    const auto reader = std::make_shared<const SidecarReader>(OpenSidecarSource(scene.volume));
     camera = scene.camera.Resolve(reader->Header().geometry);
     auto decoder = AdaptiveDecompressionImageFilter::New();
     decoder->SetSidecar(reader);
@@ -336,6 +338,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     }
     PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
     std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
+    PrintTransfer(std::cout, *reader);
     PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);
     input.image = decoder->GetOutput();
     input.encoding = reader->Header().encoding;

@@ -1,6 +1,7 @@
 #include "tfadCommands.h"
 #include "tfadLodOptions.h"
 #include "tfadSceneValidation.h"
+#include "tfadSidecarLocation.h"
 
 #include <CLI/CLI.hpp>
 
@@ -26,7 +27,7 @@ void
 RunSelect(const SelectArguments & args, const CLI::App & command)
 {
   UseThreads(args.threads);
-  const SidecarReader reader(args.input);
+  const SidecarReader reader(OpenSidecarSource(args.input));
   LodSelector         selector(reader);
   LodSettings         lod;
   args.lod.Override(lod, command);
@@ -50,6 +51,7 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   else
   {
     PrintSelection(std::cout, outcome, lod, reader.Grid().BlockCount());
+    PrintTransfer(std::cout, reader);
   }
 }
 } // namespace

@@ -20,6 +20,11 @@ if(benchmark_FOUND)
   target_link_libraries(tfadLodBenchmark PRIVATE tfadLOD tfadIODICOM benchmark::benchmark)
   target_compile_definitions(tfadLodBenchmark PRIVATE TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+# Remote reading over a 100 Mbit/s link (docs/RemoteReading.md): a measurement with its own nginx.
+add_executable(tfadRemoteBenchmark tfadRemoteBenchmark.cxx)
+target_link_libraries(tfadRemoteBenchmark PRIVATE tfadRemote tfadLOD tfadRendering tfadIODICOM CURL::libcurl)
+target_include_directories(tfadRemoteBenchmark PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+target_compile_definitions(tfadRemoteBenchmark PRIVATE TFAD_NGINX="${TFAD_NGINX}" TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The occlusion fit (docs/Lod.md): a measurement, not a benchmark; needs no library beyond ours.
 add_executable(tfadOcclusionFit tfadOcclusionFit.cxx)
 target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)

@@ -18,7 +18,7 @@ import tempfile
 # The modules in the order of the data flow; a module may depend only on modules ranked lower.
 RANKS = [
     "Core/Common", "Core/Phantoms", "Core/TransferFunction",
-    "Codec/Wavelet", "Codec/Entropy", "Codec/Sidecar",
+    "Codec/Wavelet", "Codec/Entropy", "Codec/Sidecar", "IO/Remote",
     "Metrics/ImageQuality", "Rendering/RayCasting", "LOD/Selection",
     "Scene/Description", "IO/Images", "Evaluation/Experiment",
     "Bridge/ITK", "IO/DICOM",

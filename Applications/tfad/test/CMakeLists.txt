@@ -5,6 +5,7 @@ tfad_module_test(tfadCommandLineTests
 if(TARGET tfadCommandLineTests)
   target_compile_definitions(tfadCommandLineTests PRIVATE
     TFAD_EXECUTABLE="$<TARGET_FILE:tfad>"
+    TFAD_NGINX="${TFAD_NGINX}"
     TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(tfadCommandLineTests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_link_libraries(tfadCommandLineTests PRIVATE nlohmann_json::nlohmann_json)

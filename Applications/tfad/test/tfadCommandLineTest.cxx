@@ -5,9 +5,11 @@
 #include <itkImageFileWriter.h>
 
 #include "tfadCommandLineTestSupport.h"
+#include "tfadNginxServer.h"
 #include "tfadTestFolder.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -394,4 +396,62 @@ TEST(CommandLine, ImageFilesAreReadInTheirOwnTypeAndRefusedWhereInt16CannotHoldA
   EXPECT_TRUE(Contains(half.err, "half.mha: voxel value 2.500000 is not an integer that int16 can hold")) << half.err;
   EXPECT_FALSE(fs::exists(folder / "big.tfad"));
   EXPECT_FALSE(fs::exists(folder / "half.tfad"));
+}
+
+TEST(CommandLine, ASidecarOverHttpReadsAsTheFileDoes)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  tfad::test::NginxServer server(folder / "nginx", TFAD_NGINX);
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 64 64 48").exitCode, 0);
+  const std::string local = (server.Root() / "x.tfad").string(), url = server.Url("x.tfad");
+  ASSERT_EQ(Tfad("compress " + (folder / "dicom").string() + " -o " + local).exitCode, 0);
+  const std::string tf = " --tf " + std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+
+  const Result info = Tfad("info " + url);
+  ASSERT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_TRUE(Contains(info.out, url + ": TFAD sidecar, format version")) << info.out;
+  EXPECT_TRUE(Contains(info.out, "  fetched   ")) << info.out;
+  const Result json = Tfad("info --json " + url), localJson = Tfad("info --json " + local);
+  ASSERT_EQ(json.exitCode, 0) << json.err;
+  auto withoutInput = [](const std::string & text) {
+    auto j = nlohmann::json::parse(text);
+    j.erase("path");
+    return j;
+  };
+  EXPECT_EQ(withoutInput(json.out), withoutInput(localJson.out));
+
+  const Result select = Tfad("select " + url + tf), localSelect = Tfad("select " + local + tf);
+  ASSERT_EQ(select.exitCode, 0) << select.err;
+  EXPECT_TRUE(Contains(select.out, localSelect.out.substr(0, localSelect.out.find("  stages")))) << select.out;
+  for (const std::string interpolation : { "interblock", "expand" })
+  {
+    const Result remote = Tfad("render " + url + tf + " --width 48 --height 48 --interpolation " + interpolation + " -o " +
+                               (folder / ("remote-" + interpolation + ".exr")).string());
+    ASSERT_EQ(remote.exitCode, 0) << remote.err;
+    EXPECT_TRUE(Contains(remote.out, "  fetched   ")) << remote.out;
+    ASSERT_EQ(Tfad("render " + local + tf + " --width 48 --height 48 --interpolation " + interpolation + " -o " +
+                   (folder / ("local-" + interpolation + ".exr")).string())
+                .exitCode,
+              0);
+    const Result same = Tfad("diff " + (folder / ("remote-" + interpolation + ".exr")).string() + " " +
+                             (folder / ("local-" + interpolation + ".exr")).string());
+    EXPECT_TRUE(Contains(same.out, "ΔE_RMS 0.0000")) << same.out;
+  }
+  // ITK's reader takes the URL too (TFADImageIO).
+  tfad::RegisterImageIOFactories();
+  const auto read = [](const std::string & name) {
+    auto reader = itk::ImageFileReader<itk::Image<std::int16_t, 3>>::New();
+    reader->SetFileName(name);
+    reader->Update();
+    return itk::Image<std::int16_t, 3>::Pointer(reader->GetOutput());
+  };
+  const auto fromServer = read(url), fromFile = read(local);
+  ASSERT_EQ(fromServer->GetLargestPossibleRegion(), fromFile->GetLargestPossibleRegion());
+  EXPECT_TRUE(std::equal(fromFile->GetBufferPointer(), fromFile->GetBufferPointer() + 64 * 64 * 48, fromServer->GetBufferPointer()));
+  EXPECT_EQ(fromServer->GetSpacing(), fromFile->GetSpacing());
+
+  const Result missing = Tfad("render " + server.Url("missing.tfad") + tf + " -o " + (folder / "m.png").string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_EQ(missing.err, "tfad render: error: " + server.Url("missing.tfad") + ": header: bytes 0-65535: not found (HTTP 404)\n");
+  EXPECT_FALSE(fs::exists(folder / "m.png"));
 }

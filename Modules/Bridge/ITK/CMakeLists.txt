@@ -11,7 +11,7 @@ add_library(tfadITKBridgeObjects OBJECT
   src/tfadRayCastImageFilter.cxx
   src/tfadAdaptiveDecompressionImageFilter.cxx
   src/tfadRgbaToSrgbImageFilter.cxx)
-set(bridgeDepends tfadLOD tfadRendering tfadSidecar tfadITK)
+set(bridgeDepends tfadLOD tfadRendering tfadSidecar tfadRemote tfadITK)
 target_include_directories(tfadITKBridgeObjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tfadITKBridgeObjects PUBLIC ${bridgeDepends})
 target_compile_options(tfadITKBridgeObjects PRIVATE ${TFAD_WARNINGS})

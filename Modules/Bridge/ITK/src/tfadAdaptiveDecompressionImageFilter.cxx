@@ -5,6 +5,7 @@
 #include "tfadItkMetaData.h"
 #include "tfadItkProgress.h"
 #include "tfadSelectionDecoding.h"
+#include "tfadSidecarLocation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -30,7 +31,7 @@ AdaptiveDecompressionImageFilter::SetFileName(const std::string & fileName)
 {
   try
   {
-    SetSidecar(std::make_shared<const SidecarReader>(fileName));
+    SetSidecar(std::make_shared<const SidecarReader>(OpenSidecarSource(fileName)));
   }
   catch (const CodecError & e)
   {

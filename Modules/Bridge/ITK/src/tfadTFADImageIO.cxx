@@ -2,6 +2,7 @@
 
 #include "tfadCodecError.h"
 #include "tfadItkMetaData.h"
+#include "tfadSidecarLocation.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarWriter.h"
 
@@ -59,15 +60,14 @@ TFADImageIO::CanReadFile(const char * fileName)
 {
   // A file named .tfad is ours even when damaged: reading it then says what is wrong
   // (bad magic, truncated) instead of every other reader declining it.
-  const std::string name = fileName;
-  if (name.size() > 5)
+  // A URL is ours by its name only: asking a server costs a request per candidate reader.
+  if (NamesSidecar(fileName))
   {
-    std::string extension = name.substr(name.size() - 5);
-    std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (extension == ".tfad")
-    {
-      return true;
-    }
+    return true;
+  }
+  if (IsUrl(fileName))
+  {
+    return false;
   }
   std::ifstream in(fileName, std::ios::binary);
   char          magic[sidecar::kMagic.size()];
@@ -81,7 +81,7 @@ TFADImageIO::Reader()
   {
     try
     {
-      m_Reader = std::make_unique<SidecarReader>(this->GetFileName());
+      m_Reader = std::make_unique<SidecarReader>(OpenSidecarSource(this->GetFileName()));
     }
     catch (const CodecError & e)
     {

@@ -10,7 +10,14 @@
 
 namespace tfad
 {
-/** \brief Random-access bytes a sidecar is read from: a file, memory, later a network.
+/** A span of bytes of a source. */
+struct ByteRange
+{
+  std::uint64_t offset = 0;
+  std::uint64_t length = 0;
+};
+
+/** \brief Random-access bytes a sidecar is read from: a file, memory, a server (IO/Remote).
  *
  * ReadAt is called from several threads at once and must be safe for that. Failures are
  * returned, not thrown, so that the reader can name the section it was reading.
@@ -31,6 +38,13 @@ public:
   virtual std::uint64_t       Size() const = 0;
   /** Exactly `length` bytes at `offset` into `out`; past the end is a Truncated failure. */
   virtual Failure ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out) const = 0;
+  /** The ranges (ascending, not overlapping) the reader is about to read: a remote source
+   *  fetches them in a few requests instead of one per ReadAt. Local sources need nothing. */
+  virtual Failure Prefetch(const std::vector<ByteRange> & ranges) const
+  {
+    static_cast<void>(ranges);
+    return {};
+  }
 };
 
 /** A regular file, read with pread; throws CodecError (Io) if it cannot be opened. */

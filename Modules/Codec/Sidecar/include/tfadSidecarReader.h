@@ -30,7 +30,7 @@ class SidecarReader
 public:
   /** Opens a file. */
   explicit SidecarReader(const std::string & path);
-  /** Reads from any byte source (memory, later a network); errors name source->Name(). */
+  /** Reads from any byte source (memory, a server); errors name source->Name(). */
   explicit SidecarReader(std::unique_ptr<ByteSource> source);
   ~SidecarReader();
   SidecarReader(const SidecarReader &) = delete;
@@ -59,7 +59,18 @@ public:
     return m_Header.sections[sidecar::Data].offset - m_Header.attributes.storedLength;
   }
   std::uint64_t DataBytes() const { return m_Header.sections[sidecar::Data].storedLength; }
+  /** The size of the file (or of what the source holds). */
+  std::uint64_t FileBytes() const { return m_Source->Size(); }
+  const ByteSource & Source() const { return *m_Source; }
   std::uint64_t BytesRead() const { return m_BytesRead; }
+
+  /** \brief Announces the block parts about to be read: block b at (levels[b], precisions[b]),
+   *  none where Discarded, every precision exact when `precisions` is empty.
+   *
+   * A remote source fetches them all at once (coalesced, in parallel); the decodes that follow
+   * then read from its cache. Every batch decode of this reader announces itself; a caller
+   * decoding block by block (DecodeBlockSamples) calls this first. A no-op for local files. */
+  void Prefetch(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions = {}) const;
 
   /** One block at a read level and precision, expanded to 16^3 stored values (clamped to int16). */
   void DecodeBlock(std::size_t block, Level level, std::int16_t * out, std::size_t precision = kExactPrecision) const;
@@ -116,6 +127,8 @@ private:
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
+  /** Passes a plan's ranges to the source's Prefetch; CodecError naming `section` on failure. */
+  void Prefetch(const ReadPlan & plan, const char * section) const;
   /** Decodes a block's segments, already in memory, into quantised coefficients at full scale. */
   void DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                        std::size_t precision, BlockCoefficients & coefficients) const;

@@ -65,6 +65,24 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
     return CheckedSection(std::move(bytes), path, name);
   };
   const auto section = [&](std::size_t s) { return read(m_Header.sections[s], sidecar::SectionName(s)); };
+  {
+    // Everything before the block data in one go (a remote source's first request after the header).
+    std::vector<ByteRange> sections;
+    for (std::size_t s : { std::size_t(sidecar::Tables), std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
+    {
+      sections.push_back({ m_Header.sections[s].offset, m_Header.sections[s].storedLength });
+    }
+    if (m_Header.attributes.storedLength > 0)
+    {
+      sections.push_back({ m_Header.attributes.offset, m_Header.attributes.storedLength });
+    }
+    std::sort(sections.begin(), sections.end(), [](const ByteRange & a, const ByteRange & b) { return a.offset < b.offset; });
+    const ByteSource::Failure failure = m_Source->Prefetch(sections);
+    if (!failure.text.empty())
+    {
+      throw CodecError(failure.code, m_Path, "tables", failure.text);
+    }
+  }
   const std::vector<std::uint8_t> tablesDeflated = section(sidecar::Tables);
   constexpr std::size_t           tableBytes = CodeBook::kTableCount * 2 * coefficients::kSymbolCount;
   if (m_Header.sections[sidecar::Tables].rawLength != tableBytes)
@@ -228,6 +246,41 @@ SidecarReader::Read(const ReadPlan & plan) const
 }
 
 void
+SidecarReader::Prefetch(const ReadPlan & plan, const char * section) const
+{
+  std::vector<ByteRange> ranges;
+  ranges.reserve(plan.Ranges().size());
+  for (const auto & [offset, length] : plan.Ranges())
+  {
+    ranges.push_back({ offset, length });
+  }
+  const ByteSource::Failure failure = m_Source->Prefetch(ranges);
+  if (!failure.text.empty())
+  {
+    throw CodecError(failure.code, m_Path, section, failure.text);
+  }
+}
+
+void
+SidecarReader::Prefetch(const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions) const
+{
+  if (levels.size() != m_Header.blockCount || (!precisions.empty() && precisions.size() != m_Header.blockCount))
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                     "the level and precision maps do not have one entry per block");
+  }
+  ReadPlan plan;
+  for (std::size_t b = 0; b < levels.size(); ++b)
+  {
+    if (levels[b] != Level::Discarded)
+    {
+      Plan(b, levels[b], precisions.empty() ? kExactPrecision : precisions[b], plan);
+    }
+  }
+  Prefetch(plan, "data");
+}
+
+void
 SidecarReader::DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
                                   Level level, std::size_t precision, BlockCoefficients & coefficients) const
 {
@@ -364,14 +417,23 @@ SidecarReader::DecodeRegion(Level level, const std::array<std::size_t, 3> & star
     blockCount[a] = (start[a] + size[a] - 1) / side - firstBlock[a] + 1;
   }
   const std::size_t          touched = blockCount[0] * blockCount[1] * blockCount[2];
-  std::atomic<std::uint64_t> read{ 0 };
-  std::atomic<std::size_t>   finished{ 0 };
-  ParallelFor(0, touched, [&](std::size_t n) {
+  std::vector<Level>         levels(m_Header.blockCount, Level::Discarded);
+  const auto                 blockAt = [&](std::size_t n) {
     const std::array<std::size_t, 3> c{ firstBlock[0] + n % blockCount[0],
                                         firstBlock[1] + (n / blockCount[0]) % blockCount[1],
                                         firstBlock[2] + n / (blockCount[0] * blockCount[1]) };
-    const std::size_t block = (c[2] * m_Grid.BlockCounts()[1] + c[1]) * m_Grid.BlockCounts()[0] + c[0];
-    std::int16_t      samples[kBlockVoxels];
+    return std::make_pair(c, (c[2] * m_Grid.BlockCounts()[1] + c[1]) * m_Grid.BlockCounts()[0] + c[0]);
+  };
+  for (std::size_t n = 0; n < touched; ++n)
+  {
+    levels[blockAt(n).second] = level;
+  }
+  Prefetch(levels);
+  std::atomic<std::uint64_t> read{ 0 };
+  std::atomic<std::size_t>   finished{ 0 };
+  ParallelFor(0, touched, [&](std::size_t n) {
+    const auto [c, block] = blockAt(n);
+    std::int16_t samples[kBlockVoxels];
     read += DecodeBlockSamples(block, level, samples);
     // The block's samples inside the box: [low, high) per axis, in samples of the level.
     std::array<std::size_t, 3> low{}, high{};
@@ -419,6 +481,7 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
                        "level " + std::to_string(static_cast<unsigned>(level)) + " does not exist (0, 1, 2, 4, 8 or 16)");
     }
   }
+  Prefetch(levels, precisions);
   const auto &               counts = m_Grid.BlockCounts();
   const std::size_t          rows = counts[1] * counts[2];
   std::atomic<std::uint64_t> read{ 0 };

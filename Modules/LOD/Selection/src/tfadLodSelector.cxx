@@ -61,6 +61,18 @@ SignificanceKindOf(LodScheme scheme)
   }
   return SignificanceKind::Fast;
 }
+/** L16 for every block `read(b)` holds (the exhaustive significances decode them whole), else none. */
+template <typename TRead>
+std::vector<Level>
+EveryReadBlockWhole(std::size_t blocks, const TRead & read)
+{
+  std::vector<Level> levels(blocks, Level::Discarded);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    levels[b] = read(b) ? Level::L16 : Level::Discarded;
+  }
+  return levels;
+}
 } // namespace
 
 namespace
@@ -309,6 +321,7 @@ LodSelector::Select(const SelectionRequest & r)
     {
       // The exact faces of every block read, for its neighbours' interpolation across borders.
       std::vector<BlockFaces> faces(blocks);
+      m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
       ParallelFor(0, blocks, [&](std::size_t b) {
         if (read(b))
         {
@@ -336,6 +349,7 @@ LodSelector::Select(const SelectionRequest & r)
     }
     else if (kind == SignificanceKind::ReconstructionError)
     {
+      m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
       ParallelFor(0, blocks, [&](std::size_t b) {
         BlockStates states;
         m_Reader.DecodeBlockStates(b, states);

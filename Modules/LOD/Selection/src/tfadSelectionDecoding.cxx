@@ -97,6 +97,24 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   }
   std::vector<std::int16_t>  pool(samples);
   const bool                 exact = reader.Header().IsLossless();
+  const auto                 decodes = [&](std::size_t b) {
+    const BlockState from = volume.StateOf(b), to{ index[b].level, index[b].precision };
+    return to.level != Level::Discarded && to != from && !(exact && ReducibleFrom(from, to));
+  };
+  {
+    // What is read, announced at once: a remote source fetches it in a few requests.
+    std::vector<Level>        levels(blocks, Level::Discarded);
+    std::vector<std::uint8_t> precisions(blocks, std::uint8_t(kExactPrecision));
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      if (decodes(b))
+      {
+        levels[b] = index[b].level;
+        precisions[b] = std::uint8_t(index[b].precision);
+      }
+    }
+    reader.Prefetch(levels, precisions);
+  }
   std::atomic<std::size_t>   decoded{ 0 }, reduced{ 0 }, dropped{ 0 }, kept{ 0 };
   std::atomic<std::uint64_t> bytes{ 0 };
   std::atomic<std::size_t>   finished{ 0 };
@@ -108,20 +126,20 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
     {
       ++(from.level == Level::Discarded ? kept : dropped);
     }
+    else if (decodes(b))
+    {
+      bytes += reader.DecodeBlockSamples(b, to.level, out, to.precision);
+      ++decoded;
+    }
     else if (to == from)
     {
       std::copy(resident, resident + SampleCount(to.level), out);
       ++kept;
     }
-    else if (exact && ReducibleFrom(from, to))
+    else
     {
       Reduce(resident, from, to, reader.Header().layerShifts, out);
       ++reduced;
-    }
-    else
-    {
-      bytes += reader.DecodeBlockSamples(b, to.level, out, to.precision);
-      ++decoded;
     }
     if (progress)
     {

@@ -1,5 +1,7 @@
 #include "tfadScene.h"
 
+#include "tfadSidecarLocation.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -25,7 +27,7 @@ std::string
 Resolve(const std::string & folder, const std::string & path)
 {
   const std::filesystem::path p(path);
-  return p.is_absolute() || path.empty() ? path : (std::filesystem::path(folder) / p).string();
+  return p.is_absolute() || path.empty() || IsUrl(path) ? path : (std::filesystem::path(folder) / p).string();
 }
 } // namespace
 

@@ -4,13 +4,15 @@ and by tfad, side by side (docs/TransferFunctionFormat.md).
 
 Both get the same volume (an image file of modality values), the preset's opacity and colour
 points, shade, ambient, diffuse, specular and specular power, tfad's default orbit camera, step
-0.5 mm. Writes vtk-NAME.png and tfad-NAME.png into --out. Run under xvfb-run with Debian's
+0.5 mm. Writes vtk-NAME.png and tfad-NAME.png into --out and prints their ΔE_RMS (CIELUV, as
+tfad diff) and mean ΔE over the pixels either renderer covers. Run under xvfb-run with Debian's
 python3-vtk9 (scripts/setup.sh --benchmarks installs both):
 
   xvfb-run -a /usr/bin/python3 Testing/Benchmarks/vtk_preset_comparison.py --tfad build/Applications/tfad/tfad \\
       --volume chest.mha --presets presets.xml --out DIR CT-Chest-Vessels CT-Bone
 """
 import argparse
+import math
 import os
 import re
 import subprocess
@@ -88,6 +90,50 @@ def render_vtk(volume, p, size, path):
     writer.Write()
 
 
+def srgb8_to_luv(r, g, b):
+    """CIELUV (D65 white) of an 8-bit sRGB colour."""
+    def linear(c):
+        c /= 255.0
+        return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+    r, g, b = linear(r), linear(g), linear(b)
+    x = 0.4124 * r + 0.3576 * g + 0.1805 * b
+    y = 0.2126 * r + 0.7152 * g + 0.0722 * b
+    z = 0.0193 * r + 0.1192 * g + 0.9505 * b
+    white_u, white_v = 0.19784, 0.46834
+    lightness = 116 * y ** (1 / 3) - 16 if y > 216 / 24389 else 24389 / 27 * y
+    d = x + 15 * y + 3 * z
+    u, v = (4 * x / d, 9 * y / d) if d > 0 else (white_u, white_v)
+    return lightness, 13 * lightness * (u - white_u), 13 * lightness * (v - white_v)
+
+
+def rgb_pixels(path):
+    reader = vtk.vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    data = image.GetPointData().GetScalars()
+    n, components = data.GetNumberOfTuples(), data.GetNumberOfComponents()
+    return [tuple(data.GetComponent(i, c) for c in range(3)) for i in range(n)], image.GetDimensions()
+
+
+def compare(vtk_png, tfad_png):
+    """ΔE_RMS and mean ΔE over the pixels that are not background (black) in either image."""
+    a, size_a = rgb_pixels(vtk_png)
+    b, size_b = rgb_pixels(tfad_png)
+    if size_a != size_b:
+        sys.exit(f"vtk_preset_comparison: {vtk_png} and {tfad_png} differ in size")
+    # VTK's image rows run bottom-up, a PNG's top-down: vtkPNGReader flips both alike.
+    squares, total, count = 0.0, 0.0, 0
+    for p, q in zip(a, b):
+        if max(p) == 0 and max(q) == 0:
+            continue
+        e = math.dist(srgb8_to_luv(*p), srgb8_to_luv(*q))
+        squares += e * e
+        total += e
+        count += 1
+    return math.sqrt(squares / count), total / count, count
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--tfad", required=True)
@@ -103,7 +149,9 @@ def main():
         subprocess.run([args.tfad, "render", args.volume, "--tf", f"{args.presets}:{name}", "--width", str(args.size),
                         "--height", str(args.size), "--force", "-o", os.path.join(args.out, f"tfad-{name}.png")],
                        check=True, stdout=subprocess.DEVNULL)
-        print(f"{name}: {args.out}/vtk-{name}.png, {args.out}/tfad-{name}.png")
+        rms, mean, pixels = compare(os.path.join(args.out, f"vtk-{name}.png"), os.path.join(args.out, f"tfad-{name}.png"))
+        print(f"{name}: {args.out}/vtk-{name}.png, {args.out}/tfad-{name}.png: ΔE_RMS {rms:.2f}, mean ΔE {mean:.2f} "
+              f"over {pixels} pixels")
 
 
 if __name__ == "__main__":

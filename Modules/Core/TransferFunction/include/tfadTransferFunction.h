@@ -51,6 +51,14 @@ public:
   /** The shading the TF's source asks for (a Slicer preset's), or none: then the scene decides. */
   const std::optional<PresetShading> & Shading() const { return m_Shading; }
   void                                SetShading(std::optional<PresetShading> shading) { m_Shading = shading; }
+  /** \brief True when the colours are display (sRGB-encoded) values, as a 3D Slicer preset's.
+   *
+   * VTK, and so Slicer, composites and shades a preset's colours as they are, display values;
+   * TFAD composites linear light. A ray through display colours is composited and shaded in
+   * display values, as VTK does, and its pixel decoded to linear light once at the end, so the
+   * image shows what VTK shows (docs/TransferFunctionFormat.md). False: linear colours. */
+  bool DisplayColors() const { return m_DisplayColors; }
+  void SetDisplayColors(bool display) { m_DisplayColors = display; }
   /** How the TF is meant to be composited: Maximum for Slicer's MIP presets (their names end in
    *  "-MIP"; Slicer keeps the blend mode in the view, not the preset), else Emission. */
   Compositing IntendedCompositing() const;
@@ -75,6 +83,7 @@ private:
   std::vector<ColorPoint>      m_Color;
   std::vector<OpacityPoint>    m_Opacity;
   std::optional<PresetShading> m_Shading;
+  bool                         m_DisplayColors = false;
 };
 
 /** \brief A transfer function sampled at every stored value of a volume's range.
@@ -98,6 +107,8 @@ public:
   int                        High() const { return m_High; }
   const Entry &              operator[](int stored) const { return m_Entries[std::size_t(stored - m_Low)]; }
   const std::vector<Entry> & Entries() const { return m_Entries; }
+  /** The TF's DisplayColors(): the entries' colours are display values. */
+  bool                       DisplayColors() const { return m_DisplayColors; }
   /** Opacity of a segment of `length` mm with extinction tau. */
   static double SegmentOpacity(double tau, double length) { return 1.0 - std::exp(-tau * length); }
 
@@ -105,6 +116,7 @@ private:
   int                m_Low;
   int                m_High;
   std::vector<Entry> m_Entries;
+  bool               m_DisplayColors;
 };
 
 } // namespace tfad

@@ -1,6 +1,5 @@
 #include "tfadTransferFunction.h"
 
-#include "tfadDisplayColor.h"
 
 #include <nlohmann/json.hpp>
 
@@ -197,6 +196,12 @@ TransferFunction::FromJson(const std::string & text)
       opacity.push_back({ p[0].get<double>(), p[1].get<double>() });
     }
     TransferFunction tf(j.value("name", std::string()), std::move(color), std::move(opacity));
+    const std::string space = j.value("colorSpace", std::string("linear"));
+    if (space != "linear" && space != "display")
+    {
+      throw std::invalid_argument("colorSpace is \"linear\" or \"display\", not \"" + space + "\"");
+    }
+    tf.SetDisplayColors(space == "display");
     if (j.contains("shading"))
     {
       const auto &  s = j["shading"];
@@ -236,6 +241,10 @@ TransferFunction::ToJson() const
   for (const OpacityPoint & o : m_Opacity)
   {
     j["opacity"].push_back({ o.value, o.alpha });
+  }
+  if (m_DisplayColors)
+  {
+    j["colorSpace"] = "display";
   }
   if (m_Shading)
   {
@@ -306,14 +315,12 @@ TransferFunction::FromSlicerPresets(const std::string & xml, const std::string &
       opacity.push_back({ opacityList[n], opacityList[n + 1] });
     }
     std::vector<ColorPoint> color;
-    // VTK (and so Slicer) composites a preset's colours as the display values they are; TFAD's
-    // colours are linear and its PNGs sRGB-encoded: decoded here, an opaque surface shows in the
-    // PNG the colour it shows in Slicer (measured against VTK's ray caster: docs/TransferFunctionFormat.md).
     for (std::size_t n = 0; n < colorList.size(); n += 4)
     {
-      color.push_back({ colorList[n], SrgbDecode(colorList[n + 1]), SrgbDecode(colorList[n + 2]), SrgbDecode(colorList[n + 3]) });
+      color.push_back({ colorList[n], colorList[n + 1], colorList[n + 2], colorList[n + 3] });
     }
     TransferFunction tf(name, std::move(color), std::move(opacity));
+    tf.SetDisplayColors(true); // VTK composites and shades them as display values
     if (const std::optional<double> shade = SlicerNumber(element, "shade", name))
     {
       PresetShading shading;
@@ -335,6 +342,7 @@ TransferFunctionTable::TransferFunctionTable(const TransferFunction & tf, const 
                                              int lowStored, int highStored)
   : m_Low(lowStored)
   , m_High(std::max(lowStored, highStored))
+  , m_DisplayColors(tf.DisplayColors())
 {
   m_Entries.resize(std::size_t(m_High - m_Low + 1));
   for (int s = m_Low; s <= m_High; ++s)

@@ -80,9 +80,22 @@ TEST(TransferFunction, ImportsSlicerPresets)
   EXPECT_EQ(tf.Opacity().size(), 3u);
   EXPECT_EQ(tf.Color().size(), 2u);
   EXPECT_FLOAT_EQ(tf.Evaluate(100).alpha, 0.2f);
-  // Slicer's colours are display (sRGB) values: linear here.
-  EXPECT_FLOAT_EQ(tf.Evaluate(500).b, float(std::pow((0.25 + 0.055) / 1.055, 2.4)));
+  // Slicer's colours are display (sRGB) values, kept as they are and flagged so.
+  EXPECT_TRUE(tf.DisplayColors());
+  EXPECT_FLOAT_EQ(tf.Evaluate(500).b, 0.25f);
   EXPECT_FLOAT_EQ(tf.Evaluate(500).r, 1.0f);
+  const tfad::TransferFunction again = tfad::TransferFunction::FromJson(tf.ToJson());
+  EXPECT_TRUE(again.DisplayColors());
+  EXPECT_FALSE(tfad::TransferFunction::FromJson(kJson).DisplayColors());
+  try
+  {
+    tfad::TransferFunction::FromJson(R"({"color": [[0, 1, 0, 0]], "opacity": [[0, 0]], "colorSpace": "srgb"})");
+    ADD_FAILURE() << "colorSpace srgb accepted";
+  }
+  catch (const std::runtime_error & e)
+  {
+    EXPECT_STREQ(e.what(), "transfer function: colorSpace is \"linear\" or \"display\", not \"srgb\"");
+  }
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"), std::runtime_error);
   const std::string bad = R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)";
   EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(bad, "X"), std::runtime_error);

@@ -136,6 +136,15 @@ public:
   char                      error[CURL_ERROR_SIZE];
 };
 
+/** A multi handle, libcurl initialised first (once per process). */
+CURLM *
+NewMulti()
+{
+  static std::once_flag global;
+  std::call_once(global, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
+  return curl_multi_init();
+}
+
 bool
 Transient(CURLcode code)
 {
@@ -178,20 +187,16 @@ public:
     : m_Url(url)
     , m_Options(options)
   {
-    static std::once_flag global;
-    std::call_once(global, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
     m_Options.connections = std::max(1u, m_Options.connections);
     m_Options.attempts = std::max(1u, m_Options.attempts);
     m_Options.rangesPerRequest = std::max<std::size_t>(1, m_Options.rangesPerRequest);
-    m_Multi = curl_multi_init();
     if (!m_Multi)
     {
       throw RemoteFailure("libcurl cannot start (out of memory?)");
     }
-    curl_multi_setopt(m_Multi, CURLMOPT_MAX_HOST_CONNECTIONS, long(m_Options.connections));
+    curl_multi_setopt(m_Multi.get(), CURLMOPT_MAX_HOST_CONNECTIONS, long(m_Options.connections));
     Fetch({ Request{ { { 0, std::max<std::uint64_t>(1, m_Options.openingBytes) } } } }, true);
   }
-  ~Impl() { curl_multi_cleanup(m_Multi); }
   Impl(const Impl &) = delete;
   Impl & operator=(const Impl &) = delete;
 
@@ -268,7 +273,7 @@ private:
 
   std::unique_ptr<Transfer> Start(Request request, bool opening)
   {
-    auto  t = std::make_unique<Transfer>(m_Multi, std::move(request));
+    auto  t = std::make_unique<Transfer>(m_Multi.get(), std::move(request));
     CURL * e = t->easy;
     const std::string ranges = RangeList(t->request.ranges);
     curl_easy_setopt(e, CURLOPT_URL, m_Url.c_str());
@@ -297,7 +302,7 @@ private:
         curl_easy_setopt(e, CURLOPT_HTTPHEADER, t->headers);
       }
     }
-    if (curl_multi_add_handle(m_Multi, e) != CURLM_OK)
+    if (curl_multi_add_handle(m_Multi.get(), e) != CURLM_OK)
     {
       throw RemoteFailure("libcurl cannot start a transfer");
     }
@@ -330,10 +335,10 @@ private:
         }
       }
       int active = 0;
-      curl_multi_perform(m_Multi, &active);
+      curl_multi_perform(m_Multi.get(), &active);
       int       left = 0;
       CURLMsg * message = nullptr;
-      while ((message = curl_multi_info_read(m_Multi, &left)) != nullptr)
+      while ((message = curl_multi_info_read(m_Multi.get(), &left)) != nullptr)
       {
         if (message->msg != CURLMSG_DONE)
         {
@@ -357,7 +362,7 @@ private:
           timeout = int(std::clamp<long long>(
             std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()).count(), 0, 100));
         }
-        curl_multi_poll(m_Multi, nullptr, 0, timeout, nullptr);
+        curl_multi_poll(m_Multi.get(), nullptr, 0, timeout, nullptr);
       }
     }
   }
@@ -543,7 +548,8 @@ private:
     }
   }
 
-  CURLM *    m_Multi = nullptr;
+  /** Cleaned up however the constructor ends (a failed opening throws from it). */
+  std::unique_ptr<CURLM, decltype(&curl_multi_cleanup)> m_Multi{ NewMulti(), &curl_multi_cleanup };
   std::mutex m_FetchMutex; ///< one fetch at a time: the multi handle is not thread-safe
 };
 

@@ -1,5 +1,7 @@
 #include "tfadTransferFunctionContent.h"
 
+#include "tfadDisplayColor.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,7 +22,9 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
     const ColorOpacity c = tf.Evaluate(encoding.rescaleSlope * double(m_Low + int(n)) + encoding.rescaleIntercept);
     m_Samples[n] = c;
     m_MaxAlpha = std::max(m_MaxAlpha, double(c.alpha));
-    m_Luv[n] = LinearRgbToLuv(double(c.alpha) * c.r, double(c.alpha) * c.g, double(c.alpha) * c.b);
+    // The colour as the image shows it: display colours are decoded once a ray is done.
+    const auto linear = [&](float v) { return tf.DisplayColors() ? SrgbDecode(v) : double(v); };
+    m_Luv[n] = LinearRgbToLuv(double(c.alpha) * linear(c.r), double(c.alpha) * linear(c.g), double(c.alpha) * linear(c.b));
     m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
     m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
   }

@@ -1,5 +1,6 @@
 #include "tfadRayCaster.h"
 
+#include "tfadDisplayColor.h"
 #include "tfadParallel.h"
 
 #include <algorithm>
@@ -384,6 +385,22 @@ RayCaster::Render(const Camera & camera, const PixelRegion & region, float * rgb
   else
   {
     RenderWith(*m_Trilinear, camera, region, rgba, rowPitch);
+  }
+  if (m_Table.DisplayColors())
+  {
+    // Composited in display values, as VTK does: the pixel over black, decoded once to linear
+    // light (premultiplied still: the decoded value is at most the display value, so at most alpha).
+    for (std::size_t j = region.y0; j < region.y1; ++j)
+    {
+      float * row = rgba + (j - region.y0) * rowPitch;
+      for (std::size_t n = 0; n < 4 * (region.x1 - region.x0); n += 4)
+      {
+        for (std::size_t c = 0; c < 3; ++c)
+        {
+          row[n + c] = float(SrgbDecode(row[n + c]));
+        }
+      }
+    }
   }
 }
 

@@ -1,4 +1,5 @@
 #include "tfadImageDifference.h"
+#include "tfadDisplayColor.h"
 #include "tfadRayCaster.h"
 #include "tfadVolumeRenderer.h"
 
@@ -295,6 +296,42 @@ TEST(RayCaster, LightingCoefficientsAreThoseOfTheSettings)
       darkest = flat[n] > 0.1f ? std::min(darkest, double(half[n]) / flat[n]) : darkest;
     }
     EXPECT_NEAR(darkest, 0.5, 1e-3) << "packets " << packets; // the slab's face, lit by ambient alone
+  }
+}
+
+TEST(RayCaster, DisplayColoursAreCompositedAndShadedAsDisplayValuesThenDecodedOnce)
+{
+  // A slab in front of a denser core: colours that differ along the ray, so that compositing in
+  // display values and in linear light give different pixels.
+  const Scene s = MakeScene({ 24, 24, 24 }, { 1, 1, 1 }, [](auto x, auto y, auto z) {
+    return x > 10 && x < 14 && y > 10 && y < 14 ? 900 : z > 6 ? 300 : 0;
+  });
+  tfad::TransferFunction linear("layers", { { 200, 0.8, 0.3, 0.2 }, { 900, 0.2, 0.4, 1.0 } }, { { 100, 0 }, { 250, 0.3 }, { 900, 0.9 } });
+  tfad::TransferFunction display = linear;
+  display.SetDisplayColors(true);
+  const auto camera = tfad::Camera::Orbit(s.geometry, 30, 20, 0, 1);
+  for (const auto & [packets, shading, compositing] :
+       { std::tuple{ false, false, tfad::Compositing::Emission }, std::tuple{ true, false, tfad::Compositing::Emission },
+         std::tuple{ false, true, tfad::Compositing::Emission }, std::tuple{ true, true, tfad::Compositing::Emission },
+         std::tuple{ false, false, tfad::Compositing::Maximum } })
+  {
+    auto settings = Small(24);
+    settings.rayPackets = packets;
+    settings.shading = shading;
+    settings.compositing = compositing;
+    // The same numbers march alike; only the pixel is decoded, once.
+    const auto asLinear = Render(s, linear, camera, settings), asDisplay = Render(s, display, camera, settings);
+    std::size_t covered = 0;
+    for (std::size_t n = 0; n < asLinear.size(); n += 4)
+    {
+      for (std::size_t c = 0; c < 3; ++c)
+      {
+        ASSERT_FLOAT_EQ(asDisplay[n + c], float(tfad::SrgbDecode(asLinear[n + c]))) << "packets " << packets << " shading " << shading;
+      }
+      ASSERT_EQ(asDisplay[n + 3], asLinear[n + 3]);
+      covered += asLinear[n + 3] > 0.1f ? 1 : 0;
+    }
+    EXPECT_GT(covered, 100u);
   }
 }
 

@@ -12,6 +12,7 @@ add_executable(tfad
   tfadCommandExperiment.cxx
   tfadLodOptions.cxx
   tfadImageOutput.cxx
+  tfadTransferOutput.cxx
   tfadVolumeInput.cxx)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 target_link_libraries(tfad PRIVATE nlohmann_json::nlohmann_json tfadIODICOM tfadITKBridge tfadExperiment tfadScene tfadIOImages tfadMetrics)

@@ -1,13 +1,11 @@
 // tfad: transfer-function based adaptive decompression, from the command line.
 #include "tfadCommands.h"
 #include "tfadDicomVolumeReader.h"
-#include "tfadHttpSource.h"
 #include "tfadImageFiles.h"
 #include "tfadItkErrors.h"
 #include "tfadSidecarFormat.h"
 #include "tfadItkThreads.h"
 #include "tfadParallel.h"
-#include "tfadSidecarReader.h"
 
 #include <itkVersion.h>
 
@@ -49,19 +47,6 @@ void
 AddForceOption(CLI::App & command, bool & force)
 {
   command.add_flag("-f,--force", force, "Replace output files that exist (a new file replaces the old once complete)");
-}
-
-void
-PrintTransfer(std::ostream & out, const SidecarReader & reader)
-{
-  if (const auto * http = dynamic_cast<const HttpSource *>(&reader.Source()))
-  {
-    const TransferCounts counts = http->Counts();
-    out << "  fetched   " << counts.bytesFetched << " of " << reader.FileBytes() << " bytes in " << counts.ranges
-        << " ranges, " << counts.requests << " requests (" << counts.bodyBytes << " bytes of responses"
-        << (counts.retries > 0 ? ", " + std::to_string(counts.retries) + " retried" : std::string())
-        << (http->MultiRange() ? "" : "; the server takes one range per request") << ")\n";
-  }
 }
 
 void

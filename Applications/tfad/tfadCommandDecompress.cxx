@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadTransferOutput.h"
 #include "tfadDicomSeriesWriter.h"
 #include "tfadImageOutput.h"
 #include "tfadParallel.h"

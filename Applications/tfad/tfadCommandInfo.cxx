@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadTransferOutput.h"
 #include "tfadDicomSeriesReader.h"
 #include "tfadProgressBar.h"
 #include "tfadSidecarLocation.h"
@@ -401,7 +402,9 @@ RunInfo(const InfoArguments & args)
     const SidecarReader reader(OpenSidecarSource(args.input));
     if (args.json)
     {
-      std::cout << SidecarInfoJson(reader, args.input).dump(2) << '\n';
+      Json info = SidecarInfoJson(reader, args.input);
+      info["transfer"] = TransferJson(reader);
+      std::cout << info.dump(2) << '\n';
     }
     else
     {

@@ -1,5 +1,6 @@
 #include "tfadAdaptiveDecompressionImageFilter.h"
 #include "tfadCommands.h"
+#include "tfadTransferOutput.h"
 #include "tfadLodOptions.h"
 #include "tfadItkImageAdapters.h"
 #include "tfadTFADImageIO.h"

@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadTransferOutput.h"
 #include "tfadLodOptions.h"
 #include "tfadSceneValidation.h"
 #include "tfadSidecarLocation.h"
@@ -46,7 +47,9 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
     selector.Select(MakeSelectionRequest(lod, tf, camera.ViewDirection(), args.step, compositing));
   if (args.json)
   {
-    std::cout << SelectionJson(outcome, lod, reader.Grid().BlockCount()).dump(2) << '\n';
+    auto selection = SelectionJson(outcome, lod, reader.Grid().BlockCount());
+    selection["transfer"] = TransferJson(reader);
+    std::cout << selection.dump(2) << '\n';
   }
   else
   {

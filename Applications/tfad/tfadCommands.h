@@ -3,19 +3,10 @@
 
 #include <CLI/App.hpp>
 
-#include <ostream>
 #include <string>
-
-namespace tfad
-{
-class SidecarReader;
-}
 
 namespace tfad::cli
 {
-/** For a sidecar read over HTTP, what crossed the network ("  fetched ..."); nothing for a file. */
-void PrintTransfer(std::ostream & out, const SidecarReader & reader);
-
 /** A number above 0 and finite, with a short message: CLI::PositiveNumber prints its range
  *  up to the largest double, 309 digits. */
 const CLI::Validator & PositiveNumber();

@@ -416,9 +416,21 @@ TEST(CommandLine, ASidecarOverHttpReadsAsTheFileDoes)
   auto withoutInput = [](const std::string & text) {
     auto j = nlohmann::json::parse(text);
     j.erase("path");
+    j.erase("transfer");
     return j;
   };
   EXPECT_EQ(withoutInput(json.out), withoutInput(localJson.out));
+  EXPECT_TRUE(nlohmann::json::parse(localJson.out).at("transfer").is_null());
+  const auto transfer = nlohmann::json::parse(json.out).at("transfer");
+  // The first 64 KiB, then what of the meta-data lies beyond them (here nothing: the file is small).
+  const auto localBytes = nlohmann::json::parse(localJson.out).at("bytes");
+  EXPECT_LE(transfer.at("requests").get<int>(), 2);
+  EXPECT_GE(transfer.at("bytesFetched"), localBytes.at("metadata"));
+  EXPECT_LE(transfer.at("bytesFetched").get<std::uint64_t>(), std::max<std::uint64_t>(65536, localBytes.at("metadata")));
+  const Result selectJson = Tfad("select --json " + url + tf);
+  ASSERT_EQ(selectJson.exitCode, 0) << selectJson.err;
+  // A selection reads the meta-data only: no more than opening fetched.
+  EXPECT_EQ(nlohmann::json::parse(selectJson.out).at("transfer"), transfer);
 
   const Result select = Tfad("select " + url + tf), localSelect = Tfad("select " + local + tf);
   ASSERT_EQ(select.exitCode, 0) << select.err;

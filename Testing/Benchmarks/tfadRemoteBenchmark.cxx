@@ -9,7 +9,9 @@
 // Prints medians, the ratio of medians and the load average.
 //
 //   tfadRemoteBenchmark [--phantom abdomen] [--size X Y Z] [--rounds 3] [--rate 12500000] [--work DIR]
+//   tfadRemoteBenchmark --series DICOM_DIR --tf TF [--rounds 3] ...   (a real series instead)
 #include "tfadCamera.h"
+#include "tfadDicomVolumeReader.h"
 #include "tfadHttpSource.h"
 #include "tfadLodSelector.h"
 #include "tfadNginxServer.h"
@@ -145,7 +147,7 @@ RenderRemote(const std::string & url, const tfad::TransferFunction & tf)
 int
 main(int argc, char ** argv)
 {
-  std::string                phantomName = "abdomen", rate = "12500000";
+  std::string                phantomName = "abdomen", rate = "12500000", seriesFolder, tfPath;
   std::array<std::size_t, 3> size{ 0, 0, 0 };
   int                        rounds = 3;
   fs::path                   work = fs::temp_directory_path() / "tfad-remote-benchmark";
@@ -163,44 +165,75 @@ main(int argc, char ** argv)
       rate = argv[++a];
     else if (arg == "--work" && a + 1 < argc)
       work = argv[++a];
+    else if (arg == "--series" && a + 1 < argc)
+      seriesFolder = argv[++a];
+    else if (arg == "--tf" && a + 1 < argc)
+      tfPath = argv[++a];
     else
     {
-      std::cerr << "usage: tfadRemoteBenchmark [--phantom abdomen] [--size X Y Z] [--rounds 3] [--rate BYTES_PER_S] "
-                   "[--work DIR]\n";
+      std::cerr << "usage: tfadRemoteBenchmark [--phantom abdomen | --series DIR --tf TF] [--size X Y Z] [--rounds 3] "
+                   "[--rate BYTES_PER_S] [--work DIR]\n";
       return 2;
     }
+  }
+  if (seriesFolder.empty() != tfPath.empty())
+  {
+    std::cerr << "tfadRemoteBenchmark: --series and --tf go together\n";
+    return 2;
   }
   curl_global_init(CURL_GLOBAL_DEFAULT);
   fs::remove_all(work);
   tfad::test::NginxServer server(work / "nginx", TFAD_NGINX, rate);
   const fs::path          www = server.Root();
 
-  // The phantom as a DICOM series and as a .tfad, both served.
-  const tfad::Phantom        phantom = tfad::Phantom::Create(phantomName, 1);
-  tfad::PhantomSeriesOptions options;
-  options.size = size;
-  const tfad::WrittenPhantomSeries written = tfad::WritePhantomSeries(phantom, options, (www / "series").string());
+  // The series (a phantom's, or the one given, copied) and its .tfad, both served.
+  std::string                name = phantomName;
+  std::array<std::size_t, 3> voxels{};
+  if (seriesFolder.empty())
   {
+    const tfad::Phantom        phantom = tfad::Phantom::Create(phantomName, 1);
+    tfad::PhantomSeriesOptions options;
+    options.size = size;
+    voxels = tfad::WritePhantomSeries(phantom, options, (www / "series").string()).size;
     const tfad::PhantomScan scan(phantom, options);
     tfad::VolumeDescription volume;
     volume.geometry = scan.VolumeGeometry();
     volume.encoding = scan.Encoding();
     tfad::CompressVolume(scan.RenderVolume().data(), volume, {}, (www / "volume.tfad").string());
   }
+  else
+  {
+    name = fs::path(seriesFolder).filename().string();
+    fs::copy(seriesFolder, www / "series", fs::copy_options::recursive);
+    std::vector<std::int16_t> stored;
+    const tfad::DicomVolume   dicom = tfad::ReadDicomVolume(seriesFolder, {}, [&](const tfad::ImageGeometry & g) {
+      stored.resize(g.VoxelCount());
+      return stored.data();
+    });
+    tfad::VolumeDescription volume;
+    volume.geometry = dicom.geometry;
+    volume.encoding = dicom.metadata.encoding;
+    voxels = dicom.geometry.size;
+    tfad::CompressVolume(stored.data(), volume, {}, (www / "volume.tfad").string());
+  }
   std::vector<std::string> slices;
   std::uint64_t            seriesBytes = 0;
-  for (const auto & entry : fs::directory_iterator(www / "series"))
+  for (const auto & entry : fs::recursive_directory_iterator(www / "series"))
   {
-    slices.push_back(server.Url("series/" + entry.path().filename().string(), "slow/"));
+    if (!entry.is_regular_file())
+    {
+      continue;
+    }
+    slices.push_back(server.Url(fs::relative(entry.path(), www).string(), "slow/"));
     seriesBytes += fs::file_size(entry.path());
   }
   std::sort(slices.begin(), slices.end());
   const std::uint64_t     tfadBytes = fs::file_size(www / "volume.tfad");
   const std::string       url = server.Url("volume.tfad", "slow/");
-  const tfad::TransferFunction tf = tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) +
-                                                                 "/ExampleData/TransferFunctions/" + phantomName + ".json");
+  const tfad::TransferFunction tf = tfad::TransferFunction::Load(
+    tfPath.empty() ? std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/" + phantomName + ".json" : tfPath);
 
-  std::cout << phantomName << " " << written.size[0] << "x" << written.size[1] << "x" << written.size[2] << ": series "
+  std::cout << name << " " << voxels[0] << "x" << voxels[1] << "x" << voxels[2] << ": series "
             << seriesBytes << " bytes in " << slices.size() << " files, .tfad " << tfadBytes << " bytes; link "
             << rate << " bytes/s per connection, one connection each\nload average before: " << LoadAverage() << "\n";
   // Two servings of the same file: as nginx types it, and without a type (shorter multipart framing).

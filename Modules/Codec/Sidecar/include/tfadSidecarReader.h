@@ -127,8 +127,8 @@ private:
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
-  /** Passes a plan's ranges to the source's Prefetch; CodecError naming `section` on failure. */
-  void Prefetch(const ReadPlan & plan, const char * section) const;
+  /** The source's Prefetch; CodecError naming `section` on failure. */
+  void Prefetch(const std::vector<ByteRange> & ranges, const char * section) const;
   /** Decodes a block's segments, already in memory, into quantised coefficients at full scale. */
   void DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                        std::size_t precision, BlockCoefficients & coefficients) const;

@@ -77,11 +77,7 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
       sections.push_back({ m_Header.attributes.offset, m_Header.attributes.storedLength });
     }
     std::sort(sections.begin(), sections.end(), [](const ByteRange & a, const ByteRange & b) { return a.offset < b.offset; });
-    const ByteSource::Failure failure = m_Source->Prefetch(sections);
-    if (!failure.text.empty())
-    {
-      throw CodecError(failure.code, m_Path, "tables", failure.text);
-    }
+    Prefetch(sections, "tables");
   }
   const std::vector<std::uint8_t> tablesDeflated = section(sidecar::Tables);
   constexpr std::size_t           tableBytes = CodeBook::kTableCount * 2 * coefficients::kSymbolCount;
@@ -246,14 +242,8 @@ SidecarReader::Read(const ReadPlan & plan) const
 }
 
 void
-SidecarReader::Prefetch(const ReadPlan & plan, const char * section) const
+SidecarReader::Prefetch(const std::vector<ByteRange> & ranges, const char * section) const
 {
-  std::vector<ByteRange> ranges;
-  ranges.reserve(plan.Ranges().size());
-  for (const auto & [offset, length] : plan.Ranges())
-  {
-    ranges.push_back({ offset, length });
-  }
   const ByteSource::Failure failure = m_Source->Prefetch(ranges);
   if (!failure.text.empty())
   {
@@ -277,7 +267,13 @@ SidecarReader::Prefetch(const std::vector<Level> & levels, const std::vector<std
       Plan(b, levels[b], precisions.empty() ? kExactPrecision : precisions[b], plan);
     }
   }
-  Prefetch(plan, "data");
+  std::vector<ByteRange> ranges;
+  ranges.reserve(plan.Ranges().size());
+  for (const auto & [offset, length] : plan.Ranges())
+  {
+    ranges.push_back({ offset, length });
+  }
+  Prefetch(ranges, "data");
 }
 
 void

@@ -1,6 +1,5 @@
 #include "tfadTransferFunction.h"
 
-
 #include <nlohmann/json.hpp>
 
 #include <algorithm>

@@ -379,22 +379,7 @@ private:
     {
       if (t.request.ranges.size() > 1)
       {
-        // The server takes one range at a time (S3 among them): ask again, range by range,
-        // this request and those still waiting (those running come back here).
-        {
-          std::lock_guard<std::mutex> lock(m_Mutex);
-          m_MultiRange = false;
-        }
-        std::deque<Request> single;
-        waiting.push_front(std::move(t.request));
-        for (Request & r : waiting)
-        {
-          for (const ByteRange & range : r.ranges)
-          {
-            single.push_back(Request{ { range }, r.attempt, r.notBefore });
-          }
-        }
-        waiting = std::move(single);
+        OneRangePerRequest(t.request.ranges, waiting); // the whole file for many ranges
         return;
       }
       throw RemoteFailure("the server ignores byte ranges (HTTP 200 to a Range request); download the file and "
@@ -413,7 +398,16 @@ private:
     {
       try
       {
-        Take(t, opening);
+        const std::vector<ByteRange> unanswered = Take(t, opening);
+        if (unanswered.empty())
+        {
+          return;
+        }
+        if (t.request.ranges.size() == 1 || !MultipartBoundary(t.contentType).empty())
+        {
+          throw RemoteFailure("the server answered other byte ranges than asked (" + what + ")");
+        }
+        OneRangePerRequest(unanswered, waiting); // one part for many ranges
         return;
       }
       catch (const std::invalid_argument & truncated)
@@ -450,6 +444,30 @@ private:
     waiting.push_back(std::move(again));
   }
 
+  /** The server takes one range at a time (S3 among them: it answers a multi-range request
+   *  with the whole file or one range): from now on ask range by range, for `ranges` and for
+   *  the requests still waiting (those running come back through Finish). */
+  void OneRangePerRequest(const std::vector<ByteRange> & ranges, std::deque<Request> & waiting)
+  {
+    {
+      std::lock_guard<std::mutex> lock(m_Mutex);
+      m_MultiRange = false;
+    }
+    std::deque<Request> single;
+    for (const ByteRange & range : ranges)
+    {
+      single.push_back(Request{ { range } });
+    }
+    for (const Request & r : waiting)
+    {
+      for (const ByteRange & range : r.ranges)
+      {
+        single.push_back(Request{ { range }, r.attempt, r.notBefore });
+      }
+    }
+    waiting = std::move(single);
+  }
+
   static std::string StatusText(long status)
   {
     switch (status)
@@ -478,9 +496,10 @@ private:
     m_LastModified = t.lastModified;
   }
 
-  /** Checks a 206 response against the file as opened and caches its parts. A body shorter
-   *  than its ranges throws std::invalid_argument (retried); the rest RemoteFailure. */
-  void Take(const Transfer & t, bool opening)
+  /** Checks a 206 response against the file as opened and caches its parts; returns what of the
+   *  request it did not answer. A body shorter than its ranges throws std::invalid_argument
+   *  (retried); the rest RemoteFailure. */
+  std::vector<ByteRange> Take(const Transfer & t, bool opening)
   {
     std::vector<BodyPart>       parts;
     std::optional<std::uint64_t> total;
@@ -542,10 +561,7 @@ private:
         asked.push_back({ r.offset, std::min(r.length, m_Size - r.offset) });
       }
     }
-    if (!m_Cache.Missing(asked).empty())
-    {
-      throw RemoteFailure("the server answered other byte ranges than asked (" + BytesText(t.request.ranges) + ")");
-    }
+    return m_Cache.Missing(asked);
   }
 
   /** Cleaned up however the constructor ends (a failed opening throws from it). */

@@ -123,6 +123,18 @@ SelectedRanges(const tfad::SidecarReader & reader, Level level)
   return { ranges, bytes };
 }
 
+/** Every block of `volume` holds what `local` decodes at `level`. */
+void
+ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::SidecarReader & local, Level level)
+{
+  std::vector<std::int16_t> expected(tfad::SampleCount(level));
+  for (std::size_t b = 0; b < local.Grid().BlockCount(); ++b)
+  {
+    local.DecodeBlockSamples(b, level, expected.data());
+    ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << "block " << b;
+  }
+}
+
 /** What a message must say: `expected` inside it. */
 void
 ExpectThrowsWith(const std::function<void()> & run, const std::string & expected)
@@ -267,13 +279,7 @@ TEST(HttpSource, ManyRangesGoInOneRequestOrOneByOneWhereTheServerTakesOne)
     }
     EXPECT_EQ(after.bytesFetched - before.bytesFetched, bytes);
     EXPECT_LT(after.bodyBytes, size);
-    std::vector<std::int16_t> expected(tfad::SampleCount(Level::L2)), got(expected.size());
-    const tfad::SidecarReader local((served.server.Root() / "x.tfad").string());
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      local.DecodeBlockSamples(b, Level::L2, expected.data());
-      ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << b;
-    }
+    ExpectResidentAt(volume, tfad::SidecarReader((served.server.Root() / "x.tfad").string()), Level::L2);
   }
 }
 
@@ -529,4 +535,20 @@ TEST(HttpSource, AServerThatGoesSilentTimesOutAndIsRetried)
     ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
                      server.Url() + ": header: bytes 0-415: Timeout was reached");
   }
+}
+
+TEST(HttpSource, AServerAnsweringOneRangeOfManyIsAskedRangeByRange)
+{
+  // FaultyServer without faults answers the first range of a request only (as some object
+  // stores do): the source notices the rest unanswered and goes on one range per request.
+  const fs::path folder = tfad::test::FreshTestFolder();
+  FaultyServer   server(SidecarBytes(folder), FaultyServer::Fault::Truncate, 0);
+  auto           http = std::make_unique<tfad::HttpSource>(server.Url(), ExactOptions());
+  const auto *   source = http.get();
+  const tfad::SidecarReader   reader(std::move(http));
+  tfad::MultiresolutionVolume volume(reader.Grid());
+  EXPECT_TRUE(source->MultiRange());
+  tfad::UpdateMultiresolutionVolume(reader, Selection(std::vector<Level>(reader.Grid().BlockCount(), Level::L2)), volume);
+  EXPECT_FALSE(source->MultiRange());
+  ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), Level::L2);
 }

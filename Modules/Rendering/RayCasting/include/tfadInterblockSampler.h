@@ -14,26 +14,30 @@ namespace tfad
  * Interblock interpolation after Ljung, Lundström and Ynnerman (EuroVis 2006), on this
  * toolkit's samples. A block at level L (r = 16 / Side(L) voxels between its samples) holds
  * samples on the voxels 16 B + r i, i = 0 .. Side(L) - 1, so its sample box along an axis is
- * [16 B, 16 B + 16 - r], and the gap to the first sample of block B + 1 is r_B voxels. The
- * value at a point blends the (up to eight) blocks around it, each taken at the point clamped
- * into its own box and interpolated trilinearly there, with weights that are products over
- * the axes of linear ramps across the gaps: the ramp along an axis is that of the pair of
- * blocks in the block's own row (the edge weights of the paper's figure 2), and the weights
- * are normalised to sum to one. So the value is continuous for any mix of levels, exactly
- * trilinear where the blocks around are at L16 (every gap is then one voxel), and needs no
- * padding or replicated samples. A block is alone, its own trilinear interpolation, up to the
- * earliest gap of the rows through it: next to a coarser neighbour across another axis that
- * neighbour's row begins blending before this block's own box ends (a project decision; the
- * paper's min/max-distance variants move the ramps instead).
+ * [16 B, 16 B + 16 - r]. Its own value at a point is the trilinear interpolation of its
+ * samples at the point clamped into that box: beyond its last sample it holds, as the 5/3
+ * synthesis of the level without finer details extends it. The value at a point blends the
+ * (up to eight) blocks around it with weights that are products over the axes of linear
+ * ramps, normalised to sum to one (the edge weights of the paper's figure 2); each ramp spans
+ * the last voxel of the lower block, [16 B + 15, 16 B + 16], for every pair of levels (the
+ * paper's minimum-distance placement). So the value is continuous for any mix of levels,
+ * exactly trilinear where the blocks around are at L16, needs no padding or replicated
+ * samples, and equals the trilinear interpolation of the volume the blocks expand to.
+ *
+ * Why one voxel and not the whole gap between sample boxes (r voxels, the maximum-distance
+ * placement, which this sampler used first): a wide ramp carries a fine neighbour's values
+ * up to r - 1 voxels into a coarse block, where the TF may make them visible although no
+ * voxel of the coarse block is (a coarse block beside bone or contrast is often one HQ chose
+ * because it is nearly transparent). Measured with `tfad experiment` at 15:1 and 30:1, the
+ * same selections: HQ on the abdomen phantom 256x256x192 at ΔE_RMS 2.77 / 3.76 with the wide
+ * ramp against 1.01 / 2.09 with one voxel (max ΔE 109 against 36), the chest phantom 0.75
+ * against 0.44 at 15:1; on philips-s2010 and philips-tilt-s3010 the two are within 4%
+ * (docs/Multiresolution.md).
  *
  * A block of one value stands for a constant block at full resolution, as its expanded
  * reconstruction is (the 5/3 synthesis of a single low-pass value without details is
  * constant): an L1 block holds its value, a discarded block its stand-in (transparent for the
- * TF it was discarded under). Its box is the whole block, so the blend into it spans the
- * lower neighbour's gap only, as in an expanded volume, and no neighbour's values reach
- * further into it. (Taken as a sample at the block's first voxel, an L1 block would be one
- * 16-voxel ramp between its neighbours, far from what HQ measured when it chose L1: on the
- * abdomen phantom HQ 15:1 rendered at dE_RMS 5.0 instead of 0.85.)
+ * TF it was discarded under).
  *
  * Points are continuous voxel indices of the full-resolution volume, clamped into it. The ray
  * caster knows the block around its samples (it walks the volume cell by cell), so it calls
@@ -66,11 +70,11 @@ public:
       // block, so the blend is the ramp between it and its neighbour along that axis.
       const std::size_t a = gaps == 1 ? 0 : gaps == 2 ? 1 : 2;
       const float       p = a == 0 ? x : a == 1 ? y : z;
-      if (b.next[a] == kNone || p <= b.boxEnd[a])
+      if (b.next[a] == kNone)
       {
         return Own(b, x, y, z);
       }
-      const float t = std::min((p - b.boxEnd[a]) * b.inverseGap[a], 1.0f);
+      const float t = std::min(p - b.aloneUpTo[a], 1.0f);
       const float own = Own(b, x, y, z);
       return own + t * (Own(m_Block[b.next[a]], x, y, z) - own);
     }
@@ -100,7 +104,6 @@ public:
     std::vector<int>      side;        ///< samples per axis; 1 for a discarded block
     std::vector<int>      discarded;   ///< -1 for a discarded block, else 0
     std::vector<float>    inverseSpacing, standIn;
-    std::array<std::vector<float>, 3> aloneUpTo;
     std::array<std::size_t, 3>        blocks{};
     std::array<float, 3>              last{};
   };
@@ -111,12 +114,10 @@ private:
   {
     const std::int16_t * samples; ///< null for a discarded block
     float                origin[3]; ///< its first sample, in voxels
-    float                aloneUpTo[3];
+    float                aloneUpTo[3]; ///< its last voxel: the ramp into the next block starts there
     float                inverseSpacing;
     float                standIn;
     unsigned             side, spacing;
-    float                boxEnd[3];     ///< its last sample, in voxels
-    float                inverseGap[3]; ///< 1 / (voxels from its last sample to the next block's first)
     std::size_t          next[3];       ///< the block after it along each axis, or kNone
   };
   static constexpr std::size_t kNone = ~std::size_t(0);

@@ -236,7 +236,7 @@ private:
 struct BlockFields
 {
   Ints   side, discarded, firstSample;
-  Floats inverseSpacing, standIn, aloneUpTo[3];
+  Floats inverseSpacing, standIn;
 };
 
 /** A multiresolution volume as InterblockSampler sees it, eight points at a time: the points
@@ -287,10 +287,13 @@ public:
       m_CachedBlock = b;
     }
     const BlockFields & fields = m_Cached;
-    Floats              gapAlong[3];
+    // Along each axis a point is alone in its block up to the block's last voxel, 16 B + 15.
+    const Ints one = _mm256_set1_epi32(1);
+    Floats     rampStart[3], gapAlong[3];
     for (int axis = 0; axis < 3; ++axis)
     {
-      gapAlong[axis] = _mm256_cmp_ps(p[axis], fields.aloneUpTo[axis], _CMP_GT_OQ);
+      rampStart[axis] = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4), one));
+      gapAlong[axis] = _mm256_cmp_ps(p[axis], rampStart[axis], _CMP_GT_OQ);
     }
     const Floats all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
     Floats       value = Own(p, block, fields, all);
@@ -303,18 +306,13 @@ public:
     // (InterblockSampler::At's shortcut); the points past gaps of two or three axes below.
     Floats single = _mm256_setzero_ps(), t = _mm256_setzero_ps();
     Ints   next = b, nextBlock[3] = { block[0], block[1], block[2] };
-    const Ints one = _mm256_set1_epi32(1);
     for (int axis = 0; axis < 3; ++axis)
     {
       const Floats others = _mm256_or_ps(gapAlong[(axis + 1) % 3], gapAlong[(axis + 2) % 3]);
       const Floats onlyThis = _mm256_andnot_ps(others, gapAlong[axis]);
       const Floats hasNext = _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis]));
       const Floats ramp = _mm256_and_ps(onlyThis, hasNext);
-      // The block's last sample is at 16 B + 16 - r, r = 1 / inverse spacing; the ramp spans r.
-      const Floats inverse = fields.inverseSpacing;
-      const Floats boxEnd = _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4)),
-                                          _mm256_div_ps(Set(1.0f), inverse));
-      const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), inverse), _mm256_setzero_ps()), Set(1.0f));
+      const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(p[axis], rampStart[axis]), _mm256_setzero_ps()), Set(1.0f));
       t = _mm256_blendv_ps(t, along, ramp);
       next = _mm256_blendv_epi8(next, _mm256_add_epi32(b, m_Stride[axis]), _mm256_castps_si256(ramp));
       nextBlock[axis] = _mm256_blendv_epi8(nextBlock[axis], _mm256_add_epi32(block[axis], one), _mm256_castps_si256(ramp));
@@ -360,7 +358,7 @@ public:
       return _mm256_load_ps(values);
     }
     Ints   candidate[8], coordinates[8][3];
-    Floats inside[8], inverse[8];
+    Floats inside[8];
     for (unsigned corner = 0; corner < 8; ++corner)
     {
       candidate[corner] = b;
@@ -377,7 +375,6 @@ public:
       }
       // Outside the volume the candidate is never read: gather block 0's field instead.
       candidate[corner] = _mm256_and_si256(candidate[corner], _mm256_castps_si256(inside[corner]));
-      inverse[corner] = Gather(m_Arrays.inverseSpacing, candidate[corner]);
     }
     Floats weighted = _mm256_setzero_ps(), total = _mm256_setzero_ps();
     for (unsigned corner = 0; corner < 8; ++corner)
@@ -385,14 +382,10 @@ public:
       Floats weight = _mm256_and_ps(inside[corner], Set(1.0f));
       for (int axis = 0; axis < 3; ++axis)
       {
-        // The ramp across the gap after the lower block of the candidate's row along this axis.
+        // The ramp across the last voxel of the lower block along this axis.
         const bool   upper = corner >> axis & 1u;
-        const Floats lowerInverse = inverse[corner & ~(1u << axis)];
-        const Floats boxEnd = _mm256_sub_ps(_mm256_cvtepi32_ps(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4)),
-                                            _mm256_div_ps(Set(1.0f), lowerInverse));
-        const Floats ramps = _mm256_and_ps(_mm256_cmp_ps(p[axis], boxEnd, _CMP_GT_OQ),
-                                           _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
-        const Floats across = _mm256_min_ps(_mm256_mul_ps(_mm256_sub_ps(p[axis], boxEnd), lowerInverse), Set(1.0f));
+        const Floats ramps = _mm256_and_ps(gapAlong[axis], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
+        const Floats across = _mm256_min_ps(_mm256_sub_ps(p[axis], rampStart[axis]), Set(1.0f));
         const Floats w = upper ? _mm256_and_ps(ramps, across) : _mm256_blendv_ps(Set(1.0f), _mm256_sub_ps(Set(1.0f), across), ramps);
         weight = _mm256_mul_ps(weight, w);
       }
@@ -418,10 +411,6 @@ private:
     f.firstSample = GatherInts(m_Arrays.firstSample, b);
     f.inverseSpacing = Gather(m_Arrays.inverseSpacing, b);
     f.standIn = Gather(m_Arrays.standIn, b);
-    for (std::size_t axis = 0; axis < 3; ++axis)
-    {
-      f.aloneUpTo[axis] = Gather(m_Arrays.aloneUpTo[axis], b);
-    }
     return f;
   }
 

@@ -103,19 +103,50 @@ TEST(InterblockSampler, AllBlocksAtL16IsPlainTrilinearInterpolation)
   }
 }
 
-TEST(InterblockSampler, InsideABlocksBoxItIsThatBlocksTrilinearAndARampIsExact)
+TEST(InterblockSampler, InsideABlocksBoxItIsThatBlocksTrilinearThenItHoldsUpToTheOneVoxelRamp)
 {
-  // Two blocks along x at L4 and L2: a linear field is reproduced exactly everywhere,
-  // inside both boxes (y and z within the L2 box, [0, 8]) and across the gap.
+  // Two blocks along x at L4 and L2 of a linear field: inside the L4 box (x <= 12; y and z
+  // within both boxes, [0, 8]) the field is reproduced; beyond the last L4 sample the value
+  // holds up to the block's last voxel (15), then ramps in one voxel to the L2 block's first
+  // sample (16), as the trilinear interpolation of the expanded blocks does.
   const std::array<std::size_t, 3> size{ 32, 16, 16 };
   const auto                       volume = Make(size, { Level::L4, Level::L2 }, Ramp);
   const tfad::InterblockSampler    sample(volume, size);
-  for (double x = 0; x <= 16; x += 0.37)
+  for (double x = 0; x <= 12; x += 0.37)
   {
     EXPECT_NEAR(At(sample, x, 5.5, 6.25), Ramp(x, 5.5, 6.25), 0.51) << x; // samples are rounded to integers
   }
+  const float last = At(sample, 12, 5.5, 6.25), first = At(sample, 16, 5.5, 6.25);
+  for (double x = 12; x <= 15; x += 0.25)
+  {
+    ASSERT_FLOAT_EQ(At(sample, x, 5.5, 6.25), last) << x;
+  }
+  EXPECT_FLOAT_EQ(At(sample, 15.25, 5.5, 6.25), last + 0.25f * (first - last));
+  EXPECT_NEAR(first, Ramp(16, 5.5, 6.25), 0.51);
   // Past the last L2 sample (voxel 24) the value holds: clamped into the box.
   EXPECT_FLOAT_EQ(At(sample, 28, 0, 0), At(sample, 24, 0, 0));
+}
+
+TEST(InterblockSampler, AFineNeighboursValuesDoNotReachIntoACoarseBlock)
+{
+  // An L2 block of soft tissue (100) before an L16 block of bone (2000), and the same with
+  // the bone below on y and z too: up to its last voxel the L2 block is its own value, so a
+  // TF that shows only bone shows nothing of it (a ramp over the whole gap between the
+  // boxes, 8 voxels, made bone-like values 7 voxels deep into it).
+  const std::array<std::size_t, 3> size{ 32, 32, 32 };
+  const auto field = [](double x, double y, double z) { return x < 16 && y < 16 && z < 16 ? 100.0 : 2000.0; };
+  std::vector<Level> levels(8, Level::L16);
+  levels[0] = Level::L2;
+  const auto                    volume = Make(size, levels, field);
+  const tfad::InterblockSampler sample(volume, size);
+  for (double x = 0; x <= 15; x += 0.5)
+    for (double y = 0; y <= 15; y += 1.5)
+      for (double z = 0; z <= 15; z += 2.5)
+      {
+        ASSERT_FLOAT_EQ(At(sample, x, y, z), 100.0f) << x << "," << y << "," << z;
+      }
+  EXPECT_FLOAT_EQ(At(sample, 15.5, 3, 3), 1050.0f);
+  EXPECT_FLOAT_EQ(At(sample, 15.5, 15.5, 15.5), 0.125f * 100 + 0.875f * 2000);
 }
 
 TEST(InterblockSampler, TheJumpAcrossABorderVanishesForEveryPairOfLevels)

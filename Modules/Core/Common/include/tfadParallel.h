@@ -19,7 +19,8 @@ void SetThreadCount(unsigned count);
 
 /** \brief Calls `body(i)` for every i in [begin, end) on the shared pool.
  *
- * Items are handed out one at a time from a shared counter, so uneven items balance.
+ * Items are handed out from a shared counter in chunks of about 1/64 of a thread's share
+ * (one at a time for short loops), so uneven items balance.
  * Results must not depend on which thread runs an item (they are then identical for
  * any thread count). The first exception thrown by a body is rethrown after all
  * threads have stopped; remaining items are then skipped. A loop started inside another

@@ -17,6 +17,10 @@ namespace tfad
 namespace
 {
 constexpr unsigned kMaxThreads = 1024;
+/** Items are handed out in chunks, about this many per thread: one shared counter per item
+ *  cost ~1 ms per loop over the 32k blocks of a 512^3 volume (2 threads), and 64 chunks a
+ *  thread still balance uneven items. Loops of fewer items than that go one at a time. */
+constexpr std::size_t kChunksPerThread = 64;
 
 unsigned
 DefaultThreadCount()
@@ -73,6 +77,7 @@ public:
       m_Body = &body;
       m_Next = begin;
       m_End = end;
+      m_Chunk = std::max<std::size_t>(1, (end - begin) / (std::size_t(m_Count) * kChunksPerThread));
       m_Failed = false;
       m_Error = nullptr;
       m_Pending = m_Workers.size();
@@ -163,14 +168,18 @@ private:
     }
   }
 
-  /** Takes items until none are left or one has failed. */
+  /** Takes chunks of items until none are left or one has failed. */
   void Work()
   {
-    for (std::size_t i = m_Next++; i < m_End && !m_Failed; i = m_Next++)
+    const std::size_t chunk = m_Chunk;
+    for (std::size_t first = m_Next.fetch_add(chunk); first < m_End && !m_Failed; first = m_Next.fetch_add(chunk))
     {
       try
       {
-        (*m_Body)(i);
+        for (std::size_t i = first, last = std::min(first + chunk, m_End); i < last && !m_Failed; ++i)
+        {
+          (*m_Body)(i);
+        }
       }
       catch (...)
       {
@@ -196,6 +205,7 @@ private:
   const std::function<void(std::size_t)> *  m_Body = nullptr;
   std::atomic<std::size_t>                  m_Next{ 0 };
   std::size_t                               m_End = 0;
+  std::size_t                               m_Chunk = 1;
   std::atomic<bool>                         m_Failed{ false };
   std::exception_ptr                        m_Error;
 };

@@ -15,16 +15,19 @@ using tfad::test::ThreadCountScope;
 
 TEST(ParallelFor, VisitsEveryItemOnce)
 {
+  // Short loops go item by item, long ones in chunks (here of 223 items with 7 threads, the
+  // last one cut short).
   for (unsigned threads : { 1u, 2u, 7u })
-  {
-    const ThreadCountScope        scope(threads);
-    std::vector<std::atomic<int>> visits(1000);
-    tfad::ParallelFor(0, visits.size(), [&](std::size_t i) { ++visits[i]; });
-    for (std::size_t i = 0; i < visits.size(); ++i)
+    for (std::size_t items : { 1000u, 100003u })
     {
-      ASSERT_EQ(visits[i].load(), 1) << "item " << i << " with " << threads << " threads";
+      const ThreadCountScope        scope(threads);
+      std::vector<std::atomic<int>> visits(items + 5);
+      tfad::ParallelFor(5, visits.size(), [&](std::size_t i) { ++visits[i]; });
+      for (std::size_t i = 0; i < visits.size(); ++i)
+      {
+        ASSERT_EQ(visits[i].load(), i < 5 ? 0 : 1) << "item " << i << " of " << items << " with " << threads << " threads";
+      }
     }
-  }
 }
 
 TEST(ParallelFor, EmptyRangeRunsNothing)

@@ -6,6 +6,7 @@
 #include "tfadImageGeometry.h"
 #include "tfadTransferFunctionContent.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace tfad
@@ -29,7 +30,8 @@ struct BlockOpacity
   float fractionNonZero = 0; ///< share of its voxels with non-zero opacity
 };
 
-/** α_nz and the non-zero share per block, sampling each histogram at intervals of width 10. */
+/** α_nz and the non-zero share per block: each histogram segment's count spread evenly over
+ *  its values (prefix sums of the TF's opacity, O(1) per segment). */
 std::vector<BlockOpacity> EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata,
                                                const TransferFunctionContent & content, double renderStep);
 
@@ -41,6 +43,14 @@ std::vector<BlockOpacity> EstimateBlockOpacity(const std::vector<BlockMetadata> 
  * lies beside a bone as much as what lies behind it (project decision, README "Occlusion").
  */
 double Transmittance(const BlockOpacity & opacity, const OcclusionParameters & parameters, double samples);
+
+/** The sums OcclusionWeights fills (per thread and block), kept by a caller that asks again
+ *  (a viewpoint change): fresh pages cost more here than the rays. */
+struct OcclusionWorkspace
+{
+  std::vector<std::uint64_t> light;
+  std::vector<std::uint32_t> steps;
+};
 
 /** \brief Average incoming light per block (eq. 6-7): a low-resolution ray cast over the block grid.
  *
@@ -54,7 +64,8 @@ double Transmittance(const BlockOpacity & opacity, const OcclusionParameters & p
  */
 std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
                                     const std::vector<BlockOpacity> & opacity, const glm::dvec3 & viewDirection,
-                                    const OcclusionParameters & parameters, double renderStep);
+                                    const OcclusionParameters & parameters, double renderStep,
+                                    OcclusionWorkspace * workspace = nullptr);
 
 } // namespace tfad
 

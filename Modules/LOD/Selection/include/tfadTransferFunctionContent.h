@@ -4,6 +4,7 @@
 #include "tfadCieLuv.h"
 #include "tfadTransferFunction.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -51,7 +52,7 @@ public:
   int        High() const { return m_High; }
 
 private:
-  std::size_t Index(int stored) const;
+  std::size_t Index(int stored) const { return std::size_t(std::clamp(stored, m_Low, m_High) - m_Low); }
 
   int                        m_Low;
   int                        m_High;

@@ -206,6 +206,8 @@ struct LodSelector::Cache
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
+  OcclusionWorkspace occlusionWorkspace;
+  QueueWorkspace     queueWorkspace;
   // Queue stage
   std::string      queueKey;
   SelectionOutcome outcome;
@@ -238,7 +240,8 @@ LodSelector::LodSelector(const SidecarReader & reader, std::vector<BlockMetadata
   {
     for (std::size_t n = 0; n < kReadStateCount; ++n)
     {
-      m_Bytes[b][n] = reader.PrefixLength(b, kReadStates[n].level, kReadStates[n].precision);
+      // At most kSegmentCount parts of under 64 KiB each (16-bit lengths in the index).
+      m_Bytes[b][n] = static_cast<std::uint32_t>(reader.PrefixLength(b, kReadStates[n].level, kReadStates[n].precision));
     }
   }
 }
@@ -388,7 +391,7 @@ LodSelector::Select(const SelectionRequest & r)
         c.opacity = EstimateBlockOpacity(metadata, *c.content, r.renderStep);
       }
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, glm::normalize(r.viewDirection),
-                                   r.occlusionParameters, r.renderStep);
+                                   r.occlusionParameters, r.renderStep, &c.occlusionWorkspace);
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }
@@ -434,7 +437,7 @@ LodSelector::Select(const SelectionRequest & r)
           c.hulls = Hulls(c.significance, m_Bytes, choice);
           c.hullsChoice = choice.precisionLayers;
         }
-        outcome.selection = Prioritize(c.classes, c.hulls, c.weights, m_Bytes, dataBudget, apron);
+        outcome.selection = Prioritize(c.classes, c.hulls, c.weights, m_Bytes, dataBudget, apron, &c.queueWorkspace);
         break;
     }
     if (outcome.selection.distribution[Level::Discarded] > 0)

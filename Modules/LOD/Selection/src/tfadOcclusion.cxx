@@ -3,6 +3,7 @@
 #include "tfadParallel.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -13,38 +14,37 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
                      double renderStep)
 {
   std::vector<BlockOpacity> result(metadata.size());
-  constexpr int             w = BlockMetadata::kSegmentWidth;
-  // Opacity per render sample for every stored value, once.
-  std::vector<double> sampleAlpha(std::size_t(content.High() - content.Low() + 1));
-  for (int v = content.Low(); v <= content.High(); ++v)
+  // Over the stored values: the opacity per render sample summed, and the values with any,
+  // so a histogram segment (its count spread evenly over its values) takes O(1).
+  const auto          values = std::size_t(content.High() - content.Low() + 1);
+  std::vector<double> alphaBefore(values + 1, 0.0), opaqueBefore(values + 1, 0.0);
+  for (std::size_t n = 0; n < values; ++n)
   {
-    sampleAlpha[std::size_t(v - content.Low())] = 1 - std::pow(1 - std::min(content.AlphaAt(v), 0.99999), renderStep);
+    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(content.Low() + int(n)), 0.99999), renderStep);
+    alphaBefore[n + 1] = alphaBefore[n] + alpha;
+    opaqueBefore[n + 1] = opaqueBefore[n] + (alpha > 0 ? 1.0 : 0.0);
   }
-  for (std::size_t b = 0; b < metadata.size(); ++b)
-  {
+  const auto index = [&](int stored) { return std::size_t(std::clamp(stored, content.Low(), content.High()) - content.Low()); };
+  ParallelFor(0, metadata.size(), [&](std::size_t b) {
     const BlockMetadata & m = metadata[b];
-    double                voxels = 0, nonZero = 0, alphaSum = 0;
+    if (content.Classify(m.minimum, m.maximum) == BlockClass::NoContent)
+    {
+      return; // transparent: nothing to pass or stop
+    }
+    double voxels = 0, nonZero = 0, alphaSum = 0;
     for (std::size_t k = 0; k < m.segmentCount; ++k)
     {
       const HistogramSegment & segment = m.segments[k];
-      for (int start = segment.low; start <= segment.high; start += w)
-      {
-        const int    end = std::min(segment.high, start + w - 1);
-        const double count = segment.Height() * double(end - start + 1);
-        const double alpha = sampleAlpha[std::size_t(std::clamp((start + end) / 2, content.Low(), content.High()) - content.Low())];
-        voxels += count;
-        if (alpha > 0)
-        {
-          nonZero += count;
-          alphaSum += count * alpha;
-        }
-      }
+      const std::size_t        low = index(segment.low), high = index(segment.high) + 1;
+      voxels += double(segment.count);
+      nonZero += segment.Height() * (opaqueBefore[high] - opaqueBefore[low]);
+      alphaSum += segment.Height() * (alphaBefore[high] - alphaBefore[low]);
     }
     if (nonZero > 0)
     {
       result[b] = { float(alphaSum / nonZero), float(nonZero / voxels) };
     }
-  }
+  });
   return result;
 }
 
@@ -58,7 +58,8 @@ Transmittance(const BlockOpacity & o, const OcclusionParameters & parameters, do
 
 std::vector<float>
 OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<BlockOpacity> & opacity,
-                 const glm::dvec3 & viewDirection, const OcclusionParameters & parameters, double renderStep)
+                 const glm::dvec3 & viewDirection, const OcclusionParameters & parameters, double renderStep,
+                 OcclusionWorkspace * workspace)
 {
   const std::size_t blocks = grid.BlockCount();
   // Work in block-index space, where a block is a unit cube; mm only for the sample counts.
@@ -80,36 +81,43 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   // Render samples per unit of ray length through a block: n = block side / render step.
   const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
   const auto   count = static_cast<long>(std::ceil(radius / raySpacing));
-  // Rays go in a fixed number of bands, each with sums of its own added up in order at the
-  // end: the weights are the same for any thread count.
-  constexpr std::size_t            kBands = 8;
-  std::vector<std::vector<double>> lightSums(kBands), sampleCounts(kBands);
-  const long                       rows = 2 * count + 1;
-  ParallelFor(0, kBands, [&](std::size_t band) {
-    std::vector<double> & lightSum = lightSums[band];
-    std::vector<double> & samples = sampleCounts[band];
-    lightSum.assign(blocks, 0);
-    samples.assign(blocks, 0);
-    for (long row = long(band) * rows / long(kBands); row < long(band + 1) * rows / long(kBands); ++row)
+  // Rays go in bands, one per thread, each with sums of its own per block: the light in fixed
+  // point and the steps, integers, so their total is the same in any order and the weights
+  // the same for any thread count.
+  const std::size_t     bands = std::min<std::size_t>(ThreadCount(), 8);
+  OcclusionWorkspace    local;
+  OcclusionWorkspace &  work = workspace ? *workspace : local;
+  work.light.assign(bands * blocks, 0); // reuses the workspace's pages: a viewpoint change faults none
+  work.steps.assign(bands * blocks, 0);
+  constexpr double kLightUnit = 4294967296.0; // 2^32: a step's light to 2^-32
+  const long       rows = 2 * count + 1;
+  ParallelFor(0, bands, [&](std::size_t band) {
+    std::uint64_t * light = work.light.data() + band * blocks;
+    std::uint32_t * steps = work.steps.data() + band * blocks;
+    for (long row = long(band) * rows / long(bands); row < long(band + 1) * rows / long(bands); ++row)
     {
       const long i = row - count;
       for (long j = -count; j <= count; ++j)
       {
         const glm::dvec3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
-        double        light = 1.0;
+        double        incoming = 1.0;
         std::size_t   current = blocks; // the block the ray is in; none yet
-        double        stepsInBlock = 0;
-        // Leaving a block attenuates the light by what the ray crossed of it.
+        std::uint32_t stepsInBlock = 0;
+        // I_in is the light entering a block; each step through it adds it once, which weighs
+        // a ray by its path length through the block. Leaving, the ray adds its steps and
+        // is attenuated by what it crossed.
         const auto leave = [&] {
           if (current == blocks)
           {
             return;
           }
+          light[current] += std::uint64_t(incoming * kLightUnit) * stepsInBlock;
+          steps[current] += stepsInBlock;
           const BlockOpacity & o = opacity[current];
-          if (o.fractionNonZero > 0 && light > 0)
+          if (o.fractionNonZero > 0 && incoming > 0)
           {
-            light *= Transmittance(o, parameters, samplesPerUnit * rayStep * stepsInBlock);
-            light = light < 1e-6 ? 0.0 : light;
+            incoming *= Transmittance(o, parameters, samplesPerUnit * rayStep * double(stepsInBlock));
+            incoming = incoming < 1e-6 ? 0.0 : incoming;
           }
           current = blocks;
         };
@@ -144,32 +152,25 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
             current = b;
             stepsInBlock = 0;
           }
-          // I_in is the light entering the block; each step adds it once, which weighs a
-          // ray by its path length through the block.
-          lightSum[b] += light;
-          samples[b] += 1;
           stepsInBlock += 1;
         }
+        leave();
       }
     }
   });
-  std::vector<double> lightSum(blocks, 0), samples(blocks, 0);
-  for (std::size_t band = 0; band < kBands; ++band)
-  {
-    for (std::size_t b = 0; b < blocks; ++b)
-    {
-      lightSum[b] += lightSums[band][b];
-      samples[b] += sampleCounts[band][b];
-    }
-  }
   std::vector<float> weights(blocks, 1.0f);
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    if (samples[b] > 0)
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    std::uint64_t lightSum = 0, stepSum = 0;
+    for (std::size_t band = 0; band < bands; ++band)
     {
-      weights[b] = float(lightSum[b] / samples[b]);
+      lightSum += work.light[band * blocks + b];
+      stepSum += work.steps[band * blocks + b];
     }
-  }
+    if (stepSum > 0)
+    {
+      weights[b] = float(double(lightSum) / kLightUnit / double(stepSum));
+    }
+  });
   return weights;
 }
 

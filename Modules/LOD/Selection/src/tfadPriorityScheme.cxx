@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 namespace tfad
 {
@@ -78,6 +79,37 @@ HullSteps(const Significance & s, const StateBytes & bytes, StateChoice choice, 
     steps[k - 1] = { (s[a] - s[b]) / (double(bytes[b]) - double(bytes[a])), b };
   }
   return size - 1;
+}
+
+/** \brief Sorts keys that come in ascending order of their lower 32 bits into ascending order.
+ *
+ * A stable sort by the upper 32 bits then orders them completely: an LSD radix sort, three
+ * passes of 11 bits through `buffer` (std::sort took a quarter of a viewpoint change).
+ */
+void
+SortByUpperHalf(std::vector<std::uint64_t> & keys, std::vector<std::uint64_t> & buffer)
+{
+  constexpr unsigned    kDigitBits = 11;
+  constexpr std::size_t kBuckets = std::size_t(1) << kDigitBits;
+  buffer.resize(keys.size());
+  for (unsigned shift = 32; shift < 64; shift += kDigitBits)
+  {
+    std::array<std::size_t, kBuckets> next{};
+    for (const std::uint64_t key : keys)
+    {
+      ++next[(key >> shift) & (kBuckets - 1)];
+    }
+    std::size_t first = 0;
+    for (std::size_t & count : next)
+    {
+      first += std::exchange(count, first);
+    }
+    for (const std::uint64_t key : keys)
+    {
+      buffer[next[(key >> shift) & (kBuckets - 1)]++] = key;
+    }
+    keys.swap(buffer);
+  }
 }
 
 /** Sets `block` to `state` and counts its bytes. */
@@ -181,7 +213,8 @@ Hulls(const std::vector<Significance> & s, const std::vector<StateBytes> & bytes
 
 LevelSelection
 Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls, const std::vector<float> & weights,
-           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, const std::vector<bool> & apron)
+           const std::vector<StateBytes> & bytes, std::uint64_t dataBudget, const std::vector<bool> & apron,
+           QueueWorkspace * workspace)
 {
   LevelSelection selection = InitialSelection(classes, bytes, apron);
   // Each step is one self-contained 64-bit key: the weighted gain as a float (descending), the
@@ -192,7 +225,10 @@ Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls, co
   {
     throw std::length_error("LOD selection: more than 2^25 blocks");
   }
-  std::vector<std::uint64_t> keys(hulls.gains.size());
+  QueueWorkspace               local;
+  QueueWorkspace &             work = workspace ? *workspace : local;
+  std::vector<std::uint64_t> & keys = work.keys;
+  keys.resize(hulls.gains.size());
   ParallelFor(0, blocks, [&](std::size_t b) {
     const double weight = weights.empty() ? 1.0 : double(weights[b]);
     for (std::uint64_t n = hulls.first[b], k = 0; n < hulls.first[b + 1]; ++n, ++k)
@@ -205,7 +241,8 @@ Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls, co
                   : ~std::uint64_t(0); // no gain (occluded) or not read: never applied
     }
   });
-  std::sort(keys.begin(), keys.end());
+  keys.erase(std::remove(keys.begin(), keys.end(), ~std::uint64_t(0)), keys.end());
+  SortByUpperHalf(keys, work.buffer); // the keys were made in block and hull order
   if (selection.dataBytes > dataBudget)
   {
     selection.budgetMet = false;
@@ -213,10 +250,6 @@ Prioritize(const std::vector<BlockClass> & classes, const BlockHulls & hulls, co
   std::vector<bool> stopped(blocks, false);
   for (const std::uint64_t key : keys)
   {
-    if (key == ~std::uint64_t(0))
-    {
-      break;
-    }
     const std::size_t block = (key & 0xFFFFFFFFu) >> 7, to = key & 15u;
     if (stopped[block])
     {

@@ -49,11 +49,6 @@ TransferFunctionContent::StandIn(int minimum, int maximum) const
   return minimum;
 }
 
-std::size_t
-TransferFunctionContent::Index(int stored) const
-{
-  return std::size_t(std::clamp(stored, m_Low, m_High) - m_Low);
-}
 
 BlockClass
 TransferFunctionContent::Classify(int minimum, int maximum) const

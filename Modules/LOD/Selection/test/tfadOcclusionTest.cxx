@@ -1,7 +1,9 @@
 #include "tfadOcclusion.h"
+#include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 TEST(Occlusion, ABlockBehindAnOpaqueSlabGetsNoLight)
@@ -50,4 +52,34 @@ TEST(Occlusion, BlockOpacityFromTheHistogram)
   const auto opacity = tfad::EstimateBlockOpacity({ tfad::DescribeValues(values.data(), values.size()) }, content, 1.0);
   EXPECT_NEAR(opacity[0].fractionNonZero, 0.25, 1e-6);
   EXPECT_NEAR(opacity[0].alphaNonZero, 0.5, 1e-6); // per 1 mm sample, the TF's own opacity
+}
+
+TEST(Occlusion, TheSameWeightsForAnyThreadCountAndWithAReusedWorkspace)
+{
+  // A block grid of 8 x 6 x 5 with opacities of every kind, seen obliquely: the light is summed
+  // in fixed point per thread, so the totals, and the weights, do not depend on how the rays
+  // are split; a workspace kept from another view gives what a fresh one does.
+  tfad::ImageGeometry geometry;
+  geometry.size = { 128, 96, 80 };
+  geometry.spacing = { 0.7, 0.7, 2.5 };
+  const tfad::BlockGrid           grid(geometry.size);
+  std::vector<tfad::BlockOpacity> opacity(grid.BlockCount());
+  for (std::size_t b = 0; b < opacity.size(); ++b)
+  {
+    opacity[b] = { float((b * 37) % 11) / 20.0f, float((b * 17) % 5) / 4.0f };
+  }
+  const glm::dvec3 view = glm::normalize(glm::dvec3{ 0.3, 0.8, -0.5 });
+  std::vector<float> reference;
+  {
+    const tfad::test::ThreadCountScope scope(1);
+    reference = tfad::OcclusionWeights(grid, geometry, opacity, view, {}, 0.5);
+  }
+  EXPECT_LT(*std::min_element(reference.begin(), reference.end()), 0.5f); // some blocks lie in shadow
+  for (unsigned threads : { 2u, 3u, 8u })
+  {
+    const tfad::test::ThreadCountScope scope(threads);
+    tfad::OcclusionWorkspace           workspace;
+    tfad::OcclusionWeights(grid, geometry, opacity, glm::dvec3{ 0, 0, 1 }, {}, 0.5, &workspace);
+    EXPECT_EQ(tfad::OcclusionWeights(grid, geometry, opacity, view, {}, 0.5, &workspace), reference) << threads;
+  }
 }

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 namespace
 {
 using tfad::Level;
@@ -165,4 +168,76 @@ TEST(PriorityScheme, ClassesBudgetsAndReferences)
   const auto                          empty = tfad::Prioritize(none, s, bytes, 1000);
   EXPECT_EQ(empty.dataBytes, 0u);
   EXPECT_EQ(empty.distribution[Level::Discarded], 4u);
+}
+
+TEST(PriorityScheme, ManyBlocksTakeTheirStepsInTheOrderOfAPlainSort)
+{
+  // 5000 blocks of random significance, some of equal gains (ties: lower block first), a
+  // weight per block: the selection is the walk over every hull step sorted by weighted gain
+  // (as a float, descending), block and place on the hull, with one ordinary std::sort.
+  std::mt19937                         random(7);
+  std::uniform_int_distribution<int>   value(0, 40);
+  const std::size_t                    blocks = 5000;
+  std::vector<tfad::Significance>      s(blocks);
+  std::vector<tfad::StateBytes>        bytes(blocks, kBytes);
+  std::vector<float>                   weights(blocks);
+  std::vector<tfad::BlockClass>        classes(blocks, tfad::BlockClass::Varying);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    double level = 200;
+    for (std::size_t n = 0; n + 1 < tfad::kReadStateCount; ++n)
+    {
+      s[b][n] = level;
+      level = std::max(0.0, level - value(random)); // values repeat across blocks: equal gains
+    }
+    s[b][tfad::kReadStateCount - 1] = 0;
+    weights[b] = b % 7 == 0 ? 0.0f : float(1 + b % 3);
+    classes[b] = b % 11 == 0 ? tfad::BlockClass::NoContent : tfad::BlockClass::Varying;
+  }
+  const tfad::BlockHulls hulls = tfad::Hulls(s, bytes);
+  struct Step
+  {
+    float       gain;
+    std::size_t block, k;
+  };
+  std::vector<Step> steps;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    for (std::size_t n = hulls.first[b]; n < hulls.first[b + 1]; ++n)
+    {
+      const auto gain = static_cast<float>(hulls.gains[n] * double(weights[b]));
+      if (gain > 0 && classes[b] != tfad::BlockClass::NoContent)
+      {
+        steps.push_back({ gain, b, n - hulls.first[b] });
+      }
+    }
+  }
+  std::sort(steps.begin(), steps.end(), [](const Step & a, const Step & b) {
+    return a.gain != b.gain ? a.gain > b.gain : a.block != b.block ? a.block < b.block : a.k < b.k;
+  });
+  for (const std::uint64_t budget : { 60000u, 200000u, 400000u })
+  {
+    tfad::LevelSelection expected = tfad::InitialSelection(classes, bytes);
+    std::vector<bool>    stopped(blocks, false);
+    for (const Step & step : steps)
+    {
+      const std::size_t to = hulls.states[hulls.first[step.block] + step.k];
+      const std::size_t from = tfad::StateIndex(expected.StateOf(step.block));
+      if (stopped[step.block] || expected.dataBytes + bytes[step.block][to] - bytes[step.block][from] > budget)
+      {
+        stopped[step.block] = true;
+        continue;
+      }
+      expected.dataBytes += bytes[step.block][to] - bytes[step.block][from];
+      expected.Set(step.block, tfad::kReadStates[to]);
+    }
+    tfad::QueueWorkspace workspace;
+    for (int pass = 0; pass < 2; ++pass) // the second with the workspace of the first
+    {
+      const tfad::LevelSelection got = tfad::Prioritize(classes, hulls, weights, bytes, budget, {}, &workspace);
+      EXPECT_EQ(got.levels, expected.levels) << budget;
+      EXPECT_EQ(got.precisions, expected.precisions) << budget;
+      EXPECT_EQ(got.dataBytes, expected.dataBytes) << budget;
+    }
+  }
 }

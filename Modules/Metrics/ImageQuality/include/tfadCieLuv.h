@@ -1,6 +1,8 @@
 #ifndef tfadCieLuv_h
 #define tfadCieLuv_h
 
+#include <cmath>
+
 namespace tfad
 {
 /** A colour in CIE 1976 L*u*v*. */
@@ -19,8 +21,12 @@ struct Luv
  */
 Luv LinearRgbToLuv(double r, double g, double b);
 
-/** Euclidean distance in CIELUV. */
-double DeltaE(const Luv & a, const Luv & b);
+/** Euclidean distance in CIELUV (inline: the LOD significances take it per histogram interval). */
+inline double
+DeltaE(const Luv & a, const Luv & b)
+{
+  return std::sqrt((a.L - b.L) * (a.L - b.L) + (a.u - b.u) * (a.u - b.u) + (a.v - b.v) * (a.v - b.v));
+}
 
 } // namespace tfad
 

@@ -52,10 +52,4 @@ LinearRgbToLuv(double r, double g, double b)
   return luv;
 }
 
-double
-DeltaE(const Luv & a, const Luv & b)
-{
-  return std::sqrt((a.L - b.L) * (a.L - b.L) + (a.u - b.u) * (a.u - b.u) + (a.v - b.v) * (a.v - b.v));
-}
-
 } // namespace tfad

@@ -118,8 +118,9 @@ class VtkRenderer:
 
 
 def tfad_frame_ms(tfad, sidecar, tf_path, extra, threads, step, out_exr):
+    # --force: every round writes the same image (tfad refuses to replace a file otherwise).
     output = run([tfad, "render", sidecar, "--tf", tf_path, "--threads", str(threads), "--step", str(step),
-                  "-o", out_exr] + extra)
+                  "-o", out_exr, "--force"] + extra)
     match = re.search(r"rendered \d+x\d+ in ([0-9.]+) ms", output)
     resident = re.search(r"resident\s+(\d+) bytes", output)
     return float(match.group(1)), int(resident.group(1)) if resident else None

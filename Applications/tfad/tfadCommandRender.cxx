@@ -10,6 +10,7 @@
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarLocation.h"
+#include "tfadVirtuallyLosslessSearch.h"
 #include "tfadVolumeInput.h"
 #include "tfadVolumeRenderer.h"
 
@@ -253,9 +254,24 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
 {
   const ImageGeometry &  geometry = reader.Header().geometry;
   LodSelector            selector(reader);
-  const SelectionOutcome outcome = selector.Select(
-    MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(), scene.settings.step,
-                         scene.settings.compositing));
+  const SelectionRequest request = MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(),
+                                                        scene.settings.step, scene.settings.compositing);
+  SelectionOutcome       outcome;
+  if (scene.lod.scheme == LodScheme::VirtuallyLossless)
+  {
+    // With a camera, virtually lossless is verified: HQ at the highest ratio whose render stays within the limits.
+    const VirtuallyLosslessResult found =
+      SearchVirtuallyLossless(reader, selector, request, camera, scene.settings, scene.background);
+    outcome = found.outcome;
+    std::cout << "  search    HQ at " << std::fixed << std::setprecision(2) << found.ratio << ":1 after "
+              << found.probes << " renders, " << found.milliseconds << " ms: dE_RMS " << std::setprecision(4)
+              << found.probe.rmsDeltaE << ", max dE " << found.probe.maxDeltaE << " against the full render\n"
+              << std::defaultfloat << std::setprecision(6);
+  }
+  else
+  {
+    outcome = selector.Select(request);
+  }
   PrintSelection(std::cout, outcome, scene.lod, reader.Grid().BlockCount());
   MultiresolutionVolume volume;
   const auto            start = std::chrono::steady_clock::now();
@@ -338,6 +354,11 @@ RunRender(const RenderArguments & args, const CLI::App & command)
       decoder->RemoveAllObservers();
     }
     PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
+    if (scene.lod.scheme == LodScheme::VirtuallyLossless)
+    {
+      std::cout << "  note: expanded blocks take the camera-free virtually lossless (each block's peak dE within "
+                << kVirtuallyLosslessDeltaE << "); the render-verified search runs with --interpolation interblock\n";
+    }
     std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
     PrintTransfer(std::cout, *reader);
     PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -279,6 +280,13 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
                              (folder / "vl.exr").string());
   ASSERT_EQ(render.exitCode, 0) << render.err;
   EXPECT_TRUE(Contains(render.out, "scheme virtually-lossless")) << render.out;
+  // With a camera the render verifies it: the search's render against the full one.
+  std::smatch found;
+  ASSERT_TRUE(std::regex_search(render.out, found,
+                                std::regex(R"(search    HQ at [0-9.]+:1 after [0-9]+ renders, [0-9.]+ ms: dE_RMS ([0-9.]+), max dE ([0-9.]+) against the full render)")))
+    << render.out;
+  EXPECT_LE(std::stod(found[1]), 0.1);
+  EXPECT_LE(std::stod(found[2]), 10.0);
   EXPECT_TRUE(fs::exists(folder / "vl.png"));
   const Result bad = Tfad("select " + sidecar + " --tf " + tf + " --scheme best");
   EXPECT_NE(bad.exitCode, 0);

@@ -6,6 +6,7 @@
 #include "tfadImageFiles.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarWriter.h"
+#include "tfadVirtuallyLosslessSearch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -297,6 +298,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
   }
   std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless"),
                                Run("virtually-lossless-levels", "virtually-lossless-levels") };
+  runs[1].occlusion = runs[2].occlusion = occlusionApplies; // the search ranks by HQ
   const auto             targeted = [&](const std::string & prefix, const std::string & scheme, bool occlusion) {
     for (double ratio : settings.ratios)
     {
@@ -498,7 +500,18 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
     request.ratio = planned.targetRatio > 0 ? planned.targetRatio : 1;
     request.occlusion = planned.occlusion ? OcclusionMode::On : OcclusionMode::Off;
     SelectionOutcome outcome;
-    t.select.push_back(Milliseconds([&] { outcome = selector(reader, planned.scheme).Select(request); }));
+    t.select.push_back(Milliseconds([&] {
+      if (request.scheme != LodScheme::VirtuallyLossless)
+      {
+        outcome = selector(reader, planned.scheme).Select(request);
+        return;
+      }
+      LodSelector                   hq(reader);
+      const VirtuallyLosslessResult found =
+        SearchVirtuallyLossless(reader, hq, request, camera, settings.render, settings.background);
+      outcome = found.outcome;
+      outcome.note = "HQ at " + Number(found.ratio) + ":1 after " + std::to_string(found.probes) + " renders";
+    }));
     std::uint64_t blockBytes = 0;
     t.decode.push_back(Milliseconds([&] { blockBytes = DecodeSelection(reader, outcome.selection, decoded.data()); }));
     const RgbaImage image = renderer.Render(decoded, settings.render, t.render);

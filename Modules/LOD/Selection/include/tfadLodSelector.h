@@ -15,7 +15,7 @@ namespace tfad
 enum class LodScheme
 {
   Full,              ///< every block at L16: the reference
-  VirtuallyLossless, ///< every block at its cheapest state within kVirtuallyLosslessDeltaE of L16 exact
+  VirtuallyLossless, ///< here: every block at its cheapest state within kVirtuallyLosslessDeltaE of L16 exact; with a camera: SearchVirtuallyLossless
   HighQuality,       ///< HQ significance, iterative queue
   Fast,              ///< Fast significance, single pass
   ReconstructionError, ///< RecE baseline: TF-blind, nothing discarded, iterative queue
@@ -42,8 +42,9 @@ std::string              OcclusionModeName(OcclusionMode mode); ///< auto, on, o
 std::vector<std::string> OcclusionModeNames();
 OcclusionMode            ParseOcclusionMode(const std::string & name); ///< throws std::invalid_argument naming the choices
 
-/** Virtually lossless keeps every voxel's TF content, and every midpoint across a border, within
- *  this ΔE of L16 exact (chosen by measurement on real CT and the phantoms, docs/Lod.md). */
+/** Virtually lossless without a camera keeps every voxel's TF content, and every midpoint across
+ *  a border, within this ΔE of L16 exact (chosen by measurement on real CT and the phantoms,
+ *  docs/Lod.md); with one, SearchVirtuallyLossless verifies it by rendering. */
 constexpr double kVirtuallyLosslessDeltaE = 4.0;
 
 /** \brief What a user chooses about the selection: the CLI's LOD flags and a scene's "lod", typed. */

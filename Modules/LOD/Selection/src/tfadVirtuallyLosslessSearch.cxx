@@ -1,0 +1,189 @@
+#include "tfadVirtuallyLosslessSearch.h"
+
+#include "tfadSelectionDecoding.h"
+#include "tfadVolumeRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace tfad
+{
+namespace
+{
+struct Probe
+{
+  SelectionOutcome outcome;
+  ImageDifference  difference;
+  bool             feasible = false;
+};
+
+} // namespace
+
+std::vector<std::size_t>
+BlocksAlongRay(const ImageGeometry & geometry, const BlockGrid & grid, const Ray & ray)
+{
+  const glm::dvec3 a = geometry.ContinuousIndex(ray.origin);
+  const glm::dvec3 b = geometry.ContinuousIndex(ray.origin + ray.direction) - a;
+  double           enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double low = -0.5, high = double(geometry.size[std::size_t(axis)]) - 0.5;
+    if (std::abs(b[axis]) < 1e-12)
+    {
+      if (a[axis] < low || a[axis] > high)
+      {
+        return {};
+      }
+      continue;
+    }
+    const double t0 = (low - a[axis]) / b[axis], t1 = (high - a[axis]) / b[axis];
+    enter = std::max(enter, std::min(t0, t1));
+    leave = std::min(leave, std::max(t0, t1));
+  }
+  std::vector<std::size_t> blocks;
+  const double             step = 0.5 / std::max({ std::abs(b[0]), std::abs(b[1]), std::abs(b[2]) });
+  const auto &             counts = grid.BlockCounts();
+  for (double t = enter; t <= leave; t += step)
+  {
+    const glm::dvec3 p = a + t * b;
+    std::array<std::size_t, 3> lowBlock{}, highBlock{};
+    for (std::size_t axis = 0; axis < 3; ++axis)
+    {
+      const double      inside = std::clamp(p[int(axis)], 0.0, double(geometry.size[axis] - 1));
+      const std::size_t below = std::size_t(inside), above = std::min(below + 1, geometry.size[axis] - 1);
+      lowBlock[axis] = below / kBlockSide;
+      highBlock[axis] = above / kBlockSide;
+    }
+    for (std::size_t z = lowBlock[2]; z <= highBlock[2]; ++z)
+      for (std::size_t y = lowBlock[1]; y <= highBlock[1]; ++y)
+        for (std::size_t x = lowBlock[0]; x <= highBlock[0]; ++x)
+          blocks.push_back((z * counts[1] + y) * counts[0] + x);
+  }
+  std::sort(blocks.begin(), blocks.end());
+  blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
+  return blocks;
+}
+VirtuallyLosslessResult
+SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, SelectionRequest request,
+                        const Camera & camera, const RenderSettings & settings, const std::array<double, 3> & background,
+                        const VirtuallyLosslessLimits & limits)
+{
+  if (limits.probeDivisor == 0 || !(limits.rmsDeltaE > 0) || !(limits.maxDeltaE > 0) || !(limits.probeMargin > 0))
+  {
+    throw std::invalid_argument("virtually lossless: the limits, the margin and the probe divisor must be positive");
+  }
+  const auto            start = std::chrono::steady_clock::now();
+  const ImageGeometry & geometry = reader.Header().geometry;
+  RenderSettings        probeSettings = settings;
+  probeSettings.width = std::max<std::size_t>(1, settings.width / limits.probeDivisor);
+  probeSettings.height = std::max<std::size_t>(1, settings.height / limits.probeDivisor);
+  const auto & tf = request.transferFunction;
+
+  VirtuallyLosslessResult result;
+  MultiresolutionVolume   volume;
+  const auto              render = [&](const SelectionOutcome & outcome) {
+    UpdateMultiresolutionVolume(reader, outcome.selection, volume);
+    ++result.probes;
+    return VolumeRenderer(volume, geometry, tf, reader.Header().encoding, probeSettings).Render(camera);
+  };
+
+  request.scheme = LodScheme::Full;
+  const SelectionOutcome full = selector.Select(request);
+  const RgbaImage        reference = render(full);
+  const double           pixels = double(probeSettings.width * probeSettings.height);
+
+  request.scheme = LodScheme::HighQuality;
+  const PixelRays rays(camera, probeSettings.width, probeSettings.height);
+  const double    rmsLimit = limits.probeMargin * limits.rmsDeltaE, maxLimit = limits.probeMargin * limits.maxDeltaE;
+  // The pixels above the ΔE limit are few: the blocks their rays reach are read exactly, and
+  // the probe is rendered again (they also carry much of the RMS; beyond twice its limit a
+  // probe is not repaired).
+  const auto probe = [&](double ratio) {
+    request.ratio = ratio;
+    Probe p;
+    p.outcome = selector.Select(request);
+    for (unsigned repair = 0;; ++repair)
+    {
+      const RgbaImage image = render(p.outcome);
+      p.difference = CompareImages(reference.pixels.data(), image.pixels.data(), std::size_t(pixels), background);
+      p.feasible = p.difference.rmsDeltaE <= rmsLimit && p.difference.maxDeltaE <= maxLimit;
+      if (p.feasible || p.difference.rmsDeltaE > 2 * rmsLimit || repair == limits.repairs)
+      {
+        break;
+      }
+      LevelSelection & selection = p.outcome.selection;
+      std::size_t      raised = 0;
+      for (std::size_t n = 0; n < p.difference.deltaE.size(); ++n)
+      {
+        if (p.difference.deltaE[n] <= maxLimit)
+        {
+          continue;
+        }
+        const Ray ray = rays(double(n % probeSettings.width), double(n / probeSettings.width));
+        for (std::size_t block : BlocksAlongRay(geometry, reader.Grid(), ray))
+        {
+          const BlockState state = selection.StateOf(block);
+          if (state.level == Level::Discarded || state == BlockState{ Level::L16, kExactPrecision })
+          {
+            continue;
+          }
+          selection.dataBytes += reader.PrefixLength(block, Level::L16, kExactPrecision) -
+                                 reader.PrefixLength(block, state.level, state.precision);
+          selection.Set(block, { Level::L16, kExactPrecision });
+          ++raised;
+        }
+      }
+      if (raised == 0)
+      {
+        break;
+      }
+      selection.Count();
+      p.outcome.bytes = reader.MetadataBytes() + selection.dataBytes;
+      p.outcome.achievedRatio = RatioAgainstTwelveBits(geometry.VoxelCount(), p.outcome.bytes);
+    }
+    p.difference.deltaE.clear();
+    return p;
+  };
+
+  // The lossless ratio is virtually lossless by definition; double until a probe fails.
+  Probe  best;
+  best.outcome = full;
+  best.feasible = true;
+  double low = full.achievedRatio, high = 0;
+  constexpr double kHighestRatio = 4096;
+  for (double ratio = 2 * low; ratio <= kHighestRatio; ratio *= 2)
+  {
+    Probe p = probe(ratio);
+    if (!p.feasible)
+    {
+      high = ratio;
+      break;
+    }
+    best = std::move(p);
+    low = ratio;
+  }
+  for (unsigned k = 0; high > 0 && k < limits.bisections; ++k)
+  {
+    const double middle = std::sqrt(low * high);
+    Probe        p = probe(middle);
+    if (p.feasible)
+    {
+      best = std::move(p);
+      low = middle;
+    }
+    else
+    {
+      high = middle;
+    }
+  }
+  result.outcome = std::move(best.outcome);
+  result.ratio = low; // HQ's target; the repairs may have read more
+  result.probe = std::move(best.difference);
+  result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+} // namespace tfad

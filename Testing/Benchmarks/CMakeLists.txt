@@ -28,6 +28,9 @@ target_compile_definitions(tfadRemoteBenchmark PRIVATE TFAD_NGINX="${TFAD_NGINX}
 # The occlusion fit (docs/Lod.md): a measurement, not a benchmark; needs no library beyond ours.
 add_executable(tfadOcclusionFit tfadOcclusionFit.cxx)
 target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)
+# Fast's calibration against HQ (docs/Lod.md): a measurement too.
+add_executable(tfadFastFit tfadFastFit.cxx)
+target_link_libraries(tfadFastFit PRIVATE tfadLOD)
 # The selection for MIP and MinIP (docs/Lod.md): a measurement too.
 add_executable(tfadProjectionSelection tfadProjectionSelection.cxx)
 target_link_libraries(tfadProjectionSelection PRIVATE tfadLOD tfadRendering tfadMetrics)

@@ -220,8 +220,9 @@ TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSe
   EXPECT_EQ(volume.ResidentSamples(), selected);
   EXPECT_LT(double(volume.MemoryBytes()), 1.3 * 2.0 * double(selected)); // issue 11's memory target
   // Precision states hold more samples for the same bytes than levels alone (measured 25.5 %
-  // against 19 %: docs/Lod.md).
-  EXPECT_LT(double(volume.MemoryBytes()), 0.3 * 2.0 * double(geometry.VoxelCount()));
+  // against 19 %: docs/Lod.md; 31.0 % since Fast's calibration takes more blocks to L16 at a
+  // coarse precision).
+  EXPECT_LT(double(volume.MemoryBytes()), 0.35 * 2.0 * double(geometry.VoxelCount()));
   const auto interblock = tfad::CompareImages(reference.pixels.data(), render(fast.selection, true).pixels.data(), 160 * 160);
   const auto expanded = tfad::CompareImages(reference.pixels.data(), render(fast.selection, false).pixels.data(), 160 * 160);
   std::cout << "Fast 15:1, 160x160: dE_RMS interblock " << interblock.rmsDeltaE << " expanded " << expanded.rmsDeltaE

@@ -218,7 +218,7 @@ TEST(HttpSource, AViewpointChangeFetchesAtMostWhatItAdds)
   tfad::SelectionRequest      request;
   request.transferFunction =
     tfad::TransferFunction("dense", { { 300, 1, 0.4, 0.3 }, { 600, 1, 1, 1 } }, { { 200, 0 }, { 500, 0.6 } });
-  request.ratio = 8;
+  request.ratio = 12; // the budget binds: the view decides
   request.occlusion = tfad::OcclusionMode::On;
   tfad::MultiresolutionVolume volume(reader->Grid());
   const auto                  first = selector.Select(request).selection;
@@ -240,7 +240,7 @@ TEST(HttpSource, AViewpointChangeFetchesAtMostWhatItAdds)
   }
   tfad::UpdateMultiresolutionVolume(*reader, second, volume);
   EXPECT_LE(served.Fetched() - before, added);
-  EXPECT_NE(first.levels, second.levels); // the view matters here
+  EXPECT_TRUE(first.levels != second.levels || first.precisions != second.precisions); // the view matters here
   // The first view again: all of it is cached.
   request.viewDirection = { 0, 1, 0 };
   const std::uint64_t cached = served.Fetched();

@@ -118,6 +118,11 @@ public:
   };
   const Counters & StageCounts() const { return m_Counters; }
 
+  /** The significance and classes of the last selection's TF, per block (for calibrations
+   *  such as tfadFastFit); empty before the first. */
+  const std::vector<Significance> & LastSignificance() const;
+  const std::vector<BlockClass> &   LastClasses() const;
+
 private:
   struct Cache;
   const SidecarReader &             m_Reader;

@@ -34,11 +34,24 @@ struct NeighbourAverages
   std::size_t           count = 0;
 };
 
+/** \brief Fast's estimate of each read state times this matches HQ's on average.
+ *
+ * Fast's law s_F(1) C_acc(λ) / C_acc(1) falls faster with the level than HQ's ΔE does: against
+ * HQ, the same blocks' L2 was low by a factor 0.7, L8 by 0.3–0.4, while (L16, p) came out about
+ * right, so Fast's ranking stopped blocks at L8 that HQ takes to L16. The factors are exp(−mean
+ * log(s_F / s_HQ)) per state over the blocks with varying TF content of philips-tilt-s3010 and
+ * philips-s2010 (ct-soft-tissue-bone), the abdomen and the chest phantoms (their TFs), each data
+ * set weighing the same: `Testing/Benchmarks/tfadFastFit` measures them (docs/Lod.md). L16
+ * exact has s = 0.
+ */
+constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.886, 1.367, 1.929, 2.485, 2.966,
+                                                                     3.079, 1.168, 0.974, 1.0 };
+
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *
  * s_F(1) = sum over the histogram, sampled at intervals of width 10 (midpoint x_i, the
  * voxels of the interval as weight), of ΔE(T(x_i), T(average)); s_F(λ) = s_F(1) C_acc(λ) /
- * C_acc(1) with C_acc(λ) the sum of C_RMS above λ. A precision is a state like a level: for
+ * C_acc(1) with C_acc(λ) the sum of C_RMS above λ, times the state's kFastStateCalibration. A precision is a state like a level: for
  * (L8, p) and (L16, p) C_acc counts, instead of the C_RMS of L8's (and L16's) details, the RMS
  * of what precision p leaves out of them (the layer errors of the meta-data). C_acc(1) = 0 (no
  * detail at all): every state shows the block exactly, s = 0.

@@ -248,6 +248,18 @@ LodSelector::LodSelector(const SidecarReader & reader, std::vector<BlockMetadata
 
 LodSelector::~LodSelector() = default;
 
+const std::vector<Significance> &
+LodSelector::LastSignificance() const
+{
+  return m_Cache->significance;
+}
+
+const std::vector<BlockClass> &
+LodSelector::LastClasses() const
+{
+  return m_Cache->classes;
+}
+
 namespace
 {
 /** The `auto` rule: occlusion matters once some value of the volume has this opacity per mm. */

@@ -77,7 +77,7 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
   }
   for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
-    s[n] = sF1 * cAcc[n] / cAcc[0];
+    s[n] = kFastStateCalibration[n] * sF1 * cAcc[n] / cAcc[0];
   }
   return s;
 }

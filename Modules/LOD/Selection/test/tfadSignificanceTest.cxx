@@ -65,10 +65,13 @@ TEST(FastSignificance, TheBlockAcrossATfEdgeRanksAboveAFlatOne)
   const auto flat = tfad::FastSignificance(Uniform(400, 520), content);
   EXPECT_GT(straddling[0], 100.0);
   EXPECT_EQ(flat[0], 0.0);
-  // s scales with the detail a state leaves out: C_acc = 15, 14, 12, 8 for L1, L2, L4, L8.
-  EXPECT_NEAR(straddling[1], straddling[0] * 14 / 15, 1e-9);
-  EXPECT_NEAR(straddling[2], straddling[0] * 12 / 15, 1e-9);
-  EXPECT_NEAR(straddling[tfad::StateIndex({ tfad::Level::L8, 2 })], straddling[0] * 8 / 15, 1e-9);
+  // s scales with the detail a state leaves out, C_acc = 15, 14, 12, 8 for L1, L2, L4, L8, and
+  // the state's calibration against HQ.
+  const auto   k = [](std::size_t state) { return tfad::kFastStateCalibration[state] / tfad::kFastStateCalibration[0]; };
+  const std::size_t l8 = tfad::StateIndex({ tfad::Level::L8, 2 });
+  EXPECT_NEAR(straddling[1], straddling[0] * k(1) * 14 / 15, 1e-9);
+  EXPECT_NEAR(straddling[2], straddling[0] * k(2) * 12 / 15, 1e-9);
+  EXPECT_NEAR(straddling[l8], straddling[0] * k(l8) * 8 / 15, 1e-9);
   EXPECT_EQ(straddling[tfad::kFullState], 0.0);
 }
 
@@ -79,7 +82,11 @@ TEST(FastSignificance, APrecisionCountsWhatItsLayersLeaveOut)
   // (L8, 1) = 8 + 1, (L16, 0) = 3 + 5, (L16, 1) = 1 + 2; C_acc(L1) = 15.
   m.layerErrorRms = { { { 3, 1 }, { 5, 2 } } };
   const auto s = tfad::FastSignificance(m, EdgeContent());
-  const auto at = [&](tfad::Level level, std::size_t precision) { return s[tfad::StateIndex({ level, std::uint8_t(precision) })]; };
+  // Each state also takes its calibration against HQ (relative to L1's).
+  const auto at = [&](tfad::Level level, std::size_t precision) {
+    const std::size_t state = tfad::StateIndex({ level, std::uint8_t(precision) });
+    return s[state] * tfad::kFastStateCalibration[0] / tfad::kFastStateCalibration[state];
+  };
   EXPECT_NEAR(at(tfad::Level::L8, 0), s[0] * 11 / 15, 1e-9);
   EXPECT_NEAR(at(tfad::Level::L8, 1), s[0] * 9 / 15, 1e-9);
   EXPECT_NEAR(at(tfad::Level::L8, 2), s[0] * 8 / 15, 1e-9);

@@ -1,0 +1,116 @@
+// Fits Fast's per-state calibration (kFastStateCalibration, tfadSignificance.h) against HQ: for
+// every data set (a lossless sidecar and its TF) both significances of every block with varying
+// TF content, and per read state the mean of log(s_Fast / s_HQ) over the blocks where both are
+// positive. The fit is exp(-mean) over the data sets, each weighing the same; it prints the
+// table per data set, Fast's bias as it is (with the constants in the code) and the fit
+// (docs/Lod.md).
+//
+//   tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
+#include "tfadLodSelector.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+namespace
+{
+/** Mean log(s_Fast / s_HQ) per state (L16 exact excluded) for one data set; raw: Fast without its calibration. */
+std::array<double, tfad::kFullState>
+MeanLogBias(const std::vector<tfad::Significance> & fast, const std::vector<tfad::Significance> & hq,
+            const std::vector<tfad::BlockClass> & classes, bool raw)
+{
+  std::array<double, tfad::kFullState> sum{}, count{};
+  for (std::size_t b = 0; b < classes.size(); ++b)
+  {
+    if (classes[b] != tfad::BlockClass::Varying)
+    {
+      continue;
+    }
+    for (std::size_t n = 0; n < tfad::kFullState; ++n)
+    {
+      const double f = fast[b][n] / (raw ? tfad::kFastStateCalibration[n] : 1.0);
+      if (f > 0 && hq[b][n] > 0)
+      {
+        sum[n] += std::log(f / hq[b][n]);
+        ++count[n];
+      }
+    }
+  }
+  for (std::size_t n = 0; n < tfad::kFullState; ++n)
+  {
+    sum[n] = count[n] > 0 ? sum[n] / count[n] : 0;
+  }
+  return sum;
+}
+
+std::string
+StateName(std::size_t n)
+{
+  const tfad::BlockState s = tfad::kReadStates[n];
+  return tfad::LevelName(s.level) + (tfad::HasPrecisionLayers(s.level) ? "p" + std::to_string(s.precision) : "");
+}
+} // namespace
+
+int
+main(int argc, char ** argv)
+{
+  if (argc < 2)
+  {
+    std::cerr << "usage: tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]\n";
+    return 2;
+  }
+  std::array<double, tfad::kFullState> raw{}, now{};
+  std::cout << std::fixed << std::setprecision(3) << "mean log(s_Fast / s_HQ) over the blocks with varying content, Fast uncalibrated\n"
+            << std::setw(28) << "";
+  for (std::size_t n = 0; n < tfad::kFullState; ++n)
+  {
+    std::cout << std::setw(8) << StateName(n);
+  }
+  std::cout << '\n';
+  for (int k = 1; k < argc; ++k)
+  {
+    const std::string argument = argv[k];
+    const auto        colon = argument.rfind(':');
+    if (colon == std::string::npos)
+    {
+      std::cerr << "tfadFastFit: " << argument << ": expected SIDECAR:TF\n";
+      return 2;
+    }
+    const tfad::SidecarReader reader(argument.substr(0, colon));
+    tfad::LodSelector         selector(reader);
+    tfad::SelectionRequest    request;
+    request.transferFunction = tfad::TransferFunction::Load(argument.substr(colon + 1));
+    request.scheme = tfad::LodScheme::HighQuality;
+    selector.Select(request);
+    const std::vector<tfad::Significance> hq = selector.LastSignificance();
+    request.scheme = tfad::LodScheme::Fast;
+    selector.Select(request);
+    const auto bias = MeanLogBias(selector.LastSignificance(), hq, selector.LastClasses(), true);
+    const auto calibrated = MeanLogBias(selector.LastSignificance(), hq, selector.LastClasses(), false);
+    std::cout << std::setw(28) << argument.substr(0, std::min<std::size_t>(colon, 27));
+    for (std::size_t n = 0; n < tfad::kFullState; ++n)
+    {
+      std::cout << std::setw(8) << bias[n];
+      raw[n] += bias[n] / double(argc - 1);
+      now[n] += calibrated[n] / double(argc - 1);
+    }
+    std::cout << '\n';
+  }
+  std::cout << std::setw(28) << "mean, uncalibrated";
+  for (double b : raw)
+  {
+    std::cout << std::setw(8) << b;
+  }
+  std::cout << '\n' << std::setw(28) << "mean, with the constants";
+  for (double b : now)
+  {
+    std::cout << std::setw(8) << b;
+  }
+  std::cout << "\nfit (kFastStateCalibration, L16 exact 1):";
+  for (double b : raw)
+  {
+    std::cout << ' ' << std::exp(-b);
+  }
+  std::cout << '\n';
+  return 0;
+}

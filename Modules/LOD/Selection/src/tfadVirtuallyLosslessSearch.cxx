@@ -13,13 +13,13 @@ namespace tfad
 {
 namespace
 {
+/** One probe: an HQ selection (with its repairs) and what its render showed. */
 struct Probe
 {
   SelectionOutcome outcome;
   ImageDifference  difference;
   bool             feasible = false;
 };
-
 } // namespace
 
 std::vector<std::size_t>
@@ -66,6 +66,7 @@ BlocksAlongRay(const ImageGeometry & geometry, const BlockGrid & grid, const Ray
   blocks.erase(std::unique(blocks.begin(), blocks.end()), blocks.end());
   return blocks;
 }
+
 VirtuallyLosslessResult
 SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, SelectionRequest request,
                         const Camera & camera, const RenderSettings & settings, const std::array<double, 3> & background,
@@ -93,7 +94,7 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
   request.scheme = LodScheme::Full;
   const SelectionOutcome full = selector.Select(request);
   const RgbaImage        reference = render(full);
-  const double           pixels = double(probeSettings.width * probeSettings.height);
+  const std::size_t      pixels = probeSettings.width * probeSettings.height;
 
   request.scheme = LodScheme::HighQuality;
   const PixelRays rays(camera, probeSettings.width, probeSettings.height);
@@ -108,7 +109,7 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
     for (unsigned repair = 0;; ++repair)
     {
       const RgbaImage image = render(p.outcome);
-      p.difference = CompareImages(reference.pixels.data(), image.pixels.data(), std::size_t(pixels), background);
+      p.difference = CompareImages(reference.pixels.data(), image.pixels.data(), pixels, background);
       p.feasible = p.difference.rmsDeltaE <= rmsLimit && p.difference.maxDeltaE <= maxLimit;
       if (p.feasible || p.difference.rmsDeltaE > 2 * rmsLimit || repair == limits.repairs)
       {

@@ -165,3 +165,16 @@ TEST(VirtuallyLosslessSearch, BlocksAlongARayAreThoseItsSamplesReach)
   EXPECT_EQ(along({ 40, 5, -3 }, { 0, 0, 1 }), (std::vector<std::size_t>{ 2, 8 }));
   EXPECT_TRUE(along({ -10, 40, 5 }, { 1, 0, 0 }).empty()); // passes beside the volume
 }
+
+TEST(VirtuallyLosslessSearch, AVolumeTheTfHidesNeedsNoBlockAndTheSearchEnds)
+{
+  View v = MakeView();
+  v.request.transferFunction = tfad::TransferFunction("nothing", { { 0, 1, 1, 1 } }, { { -1000, 0 }, { 3000, 0 } });
+  tfad::LodSelector selector(Sidecar());
+  const auto        found = tfad::SearchVirtuallyLossless(Sidecar(), selector, v.request, v.camera, v.settings);
+  EXPECT_EQ(found.outcome.selection.distribution[tfad::Level::Discarded], Sidecar().Grid().BlockCount());
+  EXPECT_EQ(found.probe.maxDeltaE, 0);
+  // Every doubling passes up to the search's ceiling of 4096:1, then it stops: no bisection.
+  const double lossless = tfad::RatioAgainstTwelveBits(48 * 48 * 32, Sidecar().MetadataBytes() + Sidecar().DataBytes());
+  EXPECT_EQ(found.probes, 1u + unsigned(std::floor(std::log2(4096 / lossless))));
+}

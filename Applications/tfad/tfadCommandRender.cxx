@@ -347,6 +347,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     decoder->SetViewDirection(ToItkVector(camera.ViewDirection()));
     decoder->SetRenderStep(scene.settings.step);
     decoder->SetCompositing(scene.settings.compositing);
+    decoder->SetVerificationRender(camera, scene.settings, scene.background); // for virtually lossless
     {
       ProgressBar progress("decoding");
       ShowProgress(*decoder, progress);
@@ -354,11 +355,6 @@ RunRender(const RenderArguments & args, const CLI::App & command)
       decoder->RemoveAllObservers();
     }
     PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
-    if (scene.lod.scheme == LodScheme::VirtuallyLossless)
-    {
-      std::cout << "  note: expanded blocks take the camera-free virtually lossless (each block's peak dE within "
-                << kVirtuallyLosslessDeltaE << "); the render-verified search runs with --interpolation interblock\n";
-    }
     std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
     PrintTransfer(std::cout, *reader);
     PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);

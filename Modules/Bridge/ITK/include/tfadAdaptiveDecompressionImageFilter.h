@@ -2,11 +2,13 @@
 #define tfadAdaptiveDecompressionImageFilter_h
 
 #include "tfadLodSelector.h"
+#include "tfadVirtuallyLosslessSearch.h"
 
 #include <itkImage.h>
 #include <itkImageSource.h>
 
 #include <memory>
+#include <optional>
 
 namespace tfad
 {
@@ -60,6 +62,14 @@ public:
   itkSetEnumMacro(Compositing, Compositing);
   itkGetEnumMacro(Compositing, Compositing);
 
+  /** Virtually lossless verified by this render (SearchVirtuallyLossless): the camera the
+   *  volume will be seen with, the render's settings and background; its view direction
+   *  replaces ViewDirection. Without one (the default, or after ClearVerificationRender),
+   *  virtually lossless is the per-block estimate (kVirtuallyLosslessDeltaE). */
+  void SetVerificationRender(const Camera & camera, const RenderSettings & settings,
+                             const std::array<double, 3> & background = { 0, 0, 0 });
+  void ClearVerificationRender();
+
   LevelMapType * GetLevelMap();
 
   const SelectionOutcome &      GetOutcome() const { return m_Outcome; }
@@ -85,6 +95,13 @@ private:
   VectorType                           m_ViewDirection;
   double                               m_RenderStep = 0.5;
   Compositing                          m_Compositing = Compositing::Emission;
+  struct VerificationRender
+  {
+    Camera                camera;
+    RenderSettings        settings;
+    std::array<double, 3> background;
+  };
+  std::optional<VerificationRender>    m_Verification;
   SelectionOutcome                     m_Outcome;
   double                               m_DecodeMilliseconds = 0;
 };

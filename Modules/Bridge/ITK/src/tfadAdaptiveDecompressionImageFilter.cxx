@@ -117,9 +117,18 @@ AdaptiveDecompressionImageFilter::GenerateData()
   levels->Allocate();
   try
   {
-    const SelectionRequest request =
-      MakeSelectionRequest(m_LodSettings, m_TransferFunction, FromItk(m_ViewDirection), m_RenderStep, m_Compositing);
-    m_Outcome = m_Selector->Select(request);
+    if (m_Verification && m_LodSettings.scheme == LodScheme::VirtuallyLossless)
+    {
+      const VerificationRender & v = *m_Verification;
+      const SelectionRequest     request = MakeSelectionRequest(m_LodSettings, m_TransferFunction, v.camera.ViewDirection(),
+                                                                v.settings.step, v.settings.compositing);
+      m_Outcome = SearchVirtuallyLossless(*m_Reader, *m_Selector, request, v.camera, v.settings, v.background).outcome;
+    }
+    else
+    {
+      m_Outcome = m_Selector->Select(
+        MakeSelectionRequest(m_LodSettings, m_TransferFunction, FromItk(m_ViewDirection), m_RenderStep, m_Compositing));
+    }
     this->UpdateProgress(0.1f);
     SharedProgress progress(this, 0.1f, 1.0f); // decoding runs on the shared pool
     const auto     start = std::chrono::steady_clock::now();
@@ -137,6 +146,21 @@ AdaptiveDecompressionImageFilter::GenerateData()
 }
 
 void
+AdaptiveDecompressionImageFilter::SetVerificationRender(const Camera & camera, const RenderSettings & settings,
+                                                        const std::array<double, 3> & background)
+{
+  m_Verification = VerificationRender{ camera, settings, background };
+  this->Modified();
+}
+
+void
+AdaptiveDecompressionImageFilter::ClearVerificationRender()
+{
+  m_Verification.reset();
+  this->Modified();
+}
+
+void
 AdaptiveDecompressionImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) const
 {
   Superclass::PrintSelf(os, indent);
@@ -146,6 +170,7 @@ AdaptiveDecompressionImageFilter::PrintSelf(std::ostream & os, itk::Indent inden
      << indent << "ViewDirection: " << m_ViewDirection << '\n'
      << indent << "RenderStep: " << m_RenderStep << '\n'
      << indent << "Compositing: " << CompositingName(m_Compositing) << '\n'
+     << indent << "VerificationRender: " << (m_Verification ? "set" : "none") << '\n'
      << indent << "Achieved ratio: " << m_Outcome.achievedRatio << '\n';
 }
 

@@ -97,6 +97,33 @@ TEST(AdaptiveDecompression, VirtuallyLosslessLooksLikeTheFullRender)
   }
 }
 
+TEST(AdaptiveDecompression, WithAVerificationRenderVirtuallyLosslessIsTheSearchs)
+{
+  const auto           reader = AbdomenSidecar();
+  const tfad::Camera   camera = tfad::Camera::Orbit(reader->Header().geometry, 20, 10, 0, 1.4);
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 96;
+  settings.step = 1.0;
+  auto filter = tfad::AdaptiveDecompressionImageFilter::New();
+  filter->SetSidecar(reader);
+  filter->SetTransferFunction(AbdomenTf());
+  filter->SetLodSettings({ tfad::LodScheme::VirtuallyLossless, 1, tfad::OcclusionMode::Auto, {} });
+  filter->SetVerificationRender(camera, settings);
+  filter->Update();
+  tfad::LodSelector      selector(*reader);
+  tfad::LodSettings      lod;
+  lod.scheme = tfad::LodScheme::VirtuallyLossless;
+  const auto found = tfad::SearchVirtuallyLossless(
+    *reader, selector, tfad::MakeSelectionRequest(lod, AbdomenTf(), camera.ViewDirection(), settings.step), camera, settings);
+  EXPECT_EQ(filter->GetOutcome().selection.levels, found.outcome.selection.levels);
+  EXPECT_EQ(filter->GetOutcome().selection.precisions, found.outcome.selection.precisions);
+  EXPECT_LE(found.probe.rmsDeltaE, 0.1);
+  // Cleared, the filter takes the per-block estimate again: another selection here.
+  filter->ClearVerificationRender();
+  filter->Update();
+  EXPECT_NE(filter->GetOutcome().selection.levels, found.outcome.selection.levels);
+}
+
 TEST(AdaptiveDecompression, LowerRatiosLookBetterAndThreadsDoNotMatter)
 {
   const Render full = RenderWith(tfad::LodScheme::Full, 1);

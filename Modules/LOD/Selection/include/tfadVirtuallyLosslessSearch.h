@@ -16,14 +16,8 @@ struct VirtuallyLosslessLimits
 {
   double rmsDeltaE = 0.1;
   double maxDeltaE = 10;
-  /** The probes render at 1/probeDivisor of the image's width and height and must stay within
-   *  `probeMargin` times the limits. At 1 (the default) a probe is the render the selection
-   *  is for, so the limits hold for it exactly; a smaller probe sees other pixels and needs a
-   *  margin. */
-  unsigned probeDivisor = 1;
-  double   probeMargin = 1;
   /** Rounds of reading exactly the blocks on the rays of the pixels above maxDeltaE, for a
-   *  probe within the RMS limit. */
+   *  probe within twice the RMS limit. */
   unsigned repairs = 2;
   /** Halvings of the ratio interval (in log ratio) after the first infeasible ratio. */
   unsigned bisections = 6;
@@ -34,7 +28,7 @@ struct VirtuallyLosslessResult
 {
   SelectionOutcome outcome;        ///< HQ at `ratio`
   double           ratio = 0;      ///< the target ratio of that HQ selection
-  ImageDifference  probe;          ///< its probe render against the full probe render (no per-pixel map)
+  ImageDifference  probe;          ///< its render against the full render (no per-pixel map)
   unsigned         probes = 0;     ///< renders made, the full one included
   double           milliseconds = 0;
 };
@@ -49,11 +43,12 @@ std::vector<std::size_t> BlocksAlongRay(const ImageGeometry & geometry, const Bl
  * the image at a ratio is what the render shows, not what the per-block significance adds up
  * to (the chest phantom's low-opacity TF and the real CT's opaque one differ tenfold there,
  * docs/Lod.md). The search renders the full volume and HQ selections at rising ratios from
- * the lossless one (doubling, then bisecting the log ratio) at 1/probeDivisor of the image
- * size, with the request's camera and settings, and keeps the highest ratio whose probe
- * stays within the limits (times the margin). The selector keeps HQ's significance, so each
- * probe costs a queue, the blocks that changed and a small render. `request` gives the TF,
- * view, step, occlusion and precision choice; its scheme and ratio are the search's.
+ * the lossless one (doubling, then bisecting the log ratio) with the request's camera and
+ * settings, and keeps the highest ratio whose render (a probe) stays within the limits: a
+ * probe is the render the selection is for, so the limits hold for it exactly. The selector
+ * keeps HQ's significance, so each probe costs a queue, the blocks that changed and a
+ * render. `request` gives the TF, view, step, occlusion and precision choice; its scheme and
+ * ratio are the search's.
  */
 VirtuallyLosslessResult SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector,
                                                 SelectionRequest request, const Camera & camera,

@@ -72,33 +72,30 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
                         const Camera & camera, const RenderSettings & settings, const std::array<double, 3> & background,
                         const VirtuallyLosslessLimits & limits)
 {
-  if (limits.probeDivisor == 0 || !(limits.rmsDeltaE > 0) || !(limits.maxDeltaE > 0) || !(limits.probeMargin > 0))
+  if (!(limits.rmsDeltaE > 0) || !(limits.maxDeltaE > 0))
   {
-    throw std::invalid_argument("virtually lossless: the limits, the margin and the probe divisor must be positive");
+    throw std::invalid_argument("virtually lossless: the limits must be positive");
   }
   const auto            start = std::chrono::steady_clock::now();
   const ImageGeometry & geometry = reader.Header().geometry;
-  RenderSettings        probeSettings = settings;
-  probeSettings.width = std::max<std::size_t>(1, settings.width / limits.probeDivisor);
-  probeSettings.height = std::max<std::size_t>(1, settings.height / limits.probeDivisor);
-  const auto & tf = request.transferFunction;
+  const auto &          tf = request.transferFunction;
 
   VirtuallyLosslessResult result;
   MultiresolutionVolume   volume;
   const auto              render = [&](const SelectionOutcome & outcome) {
     UpdateMultiresolutionVolume(reader, outcome.selection, volume);
     ++result.probes;
-    return VolumeRenderer(volume, geometry, tf, reader.Header().encoding, probeSettings).Render(camera);
+    return VolumeRenderer(volume, geometry, tf, reader.Header().encoding, settings).Render(camera);
   };
 
   request.scheme = LodScheme::Full;
   const SelectionOutcome full = selector.Select(request);
   const RgbaImage        reference = render(full);
-  const std::size_t      pixels = probeSettings.width * probeSettings.height;
+  const std::size_t      pixels = settings.width * settings.height;
 
   request.scheme = LodScheme::HighQuality;
-  const PixelRays rays(camera, probeSettings.width, probeSettings.height);
-  const double    rmsLimit = limits.probeMargin * limits.rmsDeltaE, maxLimit = limits.probeMargin * limits.maxDeltaE;
+  const PixelRays rays(camera, settings.width, settings.height);
+  const double    rmsLimit = limits.rmsDeltaE, maxLimit = limits.maxDeltaE;
   // The pixels above the ΔE limit are few: the blocks their rays reach are read exactly, and
   // the probe is rendered again (they also carry much of the RMS; beyond twice its limit a
   // probe is not repaired).
@@ -123,7 +120,7 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
         {
           continue;
         }
-        const Ray ray = rays(double(n % probeSettings.width), double(n / probeSettings.width));
+        const Ray ray = rays(double(n % settings.width), double(n / settings.width));
         for (std::size_t block : BlocksAlongRay(geometry, reader.Grid(), ray))
         {
           const BlockState state = selection.StateOf(block);

@@ -1,34 +1,18 @@
+#include "tfadCoreInTissueSidecar.h"
 #include "tfadLodSelector.h"
-#include "tfadSidecarWriter.h"
 #include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 namespace
 {
-/** A small volume (stored = HU + 1024): a dense core in soft tissue with air around. */
+/** The shared core-in-tissue volume, in this test's folder. */
 std::string
 SmallSidecar(const std::string & name, std::array<std::size_t, 3> size = { 48, 48, 32 })
 {
-  const auto folder = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "LodSelector";
-  std::filesystem::create_directories(folder);
-  std::vector<std::int16_t> voxels;
-  for (std::size_t z = 0; z < size[2]; ++z)
-    for (std::size_t y = 0; y < size[1]; ++y)
-      for (std::size_t x = 0; x < size[0]; ++x)
-      {
-        const double r = std::hypot(double(x) - 24, double(y) - 24);
-        const double hu = r < 8 ? 400 + 3 * double(z) : r < 20 ? 40 + double((x * 7 + y * 3 + z) % 11) : -1000;
-        voxels.push_back(static_cast<std::int16_t>(hu + 1024));
-      }
-  tfad::VolumeDescription volume;
-  volume.geometry.size = size;
-  const auto path = (folder / name).string();
-  tfad::CompressVolume(voxels.data(), volume, {}, path);
-  return path;
+  return tfad::test::CoreInTissueSidecar("LodSelector", name, size);
 }
 
 tfad::TransferFunction

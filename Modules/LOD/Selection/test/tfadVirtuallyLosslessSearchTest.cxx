@@ -1,38 +1,20 @@
 #include "tfadVirtuallyLosslessSearch.h"
 
+#include "tfadCoreInTissueSidecar.h"
 #include "tfadSelectionDecoding.h"
-#include "tfadSidecarWriter.h"
 #include "tfadVolumeRenderer.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
 namespace
 {
-/** A 48x48x32 volume (stored = HU + 1024): a bone core in noisy soft tissue, air around. */
+/** The core-in-tissue volume, 48 x 48 x 32. */
 const tfad::SidecarReader &
 Sidecar()
 {
-  static const tfad::SidecarReader reader = [] {
-    const auto folder = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "VirtuallyLosslessSearch";
-    std::filesystem::create_directories(folder);
-    std::vector<std::int16_t> voxels;
-    for (std::size_t z = 0; z < 32; ++z)
-      for (std::size_t y = 0; y < 48; ++y)
-        for (std::size_t x = 0; x < 48; ++x)
-        {
-          const double r = std::hypot(double(x) - 24, double(y) - 24);
-          const double hu = r < 8 ? 400 + 3 * double(z) : r < 20 ? 40 + double((x * 7 + y * 3 + z) % 11) : -1000;
-          voxels.push_back(static_cast<std::int16_t>(hu + 1024));
-        }
-    tfad::VolumeDescription volume;
-    volume.geometry.size = { 48, 48, 32 };
-    const auto path = (folder / "core.tfad").string();
-    tfad::CompressVolume(voxels.data(), volume, {}, path);
-    return tfad::SidecarReader(path);
-  }();
+  static const tfad::SidecarReader reader(tfad::test::CoreInTissueSidecar("VirtuallyLosslessSearch", "core.tfad"));
   return reader;
 }
 
@@ -139,7 +121,7 @@ TEST(VirtuallyLosslessSearch, RejectsLimitsThatAreNotPositive)
   const View                    v = MakeView();
   tfad::LodSelector             selector(Sidecar());
   tfad::VirtuallyLosslessLimits limits;
-  limits.probeDivisor = 0;
+  limits.maxDeltaE = 0;
   try
   {
     tfad::SearchVirtuallyLossless(Sidecar(), selector, v.request, v.camera, v.settings, { 0, 0, 0 }, limits);
@@ -147,7 +129,7 @@ TEST(VirtuallyLosslessSearch, RejectsLimitsThatAreNotPositive)
   }
   catch (const std::invalid_argument & e)
   {
-    EXPECT_STREQ(e.what(), "virtually lossless: the limits, the margin and the probe divisor must be positive");
+    EXPECT_STREQ(e.what(), "virtually lossless: the limits must be positive");
   }
 }
 

@@ -93,7 +93,9 @@ bool Decode(rans::Decoder & in, const rans::FrequencyTable * tables, const ScanE
 inline std::int32_t
 Shifted(std::int32_t c, unsigned t)
 {
-  return c < 0 ? -std::int32_t(std::uint32_t(-c) >> t) : std::int32_t(std::uint32_t(c) >> t);
+  // Without a branch on the sign, which is random for noise: negate, shift, negate back.
+  const auto sign = std::uint32_t(c >> 31); // 0 or all ones
+  return std::int32_t((((std::uint32_t(c) ^ sign) - sign) >> t ^ sign) - sign);
 }
 
 /** \brief A refinement layer: the part's coefficients in `block`, at shift `from`, go to shift

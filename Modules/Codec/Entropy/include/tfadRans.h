@@ -49,6 +49,22 @@ private:
   std::array<std::uint8_t, kScale>       m_Symbol{};
 };
 
+/** ceil(2^kReciprocalShift / d): for every 32-bit x, x / d = (x * ReciprocalOf(d)) >> kReciprocalShift
+ *  (Granlund and Montgomery 1994: d <= 2^11 = 2^(kReciprocalShift - 32)). */
+constexpr unsigned kReciprocalShift = 32 + kScaleBits;
+constexpr std::uint64_t
+ReciprocalOf(std::uint32_t d)
+{
+  return ((std::uint64_t(1) << kReciprocalShift) + d - 1) / d;
+}
+/** x / d, given ReciprocalOf(d): one multiplication instead of a division. */
+inline std::uint32_t
+DivideByReciprocal(std::uint32_t x, std::uint64_t reciprocal)
+{
+  __extension__ typedef unsigned __int128 Product; // the product takes 75 bits
+  return static_cast<std::uint32_t>((Product(x) * reciprocal) >> kReciprocalShift);
+}
+
 /** \brief Collects symbols in coding order, then codes them backwards. */
 class Encoder
 {
@@ -56,14 +72,15 @@ public:
   /** A symbol of the table; it must have a non-zero frequency. */
   void Put(const FrequencyTable & table, unsigned symbol)
   {
-    m_Pending.push_back({ table.Start(symbol), table.Frequency(symbol), std::uint16_t(kScaleBits) });
+    Append(table.Start(symbol), table.Frequency(symbol), kScaleBits);
   }
   /** `count` (1..kMaxRawBits) raw bits, the low bits of `value`. */
   void PutBits(std::uint32_t value, unsigned count)
   {
-    m_Pending.push_back({ std::uint16_t(value & ((1u << count) - 1)), 1, std::uint16_t(count) });
+    Append(std::uint16_t(value & ((1u << count) - 1)), 1, count);
   }
-  /** Codes everything put so far and appends the stream to `out`; the encoder is then empty. */
+  /** Codes everything put so far and appends the stream to `out`; the encoder is then empty
+   *  and keeps its buffers for the next stream. */
   void Finish(std::vector<std::uint8_t> & out);
 
 private:
@@ -71,9 +88,24 @@ private:
   {
     std::uint16_t start;
     std::uint16_t frequency;
-    std::uint16_t scaleBits;
+    std::uint32_t scaleBits;
   };
-  std::vector<Pending> m_Pending;
+  // Field by field into place: a Pending built aside and copied whole stalls on store forwarding.
+  void Append(std::uint16_t start, std::uint16_t frequency, std::uint32_t scaleBits)
+  {
+    if (m_Count == m_Pending.size())
+    {
+      m_Pending.resize(2 * m_Count + 256);
+    }
+    Pending & pending = m_Pending[m_Count++];
+    pending.start = start;
+    pending.frequency = frequency;
+    pending.scaleBits = scaleBits;
+  }
+
+  std::vector<Pending>       m_Pending; // the first m_Count are put
+  std::size_t                m_Count = 0;
+  std::vector<std::uint16_t> m_Words; // Finish's output, last word first
 };
 
 /** \brief Decodes a stream of Encoder. Reading past its end yields zero words and marks it overrun. */

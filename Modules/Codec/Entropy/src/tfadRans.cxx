@@ -5,6 +5,24 @@
 
 namespace tfad::rans
 {
+namespace
+{
+/** ReciprocalOf every frequency 0..kScale (0 is never coded). One table for all: the
+ *  frequency tables stay as compact as the decoder needs them. */
+struct Reciprocals
+{
+  constexpr Reciprocals()
+  {
+    for (std::uint32_t d = 1; d <= kScale; ++d)
+    {
+      of[d] = ReciprocalOf(d);
+    }
+  }
+  std::uint64_t of[kScale + 1] = {};
+};
+constexpr Reciprocals kReciprocals;
+} // namespace
+
 FrequencyTable::FrequencyTable(const std::vector<std::uint16_t> & frequencies, unsigned fallback)
 {
   if (!IsValid(frequencies) || fallback >= kMaxSymbols)
@@ -94,26 +112,31 @@ FrequencyTable::Normalize(const std::vector<std::uint64_t> & counts)
 void
 Encoder::Finish(std::vector<std::uint8_t> & out)
 {
-  std::vector<std::uint16_t> words; // in reverse order of reading
-  std::uint32_t              state = kLow;
-  for (auto p = m_Pending.rbegin(); p != m_Pending.rend(); ++p)
+  m_Words.resize(m_Count + 2); // a symbol emits at most one word
+  std::uint16_t * word = m_Words.data();
+  std::uint32_t   state = kLow;
+  for (const Pending * p = m_Pending.data() + m_Count; p-- != m_Pending.data();)
   {
     const std::uint64_t limit = std::uint64_t((kLow >> p->scaleBits) << 16) * p->frequency; // 2^32 at probability 1
     if (state >= limit)
     {
-      words.push_back(static_cast<std::uint16_t>(state));
+      *word++ = static_cast<std::uint16_t>(state);
       state >>= 16;
     }
-    state = ((state / p->frequency) << p->scaleBits) + (state % p->frequency) + p->start;
+    const std::uint32_t quotient = DivideByReciprocal(state, kReciprocals.of[p->frequency]);
+    state = (quotient << p->scaleBits) + (state - quotient * p->frequency) + p->start;
   }
-  words.push_back(static_cast<std::uint16_t>(state));
-  words.push_back(static_cast<std::uint16_t>(state >> 16));
-  for (auto w = words.rbegin(); w != words.rend(); ++w)
+  *word++ = static_cast<std::uint16_t>(state);
+  *word++ = static_cast<std::uint16_t>(state >> 16);
+  const std::size_t start = out.size();
+  out.resize(start + 2 * std::size_t(word - m_Words.data()));
+  for (std::uint8_t * byte = out.data() + start; word != m_Words.data(); byte += 2)
   {
-    out.push_back(static_cast<std::uint8_t>(*w));
-    out.push_back(static_cast<std::uint8_t>(*w >> 8));
+    --word;
+    byte[0] = static_cast<std::uint8_t>(*word);
+    byte[1] = static_cast<std::uint8_t>(*word >> 8);
   }
-  m_Pending.clear();
+  m_Count = 0;
 }
 
 } // namespace tfad::rans

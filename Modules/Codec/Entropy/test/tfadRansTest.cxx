@@ -29,6 +29,28 @@ TEST(Rans, NormalizedFrequenciesSumToTheScaleAndKeepEverySymbol)
   EXPECT_THROW(r::FrequencyTable({ 1, 2 }), std::invalid_argument);
 }
 
+TEST(Rans, TheEncodersReciprocalsDivideExactlyForEveryFrequency)
+{
+  // The encoder divides the 32-bit state by a frequency (1..kScale) by multiplying: check every
+  // frequency at the quotients' edges, the largest states and random ones.
+  std::mt19937                                 random(5);
+  std::uniform_int_distribution<std::uint32_t> any;
+  for (std::uint32_t d = 1; d <= r::kScale; ++d)
+  {
+    const std::uint64_t m = r::ReciprocalOf(d);
+    std::vector<std::uint32_t> states{ 0, 1, d - 1, d, d + 1, 0xffffffffu, 0xffffffffu - d, 0xffffffffu / d * d,
+                                       0xffffffffu / d * d - 1 };
+    for (int n = 0; n < 64; ++n)
+    {
+      states.push_back(any(random));
+    }
+    for (const std::uint32_t x : states)
+    {
+      ASSERT_EQ(r::DivideByReciprocal(x, m), x / d) << x << " / " << d;
+    }
+  }
+}
+
 TEST(Rans, RoundTripsSymbolsAndRawBitsNearTheEntropy)
 {
   std::mt19937                        random(11);

@@ -59,8 +59,10 @@ ShiftAfter(const LayerShifts & shifts, std::size_t part, std::size_t layer)
 inline std::int32_t
 FromLayer(std::int32_t v, unsigned shift)
 {
+  // Without branches on the sign (random for noise): +middle, -middle or 0 by masks.
   const std::int32_t middle = ((std::int32_t(1) << shift) - 1) / 2;
-  return v > 0 ? v * (std::int32_t(1) << shift) + middle : v < 0 ? v * (std::int32_t(1) << shift) - middle : 0;
+  const std::int32_t sign = v >> 31; // 0 or -1
+  return v * (std::int32_t(1) << shift) + (((middle ^ sign) - sign) & -std::int32_t(v != 0));
 }
 
 /** Empty if the shifts are valid, else what is wrong. */

@@ -71,8 +71,16 @@ struct EqualWidthBins
 };
 EqualWidthBins EqualWidthBinsOf(std::int32_t minimum, std::int32_t maximum);
 
-/** Minimum, maximum, average and the paper's simplified histogram of `values`; rms is left to the caller. */
-BlockMetadata DescribeValues(const std::int16_t * values, std::size_t count);
+/** Which histogram DescribeValues makes: the paper's (exact meta-data) or the file's. */
+enum class HistogramKind
+{
+  Simplified, ///< SimplifiedHistogram
+  EqualWidth  ///< EqualWidthHistogram
+};
+
+/** Minimum, maximum, average and the histogram of `values`; rms is left to the caller. */
+BlockMetadata DescribeValues(const std::int16_t * values, std::size_t count,
+                             HistogramKind histogram = HistogramKind::Simplified);
 
 } // namespace tfad
 

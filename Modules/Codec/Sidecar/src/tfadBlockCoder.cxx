@@ -309,7 +309,7 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
     const CodeBook &                           book;
     std::vector<std::uint8_t> &                out;
     std::array<std::uint16_t, kSegmentCount> & lengths;
-    rans::Encoder                              encoder;
+    rans::Encoder &                            encoder;
 
     void Empty(std::size_t s) { lengths[s] = 0; }
     void Values(std::size_t s, const BlockCoefficients & work)
@@ -331,7 +331,8 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
       lengths[s] = static_cast<std::uint16_t>(out.size() - start);
     }
   };
-  WalkSegments(block, shifts, Coder{ block, book, out, lengths, {} });
+  thread_local rans::Encoder encoder; // its buffers outlive the block
+  WalkSegments(block, shifts, Coder{ block, book, out, lengths, encoder });
 }
 
 PartProblem

@@ -104,6 +104,34 @@ EqualWidthBinsOf(std::int32_t minimum, std::int32_t maximum)
   return { static_cast<std::size_t>((values + width - 1) / width), width };
 }
 
+namespace
+{
+std::vector<HistogramSegment>
+EqualWidthHistogram(const std::int16_t * values, std::size_t count, std::int32_t minimum, std::int32_t maximum)
+{
+  const EqualWidthBins          bins = EqualWidthBinsOf(minimum, maximum);
+  std::vector<HistogramSegment> segments(bins.count);
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    segments[k].low = minimum + std::int32_t(k) * bins.width;
+    segments[k].high = std::min<std::int32_t>(maximum, segments[k].low + bins.width - 1);
+  }
+  // (v - minimum) / width by a multiplication: exact for 16-bit offsets, whose product with
+  // the reciprocal's rounding error (< width) stays below 2^32.
+  const std::uint64_t reciprocal = ((std::uint64_t(1) << 32) + std::uint64_t(bins.width) - 1) / std::uint64_t(bins.width);
+  std::array<std::uint32_t, BlockMetadata::kSegments> counts{};
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    ++counts[(std::uint64_t(values[n] - minimum) * reciprocal) >> 32];
+  }
+  for (std::size_t k = 0; k < bins.count; ++k)
+  {
+    segments[k].count = counts[k];
+  }
+  return segments;
+}
+} // namespace
+
 std::vector<HistogramSegment>
 EqualWidthHistogram(const std::int16_t * values, std::size_t count)
 {
@@ -112,22 +140,11 @@ EqualWidthHistogram(const std::int16_t * values, std::size_t count)
     throw std::invalid_argument("a histogram needs at least one value");
   }
   const auto [lowest, highest] = std::minmax_element(values, values + count);
-  const EqualWidthBins          bins = EqualWidthBinsOf(*lowest, *highest);
-  std::vector<HistogramSegment> segments(bins.count);
-  for (std::size_t k = 0; k < bins.count; ++k)
-  {
-    segments[k].low = *lowest + std::int32_t(k) * bins.width;
-    segments[k].high = std::min<std::int32_t>(*highest, segments[k].low + bins.width - 1);
-  }
-  for (std::size_t n = 0; n < count; ++n)
-  {
-    ++segments[std::size_t((values[n] - *lowest) / bins.width)].count;
-  }
-  return segments;
+  return EqualWidthHistogram(values, count, *lowest, *highest);
 }
 
 BlockMetadata
-DescribeValues(const std::int16_t * values, std::size_t count)
+DescribeValues(const std::int16_t * values, std::size_t count, HistogramKind histogram)
 {
   if (count == 0)
   {
@@ -137,9 +154,11 @@ DescribeValues(const std::int16_t * values, std::size_t count)
   const auto [lowest, highest] = std::minmax_element(values, values + count);
   metadata.minimum = *lowest;
   metadata.maximum = *highest;
-  const double sum = std::accumulate(values, values + count, 0.0);
-  metadata.average = static_cast<float>(sum / double(count));
-  const std::vector<HistogramSegment> segments = SimplifiedHistogram(values, count);
+  const std::int64_t sum = std::accumulate(values, values + count, std::int64_t(0));
+  metadata.average = static_cast<float>(double(sum) / double(count));
+  const std::vector<HistogramSegment> segments = histogram == HistogramKind::EqualWidth
+                                                   ? EqualWidthHistogram(values, count, *lowest, *highest)
+                                                   : SimplifiedHistogram(values, count);
   metadata.segmentCount = static_cast<std::uint8_t>(segments.size());
   std::copy(segments.begin(), segments.end(), metadata.segments.begin());
   return metadata;

@@ -23,13 +23,6 @@ namespace tfad
 {
 namespace
 {
-/** What the histogram of a block's meta-data is made of. */
-enum class HistogramKind
-{
-  EqualWidth, ///< the file's: EqualWidthHistogram
-  Simplified  ///< the paper's: SimplifiedHistogram, exact
-};
-
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
@@ -38,48 +31,43 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
 {
   grid.Extract(voxels, block, coefficients.data());
   coefficients[kBlockVoxels] = 0;
-  const auto                valid = grid.ValidExtent(block);
-  std::vector<std::int16_t> inside;
-  inside.reserve(valid[0] * valid[1] * valid[2]);
+  const auto                             valid = grid.ValidExtent(block);
+  std::array<std::int16_t, kBlockVoxels> inside;
+  std::size_t                            insideCount = 0;
   for (std::size_t z = 0; z < valid[2]; ++z)
     for (std::size_t y = 0; y < valid[1]; ++y)
       for (std::size_t x = 0; x < valid[0]; ++x)
-        inside.push_back(static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]));
-  BlockMetadata metadata = DescribeValues(inside.data(), inside.size());
-  if (histogram == HistogramKind::EqualWidth)
-  {
-    const std::vector<HistogramSegment> bins = EqualWidthHistogram(inside.data(), inside.size());
-    metadata.segmentCount = static_cast<std::uint8_t>(bins.size());
-    std::copy(bins.begin(), bins.end(), metadata.segments.begin());
-  }
+        inside[insideCount++] = static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]);
+  BlockMetadata metadata = DescribeValues(inside.data(), insideCount, histogram);
 
   wavelet::Forward53(coefficients.data());
   Quantize(coefficients, steps);
   // C_RMS of what the decoder will reproduce: the dequantised coefficients; the layer errors
-  // likewise, between exact and each lower precision.
+  // likewise, between exact and each lower precision (integer sums of squares: the
+  // differences are below 2^15, so exact).
   BlockCoefficients restored = coefficients;
   Dequantize(restored, steps, kReadLevelCount - 1);
   for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
     const auto & scan = wavelet::PartScan(part);
     double       sum = 0;
-    std::array<double, kExactPrecision> errors{};
     for (std::uint16_t position : scan)
     {
       sum += double(restored[position]) * double(restored[position]);
-      for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
-      {
-        const unsigned shift = ShiftAfter(shifts, part, precision);
-        const double   error = double(steps[part]) *
-                             double(coefficients[position] - FromLayer(coefficients::Shifted(coefficients[position], shift), shift));
-        errors[precision] += error * error;
-      }
     }
     const double count = double(scan.size());
     metadata.rms[part] = static_cast<float>(std::sqrt(sum / count));
     for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
     {
-      metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(errors[precision] / count));
+      const unsigned shift = ShiftAfter(shifts, part, precision);
+      std::int64_t   squares = 0;
+      for (std::uint16_t position : scan)
+      {
+        const std::int64_t difference = coefficients[position] - FromLayer(coefficients::Shifted(coefficients[position], shift), shift);
+        squares += difference * difference;
+      }
+      const double step = steps[part];
+      metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(step * step * double(squares) / count));
     }
   }
   return metadata;

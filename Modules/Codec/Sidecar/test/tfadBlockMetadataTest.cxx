@@ -85,6 +85,44 @@ TEST(SimplifiedHistogram, WideRangesReduceToTwelveQuickly)
   EXPECT_EQ(segments.back().high, 32752);
 }
 
+TEST(EqualWidthHistogram, EveryValueFallsInTheBinItsRangeSays)
+{
+  // Every int16 value once, then ranges whose widths do not divide them: each bin's count is
+  // the number of values between its bounds.
+  for (const auto & [lowest, highest] : { std::pair<int, int>{ -32768, 32767 }, { -1024, 3071 }, { 7, 7 + 4094 }, { -3, 9 } })
+  {
+    std::vector<std::int16_t> values;
+    for (int v = lowest; v <= highest; ++v)
+    {
+      values.push_back(static_cast<std::int16_t>(v));
+    }
+    const auto bins = tfad::EqualWidthHistogram(values.data(), values.size());
+    std::uint64_t total = 0;
+    for (const auto & bin : bins)
+    {
+      EXPECT_EQ(bin.count, std::uint32_t(bin.high - bin.low + 1)) << lowest << ".." << highest << " bin at " << bin.low;
+      total += bin.count;
+    }
+    EXPECT_EQ(total, values.size());
+  }
+}
+
+TEST(BlockMetadata, DescribesWithEitherHistogram)
+{
+  const std::vector<std::int16_t> values{ -5, 0, 5, 10, 40, 40 };
+  const tfad::BlockMetadata equal = tfad::DescribeValues(values.data(), values.size(), tfad::HistogramKind::EqualWidth);
+  const auto                bins = tfad::EqualWidthHistogram(values.data(), values.size());
+  ASSERT_EQ(equal.segmentCount, bins.size());
+  for (std::size_t k = 0; k < bins.size(); ++k)
+  {
+    EXPECT_EQ(equal.segments[k].low, bins[k].low);
+    EXPECT_EQ(equal.segments[k].count, bins[k].count);
+  }
+  EXPECT_FLOAT_EQ(equal.average, 15.0f);
+  EXPECT_EQ(tfad::DescribeValues(values.data(), values.size()).segmentCount,
+            tfad::SimplifiedHistogram(values.data(), values.size()).size());
+}
+
 TEST(BlockMetadata, DescribesMinimumMaximumAndAverage)
 {
   const std::vector<std::int16_t> values{ -5, 0, 5, 10, 40 };

@@ -62,7 +62,7 @@ struct PixelRegion
  * skipping jumps over cells whose reachable values (for trilinear interpolation the cell's
  * voxels and the next one along each axis; for interblock interpolation the blocks whose
  * weight reaches into the cell) have no opacity: exactly, since a segment inside such a cell
- * cannot have any. Gradients (central differences of the interpolated volume) are computed
+ * cannot have any; across a macro-cell of kMacroCells^3 empty cells in one jump. Gradients (central differences of the interpolated volume) are computed
  * only with shading on, lit as RenderSettings::lighting says.
  */
 class RayCaster
@@ -88,6 +88,9 @@ public:
 
   /** Voxels per side of the empty-space cells. */
   static constexpr std::size_t kCellSide = kBlockSide / 2;
+  /** Cells per side of the macro-cells, over which a ray in empty space jumps in one step when
+   *  all their cells are empty. */
+  static constexpr std::size_t kMacroCells = 4;
   /** Gradients shorter than this (stored values per mm) are flat: no shading. Below any edge in
    *  CT (its noise alone is ~10 per mm), above the float rounding of interpolated values
    *  (~1e-4), which would otherwise shade flat regions with random normals. */
@@ -101,9 +104,13 @@ private:
     int  low = std::numeric_limits<int>::max(), high = std::numeric_limits<int>::min();
     void Add(int value) { low = std::min(low, value), high = std::max(high, value); }
   };
-  /** The empty-space map from the values a sample inside each cell can take. */
+  /** The empty-space map from the values a sample inside each cell can take, and the
+   *  macro-cells all of whose cells are empty. */
   template <typename TRangeOfCell>
   void MarkEmptyCells(TRangeOfCell rangeOfCell);
+  /** Where the ray leaves the empty space around an empty `cell`: its macro-cell if that is
+   *  empty as a whole, else the cell itself. */
+  double LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & cell) const;
 
   /** The ray in index coordinates and where it enters and leaves the volume; false if it misses. */
   bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
@@ -129,6 +136,8 @@ private:
   PreIntegratedClassifier       m_PreIntegrated;
   std::array<std::size_t, 3>    m_Cells{};
   std::vector<std::uint8_t>     m_EmptyCell;
+  std::array<std::size_t, 3>    m_Macros{};
+  std::vector<std::uint8_t>     m_EmptyMacro;
   bool                          m_PacketIndexFits = false; ///< voxel (or pool) indices fit the packets' int32 lanes
   std::optional<TrilinearSampler>    m_Trilinear;
   std::optional<InterblockSampler>   m_Interblock;

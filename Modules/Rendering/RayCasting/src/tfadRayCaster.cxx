@@ -119,6 +119,29 @@ RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
       m_EmptyCell[slab * m_Cells[0] + cx] = opaque == 0 ? 1 : 0;
     }
   });
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    m_Macros[a] = (m_Cells[a] + kMacroCells - 1) / kMacroCells;
+  }
+  m_EmptyMacro.assign(m_Macros[0] * m_Macros[1] * m_Macros[2], 1);
+  for (std::size_t cz = 0, cell = 0; cz < m_Cells[2]; ++cz)
+    for (std::size_t cy = 0; cy < m_Cells[1]; ++cy)
+      for (std::size_t cx = 0; cx < m_Cells[0]; ++cx, ++cell)
+      {
+        if (!m_EmptyCell[cell])
+        {
+          m_EmptyMacro[((cz / kMacroCells) * m_Macros[1] + cy / kMacroCells) * m_Macros[0] + cx / kMacroCells] = 0;
+        }
+      }
+}
+
+double
+RayCaster::LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & cell) const
+{
+  const std::array<std::size_t, 3> macro{ cell[0] / kMacroCells, cell[1] / kMacroCells, cell[2] / kMacroCells };
+  return m_EmptyMacro[(macro[2] * m_Macros[1] + macro[1]) * m_Macros[0] + macro[0]]
+           ? ray.Leave(macro, kCell * kMacroCells, m_Macros)
+           : ray.Leave(cell, kCell, m_Cells);
 }
 
 namespace
@@ -127,6 +150,7 @@ namespace
 struct CellContext
 {
   double      cellLeave = -kInfinity; ///< where the ray leaves the cell
+  double      emptyLeave = -kInfinity; ///< where it leaves the empty space around an empty cell
   double      blockLeave = -kInfinity;
   std::size_t block = 0;
   unsigned    stride = 1; ///< lattice points per sample in the block (adaptive sampling)
@@ -192,6 +216,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     context.block = (block[2] * blocks[1] + block[1]) * blocks[0] + block[0];
     context.stride = m_Settings.adaptiveSampling ? sampler.Spacing(context.block) : 1;
     context.empty = m_Settings.emptySpaceSkipping && m_EmptyCell[(cell[2] * m_Cells[1] + cell[1]) * m_Cells[0] + cell[0]];
+    context.emptyLeave = context.empty ? LeaveEmpty(ray3, cell) : context.cellLeave;
     return context;
   };
   const auto sample = [&](const CellContext & context, const glm::dvec3 & p) {
@@ -262,14 +287,18 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     ++k;
     if (context.empty && t < tExit)
     {
-      // Jump to the last lattice point inside this cell: the segment up to there lies in the
-      // cell, where no value has opacity, so it adds nothing.
-      const auto last = LatticeBelow(std::min(context.cellLeave, tExit), step);
+      // Jump to the last lattice point inside this cell (or its empty macro-cell): the segment
+      // up to there lies where no value has opacity, so it adds nothing.
+      const auto last = LatticeBelow(std::min(context.emptyLeave, tExit), step);
       if (last >= k && double(last) * step < tExit)
       {
         k = last;
         tPrevious = double(k) * step;
         p = ray3.At(tPrevious);
+        if (tPrevious >= context.cellLeave)
+        {
+          context = locate(p);
+        }
         previous = sample(context, p);
         ++samples;
         ++k;

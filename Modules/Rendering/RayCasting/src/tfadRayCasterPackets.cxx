@@ -664,8 +664,8 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
                                                                            _mm256_cmp_ps(alpha, stop, _CMP_GE_OQ))));
     ++k;
     // Empty space: when every running lane's sample lies in an empty cell, jump all of them to
-    // the last lattice point that is still inside every one of those cells (and before any
-    // waiting lane's start); the segments skipped have no opacity.
+    // the last lattice point that is still inside every one of those cells or their empty
+    // macro-cells (and before any waiting lane's start); the segments skipped have no opacity.
     const unsigned running = unsigned(_mm256_movemask_ps(_mm256_andnot_ps(finished, started)));
     if (!m_Settings.emptySpaceSkipping || running == 0)
     {
@@ -689,7 +689,7 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
         break;
       }
       const std::array<std::size_t, 3> c{ cell % m_Cells[0], (cell / m_Cells[0]) % m_Cells[1], cell / (m_Cells[0] * m_Cells[1]) };
-      const double leave = std::min(indexRays[std::size_t(lane)].Leave(c, kCellSide, m_Cells), double(tExit[lane]));
+      const double leave = std::min(LeaveEmpty(indexRays[std::size_t(lane)], c), double(tExit[lane]));
       target = std::min(target, LatticeBelow(leave, step));
     }
     if (target >= k && target != std::numeric_limits<long long>::max())

@@ -174,6 +174,28 @@ TEST(RayCaster, EarlyTerminationAndEmptySpaceSkippingStayWithinHalfADeltaE)
   EXPECT_GT(d.maxDeltaE, 0.0); // early termination did stop some rays
 }
 
+TEST(RayCaster, EmptySpaceIsCrossedAMacroCellAtATime)
+{
+  // 128 voxels of nothing along each axis, one opaque voxel in a far corner. A ray along y
+  // through the middle crosses four empty macro-cells (32 voxels) and sixteen empty cells:
+  // two samples a macro-cell (the first lattice point in it, the last one it jumps to), one at
+  // the entry and up to two at the exit, where cell by cell it would take at least two a cell.
+  const Scene s = MakeScene({ 128, 128, 128 }, { 1, 1, 1 }, [](auto x, auto y, auto z) {
+    return x == 127 && y == 127 && z == 127 ? 1000 : 0;
+  });
+  const auto camera = tfad::Camera::Orbit(s.geometry, 0, 0, 0, 2); // the middle of the front face
+  for (const bool packets : { false, true })
+  {
+    auto settings = Small(24);
+    settings.rayPackets = packets;
+    const tfad::VolumeRenderer renderer(s.voxels.data(), s.geometry, Step(500, 0.5), Identity(), settings);
+    const auto                 image = renderer.Render(camera).pixels;
+    EXPECT_EQ(*std::max_element(image.begin(), image.end()), 0.0f);
+    EXPECT_LE(renderer.Caster().Samples(), 24u * 24u * (1 + 2 * 4 + 2)) << "packets " << packets;
+    EXPECT_GE(renderer.Caster().Samples(), 24u * 24u * 4) << "packets " << packets;
+  }
+}
+
 TEST(RayCaster, ShadingCostsNothingWhenOff)
 {
   const Scene s = MakeScene({ 32, 32, 32 }, { 1, 1, 1 }, [](auto x, auto, auto) { return x > 16 ? 1000 : 0; });

@@ -62,8 +62,9 @@ struct PixelRegion
  * skipping jumps over cells whose reachable values (for trilinear interpolation the cell's
  * voxels and the next one along each axis; for interblock interpolation the blocks whose
  * weight reaches into the cell) have no opacity: exactly, since a segment inside such a cell
- * cannot have any; across a macro-cell of kMacroCells^3 empty cells in one jump. Gradients (central differences of the interpolated volume) are computed
- * only with shading on, lit as RenderSettings::lighting says.
+ * cannot have any; across a macro-cell of kMacroCells^3 empty cells in one jump. Gradients
+ * (central differences of the interpolated volume) are computed only with shading on, lit as
+ * RenderSettings::lighting says.
  */
 class RayCaster
 {

@@ -239,17 +239,18 @@ TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSe
   const tfad::SelectionOutcome fast = select(tfad::LodScheme::Fast, 15);
   tfad::MultiresolutionVolume  volume;
   tfad::UpdateMultiresolutionVolume(*reader, fast.selection, volume);
-  std::size_t selected = 0;
+  std::size_t selected = 0, held = 0;
   for (const tfad::Level level : fast.selection.levels)
   {
     selected += tfad::SampleCount(level);
+    held += tfad::MultiresolutionVolume::HeldSamples(level); // an L16 block's apron too
   }
-  EXPECT_EQ(volume.ResidentSamples(), selected);
+  EXPECT_EQ(volume.ResidentSamples(), held);
   EXPECT_LT(double(volume.MemoryBytes()), 1.3 * 2.0 * double(selected)); // issue 11's memory target
   // Precision states hold more samples for the same bytes than levels alone (measured 25.5 %
   // against 19 %: docs/Lod.md; 31.0 % since Fast's calibration takes more blocks to L16 at a
-  // coarse precision).
-  EXPECT_LT(double(volume.MemoryBytes()), 0.35 * 2.0 * double(geometry.VoxelCount()));
+  // coarse precision; 37.1 % with the L16 blocks' aprons).
+  EXPECT_LT(double(volume.MemoryBytes()), 0.4 * 2.0 * double(geometry.VoxelCount()));
   const auto interblock = tfad::CompareImages(reference.pixels.data(), render(fast.selection, true).pixels.data(), 160 * 160);
   const auto expanded = tfad::CompareImages(reference.pixels.data(), render(fast.selection, false).pixels.data(), 160 * 160);
   std::cout << "Fast 15:1, 160x160: dE_RMS interblock " << interblock.rmsDeltaE << " expanded " << expanded.rmsDeltaE

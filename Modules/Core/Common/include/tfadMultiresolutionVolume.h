@@ -13,8 +13,15 @@ namespace tfad
  *
  * Block b at level L holds Side(L)^3 stored values, x fastest, sample (i, j, k) centred on
  * voxel (i, j, k) * 16 / Side(L) of the block (the 5/3 low-pass values); a discarded block
- * holds none, only its stand-in value. Memory: the resident samples x 2 bytes plus the index
- * and two values per block, its range (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume (LOD/Selection).
+ * holds none, only its stand-in value. A block at L16 holds 17^3: its 16^3 voxels and an apron,
+ * the first voxel of the blocks after it along each axis (i, j or k = 16), so that trilinear
+ * interpolation across its far faces reads one block. The apron holds what those blocks hold
+ * there: the voxel of an L16 block, the value of an L1 block, the stand-in of a discarded one;
+ * beyond the volume's blocks it repeats the block's own last voxel. Where a block after it is
+ * at L2, L4 or L8 (whose values between its samples are not stored values) that part of the
+ * apron repeats the block's own voxel too, and HasCompleteApron is false.
+ * Memory: the resident samples x 2 bytes plus the index and two values per block, its range
+ * (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume (LOD/Selection).
  */
 class MultiresolutionVolume
 {
@@ -38,6 +45,7 @@ public:
     : m_Grid(grid)
     , m_Index(grid.BlockCount())
     , m_Ranges(grid.BlockCount())
+    , m_CompleteApron(grid.BlockCount(), 0)
   {}
 
   const BlockGrid &            Grid() const { return m_Grid; }
@@ -50,16 +58,29 @@ public:
     return m_Index[block].level == Level::Discarded ? nullptr : m_Pool.data() + m_Index[block].offset;
   }
   const ValueRange &           RangeOf(std::size_t block) const { return m_Ranges[block]; }
+  /** Whether an L16 block's apron holds the values of every block after it (false for other levels). */
+  bool                         HasCompleteApron(std::size_t block) const { return m_CompleteApron[block] != 0; }
   /** Every resident sample, block after block. */
   const std::vector<std::int16_t> & Pool() const { return m_Pool; }
   std::size_t                  ResidentSamples() const { return m_Pool.size(); }
   std::size_t                  MemoryBytes() const
   {
-    return m_Pool.size() * sizeof(std::int16_t) + m_Index.size() * (sizeof(Entry) + sizeof(ValueRange));
+    return m_Pool.size() * sizeof(std::int16_t) + m_Index.size() * (sizeof(Entry) + sizeof(ValueRange) + sizeof(std::uint8_t));
   }
 
-  /** Replaces the contents: the index and the pool its offsets point into; finds each block's
-   *  value range (in parallel), which the renderer's empty-space map and TF table need. */
+  /** Samples per row of a block at this level in the pool: Side(L), and 17 at L16 (its apron). */
+  static constexpr std::size_t RowLength(Level level) { return level == Level::L16 ? kBlockSide + 1 : Side(level); }
+  /** Samples a block at this level takes in the pool. */
+  static constexpr std::size_t HeldSamples(Level level) { return RowLength(level) * RowLength(level) * RowLength(level); }
+  /** Copies a block's Side(L)^3 samples (x fastest) to where it holds them in the pool (`held`,
+   *  HeldSamples(L) values); Assign fills an L16 block's apron. */
+  static void Store(Level level, const std::int16_t * samples, std::int16_t * held);
+  /** Copies a block's Side(L)^3 samples out of what it holds (the reverse of Store). */
+  static void Load(Level level, const std::int16_t * held, std::int16_t * samples);
+
+  /** Replaces the contents: the index and the pool its offsets point into (each block's samples
+   *  placed by Store); fills the aprons of the L16 blocks and finds each block's value range (in
+   *  parallel), which the renderer's empty-space map and TF table need. */
   void Assign(std::vector<Entry> index, std::vector<std::int16_t> pool);
 
 private:
@@ -67,6 +88,10 @@ private:
   std::vector<Entry>        m_Index;
   std::vector<std::int16_t> m_Pool;
   std::vector<ValueRange>   m_Ranges;
+  std::vector<std::uint8_t> m_CompleteApron;
+
+  /** Fills block b's apron (an L16 block) from the blocks after it; whether they all hold stored values there. */
+  bool FillApron(std::size_t block);
 };
 
 } // namespace tfad

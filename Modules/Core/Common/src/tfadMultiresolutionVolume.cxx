@@ -8,6 +8,82 @@
 namespace tfad
 {
 void
+MultiresolutionVolume::Store(Level level, const std::int16_t * samples, std::int16_t * held)
+{
+  const std::size_t n = Side(level), row = RowLength(level);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      std::copy(samples + (k * n + j) * n, samples + (k * n + j + 1) * n, held + (k * row + j) * row);
+    }
+}
+
+void
+MultiresolutionVolume::Load(Level level, const std::int16_t * held, std::int16_t * samples)
+{
+  const std::size_t n = Side(level), row = RowLength(level);
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t j = 0; j < n; ++j)
+    {
+      std::copy(held + (k * row + j) * row, held + (k * row + j) * row + n, samples + (k * n + j) * n);
+    }
+}
+
+bool
+MultiresolutionVolume::FillApron(std::size_t block)
+{
+  constexpr std::size_t row = kBlockSide + 1, last = kBlockSide - 1;
+  const auto            counts = m_Grid.BlockCounts();
+  const auto            c = m_Grid.BlockCoordinates(block);
+  std::int16_t *        held = m_Pool.data() + m_Index[block].offset;
+  bool                  complete = true;
+  // Apron voxels with the same axes at 16 read the same block after this one (`across`, one bit per axis).
+  for (unsigned across = 1; across < 8; ++across)
+  {
+    std::size_t source = block;
+    bool        beyond[3];
+    for (std::size_t a = 0, stride = 1; a < 3; stride *= counts[a], ++a)
+    {
+      const bool crosses = (across >> a) & 1u;
+      beyond[a] = crosses && c[a] + 1 == counts[a];
+      source += crosses && !beyond[a] ? stride : 0;
+    }
+    const Entry & from = m_Index[source];
+    const bool    stored = from.level == Level::L16 || from.level == Level::L1 || from.level == Level::Discarded;
+    complete = complete && stored;
+    const std::size_t n[3] = { (across & 1u) ? 1 : kBlockSide, (across & 2u) ? 1 : kBlockSide, (across & 4u) ? 1 : kBlockSide };
+    for (std::size_t k = 0; k < n[2]; ++k)
+      for (std::size_t j = 0; j < n[1]; ++j)
+        for (std::size_t i = 0; i < n[0]; ++i)
+        {
+          const std::size_t at[3] = { (across & 1u) ? kBlockSide : i, (across & 2u) ? kBlockSide : j,
+                                      (across & 4u) ? kBlockSide : k };
+          // Where it reads: voxel 0 of the block after this one, or this block's last voxel.
+          std::size_t read[3];
+          for (std::size_t a = 0; a < 3; ++a)
+          {
+            read[a] = at[a] < kBlockSide ? at[a] : beyond[a] || !stored ? last : 0;
+          }
+          std::int16_t value;
+          if (!stored || source == block)
+          {
+            value = held[(read[2] * row + read[1]) * row + read[0]];
+          }
+          else if (from.level == Level::L16)
+          {
+            value = m_Pool[from.offset + (read[2] * row + read[1]) * row + read[0]];
+          }
+          else
+          {
+            value = from.level == Level::L1 ? m_Pool[from.offset] : from.standIn;
+          }
+          held[(at[2] * row + at[1]) * row + at[0]] = value;
+        }
+  }
+  return complete;
+}
+
+void
 MultiresolutionVolume::Assign(std::vector<Entry> index, std::vector<std::int16_t> pool)
 {
   if (index.size() != m_Grid.BlockCount())
@@ -17,7 +93,18 @@ MultiresolutionVolume::Assign(std::vector<Entry> index, std::vector<std::int16_t
   m_Index = std::move(index);
   m_Pool = std::move(pool);
   m_Ranges.assign(m_Index.size(), {});
+  m_CompleteApron.assign(m_Index.size(), 0);
   constexpr std::size_t chunk = 256;
+  // An apron reads only the interiors of other blocks: the blocks fill theirs in parallel.
+  ParallelFor(0, (m_Index.size() + chunk - 1) / chunk, [&](std::size_t c) {
+    for (std::size_t b = c * chunk; b < std::min(m_Index.size(), (c + 1) * chunk); ++b)
+    {
+      if (m_Index[b].level == Level::L16)
+      {
+        m_CompleteApron[b] = FillApron(b) ? 1 : 0;
+      }
+    }
+  });
   ParallelFor(0, (m_Index.size() + chunk - 1) / chunk, [&](std::size_t c) {
     for (std::size_t b = c * chunk; b < std::min(m_Index.size(), (c + 1) * chunk); ++b)
     {
@@ -27,7 +114,7 @@ MultiresolutionVolume::Assign(std::vector<Entry> index, std::vector<std::int16_t
         m_Ranges[b] = { m_Index[b].standIn, m_Index[b].standIn };
         continue;
       }
-      const auto [low, high] = std::minmax_element(samples, samples + SampleCount(m_Index[b].level));
+      const auto [low, high] = std::minmax_element(samples, samples + HeldSamples(m_Index[b].level));
       m_Ranges[b] = { *low, *high };
     }
   });

@@ -89,18 +89,18 @@ TEST(Experiment, EveryRunMeasuredAndReported)
     EXPECT_GT(run.render.median, 0) << run.label;
     if (run.scheme != "render")
     {
-      // The multiresolution volume holds exactly the selected samples and the index.
+      // The multiresolution volume holds exactly the selected samples (with the L16 blocks' aprons) and the index.
       std::size_t samples = 0, blocks = 0;
       for (std::size_t n = 0; n < 5; ++n)
       {
-        samples += run.distribution[n] * tfad::SampleCount(tfad::kLevelsFinestFirst[n]);
+        samples += run.distribution[n] * tfad::MultiresolutionVolume::HeldSamples(tfad::kLevelsFinestFirst[n]);
       }
       for (std::size_t count : run.distribution)
       {
         blocks += count;
       }
       EXPECT_EQ(run.residentBytes, 2 * samples + blocks * (sizeof(tfad::MultiresolutionVolume::Entry) +
-                                                           sizeof(tfad::MultiresolutionVolume::ValueRange)))
+                                                           sizeof(tfad::MultiresolutionVolume::ValueRange) + 1))
         << run.label;
       EXPECT_GT(run.interblockAdaptive.render.median, 0) << run.label;
       EXPECT_GT(run.interblockFixed.render.median, 0) << run.label;

@@ -127,11 +127,12 @@ SelectedRanges(const tfad::SidecarReader & reader, Level level)
 void
 ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::SidecarReader & local, Level level)
 {
-  std::vector<std::int16_t> expected(tfad::SampleCount(level));
+  std::vector<std::int16_t> expected(tfad::SampleCount(level)), held(expected.size());
   for (std::size_t b = 0; b < local.Grid().BlockCount(); ++b)
   {
     local.DecodeBlockSamples(b, level, expected.data());
-    ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << "block " << b;
+    tfad::MultiresolutionVolume::Load(level, volume.Samples(b), held.data());
+    ASSERT_EQ(held, expected) << "block " << b;
   }
 }
 

@@ -5,6 +5,7 @@
 #include "tfadParallel.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <stdexcept>
 
@@ -45,9 +46,9 @@ ReducibleFrom(BlockState from, BlockState to)
          (!HasPrecisionLayers(to.level) || to.precision <= from.precision);
 }
 
-/** Samples at `to` made from resident ones at `from` (ReducibleFrom): forward lifting gives
- *  back the coefficients read at `from`, exactly for a lossless file; the precision is then
- *  lowered as a read at `to` has it, and the samples synthesised at `to`'s level. */
+/** Samples at `to` made from resident ones at `from` (ReducibleFrom; both Side^3, x fastest):
+ *  forward lifting gives back the coefficients read at `from`, exactly for a lossless file; the
+ *  precision is then lowered as a read at `to` has it, and the samples synthesised at `to`'s level. */
 void
 Reduce(const std::int16_t * resident, BlockState from, BlockState to, const LayerShifts & shifts, std::int16_t * out)
 {
@@ -93,7 +94,7 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
     index[b].precision = selection.precisions.empty() ? kExactPrecision : selection.precisions[b];
     index[b].offset = samples;
     index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
-    samples += SampleCount(selection.levels[b]);
+    samples += MultiresolutionVolume::HeldSamples(selection.levels[b]);
   }
   std::vector<std::int16_t>  pool(samples);
   const bool                 exact = reader.Header().IsLossless();
@@ -126,20 +127,27 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
     {
       ++(from.level == Level::Discarded ? kept : dropped);
     }
-    else if (decodes(b))
-    {
-      bytes += reader.DecodeBlockSamples(b, to.level, out, to.precision);
-      ++decoded;
-    }
     else if (to == from)
     {
-      std::copy(resident, resident + SampleCount(to.level), out);
+      std::copy(resident, resident + MultiresolutionVolume::HeldSamples(to.level), out);
       ++kept;
     }
     else
     {
-      Reduce(resident, from, to, reader.Header().layerShifts, out);
-      ++reduced;
+      std::array<std::int16_t, kBlockVoxels> decodedSamples;
+      if (decodes(b))
+      {
+        bytes += reader.DecodeBlockSamples(b, to.level, decodedSamples.data(), to.precision);
+        ++decoded;
+      }
+      else
+      {
+        std::array<std::int16_t, kBlockVoxels> before;
+        MultiresolutionVolume::Load(from.level, resident, before.data());
+        Reduce(before.data(), from, to, reader.Header().layerShifts, decodedSamples.data());
+        ++reduced;
+      }
+      MultiresolutionVolume::Store(to.level, decodedSamples.data(), out);
     }
     if (progress)
     {

@@ -53,7 +53,7 @@ ExpectResidentIsDecoded(const tfad::SidecarReader & reader, const tfad::Multires
   for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
   {
     const Level level = volume.LevelOf(b);
-    samples += tfad::SampleCount(level);
+    samples += tfad::MultiresolutionVolume::HeldSamples(level);
     if (level == Level::Discarded)
     {
       EXPECT_EQ(volume.Samples(b), nullptr);
@@ -62,15 +62,21 @@ ExpectResidentIsDecoded(const tfad::SidecarReader & reader, const tfad::Multires
       EXPECT_EQ(volume.RangeOf(b).high, -7);
       continue;
     }
-    std::vector<std::int16_t> expected(tfad::SampleCount(level));
+    std::vector<std::int16_t> expected(tfad::SampleCount(level)), held(expected.size());
     reader.DecodeBlockSamples(b, level, expected.data(), volume.At(b).precision);
-    ASSERT_TRUE(std::equal(expected.begin(), expected.end(), volume.Samples(b))) << "block " << b;
-    const auto [low, high] = std::minmax_element(expected.begin(), expected.end());
+    tfad::MultiresolutionVolume::Load(level, volume.Samples(b), held.data());
+    ASSERT_EQ(held, expected) << "block " << b;
+    // The range covers what the block holds: its samples and, at L16, its apron.
+    const std::int16_t * all = volume.Samples(b);
+    const auto [low, high] = std::minmax_element(all, all + tfad::MultiresolutionVolume::HeldSamples(level));
     ASSERT_EQ(volume.RangeOf(b).low, *low) << "block " << b;
     ASSERT_EQ(volume.RangeOf(b).high, *high) << "block " << b;
+    ASSERT_LE(*low, *std::min_element(expected.begin(), expected.end())) << "block " << b;
+    ASSERT_GE(*high, *std::max_element(expected.begin(), expected.end())) << "block " << b;
   }
   EXPECT_EQ(volume.ResidentSamples(), samples);
-  EXPECT_EQ(volume.MemoryBytes(), 2 * samples + reader.Grid().BlockCount() * (sizeof(tfad::MultiresolutionVolume::Entry) + sizeof(tfad::MultiresolutionVolume::ValueRange)));
+  EXPECT_EQ(volume.MemoryBytes(), 2 * samples + reader.Grid().BlockCount() * (sizeof(tfad::MultiresolutionVolume::Entry) +
+                                                                              sizeof(tfad::MultiresolutionVolume::ValueRange) + 1));
 }
 } // namespace
 
@@ -97,8 +103,47 @@ TEST(MultiresolutionVolume, FilledWithTheSelectedSamplesOnly)
   }
   EXPECT_EQ(update.bytesRead, prefixes);
   EXPECT_EQ(reader.BytesRead() - before, prefixes);
-  EXPECT_EQ(volume.ResidentSamples(), 1u + 8u + 64u + 512u + 13u * 4096u);
+  EXPECT_EQ(volume.ResidentSamples(), 1u + 8u + 64u + 512u + 13u * 17u * 17u * 17u); // L16: 16^3 and the apron
   ExpectResidentIsDecoded(reader, volume);
+}
+
+TEST(MultiresolutionVolume, AnL16BlocksApronHoldsTheFirstVoxelsOfTheBlocksAfterIt)
+{
+  // 3 x 3 x 2 blocks. Block 0 sees, after it, block 1 (x) at L16, block 3 (y) at L1, block 4
+  // (x and y) discarded, blocks 9, 10, 12, 13 (z) at L16: complete. Block 1 has block 5 (x and
+  // y) at L8 after it: incomplete. Block 2, at the volume's x edge, repeats its last voxel there.
+  const tfad::SidecarReader reader(Sidecar(tfad::test::FreshTestFolder()));
+  std::vector<Level>        levels(18, Level::L16);
+  levels[3] = Level::L1;
+  levels[4] = Level::Discarded;
+  levels[5] = Level::L8;
+  tfad::MultiresolutionVolume volume;
+  tfad::UpdateMultiresolutionVolume(reader, Selection(levels), volume);
+  EXPECT_TRUE(volume.HasCompleteApron(0));
+  EXPECT_FALSE(volume.HasCompleteApron(1));
+  EXPECT_FALSE(volume.HasCompleteApron(3)); // an L1 block has no apron
+  EXPECT_FALSE(volume.HasCompleteApron(5));
+  const auto held = [&](std::size_t b, std::size_t i, std::size_t j, std::size_t k) {
+    return volume.Samples(b)[(k * 17 + j) * 17 + i];
+  };
+  std::vector<std::int16_t> full(4096);
+  const auto voxel = [&](std::size_t b, std::size_t i, std::size_t j, std::size_t k) {
+    reader.DecodeBlockSamples(b, Level::L16, full.data());
+    return full[(k * 16 + j) * 16 + i];
+  };
+  for (std::size_t j = 0; j < 16; j += 5)
+    for (std::size_t k = 0; k < 16; k += 3)
+    {
+      EXPECT_EQ(held(0, 16, j, k), voxel(1, 0, j, k));
+      EXPECT_EQ(held(0, j, 16, k), volume.Samples(3)[0]); // the L1 block's value
+      EXPECT_EQ(held(0, j, k, 16), voxel(9, j, k, 0));
+      EXPECT_EQ(held(2, 16, j, k), voxel(2, 15, j, k)); // past the volume's blocks
+    }
+  EXPECT_EQ(held(0, 16, 16, 4), -7);            // block 4, discarded: its stand-in
+  EXPECT_EQ(held(0, 16, 3, 16), voxel(10, 0, 3, 0));
+  EXPECT_EQ(held(0, 16, 16, 16), voxel(13, 0, 0, 0));
+  // Block 1: block 4 (y) discarded, block 5 (x and y) at L8: its corner column repeats block 1's own voxel.
+  EXPECT_EQ(held(1, 16, 16, 7), voxel(1, 15, 15, 7));
 }
 
 TEST(MultiresolutionVolume, AnUpdateDecodesWhatWentUpAndReducesWhatWentDown)

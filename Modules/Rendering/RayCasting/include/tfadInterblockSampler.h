@@ -34,6 +34,11 @@ namespace tfad
  * against 0.44 at 15:1; on philips-s2010 and philips-tilt-s3010 the two are within 4%
  * (docs/Multiresolution.md).
  *
+ * An L16 block whose apron is complete (MultiresolutionVolume::HasCompleteApron: the blocks
+ * after it hold stored values at their first voxels) is sampled as one block of 17^3 samples
+ * whose box reaches across its last voxel: the blend there is the trilinear interpolation of
+ * its voxels and the apron, the same value with one block read instead of up to eight.
+ *
  * A block of one value stands for a constant block at full resolution, as its expanded
  * reconstruction is (the 5/3 synthesis of a single low-pass value without details is
  * constant): an L1 block holds its value, a discarded block its stand-in (transparent for the
@@ -76,7 +81,7 @@ public:
       }
       const float t = std::min(p - b.aloneUpTo[a], 1.0f);
       const float own = Own(b, x, y, z);
-      return own + t * (Own(m_Block[b.next[a]], x, y, z) - own);
+      return own + t * (Own(m_Block[b.next[a]], x, y, z, kBlockSide) - own);
     }
     return Blend(block, { x, y, z });
   }
@@ -101,7 +106,7 @@ public:
     const std::int16_t *  pool = nullptr;
     std::size_t           poolSize = 0;
     std::vector<int>      firstSample; ///< index into the pool; 0 for a discarded block
-    std::vector<int>      side;        ///< samples per axis; 1 for a discarded block
+    std::vector<int>      side; ///< samples per axis (17: an L16 block with its complete apron); 1 for a discarded block
     std::vector<int>      discarded;   ///< -1 for a discarded block, else 0
     std::vector<float>    inverseSpacing, standIn;
     std::array<std::size_t, 3>        blocks{};
@@ -114,22 +119,25 @@ private:
   {
     const std::int16_t * samples; ///< null for a discarded block
     float                origin[3]; ///< its first sample, in voxels
-    float                aloneUpTo[3]; ///< its last voxel: the ramp into the next block starts there
+    float                aloneUpTo[3]; ///< its last voxel (its end, with a complete apron): the ramp into the next block starts there
     float                inverseSpacing;
     float                standIn;
     unsigned             side, spacing;
+    unsigned             rowLength; ///< samples per row in the pool: side, but 17 at L16 (the apron)
     std::size_t          next[3];       ///< the block after it along each axis, or kNone
   };
   static constexpr std::size_t kNone = ~std::size_t(0);
 
-  /** The block's trilinear interpolation at a point clamped into its sample box. */
-  static float Own(const Block & b, float x, float y, float z)
+  /** The block's trilinear interpolation at a point clamped into its sample box. A block read
+   *  for a point of another block's blend has at most 16 samples per axis: its apron belongs
+   *  to the blend of its own points, not to that of its neighbours'. */
+  static float Own(const Block & b, float x, float y, float z, unsigned largestSide = kBlockSide + 1)
   {
     if (b.side <= 1)
     {
       return b.samples ? float(b.samples[0]) : b.standIn;
     }
-    const int   n = int(b.side);
+    const int   n = int(std::min(b.side, largestSide));
     const float top = float(n - 1);
     const float u[3] = { std::min(std::max((x - b.origin[0]) * b.inverseSpacing, 0.0f), top),
                          std::min(std::max((y - b.origin[1]) * b.inverseSpacing, 0.0f), top),
@@ -141,7 +149,7 @@ private:
       i[a] = std::min(static_cast<int>(u[a]), n - 2);
       f[a] = u[a] - float(i[a]);
     }
-    const int            dy = n, dz = n * n;
+    const int            dy = int(b.rowLength), dz = dy * dy;
     const std::int16_t * s = b.samples + i[0] + i[1] * dy + i[2] * dz;
     const float          c00 = float(s[0]) + f[0] * float(s[1] - s[0]);
     const float          c10 = float(s[dy]) + f[0] * float(s[dy + 1] - s[dy]);

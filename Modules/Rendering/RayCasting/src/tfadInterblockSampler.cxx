@@ -13,8 +13,10 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
     const Level level = volume.LevelOf(b);
     const auto  c = grid.BlockCoordinates(b);
     Block &     block = m_Block[b];
+    const bool  apron = volume.HasCompleteApron(b);
     block.samples = volume.Samples(b);
-    block.side = level == Level::Discarded ? 1 : unsigned(Side(level));
+    block.side = level == Level::Discarded ? 1 : unsigned(Side(level)) + (apron ? 1 : 0);
+    block.rowLength = level == Level::Discarded ? 1 : unsigned(MultiresolutionVolume::RowLength(level));
     // A block of one value (L1, or discarded) is constant; adaptive sampling steps it voxel by voxel.
     block.spacing = block.side == 1 ? 1 : unsigned(kBlockSide / Side(level));
     block.inverseSpacing = 1.0f / float(block.spacing);
@@ -23,7 +25,7 @@ InterblockSampler::InterblockSampler(const MultiresolutionVolume & volume, const
     for (std::size_t a = 0; a < 3; ++a)
     {
       block.origin[a] = float(c[a] * kBlockSide);
-      block.aloneUpTo[a] = float(c[a] * kBlockSide + kBlockSide - 1);
+      block.aloneUpTo[a] = float(c[a] * kBlockSide + kBlockSide - (apron ? 0 : 1));
       block.next[a] = c[a] + 1 < m_Blocks[a] ? b + stride[a] : kNone;
     }
   }
@@ -83,7 +85,7 @@ InterblockSampler::Blend(std::size_t block, const std::array<float, 3> & p) cons
     }
     if (weight > 0)
     {
-      weighted += weight * Own(m_Block[candidate], p[0], p[1], p[2]);
+      weighted += weight * Own(m_Block[candidate], p[0], p[1], p[2], kBlockSide);
       total += weight;
     }
   }

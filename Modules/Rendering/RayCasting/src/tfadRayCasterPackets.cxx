@@ -287,12 +287,14 @@ public:
       m_CachedBlock = b;
     }
     const BlockFields & fields = m_Cached;
-    // Along each axis a point is alone in its block up to the block's last voxel, 16 B + 15.
+    // Along each axis a point is alone in its block up to the block's last voxel, 16 B + 15, or
+    // up to its end with a complete apron (side 17).
     const Ints one = _mm256_set1_epi32(1);
+    const Ints alone = _mm256_sub_epi32(_mm256_set1_epi32(int(kBlockSide) - 1), _mm256_cmpeq_epi32(fields.side, _mm256_set1_epi32(int(kBlockSide) + 1)));
     Floats     rampStart[3], gapAlong[3];
     for (int axis = 0; axis < 3; ++axis)
     {
-      rampStart[axis] = _mm256_cvtepi32_ps(_mm256_sub_epi32(_mm256_slli_epi32(_mm256_add_epi32(block[axis], one), 4), one));
+      rampStart[axis] = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_slli_epi32(block[axis], 4), alone));
       gapAlong[axis] = _mm256_cmp_ps(p[axis], rampStart[axis], _CMP_GT_OQ);
     }
     const Floats all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
@@ -321,7 +323,7 @@ public:
     const Floats ramping = _mm256_and_ps(single, _mm256_cmp_ps(t, _mm256_setzero_ps(), _CMP_GT_OQ));
     if (_mm256_movemask_ps(ramping) != 0)
     {
-      const Floats other = Own(p, nextBlock, Fields(next), ramping);
+      const Floats other = Own(p, nextBlock, NeighbourFields(next), ramping);
       value = _mm256_blendv_ps(value, _mm256_fmadd_ps(t, _mm256_sub_ps(other, value), value), ramping);
     }
     const int gaps = _mm256_movemask_ps(_mm256_andnot_ps(single, gap));
@@ -392,7 +394,7 @@ public:
       const Floats reads = _mm256_cmp_ps(weight, _mm256_setzero_ps(), _CMP_GT_OQ);
       if (_mm256_movemask_ps(reads) != 0)
       {
-        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], Fields(candidate[corner]), reads), weighted);
+        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], NeighbourFields(candidate[corner]), reads), weighted);
         total = _mm256_add_ps(total, weight);
       }
     }
@@ -414,6 +416,15 @@ private:
     return f;
   }
 
+  /** The fields of a block read for the blend at another block's points: at most 16 samples
+   *  per axis, its apron left to its own points (InterblockSampler::Own). */
+  TFAD_AVX2 BlockFields NeighbourFields(Ints b) const
+  {
+    BlockFields f = Fields(b);
+    f.side = _mm256_min_epi32(f.side, _mm256_set1_epi32(int(kBlockSide)));
+    return f;
+  }
+
   TFAD_AVX2 Floats Own(const Floats * p, const Ints * block, const BlockFields & fields, Floats lanes) const
   {
     const Ints   side = fields.side, discarded = fields.discarded;
@@ -431,9 +442,11 @@ private:
       i[axis] = _mm256_min_epi32(_mm256_cvttps_epi32(u), corner);
       f[axis] = _mm256_sub_ps(u, _mm256_cvtepi32_ps(i[axis]));
     }
-    const Ints dy = _mm256_mullo_epi32(side, dx), dz = _mm256_mullo_epi32(side, dy);
-    const Ints o = _mm256_add_epi32(fields.firstSample,
-                                    _mm256_add_epi32(i[0], _mm256_mullo_epi32(side, _mm256_add_epi32(i[1], _mm256_mullo_epi32(side, i[2])))));
+    // Rows in the pool: side samples, 17 for an L16 block (its apron, complete or not).
+    const Ints rowLength = _mm256_sub_epi32(side, _mm256_cmpeq_epi32(side, _mm256_set1_epi32(int(kBlockSide))));
+    const Ints dy = _mm256_mullo_epi32(rowLength, dx), dz = _mm256_mullo_epi32(rowLength, dy);
+    const Ints o = _mm256_add_epi32(
+      fields.firstSample, _mm256_add_epi32(i[0], _mm256_mullo_epi32(rowLength, _mm256_add_epi32(i[1], _mm256_mullo_epi32(rowLength, i[2])))));
     const Ints read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
     Floats     v[8]; // corner (dx, dy, dz) at dx + 2 dy + 4 dz
     const Ints rows[4] = { o, _mm256_add_epi32(o, dy), _mm256_add_epi32(o, dz), _mm256_add_epi32(o, _mm256_add_epi32(dy, dz)) };

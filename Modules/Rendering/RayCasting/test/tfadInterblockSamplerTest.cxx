@@ -28,19 +28,38 @@ Make(const std::array<std::size_t, 3> & size, const std::vector<Level> & levels,
     {
       continue;
     }
-    const std::size_t n = tfad::Side(levels[b]), r = 16 / n;
-    const auto        c = grid.BlockCoordinates(b);
+    const std::size_t         n = tfad::Side(levels[b]), r = 16 / n;
+    const auto                c = grid.BlockCoordinates(b);
+    std::vector<std::int16_t> samples;
     for (std::size_t k = 0; k < n; ++k)
       for (std::size_t j = 0; j < n; ++j)
         for (std::size_t i = 0; i < n; ++i)
         {
-          pool.push_back(static_cast<std::int16_t>(std::lround(
+          samples.push_back(static_cast<std::int16_t>(std::lround(
             field(double(c[0] * 16 + r * i), double(c[1] * 16 + r * j), double(c[2] * 16 + r * k)))));
         }
+    pool.resize(pool.size() + tfad::MultiresolutionVolume::HeldSamples(levels[b]));
+    tfad::MultiresolutionVolume::Store(levels[b], samples.data(), pool.data() + index[b].offset);
   }
   tfad::MultiresolutionVolume volume(grid);
   volume.Assign(std::move(index), std::move(pool));
   return volume;
+}
+
+/** `count` levels drawn at random, L16 half the time (so that L16 blocks meet each other, with
+ *  complete aprons, and every other level, with incomplete ones). */
+std::vector<Level>
+MixedLevels(std::size_t count, unsigned seed)
+{
+  std::mt19937                       random(seed);
+  std::uniform_int_distribution<int> pick(0, 11);
+  std::vector<Level>                 levels(count);
+  for (Level & level : levels)
+  {
+    const int n = pick(random);
+    level = n < 6 ? Level::L16 : std::array<Level, 6>{ Level::L8, Level::L4, Level::L2, Level::L1, Level::Discarded, Level::L16 }[n - 6];
+  }
+  return levels;
 }
 
 /** The sampler takes float coordinates, as the ray caster gives them. */
@@ -100,6 +119,79 @@ TEST(InterblockSampler, AllBlocksAtL16IsPlainTrilinearInterpolation)
       expected += w * hash(std::min(x0 + (c & 1), 36.0), std::min(y0 + ((c >> 1) & 1), 19.0), std::min(z0 + ((c >> 2) & 1), 17.0));
     }
     ASSERT_NEAR(At(sample, x, y, z), expected, 1e-3 * (1 + std::abs(expected))) << x << "," << y << "," << z;
+  }
+}
+
+TEST(InterblockSampler, AnyMixOfLevelsIsTrilinearInterpolationOfTheBlocksValuesAtWholeVoxels)
+{
+  // With one-voxel ramps the blend is the trilinear interpolation of what each block holds at
+  // the voxels of its territory (its samples' interpolation clamped into its box, its one
+  // value, its stand-in); L16 blocks with complete aprons read it from one block.
+  const std::array<std::size_t, 3> size{ 64, 48, 41 };
+  const auto  field = [](double x, double y, double z) { return 500 + 400 * std::sin(0.3 * x + 0.2 * y) * std::cos(0.17 * z) + 3 * x; };
+  const auto  levels = MixedLevels(4 * 3 * 3, 11);
+  const auto  volume = Make(size, levels, field, -300);
+  std::size_t complete = 0, incomplete = 0;
+  for (std::size_t b = 0; b < levels.size(); ++b)
+  {
+    ++(volume.HasCompleteApron(b) ? complete : incomplete);
+  }
+  ASSERT_GE(complete, 3u);
+  const tfad::BlockGrid grid(size);
+  const auto            held = [&](std::size_t x, std::size_t y, std::size_t z) {
+    const std::size_t block = ((z / 16) * grid.BlockCounts()[1] + y / 16) * grid.BlockCounts()[0] + x / 16;
+    const Level       level = levels[block];
+    if (level == Level::Discarded)
+    {
+      return -300.0;
+    }
+    const std::size_t n = tfad::Side(level), r = 16 / n;
+    const std::size_t origin[3] = { x / 16 * 16, y / 16 * 16, z / 16 * 16 };
+    double            u[3];
+    const std::size_t at[3] = { x, y, z };
+    for (int a = 0; a < 3; ++a)
+    {
+      u[a] = std::min(double(at[a] - origin[a]) / double(r), double(n - 1));
+    }
+    const auto sample = [&](std::size_t i, std::size_t j, std::size_t k) {
+      return double(std::lround(field(double(origin[0] + r * i), double(origin[1] + r * j), double(origin[2] + r * k))));
+    };
+    const std::size_t i0 = std::min(std::size_t(u[0]), n > 1 ? n - 2 : 0), j0 = std::min(std::size_t(u[1]), n > 1 ? n - 2 : 0),
+                      k0 = std::min(std::size_t(u[2]), n > 1 ? n - 2 : 0);
+    const std::size_t d = n > 1 ? 1 : 0;
+    double            value = 0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double w = ((c & 1) ? u[0] - double(i0) : 1 - (u[0] - double(i0))) * ((c & 2) ? u[1] - double(j0) : 1 - (u[1] - double(j0))) *
+                       ((c & 4) ? u[2] - double(k0) : 1 - (u[2] - double(k0)));
+      value += w * sample(i0 + (c & 1) * d, j0 + ((c >> 1) & 1) * d, k0 + ((c >> 2) & 1) * d);
+    }
+    return value;
+  };
+  const tfad::InterblockSampler          sample(volume, size);
+  std::mt19937                           random(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::uniform_int_distribution<int>     block(0, 3);
+  for (int n = 0; n < 20000; ++n)
+  {
+    // Half the points in a block's last voxel along one to three axes, where the blocks meet.
+    double p[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double last = double(size[std::size_t(a)] - 1);
+      p[a] = n % 2 ? u(random) * last : std::min(16.0 * block(random) + 15 + u(random), last);
+    }
+    const double f[3] = { p[0] - std::floor(p[0]), p[1] - std::floor(p[1]), p[2] - std::floor(p[2]) };
+    double       expected = 0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const double w = ((c & 1) ? f[0] : 1 - f[0]) * ((c & 2) ? f[1] : 1 - f[1]) * ((c & 4) ? f[2] : 1 - f[2]);
+      const auto   corner = [&](int a, int bit) {
+        return std::min(std::size_t(std::floor(p[a])) + std::size_t((c >> bit) & 1), size[std::size_t(a)] - 1);
+      };
+      expected += w * held(corner(0, 0), corner(1, 1), corner(2, 2));
+    }
+    ASSERT_NEAR(At(sample, p[0], p[1], p[2]), expected, 2e-3 * (1 + std::abs(expected))) << p[0] << "," << p[1] << "," << p[2];
   }
 }
 
@@ -361,7 +453,9 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
     GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
   }
   // Every level beside every other, discarded blocks, an L1 block last in the pool (its one
-  // sample is the pool's last), and a volume of discarded blocks only (an empty pool).
+  // sample is the pool's last), random mixes where L16 blocks with complete aprons border
+  // coarse ones (a neighbour's apron read into a blend shows here at 97^2, not at 59^2), and a
+  // volume of discarded blocks only (an empty pool).
   const std::array<std::size_t, 3> size{ 45, 38, 29 };
   const auto field = [](double x, double y, double z) { return 600 + 450 * std::sin(0.23 * x) * std::cos(0.19 * y + 0.1 * z); };
   std::vector<Level> mixed(3 * 3 * 2);
@@ -376,7 +470,7 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
   tfad::ImageGeometry geometry;
   geometry.size = size;
   geometry.spacing = { 0.7, 0.7, 1.1 };
-  for (const auto & levels : { mixed, std::vector<Level>(mixed.size(), Level::Discarded) })
+  for (const auto & levels : { mixed, MixedLevels(mixed.size(), 2), MixedLevels(mixed.size(), 3), MixedLevels(mixed.size(), 4), std::vector<Level>(mixed.size(), Level::Discarded) })
   {
     const auto volume = Make(size, levels, field, 700);
     for (const auto & [camera, shaded] : { std::pair{ tfad::Camera::Orbit(geometry, 0, 0, 0, 1), false },
@@ -385,7 +479,7 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
     {
       tfad::RenderSettings one;
       one.shading = shaded;
-      one.width = one.height = 59;
+      one.width = one.height = 97;
       one.step = 0.41;
       one.rayPackets = false;
       tfad::RenderSettings packets = one;

@@ -549,16 +549,21 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
 
   const TablesView   tables{ m_PreIntegrated.Tables(), Set(m_PreIntegrated.Low()), Set(m_PreIntegrated.Last()),
                            _mm256_set1_epi32(m_PreIntegrated.LastCell()) };
-  alignas(32) int    cellIndex[kLanes];
-  Floats             position[3];
-  const Floats       one = Set(1.0f), signMask = Set(-0.0f);
-  const auto         sampleAt = [&](Floats t) TFAD_AVX2 {
-    const Floats relative = _mm256_sub_ps(t, enter);
-    position[0] = _mm256_fmadd_ps(relative, bx, ax);
-    position[1] = _mm256_fmadd_ps(relative, by, ay);
-    position[2] = _mm256_fmadd_ps(relative, bz, az);
-    return volume.Sample(position[0], position[1], position[2], cellIndex);
+  // A sample of the volume: its value, where it lies and the empty-space cell it lies in.
+  struct Fetched
+  {
+    Floats          value, position[3];
+    alignas(32) int cell[kLanes];
   };
+  const Floats one = Set(1.0f), signMask = Set(-0.0f);
+  const auto   fetch = [&](Floats t, Fetched & into) TFAD_AVX2 {
+    const Floats relative = _mm256_sub_ps(t, enter);
+    into.position[0] = _mm256_fmadd_ps(relative, bx, ax);
+    into.position[1] = _mm256_fmadd_ps(relative, by, ay);
+    into.position[2] = _mm256_fmadd_ps(relative, bz, az);
+    into.value = volume.Sample(into.position[0], into.position[1], into.position[2], into.cell);
+  };
+  const auto lattice = [&](long long n) TFAD_AVX2 { return _mm256_min_ps(Set(float(double(n) * step)), exit); };
   // Shading: the physical ray directions, and the index axes scaled for central differences.
   alignas(32) float direction[3][kLanes] = {};
   for (std::size_t lane = 0; lane < count; ++lane)
@@ -578,8 +583,15 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
     }
   }
 
-  PreparedLanes previous = tables.Prepare(sampleAt(enter));
+  // Two samples in flight: the next lattice point's volume reads are issued before this one is
+  // classified and composited, so that their latency overlaps that work (the march is bound by
+  // the gathers' latency, one sample's chain after the other's).
+  Fetched fetched[2];
+  fetch(enter, fetched[0]);
+  PreparedLanes previous = tables.Prepare(fetched[0].value);
   Floats        tPrevious = enter;
+  int           now = 0;
+  fetch(lattice(k), fetched[now]);
   Floats        red = _mm256_setzero_ps(), green = red, blue = red, alpha = red;
   const Floats  stop = Set(float(m_Settings.earlyTermination));
   std::uint64_t samples = std::uint64_t(8 - __builtin_popcount(unsigned(_mm256_movemask_ps(finished))));
@@ -587,8 +599,11 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
   {
     const Floats started = _mm256_cmp_ps(first, Set(float(k)), _CMP_LE_OQ);
     const Floats active = _mm256_andnot_ps(finished, started);
-    const Floats t = _mm256_min_ps(Set(float(double(k) * step)), exit);
-    const PreparedLanes value = tables.Prepare(sampleAt(t));
+    const Floats    t = lattice(k);
+    const Fetched & sample = fetched[now];
+    fetch(lattice(k + 1), fetched[now ^ 1]);
+    now ^= 1;
+    const PreparedLanes value = tables.Prepare(sample.value);
     samples += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(active))));
     // The segment: pre-integrated, or the TF at the middle where front and back (nearly) agree.
     const Floats length = _mm256_sub_ps(t, tPrevious);
@@ -630,7 +645,7 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
         m_Gradients += unsigned(__builtin_popcount(unsigned(litLanes)));
         alignas(32) int scratch[kLanes];
         Floats          gradient[3] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() };
-        const Floats    at[3] = { position[0], position[1], position[2] };
+        const Floats    at[3] = { sample.position[0], sample.position[1], sample.position[2] };
         for (int axis = 0; axis < 3; ++axis)
         {
           Floats up[3] = { at[0], at[1], at[2] }, down[3] = { at[0], at[1], at[2] };
@@ -695,7 +710,7 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
         }
         continue;
       }
-      const auto cell = std::size_t(cellIndex[lane]);
+      const auto cell = std::size_t(sample.cell[lane]);
       if (!m_EmptyCell[cell])
       {
         target = std::numeric_limits<long long>::min();
@@ -708,9 +723,11 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
     if (target >= k && target != std::numeric_limits<long long>::max())
     {
       k = target;
-      const Floats jump = _mm256_min_ps(Set(float(double(k) * step)), exit);
+      const Floats jump = lattice(k);
       const Floats moved = _mm256_andnot_ps(finished, started);
-      const PreparedLanes landed = tables.Prepare(sampleAt(jump));
+      Fetched      at;
+      fetch(jump, at);
+      const PreparedLanes landed = tables.Prepare(at.value);
       const auto place = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, moved); };
       place(previous.value, landed.value);
       place(previous.extinctionHigh, landed.extinctionHigh);
@@ -718,6 +735,7 @@ RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count
       place(tPrevious, jump);
       samples += unsigned(__builtin_popcount(running));
       ++k;
+      fetch(lattice(k), fetched[now]); // the sample in flight was for the lattice point before the jump
     }
   }
   m_Samples += samples;

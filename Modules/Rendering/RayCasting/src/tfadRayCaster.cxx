@@ -61,8 +61,30 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
 {
   m_PacketIndexFits = volume.Pool().size() < kLargestPacketIndex && volume.Grid().BlockCount() < kLargestPacketIndex;
   // A point of a cell takes values from its block and, along each axis where the cell reaches
-  // past the point up to which its block is alone, from the blocks after it.
-  const auto & counts = volume.Grid().BlockCounts();
+  // past the point up to which its block is alone, from the blocks after it: their values
+  // clamped into their sample boxes from before, so those on their first sample plane along an
+  // axis it reaches them by (their first faces' ranges, tighter than the blocks' ranges).
+  const auto &                                 counts = volume.Grid().BlockCounts();
+  std::vector<std::array<ValueRange, 3>>       firstFaces(volume.Grid().BlockCount());
+  ParallelFor(0, firstFaces.size(), [&](std::size_t b) {
+    const std::int16_t * samples = volume.Samples(b);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      if (!samples)
+      {
+        firstFaces[b][a].Add(volume.At(b).standIn);
+        continue;
+      }
+      const std::size_t n = Side(volume.LevelOf(b)), row = MultiresolutionVolume::RowLength(volume.LevelOf(b));
+      const std::size_t stride[3] = { 1, row, row * row };
+      const std::size_t along[2] = { stride[(a + 1) % 3], stride[(a + 2) % 3] };
+      for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+          firstFaces[b][a].Add(samples[i * along[0] + j * along[1]]);
+        }
+    }
+  });
   MarkEmptyCells([&](const std::array<std::size_t, 3> & cell) {
     std::array<std::size_t, 3> block{}, reach{};
     for (std::size_t a = 0; a < 3; ++a)
@@ -75,14 +97,20 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
       const bool blends = double((cell[a] + 1) * kCell) > double(m_Interblock->AloneUpTo(own, a));
       reach[a] = blends && block[a] + 1 < counts[a] ? 1 : 0;
     }
-    ValueRange range;
+    const auto & r = volume.RangeOf(own);
+    ValueRange   range;
+    range.Add(r.low);
+    range.Add(r.high);
     for (std::size_t z = block[2]; z <= block[2] + reach[2]; ++z)
       for (std::size_t y = block[1]; y <= block[1] + reach[1]; ++y)
         for (std::size_t x = block[0]; x <= block[0] + reach[0]; ++x)
         {
-          const auto & r = volume.RangeOf((z * counts[1] + y) * counts[0] + x);
-          range.Add(r.low);
-          range.Add(r.high);
+          const std::size_t axis = x > block[0] ? 0 : y > block[1] ? 1 : 2, after = (z * counts[1] + y) * counts[0] + x;
+          if (after != own)
+          {
+            range.Add(firstFaces[after][axis].low);
+            range.Add(firstFaces[after][axis].high);
+          }
         }
     return range;
   });

@@ -394,6 +394,46 @@ TEST(InterblockRendering, HardCasesStayFinite)
   }
 }
 
+TEST(InterblockRendering, ABlockBeforeAnotherSeesOnlyItsFirstFaceInTheEmptySpaceMap)
+{
+  // Along x: two L1 blocks of nothing, an L16 block that is nothing on its first voxel plane
+  // (x = 32) and opaque behind it, an L1 block of nothing. The L1 block before the L16 one
+  // blends into it over its last voxel, where only that first plane reaches: its cells are
+  // empty, so a ray from that side crosses the first 32 voxels in one macro-cell's jump. Its
+  // last cell would not be empty with the whole L16 block's range (at least 16 more samples a
+  // ray at this step); from the other side the ray crosses the last block and stops in the
+  // opaque part, whatever the map says of the first blocks.
+  const std::array<std::size_t, 3> size{ 64, 32, 32 };
+  std::vector<Level>               levels(4 * 2 * 2, Level::L1);
+  for (std::size_t b = 2; b < levels.size(); b += 4)
+  {
+    levels[b] = Level::L16;
+  }
+  const auto volume = Make(size, levels, [](double x, double, double) { return x > 32 && x < 48 ? 1000 : 0; }, 0);
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  geometry.spacing = { 1, 1, 1 };
+  const tfad::TransferFunction tf("step", { { 0, 1, 0.5, 0.2 } }, { { 0, 0 }, { 450, 0 }, { 550, 1 } });
+  tfad::StoredValueEncoding    identity;
+  identity.rescaleIntercept = 0;
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 16;
+  settings.step = 0.5;
+  for (const bool packets : { false, true })
+  {
+    settings.rayPackets = packets;
+    for (const double azimuth : { 90.0, 270.0 })
+    {
+      const tfad::VolumeRenderer renderer(volume, geometry, tf, identity, settings);
+      const auto                 image = renderer.Render(tfad::Camera::Orbit(geometry, azimuth, 0, 0, 2)).pixels;
+      EXPECT_GT(image[4 * (8 * 16 + 8) + 3], 0.9f); // the ray meets the opaque block
+      // Measured 4.6 samples a ray from the first blocks' side (19.9 with the L16 block's whole
+      // range in the last cell before it), 6.1 from the other.
+      EXPECT_LE(renderer.Caster().Samples(), 16u * 16u * 8u) << "azimuth " << azimuth << " packets " << packets;
+    }
+  }
+}
+
 TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
 {
   // Mixed levels, discarded blocks included, a TF with a sharp edge; each halving of the step,

@@ -20,8 +20,9 @@ namespace tfad
  * beyond the volume's blocks it repeats the block's own last voxel. Where a block after it is
  * at L2, L4 or L8 (whose values between its samples are not stored values) that part of the
  * apron repeats the block's own voxel too, and HasCompleteApron is false.
- * Memory: the resident samples x 2 bytes plus the index and two values per block, its range
- * (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume (LOD/Selection).
+ * Memory: the resident samples x 2 bytes plus the index, two values per block (its range) and
+ * whether its apron is complete (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume
+ * (LOD/Selection).
  */
 class MultiresolutionVolume
 {

@@ -428,8 +428,17 @@ private:
   TFAD_AVX2 Floats Own(const Floats * p, const Ints * block, const BlockFields & fields, Floats lanes) const
   {
     const Ints   side = fields.side, discarded = fields.discarded;
-    const Floats inverse = fields.inverseSpacing;
     const Ints   one = _mm256_set1_epi32(1);
+    const Ints   read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
+    if (_mm256_movemask_epi8(_mm256_cmpgt_epi32(side, one)) == 0)
+    {
+      // Every lane in a block of one value (L1 or discarded, as in the space around tissue):
+      // one read of its sample instead of eight corners.
+      Floats value, unused;
+      Pair(fields.firstSample, read, _mm256_setzero_si256(), value, unused);
+      return _mm256_blendv_ps(value, fields.standIn, _mm256_castsi256_ps(discarded));
+    }
+    const Floats inverse = fields.inverseSpacing;
     const Ints   dx = _mm256_min_epi32(_mm256_sub_epi32(side, one), one); // 0 in a one-sample block
     const Floats top = _mm256_cvtepi32_ps(_mm256_sub_epi32(side, one));
     const Ints   corner = _mm256_max_epi32(_mm256_sub_epi32(side, _mm256_set1_epi32(2)), _mm256_setzero_si256());
@@ -447,7 +456,6 @@ private:
     const Ints dy = _mm256_mullo_epi32(rowLength, dx), dz = _mm256_mullo_epi32(rowLength, dy);
     const Ints o = _mm256_add_epi32(
       fields.firstSample, _mm256_add_epi32(i[0], _mm256_mullo_epi32(rowLength, _mm256_add_epi32(i[1], _mm256_mullo_epi32(rowLength, i[2])))));
-    const Ints read = _mm256_andnot_si256(discarded, _mm256_castps_si256(lanes));
     Floats     v[8]; // corner (dx, dy, dz) at dx + 2 dy + 4 dz
     const Ints rows[4] = { o, _mm256_add_epi32(o, dy), _mm256_add_epi32(o, dz), _mm256_add_epi32(o, _mm256_add_epi32(dy, dz)) };
     for (int row = 0; row < 4; ++row)

@@ -2,6 +2,7 @@
 #define tfadMultiresolutionVolume_h
 
 #include "tfadBlockGrid.h"
+#include "tfadLargeBufferAllocator.h"
 #include "tfadLevel.h"
 
 #include <cstdint>
@@ -27,6 +28,9 @@ namespace tfad
 class MultiresolutionVolume
 {
 public:
+  /** The resident samples, block after block (huge pages: filling it faults far fewer pages). */
+  using SamplePool = std::vector<std::int16_t, LargeBufferAllocator<std::int16_t>>;
+
   struct Entry
   {
     std::uint64_t offset = 0; ///< of the block's first sample in the pool
@@ -62,7 +66,7 @@ public:
   /** Whether an L16 block's apron holds the values of every block after it (false for other levels). */
   bool                         HasCompleteApron(std::size_t block) const { return m_CompleteApron[block] != 0; }
   /** Every resident sample, block after block. */
-  const std::vector<std::int16_t> & Pool() const { return m_Pool; }
+  const SamplePool &           Pool() const { return m_Pool; }
   std::size_t                  ResidentSamples() const { return m_Pool.size(); }
   std::size_t                  MemoryBytes() const
   {
@@ -82,12 +86,12 @@ public:
   /** Replaces the contents: the index and the pool its offsets point into (each block's samples
    *  placed by Store); fills the aprons of the L16 blocks and finds each block's value range (in
    *  parallel), which the renderer's empty-space map and TF table need. */
-  void Assign(std::vector<Entry> index, std::vector<std::int16_t> pool);
+  void Assign(std::vector<Entry> index, SamplePool pool);
 
 private:
   BlockGrid                 m_Grid;
   std::vector<Entry>        m_Index;
-  std::vector<std::int16_t> m_Pool;
+  SamplePool                m_Pool;
   std::vector<ValueRange>   m_Ranges;
   std::vector<std::uint8_t> m_CompleteApron;
 

@@ -84,7 +84,7 @@ MultiresolutionVolume::FillApron(std::size_t block)
 }
 
 void
-MultiresolutionVolume::Assign(std::vector<Entry> index, std::vector<std::int16_t> pool)
+MultiresolutionVolume::Assign(std::vector<Entry> index, SamplePool pool)
 {
   if (index.size() != m_Grid.BlockCount())
   {
@@ -114,8 +114,14 @@ MultiresolutionVolume::Assign(std::vector<Entry> index, std::vector<std::int16_t
         m_Ranges[b] = { m_Index[b].standIn, m_Index[b].standIn };
         continue;
       }
-      const auto [low, high] = std::minmax_element(samples, samples + HeldSamples(m_Index[b].level));
-      m_Ranges[b] = { *low, *high };
+      // Plain min and max (they vectorise; std::minmax_element, which finds positions, does not).
+      std::int16_t low = samples[0], high = samples[0];
+      for (std::size_t n = 1; n < HeldSamples(m_Index[b].level); ++n)
+      {
+        low = std::min(low, samples[n]);
+        high = std::max(high, samples[n]);
+      }
+      m_Ranges[b] = { low, high };
     }
   });
 }

@@ -96,7 +96,7 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
     index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
     samples += MultiresolutionVolume::HeldSamples(selection.levels[b]);
   }
-  std::vector<std::int16_t>  pool(samples);
+  MultiresolutionVolume::SamplePool pool(samples);
   const bool                 exact = reader.Header().IsLossless();
   const auto                 decodes = [&](std::size_t b) {
     const BlockState from = volume.StateOf(b), to{ index[b].level, index[b].precision };

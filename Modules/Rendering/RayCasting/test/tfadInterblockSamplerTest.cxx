@@ -20,7 +20,7 @@ Make(const std::array<std::size_t, 3> & size, const std::vector<Level> & levels,
 {
   const tfad::BlockGrid                     grid(size);
   std::vector<tfad::MultiresolutionVolume::Entry> index(grid.BlockCount());
-  std::vector<std::int16_t>                 pool;
+  tfad::MultiresolutionVolume::SamplePool   pool;
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
     index[b] = { pool.size(), levels[b], standIn };

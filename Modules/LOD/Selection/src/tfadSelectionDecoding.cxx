@@ -46,25 +46,27 @@ ReducibleFrom(BlockState from, BlockState to)
          (!HasPrecisionLayers(to.level) || to.precision <= from.precision);
 }
 
-/** Samples at `to` made from resident ones at `from` (ReducibleFrom; both Side^3, x fastest):
- *  forward lifting gives back the coefficients read at `from`, exactly for a lossless file; the
- *  precision is then lowered as a read at `to` has it, and the samples synthesised at `to`'s level. */
+/** Samples at `to` made from resident ones at `from` (ReducibleFrom; both as the volume holds
+ *  them, MultiresolutionVolume::RowLength per row): forward lifting gives back the coefficients
+ *  read at `from`, exactly for a lossless file; the precision is then lowered as a read at `to`
+ *  has it, and the samples synthesised at `to`'s level. */
 void
 Reduce(const std::int16_t * resident, BlockState from, BlockState to, const LayerShifts & shifts, std::int16_t * out)
 {
   BlockCoefficients block{};
   const std::size_t n = Side(from.level), m = Side(to.level);
-  for (std::size_t k = 0; k < n * n * n; ++k)
-  {
-    block[((k / (n * n)) * kBlockSide + (k / n) % n) * kBlockSide + k % n] = resident[k];
-  }
+  const std::size_t in = MultiresolutionVolume::RowLength(from.level), held = MultiresolutionVolume::RowLength(to.level);
+  for (std::size_t z = 0; z < n; ++z)
+    for (std::size_t y = 0; y < n; ++y)
+      for (std::size_t x = 0; x < n; ++x)
+        block[(z * kBlockSide + y) * kBlockSide + x] = resident[(z * in + y) * in + x];
   wavelet::ForwardToSamples(block.data(), from.level, Level::L1);
   ApplyPrecision(block, shifts, to.level, to.precision);
   wavelet::InverseToSamples(block.data(), to.level);
   for (std::size_t z = 0; z < m; ++z)
     for (std::size_t y = 0; y < m; ++y)
       for (std::size_t x = 0; x < m; ++x)
-        out[(z * m + y) * m + x] =
+        out[(z * held + y) * held + x] =
           static_cast<std::int16_t>(std::clamp(block[(z * kBlockSide + y) * kBlockSide + x], -32768, 32767));
 }
 } // namespace
@@ -132,22 +134,17 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
       std::copy(resident, resident + MultiresolutionVolume::HeldSamples(to.level), out);
       ++kept;
     }
-    else
+    else if (decodes(b))
     {
       std::array<std::int16_t, kBlockVoxels> decodedSamples;
-      if (decodes(b))
-      {
-        bytes += reader.DecodeBlockSamples(b, to.level, decodedSamples.data(), to.precision);
-        ++decoded;
-      }
-      else
-      {
-        std::array<std::int16_t, kBlockVoxels> before;
-        MultiresolutionVolume::Load(from.level, resident, before.data());
-        Reduce(before.data(), from, to, reader.Header().layerShifts, decodedSamples.data());
-        ++reduced;
-      }
+      bytes += reader.DecodeBlockSamples(b, to.level, decodedSamples.data(), to.precision);
       MultiresolutionVolume::Store(to.level, decodedSamples.data(), out);
+      ++decoded;
+    }
+    else
+    {
+      Reduce(resident, from, to, reader.Header().layerShifts, out);
+      ++reduced;
     }
     if (progress)
     {

@@ -62,6 +62,25 @@ MixedLevels(std::size_t count, unsigned seed)
   return levels;
 }
 
+/** The geometry of a test volume. */
+tfad::ImageGeometry
+GeometryOf(const std::array<std::size_t, 3> & size, const glm::dvec3 & spacing)
+{
+  tfad::ImageGeometry geometry;
+  geometry.size = size;
+  geometry.spacing = spacing;
+  return geometry;
+}
+
+/** Stored values that are the TF's values (no rescale intercept). */
+tfad::StoredValueEncoding
+Unscaled()
+{
+  tfad::StoredValueEncoding encoding;
+  encoding.rescaleIntercept = 0;
+  return encoding;
+}
+
 /** The sampler takes float coordinates, as the ray caster gives them. */
 float
 At(const tfad::InterblockSampler & sample, double x, double y, double z)
@@ -318,11 +337,9 @@ TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
   // gives the same opacity, exactly 1 - exp(-tau L).
   const std::array<std::size_t, 3> size{ 64, 64, 64 };
   const auto volume = Make(size, std::vector<Level>(64, Level::L4), [](double, double, double) { return 200.0; });
-  tfad::ImageGeometry geometry;
-  geometry.size = size;
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 1, 1, 1 });
   const tfad::TransferFunction tf("grey", { { 0, 1, 1, 1 } }, { { 0, 0.02 }, { 1000, 0.02 } });
-  tfad::StoredValueEncoding    identity;
-  identity.rescaleIntercept = 0;
+  tfad::StoredValueEncoding identity = Unscaled();
   identity.bitsStored = 16;
   identity.isSigned = true;
   tfad::RenderSettings settings;
@@ -358,12 +375,9 @@ TEST(InterblockRendering, HardCasesStayFinite)
   const std::array<std::size_t, 3> size{ 48, 32, 16 };
   std::vector<Level>               levels{ Level::L16, Level::L1, Level::Discarded, Level::L8, Level::L2, Level::L16 };
   const auto volume = Make(size, levels, [](double x, double y, double z) { return 40 * x + 20 * y + 10 * z; }, 0);
-  tfad::ImageGeometry geometry;
-  geometry.size = size;
-  geometry.spacing = { 0.3, 0.3, 7.0 };
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 0.3, 0.3, 7.0 });
   const tfad::TransferFunction tf("opaque", { { 0, 1, 0.5, 0.2 } }, { { 0, 0 }, { 500, 1 } });
-  tfad::StoredValueEncoding    identity;
-  identity.rescaleIntercept = 0;
+  const tfad::StoredValueEncoding identity = Unscaled();
   tfad::RenderSettings settings;
   settings.width = settings.height = 32;
   settings.step = 0.05;
@@ -410,12 +424,9 @@ TEST(InterblockRendering, ABlockBeforeAnotherSeesOnlyItsFirstFaceInTheEmptySpace
     levels[b] = Level::L16;
   }
   const auto volume = Make(size, levels, [](double x, double, double) { return x > 32 && x < 48 ? 1000 : 0; }, 0);
-  tfad::ImageGeometry geometry;
-  geometry.size = size;
-  geometry.spacing = { 1, 1, 1 };
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 1, 1, 1 });
   const tfad::TransferFunction tf("step", { { 0, 1, 0.5, 0.2 } }, { { 0, 0 }, { 450, 0 }, { 550, 1 } });
-  tfad::StoredValueEncoding    identity;
-  identity.rescaleIntercept = 0;
+  const tfad::StoredValueEncoding identity = Unscaled();
   tfad::RenderSettings settings;
   settings.width = settings.height = 16;
   settings.step = 0.5;
@@ -448,13 +459,10 @@ TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
   const auto volume = Make(size, levels, [](double x, double y, double z) {
     return 600 + 400 * std::sin(0.21 * x) * std::cos(0.17 * y) + 8 * z;
   }, 100);
-  tfad::ImageGeometry geometry;
-  geometry.size = size;
-  geometry.spacing = { 0.8, 0.8, 1.5 };
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 0.8, 0.8, 1.5 });
   const tfad::TransferFunction tf("edge", { { 0, 0.2, 0.4, 0.9 }, { 800, 1, 0.8, 0.3 } },
                                   { { 0, 0 }, { 650, 0 }, { 700, 0.4 }, { 1100, 0.6 } });
-  tfad::StoredValueEncoding identity;
-  identity.rescaleIntercept = 0;
+  const tfad::StoredValueEncoding identity = Unscaled();
   const tfad::Camera camera = tfad::Camera::Orbit(geometry, 35, 20, 0, 1.2);
   for (const bool adaptive : { true, false })
   {
@@ -505,11 +513,8 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
   }
   const tfad::TransferFunction tf("edge", { { 0, 0.2, 0.4, 0.9 }, { 800, 1, 0.8, 0.3 } },
                                   { { 0, 0 }, { 450, 0 }, { 600, 0.3 }, { 1100, 0.7 } });
-  tfad::StoredValueEncoding identity;
-  identity.rescaleIntercept = 0;
-  tfad::ImageGeometry geometry;
-  geometry.size = size;
-  geometry.spacing = { 0.7, 0.7, 1.1 };
+  const tfad::StoredValueEncoding identity = Unscaled();
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 0.7, 0.7, 1.1 });
   for (const auto & levels : { mixed, MixedLevels(mixed.size(), 2), MixedLevels(mixed.size(), 3), MixedLevels(mixed.size(), 4), std::vector<Level>(mixed.size(), Level::Discarded) })
   {
     const auto volume = Make(size, levels, field, 700);

@@ -28,6 +28,10 @@ target_compile_definitions(tfadRemoteBenchmark PRIVATE TFAD_NGINX="${TFAD_NGINX}
 # The occlusion fit (docs/Lod.md): a measurement, not a benchmark; needs no library beyond ours.
 add_executable(tfadOcclusionFit tfadOcclusionFit.cxx)
 target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)
+# What context modelling could gain on the codec's transform (docs/Codec.md): a measurement too.
+add_executable(tfadCodingCeiling tfadCodingCeiling.cxx)
+target_link_libraries(tfadCodingCeiling PRIVATE tfadSidecar tfadIODICOM)
+target_compile_definitions(tfadCodingCeiling PRIVATE TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}")
 # Fast's calibration against HQ (docs/Lod.md): a measurement too.
 add_executable(tfadFastFit tfadFastFit.cxx)
 target_link_libraries(tfadFastFit PRIVATE tfadLOD)

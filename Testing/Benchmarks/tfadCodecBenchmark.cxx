@@ -2,10 +2,9 @@
 // OpenJPEG (JPEG 2000, reversible 5/3) on the same volumes in the same process; partial
 // decodes against the bytes they select; peak memory of a full decode. Medians of 5 runs.
 //
-//   tfadCodecBenchmark [google benchmark flags]
-#include "tfadDicomSeriesReader.h"
+//   tfadCodecBenchmark [--volumes=philips-s2010,philips-tilt-s3010,abdomen,chest,heart] [google benchmark flags]
+#include "tfadBenchmarkVolumes.h"
 #include "tfadParallel.h"
-#include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarReader.h"
 #include "tfadThreadCountScope.h"
 #include "tfadSidecarWriter.h"
@@ -22,40 +21,7 @@
 
 namespace
 {
-struct TestVolume
-{
-  std::string               name;
-  tfad::ImageGeometry       geometry;
-  std::vector<std::int16_t> voxels;
-  double                    TwelveBitBytes() const { return tfad::TwelveBitBytes(voxels.size()); }
-  std::size_t               SliceVoxels() const { return geometry.size[0] * geometry.size[1]; }
-};
-
-std::vector<TestVolume>
-LoadVolumes()
-{
-  std::vector<TestVolume> volumes;
-  const std::string       philips = std::string(TFAD_SHARED_DATA_DIR) + "/dcm_qa_ct/philips-s2010";
-  if (std::filesystem::exists(philips))
-  {
-    const tfad::DicomSeries series = tfad::ReadDicomSeries(philips, {});
-    TestVolume              v{ "philips-s2010", tfad::GeometryOf(*series.image), {} };
-    v.voxels.assign(series.image->GetBufferPointer(), series.image->GetBufferPointer() + v.geometry.VoxelCount());
-    volumes.push_back(std::move(v));
-  }
-  else
-  {
-    std::cerr << "note: " << philips << " is absent; benchmarking the phantom only\n";
-  }
-  const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 1);
-  tfad::PhantomSeriesOptions options;
-  const tfad::PhantomScan scan(phantom, options);
-  TestVolume              v{ "abdomen-512x512x384", {}, {} };
-  v.geometry = scan.VolumeGeometry();
-  v.voxels = scan.RenderVolume();
-  volumes.push_back(std::move(v));
-  return volumes;
-}
+using TestVolume = tfad::benchmarks::BenchmarkVolume;
 
 std::string
 SidecarPath(const TestVolume & v)
@@ -340,8 +306,9 @@ ReportDecodeMemory(const TestVolume & v)
 int
 main(int argc, char ** argv)
 {
+  const std::vector<std::string> names = tfad::benchmarks::VolumeNamesFromArguments(argc, argv);
   benchmark::Initialize(&argc, argv);
-  static const std::vector<TestVolume> volumes = LoadVolumes();
+  static const std::vector<TestVolume> volumes = tfad::benchmarks::LoadBenchmarkVolumes(names, TFAD_SHARED_DATA_DIR);
   const unsigned                       all = std::max(1u, std::thread::hardware_concurrency());
   for (const TestVolume & v : volumes)
   {

@@ -254,8 +254,9 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
 {
   const ImageGeometry &  geometry = reader.Header().geometry;
   LodSelector            selector(reader);
-  const SelectionRequest request = MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(),
-                                                        scene.settings.step, scene.settings.compositing);
+  SelectionRequest request = MakeSelectionRequest(scene.lod, *scene.transferFunction, camera.ViewDirection(),
+                                                  scene.settings.step, scene.settings.compositing);
+  request.frame = ViewFrame{ camera, scene.settings.width, scene.settings.height }; // blocks off the image are not read
   SelectionOutcome       outcome;
   if (scene.lod.scheme == LodScheme::VirtuallyLossless)
   {

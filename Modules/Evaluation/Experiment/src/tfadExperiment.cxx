@@ -388,6 +388,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   base.occlusion = settings.occlusion;
   base.occlusionParameters = settings.occlusionParameters;
   base.viewDirection = glm::normalize(camera.target - camera.eye);
+  base.frame = ViewFrame{ camera, settings.render.width, settings.render.height };
   base.renderStep = settings.render.step;
   base.compositing = settings.render.compositing;
   ExperimentResult result;

@@ -4,6 +4,7 @@
 #include "tfadOcclusion.h"
 #include "tfadPriorityScheme.h"
 #include "tfadSidecarReader.h"
+#include "tfadViewFrame.h"
 
 #include <array>
 #include <memory>
@@ -68,6 +69,9 @@ struct SelectionRequest
   /** Read the transparent neighbours of content at L1 (InterpolationApron) instead of discarding them. */
   bool                interpolationApron = true;
   glm::dvec3             viewDirection{ 0, 1, 0 }; ///< from the viewer into the scene
+  /** The image the selection serves, if known: every scheme but the full reference then reads
+   *  no block the image cannot show (BlocksInFrame), whatever its content. */
+  std::optional<ViewFrame> frame;
   double              renderStep = 0.5;
   /** How the render composites: occlusion is an effect of emission and absorption, so MIP and
    *  MinIP never apply it (a MIP pixel shows the largest value on its ray, whatever lies before). */
@@ -93,8 +97,8 @@ struct SelectionOutcome
 /** \brief A selection session over one sidecar that redoes only what a change needs.
  *
  * A TF change recomputes classification and significance (and occlusion); a viewpoint
- * change recomputes occlusion and the queue; a ratio change reruns the queue; an unchanged
- * request recomputes nothing. Counters say which stages ran.
+ * change recomputes occlusion, the frame's blocks and the queue; a ratio change reruns the
+ * queue; an unchanged request recomputes nothing. Counters say which stages ran.
  */
 class LodSelector
 {
@@ -113,7 +117,7 @@ public:
   struct Counters
   {
     std::size_t significance = 0;
-    std::size_t occlusion = 0; ///< the view-dependent stage: occlusion, or a projection's weights
+    std::size_t occlusion = 0; ///< the view-dependent stage: occlusion, a projection's weights, the frame
     std::size_t queue = 0;
   };
   const Counters & StageCounts() const { return m_Counters; }

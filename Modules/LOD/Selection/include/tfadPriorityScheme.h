@@ -105,8 +105,10 @@ LevelSelection VirtuallyLossless(const std::vector<BlockClass> & classes, const 
                                  const std::vector<StateBytes> & bytes, double threshold, StateChoice choice = {},
                                  const std::vector<bool> & apron = {});
 
-/** Every block at one level, exact (Uni: 8; full: 16), nothing discarded. */
-LevelSelection Uniform(std::size_t blocks, Level level, const std::vector<StateBytes> & bytes);
+/** Every block at one level, exact (Uni: 8; full: 16); discarded only where `shown` (if not
+ *  empty) says the image cannot show it. */
+LevelSelection Uniform(std::size_t blocks, Level level, const std::vector<StateBytes> & bytes,
+                       const std::vector<bool> & shown = {});
 
 } // namespace tfad
 

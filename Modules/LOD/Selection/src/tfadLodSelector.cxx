@@ -206,6 +206,7 @@ struct LodSelector::Cache
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
+  std::vector<bool>  inFrame;  ///< empty: no frame
   OcclusionWorkspace occlusionWorkspace;
   QueueWorkspace     queueWorkspace;
   // Queue stage
@@ -385,17 +386,33 @@ LodSelector::Select(const SelectionRequest & r)
   const bool weighted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality;
   const bool needsOcclusion = weighted && Applies(r.occlusion, *c.content, r.compositing);
   const bool needsProjectionWeights = weighted && r.compositing != Compositing::Emission;
+  const bool framed = r.frame && r.scheme != LodScheme::Full; // the reference reads every block
   key.str("");
-  key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing);
-  if (needsOcclusion || needsProjectionWeights) // else the viewpoint changes nothing
+  key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing) << framed;
+  if (needsOcclusion || needsProjectionWeights) // else the direction changes nothing
   {
     key << '|' << r.viewDirection[0] << ',' << r.viewDirection[1] << ',' << r.viewDirection[2] << '|'
         << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN;
+  }
+  if (framed)
+  {
+    const Camera & camera = r.frame->camera;
+    key << '|' << int(camera.projection) << ',' << camera.fieldHeight << ',' << camera.viewAngle;
+    for (const glm::dvec3 & v : { camera.eye, camera.target, camera.up })
+    {
+      key << ',' << v[0] << ',' << v[1] << ',' << v[2];
+    }
+    key << ',' << r.frame->width << 'x' << r.frame->height;
   }
   if (key.str() != c.occlusionKey)
   {
     const auto start = Clock::now();
     c.weights.clear();
+    c.inFrame.clear();
+    if (framed)
+    {
+      c.inFrame = BlocksInFrame(m_Reader.Grid(), header.geometry, *r.frame);
+    }
     if (needsOcclusion)
     {
       if (c.opacity.empty())
@@ -404,12 +421,13 @@ LodSelector::Select(const SelectionRequest & r)
       }
       c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, glm::normalize(r.viewDirection),
                                    r.occlusionParameters, r.renderStep, &c.occlusionWorkspace);
-      ++m_Counters.occlusion;
-      occlusionMs = Milliseconds(start);
     }
     else if (needsProjectionWeights)
     {
       c.weights = ProjectionWeights(m_Reader.Grid(), header.geometry, metadata, glm::normalize(r.viewDirection), r.compositing);
+    }
+    if (framed || needsOcclusion || needsProjectionWeights)
+    {
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }
@@ -428,18 +446,35 @@ LodSelector::Select(const SelectionRequest & r)
     const auto   dataBudget = static_cast<std::uint64_t>(std::max(0.0, budget));
     const StateChoice choice{ r.precisionLayers };
     SelectionOutcome         outcome;
-    const std::vector<bool>  none;
-    const std::vector<bool> & apron = r.interpolationApron ? c.apron : none;
+    // Outside the frame a block is read as if it had no content: no pixel shows it.
+    std::vector<BlockClass> framedClasses;
+    std::vector<bool>       framedApron;
+    if (!c.inFrame.empty())
+    {
+      framedClasses = c.classes;
+      framedApron = c.apron;
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        if (!c.inFrame[b])
+        {
+          framedClasses[b] = BlockClass::NoContent;
+          framedApron[b] = false;
+        }
+      }
+    }
+    const std::vector<BlockClass> & classes = c.inFrame.empty() ? c.classes : framedClasses;
+    const std::vector<bool>         none;
+    const std::vector<bool> &       apron = !r.interpolationApron ? none : c.inFrame.empty() ? c.apron : framedApron;
     switch (r.scheme)
     {
       case LodScheme::Full:
         outcome.selection = Uniform(blocks, Level::L16, m_Bytes);
         break;
       case LodScheme::Uniform:
-        outcome.selection = Uniform(blocks, Level::L8, m_Bytes);
+        outcome.selection = Uniform(blocks, Level::L8, m_Bytes, c.inFrame);
         break;
       case LodScheme::VirtuallyLossless:
-        outcome.selection = VirtuallyLossless(c.classes, c.peak, m_Bytes, kVirtuallyLosslessDeltaE, choice, apron);
+        outcome.selection = VirtuallyLossless(classes, c.peak, m_Bytes, kVirtuallyLosslessDeltaE, choice, apron);
         break;
       case LodScheme::Fast:
       case LodScheme::HighQuality:
@@ -449,7 +484,7 @@ LodSelector::Select(const SelectionRequest & r)
           c.hulls = Hulls(c.significance, m_Bytes, choice);
           c.hullsChoice = choice.precisionLayers;
         }
-        outcome.selection = Prioritize(c.classes, c.hulls, c.weights, m_Bytes, dataBudget, apron, &c.queueWorkspace);
+        outcome.selection = Prioritize(classes, c.hulls, c.weights, m_Bytes, dataBudget, apron, &c.queueWorkspace);
         break;
     }
     if (outcome.selection.distribution[Level::Discarded] > 0)

@@ -306,13 +306,18 @@ VirtuallyLossless(const std::vector<BlockClass> & classes, const std::vector<Sig
 }
 
 LevelSelection
-Uniform(std::size_t blocks, Level level, const std::vector<StateBytes> & bytes)
+Uniform(std::size_t blocks, Level level, const std::vector<StateBytes> & bytes, const std::vector<bool> & shown)
 {
   LevelSelection selection;
   selection.levels.assign(blocks, level);
   selection.precisions.assign(blocks, kExactPrecision);
   for (std::size_t b = 0; b < blocks; ++b)
   {
+    if (!shown.empty() && !shown[b])
+    {
+      selection.levels[b] = Level::Discarded;
+      continue;
+    }
     selection.dataBytes += bytes[b][StateIndex({ level, kExactPrecision })];
   }
   selection.Count();

@@ -271,7 +271,7 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--tf", args->transferFunction, "Transfer function (default for a phantom: its example TF)");
   command->add_option("-o,--output", args->output, "Report folder (index.html, results.csv, images)")->required();
   command->add_option("--ratios", args->ratios, "Target ratios (default 4,8,15,30,60)")->delimiter(',');
-  command->add_option("--schemes", args->schemes, "Of hq,fast,hq-levels,fast-levels,fast-exact,rece,uni,wq,hq+wq (default all; -levels: without precision "
+  command->add_option("--schemes", args->schemes, "Of hq,fast,hq-levels,fast-levels,fast-exact,rece,rece-levels,uni,wq,hq+wq (default all; -levels: without precision "
                       "layers; fast-exact: Fast on unrounded meta-data); full and VL always run")
     ->delimiter(',');
   command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");

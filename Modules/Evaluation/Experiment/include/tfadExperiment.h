@@ -19,7 +19,7 @@ struct ExperimentSettings
 {
   std::string              name = "volume";                             ///< the data set, for titles
   /** full, virtually-lossless and virtually-lossless-levels always run; "-levels": without precision layers. */
-  std::vector<std::string> schemes{ "hq", "fast", "hq-levels", "fast-levels", "fast-exact", "rece", "uni", "wq", "hq+wq" };
+  std::vector<std::string> schemes{ "hq", "fast", "hq-levels", "fast-levels", "fast-exact", "rece", "rece-levels", "uni", "wq", "hq+wq" };
   std::vector<double>      ratios{ 4, 8, 15, 30, 60 };
   TransferFunction         transferFunction;
   CameraSpec               camera;
@@ -55,7 +55,7 @@ struct Timing
 struct RunRecord
 {
   std::string                label;  ///< unique, also the stem of its image files: "hq-15", "wq2", "step-1-pi-off"
-  std::string                scheme; ///< full, virtually-lossless[-levels], hq[-levels], fast[-levels], fast-exact, rece, uni, wq, hq+wq, render
+  std::string                scheme; ///< full, virtually-lossless[-levels], hq[-levels], fast[-levels], fast-exact, rece[-levels], uni, wq, hq+wq, render
   bool                       occlusion = false;
   std::string                quantization; ///< "2/4/8/16" for a WQ file; empty when lossless
   double                     targetRatio = 0; ///< 0: the scheme takes no target

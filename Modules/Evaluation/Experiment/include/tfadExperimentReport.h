@@ -25,6 +25,7 @@ struct EqualDeltaERow
   double                deltaE = 0;
   bool                  atUniform = false; ///< the level is Uni's own ΔE_RMS (Uni is a single point)
   std::optional<double> hq, fast, rece, uni;
+  std::optional<double> hqLevels, receLevels; ///< the same schemes on the paper's levels alone
 };
 
 /** Rows at `levels` (the paper's: about 0.5, 1, 2, 4) and, when Uni ran, at Uni's ΔE_RMS. */

@@ -313,7 +313,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
     {
       targeted(scheme, scheme, occlusionApplies);
     }
-    else if (scheme == "rece")
+    else if (scheme == "rece" || scheme == "rece-levels")
     {
       targeted(scheme, scheme, false);
     }
@@ -342,7 +342,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
     else
     {
       throw std::invalid_argument("unknown scheme '" + scheme +
-                                  "' (hq, fast, hq-levels, fast-levels, fast-exact, rece, uni, wq, hq+wq)");
+                                  "' (hq, fast, hq-levels, fast-levels, fast-exact, rece, rece-levels, uni, wq, hq+wq)");
     }
   }
   // The occlusion gain: the same selections without it.

@@ -58,7 +58,8 @@ std::vector<EqualDeltaERow>
 CompareAtEqualDeltaE(const ExperimentResult & result, const std::vector<double> & levels)
 {
   const auto hq = SchemeCurve(result, "hq"), fast = SchemeCurve(result, "fast"), rece = SchemeCurve(result, "rece"),
-             uni = SchemeCurve(result, "uni");
+             uni = SchemeCurve(result, "uni"), hqLevels = SchemeCurve(result, "hq-levels"),
+             receLevels = SchemeCurve(result, "rece-levels");
   const auto row = [&](double level, bool atUniform) {
     EqualDeltaERow r;
     r.deltaE = level;
@@ -67,6 +68,8 @@ CompareAtEqualDeltaE(const ExperimentResult & result, const std::vector<double> 
     r.fast = RatioAtDeltaE(fast, level);
     r.rece = RatioAtDeltaE(rece, level);
     r.uni = RatioAtDeltaE(uni, level);
+    r.hqLevels = RatioAtDeltaE(hqLevels, level);
+    r.receLevels = RatioAtDeltaE(receLevels, level);
     return r;
   };
   std::vector<EqualDeltaERow> rows;
@@ -202,7 +205,7 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
           << run.render.median << " ms), resident " << 1e-6 * double(run.residentBytes) << " of " << full << " MB\n";
     }
   }
-  out << "  ratio at equal ΔE_RMS HQ  Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE\n";
+  out << "  ratio at equal ΔE_RMS HQ  Fast   RecE   Uni    HQ/RecE HQ/Uni Fast/HQ Fast/RecE | levels only: HQ/RecE\n";
   for (const EqualDeltaERow & row : CompareAtEqualDeltaE(result))
   {
     std::ostringstream level;
@@ -211,7 +214,8 @@ PrintHeadline(const ExperimentResult & result, std::ostream & out)
         << std::setw(7) << Optional(row.fast) << std::setw(7) << Optional(row.rece) << std::setw(7)
         << Optional(row.uni) << std::setw(8) << Optional(Quotient(row.hq, row.rece)) << std::setw(7)
         << Optional(Quotient(row.hq, row.uni)) << std::setw(8) << Optional(Quotient(row.fast, row.hq)) << std::setw(10)
-        << Optional(Quotient(row.fast, row.rece)) << '\n';
+        << Optional(Quotient(row.fast, row.rece)) << " | " << std::setw(19)
+        << Optional(Quotient(row.hqLevels, row.receLevels)) << '\n';
   }
   for (const OcclusionGain & gain : OcclusionGains(result))
   {

@@ -225,7 +225,7 @@ ExperimentSettings
 RealCtSettings(const std::string & series, const TransferFunction & tf)
 {
   ExperimentSettings settings = ViewedSettings(series, tf);
-  settings.schemes = { "hq", "fast", "hq-levels", "fast-levels", "rece", "uni", "wq" };
+  settings.schemes = { "hq", "fast", "hq-levels", "fast-levels", "rece", "rece-levels", "uni", "wq" };
   settings.ratios = { 8, 15, 30, 60 };
   settings.panelRatioIndex = 1;
   return settings;

@@ -48,12 +48,13 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   tfad::WriteReportHtml(result, (report / "index.html").string());
 
   // The runs asked for, in order: full and VL with and without precision layers, each scheme at
-  // each ratio (HQ, Fast, both without precision layers, Fast on the exact meta-data, RecE), Uni,
-  // WQ1-3, WQ1 + HQ, HQ and Fast again without occlusion (this TF is opaque), the render sweep.
+  // each ratio (HQ, Fast, both without precision layers, Fast on the exact meta-data, RecE with
+  // and without), Uni, WQ1-3, WQ1 + HQ, HQ and Fast again without occlusion (this TF is opaque),
+  // the render sweep.
   ASSERT_TRUE(result.occlusionApplies);
   const std::vector<tfad::RunRecord> plan = tfad::PlanRuns(settings, true);
   ASSERT_EQ(result.runs.size(), plan.size());
-  EXPECT_EQ(plan.size(), 3u + 2 + 2 + 2 + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
+  EXPECT_EQ(plan.size(), 3u + 2 + 2 + 2 + 2 + 2 + 2 + 2 + 1 + 3 + 2 + 2 + 2 + 4);
   const auto rows = ReadCsv(report / "results.csv");
   ASSERT_EQ(rows.size(), plan.size() + 1);
   for (std::size_t k = 0; k < plan.size(); ++k)
@@ -115,6 +116,12 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   // on more samples at coarser precision (measured 39 %).
   EXPECT_LT(result.Find("fast-levels-10")->residentBytes, full.residentBytes / 4);
   EXPECT_LT(result.Find("fast-10")->residentBytes, full.residentBytes / 2);
+  // The levels-only schemes read no block at reduced precision; their precision twins do.
+  for (const std::string scheme : { "hq", "fast", "rece" })
+  {
+    EXPECT_EQ(result.Find(scheme + "-levels-10")->reducedPrecision, 0u) << scheme;
+    EXPECT_GT(result.Find(scheme + "-10")->reducedPrecision, 0u) << scheme;
+  }
 
   // The HTML: every file it references exists beside it, and nothing is fetched from anywhere.
   std::ifstream      in(report / "index.html");
@@ -224,7 +231,7 @@ TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
   }
   catch (const std::invalid_argument & e)
   {
-    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, hq-levels, fast-levels, fast-exact, rece, uni, wq, hq+wq)");
+    EXPECT_STREQ(e.what(), "unknown scheme 'best' (hq, fast, hq-levels, fast-levels, fast-exact, rece, rece-levels, uni, wq, hq+wq)");
   }
   settings.schemes = { "hq" };
   settings.ratios = {};
@@ -316,16 +323,19 @@ TEST(Experiment, ThePaperSettingAddsTheRealCtSeriesWithEverySchemeWithAndWithout
   const tfad::ExperimentSettings settings = tfad::RealCtSettings("philips-s2010", tfad::TransferFunction());
   EXPECT_EQ(settings.name, "philips-s2010");
   const auto runs = tfad::PlanRuns(settings, true);
-  // full, VL twice; HQ, Fast, both levels-only, RecE at 8, 15, 30, 60; Uni; WQ1-3; HQ and Fast
-  // without occlusion; the sweep.
-  EXPECT_EQ(runs.size(), 3u + 5 * 4 + 1 + 3 + 2 * 4 + 8);
+  // full, VL twice; HQ, Fast, RecE and each levels-only at 8, 15, 30, 60; Uni; WQ1-3; HQ and
+  // Fast without occlusion; the sweep.
+  EXPECT_EQ(runs.size(), 3u + 6 * 4 + 1 + 3 + 2 * 4 + 8);
   const auto has = [&](const std::string & label) {
     return std::any_of(runs.begin(), runs.end(), [&](const tfad::RunRecord & run) { return run.label == label; });
   };
   EXPECT_TRUE(has("hq-levels-60"));
   EXPECT_TRUE(has("fast-levels-8"));
+  EXPECT_TRUE(has("rece-levels-15"));
   EXPECT_TRUE(has("virtually-lossless-levels"));
   EXPECT_TRUE(tfad::UsesPrecisionLayers("hq"));
   EXPECT_FALSE(tfad::UsesPrecisionLayers("hq-levels"));
   EXPECT_EQ(tfad::BaseScheme("fast-levels"), "fast");
+  EXPECT_FALSE(tfad::UsesPrecisionLayers("rece-levels"));
+  EXPECT_EQ(tfad::BaseScheme("rece-levels"), "rece");
 }

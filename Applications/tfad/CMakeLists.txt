@@ -11,6 +11,7 @@ add_executable(tfad
   tfadCommandSelect.cxx
   tfadCommandExperiment.cxx
   tfadLodOptions.cxx
+  tfadViewOptions.cxx
   tfadImageOutput.cxx
   tfadTransferOutput.cxx
   tfadVolumeInput.cxx)

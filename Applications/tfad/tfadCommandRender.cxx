@@ -2,6 +2,7 @@
 #include "tfadCommands.h"
 #include "tfadTransferOutput.h"
 #include "tfadLodOptions.h"
+#include "tfadViewOptions.h"
 #include "tfadItkImageAdapters.h"
 #include "tfadTFADImageIO.h"
 #include "tfadProgressBar.h"
@@ -40,10 +41,9 @@ struct RenderArguments
   std::string         output;
   std::string         png;
   SeriesOptions       series;
-  double              azimuth = 0, elevation = 0, roll = 0, zoom = 1, viewAngle = 30, step = 0.5;
+  ViewOptions         view;
+  double              step = 0.5;
   double              earlyTermination = 0.995;
-  std::string         projection = "orthographic";
-  std::size_t         width = 512, height = 512;
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
   std::string         compositing;                                 // empty = scene's, else the TF's
@@ -141,23 +141,7 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     scene.transferFunctionPath = args.transferFunction;
     scene.transferFunction.reset();
   }
-  if (given("--azimuth"))
-    scene.camera.azimuth = args.azimuth;
-  if (given("--elevation"))
-    scene.camera.elevation = args.elevation;
-  if (given("--roll"))
-    scene.camera.roll = args.roll;
-  if (given("--zoom"))
-    scene.camera.zoom = args.zoom;
-  if (given("--view-angle"))
-    scene.camera.viewAngle = args.viewAngle;
-  if (given("--projection"))
-    scene.camera.projection =
-      args.projection == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic;
-  if (given("--width"))
-    scene.settings.width = args.width;
-  if (given("--height"))
-    scene.settings.height = args.height;
+  args.view.Override(scene.camera, scene.settings.width, scene.settings.height, command);
   if (given("--step"))
     scene.settings.step = args.step;
   if (given("--early-termination"))
@@ -405,15 +389,7 @@ RegisterRenderCommand(CLI::App & app)
     ->required();
   command->add_option("--png", args->png, "Where the PNG beside an .exr goes (default: the output with .png)");
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
-  command->add_option("--azimuth", args->azimuth, "Degrees about the head-foot axis (0: from the front)");
-  command->add_option("--elevation", args->elevation, "Degrees towards the head");
-  command->add_option("--roll", args->roll, "Degrees about the view direction");
-  command->add_option("--zoom", args->zoom, "1 fits the volume")->check(PositiveNumber());
-  command->add_option("--projection", args->projection, "orthographic or perspective")
-    ->check(CLI::IsMember({ "orthographic", "perspective" }));
-  command->add_option("--view-angle", args->viewAngle, "Perspective field of view, degrees")->check(CLI::Range(1.0, 170.0));
-  command->add_option("--width", args->width, "Image width")->check(CLI::Range(1, 16384));
-  command->add_option("--height", args->height, "Image height")->check(CLI::Range(1, 16384));
+  args->view.Add(*command);
   command->add_option("--step", args->step, "Sampling step in mm")->check(PositiveNumber());
   command->add_option("--background", args->background, "Background r,g,b (linear, 0..1; default: the scene's, else black)")->delimiter(',')->expected(3);
   command->add_option("--pre-integration", args->preIntegration, "on or off (default: the scene's, else on)")

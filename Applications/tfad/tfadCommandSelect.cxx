@@ -1,6 +1,7 @@
 #include "tfadCommands.h"
 #include "tfadTransferOutput.h"
 #include "tfadLodOptions.h"
+#include "tfadViewOptions.h"
 #include "tfadSceneValidation.h"
 #include "tfadSidecarLocation.h"
 
@@ -17,7 +18,8 @@ struct SelectArguments
 {
   std::string input;
   std::string transferFunction;
-  double      azimuth = 0, elevation = 0, step = 0.5;
+  ViewOptions view;
+  double      step = 0.5;
   LodOptions  lod;
   std::string compositing; // empty: the TF's
   bool        json = false;
@@ -32,10 +34,9 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   LodSelector         selector(reader);
   LodSettings         lod;
   args.lod.Override(lod, command);
-  CameraSpec view;
-  view.azimuth = args.azimuth;
-  view.elevation = args.elevation;
+  CameraSpec     view;
   RenderSettings render;
+  args.view.Override(view, render.width, render.height, command);
   render.step = args.step;
   ValidateCamera(view);
   ValidateRenderSettings(render);
@@ -43,8 +44,9 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   const Camera           camera = view.Resolve(reader.Header().geometry);
   const TransferFunction tf = TransferFunction::Load(args.transferFunction);
   const Compositing      compositing = args.compositing.empty() ? tf.IntendedCompositing() : ParseCompositing(args.compositing);
-  const SelectionOutcome outcome =
-    selector.Select(MakeSelectionRequest(lod, tf, camera.ViewDirection(), args.step, compositing));
+  SelectionRequest request = MakeSelectionRequest(lod, tf, camera.ViewDirection(), args.step, compositing);
+  request.frame = ViewFrame{ camera, render.width, render.height }; // as the render of this view reads
+  const SelectionOutcome outcome = selector.Select(request);
   if (args.json)
   {
     auto selection = SelectionJson(outcome, lod, reader.Grid().BlockCount());
@@ -66,8 +68,7 @@ RegisterSelectCommand(CLI::App & app)
   auto * command = app.add_subcommand("select", "Choose a level per block of a .tfad for a TF and viewpoint; print it");
   command->add_option("input", args->input, ".tfad sidecar")->required();
   command->add_option("--tf", args->transferFunction, "Transfer function: JSON, or presets.xml:NAME")->required();
-  command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
-  command->add_option("--elevation", args->elevation, "Viewpoint, degrees (as for render)");
+  args->view.Add(*command); // the view and image as for render: the frame decides what is read
   command->add_option("--step", args->step, "Render step in mm (for occlusion)")->check(PositiveNumber());
   args->lod.Add(*command);
   command->add_option("--compositing", args->compositing,

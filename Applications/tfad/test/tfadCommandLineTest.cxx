@@ -302,6 +302,33 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
   EXPECT_TRUE(Contains(flag.out, "scheme hq, target ratio 12.00")) << flag.out;
 }
 
+TEST(CommandLine, AZoomedViewReadsOnlyWhatItShowsInSelectAndRenderAlike)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  ASSERT_EQ(Tfad("phantom abdomen -o " + (folder / "dicom").string() + " --size 64 64 48").exitCode, 0);
+  ASSERT_EQ(Tfad("compress " + (folder / "dicom").string()).exitCode, 0);
+  const std::string view = (folder / "dicom.tfad").string() + " --tf " + std::string(TFAD_SOURCE_DIR) +
+                           "/ExampleData/TransferFunctions/abdomen.json --scheme hq --ratio 2.5 --width 48 --height 40 ";
+  const Result whole = Tfad("select " + view);
+  const Result zoomed = Tfad("select " + view + "--zoom 8 --azimuth 20");
+  const Result render = Tfad("render " + view + "--zoom 8 --azimuth 20 -o " + (folder / "zoomed.exr").string());
+  ASSERT_EQ(whole.exitCode, 0) << whole.err;
+  ASSERT_EQ(zoomed.exitCode, 0) << zoomed.err;
+  ASSERT_EQ(render.exitCode, 0) << render.err;
+  const auto line = [](const std::string & out, const std::string & pattern) {
+    std::smatch found;
+    return std::regex_search(out, found, std::regex(pattern)) ? found[0].str() : std::string();
+  };
+  const std::string blocks = R"(blocks    L16 [0-9]+, .*discarded [0-9]+ )", bytes = R"(bytes     [0-9]+ )";
+  // The frame leaves out most of the 48 blocks, so the view reads everything it shows exactly
+  // and still less than the target asks; the render reads what select printed for the view.
+  EXPECT_TRUE(Contains(whole.out, "ratio     2.5")) << whole.out;
+  EXPECT_TRUE(Contains(zoomed.out, "discarded 36 (of 48")) << zoomed.out;
+  EXPECT_TRUE(Contains(zoomed.out, "ratio     7.03:1")) << zoomed.out;
+  EXPECT_EQ(line(render.out, blocks), line(zoomed.out, blocks)) << render.out;
+  EXPECT_EQ(line(render.out, bytes), line(zoomed.out, bytes)) << render.out;
+}
+
 TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
 {
   const fs::path folder = tfad::test::FreshTestFolder();

@@ -1,12 +1,14 @@
 // LOD selection benchmark on the paper-sized phantoms (chest 512^3, abdomen 512x512x384) with
 // their example TFs: Fast selection with occlusion at ratio 15 from nothing cached, a
-// viewpoint-only update, and HQ selection. Medians of 5 runs (HQ: 3).
+// viewpoint-only update (with and without the image's frame), and HQ selection. Medians of 5
+// runs (HQ: 3).
 #include "tfadLodSelector.h"
 #include "tfadParallel.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarWriter.h"
 
 #include <benchmark/benchmark.h>
+#include <glm/trigonometric.hpp>
 
 #include <filesystem>
 #include <thread>
@@ -67,8 +69,9 @@ FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme schem
   state.counters["queue_ms"] = outcome.queueMs;
 }
 
+/** A new view direction each time; `framed`: with the 512^2 image's frame of an orbit camera, as tfad render asks. */
 void
-ViewpointUpdate(benchmark::State & state, const LodVolume * v)
+ViewpointUpdate(benchmark::State & state, const LodVolume * v, bool framed)
 {
   tfad::LodSelector      selector(*v->reader);
   tfad::SelectionRequest request = Request(*v, tfad::LodScheme::Fast);
@@ -77,7 +80,12 @@ ViewpointUpdate(benchmark::State & state, const LodVolume * v)
   for (auto _ : state)
   {
     angle += 0.05;
-    request.viewDirection = { std::sin(angle), std::cos(angle), 0 };
+    const tfad::Camera camera = tfad::Camera::Orbit(v->reader->Header().geometry, glm::degrees(angle), 0, 0, 1);
+    request.viewDirection = camera.ViewDirection();
+    if (framed)
+    {
+      request.frame = tfad::ViewFrame{ camera, 512, 512 };
+    }
     benchmark::DoNotOptimize(selector.Select(request));
   }
   state.counters["significance_runs"] = double(selector.StageCounts().significance);
@@ -95,8 +103,12 @@ main(int argc, char ** argv)
     benchmark::RegisterBenchmark(("lod_fast_occlusion_ratio15/" + v.name).c_str(), FromScratch, &v,
                                  tfad::LodScheme::Fast)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
-    benchmark::RegisterBenchmark(("lod_viewpoint_update/" + v.name).c_str(), ViewpointUpdate, &v)
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    for (const bool framed : { false, true })
+    {
+      benchmark::RegisterBenchmark(((framed ? "lod_viewpoint_update_framed/" : "lod_viewpoint_update/") + v.name).c_str(),
+                                   ViewpointUpdate, &v, framed)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    }
     benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), FromScratch, &v, tfad::LodScheme::HighQuality)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
   }

@@ -3,6 +3,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -45,32 +46,44 @@ BlocksInFrame(const BlockGrid & grid, const ImageGeometry & geometry, const View
   {
     throw std::invalid_argument("a view frame needs an image of at least one pixel");
   }
-  constexpr double          reach = 2; // voxels a sample reads away from itself, per axis
-  const std::array<FrameSide, 4> sides = SidesOf(frame);
-  std::vector<bool>         inside(grid.BlockCount(), true);
+  constexpr double reach = 2; // voxels a sample reads away from itself, per axis
+  // A side's test is linear in the voxel index, value(i, j, k) = base + Σ slope[a] index[a], so
+  // its largest value over a block's box lies at the corner each slope's sign picks: a block
+  // lies beyond the side when that is negative.
+  struct LinearSide
+  {
+    double base;
+    double slope[3];
+  };
+  std::array<LinearSide, 4> sides;
+  const std::array<FrameSide, 4> frameSides = SidesOf(frame);
+  for (std::size_t s = 0; s < sides.size(); ++s)
+  {
+    sides[s].base = glm::dot(frameSides[s].normal, geometry.origin - frame.camera.eye) + frameSides[s].offset;
+    for (int a = 0; a < 3; ++a)
+    {
+      sides[s].slope[a] = glm::dot(frameSides[s].normal, geometry.axes[a]) * geometry.spacing[a];
+    }
+  }
+  std::vector<bool> inside(grid.BlockCount(), true);
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
-    const auto                c = grid.BlockCoordinates(b);
-    const auto                valid = grid.ValidExtent(b);
-    std::array<glm::dvec3, 8> corners;
-    for (std::size_t n = 0; n < 8; ++n)
+    const auto c = grid.BlockCoordinates(b);
+    const auto valid = grid.ValidExtent(b);
+    double     low[3], high[3];
+    for (int a = 0; a < 3; ++a)
     {
-      glm::dvec3 index;
-      for (int axis = 0; axis < 3; ++axis)
-      {
-        const double first = double(c[axis] * kBlockSide);
-        index[axis] = (n >> axis) & 1 ? first + double(valid[axis] - 1) + reach : first - reach;
-      }
-      corners[n] = geometry.PhysicalPoint(index[0], index[1], index[2]) - frame.camera.eye;
+      low[a] = double(c[a] * kBlockSide) - reach;
+      high[a] = double(c[a] * kBlockSide + valid[a] - 1) + reach;
     }
-    for (const FrameSide & side : sides)
+    for (const LinearSide & side : sides)
     {
-      bool beyond = true;
-      for (const glm::dvec3 & corner : corners)
+      double largest = side.base;
+      for (int a = 0; a < 3; ++a)
       {
-        beyond = beyond && glm::dot(side.normal, corner) + side.offset < 0;
+        largest += std::max(side.slope[a] * low[a], side.slope[a] * high[a]);
       }
-      if (beyond)
+      if (largest < 0)
       {
         inside[b] = false;
         break;

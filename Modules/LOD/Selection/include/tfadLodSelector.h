@@ -96,9 +96,10 @@ struct SelectionOutcome
 
 /** \brief A selection session over one sidecar that redoes only what a change needs.
  *
- * A TF change recomputes classification and significance (and occlusion); a viewpoint
- * change recomputes occlusion, the frame's blocks and the queue; a ratio change reruns the
- * queue; an unchanged request recomputes nothing. Counters say which stages ran.
+ * A TF change recomputes classification and significance (and occlusion); a change of view
+ * direction recomputes occlusion, a change of camera or image the blocks in the frame, each then
+ * the queue; a ratio change reruns the queue; an unchanged request recomputes nothing. Counters
+ * say which stages ran.
  */
 class LodSelector
 {
@@ -117,7 +118,8 @@ public:
   struct Counters
   {
     std::size_t significance = 0;
-    std::size_t occlusion = 0; ///< the view-dependent stage: occlusion, a projection's weights, the frame
+    std::size_t occlusion = 0; ///< the view direction's stage: occlusion, or a projection's weights
+    std::size_t frame = 0;     ///< the blocks in the image's frame
     std::size_t queue = 0;
   };
   const Counters & StageCounts() const { return m_Counters; }

@@ -206,7 +206,9 @@ struct LodSelector::Cache
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
-  std::vector<bool>  inFrame;  ///< empty: no frame
+  // Frame stage
+  std::string        frameKey;
+  std::vector<bool>  inFrame; ///< empty: no frame
   OcclusionWorkspace occlusionWorkspace;
   QueueWorkspace     queueWorkspace;
   // Queue stage
@@ -386,33 +388,17 @@ LodSelector::Select(const SelectionRequest & r)
   const bool weighted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality;
   const bool needsOcclusion = weighted && Applies(r.occlusion, *c.content, r.compositing);
   const bool needsProjectionWeights = weighted && r.compositing != Compositing::Emission;
-  const bool framed = r.frame && r.scheme != LodScheme::Full; // the reference reads every block
   key.str("");
-  key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing) << framed;
+  key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing);
   if (needsOcclusion || needsProjectionWeights) // else the direction changes nothing
   {
     key << '|' << r.viewDirection[0] << ',' << r.viewDirection[1] << ',' << r.viewDirection[2] << '|'
         << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN;
   }
-  if (framed)
-  {
-    const Camera & camera = r.frame->camera;
-    key << '|' << int(camera.projection) << ',' << camera.fieldHeight << ',' << camera.viewAngle;
-    for (const glm::dvec3 & v : { camera.eye, camera.target, camera.up })
-    {
-      key << ',' << v[0] << ',' << v[1] << ',' << v[2];
-    }
-    key << ',' << r.frame->width << 'x' << r.frame->height;
-  }
   if (key.str() != c.occlusionKey)
   {
     const auto start = Clock::now();
     c.weights.clear();
-    c.inFrame.clear();
-    if (framed)
-    {
-      c.inFrame = BlocksInFrame(m_Reader.Grid(), header.geometry, *r.frame);
-    }
     if (needsOcclusion)
     {
       if (c.opacity.empty())
@@ -426,12 +412,33 @@ LodSelector::Select(const SelectionRequest & r)
     {
       c.weights = ProjectionWeights(m_Reader.Grid(), header.geometry, metadata, glm::normalize(r.viewDirection), r.compositing);
     }
-    if (framed || needsOcclusion || needsProjectionWeights)
+    if (needsOcclusion || needsProjectionWeights)
     {
       ++m_Counters.occlusion;
       occlusionMs = Milliseconds(start);
     }
     c.occlusionKey = key.str();
+    c.queueKey.clear();
+  }
+
+  // The image's frame (depends on the camera and the image, not on the TF): a zoom changes it alone.
+  key.str("");
+  const bool framed = r.frame && r.scheme != LodScheme::Full; // the reference reads every block
+  if (framed)
+  {
+    const Camera & camera = r.frame->camera;
+    key << int(camera.projection) << ',' << camera.fieldHeight << ',' << camera.viewAngle;
+    for (const glm::dvec3 & v : { camera.eye, camera.target, camera.up })
+    {
+      key << ',' << v[0] << ',' << v[1] << ',' << v[2];
+    }
+    key << ',' << r.frame->width << 'x' << r.frame->height;
+  }
+  if (key.str() != c.frameKey)
+  {
+    c.inFrame = framed ? BlocksInFrame(m_Reader.Grid(), header.geometry, *r.frame) : std::vector<bool>{};
+    m_Counters.frame += framed;
+    c.frameKey = key.str();
     c.queueKey.clear();
   }
 

@@ -168,27 +168,38 @@ TEST(ViewFrame, AFramedSelectionReadsOnlyWhatTheImageShowsAndRendersTheSame)
   }
 }
 
-TEST(ViewFrame, ChangingTheFrameRerunsTheViewStageAndTheQueueOnly)
+TEST(ViewFrame, AZoomRerunsTheFrameAndTheQueueOnlyATurnOcclusionToo)
 {
   tfad::LodSelector      selector(Sidecar());
   tfad::SelectionRequest request;
   request.scheme = tfad::LodScheme::Fast;
-  request.occlusion = tfad::OcclusionMode::Off;
+  request.occlusion = tfad::OcclusionMode::On;
   request.transferFunction = TissueAndCore();
-  const tfad::Camera camera = tfad::Camera::Orbit(Sidecar().Header().geometry, 30, 15, 0, 5);
-  request.frame = tfad::ViewFrame{ camera, 48, 48 };
+  const auto view = [&](double azimuth, double zoom) {
+    const tfad::Camera camera = tfad::Camera::Orbit(Sidecar().Header().geometry, azimuth, 15, 0, zoom);
+    request.viewDirection = camera.ViewDirection();
+    request.frame = tfad::ViewFrame{ camera, 48, 48 };
+  };
+  const auto expect = [&](std::size_t occlusion, std::size_t frame, std::size_t queue) {
+    EXPECT_EQ(selector.StageCounts().significance, 1u);
+    EXPECT_EQ(selector.StageCounts().occlusion, occlusion);
+    EXPECT_EQ(selector.StageCounts().frame, frame);
+    EXPECT_EQ(selector.StageCounts().queue, queue);
+  };
+  view(30, 5);
   selector.Select(request);
   selector.Select(request);
-  EXPECT_EQ(selector.StageCounts().significance, 1u);
-  EXPECT_EQ(selector.StageCounts().occlusion, 1u);
-  EXPECT_EQ(selector.StageCounts().queue, 1u);
-  request.frame->width = 96; // a wider image shows more
+  expect(1, 1, 1);
+  view(30, 3); // a zoom: the same direction, another frame
   selector.Select(request);
-  EXPECT_EQ(selector.StageCounts().significance, 1u);
-  EXPECT_EQ(selector.StageCounts().occlusion, 2u);
-  EXPECT_EQ(selector.StageCounts().queue, 2u);
-  request.frame.reset(); // without occlusion or a frame the view needs no stage
+  expect(1, 2, 2);
+  request.frame->width = 96; // a wider image
   selector.Select(request);
-  EXPECT_EQ(selector.StageCounts().occlusion, 2u);
-  EXPECT_EQ(selector.StageCounts().queue, 3u);
+  expect(1, 3, 3);
+  view(60, 3); // a turn changes both
+  selector.Select(request);
+  expect(2, 4, 4);
+  request.frame.reset(); // no frame: nothing to compute, the queue again
+  selector.Select(request);
+  expect(2, 4, 5);
 }

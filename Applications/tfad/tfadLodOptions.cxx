@@ -22,10 +22,14 @@ LodOptions::Add(CLI::App & command)
     ->capture_default_str();
   command.add_flag("--no-precision-layers", m_NoPrecisionLayers,
                    "Read L8 and L16 exact only (the paper's levels), not at a lower precision");
-  command.add_option("--c-alpha", m_Given.occlusionParameters.cAlpha, "Occlusion constant c_alpha (eq. 7)")
+  command.add_option("--c-alpha", m_Given.occlusionParameters.cAlpha, "Fast's occlusion constant c_alpha (eq. 7)")
     ->check(PositiveNumber())
     ->capture_default_str();
-  command.add_option("--c-n", m_Given.occlusionParameters.cN, "Occlusion constant c_n (eq. 7)")
+  command.add_option("--c-n", m_Given.occlusionParameters.cN, "Fast's occlusion constant c_n (eq. 7)")
+    ->check(PositiveNumber())
+    ->capture_default_str();
+  command.add_option("--light-exponent", m_Given.occlusionParameters.lightExponent,
+                     "HQ's occlusion: the exponent of the decoded voxels' light")
     ->check(PositiveNumber())
     ->capture_default_str();
 }
@@ -46,13 +50,15 @@ LodOptions::Override(LodSettings & lod, const CLI::App & command) const
     lod.occlusionParameters.cAlpha = m_Given.occlusionParameters.cAlpha;
   if (given("--c-n"))
     lod.occlusionParameters.cN = m_Given.occlusionParameters.cN;
+  if (given("--light-exponent"))
+    lod.occlusionParameters.lightExponent = m_Given.occlusionParameters.lightExponent;
 }
 
 std::string
 LodOptions::Given(const CLI::App & command) const
 {
   std::string given;
-  for (const char * option : { "--scheme", "--ratio", "--occlusion", "--no-precision-layers", "--c-alpha", "--c-n" })
+  for (const char * option : { "--scheme", "--ratio", "--occlusion", "--no-precision-layers", "--c-alpha", "--c-n", "--light-exponent" })
   {
     if (command.get_option(option)->count() > 0)
     {

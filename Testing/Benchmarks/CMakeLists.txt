@@ -28,6 +28,9 @@ target_compile_definitions(tfadRemoteBenchmark PRIVATE TFAD_NGINX="${TFAD_NGINX}
 # The occlusion fit (docs/Lod.md): a measurement, not a benchmark; needs no library beyond ours.
 add_executable(tfadOcclusionFit tfadOcclusionFit.cxx)
 target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)
+# What exact occlusion weights could gain over eq. 7's (docs/Lod.md): a measurement too.
+add_executable(tfadOcclusionCeiling tfadOcclusionCeiling.cxx)
+target_link_libraries(tfadOcclusionCeiling PRIVATE tfadExperiment)
 # What context modelling could gain on the codec's transform (docs/Codec.md): a measurement too.
 add_executable(tfadCodingCeiling tfadCodingCeiling.cxx)
 target_link_libraries(tfadCodingCeiling PRIVATE tfadSidecar tfadIODICOM)

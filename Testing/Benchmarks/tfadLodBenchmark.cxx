@@ -1,6 +1,6 @@
 // LOD selection benchmark on the paper-sized phantoms (chest 512^3, abdomen 512x512x384) with
 // their example TFs: Fast selection with occlusion at ratio 15 from nothing cached, a
-// viewpoint-only update (with and without the image's frame), and HQ selection. Medians of 5
+// viewpoint-only update (with and without the image's frame; HQ's too), and HQ selection. Medians of 5
 // runs (HQ: 3).
 #include "tfadLodSelector.h"
 #include "tfadParallel.h"
@@ -71,10 +71,10 @@ FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme schem
 
 /** A new view direction each time; `framed`: with the 512^2 image's frame of an orbit camera, as tfad render asks. */
 void
-ViewpointUpdate(benchmark::State & state, const LodVolume * v, bool framed)
+ViewpointUpdate(benchmark::State & state, const LodVolume * v, tfad::LodScheme scheme, bool framed)
 {
   tfad::LodSelector      selector(*v->reader);
-  tfad::SelectionRequest request = Request(*v, tfad::LodScheme::Fast);
+  tfad::SelectionRequest request = Request(*v, scheme);
   selector.Select(request);
   double angle = 0;
   for (auto _ : state)
@@ -106,9 +106,12 @@ main(int argc, char ** argv)
     for (const bool framed : { false, true })
     {
       benchmark::RegisterBenchmark(((framed ? "lod_viewpoint_update_framed/" : "lod_viewpoint_update/") + v.name).c_str(),
-                                   ViewpointUpdate, &v, framed)
+                                   ViewpointUpdate, &v, tfad::LodScheme::Fast, framed)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
     }
+    benchmark::RegisterBenchmark(("lod_hq_viewpoint_update/" + v.name).c_str(), ViewpointUpdate, &v,
+                                 tfad::LodScheme::HighQuality, false)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ReportAggregatesOnly(true);
     benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), FromScratch, &v, tfad::LodScheme::HighQuality)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
   }

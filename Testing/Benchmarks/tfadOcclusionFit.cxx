@@ -1,14 +1,16 @@
-// Fits the occlusion constants c_alpha and c_n (eq. 7) against HQ renders: for every data set
-// (a lossless sidecar and its TF) and every ratio, HQ selects with each pair of a grid, the
-// selection is decoded and rendered, and its ΔE_RMS against the full render is divided by the
-// ΔE_RMS of the same HQ selection without occlusion. The fit is the pair with the least mean of
-// that quotient; it prints the grid, the fit and its figures per data set (docs/Lod.md).
+// Fits the occlusion constants against renders: Fast's c_alpha and c_n (eq. 7), and HQ's
+// exponent of the decoded light. For every data set (a lossless sidecar and its TF) and every
+// ratio, the scheme selects with each value of a grid, the selection is decoded and rendered,
+// and its ΔE_RMS against the full render is divided by the ΔE_RMS of the same scheme without
+// occlusion. A fit is the value with the least mean of that quotient; it prints the grids, the
+// fits and their figures per data set (docs/Lod.md).
 //
 //   tfadOcclusionFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadImageDifference.h"
 #include "tfadLodSelector.h"
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
+#include "tfadSidecarArgument.h"
 #include "tfadVolumeRenderer.h"
 
 #include <iomanip>
@@ -20,6 +22,7 @@ namespace
 constexpr std::array<double, 2> kRatios{ 15, 30 };
 constexpr std::array<double, 7> kCAlpha{ 0.1, 0.25, 0.5, 0.75, 1.0, 1.3, 1.6 };
 constexpr std::array<double, 7> kCN{ 0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 4.0 };
+constexpr std::array<double, 6> kLightExponents{ 0.25, 0.375, 0.5, 0.625, 0.75, 1.0 };
 
 /** One data set with its reference render, rendered the way the experiment renders it. */
 class DataSet
@@ -42,10 +45,10 @@ public:
 
   const std::string & Name() const { return m_Name; }
 
-  /** ΔE_RMS of HQ at `ratio` with the given constants (occlusion off: `occlusion` false). */
-  double DeltaE(double ratio, bool occlusion, const tfad::OcclusionParameters & parameters)
+  /** ΔE_RMS of `scheme` at `ratio` with the given constants (occlusion off: `occlusion` false). */
+  double DeltaE(tfad::LodScheme scheme, double ratio, bool occlusion, const tfad::OcclusionParameters & parameters)
   {
-    const tfad::RgbaImage image = Render(m_Selector.Select(Request(tfad::LodScheme::HighQuality, ratio, occlusion, parameters)).selection);
+    const tfad::RgbaImage image = Render(m_Selector.Select(Request(scheme, ratio, occlusion, parameters)).selection);
     return tfad::CompareImages(m_Reference.pixels.data(), image.pixels.data(), image.width * image.height).rmsDeltaE;
   }
 
@@ -78,6 +81,65 @@ private:
   tfad::RenderSettings   m_Settings;
   tfad::RgbaImage        m_Reference;
 };
+/** One fit: the mean quotient over the data sets and ratios for every (row, column) of a grid. */
+template <std::size_t Rows, std::size_t Columns, typename TParameters>
+void
+FitGrid(const std::vector<std::unique_ptr<DataSet>> & sets, tfad::LodScheme scheme, const std::string & rowName,
+        const std::array<double, Rows> & rows, const std::string & columnName, const std::array<double, Columns> & columns,
+        const TParameters & parameters)
+{
+  // quotient[set][ratio][row][column]: ΔE with occlusion over ΔE without.
+  std::vector<std::array<double, kRatios.size()>> without(sets.size());
+  std::vector<std::array<std::array<std::array<double, Columns>, Rows>, kRatios.size()>> quotient(sets.size());
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    for (std::size_t r = 0; r < kRatios.size(); ++r)
+    {
+      without[s][r] = sets[s]->DeltaE(scheme, kRatios[r], false, {});
+      for (std::size_t i = 0; i < Rows; ++i)
+        for (std::size_t j = 0; j < Columns; ++j)
+        {
+          quotient[s][r][i][j] = sets[s]->DeltaE(scheme, kRatios[r], true, parameters(rows[i], columns[j])) / without[s][r];
+        }
+    }
+  std::cout << std::fixed << std::setprecision(3) << tfad::LodSchemeName(scheme)
+            << ": mean ΔE_RMS with occlusion / without, over " << sets.size() << " data sets at 15:1 and 30:1 ("
+            << (rowName.empty() ? "" : "rows " + rowName + ", ") << "columns " << columnName << ")\n        ";
+  for (double c : columns)
+  {
+    std::cout << std::setw(8) << c;
+  }
+  std::cout << '\n';
+  std::size_t bestI = 0, bestJ = 0;
+  double      best = 1e300;
+  for (std::size_t i = 0; i < Rows; ++i)
+  {
+    std::cout << std::setw(8) << (rowName.empty() ? std::string() : std::to_string(rows[i]).substr(0, 5));
+    for (std::size_t j = 0; j < Columns; ++j)
+    {
+      double mean = 0;
+      for (std::size_t s = 0; s < sets.size(); ++s)
+        for (std::size_t r = 0; r < kRatios.size(); ++r)
+          mean += quotient[s][r][i][j] / double(sets.size() * kRatios.size());
+      std::cout << std::setw(8) << mean;
+      if (mean < best)
+      {
+        best = mean;
+        bestI = i;
+        bestJ = j;
+      }
+    }
+    std::cout << '\n';
+  }
+  std::cout << "fit: " << (rowName.empty() ? "" : rowName + " " + std::to_string(rows[bestI]).substr(0, 5) + ", ")
+            << columnName << " " << columns[bestJ] << " (mean quotient " << best << ")\n";
+  for (std::size_t s = 0; s < sets.size(); ++s)
+    for (std::size_t r = 0; r < kRatios.size(); ++r)
+    {
+      std::cout << "  " << sets[s]->Name() << " at " << kRatios[r] << ":1: ΔE_RMS " << without[s][r] << " without, "
+                << without[s][r] * quotient[s][r][bestI][bestJ] << " with the fit ("
+                << 100 * (1 - quotient[s][r][bestI][bestJ]) << "% lower)\n";
+    }
+}
 } // namespace
 
 int
@@ -93,64 +155,21 @@ main(int argc, char ** argv)
     std::vector<std::unique_ptr<DataSet>> sets;
     for (int a = 1; a < argc; ++a)
     {
-      const std::string argument = argv[a];
-      const std::size_t colon = argument.rfind(':');
-      if (colon == std::string::npos)
-      {
-        throw std::invalid_argument(argument + ": expected SIDECAR:TF.json");
-      }
-      sets.push_back(std::make_unique<DataSet>(argument.substr(0, colon), argument.substr(colon + 1)));
+      const auto [sidecar, tf] = tfad::bench::SplitSidecarArgument(argv[a]);
+      sets.push_back(std::make_unique<DataSet>(sidecar, tf));
     }
-    // quotient[set][ratio][alpha][n]: ΔE with occlusion over ΔE without.
-    std::vector<std::array<double, kRatios.size()>> without(sets.size());
-    std::vector<std::array<std::array<std::array<double, kCN.size()>, kCAlpha.size()>, kRatios.size()>> quotient(
-      sets.size());
-    for (std::size_t s = 0; s < sets.size(); ++s)
-      for (std::size_t r = 0; r < kRatios.size(); ++r)
-      {
-        without[s][r] = sets[s]->DeltaE(kRatios[r], false, {});
-        for (std::size_t i = 0; i < kCAlpha.size(); ++i)
-          for (std::size_t j = 0; j < kCN.size(); ++j)
-          {
-            quotient[s][r][i][j] = sets[s]->DeltaE(kRatios[r], true, { kCAlpha[i], kCN[j] }) / without[s][r];
-          }
-      }
-    std::cout << std::fixed << std::setprecision(3) << "mean ΔE_RMS with occlusion / without, over "
-              << sets.size() << " data sets at 15:1 and 30:1 (rows c_alpha, columns c_n)\n        ";
-    for (double n : kCN)
-    {
-      std::cout << std::setw(8) << n;
-    }
-    std::cout << '\n';
-    std::size_t bestI = 0, bestJ = 0;
-    double      best = 1e300;
-    for (std::size_t i = 0; i < kCAlpha.size(); ++i)
-    {
-      std::cout << std::setw(8) << kCAlpha[i];
-      for (std::size_t j = 0; j < kCN.size(); ++j)
-      {
-        double mean = 0;
-        for (std::size_t s = 0; s < sets.size(); ++s)
-          for (std::size_t r = 0; r < kRatios.size(); ++r)
-            mean += quotient[s][r][i][j] / double(sets.size() * kRatios.size());
-        std::cout << std::setw(8) << mean;
-        if (mean < best)
-        {
-          best = mean;
-          bestI = i;
-          bestJ = j;
-        }
-      }
-      std::cout << '\n';
-    }
-    std::cout << "fit: c_alpha " << kCAlpha[bestI] << ", c_n " << kCN[bestJ] << " (mean quotient " << best << ")\n";
-    for (std::size_t s = 0; s < sets.size(); ++s)
-      for (std::size_t r = 0; r < kRatios.size(); ++r)
-      {
-        std::cout << "  " << sets[s]->Name() << " at " << kRatios[r] << ":1: ΔE_RMS " << without[s][r] << " without, "
-                  << without[s][r] * quotient[s][r][bestI][bestJ] << " with the fit ("
-                  << 100 * (1 - quotient[s][r][bestI][bestJ]) << "% lower)\n";
-      }
+    FitGrid(sets, tfad::LodScheme::Fast, "c_alpha", kCAlpha, "c_n", kCN, [](double alpha, double n) {
+      tfad::OcclusionParameters p;
+      p.cAlpha = alpha;
+      p.cN = n;
+      return p;
+    });
+    FitGrid(sets, tfad::LodScheme::HighQuality, "", std::array<double, 1>{ 0.0 }, "light exponent", kLightExponents,
+            [](double, double exponent) {
+              tfad::OcclusionParameters p;
+              p.lightExponent = exponent;
+              return p;
+            });
   }
   catch (const std::exception & e)
   {

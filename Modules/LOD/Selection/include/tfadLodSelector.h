@@ -128,6 +128,8 @@ public:
    *  such as tfadFastFit); empty before the first. */
   const std::vector<Significance> & LastSignificance() const;
   const std::vector<BlockClass> &   LastClasses() const;
+  /** The last selection's weight per block (occlusion, or a projection's); empty without. */
+  const std::vector<float> &        LastWeights() const;
 
 private:
   struct Cache;

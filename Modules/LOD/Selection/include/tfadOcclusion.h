@@ -11,16 +11,17 @@
 
 namespace tfad
 {
-/** \brief The occlusion constants of eq. 7, fitted against HQ renders (Testing/Benchmarks/tfadOcclusionFit).
+/** \brief The occlusion constants, fitted against renders (Testing/Benchmarks/tfadOcclusionFit).
  *
- * The fit over philips-s2010, philips-tilt-s3010 and the abdomen and chest phantoms at 15:1
- * and 30:1 (docs/Lod.md): c_α 0.5, c_n 1.0, ΔE_RMS 24% lower than without occlusion on average;
- * the paper's hand-set 1.3 and 0.5 (abdomen; 1.2 and 0.1 for the heart) give 22%.
+ * Fast's eq. 7 takes c_α and c_n; HQ, which decodes the voxels, takes the exponent of their
+ * light (DecodedOcclusionWeights). The fits over philips-s2010, philips-tilt-s3010 and the
+ * abdomen and chest phantoms at 15:1 and 30:1 are in docs/Lod.md.
  */
 struct OcclusionParameters
 {
-  double cAlpha = 0.5;
+  double cAlpha = 0.75;
   double cN = 1.0;
+  double lightExponent = 0.625;
 };
 
 /** A block's opacity as occlusion sees it, from its histogram and the TF. */
@@ -52,7 +53,7 @@ struct OcclusionWorkspace
   std::vector<std::uint32_t> steps;
 };
 
-/** \brief Average incoming light per block (eq. 6-7): a low-resolution ray cast over the block grid.
+/** \brief Fast's occlusion, the average incoming light per block (eq. 6-7): a low-resolution ray cast over the block grid.
  *
  * Orthographic rays along `viewDirection` (from the viewer into the scene), half a block
  * apart, march in quarter-block steps; a block's weight is the light entering it, I_in,
@@ -66,6 +67,29 @@ std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry 
                                     const std::vector<BlockOpacity> & opacity, const glm::dvec3 & viewDirection,
                                     const OcclusionParameters & parameters, double renderStep,
                                     OcclusionWorkspace * workspace = nullptr);
+
+/** A block's voxels' opacities per render step, 255 for opaque: the input of DecodedOcclusionWeights. */
+void StepOpacity(const std::int16_t * voxels, const TransferFunctionContent & content, double renderStep,
+                 std::uint8_t * opacity);
+
+/** How far apart HQ's occlusion rays are, in units of the finest voxel spacing. */
+constexpr double kDecodedRaySpacing = 2.0;
+
+/** \brief HQ's occlusion: the light that reaches the decoded voxels, per block.
+ *
+ * HQ decodes every block it may read (content and apron) at L16 exact; `stepOpacity` holds
+ * each voxel's opacity per render step (StepOpacity), block after block. Orthographic rays
+ * along `viewDirection`, kDecodedRaySpacing apart in mm, march it at the render step (nearest
+ * voxel), and a block's weight is the mean light that reaches its samples, raised to
+ * `lightExponent`. Unlike eq. 7's I_in, a block's own opacity lowers it, which over-darkens an
+ * opaque block whose front is seen; the fitted exponent (below 1) lifts such blocks, and ΔE in
+ * CIELUV falls more slowly than the light (docs/Lod.md, "Occlusion"). Blocks no ray reaches
+ * keep weight 1. The same weights for any number of threads.
+ */
+std::vector<float> DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
+                                           const std::vector<std::uint8_t> & stepOpacity,
+                                           const glm::dvec3 & viewDirection, double lightExponent,
+                                           double renderStep, OcclusionWorkspace * workspace = nullptr);
 
 } // namespace tfad
 

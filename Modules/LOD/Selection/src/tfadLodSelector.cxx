@@ -202,7 +202,8 @@ struct LodSelector::Cache
   BlockHulls                hulls; ///< of the significance, for the queue; rebuilt with it
   bool                      hullsChoice = true;
   std::unique_ptr<TransferFunctionContent> content;
-  std::vector<BlockOpacity> opacity; ///< made when occlusion first needs it
+  std::vector<BlockOpacity> opacity; ///< Fast's, made when occlusion first needs it
+  std::vector<std::uint8_t> stepOpacity; ///< HQ's, per voxel (StepOpacity), made when occlusion first needs it
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
@@ -261,6 +262,12 @@ const std::vector<BlockClass> &
 LodSelector::LastClasses() const
 {
   return m_Cache->classes;
+}
+
+const std::vector<float> &
+LodSelector::LastWeights() const
+{
+  return m_Cache->weights;
 }
 
 namespace
@@ -375,6 +382,7 @@ LodSelector::Select(const SelectionRequest & r)
       });
     }
     c.opacity.clear();
+    c.stepOpacity.clear();
 
     c.significanceKey = key.str();
     c.occlusionKey.clear();
@@ -393,13 +401,34 @@ LodSelector::Select(const SelectionRequest & r)
   if (needsOcclusion || needsProjectionWeights) // else the direction changes nothing
   {
     key << '|' << r.viewDirection[0] << ',' << r.viewDirection[1] << ',' << r.viewDirection[2] << '|'
-        << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN;
+        << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN << ',' << r.occlusionParameters.lightExponent;
   }
   if (key.str() != c.occlusionKey)
   {
     const auto start = Clock::now();
     c.weights.clear();
-    if (needsOcclusion)
+    if (needsOcclusion && kind == SignificanceKind::HighQuality)
+    {
+      // HQ decodes what it may read anyway: its occlusion is the light of the decoded voxels.
+      if (c.stepOpacity.empty())
+      {
+        c.stepOpacity.assign(blocks * kBlockVoxels, 0); // unread blocks are transparent
+        const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
+        m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
+        ParallelFor(0, blocks, [&](std::size_t b) {
+          if (read(b))
+          {
+            std::int16_t exact[kBlockVoxels];
+            m_Reader.DecodeBlock(b, Level::L16, exact);
+            StepOpacity(exact, *c.content, r.renderStep, c.stepOpacity.data() + b * kBlockVoxels);
+          }
+        });
+      }
+      c.weights = DecodedOcclusionWeights(m_Reader.Grid(), header.geometry, c.stepOpacity,
+                                          glm::normalize(r.viewDirection), r.occlusionParameters.lightExponent,
+                                          r.renderStep, &c.occlusionWorkspace);
+    }
+    else if (needsOcclusion)
     {
       if (c.opacity.empty())
       {

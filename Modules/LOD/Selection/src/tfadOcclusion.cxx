@@ -3,12 +3,79 @@
 #include "tfadParallel.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace tfad
 {
+namespace
+{
+constexpr double kLightUnit = 4294967296.0; // 2^32: a step's light to 2^-32
+
+/** \brief The weights of a sweep of rays: for each ray (i, j), i and j in [-count, count],
+ *  `march(i, j, light, steps)` adds each step's light (in kLightUnit) and count to its block.
+ *
+ * Rays go in bands of rows, one per thread, each with sums of its own per block: the light in
+ * fixed point and the steps, integers, so their total is the same in any order and the weights
+ * the same for any thread count. A block's weight is its light over its steps, raised to
+ * `exponent`; 1 where no ray stepped.
+ */
+template <typename TMarch>
+std::vector<float>
+MeanLightOfRays(std::size_t blocks, long count, OcclusionWorkspace * workspace, double exponent, const TMarch & march)
+{
+  const std::size_t    bands = std::min<std::size_t>(ThreadCount(), 8);
+  OcclusionWorkspace   local;
+  OcclusionWorkspace & work = workspace ? *workspace : local;
+  work.light.assign(bands * blocks, 0); // reuses the workspace's pages: a viewpoint change faults none
+  work.steps.assign(bands * blocks, 0);
+  const long rows = 2 * count + 1;
+  ParallelFor(0, bands, [&](std::size_t band) {
+    std::uint64_t * light = work.light.data() + band * blocks;
+    std::uint32_t * steps = work.steps.data() + band * blocks;
+    for (long row = long(band) * rows / long(bands); row < long(band + 1) * rows / long(bands); ++row)
+      for (long column = -count; column <= count; ++column)
+        march(row - count, column, light, steps);
+  });
+  std::vector<float> weights(blocks, 1.0f);
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    std::uint64_t lightSum = 0, stepSum = 0;
+    for (std::size_t band = 0; band < bands; ++band)
+    {
+      lightSum += work.light[band * blocks + b];
+      stepSum += work.steps[band * blocks + b];
+    }
+    if (stepSum > 0)
+    {
+      weights[b] = float(std::pow(double(lightSum) / kLightUnit / double(stepSum), exponent));
+    }
+  });
+  return weights;
+}
+
+/** Where origin + t direction (t >= 0) is inside the box [low, high): {enter, exit}, exit < enter if never. */
+std::pair<double, double>
+Crossing(const glm::dvec3 & origin, const glm::dvec3 & direction, const glm::dvec3 & low, const glm::dvec3 & high)
+{
+  double enter = 0, exit = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::abs(direction[a]) < 1e-12)
+    {
+      exit = (origin[a] < low[a] || origin[a] >= high[a]) ? -1 : exit;
+      continue;
+    }
+    const double t0 = (low[a] - origin[a]) / direction[a], t1 = (high[a] - origin[a]) / direction[a];
+    enter = std::max(enter, std::min(t0, t1));
+    exit = std::min(exit, std::max(t0, t1));
+  }
+  return { enter, exit };
+}
+} // namespace
+
 std::vector<BlockOpacity>
 EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const TransferFunctionContent & content,
                      double renderStep)
@@ -81,97 +148,120 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   // Render samples per unit of ray length through a block: n = block side / render step.
   const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
   const auto   count = static_cast<long>(std::ceil(radius / raySpacing));
-  // Rays go in bands, one per thread, each with sums of its own per block: the light in fixed
-  // point and the steps, integers, so their total is the same in any order and the weights
-  // the same for any thread count.
-  const std::size_t     bands = std::min<std::size_t>(ThreadCount(), 8);
-  OcclusionWorkspace    local;
-  OcclusionWorkspace &  work = workspace ? *workspace : local;
-  work.light.assign(bands * blocks, 0); // reuses the workspace's pages: a viewpoint change faults none
-  work.steps.assign(bands * blocks, 0);
-  constexpr double kLightUnit = 4294967296.0; // 2^32: a step's light to 2^-32
-  const long       rows = 2 * count + 1;
-  ParallelFor(0, bands, [&](std::size_t band) {
-    std::uint64_t * light = work.light.data() + band * blocks;
-    std::uint32_t * steps = work.steps.data() + band * blocks;
-    for (long row = long(band) * rows / long(bands); row < long(band + 1) * rows / long(bands); ++row)
-    {
-      const long i = row - count;
-      for (long j = -count; j <= count; ++j)
+  return MeanLightOfRays(blocks, count, workspace, 1.0, [&](long i, long j, std::uint64_t * light, std::uint32_t * steps) {
+    const glm::dvec3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
+    double        incoming = 1.0;
+    std::size_t   current = blocks; // the block the ray is in; none yet
+    std::uint32_t stepsInBlock = 0;
+    // I_in is the light entering a block; each step through it adds it once, which weighs
+    // a ray by its path length through the block. Leaving, the ray adds its steps and
+    // is attenuated by what it crossed.
+    const auto leave = [&] {
+      if (current == blocks)
       {
-        const glm::dvec3 origin = centre + (double(i) * raySpacing) * u + (double(j) * raySpacing) * v - radius * direction;
-        double        incoming = 1.0;
-        std::size_t   current = blocks; // the block the ray is in; none yet
-        std::uint32_t stepsInBlock = 0;
-        // I_in is the light entering a block; each step through it adds it once, which weighs
-        // a ray by its path length through the block. Leaving, the ray adds its steps and
-        // is attenuated by what it crossed.
-        const auto leave = [&] {
-          if (current == blocks)
-          {
-            return;
-          }
-          light[current] += std::uint64_t(incoming * kLightUnit) * stepsInBlock;
-          steps[current] += stepsInBlock;
-          const BlockOpacity & o = opacity[current];
-          if (o.fractionNonZero > 0 && incoming > 0)
-          {
-            incoming *= Transmittance(o, parameters, samplesPerUnit * rayStep * double(stepsInBlock));
-            incoming = incoming < 1e-6 ? 0.0 : incoming;
-          }
-          current = blocks;
-        };
-        // Only the lattice points inside the grid's box matter (blocks in the dark count too).
-        double enter = 0, exit = 2 * radius;
-        for (int a = 0; a < 3; ++a)
-        {
-          if (std::abs(direction[a]) < 1e-12)
-          {
-            if (origin[a] < 0 || origin[a] >= extent[a])
-            {
-              exit = -1;
-            }
-            continue;
-          }
-          const double t0 = -origin[a] / direction[a], t1 = (extent[a] - origin[a]) / direction[a];
-          enter = std::max(enter, std::min(t0, t1));
-          exit = std::min(exit, std::max(t0, t1));
-        }
-        for (double t = std::ceil(enter / rayStep) * rayStep; t <= exit; t += rayStep)
-        {
-          const glm::dvec3 p = origin + t * direction;
-          if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
-          {
-            leave();
-            continue;
-          }
-          const std::size_t b = (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
-          if (b != current)
-          {
-            leave();
-            current = b;
-            stepsInBlock = 0;
-          }
-          stepsInBlock += 1;
-        }
+        return;
+      }
+      light[current] += std::uint64_t(incoming * kLightUnit) * stepsInBlock;
+      steps[current] += stepsInBlock;
+      const BlockOpacity & o = opacity[current];
+      if (o.fractionNonZero > 0 && incoming > 0)
+      {
+        incoming *= Transmittance(o, parameters, samplesPerUnit * rayStep * double(stepsInBlock));
+        incoming = incoming < 1e-6 ? 0.0 : incoming;
+      }
+      current = blocks;
+    };
+    // Only the lattice points inside the grid's box matter (blocks in the dark count too).
+    const auto [enter, exit] = Crossing(origin, direction, glm::dvec3{}, extent);
+    for (double t = std::ceil(enter / rayStep) * rayStep; t <= exit; t += rayStep)
+    {
+      const glm::dvec3 p = origin + t * direction;
+      if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= extent[0] || p[1] >= extent[1] || p[2] >= extent[2])
+      {
         leave();
+        continue;
+      }
+      const std::size_t b = (std::size_t(p[2]) * counts[1] + std::size_t(p[1])) * counts[0] + std::size_t(p[0]);
+      if (b != current)
+      {
+        leave();
+        current = b;
+        stepsInBlock = 0;
+      }
+      stepsInBlock += 1;
+    }
+    leave();
+  });
+}
+
+void
+StepOpacity(const std::int16_t * voxels, const TransferFunctionContent & content, double renderStep, std::uint8_t * opacity)
+{
+  for (std::size_t v = 0; v < kBlockVoxels; ++v)
+  {
+    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(voxels[v]), 0.99999), renderStep);
+    opacity[v] = static_cast<std::uint8_t>(std::lround(255 * alpha));
+  }
+}
+
+std::vector<float>
+DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<std::uint8_t> & stepOpacity,
+                        const glm::dvec3 & viewDirection, double lightExponent, double renderStep,
+                        OcclusionWorkspace * workspace)
+{
+  const std::size_t blocks = grid.BlockCount();
+  const auto &      counts = grid.BlockCounts();
+  // Rays laid out in mm (thick slices would space index-space rays far apart), marched in
+  // continuous index: a ray's point at t mm is start + t perMm.
+  glm::dvec3 perMm{};
+  for (int a = 0; a < 3; ++a)
+  {
+    perMm[a] = glm::dot(viewDirection, geometry.axes[a]) / geometry.spacing[a];
+  }
+  glm::dvec3 low{ -0.5, -0.5, -0.5 }, high{};
+  for (int a = 0; a < 3; ++a)
+  {
+    high[a] = double(geometry.size[std::size_t(a)]) - 0.5;
+  }
+  const glm::dvec3 corner = geometry.PhysicalPoint(low[0], low[1], low[2]);
+  const glm::dvec3 centre = 0.5 * (corner + geometry.PhysicalPoint(high[0], high[1], high[2]));
+  const double     radius = 0.5 * glm::length(geometry.PhysicalPoint(high[0], high[1], high[2]) - corner);
+  const glm::dvec3 helper = std::abs(viewDirection[0]) < 0.9 ? glm::dvec3{ 1, 0, 0 } : glm::dvec3{ 0, 1, 0 };
+  const glm::dvec3 u = glm::normalize(glm::cross(viewDirection, helper)), v = glm::cross(viewDirection, u);
+  const double     spacing = kDecodedRaySpacing * std::min({ geometry.spacing[0], geometry.spacing[1], geometry.spacing[2] });
+  const auto       count = static_cast<long>(std::ceil(radius / spacing));
+  std::array<double, 256> passes{};
+  for (std::size_t q = 0; q < passes.size(); ++q)
+  {
+    passes[q] = 1 - double(q) / 255;
+  }
+  return MeanLightOfRays(blocks, count, workspace, lightExponent,
+                         [&](long row, long column, std::uint64_t * light, std::uint32_t * steps) {
+    const glm::dvec3 start = geometry.ContinuousIndex(centre + (double(row) * spacing) * u +
+                                                      (double(column) * spacing) * v - radius * viewDirection);
+    const auto [enter, exit] = Crossing(start, perMm, low, high);
+    double transmittance = 1;
+    for (double t = std::ceil(enter / renderStep) * renderStep; t < exit; t += renderStep)
+    {
+      const glm::dvec3 p = start + t * perMm;
+      std::array<std::size_t, 3> voxel{};
+      for (std::size_t axis = 0; axis < 3; ++axis)
+      {
+        voxel[axis] = std::size_t(std::clamp<long>(std::lround(p[int(axis)]), 0, long(geometry.size[axis]) - 1));
+      }
+      const std::size_t block =
+        ((voxel[2] / kBlockSide) * counts[1] + voxel[1] / kBlockSide) * counts[0] + voxel[0] / kBlockSide;
+      light[block] += std::uint64_t(transmittance * kLightUnit);
+      steps[block] += 1;
+      if (transmittance > 0)
+      {
+        const std::size_t inBlock =
+          ((voxel[2] % kBlockSide) * kBlockSide + voxel[1] % kBlockSide) * kBlockSide + voxel[0] % kBlockSide;
+        transmittance *= passes[stepOpacity[block * kBlockVoxels + inBlock]];
+        transmittance = transmittance < 1e-6 ? 0.0 : transmittance;
       }
     }
   });
-  std::vector<float> weights(blocks, 1.0f);
-  ParallelFor(0, blocks, [&](std::size_t b) {
-    std::uint64_t lightSum = 0, stepSum = 0;
-    for (std::size_t band = 0; band < bands; ++band)
-    {
-      lightSum += work.light[band * blocks + b];
-      stepSum += work.steps[band * blocks + b];
-    }
-    if (stepSum > 0)
-    {
-      weights[b] = float(double(lightSum) / kLightUnit / double(stepSum));
-    }
-  });
-  return weights;
 }
 
 } // namespace tfad

@@ -151,3 +151,56 @@ TEST(LodSelector, SameSelectionForAnyThreadCount)
   EXPECT_EQ(levels[0], levels[2]);
   EXPECT_EQ(levels[1], levels[3]);
 }
+
+TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
+{
+  // The dense core runs through both block layers along z, its front layer hiding the back one.
+  // HQ's selection with occlusion is its queue with DecodedOcclusionWeights of the decoded
+  // voxels, weight for weight and state for state; and at a budget that cannot make both core blocks exact, the one
+  // in front is read at the finer state, whichever side the viewer is on.
+  const tfad::SidecarReader reader(SmallSidecar("hq-occlusion.tfad"));
+  const tfad::BlockGrid &   grid = reader.Grid();
+  const std::size_t         front = 4, back = 4 + 9; // the core's blocks (1, 1, 0) and (1, 1, 1)
+  tfad::LodSelector         selector(reader);
+  tfad::SelectionRequest    request;
+  request.scheme = tfad::LodScheme::HighQuality;
+  request.transferFunction = Bone();
+  request.occlusion = tfad::OcclusionMode::On;
+  request.ratio = 20;
+  const auto state = [](const tfad::SelectionOutcome & o, std::size_t b) { return tfad::StateIndex(o.selection.StateOf(b)); };
+  request.viewDirection = { 0, 0, -1 };
+  const auto fromAbove = selector.Select(request);
+  request.viewDirection = { 0, 0, 1 };
+  const auto fromBelow = selector.Select(request);
+  EXPECT_GT(state(fromBelow, front), state(fromBelow, back));
+  EXPECT_GT(state(fromAbove, back), state(fromAbove, front));
+
+  const tfad::TransferFunctionContent content(request.transferFunction, reader.Header().encoding, 0, 4095);
+  std::vector<std::uint8_t>           opacity(grid.BlockCount() * tfad::kBlockVoxels);
+  std::vector<tfad::StateBytes>       bytes(grid.BlockCount());
+  for (std::size_t b = 0; b < grid.BlockCount(); ++b)
+  {
+    std::int16_t voxels[tfad::kBlockVoxels];
+    reader.DecodeBlock(b, tfad::Level::L16, voxels);
+    tfad::StepOpacity(voxels, content, request.renderStep, opacity.data() + b * tfad::kBlockVoxels);
+    for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
+    {
+      bytes[b][n] = std::uint32_t(reader.PrefixLength(b, tfad::kReadStates[n].level, tfad::kReadStates[n].precision));
+    }
+  }
+  const auto weights = tfad::DecodedOcclusionWeights(grid, reader.Header().geometry, opacity, { 0, 0, 1 },
+                                                     tfad::OcclusionParameters{}.lightExponent, request.renderStep);
+  EXPECT_LT(weights[back], weights[front]);
+  const auto & classes = selector.LastClasses();
+  const double budget = tfad::TwelveBitBytes(reader.Header().geometry.VoxelCount()) / request.ratio - double(reader.MetadataBytes());
+  const tfad::LevelSelection expected =
+    tfad::Prioritize(classes, tfad::Hulls(selector.LastSignificance(), bytes), weights, bytes, std::uint64_t(budget),
+                     tfad::InterpolationApron(grid, classes));
+  EXPECT_EQ(fromBelow.selection.levels, expected.levels);
+  EXPECT_EQ(fromBelow.selection.precisions, expected.precisions);
+  EXPECT_EQ(selector.LastWeights(), weights);
+  // Not eq. 7's estimate from the meta-data, which is Fast's.
+  EXPECT_NE(selector.LastWeights(), tfad::OcclusionWeights(grid, reader.Header().geometry,
+                                                           tfad::EstimateBlockOpacity(reader.Metadata(), content, request.renderStep),
+                                                           { 0, 0, 1 }, {}, request.renderStep));
+}

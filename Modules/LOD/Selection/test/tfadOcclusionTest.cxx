@@ -83,3 +83,66 @@ TEST(Occlusion, TheSameWeightsForAnyThreadCountAndWithAReusedWorkspace)
     EXPECT_EQ(tfad::OcclusionWeights(grid, geometry, opacity, view, {}, 0.5, &workspace), reference) << threads;
   }
 }
+
+TEST(Occlusion, HQsWeightIsTheMeanLightOfTheDecodedSamples)
+{
+  // Three blocks along z, seen along +z at a step of 1 mm: every sample meets one voxel. The
+  // middle block stops a fifth of the light per sample, so its k-th sample gets 0.8^k; its
+  // weight is the mean of those, raised to the exponent; the block behind gets 0.8^16.
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  const tfad::TransferFunction        tf("fifth", { { 0, 1, 1, 1 } }, { { 99, 0 }, { 100, 0.2 } });
+  const tfad::TransferFunctionContent content(tf, identity, 0, 1000);
+  tfad::ImageGeometry                 geometry;
+  geometry.size = { 16, 16, 48 };
+  const tfad::BlockGrid     grid(geometry.size);
+  std::vector<std::uint8_t> opacity(3 * tfad::kBlockVoxels);
+  const std::vector<std::int16_t> clear(tfad::kBlockVoxels, 50), tissue(tfad::kBlockVoxels, 500);
+  tfad::StepOpacity(clear.data(), content, 1.0, opacity.data());
+  tfad::StepOpacity(tissue.data(), content, 1.0, opacity.data() + tfad::kBlockVoxels);
+  tfad::StepOpacity(clear.data(), content, 1.0, opacity.data() + 2 * tfad::kBlockVoxels);
+  EXPECT_EQ(opacity[0], 0);
+  EXPECT_EQ(opacity[tfad::kBlockVoxels], 51); // 0.2 of 255
+  std::vector<std::uint8_t> halfStep(tfad::kBlockVoxels);
+  tfad::StepOpacity(tissue.data(), content, 0.5, halfStep.data());
+  EXPECT_EQ(halfStep[0], 27); // 1 - 0.8^0.5 = 0.1056 of 255
+
+  const double exponent = tfad::OcclusionParameters{}.lightExponent;
+  const double middle = std::pow((1 - std::pow(0.8, 16)) / (16 * 0.2), exponent);
+  const double behind = std::pow(std::pow(0.8, 16), exponent);
+  const auto   front = tfad::DecodedOcclusionWeights(grid, geometry, opacity, { 0, 0, 1 }, exponent, 1.0);
+  EXPECT_FLOAT_EQ(front[0], 1.0f);
+  EXPECT_NEAR(front[1], middle, 1e-6);
+  EXPECT_NEAR(front[2], behind, 1e-6);
+  const auto back = tfad::DecodedOcclusionWeights(grid, geometry, opacity, { 0, 0, -1 }, exponent, 1.0);
+  EXPECT_FLOAT_EQ(back[2], 1.0f);
+  EXPECT_NEAR(back[1], middle, 1e-6);
+  EXPECT_NEAR(back[0], behind, 1e-6);
+}
+
+TEST(Occlusion, HQsWeightsAreTheSameForAnyThreadCount)
+{
+  tfad::ImageGeometry geometry;
+  geometry.size = { 64, 48, 40 };
+  geometry.spacing = { 0.7, 0.7, 2.5 };
+  const tfad::BlockGrid     grid(geometry.size);
+  std::vector<std::uint8_t> opacity(grid.BlockCount() * tfad::kBlockVoxels);
+  for (std::size_t v = 0; v < opacity.size(); ++v)
+  {
+    opacity[v] = std::uint8_t(((v / 4096) * 37 % 11) * (v * 7 % 5) * 4);
+  }
+  const glm::dvec3   view = glm::normalize(glm::dvec3{ 0.3, 0.8, -0.5 });
+  std::vector<float> reference;
+  {
+    const tfad::test::ThreadCountScope scope(1);
+    reference = tfad::DecodedOcclusionWeights(grid, geometry, opacity, view, 0.5, 0.5);
+  }
+  EXPECT_LT(*std::min_element(reference.begin(), reference.end()), 0.5f);
+  for (unsigned threads : { 2u, 3u, 8u })
+  {
+    const tfad::test::ThreadCountScope scope(threads);
+    tfad::OcclusionWorkspace           workspace;
+    tfad::DecodedOcclusionWeights(grid, geometry, opacity, glm::dvec3{ 0, 0, 1 }, 0.5, 0.5, &workspace);
+    EXPECT_EQ(tfad::DecodedOcclusionWeights(grid, geometry, opacity, view, 0.5, 0.5, &workspace), reference) << threads;
+  }
+}

@@ -171,6 +171,7 @@ Scene::FromJson(const std::string & text, const std::string & folder)
       lod.ratio = l.value("ratio", lod.ratio);
       lod.occlusionParameters.cAlpha = l.value("cAlpha", lod.occlusionParameters.cAlpha);
       lod.occlusionParameters.cN = l.value("cN", lod.occlusionParameters.cN);
+      lod.occlusionParameters.lightExponent = l.value("lightExponent", lod.occlusionParameters.lightExponent);
       lod.precisionLayers = l.value("precisionLayers", lod.precisionLayers);
     }
   }

@@ -96,6 +96,7 @@ ValidateLodSettings(const LodSettings & lod)
   RequireWithin("lod.ratio", lod.ratio, 1, kMaximumRatio);
   RequireWithin("lod.cAlpha", lod.occlusionParameters.cAlpha, 1e-6, 1e6);
   RequireWithin("lod.cN", lod.occlusionParameters.cN, 1e-6, 1e6);
+  RequireWithin("lod.lightExponent", lod.occlusionParameters.lightExponent, 1e-6, 1e6);
 }
 
 void

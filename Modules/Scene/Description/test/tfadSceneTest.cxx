@@ -13,7 +13,7 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
     "background": [0.1, 0.2, 0.3],
     "step": 0.75,
     "effects": {"preIntegration": false, "shading": true, "earlyTermination": 0.98, "emptySpaceSkipping": false},
-    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1, "precisionLayers": false}
+    "lod": {"scheme": "hq", "ratio": 30, "occlusion": "off", "cAlpha": 1.2, "cN": 0.1, "lightExponent": 0.7, "precisionLayers": false}
   })",
                                                   "/data/scenes");
   EXPECT_EQ(scene.volume, "/data/scenes/abdomen-dicom");
@@ -34,6 +34,7 @@ TEST(Scene, ReadsEveryFieldAndResolvesPaths)
   EXPECT_EQ(scene.lod.occlusion, tfad::OcclusionMode::Off);
   EXPECT_EQ(scene.lod.occlusionParameters.cAlpha, 1.2);
   EXPECT_EQ(scene.lod.occlusionParameters.cN, 0.1);
+  EXPECT_EQ(scene.lod.occlusionParameters.lightExponent, 0.7);
   EXPECT_FALSE(scene.lod.precisionLayers);
 }
 
@@ -97,6 +98,7 @@ TEST(Scene, ValuesThatGiveBlankImagesOrEndlessRendersAreRefusedNamingTheField)
   EXPECT_EQ(error(R"({"step": 1e-300})"), "step 1e-300: must be a number from 0.01 to 100");
   EXPECT_EQ(error(R"({"background": [0, 2, 0]})"), "background 2: must be a number from 0 to 1");
   EXPECT_EQ(error(R"({"lod": {"cN": 0}})"), "lod.cN 0: must be a number from 1e-06 to 1e+06");
+  EXPECT_EQ(error(R"({"lod": {"lightExponent": -1}})"), "lod.lightExponent -1: must be a number from 1e-06 to 1e+06");
   // JSON has no NaN; the command line does, and goes through the same checks.
   tfad::Scene scene;
   scene.camera.zoom = std::nan("");

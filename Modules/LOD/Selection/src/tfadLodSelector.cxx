@@ -1,5 +1,7 @@
 #include "tfadLodSelector.h"
 
+#include "tfadMemoryLimit.h"
+
 #include "tfadParallel.h"
 #include "tfadProjectionVisibility.h"
 
@@ -412,6 +414,7 @@ LodSelector::Select(const SelectionRequest & r)
       // HQ decodes what it may read anyway: its occlusion is the light of the decoded voxels.
       if (c.stepOpacity.empty())
       {
+        RequireMemory({ blocks, kBlockVoxels }, "HQ's occlusion (one byte per voxel)");
         c.stepOpacity.assign(blocks * kBlockVoxels, 0); // unread blocks are transparent
         const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
         m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));

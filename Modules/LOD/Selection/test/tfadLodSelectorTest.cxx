@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 namespace
 {
@@ -203,4 +206,29 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   EXPECT_NE(selector.LastWeights(), tfad::OcclusionWeights(grid, reader.Header().geometry,
                                                            tfad::EstimateBlockOpacity(reader.Metadata(), content, request.renderStep),
                                                            { 0, 0, 1 }, {}, request.renderStep));
+}
+
+TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
+{
+  const tfad::SidecarReader reader(SmallSidecar("hq-occlusion-limit.tfad"));
+  tfad::LodSelector         selector(reader);
+  tfad::SelectionRequest    request;
+  request.scheme = tfad::LodScheme::HighQuality;
+  request.transferFunction = Bone();
+  request.occlusion = tfad::OcclusionMode::On;
+  ::setenv("TFAD_MEMORY_LIMIT", "50K", 1); // the 18 blocks' opacities need 72 KiB
+  std::string error;
+  try
+  {
+    selector.Select(request);
+  }
+  catch (const std::runtime_error & e)
+  {
+    error = e.what();
+  }
+  ::unsetenv("TFAD_MEMORY_LIMIT");
+  EXPECT_EQ(error, "HQ's occlusion (one byte per voxel) needs 72 KiB (18 x 4096 bytes), more than the memory limit "
+                   "of 50 KiB (the machine's memory, or TFAD_MEMORY_LIMIT)");
+  request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume
+  EXPECT_NO_THROW(selector.Select(request));
 }

@@ -1,7 +1,6 @@
 #include "tfadLodSelector.h"
 
 #include "tfadMemoryLimit.h"
-
 #include "tfadParallel.h"
 #include "tfadProjectionVisibility.h"
 
@@ -411,7 +410,7 @@ LodSelector::Select(const SelectionRequest & r)
     c.weights.clear();
     if (needsOcclusion && kind == SignificanceKind::HighQuality)
     {
-      // HQ decodes what it may read anyway: its occlusion is the light of the decoded voxels.
+      // HQ has read every block it may select: its occlusion is the light of their decoded voxels.
       if (c.stepOpacity.empty())
       {
         RequireMemory({ blocks, kBlockVoxels }, "HQ's occlusion (one byte per voxel)");

@@ -68,9 +68,19 @@ std::vector<float> OcclusionWeights(const BlockGrid & grid, const ImageGeometry 
                                     const OcclusionParameters & parameters, double renderStep,
                                     OcclusionWorkspace * workspace = nullptr);
 
-/** A block's voxels' opacities per render step, 255 for opaque: the input of DecodedOcclusionWeights. */
-void StepOpacity(const std::int16_t * voxels, const TransferFunctionContent & content, double renderStep,
-                 std::uint8_t * opacity);
+/** \brief The TF's opacity per render step of every stored value, in 1/255 (255: opaque). */
+class StepOpacityTable
+{
+public:
+  StepOpacityTable(const TransferFunctionContent & content, double renderStep);
+
+  /** A block's voxels' opacities: the input of DecodedOcclusionWeights. */
+  void Apply(const std::int16_t * voxels, std::uint8_t * opacity) const;
+
+private:
+  int                       m_Low, m_High;
+  std::vector<std::uint8_t> m_ByValue;
+};
 
 /** How far apart HQ's occlusion rays are, in units of the finest voxel spacing. */
 constexpr double kDecodedRaySpacing = 2.0;
@@ -78,7 +88,7 @@ constexpr double kDecodedRaySpacing = 2.0;
 /** \brief HQ's occlusion: the light that reaches the decoded voxels, per block.
  *
  * HQ decodes every block it may read (content and apron) at L16 exact; `stepOpacity` holds
- * each voxel's opacity per render step (StepOpacity), block after block. Orthographic rays
+ * each voxel's opacity per render step (StepOpacityTable), block after block. Orthographic rays
  * along `viewDirection`, kDecodedRaySpacing apart in mm, march it at the render step (nearest
  * voxel), and a block's weight is the mean light that reaches its samples, raised to
  * `lightExponent`. Unlike eq. 7's I_in, a block's own opacity lowers it, which over-darkens an

@@ -276,6 +276,14 @@ namespace
 /** The `auto` rule: occlusion matters once some value of the volume has this opacity per mm. */
 constexpr double kOpaqueAlphaPerMm = 0.25;
 
+/** HQ's voxel opacities for occlusion before any block is decoded: unread blocks are transparent. */
+std::vector<std::uint8_t>
+NoStepOpacity(std::size_t blocks)
+{
+  RequireMemory({ blocks, kBlockVoxels }, "HQ's occlusion (one byte per voxel)");
+  return std::vector<std::uint8_t>(blocks * kBlockVoxels, 0);
+}
+
 bool
 Applies(OcclusionMode mode, const TransferFunctionContent & content, Compositing compositing)
 {
@@ -322,6 +330,7 @@ LodSelector::Select(const SelectionRequest & r)
     }
     c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
     c.hulls = {};
+    c.stepOpacity.clear();
     // What a selection can read: content, and the apron around it.
     const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
     if (kind == SignificanceKind::Fast)
@@ -345,7 +354,12 @@ LodSelector::Select(const SelectionRequest & r)
     }
     else if (kind == SignificanceKind::HighQuality)
     {
-      // The exact faces of every block read, for its neighbours' interpolation across borders.
+      // The exact faces of every block read, for its neighbours' interpolation across borders;
+      // and the voxels' opacities for occlusion if this request asks for it (a later one that
+      // does decodes them then).
+      const bool occlusion = r.scheme == LodScheme::HighQuality && Applies(r.occlusion, content, r.compositing);
+      c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
+      const StepOpacityTable stepOpacity(content, r.renderStep);
       std::vector<BlockFaces> faces(blocks);
       m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
       ParallelFor(0, blocks, [&](std::size_t b) {
@@ -354,6 +368,10 @@ LodSelector::Select(const SelectionRequest & r)
           std::int16_t exact[kBlockVoxels];
           m_Reader.DecodeBlock(b, Level::L16, exact);
           faces[b] = FacesOf(exact);
+          if (occlusion)
+          {
+            stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
+          }
         }
       });
       const BlockGrid & grid = m_Reader.Grid();
@@ -383,7 +401,6 @@ LodSelector::Select(const SelectionRequest & r)
       });
     }
     c.opacity.clear();
-    c.stepOpacity.clear();
 
     c.significanceKey = key.str();
     c.occlusionKey.clear();
@@ -413,8 +430,8 @@ LodSelector::Select(const SelectionRequest & r)
       // HQ has read every block it may select: its occlusion is the light of their decoded voxels.
       if (c.stepOpacity.empty())
       {
-        RequireMemory({ blocks, kBlockVoxels }, "HQ's occlusion (one byte per voxel)");
-        c.stepOpacity.assign(blocks * kBlockVoxels, 0); // unread blocks are transparent
+        c.stepOpacity = NoStepOpacity(blocks);
+        const StepOpacityTable stepOpacity(*c.content, r.renderStep);
         const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
         m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
         ParallelFor(0, blocks, [&](std::size_t b) {
@@ -422,7 +439,7 @@ LodSelector::Select(const SelectionRequest & r)
           {
             std::int16_t exact[kBlockVoxels];
             m_Reader.DecodeBlock(b, Level::L16, exact);
-            StepOpacity(exact, *c.content, r.renderStep, c.stepOpacity.data() + b * kBlockVoxels);
+            stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
           }
         });
       }

@@ -194,13 +194,24 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   });
 }
 
+StepOpacityTable::StepOpacityTable(const TransferFunctionContent & content, double renderStep)
+  : m_Low(content.Low())
+  , m_High(content.High())
+  , m_ByValue(std::size_t(content.High() - content.Low() + 1))
+{
+  for (std::size_t n = 0; n < m_ByValue.size(); ++n)
+  {
+    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(m_Low + int(n)), 0.99999), renderStep);
+    m_ByValue[n] = static_cast<std::uint8_t>(std::lround(255 * alpha));
+  }
+}
+
 void
-StepOpacity(const std::int16_t * voxels, const TransferFunctionContent & content, double renderStep, std::uint8_t * opacity)
+StepOpacityTable::Apply(const std::int16_t * voxels, std::uint8_t * opacity) const
 {
   for (std::size_t v = 0; v < kBlockVoxels; ++v)
   {
-    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(voxels[v]), 0.99999), renderStep);
-    opacity[v] = static_cast<std::uint8_t>(std::lround(255 * alpha));
+    opacity[v] = m_ByValue[std::size_t(std::clamp<int>(voxels[v], m_Low, m_High) - m_Low)];
   }
 }
 

@@ -179,13 +179,14 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   EXPECT_GT(state(fromAbove, back), state(fromAbove, front));
 
   const tfad::TransferFunctionContent content(request.transferFunction, reader.Header().encoding, 0, 4095);
+  const tfad::StepOpacityTable        stepOpacity(content, request.renderStep);
   std::vector<std::uint8_t>           opacity(grid.BlockCount() * tfad::kBlockVoxels);
   std::vector<tfad::StateBytes>       bytes(grid.BlockCount());
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
     std::int16_t voxels[tfad::kBlockVoxels];
     reader.DecodeBlock(b, tfad::Level::L16, voxels);
-    tfad::StepOpacity(voxels, content, request.renderStep, opacity.data() + b * tfad::kBlockVoxels);
+    stepOpacity.Apply(voxels, opacity.data() + b * tfad::kBlockVoxels);
     for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
     {
       bytes[b][n] = std::uint32_t(reader.PrefixLength(b, tfad::kReadStates[n].level, tfad::kReadStates[n].precision));

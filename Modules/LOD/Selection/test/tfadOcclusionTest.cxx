@@ -98,13 +98,14 @@ TEST(Occlusion, HQsWeightIsTheMeanLightOfTheDecodedSamples)
   const tfad::BlockGrid     grid(geometry.size);
   std::vector<std::uint8_t> opacity(3 * tfad::kBlockVoxels);
   const std::vector<std::int16_t> clear(tfad::kBlockVoxels, 50), tissue(tfad::kBlockVoxels, 500);
-  tfad::StepOpacity(clear.data(), content, 1.0, opacity.data());
-  tfad::StepOpacity(tissue.data(), content, 1.0, opacity.data() + tfad::kBlockVoxels);
-  tfad::StepOpacity(clear.data(), content, 1.0, opacity.data() + 2 * tfad::kBlockVoxels);
+  const tfad::StepOpacityTable perMm(content, 1.0);
+  perMm.Apply(clear.data(), opacity.data());
+  perMm.Apply(tissue.data(), opacity.data() + tfad::kBlockVoxels);
+  perMm.Apply(clear.data(), opacity.data() + 2 * tfad::kBlockVoxels);
   EXPECT_EQ(opacity[0], 0);
   EXPECT_EQ(opacity[tfad::kBlockVoxels], 51); // 0.2 of 255
   std::vector<std::uint8_t> halfStep(tfad::kBlockVoxels);
-  tfad::StepOpacity(tissue.data(), content, 0.5, halfStep.data());
+  tfad::StepOpacityTable(content, 0.5).Apply(tissue.data(), halfStep.data());
   EXPECT_EQ(halfStep[0], 27); // 1 - 0.8^0.5 = 0.1056 of 255
 
   const double exponent = tfad::OcclusionParameters{}.lightExponent;

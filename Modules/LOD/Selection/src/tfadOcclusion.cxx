@@ -15,6 +15,13 @@ namespace
 {
 constexpr double kLightUnit = 4294967296.0; // 2^32: a step's light to 2^-32
 
+/** The opacity of one render step of a value whose TF opacity per mm is `alphaPerMm`. */
+double
+StepAlpha(double alphaPerMm, double renderStep)
+{
+  return 1 - std::pow(1 - std::min(alphaPerMm, 0.99999), renderStep);
+}
+
 /** \brief The weights of a sweep of rays: for each ray (i, j), i and j in [-count, count],
  *  `march(i, j, light, steps)` adds each step's light (in kLightUnit) and count to its block.
  *
@@ -87,7 +94,7 @@ EstimateBlockOpacity(const std::vector<BlockMetadata> & metadata, const Transfer
   std::vector<double> alphaBefore(values + 1, 0.0), opaqueBefore(values + 1, 0.0);
   for (std::size_t n = 0; n < values; ++n)
   {
-    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(content.Low() + int(n)), 0.99999), renderStep);
+    const double alpha = StepAlpha(content.AlphaAt(content.Low() + int(n)), renderStep);
     alphaBefore[n + 1] = alphaBefore[n] + alpha;
     opaqueBefore[n + 1] = opaqueBefore[n] + (alpha > 0 ? 1.0 : 0.0);
   }
@@ -201,8 +208,7 @@ StepOpacityTable::StepOpacityTable(const TransferFunctionContent & content, doub
 {
   for (std::size_t n = 0; n < m_ByValue.size(); ++n)
   {
-    const double alpha = 1 - std::pow(1 - std::min(content.AlphaAt(m_Low + int(n)), 0.99999), renderStep);
-    m_ByValue[n] = static_cast<std::uint8_t>(std::lround(255 * alpha));
+    m_ByValue[n] = static_cast<std::uint8_t>(std::lround(255 * StepAlpha(content.AlphaAt(m_Low + int(n)), renderStep)));
   }
 }
 

@@ -46,7 +46,8 @@ public:
     // HQ's significance and classes without occlusion, and what every state of a block reads.
     Select(tfad::LodScheme::HighQuality, kRatios[0], false);
     m_Classes = m_Selector.LastClasses();
-    m_Hulls = tfad::Hulls(m_Selector.LastSignificance(), Bytes());
+    m_Bytes = Bytes();
+    m_Hulls = tfad::Hulls(m_Selector.LastSignificance(), m_Bytes);
     m_Apron = tfad::InterpolationApron(m_Reader.Grid(), m_Classes);
     int low = 32767, high = -32768;
     for (const auto & m : m_Reader.Metadata())
@@ -69,7 +70,7 @@ public:
   tfad::LevelSelection WeightedSelection(double ratio, const std::vector<float> & weights) const
   {
     const double budget = tfad::TwelveBitBytes(m_Full.size()) / ratio - double(m_Reader.MetadataBytes());
-    return tfad::Prioritize(m_Classes, m_Hulls, weights, Bytes(), std::uint64_t(std::max(0.0, budget)), m_Apron);
+    return tfad::Prioritize(m_Classes, m_Hulls, weights, m_Bytes, std::uint64_t(std::max(0.0, budget)), m_Apron);
   }
 
   /** \brief What leaving out the blocks no pixel sees could give at most: HQ without occlusion
@@ -80,7 +81,7 @@ public:
    * ΔE_RMS there. */
   std::array<double, 3> HiddenBound(double ratio, const std::vector<float> & seen)
   {
-    const auto bytes = Bytes();
+    const auto & bytes = m_Bytes;
     const tfad::LevelSelection selection = WeightedSelection(ratio, {});
     double hidden = 0;
     for (std::size_t b = 0; b < seen.size(); ++b)
@@ -215,11 +216,11 @@ public:
   }
 
   /** Eq. 7's weights as the selector makes them. */
-  std::vector<float> Eq7Light(const tfad::OcclusionParameters & parameters = {}) const
+  std::vector<float> Eq7Light() const
   {
     const auto opacity = tfad::EstimateBlockOpacity(m_Reader.Metadata(), *m_Content, m_Settings.step);
-    return tfad::OcclusionWeights(m_Reader.Grid(), m_Reader.Header().geometry, opacity, m_Camera.ViewDirection(),
-                                  parameters, m_Settings.step);
+    return tfad::OcclusionWeights(m_Reader.Grid(), m_Reader.Header().geometry, opacity, m_Camera.ViewDirection(), {},
+                                  m_Settings.step);
   }
 
   /** Each block's weight at its brightest in its 26-neighbourhood. */
@@ -280,6 +281,7 @@ private:
   std::vector<std::int16_t>                      m_Full;
   tfad::RgbaImage                                m_Reference;
   std::vector<tfad::BlockClass>                  m_Classes;
+  std::vector<tfad::StateBytes>                  m_Bytes; ///< what every state of every block reads
   tfad::BlockHulls                               m_Hulls;
   std::vector<bool>                              m_Apron;
   std::unique_ptr<tfad::TransferFunctionContent> m_Content;

@@ -2,8 +2,9 @@
 // every data set (a lossless sidecar and its TF) both significances of every block with varying
 // TF content, and per read state the mean of log(s_Fast / s_HQ) over the blocks where both are
 // positive. The fit is exp(-mean) over the data sets, each weighing the same; it prints the
-// table per data set, Fast's bias as it is (with the constants in the code) and the fit
-// (docs/Lod.md).
+// table per data set with the standard deviation over its blocks (how well Fast tells them
+// apart, which no constant changes), Fast's bias as it is (with the constants in the code) and
+// the fit (docs/Lod.md).
 //
 //   tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadLodSelector.h"
@@ -14,12 +15,19 @@
 
 namespace
 {
-/** Mean log(s_Fast / s_HQ) per state (L16 exact excluded) for one data set; raw: Fast without its calibration. */
-std::array<double, tfad::kFullState>
-MeanLogBias(const std::vector<tfad::Significance> & fast, const std::vector<tfad::Significance> & hq,
-            const std::vector<tfad::BlockClass> & classes, bool raw)
+/** log(s_Fast / s_HQ) per state (L16 exact excluded) over the blocks of one data set with varying content. */
+struct LogRatio
 {
-  std::array<double, tfad::kFullState> sum{}, count{};
+  std::array<double, tfad::kFullState> mean{};
+  std::array<double, tfad::kFullState> spread{}; ///< standard deviation over the blocks: how well Fast tells them apart
+};
+
+/** raw: Fast without its calibration. */
+LogRatio
+LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad::Significance> & hq,
+           const std::vector<tfad::BlockClass> & classes, bool raw)
+{
+  std::array<double, tfad::kFullState> sum{}, squares{}, count{};
   for (std::size_t b = 0; b < classes.size(); ++b)
   {
     if (classes[b] != tfad::BlockClass::Varying)
@@ -31,16 +39,23 @@ MeanLogBias(const std::vector<tfad::Significance> & fast, const std::vector<tfad
       const double f = fast[b][n] / (raw ? tfad::kFastStateCalibration[n] : 1.0);
       if (f > 0 && hq[b][n] > 0)
       {
-        sum[n] += std::log(f / hq[b][n]);
+        const double d = std::log(f / hq[b][n]);
+        sum[n] += d;
+        squares[n] += d * d;
         ++count[n];
       }
     }
   }
+  LogRatio ratio;
   for (std::size_t n = 0; n < tfad::kFullState; ++n)
   {
-    sum[n] = count[n] > 0 ? sum[n] / count[n] : 0;
+    if (count[n] > 0)
+    {
+      ratio.mean[n] = sum[n] / count[n];
+      ratio.spread[n] = std::sqrt(std::max(0.0, squares[n] / count[n] - ratio.mean[n] * ratio.mean[n]));
+    }
   }
-  return sum;
+  return ratio;
 }
 
 std::string
@@ -85,14 +100,19 @@ main(int argc, char ** argv)
     const std::vector<tfad::Significance> hq = selector.LastSignificance();
     request.scheme = tfad::LodScheme::Fast;
     selector.Select(request);
-    const auto bias = MeanLogBias(selector.LastSignificance(), hq, selector.LastClasses(), true);
-    const auto calibrated = MeanLogBias(selector.LastSignificance(), hq, selector.LastClasses(), false);
+    const LogRatio bias = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), true);
+    const LogRatio calibrated = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), false);
     std::cout << std::setw(28) << argument.substr(0, std::min<std::size_t>(colon, 27));
     for (std::size_t n = 0; n < tfad::kFullState; ++n)
     {
-      std::cout << std::setw(8) << bias[n];
-      raw[n] += bias[n] / double(argc - 1);
-      now[n] += calibrated[n] / double(argc - 1);
+      std::cout << std::setw(8) << bias.mean[n];
+      raw[n] += bias.mean[n] / double(argc - 1);
+      now[n] += calibrated.mean[n] / double(argc - 1);
+    }
+    std::cout << '\n' << std::setw(28) << "  standard deviation";
+    for (double spread : bias.spread)
+    {
+      std::cout << std::setw(8) << spread;
     }
     std::cout << '\n';
   }

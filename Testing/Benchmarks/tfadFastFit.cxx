@@ -8,6 +8,7 @@
 //
 //   tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadLodSelector.h"
+#include "tfadSidecarArgument.h"
 
 #include <cmath>
 #include <iomanip>
@@ -74,63 +75,65 @@ main(int argc, char ** argv)
     std::cerr << "usage: tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]\n";
     return 2;
   }
-  std::array<double, tfad::kFullState> raw{}, now{};
-  std::cout << std::fixed << std::setprecision(3) << "mean log(s_Fast / s_HQ) over the blocks with varying content, Fast uncalibrated\n"
-            << std::setw(28) << "";
-  for (std::size_t n = 0; n < tfad::kFullState; ++n)
+  try
   {
-    std::cout << std::setw(8) << StateName(n);
-  }
-  std::cout << '\n';
-  for (int k = 1; k < argc; ++k)
-  {
-    const std::string argument = argv[k];
-    const auto        colon = argument.rfind(':');
-    if (colon == std::string::npos)
-    {
-      std::cerr << "tfadFastFit: " << argument << ": expected SIDECAR:TF\n";
-      return 2;
-    }
-    const tfad::SidecarReader reader(argument.substr(0, colon));
-    tfad::LodSelector         selector(reader);
-    tfad::SelectionRequest    request;
-    request.transferFunction = tfad::TransferFunction::Load(argument.substr(colon + 1));
-    request.scheme = tfad::LodScheme::HighQuality;
-    selector.Select(request);
-    const std::vector<tfad::Significance> hq = selector.LastSignificance();
-    request.scheme = tfad::LodScheme::Fast;
-    selector.Select(request);
-    const LogRatio bias = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), true);
-    const LogRatio calibrated = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), false);
-    std::cout << std::setw(28) << argument.substr(0, std::min<std::size_t>(colon, 27));
+    std::array<double, tfad::kFullState> raw{}, now{};
+    std::cout << std::fixed << std::setprecision(3) << "mean log(s_Fast / s_HQ) over the blocks with varying content, Fast uncalibrated\n"
+              << std::setw(28) << "";
     for (std::size_t n = 0; n < tfad::kFullState; ++n)
     {
-      std::cout << std::setw(8) << bias.mean[n];
-      raw[n] += bias.mean[n] / double(argc - 1);
-      now[n] += calibrated.mean[n] / double(argc - 1);
+      std::cout << std::setw(8) << StateName(n);
     }
-    std::cout << '\n' << std::setw(28) << "  standard deviation";
-    for (double spread : bias.spread)
+    std::cout << '\n';
+    for (int k = 1; k < argc; ++k)
     {
-      std::cout << std::setw(8) << spread;
+      const auto [sidecar, tf] = tfad::bench::SplitSidecarArgument(argv[k]);
+      const tfad::SidecarReader reader(sidecar);
+      tfad::LodSelector         selector(reader);
+      tfad::SelectionRequest    request;
+      request.transferFunction = tfad::TransferFunction::Load(tf);
+      request.scheme = tfad::LodScheme::HighQuality;
+      selector.Select(request);
+      const std::vector<tfad::Significance> hq = selector.LastSignificance();
+      request.scheme = tfad::LodScheme::Fast;
+      selector.Select(request);
+      const LogRatio bias = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), true);
+      const LogRatio calibrated = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), false);
+      std::cout << std::setw(28) << sidecar.substr(0, 27);
+      for (std::size_t n = 0; n < tfad::kFullState; ++n)
+      {
+        std::cout << std::setw(8) << bias.mean[n];
+        raw[n] += bias.mean[n] / double(argc - 1);
+        now[n] += calibrated.mean[n] / double(argc - 1);
+      }
+      std::cout << '\n' << std::setw(28) << "  standard deviation";
+      for (double spread : bias.spread)
+      {
+        std::cout << std::setw(8) << spread;
+      }
+      std::cout << '\n';
+    }
+    std::cout << std::setw(28) << "mean, uncalibrated";
+    for (double b : raw)
+    {
+      std::cout << std::setw(8) << b;
+    }
+    std::cout << '\n' << std::setw(28) << "mean, with the constants";
+    for (double b : now)
+    {
+      std::cout << std::setw(8) << b;
+    }
+    std::cout << "\nfit (kFastStateCalibration, L16 exact 1):";
+    for (double b : raw)
+    {
+      std::cout << ' ' << std::exp(-b);
     }
     std::cout << '\n';
   }
-  std::cout << std::setw(28) << "mean, uncalibrated";
-  for (double b : raw)
+  catch (const std::exception & e)
   {
-    std::cout << std::setw(8) << b;
+    std::cerr << "tfadFastFit: error: " << e.what() << '\n';
+    return 1;
   }
-  std::cout << '\n' << std::setw(28) << "mean, with the constants";
-  for (double b : now)
-  {
-    std::cout << std::setw(8) << b;
-  }
-  std::cout << "\nfit (kFastStateCalibration, L16 exact 1):";
-  for (double b : raw)
-  {
-    std::cout << ' ' << std::exp(-b);
-  }
-  std::cout << '\n';
   return 0;
 }

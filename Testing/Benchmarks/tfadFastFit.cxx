@@ -70,13 +70,7 @@ StateName(std::size_t n)
 int
 main(int argc, char ** argv)
 {
-  if (argc < 2)
-  {
-    std::cerr << "usage: tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]\n";
-    return 2;
-  }
-  try
-  {
+  return tfad::bench::RunOverDataSets(argc, argv, "tfadFastFit", [](const std::vector<tfad::bench::DataSetArgument> & dataSets) {
     std::array<double, tfad::kFullState> raw{}, now{};
     std::cout << std::fixed << std::setprecision(3) << "mean log(s_Fast / s_HQ) over the blocks with varying content, Fast uncalibrated\n"
               << std::setw(28) << "";
@@ -85,9 +79,8 @@ main(int argc, char ** argv)
       std::cout << std::setw(8) << StateName(n);
     }
     std::cout << '\n';
-    for (int k = 1; k < argc; ++k)
+    for (const auto & [sidecar, tf] : dataSets)
     {
-      const auto [sidecar, tf] = tfad::bench::SplitSidecarArgument(argv[k]);
       const tfad::SidecarReader reader(sidecar);
       tfad::LodSelector         selector(reader);
       tfad::SelectionRequest    request;
@@ -103,8 +96,8 @@ main(int argc, char ** argv)
       for (std::size_t n = 0; n < tfad::kFullState; ++n)
       {
         std::cout << std::setw(8) << bias.mean[n];
-        raw[n] += bias.mean[n] / double(argc - 1);
-        now[n] += calibrated.mean[n] / double(argc - 1);
+        raw[n] += bias.mean[n] / double(dataSets.size());
+        now[n] += calibrated.mean[n] / double(dataSets.size());
       }
       std::cout << '\n' << std::setw(28) << "  standard deviation";
       for (double spread : bias.spread)
@@ -129,11 +122,5 @@ main(int argc, char ** argv)
       std::cout << ' ' << std::exp(-b);
     }
     std::cout << '\n';
-  }
-  catch (const std::exception & e)
-  {
-    std::cerr << "tfadFastFit: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -11,6 +11,7 @@
 //   tfadOcclusionCeiling A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadImageDifference.h"
 #include "tfadLodSelector.h"
+#include "tfadMeasurementView.h"
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarArgument.h"
@@ -33,12 +34,9 @@ public:
     , m_TransferFunction(tfad::TransferFunction::Load(tf))
     , m_Selector(m_Reader)
   {
-    tfad::CameraSpec spec;
-    spec.azimuth = 30;
-    spec.elevation = 15;
-    spec.zoom = 1.3;
-    m_Camera = spec.Resolve(m_Reader.Header().geometry);
-    m_Settings.width = m_Settings.height = 256;
+    const tfad::bench::MeasurementView view = tfad::bench::ExperimentView(m_Reader.Header().geometry);
+    m_Camera = view.camera;
+    m_Settings = view.settings;
     const auto & geometry = m_Reader.Header().geometry;
     m_Full.resize(geometry.VoxelCount());
     tfad::DecodeSelection(m_Reader, Select(tfad::LodScheme::Full, 1, false).selection, m_Full.data());
@@ -291,20 +289,13 @@ private:
 int
 main(int argc, char ** argv)
 {
-  if (argc < 2)
-  {
-    std::cerr << "usage: tfadOcclusionCeiling SIDECAR:TF.json ...\n";
-    return 2;
-  }
-  try
-  {
+  return tfad::bench::RunOverDataSets(argc, argv, "tfadOcclusionCeiling", [](const std::vector<tfad::bench::DataSetArgument> & dataSets) {
     std::cout << std::fixed << std::setprecision(3)
               << "ΔE_RMS of HQ (% lower than without occlusion): without | eq. 7 | the selector's (decoded light) | "
                  "exact light: entering | of the samples | of the samples reaching it | entering, brightest of 26 | "
                  "of the samples ^0.25 | ^0.5 | ^0.75 | hidden blocks left out\n";
-    for (int k = 1; k < argc; ++k)
+    for (const auto & [sidecar, tf] : dataSets)
     {
-      const auto [sidecar, tf] = tfad::bench::SplitSidecarArgument(argv[k]);
       DataSet set(sidecar, tf);
       auto    weights = set.ExactLight();
       for (double exponent : { 0.25, 0.5, 0.75 })
@@ -339,11 +330,5 @@ main(int argc, char ** argv)
                   << "% of the data bytes, HQ at " << bound[1] << ":1\n";
       }
     }
-  }
-  catch (const std::exception & e)
-  {
-    std::cerr << "tfadOcclusionCeiling: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

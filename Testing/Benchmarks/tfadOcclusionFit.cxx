@@ -8,6 +8,7 @@
 //   tfadOcclusionFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadImageDifference.h"
 #include "tfadLodSelector.h"
+#include "tfadMeasurementView.h"
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarArgument.h"
@@ -34,12 +35,9 @@ public:
     , m_TransferFunction(tfad::TransferFunction::Load(tf))
     , m_Selector(m_Reader)
   {
-    tfad::CameraSpec spec;
-    spec.azimuth = 30;
-    spec.elevation = 15;
-    spec.zoom = 1.3;
-    m_Camera = spec.Resolve(m_Reader.Header().geometry);
-    m_Settings.width = m_Settings.height = 256;
+    const tfad::bench::MeasurementView view = tfad::bench::ExperimentView(m_Reader.Header().geometry);
+    m_Camera = view.camera;
+    m_Settings = view.settings;
     m_Reference = Render(m_Selector.Select(Request(tfad::LodScheme::Full, 1, false, {})).selection);
   }
 
@@ -145,17 +143,10 @@ FitGrid(const std::vector<std::unique_ptr<DataSet>> & sets, tfad::LodScheme sche
 int
 main(int argc, char ** argv)
 {
-  if (argc < 2)
-  {
-    std::cerr << "usage: tfadOcclusionFit SIDECAR:TF.json ...\n";
-    return 2;
-  }
-  try
-  {
+  return tfad::bench::RunOverDataSets(argc, argv, "tfadOcclusionFit", [](const std::vector<tfad::bench::DataSetArgument> & dataSets) {
     std::vector<std::unique_ptr<DataSet>> sets;
-    for (int a = 1; a < argc; ++a)
+    for (const auto & [sidecar, tf] : dataSets)
     {
-      const auto [sidecar, tf] = tfad::bench::SplitSidecarArgument(argv[a]);
       sets.push_back(std::make_unique<DataSet>(sidecar, tf));
     }
     FitGrid(sets, tfad::LodScheme::Fast, "c_alpha", kCAlpha, "c_n", kCN, [](double alpha, double n) {
@@ -170,11 +161,5 @@ main(int argc, char ** argv)
               p.lightExponent = exponent;
               return p;
             });
-  }
-  catch (const std::exception & e)
-  {
-    std::cerr << "tfadOcclusionFit: error: " << e.what() << '\n';
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -308,6 +308,20 @@ LodSelector::Select(const SelectionRequest & r)
   const std::size_t                  blocks = metadata.size();
   const sidecar::Header &            header = m_Reader.Header();
   double                             significanceMs = 0, occlusionMs = 0, queueMs = 0;
+  // What a selection can read: content, and the apron around it (as classified in stage 1).
+  const auto read = [&c](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
+  // Every block a selection may read, decoded at L16 exact, to visit(b, voxels) (HQ).
+  const auto decodeEveryReadBlock = [&](const auto & visit) {
+    m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
+    ParallelFor(0, blocks, [&](std::size_t b) {
+      if (read(b))
+      {
+        std::int16_t exact[kBlockVoxels];
+        m_Reader.DecodeBlock(b, Level::L16, exact);
+        visit(b, exact);
+      }
+    });
+  };
 
   // Stage 1: classification and significance (depend on the TF and the kind of significance).
   std::ostringstream key;
@@ -331,8 +345,6 @@ LodSelector::Select(const SelectionRequest & r)
     c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
     c.hulls = {};
     c.stepOpacity.clear();
-    // What a selection can read: content, and the apron around it.
-    const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
     if (kind == SignificanceKind::Fast)
     {
       ParallelFor(0, blocks, [&](std::size_t b) {
@@ -361,17 +373,11 @@ LodSelector::Select(const SelectionRequest & r)
       c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
       const StepOpacityTable stepOpacity(content, r.renderStep);
       std::vector<BlockFaces> faces(blocks);
-      m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
-      ParallelFor(0, blocks, [&](std::size_t b) {
-        if (read(b))
+      decodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
+        faces[b] = FacesOf(exact);
+        if (occlusion)
         {
-          std::int16_t exact[kBlockVoxels];
-          m_Reader.DecodeBlock(b, Level::L16, exact);
-          faces[b] = FacesOf(exact);
-          if (occlusion)
-          {
-            stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
-          }
+          stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
         }
       });
       const BlockGrid & grid = m_Reader.Grid();
@@ -432,15 +438,8 @@ LodSelector::Select(const SelectionRequest & r)
       {
         c.stepOpacity = NoStepOpacity(blocks);
         const StepOpacityTable stepOpacity(*c.content, r.renderStep);
-        const auto read = [&](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
-        m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
-        ParallelFor(0, blocks, [&](std::size_t b) {
-          if (read(b))
-          {
-            std::int16_t exact[kBlockVoxels];
-            m_Reader.DecodeBlock(b, Level::L16, exact);
-            stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
-          }
+        decodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
+          stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
         });
       }
       c.weights = DecodedOcclusionWeights(m_Reader.Grid(), header.geometry, c.stepOpacity,

@@ -207,6 +207,19 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   EXPECT_NE(selector.LastWeights(), tfad::OcclusionWeights(grid, reader.Header().geometry,
                                                            tfad::EstimateBlockOpacity(reader.Metadata(), content, request.renderStep),
                                                            { 0, 0, 1 }, {}, request.renderStep));
+
+  // A selector whose HQ significance was made without occlusion decodes the opacities when a
+  // later request asks for occlusion, and gets the same weights and selection.
+  tfad::LodSelector later(reader);
+  request.occlusion = tfad::OcclusionMode::Off;
+  later.Select(request);
+  EXPECT_TRUE(later.LastWeights().empty());
+  request.occlusion = tfad::OcclusionMode::On;
+  const auto afterwards = later.Select(request);
+  EXPECT_EQ(later.StageCounts().significance, 1u);
+  EXPECT_EQ(later.LastWeights(), weights);
+  EXPECT_EQ(afterwards.selection.levels, expected.levels);
+  EXPECT_EQ(afterwards.selection.precisions, expected.precisions);
 }
 
 TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)

@@ -1,8 +1,15 @@
 #!/usr/bin/env bash
-# The main job on the built-in phantom: write the abdomen phantom (the paper's 512x512x384) as
-# a DICOM series, describe it, store it losslessly as a .tfad sidecar beside the series, render
-# it from the sidecar in full and at what the TF and the viewpoint select, then run the
-# experiment (every scheme at every ratio, measured) and write its report.
+# The main job on the built-in phantom, in about two minutes on 2 cores: write the abdomen
+# phantom (the paper's 512x512x384) as a DICOM series, describe it, store it losslessly as a
+# .tfad sidecar beside the series, render it from the sidecar in full and at Fast 15:1 and
+# compare the two, then measure what accuracy costs in time: full, virtually lossless, HQ, Fast,
+# RecE, Uni and WQ at 8, 15 and 30:1, 256x256 images, 3 timing rounds (medians with the fastest
+# and slowest round), and write the report.
+#
+# The full experiment (every scheme and variant at 4 to 120:1, 512x512, 5 to 10 rounds, the
+# renderer sweep; about 40 minutes on 2 cores) is one command:
+#   tfad experiment out/main-job/abdomen-dicom.tfad --tf ExampleData/TransferFunctions/abdomen.json \
+#     --zoom 1.5 --azimuth 30 --elevation 15 --ratios 4,8,15,30,60,120 -o out/full-experiment
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tfad=./build/Applications/tfad/tfad
@@ -19,5 +26,7 @@ mkdir -p "$out"
 "$tfad" render "$out/abdomen-dicom.tfad" "${view[@]}" --scheme fast --ratio 15 -o "$out/fast-15.exr"
 echo "== fast-15 against full"
 "$tfad" diff "$out/full.exr" "$out/fast-15.exr" -o "$out/fast-15-deltaE.png"
-echo "== experiment (40 to 80 minutes on 2 cores: 5 timing rounds, up to 10 on a busy machine)"
-"$tfad" experiment "$out/abdomen-dicom.tfad" "${view[@]}" --ratios 4,8,15,30,60,120 -o "$out/report"
+echo "== experiment: what accuracy costs in time (about 2 minutes on 2 cores)"
+"$tfad" experiment "$out/abdomen-dicom.tfad" "${view[@]}" --schemes hq,fast,rece,uni,wq --ratios 8,15,30 \
+  --size 256 --repeats 3 --most-repeats 3 --no-sweep --no-occlusion-gain -o "$out/report"
+echo "== report: $out/report/index.html"

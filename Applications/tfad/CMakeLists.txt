@@ -20,7 +20,6 @@ target_link_libraries(tfad PRIVATE nlohmann_json::nlohmann_json tfadIODICOM tfad
 install(TARGETS tfad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 target_compile_definitions(tfad PRIVATE TFAD_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/ExampleData"
-                                        TFAD_REAL_CT_DIR="${TFAD_SHARED_DATA_DIR}/dcm_qa_ct"
                                         TFAD_VERSION="${PROJECT_VERSION}" TFAD_BUILD_TYPE="$<CONFIG>")
 # CLI11 is header-only; Debian's package may or may not ship its CMake config.
 if(TARGET CLI11::CLI11)

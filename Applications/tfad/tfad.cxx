@@ -11,10 +11,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <unistd.h>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace tfad::cli
 {
@@ -25,6 +29,22 @@ AddThreadsOption(CLI::App & command, unsigned & threads)
                                             "ITK_GLOBAL_DEFAULT_NUMBER_OF_THREADS, else the hardware's)")
     ->check(CLI::Range(1u, 1024u))
     ->default_str("");
+}
+
+const CLI::Validator &
+FiniteNumber()
+{
+  static const CLI::Validator finite(
+    [](std::string & text) {
+      double value = 0;
+      if (text.empty() || !CLI::detail::lexical_cast(text, value) || !std::isfinite(value))
+      {
+        return "'" + text + "' is not a finite number";
+      }
+      return std::string();
+    },
+    "NUMBER");
+  return finite;
 }
 
 const CLI::Validator &
@@ -60,6 +80,16 @@ RequireFileOutput(const std::string & path, bool force)
   if (!force && std::filesystem::exists(path, error))
   {
     throw std::runtime_error(path + ": exists; --force replaces it");
+  }
+  // Before the work, not after it: the folder the file goes into.
+  const std::filesystem::path folder = std::filesystem::absolute(path, error).parent_path();
+  if (!std::filesystem::is_directory(folder, error))
+  {
+    throw std::runtime_error(path + ": the folder " + folder.string() + " does not exist");
+  }
+  if (::access(folder.c_str(), W_OK) != 0)
+  {
+    throw std::runtime_error(path + ": the folder " + folder.string() + " is not writable");
   }
 }
 
@@ -102,6 +132,31 @@ CommandName(const CLI::App & app)
 {
   return app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name();
 }
+/** The arguments with options given before the command moved after it, as git takes
+ *  `git -C DIR status`: `tfad --threads 1 info X` is `tfad info --threads 1 X`. Alone or before
+ *  no command (`tfad --version`, `tfad --help`) they stay where they are. */
+std::vector<std::string>
+CommandFirst(int argc, char ** argv, CLI::App & app)
+{
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0].empty() || args[0][0] != '-')
+  {
+    return args;
+  }
+  const auto isCommand = [&](const std::string & word) {
+    const auto commands = app.get_subcommands({});
+    return std::any_of(commands.begin(), commands.end(), [&](const CLI::App * c) { return c->get_name() == word; });
+  };
+  for (std::size_t k = 1; k < args.size(); ++k)
+  {
+    if (isCommand(args[k]))
+    {
+      std::rotate(args.begin(), args.begin() + std::ptrdiff_t(k), args.begin() + std::ptrdiff_t(k + 1));
+      break;
+    }
+  }
+  return args;
+}
 } // namespace
 
 int
@@ -128,7 +183,9 @@ main(int argc, char ** argv)
   tfad::cli::HideEmptyDefaults(app);
   try
   {
-    app.parse(argc, argv);
+    std::vector<std::string> args = CommandFirst(argc, argv, app);
+    std::reverse(args.begin(), args.end()); // CLI11 takes them last first
+    app.parse(args);
   }
   catch (const CLI::ParseError & e)
   {
@@ -137,7 +194,7 @@ main(int argc, char ** argv)
       return app.exit(e);
     }
     const std::string command = CommandName(app);
-    if (command.empty() && argc > 1 && argv[1][0] != '-')
+    if (command.empty() && argc > 1 && argv[1][0] != '-') // an unknown command
     {
       std::string commands;
       for (const CLI::App * sub : app.get_subcommands({}))
@@ -149,6 +206,12 @@ main(int argc, char ** argv)
     }
     std::cerr << "tfad" << command << ": error: " << e.what() << "\nRun 'tfad" << command
               << " --help' for the options.\n";
+    return 2;
+  }
+  catch (const tfad::cli::UsageError & e)
+  {
+    const std::string command = CommandName(app);
+    std::cerr << "tfad" << command << ": error: " << e.what() << "\nRun 'tfad" << command << " --help' for the options.\n";
     return 2;
   }
   catch (const itk::ExceptionObject & e)

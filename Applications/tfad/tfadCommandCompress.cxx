@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadReadableText.h"
 #include "tfadLevel.h"
 #include "tfadProgressBar.h"
 #include "tfadSidecarWriter.h"
@@ -105,8 +106,7 @@ RunCompress(const CompressArguments & args)
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::uint64_t count = volume.geometry.VoxelCount();
   const double        voxels = double(count);
-  std::cout << std::fixed << std::setprecision(3) << "wrote " << output << " in " << std::setprecision(2) << seconds
-            << " s ("
+  std::cout << std::fixed << std::setprecision(3) << "wrote " << output << " in " << DurationText(seconds) << " ("
             << (options.quantization != std::array<std::uint16_t, 4>{ 1, 1, 1, 1 } ? "lossy, WQ"
                 : input.resampled ? "lossless against the resampled grid, not the slices as stored"
                                   : "lossless")

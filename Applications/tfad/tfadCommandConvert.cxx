@@ -25,7 +25,10 @@ void
 RunConvert(const ConvertArguments & args)
 {
   RequireWritableImageFile(args.output);
-  RequireFileOutput(args.output, args.force);
+  for (const std::string & file : ImageFileOutputs(args.output))
+  {
+    RequireFileOutput(file, args.force);
+  }
   UseThreads(args.threads);
   DicomReadOptions options;
   options.seriesUID = args.series;
@@ -49,7 +52,7 @@ RegisterConvertCommand(CLI::App & app)
   auto   args = std::make_shared<ConvertArguments>();
   auto * command = app.add_subcommand("convert", "Write a DICOM series as an image file through ITK");
   command->add_option("input", args->input, "DICOM folder or file")->required();
-  command->add_option("-o,--output", args->output, "Output image: .nrrd, .mha, .nii or .nii.gz")->required();
+  command->add_option("-o,--output", args->output, "Output image: .nrrd, .mha, .mhd (with its .raw), .nii or .nii.gz")->required();
   command->add_option("--series", args->series, "SeriesInstanceUID to convert (default: the most slices)");
   command->add_option("--values", args->values, "modality (HU for CT; the default) or stored")
     ->check(CLI::IsMember({ "modality", "stored" }));

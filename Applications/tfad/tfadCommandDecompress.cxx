@@ -73,20 +73,46 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level 
   writer.Commit();
 }
 
+/** An image file tfad writes, or a folder for a DICOM series: named without an extension or ending in '/'. */
+void
+RequireKnownOutput(const std::string & output)
+{
+  const bool folder = output.back() == '/' || std::filesystem::path(output).extension().empty();
+  if (!IsWritableImageFile(output) && !folder)
+  {
+    std::string known;
+    for (const std::string & extension : WritableImageExtensions())
+    {
+      known += (known.empty() ? "" : ", ") + extension;
+    }
+    throw UsageError(output + ": not a file type tfad writes; give " + known +
+                     ", or a folder for a DICOM series (a name without an extension, or ending in /)");
+  }
+}
+
 void
 RunDecompress(const DecompressArguments & args)
 {
   UseThreads(args.threads);
+  RequireKnownOutput(args.output);
+  std::string output = args.output; // "DIR/" is the folder DIR
+  while (output.size() > 1 && output.back() == '/')
+  {
+    output.pop_back();
+  }
   const Level         level = LevelOfSide(args.level);
   const SidecarReader reader(OpenSidecarSource(args.input));
-  const bool          toImageFile = IsWritableImageFile(args.output);
+  const bool toImageFile = IsWritableImageFile(output);
   if (toImageFile)
   {
-    RequireFileOutput(args.output, args.force);
+    for (const std::string & file : ImageFileOutputs(output))
+    {
+      RequireFileOutput(file, args.force);
+    }
   }
   else
   {
-    RequireNewOrEmptyFolder(args.output);
+    RequireNewOrEmptyFolder(output);
   }
   const auto          image = MakeStoredImage(reader.Header().geometry, reader.Path());
   {
@@ -95,13 +121,13 @@ RunDecompress(const DecompressArguments & args)
   }
   if (toImageFile)
   {
-    WriteImageFile(*image, reader.Header().encoding, args.values == "modality", args.output);
+    WriteImageFile(*image, reader.Header().encoding, args.values == "modality", output);
   }
   else
   {
-    WriteDicomSeries(reader, *image, level, args.output);
+    WriteDicomSeries(reader, *image, level, output);
   }
-  std::cout << "wrote " << args.output << " at " << LevelName(level) << " (read " << reader.BytesRead() << " of "
+  std::cout << "wrote " << output << " at " << LevelName(level) << " (read " << reader.BytesRead() << " of "
             << reader.FileBytes() << " bytes)\n";
   PrintTransfer(std::cout, reader);
 }
@@ -114,7 +140,7 @@ RegisterDecompressCommand(CLI::App & app)
   auto * command = app.add_subcommand("decompress", "Reconstruct a .tfad sidecar as an image file or a DICOM series");
   command->add_option("input", args->input, ".tfad sidecar")->required();
   command->add_option("-o,--output", args->output,
-                      "Image file (.nrrd, .mha, .nii, .nii.gz), or else a new folder for a DICOM series")
+                      "Image file (.nrrd, .mha, .mhd, .nii, .nii.gz), or a new folder for a DICOM series (no extension, or ending in /)")
     ->required();
   command->add_option("--level", args->level, "Level of every block: 16 (full), 8, 4, 2 or 1")
     ->check(CLI::IsMember({ 1u, 2u, 4u, 8u, 16u }));

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -28,6 +29,15 @@ RunDiff(const DiffArguments & args)
   if (!args.map.empty())
   {
     RequireFileOutput(args.map, args.force);
+  }
+  for (const std::string & image : { args.a, args.b })
+  {
+    if (std::filesystem::path(image).extension() != ".exr")
+    {
+      // A PNG holds 8-bit sRGB composited over a background: ΔE is measured on the linear float render.
+      throw UsageError(image + ": tfad diff compares OpenEXR renders (.exr, as tfad render -o X.exr writes them), "
+                               "not 8-bit images");
+    }
   }
   const RgbaImage a = ReadExr(args.a), b = ReadExr(args.b);
   if (a.width != b.width || a.height != b.height)

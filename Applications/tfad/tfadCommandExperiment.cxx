@@ -4,6 +4,7 @@
 #include "tfadPaperTables.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadProgressBar.h"
+#include "tfadReadableText.h"
 #include "tfadSidecarWriter.h"
 #include "tfadSvgPlot.h"
 #include "tfadTFADImageIO.h"
@@ -34,8 +35,10 @@ struct ExperimentArguments
   double                   azimuth = 30, elevation = 15, zoom = 1.3, step = 0.5;
   std::size_t              size = 512;
   std::string              occlusion = "auto";
-  std::string              realCt = TFAD_REAL_CT_DIR; ///< where --paper finds the real CT series
+  std::string              realCt; ///< where --paper finds the real CT series; empty: they are left out
   unsigned                 repeats = ExperimentSettings{}.repeats;
+  unsigned                 mostRepeats = 0;
+  bool                     noOcclusionGain = false;
   bool                     noSweep = false, paper = false, quick = false, force = false;
   SeriesOptions            series;
   unsigned                 threads = 0;
@@ -155,6 +158,8 @@ ApplyArguments(const ExperimentArguments & args, const CLI::App & command, Exper
   settings.occlusion = ParseOcclusionMode(args.occlusion);
   settings.renderSweep = !args.noSweep;
   settings.repeats = args.repeats;
+  settings.mostRepeats = args.mostRepeats;
+  settings.occlusionGain = !args.noOcclusionGain;
   ValidateCamera(settings.camera);
   ValidateRenderSettings(settings.render);
   for (const double ratio : settings.ratios)
@@ -183,7 +188,11 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
   }
   // The shared real CT series too, with a TF for their anatomy, when they are there.
   std::vector<std::string> realCt;
-  for (const std::string & series : RealCtSeries())
+  if (args.realCt.empty())
+  {
+    std::cerr << "note: no --real-ct DIR: the real CT series (philips-s2010, philips-tilt-s3010) are left out\n";
+  }
+  for (const std::string & series : args.realCt.empty() ? std::vector<std::string>{} : RealCtSeries())
   {
     const fs::path dicom = fs::path(args.realCt) / series;
     if (!fs::is_directory(dicom))
@@ -202,9 +211,9 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
   }
   std::ostringstream tables;
   PrintPaperTables(results[0], results[1], results[2], tables);
-  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 60;
-  tables << "\n" << (args.quick ? "quick (phantoms at a quarter of the paper's size), " : "") << "ran in " << minutes
-         << " minutes\n";
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  tables << "\n" << (args.quick ? "quick (phantoms at a quarter of the paper's size), " : "") << "ran in "
+         << DurationText(seconds) << "\n";
   std::ofstream(folder / "paper-tables.txt") << tables.str();
   std::ofstream index(folder / "index.html");
   index << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>TFAD: the paper's setting</title>"
@@ -226,13 +235,15 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
 {
   UseThreads(args.threads);
   const fs::path folder(args.output);
-  if (!args.force)
+  std::error_code error;
+  if (!args.force && fs::exists(folder, error) && !(fs::is_directory(folder, error) && fs::is_empty(folder, error)))
   {
-    RequireNewOrEmptyFolder(args.output);
+    throw std::runtime_error(args.output + ": exists and is not an empty folder; choose a new one, or --force writes "
+                                           "the report into it (replacing the report's own files, keeping the others)");
   }
-  fs::create_directories(folder);
   if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
   {
+    fs::create_directories(folder);
     RunPaper(args, command, folder);
     return;
   }
@@ -251,7 +262,8 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
   settings.transferFunction = TransferFunction::Load(tfPath);
   settings.name = !args.phantom.empty() ? args.phantom : fs::path(args.input).filename().string();
   ApplyArguments(args, command, settings);
-  PlanRuns(settings, false); // bad settings fail before any work
+  PlanRuns(settings, false); // bad settings fail before any work, and before the folder is made
+  fs::create_directories(folder);
   const std::string      sidecar = SidecarFor(args, folder);
   const ExperimentResult result = RunInto(sidecar, settings, folder);
   PrintHeadline(result, std::cout);
@@ -274,8 +286,8 @@ RegisterExperimentCommand(CLI::App & app)
   command->add_option("--schemes", args->schemes, "Of hq,fast,hq-levels,fast-levels,fast-exact,rece,rece-levels,uni,wq,hq+wq (default all; -levels: without precision "
                       "layers; fast-exact: Fast on unrounded meta-data); full and VL always run")
     ->delimiter(',');
-  command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)");
-  command->add_option("--elevation", args->elevation, "Viewpoint, degrees");
+  command->add_option("--azimuth", args->azimuth, "Viewpoint, degrees (as for render)")->check(FiniteNumber());
+  command->add_option("--elevation", args->elevation, "Viewpoint, degrees")->check(FiniteNumber());
   command->add_option("--zoom", args->zoom, "1 fits the volume")->check(PositiveNumber());
   command->add_option("--size", args->size, "Image width and height")->check(CLI::Range(16, 4096));
   command->add_option("--step", args->step, "Render step in mm")->check(PositiveNumber());
@@ -283,11 +295,15 @@ RegisterExperimentCommand(CLI::App & app)
     ->check(CLI::IsMember(OcclusionModeNames()));
   command->add_option("--repeats", args->repeats, "Timing rounds, each visiting every run once (up to twice as many while a spread exceeds 20%)")
     ->check(CLI::Range(1, 100));
+  command->add_option("--most-repeats", args->mostRepeats, "The most timing rounds while a spread exceeds 20% (default: twice --repeats)")
+    ->check(CLI::Range(1, 200))
+    ->default_str("");
   command->add_flag("--no-sweep", args->noSweep, "Leave out the step-length and pre-integration sweep");
+  command->add_flag("--no-occlusion-gain", args->noOcclusionGain, "Leave out HQ and Fast rerun without occlusion");
   command->add_flag("--paper", args->paper,
                     "The paper's setting: heart, chest, abdomen at the paper's sizes, tables 1-4; and the real CT series");
-  command->add_option("--real-ct", args->realCt, "Where --paper finds philips-s2010 and philips-tilt-s3010")
-    ->capture_default_str();
+  command->add_option("--real-ct", args->realCt,
+                      "The folder where --paper finds philips-s2010 and philips-tilt-s3010 (default: none, left out)");
   command->add_flag("--quick", args->quick, "Phantoms at a quarter of their size, 256x256 images (alone: --paper --quick)");
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
   command->add_flag("-f,--force", args->force,

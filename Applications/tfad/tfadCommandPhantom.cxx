@@ -1,4 +1,5 @@
 #include "tfadCommands.h"
+#include "tfadReadableText.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadProgressBar.h"
 #include "tfadSliceStack.h"
@@ -50,7 +51,7 @@ RunPhantom(const PhantomArguments & args)
   const WrittenPhantomSeries written = WritePhantomSeries(phantom, options, args.output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "wrote " << written.slicesWritten << " slices of " << written.size[0] << "x" << written.size[1] << " ("
-            << args.name << " phantom, seed " << args.seed << ") to " << args.output << " in " << seconds << " s\n"
+            << args.name << " phantom, seed " << args.seed << ") to " << args.output << " in " << DurationText(seconds) << "\n"
             << "series UID " << written.attributes.seriesInstanceUID << '\n';
 }
 } // namespace

@@ -6,6 +6,7 @@
 #include "tfadItkImageAdapters.h"
 #include "tfadTFADImageIO.h"
 #include "tfadProgressBar.h"
+#include "tfadReadableText.h"
 #include "tfadRayCastImageFilter.h"
 #include "tfadImageFiles.h"
 #include "tfadScene.h"
@@ -49,7 +50,7 @@ struct RenderArguments
   std::string         compositing;                                 // empty = scene's, else the TF's
   std::string         sampling;                                    // "adaptive" / "fixed", empty = scene's
   LodOptions          lod;
-  // For .tfad input. Expand stays the default until interblock rendering is as fast (issue 11).
+  // For .tfad input: each block sampled at its own level (interblock), or decoded back to 16^3 (expand).
   std::string         interpolation = "interblock";
   bool                force = false;
   unsigned            threads = 0;
@@ -245,12 +246,17 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
   if (scene.lod.scheme == LodScheme::VirtuallyLossless)
   {
     // With a camera, virtually lossless is verified: HQ at the highest ratio whose render stays within the limits.
-    const VirtuallyLosslessResult found =
-      SearchVirtuallyLossless(reader, selector, request, camera, scene.settings, scene.background);
+    VirtuallyLosslessResult found;
+    {
+      ProgressBar progress("searching for virtually lossless");
+      found = SearchVirtuallyLossless(reader, selector, request, camera, scene.settings, scene.background, {},
+                                      progress.Callback());
+    }
     outcome = found.outcome;
-    std::cout << "  search    HQ at " << std::fixed << std::setprecision(2) << found.ratio << ":1 after "
-              << found.probes << " renders, " << found.milliseconds << " ms: dE_RMS " << std::setprecision(4)
-              << found.probe.rmsDeltaE << ", max dE " << found.probe.maxDeltaE << " against the full render\n"
+    std::cout << "  search    " << CountText(found.probes, "render") << " in " << DurationText(found.milliseconds / 1000)
+              << ": " << std::fixed << std::setprecision(2) << outcome.achievedRatio << ":1 (HQ's target "
+              << found.ratio << ":1) renders within dE_RMS " << std::setprecision(4) << found.probe.rmsDeltaE
+              << ", max dE " << found.probe.maxDeltaE << " of the full render\n"
               << std::defaultfloat << std::setprecision(6);
   }
   else
@@ -264,7 +270,7 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
     ProgressBar progress("decoding");
     UpdateMultiresolutionVolume(reader, outcome.selection, volume, progress.Callback());
   }
-  std::cout << "  decoding  " << MillisecondsSince(start) << " ms\n";
+  std::cout << "  decoding  " << DurationText(MillisecondsSince(start) / 1000) << "\n";
   PrintTransfer(std::cout, reader);
   PrintResident(volume.MemoryBytes(), geometry);
   const VolumeRenderer renderer(volume, geometry, *scene.transferFunction, reader.Header().encoding, scene.settings);
@@ -314,16 +320,27 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   Camera      camera;
   RgbaImage   image;
   double      milliseconds = 0;
-  if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()) && args.interpolation == "interblock")
+  const bool sidecar = TFADImageIO::New()->CanReadFile(scene.volume.c_str());
+  // The default is what TFAD is for, a fraction of the data; a user who expects every voxel is told.
+  const auto noteDefaultScheme = [&] {
+    if (args.scene.empty() && command.get_option("--scheme")->count() == 0)
+    {
+      std::cerr << "note: no --scheme: rendering " << LodSchemeName(scene.lod.scheme) << " at " << scene.lod.ratio
+                << ":1, which is lossy (--scheme full reads every block)\n";
+    }
+  };
+  if (sidecar && args.interpolation == "interblock")
   {
     const SidecarReader reader(OpenSidecarSource(scene.volume));
+    noteDefaultScheme();
     camera = scene.camera.Resolve(reader.Header().geometry);
     image = RenderMultiresolution(reader, scene, camera, milliseconds);
   }
-  else if (TFADImageIO::New()->CanReadFile(scene.volume.c_str()))
+  else if (sidecar)
   {
     // Expanded: every selected block decoded back to 16^3 into a full-resolution volume.
     const auto reader = std::make_shared<const SidecarReader>(OpenSidecarSource(scene.volume));
+    noteDefaultScheme();
     camera = scene.camera.Resolve(reader->Header().geometry);
     auto decoder = AdaptiveDecompressionImageFilter::New();
     decoder->SetSidecar(reader);
@@ -340,7 +357,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
       decoder->RemoveAllObservers();
     }
     PrintSelection(std::cout, decoder->GetOutcome(), scene.lod, reader->Grid().BlockCount());
-    std::cout << "  decoding  " << decoder->GetDecodeMilliseconds() << " ms\n";
+    std::cout << "  decoding  " << DurationText(decoder->GetDecodeMilliseconds() / 1000) << "\n";
     PrintTransfer(std::cout, *reader);
     PrintResident(2 * reader->Header().geometry.VoxelCount(), reader->Header().geometry);
     input.image = decoder->GetOutput();
@@ -367,8 +384,8 @@ RunRender(const RenderArguments & args, const CLI::App & command)
     image = RenderImage(input, scene, camera, threads, milliseconds);
   }
   WriteOutputs(image, scene.background, outputs);
-  std::cout << "rendered " << image.width << "x" << image.height << " in " << milliseconds << " ms ("
-            << threads << " threads, step " << scene.settings.step << " mm, pre-integration "
+  std::cout << "rendered " << image.width << "x" << image.height << " in " << DurationText(milliseconds / 1000) << " ("
+            << CountText(threads, "thread") << ", step " << scene.settings.step << " mm, pre-integration "
             << (scene.settings.preIntegration ? "on" : "off") << ", shading " << ShadingText(scene)
             << ", sampling " << (scene.settings.adaptiveSampling ? "adaptive" : "fixed") << ")\nwrote "
             << (outputs.exr.empty() ? outputs.png : outputs.exr + " and " + outputs.png) << '\n';
@@ -391,7 +408,10 @@ RegisterRenderCommand(CLI::App & app)
   command->add_option("--series", args->series.series, "SeriesInstanceUID to read (default: the most slices)");
   args->view.Add(*command);
   command->add_option("--step", args->step, "Sampling step in mm")->check(PositiveNumber());
-  command->add_option("--background", args->background, "Background r,g,b (linear, 0..1; default: the scene's, else black)")->delimiter(',')->expected(3);
+  command->add_option("--background", args->background, "Background r,g,b (linear, 0..1; default: the scene's, else black)")
+    ->delimiter(',')
+    ->expected(3)
+    ->check(FiniteNumber());
   command->add_option("--pre-integration", args->preIntegration, "on or off (default: the scene's, else on)")
     ->check(CLI::IsMember({ "on", "off" }));
   command->add_option("--shading", args->shading,

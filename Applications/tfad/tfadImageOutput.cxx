@@ -8,16 +8,65 @@
 #include <itkImageFileWriter.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 
 namespace tfad::cli
 {
 namespace
 {
+namespace fs = std::filesystem;
+
 bool
 EndsWith(const std::string & text, const std::string & suffix)
 {
   return text.size() >= suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/** The voxel file of a MetaImage header written as `header`: beside it, with its stem. */
+fs::path
+MetaImageDataFile(const std::string & header)
+{
+  return fs::path(header).replace_extension(".raw");
+}
+
+/** Removes a file, if it is still there, when it goes out of scope. */
+struct RemovedAtExit
+{
+  fs::path path;
+  ~RemovedAtExit()
+  {
+    std::error_code ignored;
+    if (!path.empty())
+    {
+      fs::remove(path, ignored);
+    }
+  }
+};
+
+/** A MetaImage header (.mhd) names its voxel file: the one written beside the temporary header
+ *  takes the final name, and the header is made to name it, before the header is committed. */
+void
+MoveMetaImageData(const AtomicFile & header)
+{
+  const fs::path written = MetaImageDataFile(header.TemporaryPath()), final = MetaImageDataFile(header.FinalPath());
+  std::ifstream  in(header.TemporaryPath());
+  std::string    text, line;
+  while (std::getline(in, line))
+  {
+    text += (line.rfind("ElementDataFile", 0) == 0 ? "ElementDataFile = " + final.filename().string() : line) + '\n';
+  }
+  in.close();
+  std::ofstream out(header.TemporaryPath(), std::ios::trunc);
+  out << text;
+  out.close();
+  std::error_code error;
+  fs::rename(written, final, error);
+  if (!out || error)
+  {
+    throw std::runtime_error(final.string() + ": cannot write (" + (error ? error.message() : "header") + ")");
+  }
 }
 
 template <typename TImage>
@@ -25,10 +74,13 @@ void
 WriteAtomically(const TImage * image, const std::string & path)
 {
   AtomicFile file(path);
-  auto       writer = itk::ImageFileWriter<TImage>::New();
+  const bool metaImage = EndsWith(path, ".mhd");
+  // A failed write leaves no voxel file of the temporary header behind.
+  const RemovedAtExit leftover{ metaImage ? MetaImageDataFile(file.TemporaryPath()) : fs::path() };
+  auto writer = itk::ImageFileWriter<TImage>::New();
   writer->SetInput(image);
   writer->SetFileName(file.TemporaryPath());
-  writer->UseCompressionOn();
+  writer->SetUseCompression(!metaImage); // .mhd: a header and a plain .raw, as other tools expect
   try
   {
     writer->Update();
@@ -54,6 +106,10 @@ WriteAtomically(const TImage * image, const std::string & path)
     }
     throw std::runtime_error(path + ": cannot write; read back, the file " + problem);
   }
+  if (metaImage)
+  {
+    MoveMetaImageData(file);
+  }
   file.Commit();
 }
 
@@ -73,10 +129,34 @@ ModalityImage(const StoredImage & stored, const StoredValueEncoding & e)
 }
 } // namespace
 
+const std::vector<std::string> &
+WritableImageExtensions()
+{
+  static const std::vector<std::string> extensions{ ".nrrd", ".mha", ".mhd", ".nii", ".nii.gz" };
+  return extensions;
+}
+
+std::vector<std::string>
+ImageFileOutputs(const std::string & path)
+{
+  if (EndsWith(path, ".mhd"))
+  {
+    return { path, MetaImageDataFile(path).string() };
+  }
+  return { path };
+}
+
 bool
 IsWritableImageFile(const std::string & path)
 {
-  return EndsWith(path, ".nrrd") || EndsWith(path, ".mha") || EndsWith(path, ".nii") || EndsWith(path, ".nii.gz");
+  for (const std::string & extension : WritableImageExtensions())
+  {
+    if (EndsWith(path, extension))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 void
@@ -84,7 +164,7 @@ RequireWritableImageFile(const std::string & path)
 {
   if (!IsWritableImageFile(path))
   {
-    throw std::runtime_error(path + ": unsupported output format (use .nrrd, .mha, .nii or .nii.gz)");
+    throw std::runtime_error(path + ": unsupported output format (use .nrrd, .mha, .mhd, .nii or .nii.gz)");
   }
 }
 

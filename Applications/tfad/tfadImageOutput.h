@@ -5,10 +5,15 @@
 #include "tfadStoredValueEncoding.h"
 
 #include <string>
+#include <vector>
 
 namespace tfad::cli
 {
-/** True for the image files `WriteImageFile` can write (.nrrd, .mha, .nii, .nii.gz). */
+/** The endings of the image files `WriteImageFile` can write: .nrrd, .mha, .mhd (with its .raw), .nii, .nii.gz. */
+const std::vector<std::string> & WritableImageExtensions();
+/** The files an image output makes: the path, and for .mhd the .raw beside it. */
+std::vector<std::string> ImageFileOutputs(const std::string & path);
+/** True for the image files `WriteImageFile` can write. */
 bool IsWritableImageFile(const std::string & path);
 /** Throws std::runtime_error naming the file unless IsWritableImageFile. */
 void RequireWritableImageFile(const std::string & path);

@@ -9,9 +9,9 @@ namespace tfad::cli
 void
 ViewOptions::Add(CLI::App & command)
 {
-  command.add_option("--azimuth", m_Azimuth, "Degrees about the head-foot axis (0: from the front)");
-  command.add_option("--elevation", m_Elevation, "Degrees towards the head");
-  command.add_option("--roll", m_Roll, "Degrees about the view direction");
+  command.add_option("--azimuth", m_Azimuth, "Degrees about the head-foot axis (0: from the front)")->check(FiniteNumber());
+  command.add_option("--elevation", m_Elevation, "Degrees towards the head")->check(FiniteNumber());
+  command.add_option("--roll", m_Roll, "Degrees about the view direction")->check(FiniteNumber());
   command.add_option("--zoom", m_Zoom, "1 fits the volume")->check(PositiveNumber());
   command.add_option("--projection", m_Projection, "orthographic or perspective")
     ->check(CLI::IsMember({ "orthographic", "perspective" }));

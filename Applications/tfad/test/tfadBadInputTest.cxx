@@ -89,7 +89,10 @@ TEST(BadInput, ViewParametersOutsideTheirRangesAreRefusedOnTheCommandLineAndInSc
                              (folder / "r.exr").string() + " ";
   // Usage errors (exit 2) from the flags' own checks, the rest (exit 1) from the scene's validation.
   for (const auto & [flags, exitCode, message] :
-       { std::tuple{ "--azimuth nan", 1, "camera.azimuth nan: must be a number from -1e+06 to 1e+06" },
+       { std::tuple{ "--azimuth nan", 2, "--azimuth: 'nan' is not a finite number\nRun 'tfad render --help' for the options." },
+         std::tuple{ "--azimuth ''", 2, "--azimuth: '' is not a finite number\nRun 'tfad render --help' for the options." },
+         std::tuple{ "--elevation ''", 2, "--elevation: '' is not a finite number\nRun 'tfad render --help' for the options." },
+         std::tuple{ "--roll ''", 2, "--roll: '' is not a finite number\nRun 'tfad render --help' for the options." },
          std::tuple{ "--zoom nan", 2, "--zoom: 'nan' is not a positive number\nRun 'tfad render --help' for the options." },
          std::tuple{ "--step 1e-300", 1, "step 1e-300: must be a number from 0.01 to 100" },
          std::tuple{ "--step -1", 2, "--step: '-1' is not a positive number\nRun 'tfad render --help' for the options." },
@@ -99,12 +102,19 @@ TEST(BadInput, ViewParametersOutsideTheirRangesAreRefusedOnTheCommandLineAndInSc
     EXPECT_EQ(result.exitCode, exitCode) << flags;
     EXPECT_EQ(result.err, std::string("tfad render: error: ") + message + "\n");
   }
+  for (const char * background : { "--background 0,'',1", "--background ''" })
+  {
+    const Result result = Tfad(render + background);
+    EXPECT_EQ(result.exitCode, 2) << background;
+    EXPECT_EQ(result.err.rfind("tfad render: error: --background: ", 0), 0u) << result.err;
+  }
   std::ofstream(folder / "scene.json") << R"({"camera": {"viewAngle": 180, "projection": "perspective"}})";
   const Result scene = Tfad(render + "--scene " + (folder / "scene.json").string());
   EXPECT_EQ(scene.err, "tfad render: error: " + (folder / "scene.json").string() +
                          ": camera.viewAngle 180: must be a number from 1 to 170\n");
   const Result select = Tfad("select " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " --elevation inf");
-  EXPECT_EQ(select.err, "tfad select: error: camera.elevation inf: must be a number from -1e+06 to 1e+06\n");
+  EXPECT_EQ(select.exitCode, 2);
+  EXPECT_EQ(select.err, "tfad select: error: --elevation: 'inf' is not a finite number\nRun 'tfad select --help' for the options.\n");
   EXPECT_FALSE(fs::exists(folder / "r.exr"));
   EXPECT_FALSE(fs::exists(folder / "r.png"));
 }
@@ -115,9 +125,11 @@ TEST(BadInput, RenderOutputsAreChosenByExtensionAndAppearTogetherOrNotAtAll)
   const std::string render = "render " + (folder / "v.tfad").string() + " --tf " + kTransferFunction +
                              " --width 64 --height 64 -o ";
   const Result      unreachable = Tfad(render + (folder / "x.exr").string() + " --png " + (folder / "no" / "x.png").string());
+  // The folder is checked before the work.
   EXPECT_EQ(unreachable.exitCode, 1);
-  EXPECT_TRUE(Contains(unreachable.err, (folder / "no" / "x.png").string() + ": cannot create the PNG file"))
-    << unreachable.err;
+  EXPECT_EQ(unreachable.err, "tfad render: error: " + (folder / "no" / "x.png").string() + ": the folder " +
+                               (folder / "no").string() + " does not exist\n");
+  EXPECT_TRUE(unreachable.out.empty()) << unreachable.out;
   EXPECT_FALSE(fs::exists(folder / "x.exr"));
 
   const Result png = Tfad(render + (folder / "r.png").string());
@@ -178,8 +190,8 @@ TEST(BadInput, MessagesHaveOneFormAndSayWhy)
       << command;
   }
   const Result create = Tfad("compress " + (folder / "dicom").string() + " -o " + (folder / "none" / "x.tfad").string());
-  EXPECT_EQ(create.err, "tfad compress: error: " + (folder / "none" / "x.tfad").string() +
-                          ": file: cannot create the file (No such file or directory)\n");
+  EXPECT_EQ(create.err, "tfad compress: error: " + (folder / "none" / "x.tfad").string() + ": the folder " +
+                          (folder / "none").string() + " does not exist\n");
   const Result unknown = Tfad("bogus");
   EXPECT_EQ(unknown.exitCode, 2);
   EXPECT_EQ(unknown.err, "tfad: 'bogus' is not a tfad command; the commands are phantom, info, convert, compress, "

@@ -283,10 +283,13 @@ TEST(CommandLine, SelectAndRenderFromASidecar)
   // With a camera the render verifies it: the search's render against the full one.
   std::smatch found;
   ASSERT_TRUE(std::regex_search(render.out, found,
-                                std::regex(R"(search    HQ at [0-9.]+:1 after [0-9]+ renders, [0-9.]+ ms: dE_RMS ([0-9.]+), max dE ([0-9.]+) against the full render)")))
+                                std::regex(R"(search    [0-9]+ renders in [0-9.]+ m?s: ([0-9.]+):1 \(HQ's target [0-9.]+:1\) renders within dE_RMS ([0-9.]+), max dE ([0-9.]+) of the full render)")))
     << render.out;
-  EXPECT_LE(std::stod(found[1]), 0.1);
-  EXPECT_LE(std::stod(found[2]), 10.0);
+  EXPECT_LE(std::stod(found[2]), 0.1);
+  EXPECT_LE(std::stod(found[3]), 10.0);
+  // The summary agrees with itself: the ratio found is the one read, and the stages are those of every probe.
+  EXPECT_TRUE(Contains(render.out, "  ratio     " + found[1].str() + ":1 against 12 bits per voxel")) << render.out;
+  EXPECT_FALSE(Contains(render.out, "stages    significance 0.00 ms")) << render.out;
   EXPECT_TRUE(fs::exists(folder / "vl.png"));
   const Result bad = Tfad("select " + sidecar + " --tf " + tf + " --scheme best");
   EXPECT_NE(bad.exitCode, 0);
@@ -368,9 +371,9 @@ TEST(CommandLine, ExperimentOnAPhantomSeriesWritesTheReport)
   {
     EXPECT_TRUE(Contains(run.out, part)) << part << "\n" << run.out;
   }
-  // full, VL with and without precision layers, HQ and Fast at two ratios, Uni, then HQ and
-  // Fast without occlusion: 12 runs.
-  EXPECT_TRUE(Contains(run.out, "(12 runs;")) << run.out;
+  // full, VL, HQ and Fast at two ratios, Uni, then HQ and Fast without occlusion: 11 runs (VL on
+  // levels alone only beside a levels-only scheme).
+  EXPECT_TRUE(Contains(run.out, "(11 runs;")) << run.out;
   EXPECT_TRUE(fs::exists(folder / "report" / "index.html"));
   EXPECT_TRUE(fs::exists(folder / "report" / "volume.tfad")); // the series, compressed for the run
 

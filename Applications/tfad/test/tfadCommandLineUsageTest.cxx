@@ -99,7 +99,7 @@ TEST(CommandLineUsage, HelpStatesEveryDefault)
   const Result render = Tfad("render --help");
   EXPECT_TRUE(Contains(render.out, "--threads UINT:UINT in [1 - 1024]\n")) << render.out; // not "=0"
   for (const char * part : { "--step FLOAT:POSITIVE=0.5", "--ratio FLOAT:FLOAT in [1 - 1e+06]=15",
-                             "--scheme TEXT:{full,virtually-lossless,hq,fast,rece,uni}=fast", "--azimuth FLOAT=0",
+                             "--scheme TEXT:{full,virtually-lossless,hq,fast,rece,uni}=fast", "--azimuth FLOAT:NUMBER=0",
                              "--width UINT:INT in [1 - 16384]=512" })
   {
     EXPECT_TRUE(Contains(render.out, part)) << part << "\n" << render.out;
@@ -297,4 +297,55 @@ TEST(CommandLineUsage, SlicerPresetsRenderAsTheyAsk)
   const Result bad = Tfad(render + ":Test-MIP --compositing average");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_TRUE(Contains(bad.err, "tfad render: error: --compositing: average not in {composite,mip,minip}")) << bad.err;
+}
+
+TEST(CommandLineUsage, WhatANewUserTripsOnIsSaidOrDoneAsExpected)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  MakeSeriesAndSidecar(folder);
+  const std::string sidecar = (folder / "v.tfad").string();
+  // Options before the command, as git takes them.
+  const Result info = Tfad("--threads 1 info " + sidecar);
+  EXPECT_EQ(info.exitCode, 0) << info.err;
+  EXPECT_TRUE(Contains(info.out, "TFAD sidecar")) << info.out;
+  // decompress: .mhd is MetaImage, header and raw; an unknown extension is refused naming the known.
+  const Result mhd = Tfad("decompress " + sidecar + " -o " + (folder / "x.mhd").string());
+  ASSERT_EQ(mhd.exitCode, 0) << mhd.err;
+  EXPECT_TRUE(Contains(Slurp(folder / "x.mhd"), "\nElementDataFile = x.raw\n")) << Slurp(folder / "x.mhd");
+  EXPECT_EQ(fs::file_size(folder / "x.raw"), 2u * 40 * 36 * 24);
+  const Result again = Tfad("decompress " + sidecar + " -o " + (folder / "y.mhd").string() + " --values stored");
+  EXPECT_EQ(again.exitCode, 0) << again.err;
+  EXPECT_EQ(fs::file_size(folder / "y.raw"), 2u * 40 * 36 * 24);
+  const Result jpg = Tfad("decompress " + sidecar + " -o " + (folder / "x.jpg").string());
+  EXPECT_EQ(jpg.exitCode, 2);
+  EXPECT_TRUE(Contains(jpg.err, "x.jpg: not a file type tfad writes; give .nrrd, .mha, .mhd, .nii, .nii.gz, or a folder")) << jpg.err;
+  EXPECT_FALSE(fs::exists(folder / "x.jpg"));
+  // A folder ending in / is a series; it keeps the source's description and says what was done.
+  const Result series = Tfad("decompress " + sidecar + " -o " + (folder / "series").string() + "/");
+  ASSERT_EQ(series.exitCode, 0) << series.err;
+  const Result seriesInfo = Tfad("info " + (folder / "series").string());
+  EXPECT_TRUE(Contains(seriesInfo.out, "Description:          abdomen phantom, seed 1 (TFAD lossless)\n")) << seriesInfo.out;
+  // render from a sidecar without --scheme says it is lossy; numbers as a person writes them.
+  const std::string render = "render " + sidecar + " --tf " + kTransferFunction + " --width 32 --height 32 --threads 1 -o ";
+  const Result      lossy = Tfad(render + (folder / "r.png").string());
+  ASSERT_EQ(lossy.exitCode, 0) << lossy.err;
+  EXPECT_TRUE(Contains(lossy.err, "note: no --scheme: rendering fast at 15:1, which is lossy (--scheme full reads every block)\n"))
+    << lossy.err;
+  EXPECT_TRUE(Contains(lossy.out, " ms (1 thread, step 0.5 mm")) << lossy.out;
+  const Result full = Tfad(render + (folder / "f.png").string() + " --scheme full");
+  EXPECT_FALSE(Contains(full.err, "note: no --scheme")) << full.err;
+  // diff compares the float renders and says so.
+  const Result diff = Tfad("diff " + (folder / "r.png").string() + " " + (folder / "f.png").string());
+  EXPECT_EQ(diff.exitCode, 2);
+  EXPECT_TRUE(Contains(diff.err, "tfad diff compares OpenEXR renders (.exr")) << diff.err;
+  // experiment: a folder that holds files is refused naming --force; bad flags leave no folder.
+  fs::create_directories(folder / "full");
+  std::ofstream(folder / "full" / "notes.txt") << "mine";
+  const Result busy = Tfad("experiment " + sidecar + " --tf " + kTransferFunction + " -o " + (folder / "full").string());
+  EXPECT_EQ(busy.exitCode, 1);
+  EXPECT_TRUE(Contains(busy.err, "or --force writes the report into it")) << busy.err;
+  const Result bad = Tfad("experiment " + sidecar + " --tf " + kTransferFunction + " --schemes best -o " +
+                          (folder / "fresh").string());
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_FALSE(fs::exists(folder / "fresh"));
 }

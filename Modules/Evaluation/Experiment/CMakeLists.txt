@@ -1,5 +1,5 @@
 tfad_module(tfadExperiment
-  SOURCES src/tfadEqualDeltaE.cxx src/tfadExperiment.cxx src/tfadExperimentReport.cxx src/tfadReportHtml.cxx
+  SOURCES src/tfadEqualDeltaE.cxx src/tfadExperiment.cxx src/tfadExperimentReport.cxx src/tfadReportHtml.cxx src/tfadReportParts.cxx src/tfadReportSections.cxx
     src/tfadSvgPlot.cxx src/tfadPaperTables.cxx
   DEPENDS tfadScene tfadIOImages)
 

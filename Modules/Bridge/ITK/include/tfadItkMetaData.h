@@ -15,13 +15,16 @@ namespace tfad
  * "tfad.BitsAllocated", "tfad.BitsStored", "tfad.HighBit" (int), "tfad.PixelRepresentation"
  * (int, 1 = signed), "tfad.RescaleSlope", "tfad.RescaleIntercept" (double),
  * "tfad.RescaleType", "tfad.Modality", "tfad.SeriesInstanceUID" (std::string),
- * "tfad.PaddingValue" (int, only when there is one) and "tfad.Level" (int, the level read).
+ * "tfad.PaddingValue" (int, only when there is one), "tfad.Level" (int, the level read) and
+ * "tfad.Values" ("modality": the image holds slope * stored + intercept; "stored", or absent:
+ * the stored values themselves). The encoding tags always describe the stored values.
  */
 struct VolumeTags
 {
   StoredValueEncoding encoding;
   std::string         modality;
   std::string         seriesInstanceUID;
+  bool                modalityValues = false; ///< the voxels are slope * stored + intercept
 };
 
 void PutVolumeTags(itk::MetaDataDictionary & dictionary, const VolumeTags & tags);
@@ -30,7 +33,8 @@ void PutVolumeTags(itk::MetaDataDictionary & dictionary, const VolumeTags & tags
  *  16 bits signed, slope 1, intercept 0, no rescale type or modality. */
 VolumeTags VolumeTagsOf(const itk::MetaDataDictionary & dictionary);
 
-/** VolumeTagsOf(dictionary).encoding. */
+/** The encoding of the values the image holds: the stored values' (VolumeTagsOf), or for modality
+ *  values slope 1, intercept 0 and the padding value rescaled. */
 StoredValueEncoding EncodingOf(const itk::MetaDataDictionary & dictionary);
 
 } // namespace tfad

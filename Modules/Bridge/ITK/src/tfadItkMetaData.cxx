@@ -2,6 +2,8 @@
 
 #include <itkMetaDataObject.h>
 
+#include <cmath>
+
 namespace tfad
 {
 void
@@ -21,6 +23,7 @@ PutVolumeTags(itk::MetaDataDictionary & dictionary, const VolumeTags & tags)
   }
   itk::EncapsulateMetaData<std::string>(dictionary, "tfad.Modality", tags.modality);
   itk::EncapsulateMetaData<std::string>(dictionary, "tfad.SeriesInstanceUID", tags.seriesInstanceUID);
+  itk::EncapsulateMetaData<std::string>(dictionary, "tfad.Values", tags.modalityValues ? "modality" : "stored");
 }
 
 VolumeTags
@@ -52,13 +55,30 @@ VolumeTagsOf(const itk::MetaDataDictionary & dictionary)
   }
   itk::ExposeMetaData<std::string>(dictionary, "tfad.Modality", tags.modality);
   itk::ExposeMetaData<std::string>(dictionary, "tfad.SeriesInstanceUID", tags.seriesInstanceUID);
+  std::string values;
+  tags.modalityValues = itk::ExposeMetaData<std::string>(dictionary, "tfad.Values", values) && values == "modality";
   return tags;
 }
 
 StoredValueEncoding
 EncodingOf(const itk::MetaDataDictionary & dictionary)
 {
-  return VolumeTagsOf(dictionary).encoding;
+  const VolumeTags tags = VolumeTagsOf(dictionary);
+  if (!tags.modalityValues)
+  {
+    return tags.encoding;
+  }
+  StoredValueEncoding e = tags.encoding;
+  if (e.paddingValue)
+  {
+    e.paddingValue = int(std::lround(e.rescaleSlope * *e.paddingValue + e.rescaleIntercept));
+  }
+  e.bitsStored = e.bitsAllocated = 16;
+  e.highBit = 15;
+  e.isSigned = true;
+  e.rescaleSlope = 1;
+  e.rescaleIntercept = 0;
+  return e;
 }
 
 } // namespace tfad

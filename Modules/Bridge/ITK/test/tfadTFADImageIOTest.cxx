@@ -1,4 +1,7 @@
+#include "tfadCamera.h"
+#include "tfadItkImageAdapters.h"
 #include "tfadItkMetaData.h"
+#include "tfadRayCastImageFilter.h"
 #include "tfadSidecarReader.h"
 #include "tfadSidecarWriter.h"
 #include "tfadTFADImageIO.h"
@@ -12,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -157,6 +162,7 @@ TEST(TFADImageIO, ReadsAChosenLevelWithTheSpacingOfItsSamples)
   {
     auto io = tfad::TFADImageIO::New();
     io->SetReadLevel(level);
+    io->StoredValuesOn(); // compared with the sidecar's own decode
     auto reader = itk::ImageFileReader<Image>::New();
     reader->SetImageIO(io);
     reader->SetFileName(path.string());
@@ -229,4 +235,132 @@ TEST(TFADImageIO, AReadWriteRoundTripKeepsTheSidecarsTags)
   EXPECT_EQ(b.Header().modality, "CT");
   EXPECT_EQ(b.Header().seriesInstanceUID, "1.2.826.0.1.3680043.2.1125.42");
   EXPECT_EQ(b.Header().fingerprint, a.Header().fingerprint); // the same voxels
+}
+
+namespace
+{
+/** The stored values TaggedSidecar writes, in its own words: (n * 7919) mod 4096. */
+short
+TaggedStored(std::size_t n)
+{
+  return static_cast<short>((n * 7919) % 4096);
+}
+
+Image::Pointer
+ReadTagged(const fs::path & path, bool storedValues)
+{
+  auto io = tfad::TFADImageIO::New();
+  io->SetStoredValues(storedValues);
+  auto reader = itk::ImageFileReader<Image>::New();
+  reader->SetImageIO(io);
+  reader->SetFileName(path.string());
+  reader->Update();
+  return reader->GetOutput();
+}
+} // namespace
+
+TEST(TFADImageIO, GivesModalityValuesAsGdcmImageIODoesAndStoredValuesOnRequest)
+{
+  const fs::path path = TaggedSidecar(tfad::test::FreshTestFolder());
+  const auto     modality = ReadTagged(path, false);
+  const auto     stored = ReadTagged(path, true);
+  // 12-bit unsigned CT, slope 1, intercept -1024: Hounsfield units in short.
+  for (std::size_t n = 0; n < 37 * 35 * 20; n += 97)
+  {
+    ASSERT_EQ(modality->GetBufferPointer()[n], TaggedStored(n) - 1024) << n;
+    ASSERT_EQ(stored->GetBufferPointer()[n], TaggedStored(n)) << n;
+  }
+  std::string values;
+  EXPECT_TRUE(itk::ExposeMetaData<std::string>(modality->GetMetaDataDictionary(), "tfad.Values", values));
+  EXPECT_EQ(values, "modality");
+  EXPECT_TRUE(itk::ExposeMetaData<std::string>(stored->GetMetaDataDictionary(), "tfad.Values", values));
+  EXPECT_EQ(values, "stored");
+  // The values' encoding: modality values need no rescale, and the padding value is in HU too.
+  const tfad::StoredValueEncoding e = tfad::EncodingOf(modality->GetMetaDataDictionary());
+  EXPECT_EQ(e.rescaleSlope, 1.0);
+  EXPECT_EQ(e.rescaleIntercept, 0.0);
+  EXPECT_EQ(e.paddingValue, std::optional<int>(-1024));
+  EXPECT_EQ(tfad::EncodingOf(stored->GetMetaDataDictionary()).rescaleIntercept, -1024.0);
+}
+
+TEST(TFADImageIO, TheEnvironmentAsksAPluginForStoredValues)
+{
+  const fs::path path = TaggedSidecar(tfad::test::FreshTestFolder());
+  ::setenv("TFAD_IMAGEIO_VALUES", "stored", 1);
+  const auto io = tfad::TFADImageIO::New();
+  ::unsetenv("TFAD_IMAGEIO_VALUES");
+  EXPECT_TRUE(io->GetStoredValues());
+  EXPECT_FALSE(tfad::TFADImageIO::New()->GetStoredValues());
+  auto reader = itk::ImageFileReader<Image>::New();
+  reader->SetImageIO(io);
+  reader->SetFileName(path.string());
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetBufferPointer()[5], TaggedStored(5));
+}
+
+TEST(TFADImageIO, AFractionalSlopeGivesFloatsThatWriteBackExactly)
+{
+  const fs::path          folder = tfad::test::FreshTestFolder();
+  tfad::VolumeDescription volume;
+  volume.geometry.size = { 20, 18, 17 };
+  volume.encoding = tfad::StoredValueEncoding::UnsignedCT12();
+  volume.encoding.rescaleSlope = 0.5;
+  volume.encoding.rescaleIntercept = -100.25;
+  std::vector<std::int16_t> voxels(20 * 18 * 17);
+  for (std::size_t n = 0; n < voxels.size(); ++n)
+  {
+    voxels[n] = static_cast<std::int16_t>((n * 31) % 4096);
+  }
+  const fs::path path = folder / "fraction.tfad";
+  tfad::CompressVolume(voxels.data(), volume, {}, path.string());
+
+  using FloatImage = itk::Image<float, 3>;
+  auto reader = itk::ImageFileReader<FloatImage>::New();
+  reader->SetFileName(path.string());
+  reader->Update();
+  EXPECT_EQ(reader->GetImageIO()->GetComponentType(), itk::IOComponentEnum::FLOAT);
+  for (std::size_t n = 0; n < voxels.size(); n += 13)
+  {
+    ASSERT_EQ(reader->GetOutput()->GetBufferPointer()[n], float(0.5 * voxels[n] - 100.25)) << n;
+  }
+  auto writer = itk::ImageFileWriter<FloatImage>::New();
+  writer->SetInput(reader->GetOutput());
+  writer->SetFileName((folder / "again.tfad").string());
+  writer->Update();
+  EXPECT_EQ(tfad::SidecarReader((folder / "again.tfad").string()).Header().fingerprint,
+            tfad::SidecarReader(path.string()).Header().fingerprint);
+
+  // A value that no stored value gives is refused, not rounded.
+  reader->GetOutput()->GetBufferPointer()[0] += 0.125f;
+  writer->SetFileName((folder / "off.tfad").string());
+  EXPECT_THROW(writer->Update(), itk::ExceptionObject);
+  EXPECT_FALSE(fs::exists(folder / "off.tfad"));
+}
+
+TEST(TFADImageIO, ModalityAndStoredValuesRenderAlikeWithTheEncodingTheyCarry)
+{
+  const fs::path path = TaggedSidecar(tfad::test::FreshTestFolder());
+  std::vector<std::vector<float>> renders;
+  for (const bool stored : { false, true })
+  {
+    const auto image = ReadTagged(path, stored);
+    auto       filter = tfad::RayCastImageFilter::New(); // no SetEncoding: the dictionary's
+    filter->SetInput(image);
+    filter->SetTransferFunction(tfad::TransferFunction("t", { { 0, 1, 1, 1 } }, { { 0, 0 }, { 2000, 0.2 } }));
+    filter->SetCamera(tfad::Camera::Orbit(tfad::GeometryOf(*image), 20, 10, 0, 1));
+    filter->SetSize({ { 24, 20 } });
+    filter->Update();
+    const float * rgba = reinterpret_cast<const float *>(filter->GetOutput()->GetBufferPointer());
+    renders.emplace_back(rgba, rgba + 24 * 20 * 4);
+  }
+  ASSERT_EQ(renders[0].size(), renders[1].size());
+  double largest = 0;
+  for (std::size_t n = 0; n < renders[0].size(); ++n)
+  {
+    largest = std::max(largest, double(std::abs(renders[0][n] - renders[1][n])));
+  }
+  // The TF's table is built over another value range: float rounding (measured 3.5e-6), where a
+  // second rescale would move every value by 1024 HU.
+  EXPECT_LT(largest, 1e-5);
+  EXPECT_GT(*std::max_element(renders[0].begin(), renders[0].end()), 0.05f); // not both blank
 }

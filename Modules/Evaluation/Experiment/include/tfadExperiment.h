@@ -18,7 +18,8 @@ const std::array<std::array<std::uint16_t, 4>, 3> & WaveletQuantizationSettings(
 struct ExperimentSettings
 {
   std::string              name = "volume";                             ///< the data set, for titles
-  /** full, virtually-lossless and virtually-lossless-levels always run; "-levels": without precision layers. */
+  /** full and virtually-lossless always run, virtually-lossless-levels with any "-levels" scheme
+   *  ("-levels": without precision layers). */
   std::vector<std::string> schemes{ "hq", "fast", "hq-levels", "fast-levels", "fast-exact", "rece", "rece-levels", "uni", "wq", "hq+wq" };
   std::vector<double>      ratios{ 4, 8, 15, 30, 60 };
   TransferFunction         transferFunction;
@@ -28,13 +29,16 @@ struct ExperimentSettings
   OcclusionMode            occlusion = OcclusionMode::Auto;
   OcclusionParameters      occlusionParameters;
   bool                     hqAtWqRatios = false; ///< also run HQ at the ratios the WQ files reach (table 1)
+  bool                     occlusionGain = true; ///< HQ and Fast again without occlusion, where it applies
   bool                     renderSweep = true;   ///< step length and pre-integration on the full volume
   std::vector<double>      sweepSteps{ 0.25, 0.5, 1, 2 };
-  std::size_t              panelRatioIndex = 2;  ///< the ratio of the image panels (15 of the defaults)
+  /** The image panels and the headline are at the ratio of `ratios` nearest to this one. */
+  double                   panelRatio = 15;
   /** Timing rounds: every run once per round, so a load spike hits all runs alike; more rounds
    *  (up to twice this) while the spread of a plotted time (a run's total, its interblock
    *  render) exceeds kLargeSpread. */
   unsigned                 repeats = 5;
+  unsigned                 mostRepeats = 0; ///< the most rounds made for a large spread; 0: twice `repeats`
   ProgressCallback         progress;
 };
 

@@ -2,6 +2,7 @@
 
 #include "tfadImageDifference.h"
 #include "tfadParallel.h"
+#include "tfadReadableText.h"
 #include "tfadVolumeRenderer.h"
 #include "tfadImageFiles.h"
 #include "tfadSelectionDecoding.h"
@@ -296,9 +297,17 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
       throw std::invalid_argument("ratio " + Number(ratio) + " is below 1");
     }
   }
-  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless"),
-                               Run("virtually-lossless-levels", "virtually-lossless-levels") };
-  runs[1].occlusion = runs[2].occlusion = occlusionApplies; // the search ranks by HQ
+  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless") };
+  const bool             levelsOnly = std::any_of(settings.schemes.begin(), settings.schemes.end(),
+                                                  [](const std::string & s) { return !UsesPrecisionLayers(s); });
+  if (levelsOnly)
+  {
+    runs.push_back(Run("virtually-lossless-levels", "virtually-lossless-levels"));
+  }
+  for (RunRecord & run : runs)
+  {
+    run.occlusion = occlusionApplies && run.scheme != "full"; // the search ranks by HQ
+  }
   const auto             targeted = [&](const std::string & prefix, const std::string & scheme, bool occlusion) {
     for (double ratio : settings.ratios)
     {
@@ -346,7 +355,7 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
     }
   }
   // The occlusion gain: the same selections without it.
-  if (occlusionApplies)
+  if (occlusionApplies && settings.occlusionGain)
   {
     for (const char * scheme : { "hq", "fast" })
     {
@@ -399,7 +408,9 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   result.threads = ThreadCount();
   result.losslessRatio =
     RatioAgainstTwelveBits(geometry.VoxelCount(), lossless.MetadataBytes() + lossless.DataBytes());
-  result.panelRatio = settings.ratios[std::min(settings.panelRatioIndex, settings.ratios.size() - 1)];
+  result.panelRatio = *std::min_element(settings.ratios.begin(), settings.ratios.end(), [&](double a, double b) {
+    return std::abs(std::log(a / settings.panelRatio)) < std::abs(std::log(b / settings.panelRatio));
+  });
 
   const std::filesystem::path folder(directory);
   std::filesystem::create_directories(folder);
@@ -511,7 +522,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
       const VirtuallyLosslessResult found =
         SearchVirtuallyLossless(reader, hq, request, camera, settings.render, settings.background);
       outcome = found.outcome;
-      outcome.note = "HQ at " + Number(found.ratio) + ":1 after " + std::to_string(found.probes) + " renders";
+      outcome.note = "HQ's target " + Number(found.ratio) + ":1 found in " + CountText(found.probes, "render");
     }));
     std::uint64_t blockBytes = 0;
     t.decode.push_back(Milliseconds([&] { blockBytes = DecodeSelection(reader, outcome.selection, decoded.data()); }));
@@ -562,7 +573,8 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
                 settings.background);
   };
 
-  const unsigned minimumRounds = std::max(1u, settings.repeats), mostRounds = 2 * minimumRounds;
+  const unsigned minimumRounds = std::max(1u, settings.repeats);
+  const unsigned mostRounds = std::max(minimumRounds, settings.mostRepeats > 0 ? settings.mostRepeats : 2 * minimumRounds);
   // The plotted times decide (a stage of a millisecond spreads widely and matters little).
   const auto spreadLarge = [&] {
     return std::any_of(times.begin(), times.end(), [](const Rounds & t) {
@@ -582,7 +594,7 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
         const double within = double(k + 1) / double(runs.size());
         settings.progress(round < minimumRounds
                             ? 0.9 * (double(round) + within) / double(minimumRounds)
-                            : 0.9 + 0.1 * (double(round - minimumRounds) + within) / double(mostRounds - minimumRounds));
+                            : 0.9 + 0.1 * (double(round - minimumRounds) + within) / double(std::max(1u, mostRounds - minimumRounds)));
       }
     }
   }

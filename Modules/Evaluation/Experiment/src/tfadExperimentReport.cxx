@@ -1,6 +1,7 @@
 #include "tfadExperimentReport.h"
 
 #include "tfadAtomicFile.h"
+#include "tfadReadableText.h"
 
 #include <cmath>
 #include <fstream>
@@ -179,8 +180,8 @@ void
 PrintHeadline(const ExperimentResult & result, std::ostream & out)
 {
   out << std::fixed << std::setprecision(2) << result.name << " " << result.size[0] << "x" << result.size[1] << "x"
-      << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << result.rounds
-      << " rounds on " << result.threads << " threads, load average " << result.loadBefore[0] << " before, "
+      << result.size[2] << ", lossless " << result.losslessRatio << ":1; timings are medians of " << CountText(result.rounds, "round")
+      << " on " << CountText(result.threads, "thread") << ", load average " << result.loadBefore[0] << " before, "
       << result.loadAfter[0] << " after\n";
   if (result.LargestSpread() > kLargeSpread)
   {

@@ -1,4 +1,5 @@
 #include "tfadPaperTables.h"
+#include "tfadReadableText.h"
 
 #include "tfadExperimentReport.h"
 
@@ -203,13 +204,11 @@ PaperSettings(const std::string & phantom, const TransferFunction & tf)
   {
     settings.schemes = { "hq", "fast", "rece", "uni" };
     settings.ratios = { 4, 6, 10, 15, 35, 70 };
-    settings.panelRatioIndex = 3;
   }
   else
   {
     settings.schemes = { "hq", "fast", "rece", "uni" };
     settings.ratios = { 4, 6, 8, 17.5, 40.3, 100 };
-    settings.panelRatioIndex = 3;
   }
   return settings;
 }
@@ -227,7 +226,6 @@ RealCtSettings(const std::string & series, const TransferFunction & tf)
   ExperimentSettings settings = ViewedSettings(series, tf);
   settings.schemes = { "hq", "fast", "hq-levels", "fast-levels", "rece", "rece-levels", "uni", "wq" };
   settings.ratios = { 8, 15, 30, 60 };
-  settings.panelRatioIndex = 1;
   return settings;
 }
 
@@ -249,7 +247,7 @@ PrintPaperTables(const ExperimentResult & heart, const ExperimentResult & chest,
   if (const RunRecord * fast = chest.Find("fast-15"))
   {
     out << "\nFast selection, chest at 15:1 from a fresh session: ours " << Cell(fast->select.median, 1)
-        << " ms (median of " << chest.rounds << ", " << chest.threads << " threads) | paper 370 ms (2.4 GHz, 2004)\n";
+        << " ms (median of " << CountText(chest.rounds, "round") << ", " << CountText(chest.threads, "thread") << ") | paper 370 ms (2.4 GHz, 2004)\n";
   }
 }
 

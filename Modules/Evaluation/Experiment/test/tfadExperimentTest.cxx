@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <iterator>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -145,7 +147,7 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   // ΔE written as ΔE; the crop outlined on the full render; the ΔE maps' colour bar; the sweep's
   // rows without LOD counts (it selects nothing); the load average.
   EXPECT_EQ(html.find("dE_RMS"), std::string::npos);
-  EXPECT_NE(html.find("ΔE_RMS against select + decode + render time"), std::string::npos);
+  EXPECT_NE(html.find("What accuracy costs in time"), std::string::npos);
   EXPECT_NE(html.find("<div class=\"crop\" style=\"left:" + std::to_string(result.crop.x) + "px;top:" +
                       std::to_string(result.crop.y) + "px;width:" + std::to_string(result.crop.side) + "px"),
             std::string::npos);
@@ -155,7 +157,7 @@ TEST(Experiment, EveryRunMeasuredAndReported)
   EXPECT_NE(html.substr(sweepRow, html.find("</tr>", sweepRow) - sweepRow).find("<td></td><td></td><td></td><td></td><td></td><td></td>"),
             std::string::npos);
   EXPECT_NE(html.find("Load average (1, 5, 15 minutes)"), std::string::npos);
-  EXPECT_NE(html.find("Only 1 timing round(s)"), std::string::npos); // QuickSettings: one round
+  EXPECT_NE(html.find("Only 1 timing round: the spread"), std::string::npos); // QuickSettings: one round
   // Every render as EXR and PNG; no WQ file is left behind.
   for (const tfad::RunRecord & run : result.runs)
   {
@@ -243,10 +245,97 @@ TEST(Experiment, BadSettingsAreRefusedBeforeAnyWork)
   settings.schemes = { "hq", "fast" };
   settings.renderSweep = false;
   const auto runs = tfad::PlanRuns(settings, false);
-  ASSERT_EQ(runs.size(), 5u);
-  EXPECT_EQ(runs[2].label, "virtually-lossless-levels");
-  EXPECT_EQ(runs[3].label, "hq-8");
-  EXPECT_EQ(runs[4].label, "fast-8");
+  ASSERT_EQ(runs.size(), 4u); // no levels-only scheme: no virtually lossless on levels alone
+  EXPECT_EQ(runs[1].label, "virtually-lossless");
+  EXPECT_EQ(runs[2].label, "hq-8");
+  EXPECT_EQ(runs[3].label, "fast-8");
+}
+
+TEST(Experiment, TheOcclusionGainAndTheLevelsOnlySearchRunWhereAsked)
+{
+  tfad::ExperimentSettings settings = tfad::test::QuickSettings();
+  settings.ratios = { 8, 15 };
+  settings.schemes = { "hq", "fast-levels" };
+  settings.renderSweep = false;
+  const auto labels = [](const std::vector<tfad::RunRecord> & runs) {
+    std::vector<std::string> l;
+    for (const auto & r : runs)
+    {
+      l.push_back(r.label);
+    }
+    return l;
+  };
+  EXPECT_EQ(labels(tfad::PlanRuns(settings, true)),
+            (std::vector<std::string>{ "full", "virtually-lossless", "virtually-lossless-levels", "hq-8", "hq-15",
+                                       "fast-levels-8", "fast-levels-15", "hq-no-occlusion-8", "hq-no-occlusion-15" }));
+  settings.occlusionGain = false;
+  EXPECT_EQ(labels(tfad::PlanRuns(settings, true)),
+            (std::vector<std::string>{ "full", "virtually-lossless", "virtually-lossless-levels", "hq-8", "hq-15",
+                                       "fast-levels-8", "fast-levels-15" }));
+}
+
+namespace
+{
+/** A run made by hand: every figure the report shows of it chosen here. */
+tfad::RunRecord
+HandRun(std::string label, std::string scheme, double target, double ratio, double deltaE, double selectMs,
+        double decodeMs, double renderMs, bool occlusion = false)
+{
+  tfad::RunRecord r;
+  r.label = std::move(label);
+  r.scheme = std::move(scheme);
+  r.targetRatio = target;
+  r.achievedRatio = ratio;
+  r.deltaERms = deltaE;
+  r.occlusion = occlusion;
+  r.bytesRead = std::uint64_t(1.5e8 / ratio);
+  const auto timing = [](double ms) { return tfad::Timing::Of({ 0.9 * ms, ms, 1.1 * ms }); };
+  r.select = timing(selectMs);
+  r.decode = timing(decodeMs);
+  r.render = timing(renderMs);
+  r.total = timing(selectMs + decodeMs + renderMs);
+  return r;
+}
+} // namespace
+
+TEST(Experiment, TheReportAnswersWhatAccuracyCostsInTimeInItsFirstWords)
+{
+  tfad::ExperimentResult result;
+  result.name = "hand";
+  result.size = { 512, 512, 384 };
+  result.losslessRatio = 2.1;
+  result.rounds = 3;
+  result.threads = 2;
+  result.panelRatio = 15;
+  result.occlusionApplies = true;
+  result.runs = { HandRun("full", "full", 0, 2.1, 0, 0.2, 800, 200),
+                  HandRun("virtually-lossless", "virtually-lossless", 0, 13.9, 0.09, 6000, 200, 200, true),
+                  HandRun("hq-15", "hq", 15, 15, 0.03, 2500, 150, 150, true),
+                  HandRun("fast-15", "fast", 15, 15, 0.1, 8, 142, 150, true),
+                  HandRun("fast-30", "fast", 30, 30, 0.5, 8, 100, 150, true),
+                  HandRun("rece-15", "rece", 15, 15, 2, 2300, 150, 150) };
+  const std::filesystem::path folder = tfad::test::FreshTestFolder();
+  tfad::WriteReportHtml(result, (folder / "index.html").string());
+  std::ifstream     in(folder / "index.html");
+  const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t answer = html.find("<p class=\"answer\">");
+  ASSERT_NE(answer, std::string::npos);
+  const std::string text = html.substr(answer, html.find("</p>", answer) - answer);
+  // Full: 1000.2 ms; Fast 15:1: 300 ms, 0.30 of it; HQ: 2.50 s of selection, 2.80 s in all.
+  for (const char * part : { "Reading everything (2.1:1, lossless) takes 1.00 s to the first image.",
+                             "Fast at 15:1 shows it in 300 ms, 0.30&times; the full read, at &Delta;E<sub>RMS</sub> 0.10;",
+                             "HQ at 15:1 needs 2.50 s of selection (2.80 s in all) for &Delta;E<sub>RMS</sub> 0.03.",
+                             "Virtually lossless, 14:1 at &Delta;E<sub>RMS</sub> 0.09, takes 6.40 s" })
+  {
+    EXPECT_NE(text.find(part), std::string::npos) << part << "\n" << text;
+  }
+  // The headline is a table, before the first figure; no preformatted dump; bytes in units.
+  EXPECT_EQ(html.find("<pre"), std::string::npos);
+  EXPECT_LT(html.find("<table>"), html.find("<svg"));
+  EXPECT_NE(html.find("<td>10 MB</td>"), std::string::npos); // Fast's 1.5e8 / 15 bytes
+  EXPECT_NE(html.find("What accuracy costs in time"), std::string::npos);
+  EXPECT_NE(html.find("Where the time goes"), std::string::npos);
+  EXPECT_NE(html.find("3 timing rounds on 2 threads"), std::string::npos);
 }
 
 TEST(Experiment, SummaryTablesFromHandMadeRuns)
@@ -281,12 +370,7 @@ TEST(Experiment, SummaryTablesFromHandMadeRuns)
 TEST(Experiment, PaperTablesPutOursBesideThePapers)
 {
   const auto run = [](std::string label, std::string scheme, double target, double ratio, double deltaE) {
-    tfad::RunRecord r;
-    r.label = std::move(label);
-    r.scheme = std::move(scheme);
-    r.targetRatio = target;
-    r.achievedRatio = ratio;
-    r.deltaERms = deltaE;
+    tfad::RunRecord r = HandRun(std::move(label), std::move(scheme), target, ratio, deltaE, 0, 0, 0);
     r.volumePsnr = 30;
     return r;
   };

@@ -33,7 +33,7 @@ QuickSettings()
   tfad::ExperimentSettings settings;
   settings.name = "abdomen 128";
   settings.ratios = { 6, 10 };
-  settings.panelRatioIndex = 1;
+  settings.panelRatio = 10;
   settings.transferFunction =
     tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json");
   settings.camera.azimuth = 30;

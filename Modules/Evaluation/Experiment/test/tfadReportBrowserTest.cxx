@@ -73,6 +73,30 @@ addEventListener('load', () => {
 });
 </script>)";
 
+/** The layout a reader meets: the document's width against the window's, label boxes that meet
+ *  another in the same plot (as the browser sets the text), and where the answer and the first figure are. */
+constexpr const char * kLayoutScript = R"(<script>
+addEventListener('load', () => {
+  let labels = 0, overlaps = 0;
+  for (const svg of document.querySelectorAll('svg.plot')) {
+    const boxes = [...svg.querySelectorAll('text.label')].map(t => t.getBBox());
+    labels += boxes.length;
+    for (let a = 0; a < boxes.length; ++a)
+      for (let b = a + 1; b < boxes.length; ++b) {
+        const p = boxes[a], q = boxes[b];
+        if (p.x < q.x + q.width && q.x < p.x + p.width && p.y < q.y + q.height && q.y < p.y + p.height) ++overlaps;
+      }
+  }
+  const answer = document.querySelector('.answer').getBoundingClientRect();
+  const figure = document.querySelector('svg.plot').getBoundingClientRect();
+  const pre = document.createElement('pre');
+  pre.id = 'layout';
+  pre.textContent = [document.documentElement.scrollWidth, innerWidth, labels, overlaps, Math.round(answer.bottom),
+                     Math.round(figure.top), Math.round(figure.width)].join(' ');
+  document.body.appendChild(pre);
+});
+</script>)";
+
 struct Rgb
 {
   int width = 0, height = 0;
@@ -110,7 +134,7 @@ TEST(ReportInBrowser, EveryImageAndPlotIsDrawn)
   }
   const fs::path           folder = tfad::test::FreshTestFolder();
   tfad::ExperimentSettings settings = tfad::test::QuickSettings();
-  settings.schemes = { "hq", "fast", "uni" };
+  settings.schemes = { "hq", "fast", "rece", "uni", "wq", "hq-levels" };
   settings.render.width = settings.render.height = 96;
   settings.sweepSteps = { 1, 2 };
   const fs::path               report = folder / "report";
@@ -124,6 +148,30 @@ TEST(ReportInBrowser, EveryImageAndPlotIsDrawn)
   std::string html = text.str();
   html.insert(html.find("</body>"), kMeasuringScript);
   std::ofstream(report / "measured.html") << html;
+
+  // Nothing wider than the window, at a desktop's width and a narrow one; no label on another;
+  // the answer and the figure of time against ΔE in the first screen.
+  html = text.str();
+  html.insert(html.find("</body>"), kLayoutScript);
+  std::ofstream(report / "layout.html") << html;
+  for (const int window : { 1400, 800 })
+  {
+    SCOPED_TRACE(window);
+    const std::string layout =
+      RunChromium(browser, "--window-size=" + std::to_string(window) + ",1000 --dump-dom", report / "layout.html");
+    const std::size_t at = layout.find("<pre id=\"layout\">");
+    ASSERT_NE(at, std::string::npos) << layout.substr(0, 400);
+    std::istringstream figures(layout.substr(at + 17));
+    int scrollWidth = 0, innerWidth = 0, labels = 0, overlaps = -1, answerBottom = 0, figureTop = 0, figureWidth = 0;
+    figures >> scrollWidth >> innerWidth >> labels >> overlaps >> answerBottom >> figureTop >> figureWidth;
+    EXPECT_EQ(innerWidth, window);
+    EXPECT_EQ(scrollWidth, window);
+    EXPECT_GT(labels, 10);
+    EXPECT_EQ(overlaps, 0);
+    EXPECT_LT(answerBottom, 1000);
+    EXPECT_LT(figureTop, 1000);
+    EXPECT_GE(figureWidth, 600);
+  }
 
   constexpr int     width = 1400;
   const std::string dom = RunChromium(browser, "--window-size=" + std::to_string(width) + ",1000 --dump-dom", report / "measured.html");

@@ -20,6 +20,20 @@ namespace tfad
 {
 namespace
 {
+/** The source series' description with what was done after it, "STEREOTAXIS (TFAD lossless)",
+ *  within SeriesDescription's 64 characters (LO): the source's is cut where both do not fit. */
+std::string
+AfterSourceDescription(const std::string & source, const std::string & done)
+{
+  constexpr std::size_t kLongString = 64;
+  if (source.empty())
+  {
+    return done;
+  }
+  const std::size_t room = kLongString > done.size() + 3 ? kLongString - done.size() - 3 : 0;
+  return source.substr(0, room) + " (" + done + ")";
+}
+
 std::string
 NewUID()
 {
@@ -237,7 +251,9 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
     }
     Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
     Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
-    Put(ds, DCM_SeriesDescription, m_Attributes.seriesDescription);
+    OFString sourceDescription;
+    ds.findAndGetOFString(DCM_SeriesDescription, sourceDescription);
+    Put(ds, DCM_SeriesDescription, AfterSourceDescription(sourceDescription.c_str(), m_Attributes.seriesDescription));
     Put(ds, DCM_StudyInstanceUID, m_Attributes.studyInstanceUID);
     Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
   }

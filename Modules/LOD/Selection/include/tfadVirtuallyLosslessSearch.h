@@ -26,7 +26,7 @@ struct VirtuallyLosslessLimits
 /** The selection a search found and how it got there. */
 struct VirtuallyLosslessResult
 {
-  SelectionOutcome outcome;        ///< HQ at `ratio`
+  SelectionOutcome outcome;        ///< HQ at `ratio`; its stage times are those of all the search's selections
   double           ratio = 0;      ///< the target ratio of that HQ selection
   ImageDifference  probe;          ///< its render against the full render (no per-pixel map)
   unsigned         probes = 0;     ///< renders made, the full one included
@@ -48,13 +48,14 @@ std::vector<std::size_t> BlocksAlongRay(const ImageGeometry & geometry, const Bl
  * probe is the render the selection is for, so the limits hold for it exactly. The selector
  * keeps HQ's significance, so each probe costs a queue, the blocks that changed and a
  * render. `request` gives the TF, view, step, occlusion and precision choice; its scheme and
- * ratio are the search's.
+ * ratio are the search's. `progress` hears of each probe.
  */
 VirtuallyLosslessResult SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector,
                                                 SelectionRequest request, const Camera & camera,
                                                 const RenderSettings & settings,
                                                 const std::array<double, 3> & background = { 0, 0, 0 },
-                                                const VirtuallyLosslessLimits & limits = {});
+                                                const VirtuallyLosslessLimits & limits = {},
+                                                const ProgressCallback & progress = {});
 
 } // namespace tfad
 

@@ -70,7 +70,7 @@ BlocksAlongRay(const ImageGeometry & geometry, const BlockGrid & grid, const Ray
 VirtuallyLosslessResult
 SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, SelectionRequest request,
                         const Camera & camera, const RenderSettings & settings, const std::array<double, 3> & background,
-                        const VirtuallyLosslessLimits & limits)
+                        const VirtuallyLosslessLimits & limits, const ProgressCallback & progress)
 {
   if (!(limits.rmsDeltaE > 0) || !(limits.maxDeltaE > 0))
   {
@@ -82,6 +82,19 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
 
   VirtuallyLosslessResult result;
   MultiresolutionVolume   volume;
+  // Every selection's stages count: the first one measures HQ's significance, the later ones reuse it.
+  double     significanceMs = 0, occlusionMs = 0, queueMs = 0;
+  const auto select = [&] {
+    SelectionOutcome outcome = selector.Select(request);
+    significanceMs += outcome.significanceMs, occlusionMs += outcome.occlusionMs, queueMs += outcome.queueMs;
+    return outcome;
+  };
+  const auto report = [&](double fraction) {
+    if (progress)
+    {
+      progress(fraction);
+    }
+  };
   const auto              render = [&](const SelectionOutcome & outcome) {
     UpdateMultiresolutionVolume(reader, outcome.selection, volume);
     ++result.probes;
@@ -89,8 +102,9 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
   };
 
   request.scheme = LodScheme::Full;
-  const SelectionOutcome full = selector.Select(request);
+  const SelectionOutcome full = select();
   const RgbaImage        reference = render(full);
+  report(0.1);
   const std::size_t      pixels = settings.width * settings.height;
 
   request.scheme = LodScheme::HighQuality;
@@ -102,7 +116,7 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
   const auto probe = [&](double ratio) {
     request.ratio = ratio;
     Probe p;
-    p.outcome = selector.Select(request);
+    p.outcome = select();
     for (unsigned repair = 0;; ++repair)
     {
       const RgbaImage image = render(p.outcome);
@@ -152,9 +166,11 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
   best.feasible = true;
   double low = full.achievedRatio, high = 0;
   constexpr double kHighestRatio = 4096;
+  int              doublings = 0; // each takes half of what is left of 40% of the progress; the bisections the last half
   for (double ratio = 2 * low; ratio <= kHighestRatio; ratio *= 2)
   {
     Probe p = probe(ratio);
+    report(0.1 + 0.4 * (1 - std::pow(0.5, ++doublings)));
     if (!p.feasible)
     {
       high = ratio;
@@ -167,6 +183,7 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
   {
     const double middle = std::sqrt(low * high);
     Probe        p = probe(middle);
+    report(0.5 + 0.5 * double(k + 1) / double(limits.bisections));
     if (p.feasible)
     {
       best = std::move(p);
@@ -178,6 +195,10 @@ SearchVirtuallyLossless(const SidecarReader & reader, LodSelector & selector, Se
     }
   }
   result.outcome = std::move(best.outcome);
+  result.outcome.significanceMs = significanceMs;
+  result.outcome.occlusionMs = occlusionMs;
+  result.outcome.queueMs = queueMs;
+  report(1);
   result.ratio = low; // HQ's target; the repairs may have read more
   result.probe = std::move(best.difference);
   result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace
@@ -91,11 +93,19 @@ TEST(VirtuallyLosslessSearch, LimitsNothingMeetsKeepTheFullVolume)
   tfad::VirtuallyLosslessLimits limits;
   limits.rmsDeltaE = 1e-12;
   limits.maxDeltaE = 1e-12;
-  const auto found = tfad::SearchVirtuallyLossless(Sidecar(), selector, v.request, v.camera, v.settings, { 0, 0, 0 }, limits);
+  std::vector<double> progress;
+  const auto          found = tfad::SearchVirtuallyLossless(Sidecar(), selector, v.request, v.camera, v.settings, { 0, 0, 0 },
+                                                   limits, [&](double fraction) { progress.push_back(fraction); });
   EXPECT_EQ(found.outcome.selection.distribution[tfad::Level::L16], Sidecar().Grid().BlockCount());
   EXPECT_EQ(found.probe.maxDeltaE, 0);
   // The full render, the first doubling, then every bisection; no probe is near enough to repair.
   EXPECT_EQ(found.probes, 1u + 1u + limits.bisections);
+  // Progress after each probe and at the end, never going back; the last word is 1.
+  EXPECT_EQ(progress.size(), found.probes + 1);
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end())) << ::testing::PrintToString(progress);
+  EXPECT_EQ(progress.back(), 1.0);
+  // The stages are those of every selection: the first measured HQ's significance.
+  EXPECT_GT(found.outcome.significanceMs, 0.0);
 }
 
 TEST(VirtuallyLosslessSearch, RepairsReadExactlyWhatTheWorstPixelsRaysReach)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job on the built-in phantom, in about two minutes on 2 cores: write the abdomen
+# The main job on the built-in phantom, in about two and a half minutes on 2 cores: write the abdomen
 # phantom (the paper's 512x512x384) as a DICOM series, describe it, store it losslessly as a
 # .tfad sidecar beside the series, render it from the sidecar in full and at Fast 15:1 and
 # compare the two, then measure what accuracy costs in time: full, virtually lossless, HQ, Fast,
@@ -26,7 +26,7 @@ mkdir -p "$out"
 "$tfad" render "$out/abdomen-dicom.tfad" "${view[@]}" --scheme fast --ratio 15 -o "$out/fast-15.exr"
 echo "== fast-15 against full"
 "$tfad" diff "$out/full.exr" "$out/fast-15.exr" -o "$out/fast-15-deltaE.png"
-echo "== experiment: what accuracy costs in time (about 2 minutes on 2 cores)"
+echo "== experiment: what accuracy costs in time (about 2 minutes on 2 cores: 3 rounds of 15 runs)"
 "$tfad" experiment "$out/abdomen-dicom.tfad" "${view[@]}" --schemes hq,fast,rece,uni,wq --ratios 8,15,30 \
   --size 256 --repeats 3 --most-repeats 3 --no-sweep --no-occlusion-gain -o "$out/report"
 echo "== report: $out/report/index.html"

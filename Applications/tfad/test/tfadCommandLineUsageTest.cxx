@@ -338,6 +338,9 @@ TEST(CommandLineUsage, WhatANewUserTripsOnIsSaidOrDoneAsExpected)
   const Result diff = Tfad("diff " + (folder / "r.png").string() + " " + (folder / "f.png").string());
   EXPECT_EQ(diff.exitCode, 2);
   EXPECT_TRUE(Contains(diff.err, "tfad diff compares OpenEXR renders (.exr")) << diff.err;
+  // --paper finds the real CT where it is told, not in a build tree a user's install does not have.
+  const Result help = Tfad("experiment --help");
+  EXPECT_TRUE(Contains(help.out, "(default: none, left out)")) << help.out;
   // experiment: a folder that holds files is refused naming --force; bad flags leave no folder.
   fs::create_directories(folder / "full");
   std::ofstream(folder / "full" / "notes.txt") << "mine";

@@ -22,7 +22,7 @@ namespace tfad
  * block's centre. Blocks are decoded whole, so the output is produced whole.
  *
  * A selection session is kept across updates: a new view direction redoes occlusion and
- * the queue only, a new ratio the queue only (sec. 3.3 of the paper; METHOD.md). The
+ * the queue only, a new ratio the queue only (docs/Method.md, "Occlusion"). The
  * sidecar's encoding and tags travel in the output's meta-data dictionary as TFADImageIO
  * puts them, so a RayCastImageFilter downstream applies the right rescale. The pixel types
  * are the codec's: int16 stored values, and the level sides as bytes.

@@ -22,7 +22,7 @@ struct HistogramSegment
   double Height() const { return double(count) / Width(); }
 };
 
-/** \brief What LOD selection knows of a block without decoding it (METHOD.md, "Per-block meta-data").
+/** \brief What LOD selection knows of a block without decoding it (docs/Method.md, "Per-block meta-data").
  *
  * Statistics cover the block's voxels inside the volume only, never the edge padding.
  */

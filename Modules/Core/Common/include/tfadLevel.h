@@ -9,7 +9,7 @@
 
 namespace tfad
 {
-/** Voxels along each side of a block (METHOD.md, "Blocks and levels"). */
+/** Voxels along each side of a block (docs/Method.md, "Blocks and levels"). */
 constexpr std::size_t kBlockSide = 16;
 constexpr std::size_t kBlockVoxels = kBlockSide * kBlockSide * kBlockSide;
 
@@ -35,7 +35,7 @@ constexpr std::array<Level, 5>       kReadLevels{ Level::L1, Level::L2, Level::L
 constexpr std::array<Level, 6>       kLevelsFinestFirst{ Level::L16, Level::L8, Level::L4,
                                                    Level::L2,  Level::L1, Level::Discarded };
 
-/** \brief Precision layers of a block's L8 and L16 details (METHOD.md, "Precision layers").
+/** \brief Precision layers of a block's L8 and L16 details (docs/Method.md, "Precision as a level of detail").
  *
  * Precision 0 holds those details coarse (their low bits dropped), each further precision
  * restores bits, kExactPrecision restores them all. L1, L2 and L4 are always exact. A block

@@ -11,7 +11,7 @@
 
 namespace tfad
 {
-/** The WQ baselines of METHOD.md: quantisation steps for the parts L2, L4, L8, L16. */
+/** The WQ baselines (docs/Method.md, "Significance"): quantisation steps for the parts L2, L4, L8, L16. */
 const std::array<std::array<std::uint16_t, 4>, 3> & WaveletQuantizationSettings();
 
 /** What an experiment runs: schemes, ratios, the scene, and how often each timing is taken. */

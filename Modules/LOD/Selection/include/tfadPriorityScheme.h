@@ -62,7 +62,7 @@ LevelSelection InitialSelection(const std::vector<BlockClass> & classes, const s
  * The states that the choice allows of each block read from the start (InitialSelection) form
  * points (bytes read, s); from L1 the
  * block can only profit along the lower convex hull of those points, whose steps have falling
- * gains Δs / Δbytes (METHOD.md, "Precision as a level of detail"). Every step of every block
+ * gains Δs / Δbytes (docs/Method.md, "Priority"). Every step of every block
  * is sorted once by gain (ties: lower block first); the sorted steps are applied in order, a
  * block's in its hull's order, while they fit the budget; a step that does not fit ends its
  * block's rise, the others go on. This is the paper's HQ queue (each block's best transition

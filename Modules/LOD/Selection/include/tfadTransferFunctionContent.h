@@ -10,7 +10,7 @@
 
 namespace tfad
 {
-/** What the TF makes of a block, from its value range alone (METHOD.md, "LOD selection"). */
+/** What the TF makes of a block, from its value range alone (docs/Method.md, "Significance"). */
 enum class BlockClass : std::uint8_t
 {
   NoContent, ///< opacity 0 for every value: discard the block
@@ -21,7 +21,7 @@ enum class BlockClass : std::uint8_t
 /** \brief The TF content of stored values: classification of value ranges and colour distances.
  *
  * Two TF samples are compared as their opacity-weighted colours (alpha r, alpha g, alpha b)
- * in CIELUV by ΔE (the project's decision in METHOD.md). Range questions take O(1) from
+ * in CIELUV by ΔE (a decision, docs/Method.md). Range questions take O(1) from
  * prefix counts over the stored-value table.
  */
 class TransferFunctionContent

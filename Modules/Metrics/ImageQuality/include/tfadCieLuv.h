@@ -15,7 +15,7 @@ struct Luv
 
 /** \brief Linear RGB (Rec. 709 / sRGB primaries) to CIELUV, white point = RGB (1, 1, 1).
  *
- * As METHOD.md ("Image quality") specifies, with two decisions for stability: below
+ * As docs/Method.md ("Image quality") states, with two decisions for stability: below
  * Y/Yn = (6/29)^3 the CIE linear segment L* = (29/3)^3 Y/Yn, and for X + 15Y + 3Z = 0 (black)
  * u' = u'n, v' = v'n. Finite for any finite input.
  */

@@ -32,7 +32,7 @@ struct ExperimentArguments
   std::string              output;
   std::vector<double>      ratios;
   std::vector<std::string> schemes;
-  double                   azimuth = 30, elevation = 15, zoom = 1.3, step = 0.5;
+  double                   azimuth = 30, elevation = 15, zoom = 1.3, step = RenderSettings{}.step;
   std::size_t              size = 512;
   std::string              occlusion = "auto";
   std::string              realCt; ///< where --paper finds the real CT series; empty: they are left out

@@ -43,8 +43,8 @@ struct RenderArguments
   std::string         png;
   SeriesOptions       series;
   ViewOptions         view;
-  double              step = 0.5;
-  double              earlyTermination = 0.995;
+  double              step = RenderSettings{}.step;
+  double              earlyTermination = RenderSettings{}.earlyTermination;
   std::vector<double> background;
   std::string         preIntegration, shading, emptySpaceSkipping; // "on" / "off", empty = scene's
   std::string         compositing;                                 // empty = scene's, else the TF's

@@ -19,7 +19,7 @@ struct SelectArguments
   std::string input;
   std::string transferFunction;
   ViewOptions view;
-  double      step = 0.5;
+  double      step = RenderSettings{}.step;
   LodOptions  lod;
   std::string compositing; // empty: the TF's
   bool        json = false;

@@ -4,5 +4,5 @@ tfad_module(tfadCore
 
 tfad_module_test(tfadCoreTests
   SOURCES test/tfadParallelTest.cxx test/tfadImageGeometryTest.cxx test/tfadAtomicFileTest.cxx test/tfadCrc32cTest.cxx test/tfadBlockGridTest.cxx test/tfadMemoryLimitTest.cxx
-          test/tfadLargeBufferAllocatorTest.cxx test/tfadReadableTextTest.cxx
+          test/tfadLargeBufferAllocatorTest.cxx test/tfadReadableTextTest.cxx test/tfadRayGeometryTest.cxx
   DEPENDS tfadCore)

@@ -93,7 +93,7 @@ private:
   TransferFunction                     m_TransferFunction;
   LodSettings                          m_LodSettings;
   VectorType                           m_ViewDirection;
-  double                               m_RenderStep = 0.5;
+  double                               m_RenderStep = RenderSettings{}.step;
   Compositing                          m_Compositing = Compositing::Emission;
   struct VerificationRender
   {

@@ -1,7 +1,7 @@
 #ifndef tfadItkImageAdapters_h
 #define tfadItkImageAdapters_h
 
-#include "tfadVolume.h"
+#include "tfadImageGeometry.h"
 
 #include <itkImage.h>
 
@@ -17,13 +17,9 @@ ImageGeometry GeometryOf(const itk::ImageBase<3> & image);
 /** Gives an ITK image this geometry (largest region, spacing, origin, direction); allocates nothing. */
 void SetGeometry(itk::ImageBase<3> & image, const ImageGeometry & geometry);
 
-/** A new, allocated ITK image with this geometry. */
 /** An allocated image of the geometry; refuses (std::runtime_error "<source>: the volume needs ...")
  *  an allocation past the memory limit (tfadMemoryLimit.h). */
 StoredImage::Pointer MakeStoredImage(const ImageGeometry & geometry, const std::string & source);
-
-/** An ITK image holding a copy of a plain volume. */
-StoredImage::Pointer ToStoredImage(const Volume<std::int16_t> & volume);
 
 /** ITK's point and vector types and the cores' glm ones. */
 itk::Point<double, 3>  ToItkPoint(const glm::dvec3 & p);

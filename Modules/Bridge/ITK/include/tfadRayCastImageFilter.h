@@ -2,6 +2,7 @@
 #define tfadRayCastImageFilter_h
 
 #include "tfadCamera.h"
+#include "tfadRayCaster.h"
 #include "tfadStoredValueEncoding.h"
 #include "tfadTransferFunction.h"
 
@@ -84,7 +85,7 @@ public:
   itkSetMacro(PreIntegration, bool);
   itkGetConstMacro(PreIntegration, bool);
   itkBooleanMacro(PreIntegration);
-  /** A ray stops at this opacity; 1 never stops early (default 0.995). */
+  /** A ray stops at this opacity; 1 never stops early (default: RenderSettings'). */
   itkSetClampMacro(EarlyTermination, double, 0.0, 1.0);
   itkGetConstMacro(EarlyTermination, double);
   itkSetMacro(EmptySpaceSkipping, bool);
@@ -121,11 +122,11 @@ private:
   double                              m_FieldHeight = 400;
   double                              m_ViewAngle = 30;
   SizeType                            m_Size;
-  double                              m_Step = 0.5;
-  bool                                m_PreIntegration = true;
-  double                              m_EarlyTermination = 0.995;
-  bool                                m_EmptySpaceSkipping = true;
-  bool                                m_Shading = false;
+  double                              m_Step = RenderSettings{}.step;
+  bool                                m_PreIntegration = RenderSettings{}.preIntegration;
+  double                              m_EarlyTermination = RenderSettings{}.earlyTermination;
+  bool                                m_EmptySpaceSkipping = RenderSettings{}.emptySpaceSkipping;
+  bool                                m_Shading = RenderSettings{}.shading;
   Lighting                            m_Lighting;
   Compositing                         m_Compositing = Compositing::Emission;
   Camera                              m_Camera; ///< of the members above, for the update in progress

@@ -59,14 +59,6 @@ MakeStoredImage(const ImageGeometry & geometry, const std::string & source)
   return image;
 }
 
-StoredImage::Pointer
-ToStoredImage(const Volume<std::int16_t> & volume)
-{
-  auto image = MakeStoredImage(volume.geometry, "the resampled grid");
-  std::copy(volume.voxels.begin(), volume.voxels.end(), image->GetBufferPointer());
-  return image;
-}
-
 itk::Point<double, 3>
 ToItkPoint(const glm::dvec3 & p)
 {

@@ -140,7 +140,6 @@ public:
 
   /** True when the stream was consumed exactly and the state came back to its start. */
   bool Finished() const { return !m_Overrun && m_Next == m_End && m_State == kLow; }
-  bool Overrun() const { return m_Overrun; }
 
 private:
   std::uint32_t Word()

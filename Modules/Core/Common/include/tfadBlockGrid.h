@@ -20,7 +20,6 @@ public:
   BlockGrid() = default;
   explicit BlockGrid(const std::array<std::size_t, 3> & volumeSize);
 
-  const std::array<std::size_t, 3> & VolumeSize() const { return m_VolumeSize; }
   const std::array<std::size_t, 3> & BlockCounts() const { return m_BlockCounts; }
   std::size_t                        BlockCount() const { return m_BlockCounts[0] * m_BlockCounts[1] * m_BlockCounts[2]; }
 

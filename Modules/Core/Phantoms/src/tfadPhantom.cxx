@@ -1,4 +1,6 @@
 #include "tfadPhantom.h"
+
+#include "tfadRayGeometry.h"
 #include "tfadRandom.h"
 
 #include <algorithm>
@@ -14,32 +16,6 @@ Phantom MakeHeartPhantom(std::uint64_t seed);
 
 namespace
 {
-/** The part [t0, t1] of the line origin + t * direction inside a box; empty when t0 > t1. */
-void
-ClipLineToBox(const glm::dvec3 & origin, const glm::dvec3 & direction, const Box & box, double & t0, double & t1)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    if (std::abs(direction[a]) < 1e-12)
-    {
-      if (origin[a] < box.lower[a] || origin[a] > box.upper[a])
-      {
-        t0 = 1;
-        t1 = 0;
-        return;
-      }
-      continue;
-    }
-    double ta = (box.lower[a] - origin[a]) / direction[a];
-    double tb = (box.upper[a] - origin[a]) / direction[a];
-    if (ta > tb)
-    {
-      std::swap(ta, tb);
-    }
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-}
 
 } // namespace
 
@@ -102,10 +78,9 @@ Phantom::SampleSlice(const SliceGrid & grid, double edgeWidth, float * hu) const
     for (std::size_t j = 0; j < grid.rows; ++j)
     {
       const glm::dvec3 rowOrigin = grid.origin + (double(j) * grid.rowSpacing) * grid.columnAxis;
-      double        t0 = -std::numeric_limits<double>::infinity();
-      double        t1 = std::numeric_limits<double>::infinity();
-      ClipLineToBox(rowOrigin, rowStep, reach, t0, t1);
-      if (t0 > t1 || t1 < 0 || t0 > double(grid.columns) - 1)
+      const LineSpan   span = ClipLineToBox(rowOrigin, rowStep, reach.lower, reach.upper);
+      const double     t0 = span.enter, t1 = span.exit;
+      if (span.Empty() || t1 < 0 || t0 > double(grid.columns) - 1)
       {
         continue;
       }

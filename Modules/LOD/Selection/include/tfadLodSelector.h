@@ -3,6 +3,7 @@
 
 #include "tfadOcclusion.h"
 #include "tfadPriorityScheme.h"
+#include "tfadRayCaster.h"
 #include "tfadSidecarReader.h"
 #include "tfadViewFrame.h"
 
@@ -72,7 +73,7 @@ struct SelectionRequest
   /** The image the selection serves, if known: every scheme but the full reference then reads
    *  no block the image cannot show (BlocksInFrame), whatever its content. */
   std::optional<ViewFrame> frame;
-  double              renderStep = 0.5;
+  double              renderStep = RenderSettings{}.step; ///< mm, the render's
   /** How the render composites: occlusion is an effect of emission and absorption, so MIP and
    *  MinIP never apply it (a MIP pixel shows the largest value on its ray, whatever lies before). */
   Compositing         compositing = Compositing::Emission;

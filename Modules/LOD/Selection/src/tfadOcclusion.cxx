@@ -1,6 +1,7 @@
 #include "tfadOcclusion.h"
 
 #include "tfadParallel.h"
+#include "tfadRayGeometry.h"
 
 #include <algorithm>
 #include <array>
@@ -67,19 +68,8 @@ MeanLightOfRays(std::size_t blocks, long count, OcclusionWorkspace * workspace, 
 std::pair<double, double>
 Crossing(const glm::dvec3 & origin, const glm::dvec3 & direction, const glm::dvec3 & low, const glm::dvec3 & high)
 {
-  double enter = 0, exit = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < 3; ++a)
-  {
-    if (std::abs(direction[a]) < 1e-12)
-    {
-      exit = (origin[a] < low[a] || origin[a] >= high[a]) ? -1 : exit;
-      continue;
-    }
-    const double t0 = (low[a] - origin[a]) / direction[a], t1 = (high[a] - origin[a]) / direction[a];
-    enter = std::max(enter, std::min(t0, t1));
-    exit = std::min(exit, std::max(t0, t1));
-  }
-  return { enter, exit };
+  const LineSpan span = ClipLineToBox(origin, direction, low, high, { 0, std::numeric_limits<double>::infinity() });
+  return { span.enter, span.exit };
 }
 } // namespace
 
@@ -149,8 +139,8 @@ OcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const s
   const glm::dvec3 centre = 0.5 * extent;
   const double  radius = 0.5 * glm::length(extent);
   // An orthonormal frame for the plane of ray origins.
-  const glm::dvec3 helper = std::abs(direction[0]) < 0.9 ? glm::dvec3{ 1, 0, 0 } : glm::dvec3{ 0, 1, 0 };
-  const glm::dvec3 u = glm::normalize(glm::cross(direction, helper)), v = glm::cross(direction, u);
+  const std::pair<glm::dvec3, glm::dvec3> axes = PerpendicularAxes(direction);
+  const glm::dvec3                        u = axes.first, v = axes.second;
   constexpr double rayStep = 0.25, raySpacing = 0.5;
   // Render samples per unit of ray length through a block: n = block side / render step.
   const double samplesPerUnit = 1.0 / (unitsPerMm * renderStep);
@@ -243,8 +233,8 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
   const glm::dvec3 corner = geometry.PhysicalPoint(low[0], low[1], low[2]);
   const glm::dvec3 centre = 0.5 * (corner + geometry.PhysicalPoint(high[0], high[1], high[2]));
   const double     radius = 0.5 * glm::length(geometry.PhysicalPoint(high[0], high[1], high[2]) - corner);
-  const glm::dvec3 helper = std::abs(viewDirection[0]) < 0.9 ? glm::dvec3{ 1, 0, 0 } : glm::dvec3{ 0, 1, 0 };
-  const glm::dvec3 u = glm::normalize(glm::cross(viewDirection, helper)), v = glm::cross(viewDirection, u);
+  const std::pair<glm::dvec3, glm::dvec3> axes = PerpendicularAxes(viewDirection);
+  const glm::dvec3                        u = axes.first, v = axes.second;
   const double     spacing = kDecodedRaySpacing * std::min({ geometry.spacing[0], geometry.spacing[1], geometry.spacing[2] });
   const auto       count = static_cast<long>(std::ceil(radius / spacing));
   std::array<double, 256> passes{};

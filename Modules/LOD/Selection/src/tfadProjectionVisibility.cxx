@@ -1,6 +1,7 @@
 #include "tfadProjectionVisibility.h"
 
 #include "tfadParallel.h"
+#include "tfadRayGeometry.h"
 
 #include <glm/geometric.hpp>
 
@@ -25,8 +26,8 @@ ProjectionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const 
   const bool         maximum = compositing == Compositing::Maximum;
   constexpr double   rayStep = 0.5; // block units: every block the central ray crosses is seen
   // Rays through the block's centre and near the corners of its shadow across the view.
-  const glm::dvec3   helper = std::abs(direction[0]) < 0.9 ? glm::dvec3{ 1, 0, 0 } : glm::dvec3{ 0, 1, 0 };
-  const glm::dvec3   u = glm::normalize(glm::cross(direction, helper)), v = glm::cross(direction, u);
+  const std::pair<glm::dvec3, glm::dvec3> axes = PerpendicularAxes(direction);
+  const glm::dvec3                        u = axes.first, v = axes.second;
   constexpr double   reach = 0.45;
   const glm::dvec3   offsets[] = { {}, reach * (u + v), reach * (u - v), reach * (v - u), -reach * (u + v) };
   std::vector<float> weights(blocks, 1.0f);

@@ -2,6 +2,7 @@
 
 #include "tfadSelectionDecoding.h"
 #include "tfadVolumeRenderer.h"
+#include "tfadRayGeometry.h"
 
 #include <algorithm>
 #include <chrono>
@@ -27,22 +28,13 @@ BlocksAlongRay(const ImageGeometry & geometry, const BlockGrid & grid, const Ray
 {
   const glm::dvec3 a = geometry.ContinuousIndex(ray.origin);
   const glm::dvec3 b = geometry.ContinuousIndex(ray.origin + ray.direction) - a;
-  double           enter = -std::numeric_limits<double>::infinity(), leave = std::numeric_limits<double>::infinity();
-  for (int axis = 0; axis < 3; ++axis)
+  const glm::dvec3 size(geometry.size[0], geometry.size[1], geometry.size[2]);
+  const LineSpan   inside = ClipLineToBox(a, b, glm::dvec3(-0.5), size - 0.5);
+  if (inside.Empty())
   {
-    const double low = -0.5, high = double(geometry.size[std::size_t(axis)]) - 0.5;
-    if (std::abs(b[axis]) < 1e-12)
-    {
-      if (a[axis] < low || a[axis] > high)
-      {
-        return {};
-      }
-      continue;
-    }
-    const double t0 = (low - a[axis]) / b[axis], t1 = (high - a[axis]) / b[axis];
-    enter = std::max(enter, std::min(t0, t1));
-    leave = std::min(leave, std::max(t0, t1));
+    return {};
   }
+  const double enter = inside.enter, leave = inside.exit;
   std::vector<std::size_t> blocks;
   const double             step = 0.5 / std::max({ std::abs(b[0]), std::abs(b[1]), std::abs(b[2]) });
   const auto &             counts = grid.BlockCounts();

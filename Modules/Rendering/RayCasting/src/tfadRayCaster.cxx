@@ -2,6 +2,7 @@
 
 #include "tfadDisplayColor.h"
 #include "tfadParallel.h"
+#include "tfadRayGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -191,29 +192,15 @@ RayCaster::Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double &
 {
   indexRay.a = m_Geometry.ContinuousIndex(ray.origin);
   indexRay.b = m_Geometry.ContinuousIndex(ray.origin + ray.direction) - indexRay.a;
-  tEnter = 0;
-  tExit = kInfinity;
   for (int axis = 0; axis < 3; ++axis)
   {
-    const double low = -0.5, high = double(m_Geometry.size[std::size_t(axis)]) - 0.5; // the voxels' outer faces
-    const double a = indexRay.a[axis], b = indexRay.b[axis];
-    indexRay.inverseB[axis] = std::abs(b) > 1e-12 ? 1 / b : 0;
-    if (std::abs(b) <= 1e-12)
-    {
-      if (a < low || a > high)
-      {
-        return false;
-      }
-      continue;
-    }
-    double t0 = (low - a) / b, t1 = (high - a) / b;
-    if (t0 > t1)
-    {
-      std::swap(t0, t1);
-    }
-    tEnter = std::max(tEnter, t0);
-    tExit = std::min(tExit, t1);
+    indexRay.inverseB[axis] = std::abs(indexRay.b[axis]) >= 1e-12 ? 1 / indexRay.b[axis] : 0;
   }
+  const glm::dvec3 size(m_Geometry.size[0], m_Geometry.size[1], m_Geometry.size[2]);
+  // The voxels' outer faces, ahead of the ray's origin.
+  const LineSpan span = ClipLineToBox(indexRay.a, indexRay.b, glm::dvec3(-0.5), size - 0.5, { 0, kInfinity });
+  tEnter = span.enter;
+  tExit = span.exit;
   return tEnter < tExit;
 }
 

@@ -45,9 +45,7 @@ WriteDicomSeries(const SidecarReader & reader, const StoredImage & image, Level 
   {
     // A reduced level or a lossy file overshoots the source's stored range at edges (the
     // wavelet's ringing): stored as the int16 values they are.
-    attributes.encoding.bitsStored = 16;
-    attributes.encoding.highBit = 15;
-    attributes.encoding.isSigned = true;
+    attributes.encoding = attributes.encoding.AsInt16();
   }
   if (h.resampled || !exact)
   {

@@ -168,11 +168,7 @@ ReadInputVolume(const std::string & path, const SeriesOptions & options,
   {
     input.image = ReadStoredImageFile(path);
     // An image file carries no rescale: its values are stored values as they are.
-    input.encoding.bitsStored = 16;
-    input.encoding.highBit = 15;
-    input.encoding.isSigned = true;
-    input.encoding.rescaleIntercept = 0;
-    input.encoding.rescaleType.clear();
+    input.encoding = StoredValueEncoding::PlainInt16();
     return input;
   }
 

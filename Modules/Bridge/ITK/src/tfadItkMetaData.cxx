@@ -31,13 +31,7 @@ VolumeTagsOf(const itk::MetaDataDictionary & dictionary)
 {
   VolumeTags            tags;
   StoredValueEncoding & e = tags.encoding;
-  e.bitsAllocated = 16;
-  e.bitsStored = 16;
-  e.highBit = 15;
-  e.isSigned = true;
-  e.rescaleSlope = 1;
-  e.rescaleIntercept = 0;
-  e.rescaleType.clear();
+  e = StoredValueEncoding::PlainInt16();
   int representation = 1, padding = 0;
   itk::ExposeMetaData<int>(dictionary, "tfad.BitsAllocated", e.bitsAllocated);
   itk::ExposeMetaData<int>(dictionary, "tfad.BitsStored", e.bitsStored);
@@ -68,14 +62,11 @@ EncodingOf(const itk::MetaDataDictionary & dictionary)
   {
     return tags.encoding;
   }
-  StoredValueEncoding e = tags.encoding;
+  StoredValueEncoding e = tags.encoding.AsInt16();
   if (e.paddingValue)
   {
     e.paddingValue = int(std::lround(e.rescaleSlope * *e.paddingValue + e.rescaleIntercept));
   }
-  e.bitsStored = e.bitsAllocated = 16;
-  e.highBit = 15;
-  e.isSigned = true;
   e.rescaleSlope = 1;
   e.rescaleIntercept = 0;
   return e;

@@ -27,6 +27,10 @@ struct StoredValueEncoding
   static StoredValueEncoding UnsignedCT12();
   /** 16 bits signed, intercept 0, padding -2000 outside the field of view. */
   static StoredValueEncoding SignedCT16WithPadding();
+  /** Values as they are: 16 bits signed, slope 1, intercept 0, no rescale type, no padding. */
+  static StoredValueEncoding PlainInt16();
+  /** The same rescale and padding with the values stored in 16 signed bits (allocated, stored). */
+  StoredValueEncoding AsInt16() const;
 
   int  SmallestStoredValue() const { return isSigned ? -(1 << (bitsStored - 1)) : 0; }
   int  LargestStoredValue() const { return isSigned ? (1 << (bitsStored - 1)) - 1 : (1 << bitsStored) - 1; }

@@ -14,12 +14,28 @@ StoredValueEncoding::UnsignedCT12()
 StoredValueEncoding
 StoredValueEncoding::SignedCT16WithPadding()
 {
-  StoredValueEncoding encoding;
-  encoding.bitsStored = 16;
-  encoding.highBit = 15;
-  encoding.isSigned = true;
+  StoredValueEncoding encoding = UnsignedCT12().AsInt16();
   encoding.rescaleIntercept = 0.0;
   encoding.paddingValue = -2000;
+  return encoding;
+}
+
+StoredValueEncoding
+StoredValueEncoding::PlainInt16()
+{
+  StoredValueEncoding encoding = StoredValueEncoding{}.AsInt16();
+  encoding.rescaleIntercept = 0.0;
+  encoding.rescaleType.clear();
+  return encoding;
+}
+
+StoredValueEncoding
+StoredValueEncoding::AsInt16() const
+{
+  StoredValueEncoding encoding = *this;
+  encoding.bitsAllocated = encoding.bitsStored = 16;
+  encoding.highBit = 15;
+  encoding.isSigned = true;
   return encoding;
 }
 

@@ -64,6 +64,14 @@ private:
 
 static_assert(sizeof(double) == 8 && sizeof(float) == 4, "IEEE 754 binary64/binary32 expected");
 
+// The header's fields, by their offset (docs/SidecarFormat.md, "Header"): the writer and the parser use these alone.
+constexpr std::size_t kVersionAt = 8, kHeaderSizeAt = 12;
+constexpr std::size_t kSizeAt = 16, kSpacingAt = 28, kOriginAt = 52, kAxesAt = 76; // 3 x u32, 3 x f64, 3 x f64, 3 x 3 f64
+constexpr std::size_t kValueTypeAt = 148, kBitsAllocatedAt = 149, kBitsStoredAt = 150, kHighBitAt = 151, kSignedAt = 152;
+constexpr std::size_t kHasPaddingAt = 153, kPaddingAt = 154, kSlopeAt = 156, kInterceptAt = 164;
+constexpr std::size_t kRescaleTypeAt = 172, kModalityAt = 188, kSeriesUidAt = 204; // text fields of these widths:
+constexpr std::size_t kRescaleTypeWidth = 16, kModalityWidth = 16, kSeriesUidWidth = 64;
+constexpr std::size_t kFingerprintAt = 268, kQuantizationAt = 272, kSegmentCountAt = 280, kBlockCountAt = 284;
 constexpr std::size_t kSectionTable = 288;
 constexpr std::size_t kLayerShifts = 384;
 constexpr std::size_t kFlags = 390;
@@ -98,38 +106,38 @@ SerializeHeader(const Header & h)
   std::vector<std::uint8_t> bytes(kHeaderSize, 0);
   const Bytes               out(bytes.data());
   std::memcpy(bytes.data(), kMagic.data(), kMagic.size());
-  out.Put<std::uint32_t>(8, h.version);
-  out.Put<std::uint32_t>(12, std::uint32_t(kHeaderSize));
+  out.Put<std::uint32_t>(kVersionAt, h.version);
+  out.Put<std::uint32_t>(kHeaderSizeAt, std::uint32_t(kHeaderSize));
   for (unsigned a = 0; a < 3; ++a)
   {
-    out.Put<std::uint32_t>(16 + 4 * a, std::uint32_t(h.geometry.size[a]));
-    out.Put<double>(28 + 8 * a, h.geometry.spacing[a]);
-    out.Put<double>(52 + 8 * a, h.geometry.origin[a]);
+    out.Put<std::uint32_t>(kSizeAt + 4 * a, std::uint32_t(h.geometry.size[a]));
+    out.Put<double>(kSpacingAt + 8 * a, h.geometry.spacing[a]);
+    out.Put<double>(kOriginAt + 8 * a, h.geometry.origin[a]);
     for (unsigned w = 0; w < 3; ++w)
     {
-      out.Put<double>(76 + 24 * a + 8 * w, h.geometry.axes[a][w]);
+      out.Put<double>(kAxesAt + 24 * a + 8 * w, h.geometry.axes[a][w]);
     }
   }
   const StoredValueEncoding & e = h.encoding;
-  out.Put<std::uint8_t>(148, 1); // stored value type: int16
-  out.Put<std::uint8_t>(149, std::uint8_t(e.bitsAllocated));
-  out.Put<std::uint8_t>(150, std::uint8_t(e.bitsStored));
-  out.Put<std::uint8_t>(151, std::uint8_t(e.highBit));
-  out.Put<std::uint8_t>(152, e.isSigned ? 1 : 0);
-  out.Put<std::uint8_t>(153, e.paddingValue ? 1 : 0);
-  out.Put<std::int16_t>(154, std::int16_t(e.paddingValue.value_or(0)));
-  out.Put<double>(156, e.rescaleSlope);
-  out.Put<double>(164, e.rescaleIntercept);
-  out.PutText(172, 16, e.rescaleType);
-  out.PutText(188, 16, h.modality);
-  out.PutText(204, 64, h.seriesInstanceUID);
-  out.Put<std::uint32_t>(268, h.fingerprint);
+  out.Put<std::uint8_t>(kValueTypeAt, 1); // stored value type: int16
+  out.Put<std::uint8_t>(kBitsAllocatedAt, std::uint8_t(e.bitsAllocated));
+  out.Put<std::uint8_t>(kBitsStoredAt, std::uint8_t(e.bitsStored));
+  out.Put<std::uint8_t>(kHighBitAt, std::uint8_t(e.highBit));
+  out.Put<std::uint8_t>(kSignedAt, e.isSigned ? 1 : 0);
+  out.Put<std::uint8_t>(kHasPaddingAt, e.paddingValue ? 1 : 0);
+  out.Put<std::int16_t>(kPaddingAt, std::int16_t(e.paddingValue.value_or(0)));
+  out.Put<double>(kSlopeAt, e.rescaleSlope);
+  out.Put<double>(kInterceptAt, e.rescaleIntercept);
+  out.PutText(kRescaleTypeAt, kRescaleTypeWidth, e.rescaleType);
+  out.PutText(kModalityAt, kModalityWidth, h.modality);
+  out.PutText(kSeriesUidAt, kSeriesUidWidth, h.seriesInstanceUID);
+  out.Put<std::uint32_t>(kFingerprintAt, h.fingerprint);
   for (std::size_t p = 1; p < kReadLevelCount; ++p)
   {
-    out.Put<std::uint16_t>(272 + 2 * (p - 1), h.quantization[p]);
+    out.Put<std::uint16_t>(kQuantizationAt + 2 * (p - 1), h.quantization[p]);
   }
-  out.Put<std::uint32_t>(280, std::uint32_t(kSegmentCount));
-  out.Put<std::uint32_t>(284, std::uint32_t(h.blockCount));
+  out.Put<std::uint32_t>(kSegmentCountAt, std::uint32_t(kSegmentCount));
+  out.Put<std::uint32_t>(kBlockCountAt, std::uint32_t(h.blockCount));
   for (std::size_t s = 0; s < SectionCount; ++s)
   {
     out.Put<std::uint64_t>(kSectionTable + 24 * s, h.sections[s].offset);
@@ -164,7 +172,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   }
   const ConstBytes in(bytes);
   Header           h;
-  h.version = in.Get<std::uint32_t>(8);
+  h.version = in.Get<std::uint32_t>(kVersionAt);
   if (h.version < kOldestReadableVersion || h.version > kVersion)
   {
     fail(CodecErrorCode::UnsupportedVersion,
@@ -172,7 +180,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
            " this reader's (" + std::to_string(kVersion) + ")" +
            (h.version < kOldestReadableVersion && h.version > 0 ? "; compress the series again" : ""));
   }
-  if (in.Get<std::uint32_t>(12) != kHeaderSize)
+  if (in.Get<std::uint32_t>(kHeaderSizeAt) != kHeaderSize)
   {
     fail(CodecErrorCode::Corrupt, "unknown header size");
   }
@@ -188,18 +196,18 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   std::uint64_t voxels = 1;
   for (unsigned a = 0; a < 3; ++a)
   {
-    h.geometry.size[a] = in.Get<std::uint32_t>(16 + 4 * a);
-    h.geometry.spacing[a] = in.Get<double>(28 + 8 * a);
-    h.geometry.origin[a] = in.Get<double>(52 + 8 * a);
+    h.geometry.size[a] = in.Get<std::uint32_t>(kSizeAt + 4 * a);
+    h.geometry.spacing[a] = in.Get<double>(kSpacingAt + 8 * a);
+    h.geometry.origin[a] = in.Get<double>(kOriginAt + 8 * a);
     for (unsigned w = 0; w < 3; ++w)
     {
-      h.geometry.axes[a][w] = in.Get<double>(76 + 24 * a + 8 * w);
+      h.geometry.axes[a][w] = in.Get<double>(kAxesAt + 24 * a + 8 * w);
     }
     if (h.geometry.size[a] == 0 || h.geometry.size[a] > kMaxDimension)
     {
       fail(CodecErrorCode::Corrupt, "absurd dimensions " + std::to_string(h.geometry.size[0]) + "x" +
-                                      std::to_string(in.Get<std::uint32_t>(20)) + "x" +
-                                      std::to_string(in.Get<std::uint32_t>(24)));
+                                      std::to_string(in.Get<std::uint32_t>(kSizeAt + 4)) + "x" +
+                                      std::to_string(in.Get<std::uint32_t>(kSizeAt + 8)));
     }
     voxels *= h.geometry.size[a];
   }
@@ -208,17 +216,17 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     fail(CodecErrorCode::Corrupt, "geometry: " + problem);
   }
   StoredValueEncoding & e = h.encoding;
-  if (in.Get<std::uint8_t>(148) != 1)
+  if (in.Get<std::uint8_t>(kValueTypeAt) != 1)
   {
-    fail(CodecErrorCode::Corrupt, "unknown stored value type " + std::to_string(in.Get<std::uint8_t>(148)));
+    fail(CodecErrorCode::Corrupt, "unknown stored value type " + std::to_string(in.Get<std::uint8_t>(kValueTypeAt)));
   }
-  e.bitsAllocated = in.Get<std::uint8_t>(149);
-  e.bitsStored = in.Get<std::uint8_t>(150);
-  e.highBit = in.Get<std::uint8_t>(151);
-  e.isSigned = in.Get<std::uint8_t>(152) != 0;
-  if (in.Get<std::uint8_t>(153) != 0)
+  e.bitsAllocated = in.Get<std::uint8_t>(kBitsAllocatedAt);
+  e.bitsStored = in.Get<std::uint8_t>(kBitsStoredAt);
+  e.highBit = in.Get<std::uint8_t>(kHighBitAt);
+  e.isSigned = in.Get<std::uint8_t>(kSignedAt) != 0;
+  if (in.Get<std::uint8_t>(kHasPaddingAt) != 0)
   {
-    e.paddingValue = in.Get<std::int16_t>(154);
+    e.paddingValue = in.Get<std::int16_t>(kPaddingAt);
   }
   if (!((e.bitsAllocated == 8 || e.bitsAllocated == 16) && e.bitsStored >= 1 && e.bitsStored <= e.bitsAllocated &&
         e.highBit + 1 >= e.bitsStored && e.highBit < e.bitsAllocated))
@@ -226,8 +234,8 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     fail(CodecErrorCode::Corrupt, "stored value encoding: " + std::to_string(e.bitsStored) + " bits stored, high bit " +
                                     std::to_string(e.highBit) + ", " + std::to_string(e.bitsAllocated) + " allocated");
   }
-  e.rescaleSlope = in.Get<double>(156);
-  e.rescaleIntercept = in.Get<double>(164);
+  e.rescaleSlope = in.Get<double>(kSlopeAt);
+  e.rescaleIntercept = in.Get<double>(kInterceptAt);
   if (!(std::isfinite(e.rescaleSlope) && e.rescaleSlope != 0 && std::isfinite(e.rescaleIntercept)))
   {
     std::ostringstream text;
@@ -235,20 +243,20 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
          << ": the slope must be finite and not 0, the intercept finite";
     fail(CodecErrorCode::Corrupt, text.str());
   }
-  e.rescaleType = in.Text(172, 16);
-  h.modality = in.Text(188, 16);
-  h.seriesInstanceUID = in.Text(204, 64);
-  h.fingerprint = in.Get<std::uint32_t>(268);
+  e.rescaleType = in.Text(kRescaleTypeAt, kRescaleTypeWidth);
+  h.modality = in.Text(kModalityAt, kModalityWidth);
+  h.seriesInstanceUID = in.Text(kSeriesUidAt, kSeriesUidWidth);
+  h.fingerprint = in.Get<std::uint32_t>(kFingerprintAt);
   for (std::size_t p = 1; p < kReadLevelCount; ++p)
   {
-    h.quantization[p] = in.Get<std::uint16_t>(272 + 2 * (p - 1));
+    h.quantization[p] = in.Get<std::uint16_t>(kQuantizationAt + 2 * (p - 1));
     if (h.quantization[p] == 0)
     {
       fail(CodecErrorCode::Corrupt, "quantization step 0");
     }
   }
-  h.blockCount = in.Get<std::uint32_t>(284);
-  if (const std::uint32_t segments = in.Get<std::uint32_t>(280); segments != kSegmentCount)
+  h.blockCount = in.Get<std::uint32_t>(kBlockCountAt);
+  if (const std::uint32_t segments = in.Get<std::uint32_t>(kSegmentCountAt); segments != kSegmentCount)
   {
     fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 and 3 have " +
                                     std::to_string(kSegmentCount) + ")");

@@ -283,6 +283,76 @@ WaveletQuantizationSettings()
   return settings;
 }
 
+namespace
+{
+/** Runs "PREFIX-R" of a scheme at every ratio of the settings. */
+void
+AddTargeted(std::vector<RunRecord> & runs, const ExperimentSettings & settings, const std::string & prefix,
+            const std::string & scheme, bool occlusion, const std::string & quantization = "")
+{
+  for (double ratio : settings.ratios)
+  {
+    RunRecord run = Run(prefix + "-" + Number(ratio), scheme, ratio);
+    run.occlusion = occlusion;
+    run.quantization = quantization;
+    runs.push_back(run);
+  }
+}
+
+/** The runs one scheme of the settings makes; throws std::invalid_argument for an unknown one. */
+void
+AddSchemeRuns(std::vector<RunRecord> & runs, const ExperimentSettings & settings, const std::string & scheme,
+              bool occlusionApplies)
+{
+  if (scheme == "hq" || scheme == "fast" || scheme == "hq-levels" || scheme == "fast-levels" || scheme == "fast-exact")
+  {
+    AddTargeted(runs, settings, scheme, scheme, occlusionApplies);
+  }
+  else if (scheme == "rece" || scheme == "rece-levels")
+  {
+    AddTargeted(runs, settings, scheme, scheme, false);
+  }
+  else if (scheme == "uni")
+  {
+    runs.push_back(Run("uni", "uni"));
+  }
+  else if (scheme == "wq")
+  {
+    for (std::size_t k = 0; k < WaveletQuantizationSettings().size(); ++k)
+    {
+      RunRecord run = Run("wq" + std::to_string(k + 1), "wq");
+      run.quantization = StepsText(WaveletQuantizationSettings()[k]);
+      runs.push_back(run);
+    }
+  }
+  else if (scheme == "hq+wq")
+  {
+    AddTargeted(runs, settings, "hq+wq1", scheme, occlusionApplies, StepsText(WaveletQuantizationSettings()[0]));
+  }
+  else
+  {
+    throw std::invalid_argument("unknown scheme '" + scheme +
+                                "' (hq, fast, hq-levels, fast-levels, fast-exact, rece, rece-levels, uni, wq, hq+wq)");
+  }
+}
+
+/** Full and virtually lossless (with and without precision layers where a levels-only scheme runs). */
+std::vector<RunRecord>
+ReferenceRuns(const ExperimentSettings & settings, bool occlusionApplies)
+{
+  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless") };
+  if (std::any_of(settings.schemes.begin(), settings.schemes.end(), [](const std::string & s) { return !UsesPrecisionLayers(s); }))
+  {
+    runs.push_back(Run("virtually-lossless-levels", "virtually-lossless-levels"));
+  }
+  for (RunRecord & run : runs)
+  {
+    run.occlusion = occlusionApplies && run.scheme != "full"; // the search ranks by HQ
+  }
+  return runs;
+}
+} // namespace
+
 std::vector<RunRecord>
 PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
 {
@@ -297,101 +367,44 @@ PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
       throw std::invalid_argument("ratio " + Number(ratio) + " is below 1");
     }
   }
-  std::vector<RunRecord> runs{ Run("full", "full"), Run("virtually-lossless", "virtually-lossless") };
-  const bool             levelsOnly = std::any_of(settings.schemes.begin(), settings.schemes.end(),
-                                                  [](const std::string & s) { return !UsesPrecisionLayers(s); });
-  if (levelsOnly)
-  {
-    runs.push_back(Run("virtually-lossless-levels", "virtually-lossless-levels"));
-  }
-  for (RunRecord & run : runs)
-  {
-    run.occlusion = occlusionApplies && run.scheme != "full"; // the search ranks by HQ
-  }
-  const auto             targeted = [&](const std::string & prefix, const std::string & scheme, bool occlusion) {
-    for (double ratio : settings.ratios)
-    {
-      RunRecord run = Run(prefix + "-" + Number(ratio), scheme, ratio);
-      run.occlusion = occlusion;
-      runs.push_back(run);
-    }
-  };
+  std::vector<RunRecord> runs = ReferenceRuns(settings, occlusionApplies);
   for (const std::string & scheme : settings.schemes)
   {
-    if (scheme == "hq" || scheme == "fast" || scheme == "hq-levels" || scheme == "fast-levels" || scheme == "fast-exact")
-    {
-      targeted(scheme, scheme, occlusionApplies);
-    }
-    else if (scheme == "rece" || scheme == "rece-levels")
-    {
-      targeted(scheme, scheme, false);
-    }
-    else if (scheme == "uni")
-    {
-      runs.push_back(Run("uni", "uni"));
-    }
-    else if (scheme == "wq")
-    {
-      for (std::size_t k = 0; k < WaveletQuantizationSettings().size(); ++k)
-      {
-        RunRecord run = Run("wq" + std::to_string(k + 1), "wq");
-        run.quantization = StepsText(WaveletQuantizationSettings()[k]);
-        runs.push_back(run);
-      }
-    }
-    else if (scheme == "hq+wq")
-    {
-      const std::size_t first = runs.size();
-      targeted("hq+wq1", scheme, occlusionApplies);
-      for (std::size_t k = first; k < runs.size(); ++k)
-      {
-        runs[k].quantization = StepsText(WaveletQuantizationSettings()[0]);
-      }
-    }
-    else
-    {
-      throw std::invalid_argument("unknown scheme '" + scheme +
-                                  "' (hq, fast, hq-levels, fast-levels, fast-exact, rece, rece-levels, uni, wq, hq+wq)");
-    }
+    AddSchemeRuns(runs, settings, scheme, occlusionApplies);
   }
   // The occlusion gain: the same selections without it.
-  if (occlusionApplies && settings.occlusionGain)
+  for (const char * scheme : { "hq", "fast" })
   {
-    for (const char * scheme : { "hq", "fast" })
+    const bool asked = std::find(settings.schemes.begin(), settings.schemes.end(), scheme) != settings.schemes.end();
+    if (occlusionApplies && settings.occlusionGain && asked)
     {
-      if (std::find(settings.schemes.begin(), settings.schemes.end(), scheme) != settings.schemes.end())
-      {
-        targeted(std::string(scheme) + "-no-occlusion", scheme, false);
-      }
+      AddTargeted(runs, settings, std::string(scheme) + "-no-occlusion", scheme, false);
     }
   }
-  if (settings.renderSweep)
+  for (double step : settings.renderSweep ? settings.sweepSteps : std::vector<double>{})
   {
-    for (double step : settings.sweepSteps)
+    for (bool preIntegration : { true, false })
     {
-      for (bool preIntegration : { true, false })
-      {
-        RunRecord run = Run("step-" + Number(step) + "-pi-" + (preIntegration ? "on" : "off"), "render");
-        run.step = step;
-        run.preIntegration = preIntegration;
-        runs.push_back(run);
-      }
+      RunRecord run = Run("step-" + Number(step) + "-pi-" + (preIntegration ? "on" : "off"), "render");
+      run.step = step;
+      run.preIntegration = preIntegration;
+      runs.push_back(run);
     }
   }
   return runs;
 }
 
-ExperimentResult
-RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settings, const std::string & directory)
+namespace
 {
-  const SidecarReader lossless(sidecarPath);
-  const auto &        header = lossless.Header();
-  if (header.quantization != std::array<std::uint16_t, kReadLevelCount>{ 1, 1, 1, 1, 1 })
-  {
-    throw std::invalid_argument(sidecarPath + ": the experiment needs a lossless sidecar (this one is quantised)");
-  }
-  const ImageGeometry & geometry = header.geometry;
-  const Camera          camera = settings.camera.Resolve(geometry);
+/** The wall times of a run's stages, round by round. */
+struct Rounds
+{
+  std::vector<double> select, decode, render, adaptive, fixed, total;
+};
+
+SelectionRequest
+BaseRequest(const ExperimentSettings & settings, const Camera & camera)
+{
   SelectionRequest base;
   base.transferFunction = settings.transferFunction;
   base.occlusion = settings.occlusion;
@@ -400,218 +413,317 @@ RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settin
   base.frame = ViewFrame{ camera, settings.render.width, settings.render.height };
   base.renderStep = settings.render.step;
   base.compositing = settings.render.compositing;
-  ExperimentResult result;
-  result.occlusionApplies = LodSelector(lossless).OcclusionApplies(base);
-  const std::vector<RunRecord> plan = PlanRuns(settings, result.occlusionApplies);
-  result.name = settings.name;
-  result.size = geometry.size;
-  result.threads = ThreadCount();
-  result.losslessRatio =
-    RatioAgainstTwelveBits(geometry.VoxelCount(), lossless.MetadataBytes() + lossless.DataBytes());
-  result.panelRatio = *std::min_element(settings.ratios.begin(), settings.ratios.end(), [&](double a, double b) {
+  return base;
+}
+
+/** \brief One experiment: the lossless sidecar, the volumes and images it compares, and each run's rounds.
+ *
+ * Visit(k, measure) times every stage of run k once; the first round also measures it and writes
+ * its images. */
+class ExperimentRunner
+{
+public:
+  ExperimentRunner(const std::string & sidecarPath, const ExperimentSettings & settings, const std::string & directory);
+
+  ExperimentResult Run();
+
+private:
+  void Visit(std::size_t k, bool measure);
+  void VisitSweep(std::size_t k, bool measure);
+  void VisitSelection(std::size_t k, bool measure);
+  SelectionOutcome Select(const RunRecord & planned, const SidecarReader & reader, const SelectionRequest & request);
+  void Measure(RunRecord & run, const SelectionOutcome & outcome, const RgbaImage & expanded, const RgbaImage & adaptive,
+               const RgbaImage & fixed);
+  /** The WQ file of these steps, written from the decoded original on first use. */
+  const SidecarReader & WqReader(const std::string & steps);
+  /** A fresh selection session; "fast-exact" on the meta-data before the file rounded it. */
+  LodSelector Selector(const SidecarReader & reader, const std::string & scheme);
+  void        RunRounds();
+
+  const ExperimentSettings &                  m_Settings;
+  const SidecarReader                         m_Lossless;
+  const ImageGeometry &                       m_Geometry;
+  const Camera                                m_Camera;
+  const SelectionRequest                      m_Base;
+  const std::filesystem::path                 m_Folder;
+  const Renderer                              m_Renderer;
+  ExperimentResult                            m_Result;
+  std::vector<RunRecord>                      m_Plan, m_Runs;
+  std::vector<Rounds>                         m_Times;
+  std::vector<std::int16_t>                   m_Original, m_Decoded;
+  std::vector<std::unique_ptr<SidecarReader>> m_Quantized;
+  std::vector<BlockMetadata>                  m_ExactMetadata;
+  RgbaImage                                   m_Reference, m_SweepReference;
+};
+
+const SidecarReader &
+Lossless(const SidecarReader & reader)
+{
+  if (reader.Header().quantization != std::array<std::uint16_t, kReadLevelCount>{ 1, 1, 1, 1, 1 })
+  {
+    throw std::invalid_argument(reader.Path() + ": the experiment needs a lossless sidecar (this one is quantised)");
+  }
+  return reader;
+}
+
+ExperimentRunner::ExperimentRunner(const std::string & sidecarPath, const ExperimentSettings & settings,
+                                   const std::string & directory)
+  : m_Settings(settings)
+  , m_Lossless(sidecarPath)
+  , m_Geometry(Lossless(m_Lossless).Header().geometry)
+  , m_Camera(settings.camera.Resolve(m_Geometry))
+  , m_Base(BaseRequest(settings, m_Camera))
+  , m_Folder(directory)
+  , m_Renderer(m_Geometry, m_Lossless.Header().encoding, settings.transferFunction, m_Camera)
+  , m_Quantized(WaveletQuantizationSettings().size())
+{
+  m_Result.occlusionApplies = LodSelector(m_Lossless).OcclusionApplies(m_Base);
+  m_Plan = PlanRuns(settings, m_Result.occlusionApplies);
+  m_Runs = m_Plan;
+  m_Times.resize(m_Plan.size());
+  m_Result.name = settings.name;
+  m_Result.size = m_Geometry.size;
+  m_Result.threads = ThreadCount();
+  m_Result.losslessRatio = RatioAgainstTwelveBits(m_Geometry.VoxelCount(), m_Lossless.MetadataBytes() + m_Lossless.DataBytes());
+  m_Result.panelRatio = *std::min_element(settings.ratios.begin(), settings.ratios.end(), [&](double a, double b) {
     return std::abs(std::log(a / settings.panelRatio)) < std::abs(std::log(b / settings.panelRatio));
   });
+  std::filesystem::create_directories(m_Folder);
+  m_Original.resize(m_Geometry.VoxelCount());
+  m_Decoded.resize(m_Geometry.VoxelCount());
+  m_Lossless.DecodeVolume(Level::L16, m_Original.data());
+}
 
-  const std::filesystem::path folder(directory);
-  std::filesystem::create_directories(folder);
-  const Renderer renderer(geometry, header.encoding, settings.transferFunction, camera);
-
-  std::vector<std::int16_t> original(geometry.VoxelCount()), decoded(geometry.VoxelCount());
-  lossless.DecodeVolume(Level::L16, original.data());
-
-  std::vector<std::unique_ptr<SidecarReader>> quantized(WaveletQuantizationSettings().size());
-  const auto wqReader = [&](const std::string & steps) -> const SidecarReader & {
-    for (std::size_t k = 0; k < quantized.size(); ++k)
-    {
-      if (StepsText(WaveletQuantizationSettings()[k]) != steps)
-      {
-        continue;
-      }
-      if (!quantized[k])
-      {
-        const std::string path = (folder / (".wq" + std::to_string(k + 1) + ".tfad")).string();
-        VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
-        CompressionOptions options;
-        options.quantization = WaveletQuantizationSettings()[k];
-        CompressVolume(original.data(), volume, options, path);
-        quantized[k] = std::make_unique<SidecarReader>(path);
-        std::filesystem::remove(path); // the open reader keeps the data
-      }
-      return *quantized[k];
-    }
-    throw std::logic_error("no WQ setting " + steps);
-  };
-
-  // Fast on the meta-data before the file rounded it (format version 1's, exact): what the
-  // compact record costs in selection quality.
-  std::vector<BlockMetadata> exactMetadata;
-  const auto                 selector = [&](const SidecarReader & reader, const std::string & scheme) {
-    if (scheme != "fast-exact")
-    {
-      return LodSelector(reader);
-    }
-    if (exactMetadata.empty())
-    {
-      const VolumeDescription volume{ geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
-      CompressionOptions      options;
-      options.layerShifts = header.layerShifts;
-      exactMetadata = DescribeBlocksExactly(original.data(), volume, options);
-    }
-    return LodSelector(reader, exactMetadata);
-  };
-
-  // The wall times of each run's stages, round by round.
-  struct Rounds
+const SidecarReader &
+ExperimentRunner::WqReader(const std::string & steps)
+{
+  const auto & all = WaveletQuantizationSettings();
+  for (std::size_t k = 0; k < all.size(); ++k)
   {
-    std::vector<double> select, decode, render, adaptive, fixed, total;
-  };
-  std::vector<Rounds> times(plan.size());
-  std::vector<RunRecord> runs = plan;
-  RgbaImage           reference, sweepReference;
-  // One visit of run k: times every stage as planned; with `measure` (the first round) also
-  // compares, counts and writes the images into its record.
-  const auto visit = [&](std::size_t k, bool measure) {
-    const RunRecord & planned = plan[k];
-    RunRecord &       run = runs[k];
-    Rounds &          t = times[k];
-    if (planned.scheme == "render")
+    if (StepsText(all[k]) != steps)
     {
-      if (measure && sweepReference.pixels.empty())
-      {
-        // Converged: a quarter of the finest step, pre-integrated.
-        RenderSettings converged = settings.render;
-        converged.step = *std::min_element(settings.sweepSteps.begin(), settings.sweepSteps.end()) / 4;
-        converged.preIntegration = true;
-        std::vector<double> untimed;
-        sweepReference = renderer.Render(original, converged, untimed);
-        result.sweepReferenceLabel = "step-" + Number(converged.step) + "-pi-on-converged";
-        WriteImages(folder, result.sweepReferenceLabel, sweepReference, nullptr, nullptr, settings.background);
-      }
-      RenderSettings sweep = settings.render;
-      sweep.step = planned.step;
-      sweep.preIntegration = planned.preIntegration;
-      const RgbaImage image = renderer.Render(original, sweep, t.render);
-      t.total.push_back(t.render.back());
-      if (!measure)
-      {
-        return;
-      }
-      const ImageDifference d =
-        CompareImages(sweepReference.pixels.data(), image.pixels.data(), image.width * image.height, settings.background);
-      Measure(run, d);
-      run.achievedRatio = result.losslessRatio;
-      run.bytesRead = lossless.MetadataBytes() + lossless.DataBytes();
-      run.volumePsnr = std::numeric_limits<double>::infinity();
-      WriteImages(folder, run.label, image, &d, nullptr, settings.background);
-      return;
+      continue;
     }
-    const SidecarReader & reader = planned.quantization.empty() ? lossless : wqReader(planned.quantization);
-    SelectionRequest      request = base;
-    request.scheme = SelectionScheme(planned.scheme);
-    request.precisionLayers = UsesPrecisionLayers(planned.scheme);
-    request.ratio = planned.targetRatio > 0 ? planned.targetRatio : 1;
-    request.occlusion = planned.occlusion ? OcclusionMode::On : OcclusionMode::Off;
-    SelectionOutcome outcome;
-    t.select.push_back(Milliseconds([&] {
-      if (request.scheme != LodScheme::VirtuallyLossless)
-      {
-        outcome = selector(reader, planned.scheme).Select(request);
-        return;
-      }
-      LodSelector                   hq(reader);
-      const VirtuallyLosslessResult found =
-        SearchVirtuallyLossless(reader, hq, request, camera, settings.render, settings.background);
-      outcome = found.outcome;
-      outcome.note = "HQ's target " + Number(found.ratio) + ":1 found in " + CountText(found.probes, "render");
-    }));
-    std::uint64_t blockBytes = 0;
-    t.decode.push_back(Milliseconds([&] { blockBytes = DecodeSelection(reader, outcome.selection, decoded.data()); }));
-    const RgbaImage image = renderer.Render(decoded, settings.render, t.render);
-    t.total.push_back(t.select.back() + t.decode.back() + t.render.back());
-    MultiresolutionVolume resident;
-    UpdateMultiresolutionVolume(reader, outcome.selection, resident);
-    RenderSettings fixed = settings.render, adaptive = settings.render;
-    fixed.adaptiveSampling = false;
-    adaptive.adaptiveSampling = true;
-    const RgbaImage interblockAdaptive = renderer.Render(resident, adaptive, t.adaptive);
-    const RgbaImage interblockFixed = renderer.Render(resident, fixed, t.fixed);
-    if (!measure)
+    if (!m_Quantized[k])
     {
-      return;
+      const sidecar::Header & header = m_Lossless.Header();
+      const std::string       path = (m_Folder / (".wq" + std::to_string(k + 1) + ".tfad")).string();
+      VolumeDescription       volume{ m_Geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
+      CompressionOptions      options;
+      options.quantization = all[k];
+      CompressVolume(m_Original.data(), volume, options, path);
+      m_Quantized[k] = std::make_unique<SidecarReader>(path);
+      std::filesystem::remove(path); // the open reader keeps the data
     }
-    run.residentBytes = resident.MemoryBytes();
-    run.step = settings.render.step;
-    run.preIntegration = settings.render.preIntegration;
-    run.occlusion = outcome.occlusionUsed;
-    run.achievedRatio = outcome.achievedRatio;
-    run.bytesRead = reader.MetadataBytes() + blockBytes;
-    run.distribution = outcome.selection.distribution.FinestFirst();
-    run.reducedPrecision = outcome.selection.ReducedPrecisionCount();
-    run.note = outcome.note;
-    run.volumePsnr = CompareVolumes(original.data(), decoded.data(), original.size()).psnr;
-    if (reference.pixels.empty())
-    {
-      reference = image; // the full run comes first
-      result.crop = ChooseCrop(reference, settings.background);
-    }
-    const auto compare = [&](const RgbaImage & other) {
-      return CompareImages(reference.pixels.data(), other.pixels.data(), other.width * other.height, settings.background);
-    };
-    const ImageDifference d = compare(image);
-    Measure(run, d);
-    for (auto [render, other] : { std::pair{ &run.interblockAdaptive, &interblockAdaptive },
-                                  std::pair{ &run.interblockFixed, &interblockFixed } })
-    {
-      const ImageDifference m = compare(*other);
-      render->deltaERms = m.rmsDeltaE;
-      render->deltaE6 = m.fractionAbove6;
-      render->maxDeltaE = m.maxDeltaE;
-    }
-    const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
-                       run.scheme == "wq" || run.targetRatio == result.panelRatio;
-    WriteImages(folder, run.label, image, run.label == "full" ? nullptr : &d, panel ? &result.crop : nullptr,
-                settings.background);
-  };
+    return *m_Quantized[k];
+  }
+  throw std::logic_error("no WQ setting " + steps);
+}
 
-  const unsigned minimumRounds = std::max(1u, settings.repeats);
-  const unsigned mostRounds = std::max(minimumRounds, settings.mostRepeats > 0 ? settings.mostRepeats : 2 * minimumRounds);
+LodSelector
+ExperimentRunner::Selector(const SidecarReader & reader, const std::string & scheme)
+{
+  if (scheme != "fast-exact")
+  {
+    return LodSelector(reader);
+  }
+  if (m_ExactMetadata.empty())
+  {
+    const sidecar::Header & header = m_Lossless.Header();
+    const VolumeDescription volume{ m_Geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
+    CompressionOptions      options;
+    options.layerShifts = header.layerShifts;
+    m_ExactMetadata = DescribeBlocksExactly(m_Original.data(), volume, options);
+  }
+  return LodSelector(reader, m_ExactMetadata);
+}
+
+void
+ExperimentRunner::Visit(std::size_t k, bool measure)
+{
+  if (m_Plan[k].scheme == "render")
+  {
+    VisitSweep(k, measure);
+  }
+  else
+  {
+    VisitSelection(k, measure);
+  }
+}
+
+void
+ExperimentRunner::VisitSweep(std::size_t k, bool measure)
+{
+  const RunRecord & planned = m_Plan[k];
+  Rounds &          t = m_Times[k];
+  if (measure && m_SweepReference.pixels.empty())
+  {
+    // Converged: a quarter of the finest step, pre-integrated.
+    RenderSettings converged = m_Settings.render;
+    converged.step = *std::min_element(m_Settings.sweepSteps.begin(), m_Settings.sweepSteps.end()) / 4;
+    converged.preIntegration = true;
+    std::vector<double> untimed;
+    m_SweepReference = m_Renderer.Render(m_Original, converged, untimed);
+    m_Result.sweepReferenceLabel = "step-" + Number(converged.step) + "-pi-on-converged";
+    WriteImages(m_Folder, m_Result.sweepReferenceLabel, m_SweepReference, nullptr, nullptr, m_Settings.background);
+  }
+  RenderSettings sweep = m_Settings.render;
+  sweep.step = planned.step;
+  sweep.preIntegration = planned.preIntegration;
+  const RgbaImage image = m_Renderer.Render(m_Original, sweep, t.render);
+  t.total.push_back(t.render.back());
+  if (!measure)
+  {
+    return;
+  }
+  RunRecord &           run = m_Runs[k];
+  const ImageDifference d =
+    CompareImages(m_SweepReference.pixels.data(), image.pixels.data(), image.width * image.height, m_Settings.background);
+  tfad::Measure(run, d);
+  run.achievedRatio = m_Result.losslessRatio;
+  run.bytesRead = m_Lossless.MetadataBytes() + m_Lossless.DataBytes();
+  run.volumePsnr = std::numeric_limits<double>::infinity();
+  WriteImages(m_Folder, run.label, image, &d, nullptr, m_Settings.background);
+}
+
+SelectionOutcome
+ExperimentRunner::Select(const RunRecord & planned, const SidecarReader & reader, const SelectionRequest & request)
+{
+  if (request.scheme != LodScheme::VirtuallyLossless)
+  {
+    return Selector(reader, planned.scheme).Select(request);
+  }
+  LodSelector                   hq(reader);
+  const VirtuallyLosslessResult found =
+    SearchVirtuallyLossless(reader, hq, request, m_Camera, m_Settings.render, m_Settings.background);
+  SelectionOutcome outcome = found.outcome;
+  outcome.note = "HQ's target " + Number(found.ratio) + ":1 found in " + CountText(found.probes, "render");
+  return outcome;
+}
+
+void
+ExperimentRunner::VisitSelection(std::size_t k, bool measure)
+{
+  const RunRecord &     planned = m_Plan[k];
+  Rounds &              t = m_Times[k];
+  const SidecarReader & reader = planned.quantization.empty() ? m_Lossless : WqReader(planned.quantization);
+  SelectionRequest      request = m_Base;
+  request.scheme = SelectionScheme(planned.scheme);
+  request.precisionLayers = UsesPrecisionLayers(planned.scheme);
+  request.ratio = planned.targetRatio > 0 ? planned.targetRatio : 1;
+  request.occlusion = planned.occlusion ? OcclusionMode::On : OcclusionMode::Off;
+  SelectionOutcome outcome;
+  t.select.push_back(Milliseconds([&] { outcome = Select(planned, reader, request); }));
+  std::uint64_t blockBytes = 0;
+  t.decode.push_back(Milliseconds([&] { blockBytes = DecodeSelection(reader, outcome.selection, m_Decoded.data()); }));
+  const RgbaImage image = m_Renderer.Render(m_Decoded, m_Settings.render, t.render);
+  t.total.push_back(t.select.back() + t.decode.back() + t.render.back());
+  MultiresolutionVolume resident;
+  UpdateMultiresolutionVolume(reader, outcome.selection, resident);
+  RenderSettings fixed = m_Settings.render, adaptive = m_Settings.render;
+  fixed.adaptiveSampling = false;
+  adaptive.adaptiveSampling = true;
+  const RgbaImage interblockAdaptive = m_Renderer.Render(resident, adaptive, t.adaptive);
+  const RgbaImage interblockFixed = m_Renderer.Render(resident, fixed, t.fixed);
+  if (measure)
+  {
+    RunRecord & run = m_Runs[k];
+    run.residentBytes = resident.MemoryBytes();
+    run.bytesRead = reader.MetadataBytes() + blockBytes;
+    Measure(run, outcome, image, interblockAdaptive, interblockFixed);
+  }
+}
+
+void
+ExperimentRunner::Measure(RunRecord & run, const SelectionOutcome & outcome, const RgbaImage & expanded,
+                          const RgbaImage & adaptive, const RgbaImage & fixed)
+{
+  run.step = m_Settings.render.step;
+  run.preIntegration = m_Settings.render.preIntegration;
+  run.occlusion = outcome.occlusionUsed;
+  run.achievedRatio = outcome.achievedRatio;
+  run.distribution = outcome.selection.distribution.FinestFirst();
+  run.reducedPrecision = outcome.selection.ReducedPrecisionCount();
+  run.note = outcome.note;
+  run.volumePsnr = CompareVolumes(m_Original.data(), m_Decoded.data(), m_Original.size()).psnr;
+  if (m_Reference.pixels.empty())
+  {
+    m_Reference = expanded; // the full run comes first
+    m_Result.crop = ChooseCrop(m_Reference, m_Settings.background);
+  }
+  const auto compare = [&](const RgbaImage & other) {
+    return CompareImages(m_Reference.pixels.data(), other.pixels.data(), other.width * other.height, m_Settings.background);
+  };
+  const ImageDifference d = compare(expanded);
+  tfad::Measure(run, d);
+  for (auto [render, other] : { std::pair{ &run.interblockAdaptive, &adaptive }, std::pair{ &run.interblockFixed, &fixed } })
+  {
+    const ImageDifference m = compare(*other);
+    render->deltaERms = m.rmsDeltaE;
+    render->deltaE6 = m.fractionAbove6;
+    render->maxDeltaE = m.maxDeltaE;
+  }
+  const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
+                     run.scheme == "wq" || run.targetRatio == m_Result.panelRatio;
+  WriteImages(m_Folder, run.label, expanded, run.label == "full" ? nullptr : &d, panel ? &m_Result.crop : nullptr,
+              m_Settings.background);
+}
+
+void
+ExperimentRunner::RunRounds()
+{
+  const unsigned minimumRounds = std::max(1u, m_Settings.repeats);
+  const unsigned mostRounds = std::max(minimumRounds, m_Settings.mostRepeats > 0 ? m_Settings.mostRepeats : 2 * minimumRounds);
   // The plotted times decide (a stage of a millisecond spreads widely and matters little).
   const auto spreadLarge = [&] {
-    return std::any_of(times.begin(), times.end(), [](const Rounds & t) {
+    return std::any_of(m_Times.begin(), m_Times.end(), [](const Rounds & t) {
       return Timing::Of(t.total).Spread() > kLargeSpread || Timing::Of(t.adaptive).Spread() > kLargeSpread;
     });
   };
-  result.loadBefore = LoadAverage();
   unsigned round = 0;
   for (; round < minimumRounds || (round < mostRounds && spreadLarge()); ++round)
   {
-    for (std::size_t k = 0; k < runs.size(); ++k)
+    for (std::size_t k = 0; k < m_Runs.size(); ++k)
     {
-      visit(k, round == 0);
-      if (settings.progress)
+      Visit(k, round == 0);
+      if (m_Settings.progress)
       {
         // The rounds asked for fill 90%; rounds added for a large spread the rest.
-        const double within = double(k + 1) / double(runs.size());
-        settings.progress(round < minimumRounds
-                            ? 0.9 * (double(round) + within) / double(minimumRounds)
-                            : 0.9 + 0.1 * (double(round - minimumRounds) + within) / double(std::max(1u, mostRounds - minimumRounds)));
+        const double within = double(k + 1) / double(m_Runs.size());
+        m_Settings.progress(round < minimumRounds
+                              ? 0.9 * (double(round) + within) / double(minimumRounds)
+                              : 0.9 + 0.1 * (double(round - minimumRounds) + within) / double(std::max(1u, mostRounds - minimumRounds)));
       }
     }
   }
-  result.loadAfter = LoadAverage();
-  result.rounds = round;
-  for (std::size_t k = 0; k < runs.size(); ++k)
+  m_Result.rounds = round;
+}
+
+ExperimentResult
+ExperimentRunner::Run()
+{
+  m_Result.loadBefore = LoadAverage();
+  RunRounds();
+  m_Result.loadAfter = LoadAverage();
+  for (std::size_t k = 0; k < m_Runs.size(); ++k)
   {
-    RunRecord & run = runs[k];
-    run.select = Timing::Of(times[k].select);
-    run.decode = Timing::Of(times[k].decode);
-    run.render = Timing::Of(times[k].render);
-    run.total = Timing::Of(times[k].total);
-    run.interblockAdaptive.render = Timing::Of(times[k].adaptive);
-    run.interblockFixed.render = Timing::Of(times[k].fixed);
+    RunRecord & run = m_Runs[k];
+    run.select = Timing::Of(m_Times[k].select);
+    run.decode = Timing::Of(m_Times[k].decode);
+    run.render = Timing::Of(m_Times[k].render);
+    run.total = Timing::Of(m_Times[k].total);
+    run.interblockAdaptive.render = Timing::Of(m_Times[k].adaptive);
+    run.interblockFixed.render = Timing::Of(m_Times[k].fixed);
   }
-  result.runs = std::move(runs);
-  return result;
+  m_Result.runs = std::move(m_Runs);
+  return std::move(m_Result);
+}
+} // namespace
+
+ExperimentResult
+RunExperiment(const std::string & sidecarPath, const ExperimentSettings & settings, const std::string & directory)
+{
+  return ExperimentRunner(sidecarPath, settings, directory).Run();
 }
 
 } // namespace tfad

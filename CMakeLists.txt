@@ -69,6 +69,7 @@ add_subdirectory(Modules/IO/DICOM)
 add_subdirectory(Applications/tfad)
 add_subdirectory(Testing/Benchmarks)
 add_subdirectory(Testing/Layering)
+add_subdirectory(Testing/Style)
 add_subdirectory(Testing/Plugin)
 # The package test builds a consumer against an install, as a user does: in the plain build
 # only (a sanitized install would need the sanitizer's runtime in the consumer too).

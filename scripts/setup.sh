@@ -15,6 +15,7 @@ packages=(
   chromium fonts-dejavu-core      # a test renders the experiment's report headless and checks every figure
   libcurl4-openssl-dev            # reading a sidecar over HTTP(S)
   nginx-light                     # the remote-reading tests serve sidecars from a loopback nginx
+  universal-ctags                 # a test measures the length of every function
 )
 if [[ "${1:-}" == "--benchmarks" ]]; then
   packages+=(python3-vtk9 xvfb xauth)  # the VTK side of scripts/benchmark-vtk.sh

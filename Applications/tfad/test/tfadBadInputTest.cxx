@@ -1,4 +1,4 @@
-// Issue 14's classes of bad input and faults, each through the real executable: a clear error
+// The classes of bad input and faults, each through the real executable: a clear error
 // naming the file, exit 1, and nothing under a final name.
 #include "tfadCommandLineTestSupport.h"
 #include "tfadTestFolder.h"

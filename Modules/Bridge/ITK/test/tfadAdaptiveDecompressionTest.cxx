@@ -83,7 +83,7 @@ TEST(AdaptiveDecompression, VirtuallyLosslessLooksLikeTheFullRender)
   const Render full = RenderWith(tfad::LodScheme::Full, 1);
   const Render lossless = RenderWith(tfad::LodScheme::VirtuallyLossless, 1);
   const auto   d = tfad::CompareImages(full.image.data(), lossless.image.data(), 160 * 160);
-  // Issue 5 asks for ΔE_RMS < 0.2: the 128x128x96 phantom of the experiment test gets 0.157,
+  // The first LOD targets ask for ΔE_RMS < 0.2: the 128x128x96 phantom of the experiment test gets 0.157,
   // this one 0.243 (step 1 mm). With the discarded blocks' real values it is exactly 0: the
   // error sits in about 0.2% of the pixels, where interpolation crosses from visible tissue
   // into a discarded block, whose single stand-in value cannot be its border voxels.
@@ -246,7 +246,7 @@ TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSe
     held += tfad::MultiresolutionVolume::HeldSamples(level); // an L16 block's apron too
   }
   EXPECT_EQ(volume.ResidentSamples(), held);
-  EXPECT_LT(double(volume.MemoryBytes()), 1.3 * 2.0 * double(selected)); // issue 11's memory target
+  EXPECT_LT(double(volume.MemoryBytes()), 1.3 * 2.0 * double(selected)); // the memory target: 1.3x
   // Precision states hold more samples for the same bytes than levels alone (measured 25.5 %
   // against 19 %: docs/Lod.md; 31.0 % since Fast's calibration takes more blocks to L16 at a
   // coarse precision; 37.1 % with the L16 blocks' aprons).
@@ -257,7 +257,7 @@ TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSe
             << ", dE6 " << interblock.fractionAbove6 << " / " << expanded.fractionAbove6 << "; resident "
             << volume.MemoryBytes() << " bytes of " << 2 * geometry.VoxelCount() << "; all-L16 max dE " << same.maxDeltaE
             << '\n';
-  // Measured here: 9.17 against 8.95 (this small phantom's 15:1 loses much; issue 13). Issue 11
-  // asks interblock to be 20% better on the experiment's data; not reached yet (see README).
+  // Measured here: 9.17 against 8.95 (this small phantom's 15:1 loses much). Interblock was
+  // asked to be 20% better on the experiment's data; not reached yet (docs/Multiresolution.md).
   EXPECT_LT(interblock.rmsDeltaE, 1.1 * expanded.rmsDeltaE + 0.5);
 }

@@ -255,7 +255,7 @@ TEST(DicomSeries, TruncatedSliceIsNamed)
 TEST(DicomSeries, ShortPixelDataIsRefusedNamingTheFileBeforeAnythingIsDecoded)
 {
   // A well-formed file whose PixelData holds half the rows x columns x 2 bytes it needs:
-  // decoding it would read past the element (issue 14's heap overflow).
+  // decoding it would read past the element (a heap overflow found by the first round of bad input).
   const auto          folder = FreshTestFolder("short-pixel-data");
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
   tfad::WritePhantomSeries(phantom, SmallScan(32, 32, 4), folder.string());

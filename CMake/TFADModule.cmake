@@ -1,6 +1,7 @@
 # Plain CMake stand-ins for ITK's module macros (Debian's ITK ships none): one static library
-# per module with public headers in include/, exported as TFAD::<Name> (the library name
-# without its "tfad" prefix), and one GoogleTest executable per module built from test/.
+# per module with public headers in include/ (installed) and private ones beside its sources in
+# src/ (not installed), exported as TFAD::<Name> (the library name without its "tfad" prefix),
+# and one GoogleTest executable per module built from test/.
 
 include(GNUInstallDirs)
 set(TFAD_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/tfad)
@@ -46,7 +47,8 @@ function(tfad_module_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
+  # A module's tests see its private headers (src/) as well as its installed ones (include/).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${TFAD_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}"

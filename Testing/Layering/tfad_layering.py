@@ -4,7 +4,7 @@ bridge and the DICOM reader include ITK.
 
 Each module's dependencies are read from its CMakeLists.txt (the DEPENDS of tfad_module, or
 the bridge's bridgeDepends). The check fails when
-- a module depends on one that does not come before it in RANKS (the data flow),
+- a module depends on one that the top-level CMakeLists.txt does not add before it (the data flow),
 - a source or header includes a TFAD header of a module it does not depend on (directly or
   through others),
 - a file outside the bridge and the DICOM module includes an ITK header.
@@ -15,16 +15,15 @@ import re
 import sys
 import tempfile
 
-# The modules in the order of the data flow; a module may depend only on modules ranked lower.
-RANKS = [
-    "Core/Common", "Core/Phantoms", "Core/TransferFunction",
-    "Codec/Wavelet", "Codec/Entropy", "Codec/Sidecar", "IO/Remote",
-    "Metrics/ImageQuality", "Rendering/RayCasting", "LOD/Selection",
-    "Scene/Description", "IO/Images", "Evaluation/Experiment",
-    "Bridge/ITK", "IO/DICOM",
-]
 ITK_MODULES = {"Bridge/ITK", "IO/DICOM"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.M)
+
+
+def ranks(root):
+    """The modules in the order of the data flow, as the top-level CMakeLists.txt adds them: a
+    module may depend only on modules added before it."""
+    text = open(os.path.join(root, "CMakeLists.txt")).read()
+    return re.findall(r"^\s*add_subdirectory\(Modules/(\w+/\w+)\)", text, re.M)
 
 
 def module_dirs(root):
@@ -61,10 +60,11 @@ def check(root):
     modules = module_dirs(root)
     library_of, depends = declared(modules)
     graph = {m: {library_of[n] for n in names if n in library_of and library_of[n] != m} for m, names in depends.items()}
+    order = ranks(root)
     for module in modules:
-        if module not in RANKS:
-            problems.append(f"{module}: not placed in the data flow (RANKS of {os.path.basename(__file__)})")
-    rank = {m: i for i, m in enumerate(RANKS)}
+        if module not in order:
+            problems.append(f"{module}: not placed in the data flow (no add_subdirectory in CMakeLists.txt)")
+    rank = {m: i for i, m in enumerate(order)}
     for module, targets in graph.items():
         for target in targets:
             if module in rank and target in rank and rank[target] >= rank[module]:
@@ -102,7 +102,7 @@ def check(root):
 
 
 def self_test():
-    """A made-up tree with one breach of each kind: all three must be found."""
+    """A made-up tree with one breach of each kind: all four must be found."""
     with tempfile.TemporaryDirectory() as root:
         def write(path, text):
             os.makedirs(os.path.dirname(os.path.join(root, path)), exist_ok=True)
@@ -114,9 +114,12 @@ def self_test():
         write("Modules/LOD/Selection/CMakeLists.txt", "tfad_module(tfadLOD SOURCES c.cxx DEPENDS tfadCore)\n")
         write("Modules/LOD/Selection/include/tfadLOD.h", "\n")
         write("Modules/Core/Phantoms/CMakeLists.txt", "tfad_module(tfadPhantoms SOURCES d.cxx DEPENDS tfadSidecar)\n")
+        write("Modules/Metrics/Quality/CMakeLists.txt", "tfad_module(tfadMetrics SOURCES e.cxx)\n")
+        write("CMakeLists.txt", "".join(f"add_subdirectory(Modules/{m})\n"
+                                        for m in ("Core/Common", "Core/Phantoms", "Codec/Sidecar", "LOD/Selection")))
         found = check(root)
     expected = ["includes the ITK header itkImage.h", "includes tfadLOD.h of LOD/Selection",
-                "Core/Phantoms depends on Codec/Sidecar"]
+                "Core/Phantoms depends on Codec/Sidecar", "Metrics/Quality: not placed in the data flow"]
     missing = [e for e in expected if not any(e in p for p in found)]
     for e in missing:
         print("self-test: not found:", e)

@@ -134,6 +134,25 @@ public:
 
 private:
   struct Cache;
+  // The stages of Select, each redone only when what it depends on changed; each returns its
+  // milliseconds, 0 when it was cached.
+  /** Classes and significance: depend on the TF and the kind of significance. */
+  double UpdateSignificance(const SelectionRequest & request);
+  void   FastSignificanceOfReadBlocks();
+  void   HighQualitySignificanceOfReadBlocks(const SelectionRequest & request);
+  /** The view's weights: occlusion for emission, a projection's for MIP and MinIP. */
+  double UpdateViewWeights(const SelectionRequest & request, bool occlusion, bool projection);
+  /** The blocks in the image's frame: depend on the camera and the image, not on the TF. */
+  void   UpdateFrame(const SelectionRequest & request);
+  /** The queue: depends on all of the above and the ratio. */
+  double UpdateQueue(const SelectionRequest & request, bool occlusion);
+  SelectionOutcome Queue(const SelectionRequest & request);
+  /** What a selection may read: content, and the apron around it. */
+  bool   MayRead(std::size_t block) const;
+  /** Every block a selection may read, decoded at L16 exact, to visit(block, voxels). */
+  template <typename TVisit>
+  void   DecodeEveryReadBlock(const TVisit & visit) const;
+
   const SidecarReader &             m_Reader;
   std::vector<BlockMetadata>        m_OwnMetadata;
   const std::vector<BlockMetadata> * m_Metadata; ///< the reader's or m_OwnMetadata

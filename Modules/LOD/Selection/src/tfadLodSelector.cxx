@@ -300,176 +300,202 @@ LodSelector::OcclusionApplies(const SelectionRequest & request) const
                  request.compositing);
 }
 
-SelectionOutcome
-LodSelector::Select(const SelectionRequest & r)
+bool
+LodSelector::MayRead(std::size_t b) const
+{
+  return m_Cache->classes[b] != BlockClass::NoContent || m_Cache->apron[b];
+}
+
+template <typename TVisit>
+void
+LodSelector::DecodeEveryReadBlock(const TVisit & visit) const
+{
+  const std::size_t blocks = m_Metadata->size();
+  m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    if (MayRead(b))
+    {
+      std::int16_t exact[kBlockVoxels];
+      m_Reader.DecodeBlock(b, Level::L16, exact);
+      visit(b, exact);
+    }
+  });
+}
+
+void
+LodSelector::FastSignificanceOfReadBlocks()
+{
+  Cache &                            c = *m_Cache;
+  const std::vector<BlockMetadata> & metadata = *m_Metadata;
+  ParallelFor(0, metadata.size(), [&](std::size_t b) {
+    if (!MayRead(b))
+    {
+      return;
+    }
+    NeighbourAverages neighbours;
+    for (std::size_t f = 0; f < 6; ++f)
+    {
+      const auto n = FaceNeighbour(m_Reader.Grid(), b, f);
+      if (n && MayRead(*n))
+      {
+        neighbours.averages[neighbours.count++] = metadata[*n].average;
+      }
+    }
+    c.significance[b] = FastSignificance(metadata[b], *c.content, neighbours);
+  });
+}
+
+void
+LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
+{
+  // The exact faces of every block read, for its neighbours' interpolation across borders; and
+  // the voxels' opacities for occlusion if this request asks for it (a later one that does
+  // decodes them then).
+  Cache &                         c = *m_Cache;
+  const TransferFunctionContent & content = *c.content;
+  const std::size_t               blocks = m_Metadata->size();
+  const bool occlusion = r.scheme == LodScheme::HighQuality && Applies(r.occlusion, content, r.compositing);
+  c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
+  const StepOpacityTable  stepOpacity(content, r.renderStep);
+  std::vector<BlockFaces> faces(blocks);
+  DecodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
+    faces[b] = FacesOf(exact);
+    if (occlusion)
+    {
+      stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
+    }
+  });
+  const BlockGrid & grid = m_Reader.Grid();
+  ParallelFor(0, blocks, [&](std::size_t b) {
+    if (!MayRead(b))
+    {
+      return;
+    }
+    NeighbourFaces neighbours{};
+    for (std::size_t f = 0; f < 6; ++f)
+    {
+      const auto n = FaceNeighbour(grid, b, f);
+      neighbours[f] = n && MayRead(*n) ? &faces[*n][f ^ 1] : nullptr;
+    }
+    BlockStates states;
+    m_Reader.DecodeBlockStates(b, states);
+    c.significance[b] = HighQualitySignificance(states, grid.ValidExtent(b), content, neighbours, &c.peak[b]);
+  });
+}
+
+double
+LodSelector::UpdateSignificance(const SelectionRequest & r)
 {
   Cache &                            c = *m_Cache;
   const std::vector<BlockMetadata> & metadata = *m_Metadata;
   const std::size_t                  blocks = metadata.size();
-  const sidecar::Header &            header = m_Reader.Header();
-  double                             significanceMs = 0, occlusionMs = 0, queueMs = 0;
-  // What a selection can read: content, and the apron around it (as classified in stage 1).
-  const auto read = [&c](std::size_t b) { return c.classes[b] != BlockClass::NoContent || c.apron[b]; };
-  // Every block a selection may read, decoded at L16 exact, to visit(b, voxels) (HQ).
-  const auto decodeEveryReadBlock = [&](const auto & visit) {
-    m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
-    ParallelFor(0, blocks, [&](std::size_t b) {
-      if (read(b))
-      {
-        std::int16_t exact[kBlockVoxels];
-        m_Reader.DecodeBlock(b, Level::L16, exact);
-        visit(b, exact);
-      }
-    });
-  };
-
-  // Stage 1: classification and significance (depend on the TF and the kind of significance).
-  std::ostringstream key;
+  std::ostringstream                 key;
   key.precision(17);
   const SignificanceKind kind = SignificanceKindOf(r.scheme);
   key << int(kind) << '|' << r.renderStep << '|' << r.transferFunction.ToJson();
-  if (key.str() != c.significanceKey)
+  if (key.str() == c.significanceKey)
   {
-    const auto start = Clock::now();
-    c.content = std::make_unique<TransferFunctionContent>(r.transferFunction, header.encoding, m_Low, m_High);
-    const TransferFunctionContent & content = *c.content;
-    c.classes.assign(blocks, BlockClass::Varying);
-    c.significance.assign(blocks, Significance{});
-    c.peak.assign(kind == SignificanceKind::HighQuality ? blocks : 0, Significance{});
-    if (kind != SignificanceKind::ReconstructionError)
-    {
-      ParallelFor(0, blocks, [&](std::size_t b) {
-        c.classes[b] = content.Classify(metadata[b].minimum, metadata[b].maximum);
-      });
-    }
-    c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
-    c.hulls = {};
-    c.stepOpacity.clear();
-    if (kind == SignificanceKind::Fast)
-    {
-      ParallelFor(0, blocks, [&](std::size_t b) {
-        if (!read(b))
-        {
-          return;
-        }
-        NeighbourAverages neighbours;
-        for (std::size_t f = 0; f < 6; ++f)
-        {
-          const auto n = FaceNeighbour(m_Reader.Grid(), b, f);
-          if (n && read(*n))
-          {
-            neighbours.averages[neighbours.count++] = metadata[*n].average;
-          }
-        }
-        c.significance[b] = FastSignificance(metadata[b], content, neighbours);
-      });
-    }
-    else if (kind == SignificanceKind::HighQuality)
-    {
-      // The exact faces of every block read, for its neighbours' interpolation across borders;
-      // and the voxels' opacities for occlusion if this request asks for it (a later one that
-      // does decodes them then).
-      const bool occlusion = r.scheme == LodScheme::HighQuality && Applies(r.occlusion, content, r.compositing);
-      c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
-      const StepOpacityTable stepOpacity(content, r.renderStep);
-      std::vector<BlockFaces> faces(blocks);
-      decodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
-        faces[b] = FacesOf(exact);
-        if (occlusion)
-        {
-          stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
-        }
-      });
-      const BlockGrid & grid = m_Reader.Grid();
-      ParallelFor(0, blocks, [&](std::size_t b) {
-        if (!read(b))
-        {
-          return;
-        }
-        NeighbourFaces neighbours{};
-        for (std::size_t f = 0; f < 6; ++f)
-        {
-          const auto n = FaceNeighbour(grid, b, f);
-          neighbours[f] = n && read(*n) ? &faces[*n][f ^ 1] : nullptr;
-        }
-        BlockStates states;
-        m_Reader.DecodeBlockStates(b, states);
-        c.significance[b] = HighQualitySignificance(states, grid.ValidExtent(b), content, neighbours, &c.peak[b]);
-      });
-    }
-    else if (kind == SignificanceKind::ReconstructionError)
-    {
-      m_Reader.Prefetch(EveryReadBlockWhole(blocks, read));
-      ParallelFor(0, blocks, [&](std::size_t b) {
-        BlockStates states;
-        m_Reader.DecodeBlockStates(b, states);
-        c.significance[b] = ReconstructionErrorSignificance(states, m_Reader.Grid().ValidExtent(b));
-      });
-    }
-    c.opacity.clear();
-
-    c.significanceKey = key.str();
-    c.occlusionKey.clear();
-    ++m_Counters.significance;
-    significanceMs = Milliseconds(start);
+    return 0;
   }
+  const auto start = Clock::now();
+  c.content = std::make_unique<TransferFunctionContent>(r.transferFunction, m_Reader.Header().encoding, m_Low, m_High);
+  c.classes.assign(blocks, BlockClass::Varying);
+  c.significance.assign(blocks, Significance{});
+  c.peak.assign(kind == SignificanceKind::HighQuality ? blocks : 0, Significance{});
+  if (kind != SignificanceKind::ReconstructionError)
+  {
+    ParallelFor(0, blocks, [&](std::size_t b) { c.classes[b] = c.content->Classify(metadata[b].minimum, metadata[b].maximum); });
+  }
+  c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
+  c.hulls = {};
+  c.stepOpacity.clear();
+  if (kind == SignificanceKind::Fast)
+  {
+    FastSignificanceOfReadBlocks();
+  }
+  else if (kind == SignificanceKind::HighQuality)
+  {
+    HighQualitySignificanceOfReadBlocks(r);
+  }
+  else if (kind == SignificanceKind::ReconstructionError)
+  {
+    m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
+    ParallelFor(0, blocks, [&](std::size_t b) {
+      BlockStates states;
+      m_Reader.DecodeBlockStates(b, states);
+      c.significance[b] = ReconstructionErrorSignificance(states, m_Reader.Grid().ValidExtent(b));
+    });
+  }
+  c.opacity.clear();
+  c.significanceKey = key.str();
+  c.occlusionKey.clear();
+  ++m_Counters.significance;
+  return Milliseconds(start);
+}
 
-  // Stage 2: the view's weights (depend on the TF and the viewpoint): occlusion for emission;
-  // for a projection, which blocks' extremes another block's range hides (the significance
-  // stays emission's: the extreme alone measured worse, docs/Lod.md).
-  const bool weighted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality;
-  const bool needsOcclusion = weighted && Applies(r.occlusion, *c.content, r.compositing);
-  const bool needsProjectionWeights = weighted && r.compositing != Compositing::Emission;
-  key.str("");
+double
+LodSelector::UpdateViewWeights(const SelectionRequest & r, bool needsOcclusion, bool needsProjectionWeights)
+{
+  Cache &            c = *m_Cache;
+  std::ostringstream key;
+  key.precision(17);
   key << needsOcclusion << needsProjectionWeights << CompositingName(r.compositing);
   if (needsOcclusion || needsProjectionWeights) // else the direction changes nothing
   {
     key << '|' << r.viewDirection[0] << ',' << r.viewDirection[1] << ',' << r.viewDirection[2] << '|'
         << r.occlusionParameters.cAlpha << ',' << r.occlusionParameters.cN << ',' << r.occlusionParameters.lightExponent;
   }
-  if (key.str() != c.occlusionKey)
+  if (key.str() == c.occlusionKey)
   {
-    const auto start = Clock::now();
-    c.weights.clear();
-    if (needsOcclusion && kind == SignificanceKind::HighQuality)
-    {
-      // HQ has read every block it may select: its occlusion is the light of their decoded voxels.
-      if (c.stepOpacity.empty())
-      {
-        c.stepOpacity = NoStepOpacity(blocks);
-        const StepOpacityTable stepOpacity(*c.content, r.renderStep);
-        decodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
-          stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
-        });
-      }
-      c.weights = DecodedOcclusionWeights(m_Reader.Grid(), header.geometry, c.stepOpacity,
-                                          glm::normalize(r.viewDirection), r.occlusionParameters.lightExponent,
-                                          r.renderStep, &c.occlusionWorkspace);
-    }
-    else if (needsOcclusion)
-    {
-      if (c.opacity.empty())
-      {
-        c.opacity = EstimateBlockOpacity(metadata, *c.content, r.renderStep);
-      }
-      c.weights = OcclusionWeights(m_Reader.Grid(), header.geometry, c.opacity, glm::normalize(r.viewDirection),
-                                   r.occlusionParameters, r.renderStep, &c.occlusionWorkspace);
-    }
-    else if (needsProjectionWeights)
-    {
-      c.weights = ProjectionWeights(m_Reader.Grid(), header.geometry, metadata, glm::normalize(r.viewDirection), r.compositing);
-    }
-    if (needsOcclusion || needsProjectionWeights)
-    {
-      ++m_Counters.occlusion;
-      occlusionMs = Milliseconds(start);
-    }
-    c.occlusionKey = key.str();
-    c.queueKey.clear();
+    return 0;
   }
+  const auto              start = Clock::now();
+  const ImageGeometry &   geometry = m_Reader.Header().geometry;
+  const glm::dvec3        direction = glm::normalize(r.viewDirection);
+  c.weights.clear();
+  if (needsOcclusion && SignificanceKindOf(r.scheme) == SignificanceKind::HighQuality)
+  {
+    // HQ has read every block it may select: its occlusion is the light of their decoded voxels.
+    if (c.stepOpacity.empty())
+    {
+      c.stepOpacity = NoStepOpacity(m_Metadata->size());
+      const StepOpacityTable stepOpacity(*c.content, r.renderStep);
+      DecodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
+        stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
+      });
+    }
+    c.weights = DecodedOcclusionWeights(m_Reader.Grid(), geometry, c.stepOpacity, direction,
+                                        r.occlusionParameters.lightExponent, r.renderStep, &c.occlusionWorkspace);
+  }
+  else if (needsOcclusion)
+  {
+    if (c.opacity.empty())
+    {
+      c.opacity = EstimateBlockOpacity(*m_Metadata, *c.content, r.renderStep);
+    }
+    c.weights = OcclusionWeights(m_Reader.Grid(), geometry, c.opacity, direction, r.occlusionParameters, r.renderStep,
+                                 &c.occlusionWorkspace);
+  }
+  else if (needsProjectionWeights)
+  {
+    c.weights = ProjectionWeights(m_Reader.Grid(), geometry, *m_Metadata, direction, r.compositing);
+  }
+  c.occlusionKey = key.str();
+  c.queueKey.clear();
+  if (!needsOcclusion && !needsProjectionWeights)
+  {
+    return 0;
+  }
+  ++m_Counters.occlusion;
+  return Milliseconds(start);
+}
 
-  // The image's frame (depends on the camera and the image, not on the TF): a zoom changes it alone.
-  key.str("");
+void
+LodSelector::UpdateFrame(const SelectionRequest & r)
+{
+  Cache &            c = *m_Cache;
+  std::ostringstream key;
+  key.precision(17);
   const bool framed = r.frame && r.scheme != LodScheme::Full; // the reference reads every block
   if (framed)
   {
@@ -483,95 +509,119 @@ LodSelector::Select(const SelectionRequest & r)
   }
   if (key.str() != c.frameKey)
   {
-    c.inFrame = framed ? BlocksInFrame(m_Reader.Grid(), header.geometry, *r.frame) : std::vector<bool>{};
+    c.inFrame = framed ? BlocksInFrame(m_Reader.Grid(), m_Reader.Header().geometry, *r.frame) : std::vector<bool>{};
     m_Counters.frame += framed;
     c.frameKey = key.str();
     c.queueKey.clear();
   }
+}
 
-  // Stage 3: the queue (depends on all of the above and the ratio).
-  key.str("");
-  key << LodSchemeName(r.scheme) << '|' << r.ratio << '|' << r.precisionLayers << r.interpolationApron;
-  if (key.str() != c.queueKey)
+SelectionOutcome
+LodSelector::Queue(const SelectionRequest & r)
+{
+  Cache &           c = *m_Cache;
+  const std::size_t blocks = m_Metadata->size();
+  const double      budget = TwelveBitBytes(m_Reader.Header().geometry.VoxelCount()) / r.ratio - double(m_Reader.MetadataBytes());
+  const auto        dataBudget = static_cast<std::uint64_t>(std::max(0.0, budget));
+  const StateChoice choice{ r.precisionLayers };
+  // Outside the frame a block is read as if it had no content: no pixel shows it.
+  std::vector<BlockClass> classes = c.classes;
+  std::vector<bool>       apron = r.interpolationApron ? c.apron : std::vector<bool>{};
+  for (std::size_t b = 0; b < blocks && !c.inFrame.empty(); ++b)
   {
-    const auto start = Clock::now();
-    const std::uint64_t voxels = header.geometry.VoxelCount();
-    const double        budget = TwelveBitBytes(voxels) / r.ratio - double(m_Reader.MetadataBytes());
-    const auto   dataBudget = static_cast<std::uint64_t>(std::max(0.0, budget));
-    const StateChoice choice{ r.precisionLayers };
-    SelectionOutcome         outcome;
-    // Outside the frame a block is read as if it had no content: no pixel shows it.
-    std::vector<BlockClass> framedClasses;
-    std::vector<bool>       framedApron;
-    if (!c.inFrame.empty())
+    if (!c.inFrame[b])
     {
-      framedClasses = c.classes;
-      framedApron = c.apron;
-      for (std::size_t b = 0; b < blocks; ++b)
+      classes[b] = BlockClass::NoContent;
+      if (!apron.empty())
       {
-        if (!c.inFrame[b])
-        {
-          framedClasses[b] = BlockClass::NoContent;
-          framedApron[b] = false;
-        }
+        apron[b] = false;
       }
     }
-    const std::vector<BlockClass> & classes = c.inFrame.empty() ? c.classes : framedClasses;
-    const std::vector<bool>         none;
-    const std::vector<bool> &       apron = !r.interpolationApron ? none : c.inFrame.empty() ? c.apron : framedApron;
-    switch (r.scheme)
-    {
-      case LodScheme::Full:
-        outcome.selection = Uniform(blocks, Level::L16, m_Bytes);
-        break;
-      case LodScheme::Uniform:
-        outcome.selection = Uniform(blocks, Level::L8, m_Bytes, c.inFrame);
-        break;
-      case LodScheme::VirtuallyLossless:
-        outcome.selection = VirtuallyLossless(classes, c.peak, m_Bytes, kVirtuallyLosslessDeltaE, choice, apron);
-        break;
-      case LodScheme::Fast:
-      case LodScheme::HighQuality:
-      case LodScheme::ReconstructionError:
-        if (c.hulls.first.empty() || c.hullsChoice != choice.precisionLayers)
-        {
-          c.hulls = Hulls(c.significance, m_Bytes, choice);
-          c.hullsChoice = choice.precisionLayers;
-        }
-        outcome.selection = Prioritize(classes, c.hulls, c.weights, m_Bytes, dataBudget, apron, &c.queueWorkspace);
-        break;
-    }
-    if (outcome.selection.distribution[Level::Discarded] > 0)
-    {
-      outcome.selection.standIns.assign(blocks, 0);
-      for (std::size_t b = 0; b < blocks; ++b)
-      {
-        if (outcome.selection.levels[b] == Level::Discarded)
-        {
-          outcome.selection.standIns[b] =
-            static_cast<std::int16_t>(c.content->StandIn(metadata[b].minimum, metadata[b].maximum));
-        }
-      }
-    }
-    outcome.bytes = m_Reader.MetadataBytes() + outcome.selection.dataBytes;
-    outcome.achievedRatio = RatioAgainstTwelveBits(voxels, outcome.bytes);
-    outcome.occlusionUsed = needsOcclusion;
-    const bool targeted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality ||
-                          r.scheme == LodScheme::ReconstructionError;
-    if (targeted && !outcome.selection.budgetMet)
-    {
-      outcome.note = "target ratio not reachable: even the minimum selection reads more";
-    }
-    else if (targeted && outcome.achievedRatio > r.ratio * 1.05)
-    {
-      outcome.note = "target ratio not reached from below: everything significant is at L16 already";
-    }
-    c.outcome = outcome;
-    c.queueKey = key.str();
-    ++m_Counters.queue;
-    queueMs = Milliseconds(start);
   }
-  SelectionOutcome result = c.outcome;
+  SelectionOutcome outcome;
+  switch (r.scheme)
+  {
+    case LodScheme::Full:
+      outcome.selection = Uniform(blocks, Level::L16, m_Bytes);
+      break;
+    case LodScheme::Uniform:
+      outcome.selection = Uniform(blocks, Level::L8, m_Bytes, c.inFrame);
+      break;
+    case LodScheme::VirtuallyLossless:
+      outcome.selection = VirtuallyLossless(classes, c.peak, m_Bytes, kVirtuallyLosslessDeltaE, choice, apron);
+      break;
+    case LodScheme::Fast:
+    case LodScheme::HighQuality:
+    case LodScheme::ReconstructionError:
+      if (c.hulls.first.empty() || c.hullsChoice != choice.precisionLayers)
+      {
+        c.hulls = Hulls(c.significance, m_Bytes, choice);
+        c.hullsChoice = choice.precisionLayers;
+      }
+      outcome.selection = Prioritize(classes, c.hulls, c.weights, m_Bytes, dataBudget, apron, &c.queueWorkspace);
+      break;
+  }
+  if (outcome.selection.distribution[Level::Discarded] > 0)
+  {
+    outcome.selection.standIns.assign(blocks, 0);
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      if (outcome.selection.levels[b] == Level::Discarded)
+      {
+        outcome.selection.standIns[b] =
+          static_cast<std::int16_t>(c.content->StandIn((*m_Metadata)[b].minimum, (*m_Metadata)[b].maximum));
+      }
+    }
+  }
+  return outcome;
+}
+
+double
+LodSelector::UpdateQueue(const SelectionRequest & r, bool needsOcclusion)
+{
+  Cache &            c = *m_Cache;
+  std::ostringstream key;
+  key.precision(17);
+  key << LodSchemeName(r.scheme) << '|' << r.ratio << '|' << r.precisionLayers << r.interpolationApron;
+  if (key.str() == c.queueKey)
+  {
+    return 0;
+  }
+  const auto       start = Clock::now();
+  SelectionOutcome outcome = Queue(r);
+  outcome.bytes = m_Reader.MetadataBytes() + outcome.selection.dataBytes;
+  outcome.achievedRatio = RatioAgainstTwelveBits(m_Reader.Header().geometry.VoxelCount(), outcome.bytes);
+  outcome.occlusionUsed = needsOcclusion;
+  const bool targeted =
+    r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality || r.scheme == LodScheme::ReconstructionError;
+  if (targeted && !outcome.selection.budgetMet)
+  {
+    outcome.note = "target ratio not reachable: even the minimum selection reads more";
+  }
+  else if (targeted && outcome.achievedRatio > r.ratio * 1.05)
+  {
+    outcome.note = "target ratio not reached from below: everything significant is at L16 already";
+  }
+  c.outcome = outcome;
+  c.queueKey = key.str();
+  ++m_Counters.queue;
+  return Milliseconds(start);
+}
+
+SelectionOutcome
+LodSelector::Select(const SelectionRequest & r)
+{
+  const double significanceMs = UpdateSignificance(r);
+  // The view's weights: occlusion for emission; for a projection, which blocks' extremes another
+  // block's range hides (the significance stays emission's: the extreme alone measured worse,
+  // docs/Lod.md).
+  const bool   weighted = r.scheme == LodScheme::Fast || r.scheme == LodScheme::HighQuality;
+  const bool   needsOcclusion = weighted && Applies(r.occlusion, *m_Cache->content, r.compositing);
+  const bool   needsProjectionWeights = weighted && r.compositing != Compositing::Emission;
+  const double occlusionMs = UpdateViewWeights(r, needsOcclusion, needsProjectionWeights);
+  UpdateFrame(r);
+  const double     queueMs = UpdateQueue(r, needsOcclusion);
+  SelectionOutcome result = m_Cache->outcome;
   result.significanceMs = significanceMs;
   result.occlusionMs = occlusionMs;
   result.queueMs = queueMs;

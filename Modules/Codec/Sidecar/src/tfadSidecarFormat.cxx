@@ -156,44 +156,37 @@ SerializeHeader(const Header & h)
   return bytes;
 }
 
-Header
-ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file)
+namespace
 {
-  const auto fail = [&](CodecErrorCode code, const std::string & problem) {
-    throw CodecError(code, file, "header", problem);
-  };
-  if (size < kMagic.size() || std::memcmp(bytes, kMagic.data(), kMagic.size()) != 0)
-  {
-    fail(CodecErrorCode::BadMagic, "bad magic: not a .tfad file");
-  }
-  if (size < 16)
-  {
-    fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
-  }
-  const ConstBytes in(bytes);
-  Header           h;
-  h.version = in.Get<std::uint32_t>(kVersionAt);
-  if (h.version < kOldestReadableVersion || h.version > kVersion)
-  {
-    fail(CodecErrorCode::UnsupportedVersion,
-         "format version " + std::to_string(h.version) + (h.version > kVersion ? " is newer than" : " is older than") +
-           " this reader's (" + std::to_string(kVersion) + ")" +
-           (h.version < kOldestReadableVersion && h.version > 0 ? "; compress the series again" : ""));
-  }
-  if (in.Get<std::uint32_t>(kHeaderSizeAt) != kHeaderSize)
-  {
-    fail(CodecErrorCode::Corrupt, "unknown header size");
-  }
-  if (size < kHeaderSize)
-  {
-    fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
-  }
-  if (in.Get<std::uint32_t>(kHeaderCrc) != Crc32c(bytes, kHeaderCrc))
-  {
-    fail(CodecErrorCode::Checksum, "checksum mismatch");
-  }
+/** \brief Reads a header's fields in the order they are checked, each refusal a CodecError naming the file. */
+class HeaderParser
+{
+public:
+  HeaderParser(const std::uint8_t * bytes, std::uint64_t fileSize, const std::string & file)
+    : m_In(bytes), m_FileSize(fileSize), m_File(file)
+  {}
 
-  std::uint64_t voxels = 1;
+  [[noreturn]] void Fail(CodecErrorCode code, const std::string & problem) const
+  {
+    throw CodecError(code, m_File, "header", problem);
+  }
+  void ParseGeometry(Header & h) const;
+  void ParseEncoding(Header & h) const;
+  /** The fingerprint, quantisation, segments, layers, the block count and the flags. */
+  void ParseCoding(Header & h) const;
+  /** The sections and the attributes, which must follow each other to the end of the file. */
+  void ParseSections(Header & h) const;
+
+private:
+  ConstBytes          m_In;
+  std::uint64_t       m_FileSize;
+  const std::string & m_File;
+};
+
+void
+HeaderParser::ParseGeometry(Header & h) const
+{
+  const ConstBytes & in = m_In;
   for (unsigned a = 0; a < 3; ++a)
   {
     h.geometry.size[a] = in.Get<std::uint32_t>(kSizeAt + 4 * a);
@@ -205,20 +198,25 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     }
     if (h.geometry.size[a] == 0 || h.geometry.size[a] > kMaxDimension)
     {
-      fail(CodecErrorCode::Corrupt, "absurd dimensions " + std::to_string(h.geometry.size[0]) + "x" +
+      Fail(CodecErrorCode::Corrupt, "absurd dimensions " + std::to_string(h.geometry.size[0]) + "x" +
                                       std::to_string(in.Get<std::uint32_t>(kSizeAt + 4)) + "x" +
                                       std::to_string(in.Get<std::uint32_t>(kSizeAt + 8)));
     }
-    voxels *= h.geometry.size[a];
   }
   if (const std::string problem = GeometryProblem(h.geometry); !problem.empty())
   {
-    fail(CodecErrorCode::Corrupt, "geometry: " + problem);
+    Fail(CodecErrorCode::Corrupt, "geometry: " + problem);
   }
+}
+
+void
+HeaderParser::ParseEncoding(Header & h) const
+{
+  const ConstBytes & in = m_In;
   StoredValueEncoding & e = h.encoding;
   if (in.Get<std::uint8_t>(kValueTypeAt) != 1)
   {
-    fail(CodecErrorCode::Corrupt, "unknown stored value type " + std::to_string(in.Get<std::uint8_t>(kValueTypeAt)));
+    Fail(CodecErrorCode::Corrupt, "unknown stored value type " + std::to_string(in.Get<std::uint8_t>(kValueTypeAt)));
   }
   e.bitsAllocated = in.Get<std::uint8_t>(kBitsAllocatedAt);
   e.bitsStored = in.Get<std::uint8_t>(kBitsStoredAt);
@@ -231,7 +229,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   if (!((e.bitsAllocated == 8 || e.bitsAllocated == 16) && e.bitsStored >= 1 && e.bitsStored <= e.bitsAllocated &&
         e.highBit + 1 >= e.bitsStored && e.highBit < e.bitsAllocated))
   {
-    fail(CodecErrorCode::Corrupt, "stored value encoding: " + std::to_string(e.bitsStored) + " bits stored, high bit " +
+    Fail(CodecErrorCode::Corrupt, "stored value encoding: " + std::to_string(e.bitsStored) + " bits stored, high bit " +
                                     std::to_string(e.highBit) + ", " + std::to_string(e.bitsAllocated) + " allocated");
   }
   e.rescaleSlope = in.Get<double>(kSlopeAt);
@@ -241,24 +239,30 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     std::ostringstream text;
     text << "rescale slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept
          << ": the slope must be finite and not 0, the intercept finite";
-    fail(CodecErrorCode::Corrupt, text.str());
+    Fail(CodecErrorCode::Corrupt, text.str());
   }
   e.rescaleType = in.Text(kRescaleTypeAt, kRescaleTypeWidth);
   h.modality = in.Text(kModalityAt, kModalityWidth);
   h.seriesInstanceUID = in.Text(kSeriesUidAt, kSeriesUidWidth);
+}
+
+void
+HeaderParser::ParseCoding(Header & h) const
+{
+  const ConstBytes & in = m_In;
   h.fingerprint = in.Get<std::uint32_t>(kFingerprintAt);
   for (std::size_t p = 1; p < kReadLevelCount; ++p)
   {
     h.quantization[p] = in.Get<std::uint16_t>(kQuantizationAt + 2 * (p - 1));
     if (h.quantization[p] == 0)
     {
-      fail(CodecErrorCode::Corrupt, "quantization step 0");
+      Fail(CodecErrorCode::Corrupt, "quantization step 0");
     }
   }
   h.blockCount = in.Get<std::uint32_t>(kBlockCountAt);
   if (const std::uint32_t segments = in.Get<std::uint32_t>(kSegmentCountAt); segments != kSegmentCount)
   {
-    fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 and 3 have " +
+    Fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 and 3 have " +
                                     std::to_string(kSegmentCount) + ")");
   }
   for (std::size_t part = 0; part < 2; ++part)
@@ -268,18 +272,26 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
     }
   if (const std::string problem = CheckLayerShifts(h.layerShifts); !problem.empty())
   {
-    fail(CodecErrorCode::Corrupt, "layer shifts: " + problem);
+    Fail(CodecErrorCode::Corrupt, "layer shifts: " + problem);
   }
-  if (h.blockCount != BlockGrid(h.geometry.size).BlockCount() || voxels == 0)
+  if (h.blockCount != BlockGrid(h.geometry.size).BlockCount())
   {
-    fail(CodecErrorCode::Corrupt, "block count does not match the dimensions");
+    Fail(CodecErrorCode::Corrupt, "block count does not match the dimensions");
   }
   const std::uint8_t flags = in.Get<std::uint8_t>(kFlags);
   if ((flags & ~kResampledFlag) != 0)
   {
-    fail(CodecErrorCode::Corrupt, "unknown flags " + std::to_string(flags));
+    Fail(CodecErrorCode::Corrupt, "unknown flags " + std::to_string(flags));
   }
   h.resampled = (flags & kResampledFlag) != 0;
+}
+
+void
+HeaderParser::ParseSections(Header & h) const
+{
+  const ConstBytes &  in = m_In;
+  const std::string & file = m_File;
+  const std::uint64_t fileSize = m_FileSize;
   h.attributes.storedLength = in.Get<std::uint64_t>(kAttributes);
   h.attributes.rawLength = in.Get<std::uint64_t>(kAttributes + 8);
   std::uint64_t expectedOffset = kHeaderSize;
@@ -309,8 +321,49 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   }
   if (expectedOffset != fileSize)
   {
-    fail(CodecErrorCode::Corrupt, "the sections do not add up to the file size");
+    Fail(CodecErrorCode::Corrupt, "the sections do not add up to the file size");
   }
+}
+} // namespace
+
+Header
+ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file)
+{
+  const HeaderParser parser(bytes, fileSize, file);
+  if (size < kMagic.size() || std::memcmp(bytes, kMagic.data(), kMagic.size()) != 0)
+  {
+    parser.Fail(CodecErrorCode::BadMagic, "bad magic: not a .tfad file");
+  }
+  if (size < 16)
+  {
+    parser.Fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
+  }
+  const ConstBytes in(bytes);
+  Header           h;
+  h.version = in.Get<std::uint32_t>(kVersionAt);
+  if (h.version < kOldestReadableVersion || h.version > kVersion)
+  {
+    parser.Fail(CodecErrorCode::UnsupportedVersion,
+                "format version " + std::to_string(h.version) + (h.version > kVersion ? " is newer than" : " is older than") +
+                  " this reader's (" + std::to_string(kVersion) + ")" +
+                  (h.version < kOldestReadableVersion && h.version > 0 ? "; compress the series again" : ""));
+  }
+  if (in.Get<std::uint32_t>(kHeaderSizeAt) != kHeaderSize)
+  {
+    parser.Fail(CodecErrorCode::Corrupt, "unknown header size");
+  }
+  if (size < kHeaderSize)
+  {
+    parser.Fail(CodecErrorCode::Truncated, "the file ends inside the header (truncated)");
+  }
+  if (in.Get<std::uint32_t>(kHeaderCrc) != Crc32c(bytes, kHeaderCrc))
+  {
+    parser.Fail(CodecErrorCode::Checksum, "checksum mismatch");
+  }
+  parser.ParseGeometry(h);
+  parser.ParseEncoding(h);
+  parser.ParseCoding(h);
+  parser.ParseSections(h);
   return h;
 }
 

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+class DcmDataset;
+
 namespace tfad
 {
 /** \brief What every slice of a written series shares: identity, encoding, display. */
@@ -62,6 +64,17 @@ public:
   const SeriesAttributes & Attributes() const { return m_Attributes; }
 
 private:
+  /** Refuses a stored value outside what Bits Stored holds (padding aside). */
+  void RequireStoredRange(int instanceNumber, const std::int16_t * stored, std::size_t count) const;
+  /** Patient, study, series, equipment and frame of reference, with the CT IOD's type 2 placeholders. */
+  void PutIdentity(DcmDataset & ds, const char * date, const char * time) const;
+  /** Image plane, image pixel, rescale and window. */
+  void PutImage(DcmDataset & ds, int instanceNumber, const SliceGrid & grid) const;
+  /** The source's patient, study and equipment over the placeholders; this series stays itself. */
+  void PutSourceAttributes(DcmDataset & ds) const;
+  /** DerivationDescription and the Source Image Sequence of the nearest source slice. */
+  void PutDerivation(DcmDataset & ds, int instanceNumber) const;
+
   std::string      m_Directory;
   AtomicFile       m_Folder;
   SeriesAttributes m_Attributes;

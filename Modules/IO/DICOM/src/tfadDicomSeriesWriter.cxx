@@ -138,10 +138,9 @@ DicomSeriesWriter::Commit()
 }
 
 void
-DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const std::int16_t * stored)
+DicomSeriesWriter::RequireStoredRange(int instanceNumber, const std::int16_t * stored, std::size_t count) const
 {
   const StoredValueEncoding & encoding = m_Attributes.encoding;
-  const std::size_t           count = grid.columns * grid.rows;
   for (std::size_t n = 0; n < count; ++n)
   {
     const bool isPadding = encoding.paddingValue && stored[n] == *encoding.paddingValue;
@@ -152,26 +151,11 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
                                std::to_string(encoding.bitsStored) + " bits stored");
     }
   }
+}
 
-  std::string sopInstanceUID;
-  {
-    std::lock_guard<std::mutex> lock(m_Mutex); // UID generation is not guaranteed thread-safe
-    sopInstanceUID = NewUID();
-  }
-
-  DcmFileFormat file;
-  DcmDataset &  ds = *file.getDataset();
-  char          date[16], time[16];
-  std::time_t   now = std::time(nullptr);
-  std::tm       utc{};
-  gmtime_r(&now, &utc);
-  std::strftime(date, sizeof date, "%Y%m%d", &utc);
-  std::strftime(time, sizeof time, "%H%M%S", &utc);
-
-  Put(ds, DCM_SOPClassUID, UID_CTImageStorage);
-  Put(ds, DCM_SOPInstanceUID, sopInstanceUID);
-  Put(ds, DCM_ImageType, m_Attributes.derivation ? "DERIVED\\SECONDARY\\AXIAL" : "ORIGINAL\\PRIMARY\\AXIAL");
-  Put(ds, DCM_SpecificCharacterSet, "ISO_IR 100");
+void
+DicomSeriesWriter::PutIdentity(DcmDataset & ds, const char * date, const char * time) const
+{
   // Patient and study
   Put(ds, DCM_PatientName, m_Attributes.patientName);
   Put(ds, DCM_PatientID, m_Attributes.patientID);
@@ -198,6 +182,12 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   Put(ds, DCM_KVP, "");
   Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
   Put(ds, DCM_PositionReferenceIndicator, "");
+}
+
+void
+DicomSeriesWriter::PutImage(DcmDataset & ds, int instanceNumber, const SliceGrid & grid) const
+{
+  const StoredValueEncoding & encoding = m_Attributes.encoding;
   // Image plane
   Put(ds, DCM_InstanceNumber, std::to_string(instanceNumber));
   Put(ds, DCM_AcquisitionNumber, ""); // type 2: known to be unknown
@@ -236,46 +226,83 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
     Put(ds, DCM_WindowCenter, DecimalString({ *m_Attributes.windowCenter }));
     Put(ds, DCM_WindowWidth, DecimalString({ *m_Attributes.windowWidth }));
   }
+}
+
+void
+DicomSeriesWriter::PutSourceAttributes(DcmDataset & ds) const
+{
+  ParseSourceAttributes(m_Attributes.sourceAttributes, ds);
+  TakeSourceInstances(ds);
+  // Laterality (2C) is for paired body parts: with a body part and no laterality from the
+  // source, the empty placeholder must go.
+  OFString bodyPart, laterality;
+  if (ds.findAndGetOFString(DCM_BodyPartExamined, bodyPart).good() && !bodyPart.empty() &&
+      !(ds.findAndGetOFString(DCM_Laterality, laterality).good() && !laterality.empty()))
+  {
+    delete ds.remove(DCM_Laterality);
+  }
+  Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
+  Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
+  OFString sourceDescription;
+  ds.findAndGetOFString(DCM_SeriesDescription, sourceDescription);
+  Put(ds, DCM_SeriesDescription, AfterSourceDescription(sourceDescription.c_str(), m_Attributes.seriesDescription));
+  Put(ds, DCM_StudyInstanceUID, m_Attributes.studyInstanceUID);
+  Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
+}
+
+void
+DicomSeriesWriter::PutDerivation(DcmDataset & ds, int instanceNumber) const
+{
+  Put(ds, DCM_DerivationDescription,
+      *m_Attributes.derivation + (m_SourceSeriesUID.empty() ? "" : " from series " + m_SourceSeriesUID));
+  if (!m_SourceInstances.empty())
+  {
+    // The source slice nearest to this one along the stack (the same one when not resampled).
+    const std::size_t sources = m_SourceInstances.size(), slices = std::max(m_Attributes.sliceCount, std::size_t(1));
+    const std::size_t nearest = slices > 1 ? std::size_t(std::lround(double(instanceNumber - 1) *
+                                                                       double(sources - 1) / double(slices - 1)))
+                                           : 0;
+    const SourceInstance & source = m_SourceInstances[std::min(nearest, sources - 1)];
+    DcmItem *              item = nullptr;
+    if (ds.findOrCreateSequenceItem(DCM_SourceImageSequence, item, 0).good() && item != nullptr)
+    {
+      item->putAndInsertString(DCM_ReferencedSOPClassUID, source.sopClassUID.c_str());
+      item->putAndInsertString(DCM_ReferencedSOPInstanceUID, source.sopInstanceUID.c_str());
+    }
+  }
+}
+
+void
+DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const std::int16_t * stored)
+{
+  const std::size_t count = grid.columns * grid.rows;
+  RequireStoredRange(instanceNumber, stored, count);
+  std::string sopInstanceUID;
+  {
+    std::lock_guard<std::mutex> lock(m_Mutex); // UID generation is not guaranteed thread-safe
+    sopInstanceUID = NewUID();
+  }
+  DcmFileFormat file;
+  DcmDataset &  ds = *file.getDataset();
+  char          date[16], time[16];
+  std::time_t   now = std::time(nullptr);
+  std::tm       utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(date, sizeof date, "%Y%m%d", &utc);
+  std::strftime(time, sizeof time, "%H%M%S", &utc);
+  Put(ds, DCM_SOPClassUID, UID_CTImageStorage);
+  Put(ds, DCM_SOPInstanceUID, sopInstanceUID);
+  Put(ds, DCM_ImageType, m_Attributes.derivation ? "DERIVED\\SECONDARY\\AXIAL" : "ORIGINAL\\PRIMARY\\AXIAL");
+  Put(ds, DCM_SpecificCharacterSet, "ISO_IR 100");
+  PutIdentity(ds, date, time);
+  PutImage(ds, instanceNumber, grid);
   if (!m_Attributes.sourceAttributes.empty())
   {
-    // The source's patient, study, equipment over the placeholders; this series stays itself.
-    ParseSourceAttributes(m_Attributes.sourceAttributes, ds);
-    TakeSourceInstances(ds);
-    // Laterality (2C) is for paired body parts: with a body part and no laterality from the
-    // source, the empty placeholder must go.
-    OFString bodyPart, laterality;
-    if (ds.findAndGetOFString(DCM_BodyPartExamined, bodyPart).good() && !bodyPart.empty() &&
-        !(ds.findAndGetOFString(DCM_Laterality, laterality).good() && !laterality.empty()))
-    {
-      delete ds.remove(DCM_Laterality);
-    }
-    Put(ds, DCM_SeriesInstanceUID, m_Attributes.seriesInstanceUID);
-    Put(ds, DCM_SeriesNumber, std::to_string(m_Attributes.seriesNumber));
-    OFString sourceDescription;
-    ds.findAndGetOFString(DCM_SeriesDescription, sourceDescription);
-    Put(ds, DCM_SeriesDescription, AfterSourceDescription(sourceDescription.c_str(), m_Attributes.seriesDescription));
-    Put(ds, DCM_StudyInstanceUID, m_Attributes.studyInstanceUID);
-    Put(ds, DCM_FrameOfReferenceUID, m_FrameOfReferenceUID);
+    PutSourceAttributes(ds);
   }
   if (m_Attributes.derivation)
   {
-    Put(ds, DCM_DerivationDescription,
-        *m_Attributes.derivation + (m_SourceSeriesUID.empty() ? "" : " from series " + m_SourceSeriesUID));
-    if (!m_SourceInstances.empty())
-    {
-      // The source slice nearest to this one along the stack (the same one when not resampled).
-      const std::size_t sources = m_SourceInstances.size(), slices = std::max(m_Attributes.sliceCount, std::size_t(1));
-      const std::size_t nearest = slices > 1 ? std::size_t(std::lround(double(instanceNumber - 1) *
-                                                                         double(sources - 1) / double(slices - 1)))
-                                             : 0;
-      const SourceInstance & source = m_SourceInstances[std::min(nearest, sources - 1)];
-      DcmItem *              item = nullptr;
-      if (ds.findOrCreateSequenceItem(DCM_SourceImageSequence, item, 0).good() && item != nullptr)
-      {
-        item->putAndInsertString(DCM_ReferencedSOPClassUID, source.sopClassUID.c_str());
-        item->putAndInsertString(DCM_ReferencedSOPInstanceUID, source.sopInstanceUID.c_str());
-      }
-    }
+    PutDerivation(ds, instanceNumber);
   }
   // Same bits for signed and unsigned storage: OW carries the 16-bit pattern.
   const OFCondition pixels =

@@ -76,6 +76,77 @@ Scene::Load(const std::string & path)
   }
 }
 
+namespace
+{
+void
+ReadCamera(const nlohmann::json & c, CameraSpec & camera)
+{
+  const std::string projection = c.value("projection", std::string("orthographic"));
+  if (projection != "orthographic" && projection != "perspective")
+  {
+    throw std::runtime_error("camera projection must be orthographic or perspective");
+  }
+  camera.projection = projection == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic;
+  camera.azimuth = c.value("azimuth", 0.0);
+  camera.elevation = c.value("elevation", 0.0);
+  camera.roll = c.value("roll", 0.0);
+  camera.zoom = c.value("zoom", 1.0);
+  camera.viewAngle = c.value("viewAngle", 30.0);
+  if (c.contains("eye"))
+    camera.eye = ToVector(c["eye"]);
+  if (c.contains("target"))
+    camera.target = ToVector(c["target"]);
+  if (c.contains("up"))
+    camera.up = ToVector(c["up"]);
+  if (c.contains("fieldHeight"))
+    camera.fieldHeight = c["fieldHeight"].get<double>();
+}
+
+void
+ReadEffects(const nlohmann::json & e, Scene & scene)
+{
+  scene.settings.preIntegration = e.value("preIntegration", scene.settings.preIntegration);
+  scene.shadingGiven = e.contains("shading");
+  scene.settings.shading = e.value("shading", scene.settings.shading);
+  if (e.contains("compositing"))
+  {
+    try
+    {
+      scene.settings.compositing = ParseCompositing(e["compositing"].get<std::string>());
+    }
+    catch (const std::invalid_argument & error)
+    {
+      throw std::runtime_error(std::string("effects: ") + error.what());
+    }
+    scene.compositingGiven = true;
+  }
+  scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
+  scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
+  scene.settings.adaptiveSampling = e.value("adaptiveSampling", scene.settings.adaptiveSampling);
+}
+
+void
+ReadLod(const nlohmann::json & l, LodSettings & lod)
+{
+  try
+  {
+    if (l.contains("scheme"))
+      lod.scheme = ParseLodScheme(l["scheme"].get<std::string>());
+    if (l.contains("occlusion"))
+      lod.occlusion = ParseOcclusionMode(l["occlusion"].get<std::string>());
+  }
+  catch (const std::invalid_argument & e)
+  {
+    throw std::runtime_error(std::string("lod: ") + e.what());
+  }
+  lod.ratio = l.value("ratio", lod.ratio);
+  lod.occlusionParameters.cAlpha = l.value("cAlpha", lod.occlusionParameters.cAlpha);
+  lod.occlusionParameters.cN = l.value("cN", lod.occlusionParameters.cN);
+  lod.occlusionParameters.lightExponent = l.value("lightExponent", lod.occlusionParameters.lightExponent);
+  lod.precisionLayers = l.value("precisionLayers", lod.precisionLayers);
+}
+} // namespace
+
 Scene
 Scene::FromJson(const std::string & text, const std::string & folder)
 {
@@ -98,27 +169,7 @@ Scene::FromJson(const std::string & text, const std::string & folder)
     }
     if (j.contains("camera"))
     {
-      const auto & c = j["camera"];
-      const std::string projection = c.value("projection", std::string("orthographic"));
-      if (projection != "orthographic" && projection != "perspective")
-      {
-        throw std::runtime_error("camera projection must be orthographic or perspective");
-      }
-      scene.camera.projection =
-        projection == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic;
-      scene.camera.azimuth = c.value("azimuth", 0.0);
-      scene.camera.elevation = c.value("elevation", 0.0);
-      scene.camera.roll = c.value("roll", 0.0);
-      scene.camera.zoom = c.value("zoom", 1.0);
-      scene.camera.viewAngle = c.value("viewAngle", 30.0);
-      if (c.contains("eye"))
-        scene.camera.eye = ToVector(c["eye"]);
-      if (c.contains("target"))
-        scene.camera.target = ToVector(c["target"]);
-      if (c.contains("up"))
-        scene.camera.up = ToVector(c["up"]);
-      if (c.contains("fieldHeight"))
-        scene.camera.fieldHeight = c["fieldHeight"].get<double>();
+      ReadCamera(j["camera"], scene.camera);
     }
     if (j.contains("image"))
     {
@@ -133,46 +184,11 @@ Scene::FromJson(const std::string & text, const std::string & folder)
     scene.settings.step = j.value("step", scene.settings.step);
     if (j.contains("effects"))
     {
-      const auto & e = j["effects"];
-      scene.settings.preIntegration = e.value("preIntegration", scene.settings.preIntegration);
-      scene.shadingGiven = e.contains("shading");
-      scene.settings.shading = e.value("shading", scene.settings.shading);
-      if (e.contains("compositing"))
-      {
-        try
-        {
-          scene.settings.compositing = ParseCompositing(e["compositing"].get<std::string>());
-        }
-        catch (const std::invalid_argument & error)
-        {
-          throw std::runtime_error(std::string("effects: ") + error.what());
-        }
-        scene.compositingGiven = true;
-      }
-      scene.settings.earlyTermination = e.value("earlyTermination", scene.settings.earlyTermination);
-      scene.settings.emptySpaceSkipping = e.value("emptySpaceSkipping", scene.settings.emptySpaceSkipping);
-      scene.settings.adaptiveSampling = e.value("adaptiveSampling", scene.settings.adaptiveSampling);
+      ReadEffects(j["effects"], scene);
     }
     if (j.contains("lod"))
     {
-      const auto & l = j["lod"];
-      LodSettings & lod = scene.lod;
-      try
-      {
-        if (l.contains("scheme"))
-          lod.scheme = ParseLodScheme(l["scheme"].get<std::string>());
-        if (l.contains("occlusion"))
-          lod.occlusion = ParseOcclusionMode(l["occlusion"].get<std::string>());
-      }
-      catch (const std::invalid_argument & e)
-      {
-        throw std::runtime_error(std::string("lod: ") + e.what());
-      }
-      lod.ratio = l.value("ratio", lod.ratio);
-      lod.occlusionParameters.cAlpha = l.value("cAlpha", lod.occlusionParameters.cAlpha);
-      lod.occlusionParameters.cN = l.value("cN", lod.occlusionParameters.cN);
-      lod.occlusionParameters.lightExponent = l.value("lightExponent", lod.occlusionParameters.lightExponent);
-      lod.precisionLayers = l.value("precisionLayers", lod.precisionLayers);
+      ReadLod(j["lod"], scene.lod);
     }
   }
   catch (const nlohmann::json::exception & e)

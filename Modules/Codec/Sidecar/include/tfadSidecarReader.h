@@ -122,6 +122,15 @@ private:
   };
   class ReadPlan;
 
+  // Opening, in the order of the file: refuses what the block count would take past the memory
+  // limit, asks for every section before the data at once, then reads each.
+  void RequireMemoryForBlocks() const;
+  void PrefetchSections() const;
+  void ReadTables();
+  void ReadIndex();
+  void ReadMetadata();
+  /** A section's stored bytes, their checksum checked. */
+  std::vector<std::uint8_t> ReadSection(const sidecar::SectionEntry & entry, const char * name) const;
   void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
   /** Checks the block and level, and adds the segments it reads to the plan. */
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;

@@ -40,13 +40,29 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   : m_Source(std::move(source))
   , m_Path(m_Source->Name())
 {
-  const std::string & path = m_Path;
-  const std::uint64_t fileSize = m_Source->Size();
+  const std::uint64_t       fileSize = m_Source->Size();
   std::vector<std::uint8_t> header(std::min<std::uint64_t>(fileSize, sidecar::kHeaderSize));
   ReadAt(0, header.size(), header.data(), "header");
-  m_Header = sidecar::ParseHeader(header.data(), header.size(), fileSize, path);
+  m_Header = sidecar::ParseHeader(header.data(), header.size(), fileSize, m_Path);
   m_Grid = BlockGrid(m_Header.geometry.size);
-  const std::size_t blocks = m_Header.blockCount;
+  RequireMemoryForBlocks();
+  PrefetchSections();
+  ReadTables();
+  ReadIndex();
+  ReadMetadata();
+  if (m_Header.attributes.storedLength > 0)
+  {
+    const std::vector<std::uint8_t> deflated = ReadSection(m_Header.attributes, "attributes");
+    m_SourceAttributes =
+      sidecar::Inflate(deflated.data(), deflated.size(), std::size_t(m_Header.attributes.rawLength), m_Path, "attributes");
+  }
+}
+
+void
+SidecarReader::RequireMemoryForBlocks() const
+{
+  const std::string & path = m_Path;
+  const std::size_t   blocks = m_Header.blockCount;
   // What this reader holds per block, with the inflated sections, before any of it is made.
   constexpr std::size_t perBlock = sidecar::kIndexRecordSize + sidecar::kMetadataRecordSize +
                                    kSegmentCount * sizeof(std::uint16_t) + sizeof(std::uint64_t) + sizeof(BlockMetadata);
@@ -58,28 +74,38 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   {
     throw CodecError(CodecErrorCode::InvalidArgument, path, "header", e.what());
   }
+}
 
-  const auto read = [&](const sidecar::SectionEntry & entry, const char * name) {
-    std::vector<std::uint8_t> bytes(entry.storedLength);
-    ReadAt(entry.offset, bytes.size(), bytes.data(), name);
-    return CheckedSection(std::move(bytes), path, name);
-  };
-  const auto section = [&](std::size_t s) { return read(m_Header.sections[s], sidecar::SectionName(s)); };
+std::vector<std::uint8_t>
+SidecarReader::ReadSection(const sidecar::SectionEntry & entry, const char * name) const
+{
+  std::vector<std::uint8_t> bytes(entry.storedLength);
+  ReadAt(entry.offset, bytes.size(), bytes.data(), name);
+  return CheckedSection(std::move(bytes), m_Path, name);
+}
+
+void
+SidecarReader::PrefetchSections() const
+{
+  // Everything before the block data in one go (a remote source's first request after the header).
+  std::vector<ByteRange> sections;
+  for (std::size_t s : { std::size_t(sidecar::Tables), std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
   {
-    // Everything before the block data in one go (a remote source's first request after the header).
-    std::vector<ByteRange> sections;
-    for (std::size_t s : { std::size_t(sidecar::Tables), std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
-    {
-      sections.push_back({ m_Header.sections[s].offset, m_Header.sections[s].storedLength });
-    }
-    if (m_Header.attributes.storedLength > 0)
-    {
-      sections.push_back({ m_Header.attributes.offset, m_Header.attributes.storedLength });
-    }
-    std::sort(sections.begin(), sections.end(), [](const ByteRange & a, const ByteRange & b) { return a.offset < b.offset; });
-    Prefetch(sections, "tables");
+    sections.push_back({ m_Header.sections[s].offset, m_Header.sections[s].storedLength });
   }
-  const std::vector<std::uint8_t> tablesDeflated = section(sidecar::Tables);
+  if (m_Header.attributes.storedLength > 0)
+  {
+    sections.push_back({ m_Header.attributes.offset, m_Header.attributes.storedLength });
+  }
+  std::sort(sections.begin(), sections.end(), [](const ByteRange & a, const ByteRange & b) { return a.offset < b.offset; });
+  Prefetch(sections, "tables");
+}
+
+void
+SidecarReader::ReadTables()
+{
+  const std::string & path = m_Path;
+  const std::vector<std::uint8_t> tablesDeflated = ReadSection(m_Header.sections[sidecar::Tables], "tables");
   constexpr std::size_t           tableBytes = CodeBook::kTableCount * 2 * coefficients::kSymbolCount;
   if (m_Header.sections[sidecar::Tables].rawLength != tableBytes)
   {
@@ -88,7 +114,13 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   const std::vector<std::uint8_t> tables =
     sidecar::Inflate(tablesDeflated.data(), tablesDeflated.size(), tableBytes, path, "tables");
   m_Book = CodeBook::Parse(tables.data(), tables.size(), path);
+}
 
+void
+SidecarReader::ReadIndex()
+{
+  const std::string &  path = m_Path;
+  const std::size_t    blocks = m_Header.blockCount;
   for (std::size_t s : { std::size_t(sidecar::Index), std::size_t(sidecar::Metadata) })
   {
     const std::size_t record = s == sidecar::Index ? sidecar::kIndexRecordSize : sidecar::kMetadataRecordSize;
@@ -97,7 +129,7 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
       throw CodecError(CodecErrorCode::Corrupt, path, sidecar::SectionName(s), "length does not match the block count");
     }
   }
-  const std::vector<std::uint8_t> indexDeflated = section(sidecar::Index);
+  const std::vector<std::uint8_t> indexDeflated = ReadSection(m_Header.sections[sidecar::Index], "index");
   const std::vector<std::uint8_t> index = sidecar::Inflate(indexDeflated.data(), indexDeflated.size(),
                                                            blocks * sidecar::kIndexRecordSize, path, "index");
   m_SegmentLengths.resize(blocks * kSegmentCount);
@@ -124,8 +156,14 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
   {
     throw CodecError(CodecErrorCode::Corrupt, path, "index", "part lengths do not add up to the data section");
   }
+}
 
-  const std::vector<std::uint8_t> metadataDeflated = section(sidecar::Metadata);
+void
+SidecarReader::ReadMetadata()
+{
+  const std::string &  path = m_Path;
+  const std::size_t    blocks = m_Header.blockCount;
+  const std::vector<std::uint8_t> metadataDeflated = ReadSection(m_Header.sections[sidecar::Metadata], "metadata");
   const std::vector<std::uint8_t> metadata = sidecar::Inflate(
     metadataDeflated.data(), metadataDeflated.size(), blocks * sidecar::kMetadataRecordSize, path, "metadata");
   m_Metadata.resize(blocks);
@@ -134,12 +172,6 @@ SidecarReader::SidecarReader(std::unique_ptr<ByteSource> source)
     const auto valid = m_Grid.ValidExtent(b);
     m_Metadata[b] = sidecar::ReadMetadataRecord(metadata.data() + b * sidecar::kMetadataRecordSize, b,
                                                 valid[0] * valid[1] * valid[2], path);
-  }
-  if (m_Header.attributes.storedLength > 0)
-  {
-    const std::vector<std::uint8_t> deflated = read(m_Header.attributes, "attributes");
-    m_SourceAttributes =
-      sidecar::Inflate(deflated.data(), deflated.size(), std::size_t(m_Header.attributes.rawLength), path, "attributes");
   }
 }
 

@@ -283,6 +283,69 @@ struct StoredPixelSummary
   std::size_t outsideBitsStored = 0; ///< voxels with bits set above High Bit or below the stored bits
 };
 
+/** One slice's pixels decoded by GDCM into stored values at `out`; its value range, and how many
+ *  of its cells have bits set outside Bits Stored. */
+std::size_t
+ReadSlicePixels(const SliceHeader & slice, const SliceStackGeometry & stack, std::int16_t * out, int & low, int & high)
+{
+  const std::size_t pixels = stack.columns * stack.rows;
+  std::size_t       outside = 0;
+  const StoredValueEncoding & encoding = slice.encoding;
+  std::istringstream          stream(PixelStream(slice));
+  gdcm::ImageReader           reader;
+  reader.SetStream(stream);
+  if (!reader.Read())
+  {
+    Fail(slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");
+  }
+  const gdcm::Image &       image = reader.GetImage();
+  const gdcm::PixelFormat & format = image.GetPixelFormat();
+  if (image.GetDimension(0) != stack.columns || image.GetDimension(1) != stack.rows ||
+      format.GetSamplesPerPixel() != 1 || int(format.GetBitsAllocated()) != encoding.bitsAllocated)
+  {
+    Fail(slice.path, "the pixel data does not match the header (" + std::to_string(image.GetDimension(0)) + "x" +
+                       std::to_string(image.GetDimension(1)) + ", " + std::to_string(format.GetBitsAllocated()) +
+                       " bits allocated)");
+  }
+  const std::size_t bytes = pixels * std::size_t(encoding.bitsAllocated / 8);
+  if (image.GetBufferLength() != bytes)
+  {
+    Fail(slice.path, "GDCM decodes " + std::to_string(image.GetBufferLength()) + " bytes of pixel data; " +
+                       std::to_string(bytes) + " expected");
+  }
+  if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue(); native && native->GetLength() < bytes)
+  {
+    Fail(slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
+                       std::to_string(bytes) + " (a truncated file?)");
+  }
+  const gdcm::TransferSyntax & syntax = image.GetTransferSyntax();
+  if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue();
+      native && encoding.bitsAllocated == 16 && encoding.bitsStored < 16 &&
+      (syntax == gdcm::TransferSyntax::ImplicitVRLittleEndian || syntax == gdcm::TransferSyntax::ExplicitVRLittleEndian))
+  {
+    outside = CountOutsideBitsStored(native->GetPointer(), pixels, encoding);
+  }
+  if (encoding.bitsAllocated == 16)
+  {
+    // Decoded in place: the raw cells are as wide as the stored values they become.
+    if (!image.GetBuffer(reinterpret_cast<char *>(out)))
+    {
+      Fail(slice.path, "cannot decode the pixel data");
+    }
+    StoredFromCells(reinterpret_cast<const std::uint16_t *>(out), pixels, encoding, out, low, high);
+  }
+  else
+  {
+    std::vector<std::uint8_t> cells(bytes);
+    if (!image.GetBuffer(reinterpret_cast<char *>(cells.data())))
+    {
+      Fail(slice.path, "cannot decode the pixel data");
+    }
+    StoredFromCells(cells.data(), pixels, encoding, out, low, high);
+  }
+  return outside;
+}
+
 StoredPixelSummary
 ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, std::int16_t * voxels,
                  const DicomReadOptions & options)
@@ -290,67 +353,13 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
   // GDCM's complaints about vendors' private tags are noise to our users; real problems throw.
   gdcm::Trace::WarningOff();
   gdcm::Trace::DebugOff();
-  const std::size_t  pixels = stack.columns * stack.rows;
-  std::vector<int>   lows(stack.order.size()), highs(stack.order.size());
+  const std::size_t        pixels = stack.columns * stack.rows;
+  std::vector<int>         lows(stack.order.size()), highs(stack.order.size());
   std::vector<std::size_t> outside(stack.order.size());
   std::atomic<std::size_t> done{ 0 };
-  std::mutex         progressMutex;
+  std::mutex               progressMutex;
   ParallelFor(0, stack.order.size(), [&](std::size_t k) {
-    const SliceHeader &         slice = series.slices[stack.order[k]];
-    const StoredValueEncoding & encoding = slice.encoding;
-    std::istringstream          stream(PixelStream(slice));
-    gdcm::ImageReader           reader;
-    reader.SetStream(stream);
-    if (!reader.Read())
-    {
-      Fail(slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");
-    }
-    const gdcm::Image &       image = reader.GetImage();
-    const gdcm::PixelFormat & format = image.GetPixelFormat();
-    if (image.GetDimension(0) != stack.columns || image.GetDimension(1) != stack.rows ||
-        format.GetSamplesPerPixel() != 1 || int(format.GetBitsAllocated()) != encoding.bitsAllocated)
-    {
-      Fail(slice.path, "the pixel data does not match the header (" + std::to_string(image.GetDimension(0)) + "x" +
-                         std::to_string(image.GetDimension(1)) + ", " + std::to_string(format.GetBitsAllocated()) +
-                         " bits allocated)");
-    }
-    const std::size_t bytes = pixels * std::size_t(encoding.bitsAllocated / 8);
-    if (image.GetBufferLength() != bytes)
-    {
-      Fail(slice.path, "GDCM decodes " + std::to_string(image.GetBufferLength()) + " bytes of pixel data; " +
-                         std::to_string(bytes) + " expected");
-    }
-    if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue(); native && native->GetLength() < bytes)
-    {
-      Fail(slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
-                         std::to_string(bytes) + " (a truncated file?)");
-    }
-    const gdcm::TransferSyntax & syntax = image.GetTransferSyntax();
-    if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue();
-        native && encoding.bitsAllocated == 16 && encoding.bitsStored < 16 &&
-        (syntax == gdcm::TransferSyntax::ImplicitVRLittleEndian || syntax == gdcm::TransferSyntax::ExplicitVRLittleEndian))
-    {
-      outside[k] = CountOutsideBitsStored(native->GetPointer(), pixels, encoding);
-    }
-    std::int16_t * out = voxels + k * pixels;
-    if (encoding.bitsAllocated == 16)
-    {
-      // Decoded in place: the raw cells are as wide as the stored values they become.
-      if (!image.GetBuffer(reinterpret_cast<char *>(out)))
-      {
-        Fail(slice.path, "cannot decode the pixel data");
-      }
-      StoredFromCells(reinterpret_cast<const std::uint16_t *>(out), pixels, encoding, out, lows[k], highs[k]);
-    }
-    else
-    {
-      std::vector<std::uint8_t> cells(bytes);
-      if (!image.GetBuffer(reinterpret_cast<char *>(cells.data())))
-      {
-        Fail(slice.path, "cannot decode the pixel data");
-      }
-      StoredFromCells(cells.data(), pixels, encoding, out, lows[k], highs[k]);
-    }
+    outside[k] = ReadSlicePixels(series.slices[stack.order[k]], stack, voxels + k * pixels, lows[k], highs[k]);
     const std::size_t finished = ++done;
     if (options.progress)
     {
@@ -381,6 +390,76 @@ NoteBitsOutsideBitsStored(const StoredPixelSummary & summary, const StoredValueE
 }
 } // namespace
 
+namespace
+{
+/** The series' description, from its first slice. */
+SeriesMetadata
+MetadataOf(const SeriesEntry & series)
+{
+  SeriesMetadata      meta;
+  const SliceHeader & first = series.slices.front();
+  meta.seriesInstanceUID = series.seriesInstanceUID;
+  meta.studyInstanceUID = first.studyInstanceUID;
+  meta.seriesDescription = first.seriesDescription;
+  meta.modality = first.modality;
+  meta.encoding = first.encoding;
+  meta.windowCenter = first.windowCenter;
+  meta.windowWidth = first.windowWidth;
+  meta.gantryTiltTag = first.gantryTiltTag;
+  meta.fileCount = series.slices.size();
+
+  return meta;
+}
+
+/** A tilted or unevenly spaced stack resampled onto the orthogonal grid of its slice planes, into `result`. */
+void
+ReadResampled(const std::string & path, const SeriesEntry & series, const DicomReadOptions & options,
+              const VolumeAllocator & allocate, DicomVolume & result)
+{
+  const SliceStackGeometry & stack = result.stack;
+  SeriesMetadata &           meta = result.metadata;
+  // Resampled from the slices as read: the one case that holds the volume twice.
+  std::vector<std::int16_t> stored(
+    RequireMemory({ stack.columns, stack.rows, stack.order.size(), sizeof(std::int16_t) }, path + ": the slices") /
+    sizeof(std::int16_t));
+  const StoredPixelSummary summary = ReadStoredPixels(series, stack, stored.data(), options);
+  result.minimumValue = summary.low;
+  result.maximumValue = summary.high;
+  NoteBitsOutsideBitsStored(summary, meta.encoding, result.warnings);
+  std::vector<const std::int16_t *> slices;
+  for (std::size_t k = 0; k < stack.order.size(); ++k)
+  {
+    slices.push_back(stored.data() + k * stack.columns * stack.rows);
+  }
+  const auto fill = static_cast<std::int16_t>(meta.encoding.paddingValue.value_or(result.minimumValue));
+  Volume<std::int16_t> resampled;
+  try
+  {
+    const auto padding = meta.encoding.paddingValue ? std::optional<std::int16_t>(std::int16_t(*meta.encoding.paddingValue))
+                                                    : std::nullopt;
+    resampled = ResampleSliceStack(stack, slices, fill, padding);
+  }
+  catch (const std::runtime_error & e)
+  {
+    Fail(path, e.what());
+  }
+  std::vector<std::int16_t>().swap(stored); // hold the volume twice, not three times
+  result.geometry = resampled.geometry;
+  std::copy(resampled.voxels.begin(), resampled.voxels.end(), allocate(result.geometry));
+  result.resampled = true;
+  if (stack.IsTilted())
+  {
+    result.warnings.push_back("gantry tilt of " + std::to_string(stack.tiltDegrees) +
+                              " degrees measured from ImagePositionPatient: resampled onto an orthogonal grid so "
+                              "that every slice lies where the DICOM positions say");
+  }
+  if (!stack.IsUniform())
+  {
+    result.warnings.push_back(stack.DescribeSpacing() + ": resampled to uniform spacing");
+  }
+}
+} // namespace
+
 DicomVolume
 ReadDicomVolume(const std::string & path, const DicomReadOptions & options, const VolumeAllocator & allocate)
 {
@@ -394,19 +473,8 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
     result.notes.push_back(choice);
   }
   Validate(series, path, options);
-
-  const SliceHeader & first = series.slices.front();
-  SeriesMetadata &    meta = result.metadata;
-  meta.seriesInstanceUID = series.seriesInstanceUID;
-  meta.studyInstanceUID = first.studyInstanceUID;
-  meta.seriesDescription = first.seriesDescription;
-  meta.modality = first.modality;
-  meta.encoding = first.encoding;
-  meta.windowCenter = first.windowCenter;
-  meta.windowWidth = first.windowWidth;
-  meta.gantryTiltTag = first.gantryTiltTag;
-  meta.fileCount = series.slices.size();
-
+  result.metadata = MetadataOf(series);
+  SeriesMetadata & meta = result.metadata;
   try
   {
     result.stack = Analyze(series);
@@ -421,7 +489,7 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
   {
     instanceUIDs.push_back(series.slices[k].sopInstanceUID);
   }
-  meta.sourceAttributes = CaptureSourceAttributes(first.path, instanceUIDs);
+  meta.sourceAttributes = CaptureSourceAttributes(series.slices.front().path, instanceUIDs);
   if (const auto warning = InstanceNumberWarning(series, stack.IsUniform()))
   {
     result.warnings.push_back(*warning);
@@ -433,45 +501,7 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
 
   if (stack.IsTilted() || !stack.IsUniform())
   {
-    // Resampled from the slices as read: the one case that holds the volume twice.
-    std::vector<std::int16_t> stored(
-      RequireMemory({ stack.columns, stack.rows, stack.order.size(), sizeof(std::int16_t) }, path + ": the slices") /
-      sizeof(std::int16_t));
-    const StoredPixelSummary summary = ReadStoredPixels(series, stack, stored.data(), options);
-    result.minimumValue = summary.low;
-    result.maximumValue = summary.high;
-    NoteBitsOutsideBitsStored(summary, meta.encoding, result.warnings);
-    std::vector<const std::int16_t *> slices;
-    for (std::size_t k = 0; k < stack.order.size(); ++k)
-    {
-      slices.push_back(stored.data() + k * stack.columns * stack.rows);
-    }
-    const auto fill = static_cast<std::int16_t>(meta.encoding.paddingValue.value_or(result.minimumValue));
-    Volume<std::int16_t> resampled;
-    try
-    {
-      const auto padding = meta.encoding.paddingValue ? std::optional<std::int16_t>(std::int16_t(*meta.encoding.paddingValue))
-                                                      : std::nullopt;
-      resampled = ResampleSliceStack(stack, slices, fill, padding);
-    }
-    catch (const std::runtime_error & e)
-    {
-      Fail(path, e.what());
-    }
-    std::vector<std::int16_t>().swap(stored); // hold the volume twice, not three times
-    result.geometry = resampled.geometry;
-    std::copy(resampled.voxels.begin(), resampled.voxels.end(), allocate(result.geometry));
-    result.resampled = true;
-    if (stack.IsTilted())
-    {
-      result.warnings.push_back("gantry tilt of " + std::to_string(stack.tiltDegrees) +
-                                " degrees measured from ImagePositionPatient: resampled onto an orthogonal grid so "
-                                "that every slice lies where the DICOM positions say");
-    }
-    if (!stack.IsUniform())
-    {
-      result.warnings.push_back(stack.DescribeSpacing() + ": resampled to uniform spacing");
-    }
+    ReadResampled(path, series, options, allocate, result);
   }
   else
   {

@@ -9,31 +9,13 @@
 
 namespace tfad
 {
-std::vector<HistogramSegment>
-SimplifiedHistogram(const std::int16_t * values, std::size_t count, std::size_t maxSegments, int segmentWidth)
+namespace
 {
-  if (count == 0)
-  {
-    return {};
-  }
-  const auto [lowest, highest] = std::minmax_element(values, values + count);
-  const int  minimum = *lowest, maximum = *highest;
-  const auto bins = static_cast<std::size_t>((maximum - minimum) / segmentWidth + 1);
-  std::vector<HistogramSegment> segments(bins);
-  for (std::size_t b = 0; b < bins; ++b)
-  {
-    segments[b].low = minimum + int(b) * segmentWidth;
-    segments[b].high = std::min(maximum, segments[b].low + segmentWidth - 1);
-  }
-  for (std::size_t n = 0; n < count; ++n)
-  {
-    ++segments[static_cast<std::size_t>((values[n] - minimum) / segmentWidth)].count;
-  }
-  if (bins <= maxSegments)
-  {
-    return segments;
-  }
-
+/** Merges the adjacent pair of the least height difference until `maxSegments` remain. */
+std::vector<HistogramSegment>
+MergeSegments(std::vector<HistogramSegment> segments, std::size_t maxSegments)
+{
+  const std::size_t bins = segments.size();
   // Merge with a heap of adjacent pairs and a linked list of live segments. A heap entry is
   // stale once either side has changed (its version moved on).
   std::vector<std::size_t> next(bins), previous(bins), version(bins, 0);
@@ -93,6 +75,35 @@ SimplifiedHistogram(const std::int16_t * values, std::size_t count, std::size_t 
     merged.push_back(segments[b]);
   }
   return merged;
+}
+} // namespace
+
+std::vector<HistogramSegment>
+SimplifiedHistogram(const std::int16_t * values, std::size_t count, std::size_t maxSegments, int segmentWidth)
+{
+  if (count == 0)
+  {
+    return {};
+  }
+  const auto [lowest, highest] = std::minmax_element(values, values + count);
+  const int  minimum = *lowest, maximum = *highest;
+  const auto bins = static_cast<std::size_t>((maximum - minimum) / segmentWidth + 1);
+  std::vector<HistogramSegment> segments(bins);
+  for (std::size_t b = 0; b < bins; ++b)
+  {
+    segments[b].low = minimum + int(b) * segmentWidth;
+    segments[b].high = std::min(maximum, segments[b].low + segmentWidth - 1);
+  }
+  for (std::size_t n = 0; n < count; ++n)
+  {
+    ++segments[static_cast<std::size_t>((values[n] - minimum) / segmentWidth)].count;
+  }
+  if (bins <= maxSegments)
+  {
+    return segments;
+  }
+
+  return MergeSegments(std::move(segments), maxSegments);
 }
 
 EqualWidthBins

@@ -132,16 +132,13 @@ SliceStackGeometry::DescribeSpacing() const
   return text.str();
 }
 
-SliceStackGeometry
-AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis, const glm::dvec3 & columnAxis,
-                  double columnSpacing, double rowSpacing, std::size_t columns, std::size_t rows)
+namespace
 {
-  if (positions.empty())
-  {
-    throw std::runtime_error("no slices");
-  }
-  const glm::dvec3 normal = glm::cross(rowAxis, columnAxis);
-  // Written so that NaN fails each test.
+/** Refuses an orientation, spacing or position a stack cannot have (written so that NaN fails each test). */
+void
+RequireValidStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis, const glm::dvec3 & columnAxis,
+                  double columnSpacing, double rowSpacing)
+{
   if (!(std::abs(glm::length(rowAxis) - 1) <= 1e-3 && std::abs(glm::length(columnAxis) - 1) <= 1e-3 &&
         std::abs(glm::dot(rowAxis, columnAxis)) <= 1e-3))
   {
@@ -158,10 +155,70 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
       throw std::runtime_error("ImagePositionPatient is not three finite numbers");
     }
   }
+}
+
+/** The slice spacing (the lower median of the steps: with a gap among few slices, the regular
+ *  step wins) and the largest deviation from it. */
+void
+MeasureSpacing(SliceStackGeometry & stack)
+{
+  std::vector<double> steps;
+  for (std::size_t k = 1; k < stack.heights.size(); ++k)
+  {
+    const double step = stack.heights[k] - stack.heights[k - 1];
+    if (step < kPositionTolerance)
+    {
+      throw std::runtime_error("two slices lie at the same position (ordered slices " + std::to_string(k - 1) +
+                               " and " + std::to_string(k) + ")");
+    }
+    steps.push_back(step);
+  }
+  std::vector<double> sorted = steps;
+  const auto median = sorted.begin() + (sorted.size() - 1) / 2;
+  std::nth_element(sorted.begin(), median, sorted.end());
+  stack.sliceSpacing = *median;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    const double deviation = std::abs(steps[k] - stack.sliceSpacing);
+    if (deviation > stack.largestDeviation)
+    {
+      stack.largestDeviation = deviation;
+      stack.deviationAt = k + 1;
+    }
+  }
+}
+
+/** The gantry tilt from the sideways step of the positions; refused beyond what scanners tilt. */
+void
+MeasureTilt(SliceStackGeometry & stack)
+{
+  const auto & last = stack.offsets.back();
+  stack.tiltDegrees = std::atan2(std::hypot(last[0], last[1]), stack.heights.back()) * 180.0 / 3.14159265358979323846;
+  if (stack.tiltDegrees > kMaximumTiltDegrees)
+  {
+    std::ostringstream text;
+    text.precision(4);
+    text << "the slice positions step " << std::hypot(last[0], last[1]) << " mm sideways over " << stack.heights.back()
+         << " mm, a gantry tilt of " << stack.tiltDegrees << " degrees; more than " << kMaximumTiltDegrees
+         << " degrees is refused (wrong ImagePositionPatient?)";
+    throw std::runtime_error(text.str());
+  }
+}
+} // namespace
+
+SliceStackGeometry
+AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis, const glm::dvec3 & columnAxis,
+                  double columnSpacing, double rowSpacing, std::size_t columns, std::size_t rows)
+{
+  if (positions.empty())
+  {
+    throw std::runtime_error("no slices");
+  }
+  RequireValidStack(positions, rowAxis, columnAxis, columnSpacing, rowSpacing);
   SliceStackGeometry stack;
   stack.rowAxis = glm::normalize(rowAxis);
   stack.columnAxis = glm::normalize(columnAxis);
-  stack.normal = glm::normalize(normal);
+  stack.normal = glm::normalize(glm::cross(rowAxis, columnAxis));
   stack.columnSpacing = columnSpacing;
   stack.rowSpacing = rowSpacing;
   stack.columns = columns;
@@ -184,42 +241,8 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
     return stack;
   }
 
-  std::vector<double> steps;
-  for (std::size_t k = 1; k < stack.heights.size(); ++k)
-  {
-    const double step = stack.heights[k] - stack.heights[k - 1];
-    if (step < kPositionTolerance)
-    {
-      throw std::runtime_error("two slices lie at the same position (ordered slices " + std::to_string(k - 1) +
-                               " and " + std::to_string(k) + ")");
-    }
-    steps.push_back(step);
-  }
-  std::vector<double> sorted = steps;
-  // The lower median: with a gap among few slices, the regular step wins.
-  const auto median = sorted.begin() + (sorted.size() - 1) / 2;
-  std::nth_element(sorted.begin(), median, sorted.end());
-  stack.sliceSpacing = *median;
-  for (std::size_t k = 0; k < steps.size(); ++k)
-  {
-    const double deviation = std::abs(steps[k] - stack.sliceSpacing);
-    if (deviation > stack.largestDeviation)
-    {
-      stack.largestDeviation = deviation;
-      stack.deviationAt = k + 1;
-    }
-  }
-  const auto & last = stack.offsets.back();
-  stack.tiltDegrees = std::atan2(std::hypot(last[0], last[1]), stack.heights.back()) * 180.0 / 3.14159265358979323846;
-  if (stack.tiltDegrees > kMaximumTiltDegrees)
-  {
-    std::ostringstream text;
-    text.precision(4);
-    text << "the slice positions step " << std::hypot(last[0], last[1]) << " mm sideways over " << stack.heights.back()
-         << " mm, a gantry tilt of " << stack.tiltDegrees << " degrees; more than " << kMaximumTiltDegrees
-         << " degrees is refused (wrong ImagePositionPatient?)";
-    throw std::runtime_error(text.str());
-  }
+  MeasureSpacing(stack);
+  MeasureTilt(stack);
   return stack;
 }
 

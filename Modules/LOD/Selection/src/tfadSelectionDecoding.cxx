@@ -71,6 +71,26 @@ Reduce(const std::int16_t * resident, BlockState from, BlockState to, const Laye
 }
 } // namespace
 
+namespace
+{
+/** Where each block's samples go in the new pool, at its selected state; the pool's size in `samples`. */
+std::vector<MultiresolutionVolume::Entry>
+IndexOf(const LevelSelection & selection, std::size_t blocks, std::uint64_t & samples)
+{
+  std::vector<MultiresolutionVolume::Entry> index(blocks);
+  samples = 0;
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    index[b].level = selection.levels[b];
+    index[b].precision = selection.precisions.empty() ? kExactPrecision : selection.precisions[b];
+    index[b].offset = samples;
+    index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
+    samples += MultiresolutionVolume::HeldSamples(selection.levels[b]);
+  }
+  return index;
+}
+} // namespace
+
 ResidentUpdate
 UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection & selection,
                             MultiresolutionVolume & volume, const ProgressCallback & progress)
@@ -88,16 +108,8 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   {
     volume = MultiresolutionVolume(reader.Grid());
   }
-  std::vector<MultiresolutionVolume::Entry> index(blocks);
   std::uint64_t                             samples = 0;
-  for (std::size_t b = 0; b < blocks; ++b)
-  {
-    index[b].level = selection.levels[b];
-    index[b].precision = selection.precisions.empty() ? kExactPrecision : selection.precisions[b];
-    index[b].offset = samples;
-    index[b].standIn = selection.standIns.empty() ? 0 : selection.standIns[b];
-    samples += MultiresolutionVolume::HeldSamples(selection.levels[b]);
-  }
+  std::vector<MultiresolutionVolume::Entry> index = IndexOf(selection, blocks, samples);
   MultiresolutionVolume::SamplePool pool(samples);
   const bool                 exact = reader.Header().IsLossless();
   const auto                 decodes = [&](std::size_t b) {

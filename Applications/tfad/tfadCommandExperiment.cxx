@@ -235,11 +235,10 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
 {
   UseThreads(args.threads);
   const fs::path folder(args.output);
-  std::error_code error;
-  if (!args.force && fs::exists(folder, error) && !(fs::is_directory(folder, error) && fs::is_empty(folder, error)))
+  if (!args.force)
   {
-    throw std::runtime_error(args.output + ": exists and is not an empty folder; choose a new one, or --force writes "
-                                           "the report into it (replacing the report's own files, keeping the others)");
+    RequireNewOrEmptyFolder(args.output, "choose a new one, or --force writes the report into it (replacing the "
+                                         "report's own files, keeping the others)");
   }
   if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
   {

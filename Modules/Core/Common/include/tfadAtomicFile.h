@@ -34,8 +34,10 @@ private:
 };
 
 /** Throws std::runtime_error unless `path` is new or an empty folder: outputs made of many
- *  files (a DICOM series, a report) never mix with what a folder holds. */
-void RequireNewOrEmptyFolder(const std::string & path);
+ *  files (a DICOM series, a report) never mix with what a folder holds. `remedy` ends the message. */
+void RequireNewOrEmptyFolder(const std::string & path,
+                             const std::string & remedy = "choose a new one (tfad never writes into or deletes a folder "
+                                                          "that holds files)");
 
 } // namespace tfad
 

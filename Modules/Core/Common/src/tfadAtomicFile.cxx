@@ -133,14 +133,13 @@ AtomicFile::Commit()
 }
 
 void
-RequireNewOrEmptyFolder(const std::string & path)
+RequireNewOrEmptyFolder(const std::string & path, const std::string & remedy)
 {
   std::error_code error;
   if (std::filesystem::exists(path, error) &&
       (!std::filesystem::is_directory(path, error) || !std::filesystem::is_empty(path, error)))
   {
-    throw std::runtime_error(path + ": exists and is not an empty folder; choose a new one (tfad never writes into "
-                                    "or deletes a folder that holds files)");
+    throw std::runtime_error(path + ": exists and is not an empty folder; " + remedy);
   }
 }
 

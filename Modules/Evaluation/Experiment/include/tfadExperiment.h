@@ -135,6 +135,10 @@ std::string BaseScheme(const std::string & scheme);
 /** False for the "-levels" schemes: L8 and L16 exact only, as in the paper. */
 bool UsesPrecisionLayers(const std::string & scheme);
 
+/** True for the runs with a zoomed crop in the image panels: full, virtually lossless, Uni, WQ and
+ *  every selection at the panel ratio (a sweep render has none). */
+bool HasImagePanel(const RunRecord & run, double panelRatio);
+
 /** The runs RunExperiment makes, in order, without running them (labels and schemes). */
 std::vector<RunRecord> PlanRuns(const ExperimentSettings & settings, bool occlusionApplies);
 

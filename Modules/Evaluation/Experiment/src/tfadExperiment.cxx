@@ -353,6 +353,13 @@ ReferenceRuns(const ExperimentSettings & settings, bool occlusionApplies)
 }
 } // namespace
 
+bool
+HasImagePanel(const RunRecord & run, double panelRatio)
+{
+  return run.scheme != "render" && (run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
+                                    run.scheme == "wq" || run.targetRatio == panelRatio);
+}
+
 std::vector<RunRecord>
 PlanRuns(const ExperimentSettings & settings, bool occlusionApplies)
 {
@@ -663,9 +670,8 @@ ExperimentRunner::Measure(RunRecord & run, const SelectionOutcome & outcome, con
     render->deltaE6 = m.fractionAbove6;
     render->maxDeltaE = m.maxDeltaE;
   }
-  const bool panel = run.label == "full" || run.label == "virtually-lossless" || run.scheme == "uni" ||
-                     run.scheme == "wq" || run.targetRatio == m_Result.panelRatio;
-  WriteImages(m_Folder, run.label, expanded, run.label == "full" ? nullptr : &d, panel ? &m_Result.crop : nullptr,
+  WriteImages(m_Folder, run.label, expanded, run.label == "full" ? nullptr : &d,
+              HasImagePanel(run, m_Result.panelRatio) ? &m_Result.crop : nullptr,
               m_Settings.background);
 }
 

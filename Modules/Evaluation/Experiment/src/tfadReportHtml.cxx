@@ -1,18 +1,14 @@
 #include "tfadExperimentReport.h"
 
 #include "tfadAtomicFile.h"
-#include "tfadImageDifference.h"
+#include "tfadReadableText.h"
 #include "tfadReportParts.h"
 #include "tfadSvgPlot.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fstream>
-#include <functional>
-#include <iomanip>
-#include <map>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace tfad
 {
@@ -26,8 +22,7 @@ AtPanelRatio(const ExperimentResult & result, const std::string & scheme)
 {
   for (const RunRecord & run : result.runs)
   {
-    const bool occlusionAsPlotted = run.occlusion == (result.occlusionApplies && scheme != "rece");
-    if (run.scheme == scheme && run.targetRatio == result.panelRatio && occlusionAsPlotted)
+    if (run.targetRatio == result.panelRatio && SeriesKey(run, result.occlusionApplies) == scheme)
     {
       return &run;
     }
@@ -77,9 +72,9 @@ HeadlineTable(std::ostream & html, const ExperimentResult & result)
           "<th>max &Delta;E</th><th>select</th><th>decode</th><th>render</th><th>time to image <small>(spread)</small></th><th>of the full read</th></tr>\n";
   for (const std::string & scheme : HeadlineSchemes())
   {
+    const RunRecord * panel = AtPanelRatio(result, scheme);
     for (const RunRecord & r : result.runs)
     {
-      const RunRecord * panel = AtPanelRatio(result, scheme);
       if (r.scheme != scheme || (r.targetRatio > 0 && &r != panel))
       {
         continue;
@@ -142,9 +137,7 @@ TimingNote(std::ostream & html, const ExperimentResult & result)
   html << "<p class=\"note\">Ratios are against 12 bits per voxel, counting header, tables, index, meta-data and the "
           "block parts read. &Delta;E is CIELUV against the full-quality render. Time to image is select + decode + "
           "render, each run from a fresh selection session. "
-       << result.rounds << (result.rounds == 1 ? " timing round" : " timing rounds") << " on " << result.threads
-       << (result.threads == 1 ? " thread" : " threads")
-       << ", each round visiting every run once (a load spike hits all runs alike): medians, with the fastest and "
+       << CountText(result.rounds, "timing round") << " on " << CountText(result.threads, "thread") << ", each round visiting every run once (a load spike hits all runs alike): medians, with the fastest and "
           "slowest round as bars and in brackets; the largest spread (slowest minus fastest over the median) is "
        << Fixed(100 * result.LargestSpread(), 0) << " %. Load average (1, 5, 15 minutes) " << load(result.loadBefore)
        << " before the runs, " << load(result.loadAfter) << " after.</p>\n";
@@ -156,8 +149,7 @@ TimingNote(std::ostream & html, const ExperimentResult & result)
   }
   if (result.rounds < 3)
   {
-    html << "<p class=\"warning\">Only " << result.rounds << (result.rounds == 1 ? " timing round" : " timing rounds")
-         << ": the spread of the times is not known (use at least 3).</p>\n";
+    html << "<p class=\"warning\">Only " << CountText(result.rounds, "timing round") << ": the spread of the times is not known (use at least 3).</p>\n";
   }
 }
 
@@ -224,7 +216,7 @@ StageFigure(std::ostream & html, const ExperimentResult & result)
       PlotSeries s{ DisplayName(scheme) + " " + stage.name, {}, { stage.colour, marker, dash, false } };
       for (const RunRecord & r : result.runs)
       {
-        if (r.scheme == scheme && r.targetRatio > 0 && SeriesKey(r, result.occlusionApplies) == scheme)
+        if (r.targetRatio > 0 && SeriesKey(r, result.occlusionApplies) == scheme)
         {
           PlotPoint p = At(r.achievedRatio, (r.*stage.time).median);
           p.yLow = (r.*stage.time).min;

@@ -1,5 +1,7 @@
 #include "tfadReportParts.h"
 
+#include "tfadReadableText.h"
+
 #include <iomanip>
 #include <map>
 #include <sstream>
@@ -14,12 +16,10 @@ Fixed(double value, int precision)
   return text.str();
 }
 
-/** A duration as a person writes it: "8.1 ms", "362 ms", "2.74 s". */
 std::string
 Duration(double milliseconds)
 {
-  return milliseconds >= 1000 ? Fixed(milliseconds / 1000, 2) + " s"
-                              : Fixed(milliseconds, milliseconds < 10 ? 1 : 0) + " ms";
+  return DurationText(milliseconds / 1000);
 }
 
 std::string
@@ -51,9 +51,9 @@ const std::vector<std::pair<std::string, std::string>> &
 Variants()
 {
   static const std::vector<std::pair<std::string, std::string>> variants{
-  { "hq-levels", "hq" },     { "hq no occlusion", "hq" }, { "hq+wq", "hq" },         { "fast-levels", "fast" },
-  { "fast no occlusion", "fast" }, { "fast-exact", "fast" }, { "rece-levels", "rece" },
-    { "virtually-lossless-levels", "virtually-lossless" }
+    { "hq-levels", "hq" },     { "hq no occlusion", "hq" },     { "hq+wq", "hq" },
+    { "fast-levels", "fast" }, { "fast no occlusion", "fast" }, { "fast-exact", "fast" },
+    { "rece-levels", "rece" }, { "virtually-lossless-levels", "virtually-lossless" }
   };
   return variants;
 }

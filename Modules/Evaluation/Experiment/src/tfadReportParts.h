@@ -14,7 +14,7 @@
 namespace tfad::report
 {
 std::string Fixed(double value, int precision);
-/** A duration as a person writes it: "8.1 ms", "362 ms", "2.74 s". */
+/** DurationText of a time in milliseconds: "8.1 ms", "362 ms", "2.74 s". */
 std::string Duration(double milliseconds);
 /** "15:1", "2.1:1". */
 std::string RatioText(double ratio);

@@ -197,9 +197,7 @@ ImageSection(std::ostream & html, const ExperimentResult & result)
   html << "<br>\n";
   for (const RunRecord & r : result.runs)
   {
-    const bool panel = r.label == "virtually-lossless" || r.scheme == "uni" || r.scheme == "wq" ||
-                       (r.targetRatio == result.panelRatio && r.scheme != "render");
-    if (panel)
+    if (r.label != "full" && HasImagePanel(r, result.panelRatio))
     {
       ImagePanel(html, r, true);
     }

@@ -150,13 +150,8 @@ public:
 
   /** True where the point can be drawn: finite, and positive on a log axis (zero on a log y axis too). */
   bool   Shown(double x, double y) const;
-  double X(double value) const { return Left() + (Axis(value, m_Axes.logX) - m_XLow) / (m_XHigh - m_XLow) * Width(); }
-  double Y(double value) const
-  {
-    const double t = m_ZeroRow && value <= 0 ? m_ZeroRowAt : Axis(value, m_Axes.logY);
-    return kTop + Height() - (t - m_YLow) / (m_YHigh - m_YLow) * Height();
-  }
-  double Left() const { return kLeft; }
+  double X(double value) const { return XAt(Axis(value, m_Axes.logX)); }
+  double Y(double value) const { return YAt(m_ZeroRow && value <= 0 ? m_ZeroRowAt : Axis(value, m_Axes.logY)); }
   double Width() const { return m_Axes.width - kLeft - kRight; }
   double Height() const { return m_Axes.height - kTop - kBottom; }
   Box    Area() const { return { kLeft, kTop, kLeft + Width(), kTop + Height() }; }
@@ -165,6 +160,9 @@ public:
 
 private:
   static double Axis(double value, bool log) { return log ? std::log10(value) : value; }
+  /** Pixels of a position on an axis (log10 of the value on a log axis). */
+  double XAt(double t) const { return kLeft + (t - m_XLow) / (m_XHigh - m_XLow) * Width(); }
+  double YAt(double t) const { return kTop + Height() - (t - m_YLow) / (m_YHigh - m_YLow) * Height(); }
 
   PlotAxes m_Axes;
   double   m_XLow = 0, m_XHigh = 1, m_YLow = 0, m_YHigh = 1;
@@ -231,27 +229,28 @@ PlotFrame::Grid() const
   svg << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << Width() << "\" height=\"" << Height()
       << "\" fill=\"none\" stroke=\"#444\"/>\n";
   const auto tickText = [](double t, bool log, AxisUnit unit) { return TickText(log ? std::pow(10, t) : t, unit); };
-  const double xLowTick = m_XLow, yLowTick = m_ZeroRow ? m_ZeroRowAt + 0.5 * kZeroRowDecades : m_YLow;
-  for (double t : Ticks(xLowTick, m_XHigh, m_Axes.logX, std::size_t(Width() / 64)))
+  // On a log axis with zeros, the decades start above the break between them and the zeros' row.
+  const double zeroBreak = m_ZeroRowAt + 0.5 * kZeroRowDecades;
+  for (double t : Ticks(m_XLow, m_XHigh, m_Axes.logX, std::size_t(Width() / 64)))
   {
-    const double px = Left() + (t - m_XLow) / (m_XHigh - m_XLow) * Width();
+    const double px = XAt(t);
     svg << "<line x1=\"" << px << "\" y1=\"" << kTop << "\" x2=\"" << px << "\" y2=\"" << kTop + Height()
         << "\" stroke=\"#ddd\"/><text x=\"" << px << "\" y=\"" << kTop + Height() + 16 << "\" text-anchor=\"middle\">"
         << tickText(t, m_Axes.logX, m_Axes.xUnit) << "</text>\n";
   }
   const auto row = [&](double t, const std::string & text) {
-    const double py = kTop + Height() - (t - m_YLow) / (m_YHigh - m_YLow) * Height();
+    const double py = YAt(t);
     svg << "<line x1=\"" << kLeft << "\" y1=\"" << py << "\" x2=\"" << kLeft + Width() << "\" y2=\"" << py
         << "\" stroke=\"#ddd\"/><text x=\"" << kLeft - 6 << "\" y=\"" << py + 4 << "\" text-anchor=\"end\">" << text << "</text>\n";
   };
-  for (double t : Ticks(yLowTick, m_YHigh, m_Axes.logY, std::size_t(Height() / 22)))
+  for (double t : Ticks(m_ZeroRow ? zeroBreak : m_YLow, m_YHigh, m_Axes.logY, std::size_t(Height() / 22)))
   {
     row(t, tickText(t, m_Axes.logY, m_Axes.yUnit));
   }
   if (m_ZeroRow) // the zeros' row, set off from the log axis by a break
   {
     row(m_ZeroRowAt, "0");
-    const double py = kTop + Height() - (m_ZeroRowAt + 0.5 * kZeroRowDecades - m_YLow) / (m_YHigh - m_YLow) * Height();
+    const double py = YAt(zeroBreak);
     svg << "<path d=\"M" << kLeft - 5 << ',' << py + 3 << "l10,-6M" << kLeft - 5 << ',' << py + 7 << "l10,-6\" stroke=\"#444\"/>\n";
   }
   svg << "<text x=\"" << kLeft + Width() / 2 << "\" y=\"" << m_Axes.height - 12 << "\" text-anchor=\"middle\">"

@@ -1,7 +1,17 @@
-# Plain CMake stand-ins for ITK's module macros (Debian's ITK ships none): one static library
-# per module with public headers in include/ (installed) and private ones beside its sources in
-# src/ (not installed), exported as TFAD::<Name> (the library name without its "tfad" prefix),
-# and one GoogleTest executable per module built from test/.
+# Plain CMake stand-ins for ITK's module macros (Debian's ITK ships none).
+#
+# Each module folder declares itself in tfad-module.cmake, as ITK's itk-module.cmake does:
+#   tfad_module_declaration(tfadSidecar
+#     DESCRIPTION "..."
+#     DEPENDS tfadCommon ...        # the TFAD modules its public headers and sources use
+#     TEST_DEPENDS tfadDICOM ...)   # the further TFAD modules its tests use
+# The top-level CMakeLists.txt adds the modules in the order of the data flow with
+# tfad_add_module; Testing/Layering reads the same declarations and that order.
+#
+# A module's CMakeLists.txt then builds what it declared: tfad_module(SOURCES ...) makes one
+# static library with public headers in include/ (installed) and private ones in src/ (not
+# installed), exported as TFAD::<Name> (the library name without its "tfad" prefix), and
+# tfad_module_test(SOURCES ...) one GoogleTest executable from test/.
 
 include(GNUInstallDirs)
 set(TFAD_INSTALL_INCLUDE_DIR ${CMAKE_INSTALL_INCLUDEDIR}/tfad)
@@ -17,12 +27,25 @@ target_link_libraries(tfadITK INTERFACE ${ITK_LIBRARIES})
 set_target_properties(tfadITK PROPERTIES EXPORT_NAME ITK)
 install(TARGETS tfadITK EXPORT TFADTargets)
 
-# The usage requirements, install rules and export name of a module's library.
+# The declaration (in a module's tfad-module.cmake): sets TFAD_MODULE_NAME, _DESCRIPTION,
+# _DEPENDS and _TEST_DEPENDS for the module's CMakeLists.txt.
+macro(tfad_module_declaration name)
+  cmake_parse_arguments(TFAD_MODULE "" "DESCRIPTION" "DEPENDS;TEST_DEPENDS" ${ARGN})
+  set(TFAD_MODULE_NAME ${name})
+endmacro()
+
+# tfad_add_module(FOLDER): the folder's declaration, then the folder.
+function(tfad_add_module folder)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${folder}/tfad-module.cmake)
+  add_subdirectory(${folder})
+endfunction()
+
+# The usage requirements, install rules and export name of the declared module's library.
 function(tfad_module_target name)
-  cmake_parse_arguments(M "" "" "DEPENDS;PRIVATE_DEPENDS" ${ARGN})
+  cmake_parse_arguments(M "" "" "LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${TFAD_INSTALL_INCLUDE_DIR}>)
-  target_link_libraries(${name} PUBLIC ${M_DEPENDS} PRIVATE ${M_PRIVATE_DEPENDS})
+  target_link_libraries(${name} PUBLIC ${TFAD_MODULE_DEPENDS} ${M_LIBRARIES} PRIVATE ${M_PRIVATE_LIBRARIES})
   target_compile_options(${name} PRIVATE ${TFAD_WARNINGS})
   string(REGEX REPLACE "^tfad" "" exportName ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${exportName})
@@ -32,26 +55,36 @@ function(tfad_module_target name)
   install(FILES ${headers} DESTINATION ${TFAD_INSTALL_INCLUDE_DIR})
 endfunction()
 
-# tfad_module(NAME SOURCES ... [DEPENDS ...] [PRIVATE_DEPENDS ...])
-function(tfad_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
-  add_library(${name} STATIC ${M_SOURCES})
-  tfad_module_target(${name} DEPENDS ${M_DEPENDS} PRIVATE_DEPENDS ${M_PRIVATE_DEPENDS})
+# tfad_module(SOURCES ... [LIBRARIES ...] [PRIVATE_LIBRARIES ...]): the declared module's
+# library; LIBRARIES and PRIVATE_LIBRARIES are third-party targets.
+function(tfad_module)
+  cmake_parse_arguments(M "" "" "SOURCES;LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
+  add_library(${TFAD_MODULE_NAME} STATIC ${M_SOURCES})
+  tfad_module_target(${TFAD_MODULE_NAME} LIBRARIES ${M_LIBRARIES} PRIVATE_LIBRARIES ${M_PRIVATE_LIBRARIES})
 endfunction()
 
-# tfad_module_test(NAME SOURCES ... DEPENDS ...)
-function(tfad_module_test name)
-  if(NOT TFAD_BUILD_TESTING)
-    return()
-  endif()
+# tfad_test_executable(NAME SOURCES ... DEPENDS ...): a GoogleTest executable whose tests
+# ctest discovers; it sees Testing/Support and the private headers (src/) of its folder.
+function(tfad_test_executable name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPENDS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPENDS} GTest::gtest GTest::gtest_main)
-  # A module's tests see its private headers (src/) as well as its installed ones (include/).
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(${name} PRIVATE ${TFAD_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}"
-    TFAD_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary")
+    TFAD_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/Testing/Temporary"
+    TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# tfad_module_test(SOURCES ... [LIBRARIES ...]): the declared module's tests, <Name>Tests,
+# linking the module, its TEST_DEPENDS and the third-party LIBRARIES.
+function(tfad_module_test)
+  if(NOT TFAD_BUILD_TESTING)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+  tfad_test_executable(${TFAD_MODULE_NAME}Tests SOURCES ${T_SOURCES}
+                       DEPENDS ${TFAD_MODULE_NAME} ${TFAD_MODULE_TEST_DEPENDS} ${T_LIBRARIES})
 endfunction()

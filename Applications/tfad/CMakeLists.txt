@@ -16,7 +16,7 @@ add_executable(tfad
   tfadTransferOutput.cxx
   tfadVolumeInput.cxx)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
-target_link_libraries(tfad PRIVATE nlohmann_json::nlohmann_json tfadIODICOM tfadITKBridge tfadExperiment tfadScene tfadIOImages tfadMetrics)
+target_link_libraries(tfad PRIVATE nlohmann_json::nlohmann_json tfadITKBridge tfadExperiment tfadSceneDescription tfadImageFiles tfadImageQuality)
 install(TARGETS tfad RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 target_compile_options(tfad PRIVATE ${TFAD_WARNINGS})
 target_compile_definitions(tfad PRIVATE TFAD_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/ExampleData"

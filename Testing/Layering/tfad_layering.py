@@ -1,13 +1,17 @@
 #!/usr/bin/env python3
 """Checks TFAD's layering: the modules depend one way, along the data flow, and only the ITK
-bridge and the DICOM reader include ITK.
+bridge includes ITK.
 
-Each module's dependencies are read from its CMakeLists.txt (the DEPENDS of tfad_module, or
-the bridge's bridgeDepends). The check fails when
-- a module depends on one that the top-level CMakeLists.txt does not add before it (the data flow),
+Each module declares itself in its folder's tfad-module.cmake (tfad_module_declaration: the
+library's name, DEPENDS, TEST_DEPENDS); the top-level CMakeLists.txt adds the modules in the
+order of the data flow (tfad_add_module). The check fails when
+- a module folder has no declaration, or one the top-level CMakeLists.txt does not add,
+- a library is not named after its folder (tfad<Folder>),
+- a module depends (DEPENDS or TEST_DEPENDS) on one that is not a declared module, or (DEPENDS)
+  on one that the data flow does not place before it,
 - a source or header includes a TFAD header of a module it does not depend on (directly or
-  through others),
-- a file outside the bridge and the DICOM module includes an ITK header.
+  through others; a test also through its TEST_DEPENDS),
+- a file that cannot reach the ITK bridge includes an ITK header.
 `--self-test` runs the check on a small made-up tree with one breach of each kind.
 """
 import os
@@ -15,126 +19,156 @@ import re
 import sys
 import tempfile
 
-ITK_MODULES = {"Bridge/ITK", "IO/DICOM"}
+BRIDGE = "tfadITKBridge"
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.M)
+MODULE_ROOTS = ("Modules", "Applications")
 
 
-def ranks(root):
-    """The modules in the order of the data flow, as the top-level CMakeLists.txt adds them: a
-    module may depend only on modules added before it."""
+def data_flow(root):
+    """The module folders in the order the top-level CMakeLists.txt adds them."""
     text = open(os.path.join(root, "CMakeLists.txt")).read()
-    return re.findall(r"^\s*add_subdirectory\(Modules/(\w+/\w+)\)", text, re.M)
+    return re.findall(r"^\s*tfad_add_module\(([\w/]+)\)", text, re.M)
 
 
-def module_dirs(root):
-    modules = {}
-    base = os.path.join(root, "Modules")
-    for group in sorted(os.listdir(base)):
-        for name in sorted(os.listdir(os.path.join(base, group))):
-            path = os.path.join(base, group, name)
-            if os.path.isfile(os.path.join(path, "CMakeLists.txt")):
-                modules[group + "/" + name] = path
-    return modules
+def module_folders(root):
+    """Every folder that holds a module: Modules/<Group>/<Module>, or Applications/<Name> with a
+    library (an include/ folder)."""
+    folders = []
+    for top in MODULE_ROOTS:
+        base = os.path.join(root, top)
+        groups = [os.path.join(top, g) for g in sorted(os.listdir(base))] if os.path.isdir(base) else []
+        candidates = [os.path.join(g, m) for g in groups for m in sorted(os.listdir(os.path.join(root, g)))] \
+            if top == "Modules" else groups
+        for folder in candidates:
+            path = os.path.join(root, folder)
+            if os.path.isdir(os.path.join(path, "include")) or os.path.isfile(os.path.join(path, "tfad-module.cmake")):
+                folders.append(folder)
+    return folders
 
 
-def declared(modules):
-    """Library name -> module, and module -> the tfad libraries its CMakeLists depends on."""
-    library_of, depends = {}, {}
-    for module, path in modules.items():
-        text = open(os.path.join(path, "CMakeLists.txt")).read()
-        libraries = re.findall(r"(?:tfad_module|add_library)\((tfad\w+)", text)
-        for library in libraries:
-            library_of[library] = module
-        names = set()
-        for block in re.findall(r"tfad_module\(\s*\w+(.*?)\)", text, re.S):
-            match = re.search(r"\bDEPENDS(.*?)(?:PRIVATE_DEPENDS|$)", block, re.S)
-            names.update(re.findall(r"\btfad\w+", match.group(1)) if match else ())
-        for block in re.findall(r"set\(bridgeDepends(.*?)\)", text, re.S):
-            names.update(re.findall(r"\btfad\w+", block))
-        depends[module] = names
-    return library_of, depends
+def declaration(root, folder):
+    """(name, depends, test_depends) from the folder's tfad-module.cmake, or None."""
+    path = os.path.join(root, folder, "tfad-module.cmake")
+    if not os.path.isfile(path):
+        return None
+    text = re.sub(r"#.*", "", open(path).read())
+    text = re.sub(r'"[^"]*"', "", text)
+    match = re.search(r"tfad_module_declaration\(\s*(\w+)(.*?)\)", text, re.S)
+    if not match:
+        return None
+    words = match.group(2).split()
+    lists, current = {"DEPENDS": [], "TEST_DEPENDS": []}, None
+    for word in words:
+        if word in ("DEPENDS", "TEST_DEPENDS", "DESCRIPTION"):
+            current = word
+        elif current in lists:
+            lists[current].append(word)
+    return match.group(1), lists["DEPENDS"], lists["TEST_DEPENDS"]
 
 
 def check(root):
     problems = []
-    modules = module_dirs(root)
-    library_of, depends = declared(modules)
-    graph = {m: {library_of[n] for n in names if n in library_of and library_of[n] != m} for m, names in depends.items()}
-    order = ranks(root)
-    for module in modules:
-        if module not in order:
-            problems.append(f"{module}: not placed in the data flow (no add_subdirectory in CMakeLists.txt)")
-    rank = {m: i for i, m in enumerate(order)}
-    for module, targets in graph.items():
-        for target in targets:
-            if module in rank and target in rank and rank[target] >= rank[module]:
-                problems.append(f"{module} depends on {target}, which comes after it in the data flow")
+    order = data_flow(root)
+    rank = {folder: i for i, folder in enumerate(order)}
+    modules = {}  # library -> (folder, depends, test_depends)
+    for folder in module_folders(root):
+        declared = declaration(root, folder)
+        if declared is None:
+            problems.append(f"{folder}: no tfad-module.cmake with a tfad_module_declaration")
+            continue
+        name, depends, test_depends = declared
+        if folder not in rank:
+            problems.append(f"{folder}: not placed in the data flow (no tfad_add_module in CMakeLists.txt)")
+        if name != "tfad" + os.path.basename(folder):
+            problems.append(f"{folder}: the library {name} is not named after its folder (tfad{os.path.basename(folder)})")
+        modules[name] = (folder, depends, test_depends)
 
-    def closure(module, seen=None):
-        seen = set() if seen is None else seen
-        for target in graph.get(module, ()):
-            if target not in seen:
-                seen.add(target)
-                closure(target, seen)
+    for name, (folder, depends, test_depends) in modules.items():
+        for target in depends + test_depends:
+            if target not in modules:
+                problems.append(f"{folder}: depends on {target}, which is not a declared module")
+        for target in depends:
+            target_folder = modules.get(target, (None,))[0]
+            if folder in rank and target_folder in rank and rank[target_folder] >= rank[folder]:
+                problems.append(f"{folder} depends on {target_folder}, which comes after it in the data flow")
+
+    def closure(starts):
+        seen, stack = set(), list(starts)
+        while stack:
+            library = stack.pop()
+            if library in modules and library not in seen:
+                seen.add(library)
+                stack.extend(modules[library][1])
         return seen
 
     owner = {}
-    for module, path in modules.items():
-        include = os.path.join(path, "include")
+    for name, (folder, _, _) in modules.items():
+        include = os.path.join(root, folder, "include")
         for header in os.listdir(include) if os.path.isdir(include) else ():
-            owner[header] = module
-    for module, path in modules.items():
-        reachable = closure(module) | {module}
-        for folder, _, files in os.walk(path):
-            for name in files:
-                if not name.endswith((".h", ".cxx", ".hxx")):
+            owner[header] = name
+    for name, (folder, depends, test_depends) in modules.items():
+        library_reach = closure([name])
+        test_reach = closure([name] + test_depends)
+        for directory, _, files in os.walk(os.path.join(root, folder)):
+            for file_name in files:
+                if not file_name.endswith((".h", ".cxx", ".hxx")):
                     continue
-                file = os.path.join(folder, name)
+                file = os.path.join(directory, file_name)
                 relative = os.path.relpath(file, root)
                 is_test = os.sep + "test" + os.sep in file
+                reachable = test_reach if is_test else library_reach
                 for included in INCLUDE.findall(open(file, errors="replace").read()):
-                    if included.startswith("itk") and module not in ITK_MODULES and not is_test:
+                    if included.startswith("itk") and BRIDGE not in reachable:
                         problems.append(f"{relative}: includes the ITK header {included} outside the ITK bridge")
                     target = owner.get(included)
-                    if target and target not in reachable and not is_test:
-                        problems.append(f"{relative}: includes {included} of {target}, which {module} does not depend on")
-    return problems
+                    if target and target not in reachable:
+                        problems.append(f"{relative}: includes {included} of {modules[target][0]}, which {folder} does not depend on")
+    return problems, len(modules)
 
 
 def self_test():
-    """A made-up tree with one breach of each kind: all four must be found."""
+    """A made-up tree with one breach of each kind: all must be found."""
     with tempfile.TemporaryDirectory() as root:
         def write(path, text):
             os.makedirs(os.path.dirname(os.path.join(root, path)), exist_ok=True)
             open(os.path.join(root, path), "w").write(text)
-        write("Modules/Core/Common/CMakeLists.txt", "tfad_module(tfadCore SOURCES a.cxx)\n")
-        write("Modules/Core/Common/include/tfadCore.h", "#include <itkImage.h>\n")
-        write("Modules/Codec/Sidecar/CMakeLists.txt", "tfad_module(tfadSidecar SOURCES b.cxx DEPENDS tfadCore)\n")
-        write("Modules/Codec/Sidecar/include/tfadSidecar.h", '#include "tfadCore.h"\n#include "tfadLOD.h"\n')
-        write("Modules/LOD/Selection/CMakeLists.txt", "tfad_module(tfadLOD SOURCES c.cxx DEPENDS tfadCore)\n")
-        write("Modules/LOD/Selection/include/tfadLOD.h", "\n")
-        write("Modules/Core/Phantoms/CMakeLists.txt", "tfad_module(tfadPhantoms SOURCES d.cxx DEPENDS tfadSidecar)\n")
-        write("Modules/Metrics/Quality/CMakeLists.txt", "tfad_module(tfadMetrics SOURCES e.cxx)\n")
-        write("CMakeLists.txt", "".join(f"add_subdirectory(Modules/{m})\n"
-                                        for m in ("Core/Common", "Core/Phantoms", "Codec/Sidecar", "LOD/Selection")))
-        found = check(root)
-    expected = ["includes the ITK header itkImage.h", "includes tfadLOD.h of LOD/Selection",
-                "Core/Phantoms depends on Codec/Sidecar", "Metrics/Quality: not placed in the data flow"]
+
+        def module(folder, declared, header, text=""):
+            write(f"{folder}/tfad-module.cmake", f"tfad_module_declaration({declared})\n")
+            write(f"{folder}/include/{header}", text)
+
+        module("Modules/Core/Common", 'tfadCommon DESCRIPTION "the (base)"', "tfadCommon.h", "#include <itkImage.h>\n")
+        module("Modules/Codec/Sidecar", "tfadSidecar DEPENDS tfadCommon TEST_DEPENDS tfadNowhere", "tfadSidecar.h",
+               '#include "tfadCommon.h"\n#include "tfadLevelSelection.h"\n')
+        module("Modules/LOD/LevelSelection", "tfadLevelSelection DEPENDS tfadCommon", "tfadLevelSelection.h")
+        module("Modules/Core/Phantoms", "tfadPhantoms DEPENDS tfadSidecar", "tfadPhantoms.h")
+        module("Modules/Metrics/Quality", "tfadMetrics", "tfadMetrics.h")
+        write("Modules/IO/Images/include/tfadImages.h", "\n")
+        write("CMakeLists.txt", "".join(f"tfad_add_module(Modules/{m})\n" for m in
+                                        ("Core/Common", "Core/Phantoms", "Codec/Sidecar", "LOD/LevelSelection")))
+        found, _ = check(root)
+    expected = ["includes the ITK header itkImage.h", "includes tfadLevelSelection.h of Modules/LOD/LevelSelection",
+                "Modules/Core/Phantoms depends on Modules/Codec/Sidecar", "Modules/Metrics/Quality: not placed",
+                "the library tfadMetrics is not named after its folder", "depends on tfadNowhere, which is not a declared",
+                "Modules/IO/Images: no tfad-module.cmake"]
     missing = [e for e in expected if not any(e in p for p in found)]
     for e in missing:
         print("self-test: not found:", e)
-    print(f"{len(expected) - len(missing)} passed, {len(missing)} failed")
-    return 1 if missing else 0
+    unexpected = [p for p in found if not any(e in p for e in expected)]
+    for p in unexpected:
+        print("self-test: unexpected:", p)
+    print(f"{len(expected) - len(missing)} passed, {len(missing) + len(unexpected)} failed")
+    return 1 if missing or unexpected else 0
 
 
 def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
     root = sys.argv[1] if len(sys.argv) > 1 else os.getcwd()
-    problems = check(root)
+    problems, count = check(root)
     for problem in problems:
         print(problem)
-    print(f"layering: {len(module_dirs(root))} modules, {len(problems)} problems")
+    print(f"layering: {count} modules, {len(problems)} problems")
     return 1 if problems else 0
 
 

@@ -1,6 +1,3 @@
-tfad_module(tfadEntropy
-  SOURCES src/tfadRans.cxx src/tfadCoefficientCoder.cxx)
+tfad_module(SOURCES src/tfadRans.cxx src/tfadCoefficientCoder.cxx)
 
-tfad_module_test(tfadEntropyTests
-  SOURCES test/tfadRansTest.cxx test/tfadCoefficientCoderTest.cxx
-  DEPENDS tfadEntropy)
+tfad_module_test(SOURCES test/tfadRansTest.cxx test/tfadCoefficientCoderTest.cxx)

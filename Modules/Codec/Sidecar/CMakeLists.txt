@@ -1,6 +1,6 @@
 find_package(ZLIB REQUIRED)
 
-tfad_module(tfadSidecar
+tfad_module(
   SOURCES
     src/tfadBlockMetadata.cxx
     src/tfadByteSource.cxx
@@ -8,17 +8,15 @@ tfad_module(tfadSidecar
     src/tfadSidecarFormat.cxx
     src/tfadSidecarWriter.cxx
     src/tfadSidecarReader.cxx
-  DEPENDS tfadCore tfadWavelet tfadEntropy
-  PRIVATE_DEPENDS ZLIB::ZLIB)
+  PRIVATE_LIBRARIES ZLIB::ZLIB)
 
-tfad_module_test(tfadSidecarTests
+tfad_module_test(
   SOURCES
     test/tfadBlockMetadataTest.cxx
     test/tfadSidecarRoundTripTest.cxx
     test/tfadSidecarCorruptionTest.cxx
     test/tfadSidecarGoldenTest.cxx
-    test/tfadPrecisionLayersTest.cxx
-  DEPENDS tfadSidecar)
+    test/tfadPrecisionLayersTest.cxx)
 if(TARGET tfadSidecarTests)
   target_compile_definitions(tfadSidecarTests PRIVATE TFAD_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/Testing/Data")
 endif()

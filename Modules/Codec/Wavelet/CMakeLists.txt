@@ -1,7 +1,3 @@
-tfad_module(tfadWavelet
-  SOURCES src/tfadLifting53.cxx
-  DEPENDS tfadCore)
+tfad_module(SOURCES src/tfadLifting53.cxx)
 
-tfad_module_test(tfadWaveletTests
-  SOURCES test/tfadLifting53Test.cxx
-  DEPENDS tfadWavelet)
+tfad_module_test(SOURCES test/tfadLifting53Test.cxx)

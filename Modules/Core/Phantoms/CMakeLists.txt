@@ -1,7 +1,3 @@
-tfad_module(tfadPhantoms
-  SOURCES src/tfadShapes.cxx src/tfadPhantom.cxx src/tfadAnatomy.cxx
-  DEPENDS tfadCore)
+tfad_module(SOURCES src/tfadShapes.cxx src/tfadPhantom.cxx src/tfadAnatomy.cxx)
 
-tfad_module_test(tfadPhantomsTests
-  SOURCES test/tfadShapesTest.cxx test/tfadPhantomTest.cxx
-  DEPENDS tfadPhantoms)
+tfad_module_test(SOURCES test/tfadShapesTest.cxx test/tfadPhantomTest.cxx)

@@ -1,6 +1,3 @@
-tfad_module(tfadMetrics
-  SOURCES src/tfadCieLuv.cxx src/tfadImageDifference.cxx)
+tfad_module(SOURCES src/tfadCieLuv.cxx src/tfadImageDifference.cxx)
 
-tfad_module_test(tfadMetricsTests
-  SOURCES test/tfadMetricsTest.cxx
-  DEPENDS tfadMetrics)
+tfad_module_test(SOURCES test/tfadMetricsTest.cxx)

@@ -17,7 +17,7 @@ struct ByteRange
   std::uint64_t length = 0;
 };
 
-/** \brief Random-access bytes a sidecar is read from: a file, memory, a server (IO/Remote).
+/** \brief Random-access bytes a sidecar is read from: a file, memory, a server (Codec/Remote).
  *
  * ReadAt is called from several threads at once and must be safe for that. Failures are
  * returned, not thrown, so that the reader can name the section it was reading.

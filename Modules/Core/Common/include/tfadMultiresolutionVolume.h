@@ -23,7 +23,7 @@ namespace tfad
  * apron repeats the block's own voxel too, and HasCompleteApron is false.
  * Memory: the resident samples x 2 bytes plus the index, two values per block (its range) and
  * whether its apron is complete (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume
- * (LOD/Selection).
+ * (LOD/LevelSelection).
  */
 class MultiresolutionVolume
 {

@@ -1,10 +1,8 @@
-tfad_module(tfadLOD
+tfad_module(
   SOURCES src/tfadTransferFunctionContent.cxx src/tfadSignificance.cxx src/tfadPriorityScheme.cxx
     src/tfadOcclusion.cxx src/tfadProjectionVisibility.cxx src/tfadLodSelector.cxx src/tfadSelectionDecoding.cxx
-    src/tfadVirtuallyLosslessSearch.cxx src/tfadViewFrame.cxx
-  DEPENDS tfadTransferFunction tfadMetrics tfadSidecar tfadRendering)
+    src/tfadVirtuallyLosslessSearch.cxx src/tfadViewFrame.cxx)
 
-tfad_module_test(tfadLODTests
+tfad_module_test(
   SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx test/tfadOcclusionTest.cxx test/tfadProjectionVisibilityTest.cxx test/tfadLodSelectorTest.cxx
-    test/tfadMultiresolutionVolumeTest.cxx test/tfadVirtuallyLosslessSearchTest.cxx test/tfadViewFrameTest.cxx
-  DEPENDS tfadLOD)
+    test/tfadMultiresolutionVolumeTest.cxx test/tfadVirtuallyLosslessSearchTest.cxx test/tfadViewFrameTest.cxx)

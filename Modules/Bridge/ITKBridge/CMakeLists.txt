@@ -11,13 +11,14 @@ add_library(tfadITKBridgeObjects OBJECT
   src/tfadRayCastImageFilter.cxx
   src/tfadAdaptiveDecompressionImageFilter.cxx
   src/tfadRgbaToSrgbImageFilter.cxx)
-set(bridgeDepends tfadLOD tfadRendering tfadSidecar tfadRemote tfadITK)
+set(bridgeDepends ${TFAD_MODULE_DEPENDS} tfadITK)
 target_include_directories(tfadITKBridgeObjects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tfadITKBridgeObjects PUBLIC ${bridgeDepends})
 target_compile_options(tfadITKBridgeObjects PRIVATE ${TFAD_WARNINGS})
 
-add_library(tfadITKBridge STATIC $<TARGET_OBJECTS:tfadITKBridgeObjects>)
-tfad_module_target(tfadITKBridge DEPENDS ${bridgeDepends})
+# The DICOM series reader is the library's only: the plugin reads sidecars, not DICOM.
+add_library(tfadITKBridge STATIC $<TARGET_OBJECTS:tfadITKBridgeObjects> src/tfadDicomSeriesReader.cxx)
+tfad_module_target(tfadITKBridge LIBRARIES tfadITK)
 # Every target that links the bridge compiles the registration of TFADImageIO into itself.
 set(registration tfadImageIOAutoRegistration.cxx)
 target_sources(tfadITKBridge INTERFACE
@@ -33,10 +34,6 @@ target_compile_options(tfadITKImageIOPlugin PRIVATE ${TFAD_WARNINGS})
 set_target_properties(tfadITKImageIOPlugin PROPERTIES CXX_VISIBILITY_PRESET hidden)
 install(TARGETS tfadITKImageIOPlugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tfad/ITKIOPlugins)
 
-tfad_module_test(tfadITKBridgeTests
+tfad_module_test(
   SOURCES test/tfadTFADImageIOTest.cxx test/tfadRayCastImageFilterTest.cxx test/tfadAdaptiveDecompressionTest.cxx
-          test/tfadRgbaToSrgbImageFilterTest.cxx
-  DEPENDS tfadITKBridge tfadIODICOM tfadMetrics)
-if(TARGET tfadITKBridgeTests)
-  target_compile_definitions(tfadITKBridgeTests PRIVATE TFAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+          test/tfadRgbaToSrgbImageFilterTest.cxx)

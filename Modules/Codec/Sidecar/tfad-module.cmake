@@ -1,0 +1,3 @@
+tfad_module_declaration(tfadSidecar
+  DESCRIPTION "Block meta-data, block coding, the sidecar container: writer, reader, byte sources"
+  DEPENDS tfadCommon tfadWavelet tfadEntropy)

@@ -43,7 +43,7 @@ enum class Compositing
 };
 std::string              CompositingName(Compositing compositing); ///< composite, mip, minip
 std::vector<std::string> CompositingNames();
-/** Throws std::invalid_argument naming the choices. */
+/** Throws TransferFunctionError (UnknownName) naming the choices. */
 Compositing ParseCompositing(const std::string & name);
 
 } // namespace tfad

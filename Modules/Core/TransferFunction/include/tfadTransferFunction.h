@@ -2,6 +2,7 @@
 #define tfadTransferFunction_h
 
 #include "tfadAppearance.h"
+#include "tfadTransferFunctionError.h"
 #include "tfadStoredValueEncoding.h"
 
 #include <array>
@@ -44,7 +45,7 @@ public:
   };
 
   TransferFunction() = default;
-  /** Points are sorted by value; throws std::invalid_argument for values out of [0, 1] or no points. */
+  /** Points are sorted by value; throws TransferFunctionError (OutOfRange) for values out of [0, 1] or no points. */
   TransferFunction(std::string name, std::vector<ColorPoint> color, std::vector<OpacityPoint> opacity);
 
   const std::string &               Name() const { return m_Name; }
@@ -69,7 +70,7 @@ public:
   /** The largest opacity over [low, high] (the points inside and both ends). */
   double MaxOpacity(double low, double high) const;
 
-  /** The JSON format of docs/TransferFunctionFormat.md. Throws std::runtime_error naming the problem. */
+  /** The JSON format of docs/TransferFunctionFormat.md. Throws TransferFunctionError naming the problem. */
   static TransferFunction FromJson(const std::string & text);
   std::string             ToJson() const;
   /** A TF file: JSON, or "presets.xml:NAME" for a 3D Slicer volume rendering preset. */

@@ -1,4 +1,5 @@
 #include "tfadAppearance.h"
+#include "tfadTransferFunctionError.h"
 
 #include <stdexcept>
 
@@ -34,7 +35,7 @@ ParseCompositing(const std::string & name)
       return c;
     }
   }
-  throw std::invalid_argument("unknown compositing '" + name + "' (composite, mip or minip)");
+  throw TransferFunctionError(TransferFunctionErrorCode::UnknownName, "unknown compositing '" + name + "' (composite, mip or minip)");
 }
 
 } // namespace tfad

@@ -40,7 +40,7 @@ ReadText(const std::string & path)
   std::ifstream in(path);
   if (!in)
   {
-    throw std::runtime_error(path + ": cannot open the transfer function");
+    throw TransferFunctionError(TransferFunctionErrorCode::Io, path + ": cannot open the transfer function");
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -55,7 +55,7 @@ SlicerList(const std::string & element, const std::string & attribute, const std
   const auto        start = element.find(key);
   if (start == std::string::npos)
   {
-    throw std::runtime_error("Slicer preset " + preset + " has no " + attribute);
+    throw TransferFunctionError(TransferFunctionErrorCode::Shape, "Slicer preset " + preset + " has no " + attribute);
   }
   const auto          end = element.find('"', start + key.size());
   std::istringstream  in(element.substr(start + key.size(), end - start - key.size()));
@@ -63,7 +63,7 @@ SlicerList(const std::string & element, const std::string & attribute, const std
   std::vector<double> values;
   if (!(in >> count) || count < 0)
   {
-    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " does not start with a count of numbers");
+    throw TransferFunctionError(TransferFunctionErrorCode::Shape, "Slicer preset " + preset + ": " + attribute + " does not start with a count of numbers");
   }
   for (double v; in >> v;)
   {
@@ -71,7 +71,7 @@ SlicerList(const std::string & element, const std::string & attribute, const std
   }
   if (!in.eof() || values.size() != std::size_t(count))
   {
-    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " announces " + std::to_string(count) +
+    throw TransferFunctionError(TransferFunctionErrorCode::Shape, "Slicer preset " + preset + ": " + attribute + " announces " + std::to_string(count) +
                              " numbers but has " + std::to_string(values.size()) + (in.eof() ? "" : " and text that is not a number"));
   }
   return values;
@@ -92,7 +92,7 @@ SlicerNumber(const std::string & element, const std::string & attribute, const s
   double             value = 0;
   if (!(in >> value) || !(in >> std::ws).eof() || !std::isfinite(value))
   {
-    throw std::runtime_error("Slicer preset " + preset + ": " + attribute + " is not a number");
+    throw TransferFunctionError(TransferFunctionErrorCode::Shape, "Slicer preset " + preset + ": " + attribute + " is not a number");
   }
   return value;
 }
@@ -107,7 +107,7 @@ CheckLighting(const Lighting & l, const std::string & where)
   {
     if (!(value >= 0 && value <= most))
     {
-      throw std::runtime_error(where + ": " + name + " must lie in [0, " + (most == 1.0 ? "1" : "128") + "], not " +
+      throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, where + ": " + name + " must lie in [0, " + (most == 1.0 ? "1" : "128") + "], not " +
                                std::to_string(value));
     }
   }
@@ -121,7 +121,7 @@ TransferFunction::TransferFunction(std::string name, std::vector<ColorPoint> col
 {
   if (m_Color.empty() || m_Opacity.empty())
   {
-    throw std::invalid_argument("a transfer function needs at least one colour and one opacity point");
+    throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, "a transfer function needs at least one colour and one opacity point");
   }
   for (const ColorPoint & c : m_Color)
   {
@@ -129,7 +129,7 @@ TransferFunction::TransferFunction(std::string name, std::vector<ColorPoint> col
     {
       if (!(channel >= 0 && channel <= 1))
       {
-        throw std::invalid_argument("colour components must lie in [0, 1] (at value " + std::to_string(c.value) + ")");
+        throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, "colour components must lie in [0, 1] (at value " + std::to_string(c.value) + ")");
       }
     }
   }
@@ -137,7 +137,7 @@ TransferFunction::TransferFunction(std::string name, std::vector<ColorPoint> col
   {
     if (!(o.alpha >= 0 && o.alpha <= 1))
     {
-      throw std::invalid_argument("opacity must lie in [0, 1] (at value " + std::to_string(o.value) + ")");
+      throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, "opacity must lie in [0, 1] (at value " + std::to_string(o.value) + ")");
     }
   }
   std::stable_sort(m_Color.begin(), m_Color.end(), [](auto & a, auto & b) { return a.value < b.value; });
@@ -182,7 +182,7 @@ TransferFunction::FromJson(const std::string & text)
     {
       if (p.size() != 4)
       {
-        throw std::runtime_error("each colour point is [value, r, g, b]");
+        throw TransferFunctionError(TransferFunctionErrorCode::Shape, "each colour point is [value, r, g, b]");
       }
       color.push_back({ p[0].get<double>(), p[1].get<double>(), p[2].get<double>(), p[3].get<double>() });
     }
@@ -190,7 +190,7 @@ TransferFunction::FromJson(const std::string & text)
     {
       if (p.size() != 2)
       {
-        throw std::runtime_error("each opacity point is [value, opacity per mm]");
+        throw TransferFunctionError(TransferFunctionErrorCode::Shape, "each opacity point is [value, opacity per mm]");
       }
       opacity.push_back({ p[0].get<double>(), p[1].get<double>() });
     }
@@ -198,7 +198,7 @@ TransferFunction::FromJson(const std::string & text)
     const std::string space = j.value("colorSpace", std::string("linear"));
     if (space != "linear" && space != "display")
     {
-      throw std::invalid_argument("colorSpace is \"linear\" or \"display\", not \"" + space + "\"");
+      throw TransferFunctionError(TransferFunctionErrorCode::UnknownName, "colorSpace is \"linear\" or \"display\", not \"" + space + "\"");
     }
     tf.SetDisplayColors(space == "display");
     if (j.contains("shading"))
@@ -211,18 +211,22 @@ TransferFunction::FromJson(const std::string & text)
       l.diffuse = s.value("diffuse", l.diffuse);
       l.specular = s.value("specular", l.specular);
       l.specularPower = s.value("specularPower", l.specularPower);
-      CheckLighting(l, "transfer function shading");
+      CheckLighting(l, "shading");
       tf.SetShading(shading);
     }
     return tf;
   }
+  catch (const nlohmann::json::parse_error & e)
+  {
+    throw TransferFunctionError(TransferFunctionErrorCode::Syntax, std::string("transfer function JSON: ") + e.what());
+  }
   catch (const nlohmann::json::exception & e)
   {
-    throw std::runtime_error(std::string("transfer function JSON: ") + e.what());
+    throw TransferFunctionError(TransferFunctionErrorCode::Shape, std::string("transfer function JSON: ") + e.what());
   }
-  catch (const std::invalid_argument & e)
+  catch (const TransferFunctionError & e)
   {
-    throw std::runtime_error(std::string("transfer function: ") + e.what());
+    throw e.In("transfer function");
   }
 }
 
@@ -275,19 +279,18 @@ TransferFunction::Load(const std::string & path)
     {
       return FromSlicerPresets(ReadText(file), path.substr(colon + 5));
     }
-    catch (const std::exception & e)
+    catch (const TransferFunctionError & e)
     {
-      throw std::runtime_error(file + ": " + e.what());
+      throw e.In(file);
     }
   }
   try
   {
     return FromJson(ReadText(path));
   }
-  catch (const std::exception & e)
+  catch (const TransferFunctionError & e)
   {
-    const std::string message = e.what();
-    throw std::runtime_error(message.rfind(path, 0) == 0 ? message : path + ": " + message);
+    throw std::string(e.what()).rfind(path, 0) == 0 ? e : e.In(path);
   }
 }
 
@@ -306,7 +309,7 @@ TransferFunction::FromSlicerPresets(const std::string & xml, const std::string &
     const std::vector<double> colorList = SlicerList(element, "colorTransfer", name);
     if (opacityList.size() % 2 != 0 || colorList.size() % 4 != 0)
     {
-      throw std::runtime_error("Slicer preset " + name + ": lists of the wrong shape");
+      throw TransferFunctionError(TransferFunctionErrorCode::Shape, "Slicer preset " + name + ": lists of the wrong shape");
     }
     std::vector<OpacityPoint> opacity;
     for (std::size_t n = 0; n < opacityList.size(); n += 2)
@@ -334,7 +337,7 @@ TransferFunction::FromSlicerPresets(const std::string & xml, const std::string &
     }
     return tf;
   }
-  throw std::runtime_error("no Slicer preset named " + name);
+  throw TransferFunctionError(TransferFunctionErrorCode::UnknownName, "no Slicer preset named " + name);
 }
 
 TransferFunctionTable::TransferFunctionTable(const TransferFunction & tf, const StoredValueEncoding & encoding,

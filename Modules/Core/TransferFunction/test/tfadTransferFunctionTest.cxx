@@ -1,4 +1,5 @@
 #include "tfadTransferFunction.h"
+#include "tfadThrownError.h"
 
 #include <gtest/gtest.h>
 
@@ -23,19 +24,21 @@ const char * kSlicer = R"(<?xml version="1.0" encoding="UTF-8"?>
     colorTransfer="8 -1000 0 0 0 500 1 0.5 0.25" />
   <VolumeProperty name="CT-Other" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />
 </VolumeProperties>)";
-/** The message of importing preset "X" from `xml`, or "no error". */
-std::string
-SlicerError(const std::string & xml)
+
+using Code = tfad::TransferFunctionErrorCode;
+
+/** Expects the preset X of `xml` to be refused with `code` and `message`. */
+void
+ExpectSlicerError(const std::string & xml, Code code, const std::string & message)
 {
-  try
-  {
-    tfad::TransferFunction::FromSlicerPresets(xml, "X");
-  }
-  catch (const std::runtime_error & e)
-  {
-    return std::string(e.what());
-  }
-  return std::string("no error");
+  tfad::test::ExpectError<tfad::TransferFunctionError>([&] { tfad::TransferFunction::FromSlicerPresets(xml, "X"); }, code,
+                                                       message);
+}
+
+void
+ExpectJsonError(const std::string & json, Code code, const std::string & message)
+{
+  tfad::test::ExpectError<tfad::TransferFunctionError>([&] { tfad::TransferFunction::FromJson(json); }, code, message);
 }
 } // namespace
 
@@ -61,17 +64,29 @@ TEST(TransferFunction, InterpolatesLinearlyAndHoldsTheEnds)
 
 TEST(TransferFunction, BadJsonSaysWhat)
 {
-  EXPECT_THROW(tfad::TransferFunction::FromJson("{"), std::runtime_error);
-  try
-  {
-    tfad::TransferFunction::FromJson(R"({"color": [[0, 2, 0, 0]], "opacity": [[0, 0]]})");
-    FAIL();
-  }
-  catch (const std::runtime_error & e)
-  {
-    EXPECT_EQ(std::string(e.what()), "transfer function: colour components must lie in [0, 1] (at value 0.000000)");
-  }
-  EXPECT_THROW(tfad::TransferFunction::FromJson(R"({"color": [[0, 1, 0]], "opacity": [[0, 0]]})"), std::runtime_error);
+  const auto syntax = tfad::test::ThrownError<tfad::TransferFunctionError>([] { tfad::TransferFunction::FromJson("{"); });
+  ASSERT_TRUE(syntax);
+  EXPECT_EQ(syntax->first, Code::Syntax);
+  EXPECT_EQ(syntax->second.rfind("transfer function JSON: ", 0), 0u) << syntax->second;
+  ExpectJsonError(R"({"color": [[0, 2, 0, 0]], "opacity": [[0, 0]]})", Code::OutOfRange,
+                  "transfer function: colour components must lie in [0, 1] (at value 0.000000)");
+  ExpectJsonError(R"({"color": [[0, 1, 0]], "opacity": [[0, 0]]})", Code::Shape,
+                  "transfer function: each colour point is [value, r, g, b]");
+  ExpectJsonError(R"({"color": [[0, 1, 0, 0]], "opacity": [[0, 0, 1]]})", Code::Shape,
+                  "transfer function: each opacity point is [value, opacity per mm]");
+  ExpectJsonError(R"({"color": [], "opacity": [[0, 0]]})", Code::OutOfRange,
+                  "transfer function: a transfer function needs at least one colour and one opacity point");
+  ExpectJsonError(R"({"color": [[0, 1, 0, 0]], "opacity": [[0, 0]], "shading": {"shade": true, "diffuse": 2}})",
+                  Code::OutOfRange, "transfer function: shading: diffuse must lie in [0, 1], not 2.000000");
+  const auto shape = tfad::test::ThrownError<tfad::TransferFunctionError>(
+    [] { tfad::TransferFunction::FromJson(R"({"color": [[0, 1, 0, 0]]})"); });
+  ASSERT_TRUE(shape);
+  EXPECT_EQ(shape->first, Code::Shape) << shape->second;
+  const auto unreadable = tfad::test::ThrownError<tfad::TransferFunctionError>(
+    [] { tfad::TransferFunction::Load("/nonexistent/tf.json"); });
+  ASSERT_TRUE(unreadable);
+  EXPECT_EQ(unreadable->first, Code::Io);
+  EXPECT_EQ(unreadable->second, "/nonexistent/tf.json: cannot open the transfer function");
 }
 
 TEST(TransferFunction, ImportsSlicerPresets)
@@ -87,22 +102,21 @@ TEST(TransferFunction, ImportsSlicerPresets)
   const tfad::TransferFunction again = tfad::TransferFunction::FromJson(tf.ToJson());
   EXPECT_TRUE(again.DisplayColors());
   EXPECT_FALSE(tfad::TransferFunction::FromJson(kJson).DisplayColors());
-  try
-  {
-    tfad::TransferFunction::FromJson(R"({"color": [[0, 1, 0, 0]], "opacity": [[0, 0]], "colorSpace": "srgb"})");
-    ADD_FAILURE() << "colorSpace srgb accepted";
-  }
-  catch (const std::runtime_error & e)
-  {
-    EXPECT_STREQ(e.what(), "transfer function: colorSpace is \"linear\" or \"display\", not \"srgb\"");
-  }
-  EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"), std::runtime_error);
-  const std::string bad = R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)";
-  EXPECT_THROW(tfad::TransferFunction::FromSlicerPresets(bad, "X"), std::runtime_error);
-  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" scalarOpacity="-2 0 1" colorTransfer="4 0 1 1 1" />)"),
-            "Slicer preset X: scalarOpacity does not start with a count of numbers");
-  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" scalarOpacity="2 0 one" colorTransfer="4 0 1 1 1" />)"),
-            "Slicer preset X: scalarOpacity announces 2 numbers but has 1 and text that is not a number");
+  ExpectJsonError(R"({"color": [[0, 1, 0, 0]], "opacity": [[0, 0]], "colorSpace": "srgb"})", Code::UnknownName,
+                  "transfer function: colorSpace is \"linear\" or \"display\", not \"srgb\"");
+  tfad::test::ExpectError<tfad::TransferFunctionError>(
+    [] { tfad::TransferFunction::FromSlicerPresets(kSlicer, "CT-Missing"); }, Code::UnknownName,
+    "no Slicer preset named CT-Missing");
+  ExpectSlicerError(R"(<VolumeProperty name="X" scalarOpacity="4 0 1" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X: scalarOpacity announces 4 numbers but has 2");
+  ExpectSlicerError(R"(<VolumeProperty name="X" scalarOpacity="3 0 1 2" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X: lists of the wrong shape");
+  ExpectSlicerError(R"(<VolumeProperty name="X" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X has no scalarOpacity");
+  ExpectSlicerError(R"(<VolumeProperty name="X" scalarOpacity="-2 0 1" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X: scalarOpacity does not start with a count of numbers");
+  ExpectSlicerError(R"(<VolumeProperty name="X" scalarOpacity="2 0 one" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X: scalarOpacity announces 2 numbers but has 1 and text that is not a number");
 
   const auto path = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "presets.xml";
   std::filesystem::create_directories(path.parent_path());
@@ -125,6 +139,9 @@ TEST(TransferFunction, SlicerPresetsBringTheirShadingAndMipTheirCompositing)
                           R"(scalarOpacity="4 -600 0 700 1" colorTransfer="4 0 1 1 1" />)";
   const tfad::TransferFunction projection = tfad::TransferFunction::FromSlicerPresets(mip, "CT-MIP");
   EXPECT_EQ(projection.IntendedCompositing(), tfad::Compositing::Maximum);
+  EXPECT_EQ(tfad::ParseCompositing("mip"), tfad::Compositing::Maximum);
+  tfad::test::ExpectError<tfad::TransferFunctionError>([] { tfad::ParseCompositing("max"); }, Code::UnknownName,
+                                                       "unknown compositing 'max' (composite, mip or minip)");
   EXPECT_FALSE(projection.Shading()->shade);
   EXPECT_EQ(projection.Shading()->lighting, (tfad::Lighting{ 0.3, 0.7, 0.5, 1 }));
 
@@ -133,12 +150,12 @@ TEST(TransferFunction, SlicerPresetsBringTheirShadingAndMipTheirCompositing)
   EXPECT_EQ(again.Shading(), shaded.Shading());
   EXPECT_FALSE(tfad::TransferFunction::FromJson(kJson).Shading());
 
-  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="1" ambient="1.5" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
-            "Slicer preset X: ambient must lie in [0, 1], not 1.500000");
-  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="yes" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
-            "Slicer preset X: shade is not a number");
-  EXPECT_EQ(SlicerError(R"(<VolumeProperty name="X" shade="1" specularPower="300" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)"),
-            "Slicer preset X: specularPower must lie in [0, 128], not 300.000000");
+  ExpectSlicerError(R"(<VolumeProperty name="X" shade="1" ambient="1.5" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)",
+                    Code::OutOfRange, "Slicer preset X: ambient must lie in [0, 1], not 1.500000");
+  ExpectSlicerError(R"(<VolumeProperty name="X" shade="yes" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)", Code::Shape,
+                    "Slicer preset X: shade is not a number");
+  ExpectSlicerError(R"(<VolumeProperty name="X" shade="1" specularPower="300" scalarOpacity="2 0 1" colorTransfer="4 0 1 1 1" />)",
+                    Code::OutOfRange, "Slicer preset X: specularPower must lie in [0, 128], not 300.000000");
 }
 
 TEST(TransferFunctionTable, EveryStoredValueHasItsEntryWithStepCorrectedOpacity)

@@ -45,8 +45,8 @@ BlocksAlongRay(const ImageGeometry & geometry, const BlockGrid & grid, const Ray
     std::array<std::size_t, 3> lowBlock{}, highBlock{};
     for (std::size_t axis = 0; axis < 3; ++axis)
     {
-      const double      inside = std::clamp(p[int(axis)], 0.0, double(geometry.size[axis] - 1));
-      const std::size_t below = std::size_t(inside), above = std::min(below + 1, geometry.size[axis] - 1);
+      const double      clamped = std::clamp(p[int(axis)], 0.0, double(geometry.size[axis] - 1));
+      const std::size_t below = std::size_t(clamped), above = std::min(below + 1, geometry.size[axis] - 1);
       lowBlock[axis] = below / kBlockSide;
       highBlock[axis] = above / kBlockSide;
     }

@@ -12,6 +12,19 @@
 
 namespace tfad
 {
+/** What is wrong with a scene or its file; every SceneError has one (a TF inside a scene is
+ *  refused with its TransferFunctionError). */
+enum class SceneErrorCode
+{
+  Io,          ///< the file cannot be read
+  Syntax,      ///< not JSON
+  Shape,       ///< a field of the wrong type, or a vector that is not [x, y, z]
+  OutOfRange,  ///< a number outside docs/SceneFormat.md's range, NaN or infinite
+  UnknownName, ///< a projection, compositing, LOD scheme or occlusion mode that does not exist
+  Camera       ///< a camera without a view: eye on target, a zero up, up along the view, parts missing
+};
+using SceneError = CodedError<SceneErrorCode>;
+
 /** How the camera is given: orbiting the volume centre, or explicitly. */
 struct CameraSpec
 {
@@ -56,11 +69,12 @@ struct Scene
    *  (the free function of that name, with the scene's flags). */
   void ApplyTransferFunctionAppearance();
 
-  /** Throws std::runtime_error naming the field for any value outside docs/SceneFormat.md's ranges
+  /** Throws SceneError naming the field for any value outside docs/SceneFormat.md's ranges
    *  (tfadSceneValidation.h); Load and FromJson call it, the command line after its flags. */
   void Validate() const;
 
-  /** Parses a scene file; relative paths in it are taken from the file's folder. */
+  /** Parses a scene file; relative paths in it are taken from the file's folder. Throws
+   *  SceneError, or TransferFunctionError for a TF given inline, each message naming the file. */
   static Scene Load(const std::string & path);
   static Scene FromJson(const std::string & text, const std::string & folder = ".");
 };

@@ -7,7 +7,7 @@ namespace tfad
 {
 /** \brief One validation of view and render parameters for the scene file and the command line.
  *
- * Each throws std::runtime_error "<field> <value>: <rule>" naming the scene file's field (the
+ * Each throws SceneError "<field> <value>: <rule>" (OutOfRange; Camera for a camera without a view) naming the scene file's field (the
  * command line's flags carry the same names) for NaN, infinities and values outside the ranges
  * of docs/SceneFormat.md: those give blank or NaN images or renders that never end.
  */

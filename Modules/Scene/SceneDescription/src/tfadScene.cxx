@@ -18,7 +18,7 @@ ToVector(const nlohmann::json & j)
 {
   if (!j.is_array() || j.size() != 3)
   {
-    throw std::runtime_error("a vector is [x, y, z]");
+    throw SceneError(SceneErrorCode::Shape, "a vector is [x, y, z]");
   }
   return { j[0].get<double>(), j[1].get<double>(), j[2].get<double>() };
 }
@@ -38,7 +38,7 @@ CameraSpec::Resolve(const ImageGeometry & volume) const
   {
     if (!(eye && target && up))
     {
-      throw std::runtime_error("an explicit camera needs eye, target and up");
+      throw SceneError(SceneErrorCode::Camera, "an explicit camera needs eye, target and up");
     }
     Camera camera;
     camera.projection = projection;
@@ -49,7 +49,7 @@ CameraSpec::Resolve(const ImageGeometry & volume) const
     camera.fieldHeight = fieldHeight.value_or(2 * VolumeRadius(volume) / zoom);
     if (glm::length(glm::cross(camera.target - camera.eye, camera.up)) < 1e-9)
     {
-      throw std::runtime_error("the camera's up vector is parallel to its view direction");
+      throw SceneError(SceneErrorCode::Camera, "the camera's up vector is parallel to its view direction");
     }
     return camera;
   }
@@ -62,7 +62,7 @@ Scene::Load(const std::string & path)
   std::ifstream in(path);
   if (!in)
   {
-    throw std::runtime_error(path + ": cannot open the scene");
+    throw SceneError(SceneErrorCode::Io, path + ": cannot open the scene");
   }
   std::ostringstream text;
   text << in.rdbuf();
@@ -70,9 +70,13 @@ Scene::Load(const std::string & path)
   {
     return FromJson(text.str(), std::filesystem::path(path).parent_path().string());
   }
-  catch (const std::exception & e)
+  catch (const SceneError & e)
   {
-    throw std::runtime_error(path + ": " + e.what());
+    throw e.In(path);
+  }
+  catch (const TransferFunctionError & e)
+  {
+    throw e.In(path);
   }
 }
 
@@ -84,7 +88,7 @@ ReadCamera(const nlohmann::json & c, CameraSpec & camera)
   const std::string projection = c.value("projection", std::string("orthographic"));
   if (projection != "orthographic" && projection != "perspective")
   {
-    throw std::runtime_error("camera projection must be orthographic or perspective");
+    throw SceneError(SceneErrorCode::UnknownName, "camera projection must be orthographic or perspective");
   }
   camera.projection = projection == "perspective" ? Camera::Projection::Perspective : Camera::Projection::Orthographic;
   camera.azimuth = c.value("azimuth", 0.0);
@@ -114,9 +118,9 @@ ReadEffects(const nlohmann::json & e, Scene & scene)
     {
       scene.settings.compositing = ParseCompositing(e["compositing"].get<std::string>());
     }
-    catch (const std::invalid_argument & error)
+    catch (const TransferFunctionError & error)
     {
-      throw std::runtime_error(std::string("effects: ") + error.what());
+      throw SceneError(SceneErrorCode::UnknownName, std::string("effects: ") + error.what());
     }
     scene.compositingGiven = true;
   }
@@ -137,7 +141,7 @@ ReadLod(const nlohmann::json & l, LodSettings & lod)
   }
   catch (const std::invalid_argument & e)
   {
-    throw std::runtime_error(std::string("lod: ") + e.what());
+    throw SceneError(SceneErrorCode::UnknownName, std::string("lod: ") + e.what());
   }
   lod.ratio = l.value("ratio", lod.ratio);
   lod.occlusionParameters.cAlpha = l.value("cAlpha", lod.occlusionParameters.cAlpha);
@@ -191,9 +195,13 @@ Scene::FromJson(const std::string & text, const std::string & folder)
       ReadLod(j["lod"], scene.lod);
     }
   }
+  catch (const nlohmann::json::parse_error & e)
+  {
+    throw SceneError(SceneErrorCode::Syntax, std::string("scene JSON: ") + e.what());
+  }
   catch (const nlohmann::json::exception & e)
   {
-    throw std::runtime_error(std::string("scene JSON: ") + e.what());
+    throw SceneError(SceneErrorCode::Shape, std::string("scene JSON: ") + e.what());
   }
   scene.ApplyTransferFunctionAppearance();
   scene.Validate();

@@ -31,7 +31,7 @@ RequireWithin(const char * field, double value, double low, double high)
 {
   if (!(value >= low && value <= high))
   {
-    throw std::runtime_error(std::string(field) + " " + Text(value) + ": must be a number from " + Text(low) +
+    throw SceneError(SceneErrorCode::OutOfRange, std::string(field) + " " + Text(value) + ": must be a number from " + Text(low) +
                              " to " + Text(high));
   }
 }
@@ -41,7 +41,7 @@ RequireFinite(const char * field, const glm::dvec3 & v)
 {
   if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z))
   {
-    throw std::runtime_error(std::string(field) + " [" + Text(v.x) + ", " + Text(v.y) + ", " + Text(v.z) +
+    throw SceneError(SceneErrorCode::OutOfRange, std::string(field) + " [" + Text(v.x) + ", " + Text(v.y) + ", " + Text(v.z) +
                              "]: must be three finite numbers");
   }
 }
@@ -65,15 +65,15 @@ ValidateCamera(const CameraSpec & camera)
   }
   if (camera.eye && camera.target && glm::length(*camera.target - *camera.eye) < 1e-9)
   {
-    throw std::runtime_error("camera.eye and camera.target: the same point, no view direction");
+    throw SceneError(SceneErrorCode::Camera, "camera.eye and camera.target: the same point, no view direction");
   }
   if (camera.up && glm::length(*camera.up) < 1e-9)
   {
-    throw std::runtime_error("camera.up: a zero vector");
+    throw SceneError(SceneErrorCode::Camera, "camera.up: a zero vector");
   }
   if (camera.fieldHeight && !(*camera.fieldHeight > 0 && std::isfinite(*camera.fieldHeight)))
   {
-    throw std::runtime_error("camera.fieldHeight " + Text(*camera.fieldHeight) + ": must be a positive number of mm");
+    throw SceneError(SceneErrorCode::OutOfRange, "camera.fieldHeight " + Text(*camera.fieldHeight) + ": must be a positive number of mm");
   }
 }
 
@@ -83,7 +83,7 @@ ValidateRenderSettings(const RenderSettings & settings)
   if (settings.width == 0 || settings.height == 0 || settings.width > kMaximumImageSide ||
       settings.height > kMaximumImageSide)
   {
-    throw std::runtime_error("image " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+    throw SceneError(SceneErrorCode::OutOfRange, "image " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
                              ": width and height must be 1 to " + std::to_string(kMaximumImageSide));
   }
   RequireWithin("step", settings.step, kMinimumStep, kMaximumStep);

@@ -1,7 +1,22 @@
 #include "tfadScene.h"
-#include <cmath>
+#include "tfadTestFolder.h"
+#include "tfadThrownError.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace
+{
+using Code = tfad::SceneErrorCode;
+
+void
+ExpectSceneError(const std::string & json, Code code, const std::string & message)
+{
+  tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::FromJson(json); }, code, message);
+}
+} // namespace
 
 TEST(Scene, ReadsEveryFieldAndResolvesPaths)
 {
@@ -52,60 +67,81 @@ TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
   EXPECT_EQ(camera.fieldHeight, 100);
   EXPECT_EQ(camera.eye[1], -500);
 
-  EXPECT_THROW(tfad::Scene::FromJson(R"({"image": {"width": 0}})"), std::runtime_error);
-  EXPECT_THROW(tfad::Scene::FromJson(R"({"camera": {"projection": "fisheye"}})"), std::runtime_error);
-  EXPECT_THROW(tfad::Scene::FromJson(R"({"step": -1})"), std::runtime_error);
   EXPECT_EQ(scene.lod.scheme, tfad::LodScheme::Fast);
   EXPECT_EQ(scene.lod.ratio, 15);
-  try
-  {
-    tfad::Scene::FromJson(R"({"lod": {"occlusion": "maybe"}})");
-    FAIL() << "no exception";
-  }
-  catch (const std::runtime_error & e)
-  {
-    EXPECT_STREQ(e.what(), "lod: unknown occlusion mode 'maybe' (auto, on, off)");
-  }
-  EXPECT_THROW(tfad::Scene::FromJson(R"({"lod": {"ratio": 0.5}})"), std::runtime_error);
-  EXPECT_THROW(tfad::Scene::FromJson(R"({"lod": {"scheme": "best"}})"), std::runtime_error);
+
+  ExpectSceneError(R"({"image": {"width": 0}})", Code::OutOfRange, "image 0x512: width and height must be 1 to 16384");
+  ExpectSceneError(R"({"camera": {"projection": "fisheye"}})", Code::UnknownName,
+                   "camera projection must be orthographic or perspective");
+  ExpectSceneError(R"({"step": -1})", Code::OutOfRange, "step -1: must be a number from 0.01 to 100");
+  ExpectSceneError(R"({"lod": {"occlusion": "maybe"}})", Code::UnknownName,
+                   "lod: unknown occlusion mode 'maybe' (auto, on, off)");
+  ExpectSceneError(R"({"lod": {"ratio": 0.5}})", Code::OutOfRange, "lod.ratio 0.5: must be a number from 1 to 1e+06");
+  const auto scheme = tfad::test::ThrownError<tfad::SceneError>([] { tfad::Scene::FromJson(R"({"lod": {"scheme": "best"}})"); });
+  ASSERT_TRUE(scheme);
+  EXPECT_EQ(scheme->first, Code::UnknownName) << scheme->second;
+  ExpectSceneError(R"({"camera": {"eye": [0, 1]}})", Code::Shape, "a vector is [x, y, z]");
+  const auto syntax = tfad::test::ThrownError<tfad::SceneError>([] { tfad::Scene::FromJson("{\"step\": "); });
+  ASSERT_TRUE(syntax);
+  EXPECT_EQ(syntax->first, Code::Syntax);
+  const auto type = tfad::test::ThrownError<tfad::SceneError>([] { tfad::Scene::FromJson(R"({"step": "fine"})"); });
+  ASSERT_TRUE(type);
+  EXPECT_EQ(type->first, Code::Shape);
+  EXPECT_EQ(type->second.rfind("scene JSON: ", 0), 0u) << type->second;
   tfad::CameraSpec partial;
   partial.eye = glm::dvec3{ 1, 2, 3 };
-  EXPECT_THROW(partial.Resolve(volume), std::runtime_error);
+  tfad::test::ExpectError<tfad::SceneError>([&] { partial.Resolve(volume); }, Code::Camera,
+                                            "an explicit camera needs eye, target and up");
+}
+
+TEST(Scene, AFileThatCannotBeReadOrHoldsABadTransferFunctionIsRefusedNamingTheFile)
+{
+  const std::string missing = "/nonexistent/scene.json";
+  tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::Load(missing); }, Code::Io,
+                                            missing + ": cannot open the scene");
+  const std::string path = (tfad::test::FreshTestFolder() / "scene.json").string();
+  std::ofstream(path) << R"({"camera": {"zoom": 0}})";
+  tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::Load(path); }, Code::OutOfRange,
+                                            path + ": camera.zoom 0: must be a number from 0.001 to 1000");
+  std::ofstream(path) << R"({"transferFunction": {"color": [[0, 1, 1, 1]], "opacity": [[0, 2]]}})";
+  tfad::test::ExpectError<tfad::TransferFunctionError>([&] { tfad::Scene::Load(path); },
+                                                       tfad::TransferFunctionErrorCode::OutOfRange,
+                                                       path + ": transfer function: opacity must lie in [0, 1] (at value 0.000000)");
 }
 
 TEST(Scene, ValuesThatGiveBlankImagesOrEndlessRendersAreRefusedNamingTheField)
 {
-  const auto error = [](const std::string & json) {
-    try
-    {
-      tfad::Scene::FromJson(json);
-    }
-    catch (const std::runtime_error & e)
-    {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+  const auto range = [](const std::string & json, const std::string & message) {
+    ExpectSceneError(json, Code::OutOfRange, message);
   };
-  EXPECT_EQ(error(R"({"camera": {"zoom": 0}})"), "camera.zoom 0: must be a number from 0.001 to 1000");
-  EXPECT_EQ(error(R"({"camera": {"viewAngle": 0}})"), "camera.viewAngle 0: must be a number from 1 to 170");
-  EXPECT_EQ(error(R"({"camera": {"viewAngle": 180}})"), "camera.viewAngle 180: must be a number from 1 to 170");
-  EXPECT_EQ(error(R"({"camera": {"azimuth": 1e300}})"), "camera.azimuth 1e+300: must be a number from -1e+06 to 1e+06");
-  EXPECT_EQ(error(R"({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0], "up": [0, 0, 1]}})"),
-            "camera.eye and camera.target: the same point, no view direction");
-  EXPECT_EQ(error(R"({"camera": {"eye": [0, -1, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 0}})"),
-            "camera.fieldHeight 0: must be a positive number of mm");
-  EXPECT_EQ(error(R"({"effects": {"earlyTermination": 0}})"), "effects.earlyTermination 0: must be a number from 0.5 to 1");
-  EXPECT_EQ(error(R"({"step": 1e-300})"), "step 1e-300: must be a number from 0.01 to 100");
-  EXPECT_EQ(error(R"({"background": [0, 2, 0]})"), "background 2: must be a number from 0 to 1");
-  EXPECT_EQ(error(R"({"lod": {"cN": 0}})"), "lod.cN 0: must be a number from 1e-06 to 1e+06");
-  EXPECT_EQ(error(R"({"lod": {"lightExponent": -1}})"), "lod.lightExponent -1: must be a number from 1e-06 to 1e+06");
+  range(R"({"camera": {"zoom": 0}})", "camera.zoom 0: must be a number from 0.001 to 1000");
+  range(R"({"camera": {"viewAngle": 0}})", "camera.viewAngle 0: must be a number from 1 to 170");
+  range(R"({"camera": {"viewAngle": 180}})", "camera.viewAngle 180: must be a number from 1 to 170");
+  range(R"({"camera": {"azimuth": 1e300}})", "camera.azimuth 1e+300: must be a number from -1e+06 to 1e+06");
+  ExpectSceneError(R"({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0], "up": [0, 0, 1]}})", Code::Camera,
+                   "camera.eye and camera.target: the same point, no view direction");
+  ExpectSceneError(R"({"camera": {"up": [0, 0, 0]}})", Code::Camera, "camera.up: a zero vector");
+  range(R"({"camera": {"eye": [0, -1, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 0}})",
+        "camera.fieldHeight 0: must be a positive number of mm");
+  range(R"({"effects": {"earlyTermination": 0}})", "effects.earlyTermination 0: must be a number from 0.5 to 1");
+  range(R"({"step": 1e-300})", "step 1e-300: must be a number from 0.01 to 100");
+  range(R"({"background": [0, 2, 0]})", "background 2: must be a number from 0 to 1");
+  range(R"({"lod": {"cN": 0}})", "lod.cN 0: must be a number from 1e-06 to 1e+06");
+  range(R"({"lod": {"lightExponent": -1}})", "lod.lightExponent -1: must be a number from 1e-06 to 1e+06");
   // JSON has no NaN; the command line does, and goes through the same checks.
   tfad::Scene scene;
   scene.camera.zoom = std::nan("");
-  EXPECT_THROW(scene.Validate(), std::runtime_error);
+  tfad::test::ExpectError<tfad::SceneError>([&] { scene.Validate(); }, Code::OutOfRange,
+                                            "camera.zoom nan: must be a number from 0.001 to 1000");
   scene.camera.zoom = 1;
   scene.settings.step = std::nan("");
-  EXPECT_THROW(scene.Validate(), std::runtime_error);
+  tfad::test::ExpectError<tfad::SceneError>([&] { scene.Validate(); }, Code::OutOfRange,
+                                            "step nan: must be a number from 0.01 to 100");
+  scene.camera.eye = glm::dvec3{ 0, std::nan(""), 0 };
+  scene.settings.step = 0.5;
+  tfad::test::ExpectError<tfad::SceneError>([&] { scene.Validate(); }, Code::OutOfRange,
+                                            "camera.eye [0, nan, 0]: must be three finite numbers");
+  scene.camera.eye.reset();
   scene.settings.step = 0.5;
   EXPECT_NO_THROW(scene.Validate());
 }
@@ -133,13 +169,6 @@ TEST(Scene, ATransferFunctionsShadingAndCompositingApplyWhereTheSceneIsSilent)
   const tfad::Scene minimum = tfad::Scene::FromJson(R"({"effects": {"compositing": "minip"}})");
   EXPECT_EQ(minimum.settings.compositing, tfad::Compositing::Minimum);
   EXPECT_EQ(minimum.settings.lighting, tfad::Lighting{}); // no TF: TFAD's own
-  try
-  {
-    tfad::Scene::FromJson(R"({"effects": {"compositing": "average"}})");
-    FAIL() << "no exception";
-  }
-  catch (const std::runtime_error & e)
-  {
-    EXPECT_STREQ(e.what(), "effects: unknown compositing 'average' (composite, mip or minip)");
-  }
+  ExpectSceneError(R"({"effects": {"compositing": "average"}})", Code::UnknownName,
+                   "effects: unknown compositing 'average' (composite, mip or minip)");
 }

@@ -1,6 +1,7 @@
 #ifndef tfadDicomDirectoryScan_h
 #define tfadDicomDirectoryScan_h
 
+#include "tfadDicomError.h"
 #include "tfadStoredValueEncoding.h"
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -54,12 +55,12 @@ struct DirectoryScan
 };
 
 /** Scans a folder (not recursively) or a single file. Files that are not DICOM images are noted and
- *  skipped; throws std::runtime_error if the path cannot be read or a DICOM file is truncated or damaged. */
+ *  skipped; throws DicomError if the path cannot be read or a DICOM file is truncated or damaged. */
 DirectoryScan ScanDicomPath(const std::string & path);
 
 /** \brief The series to read: the one with `seriesUID`, or if empty the one with the most slices.
  *
- * Throws std::runtime_error with the reason when there is none (empty folder, no DICOM
+ * Throws DicomError with the reason when there is none (empty folder, no DICOM
  * images, unknown UID). `choiceNote` says which series was chosen and why when there were several.
  */
 const SeriesEntry & SelectSeries(const DirectoryScan & scan, const std::string & seriesUID, std::string & choiceNote);

@@ -1,6 +1,7 @@
 #ifndef tfadDicomSourceAttributes_h
 #define tfadDicomSourceAttributes_h
 
+#include "tfadDicomError.h"
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -16,7 +17,7 @@ namespace tfad
  * A DICOM data set in explicit VR little endian holding those of the tags the file has, and a
  * ReferencedInstanceSequence of the series' slices (`instanceUIDs`, in stack order, with the
  * file's SOP class) for a derived series' Source Image Sequence; the pixel data and other
- * per-slice attributes are not among them. Throws std::runtime_error naming the file if it
+ * per-slice attributes are not among them. Throws DicomError naming the file if it
  * cannot be read.
  */
 std::vector<std::uint8_t> CaptureSourceAttributes(const std::string & file, const std::vector<std::string> & instanceUIDs);
@@ -33,7 +34,7 @@ std::vector<SourceInstance> TakeSourceInstances(DcmDataset & dataset);
 
 /** \brief Parses what CaptureSourceAttributes made into `dataset` (inserted over what is there).
  *
- * Throws std::runtime_error if the bytes are not such a data set.
+ * Throws DicomError if the bytes are not such a data set.
  */
 void ParseSourceAttributes(const std::vector<std::uint8_t> & bytes, DcmDataset & dataset);
 

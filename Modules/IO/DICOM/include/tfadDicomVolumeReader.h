@@ -1,6 +1,7 @@
 #ifndef tfadDicomVolumeReader_h
 #define tfadDicomVolumeReader_h
 
+#include "tfadDicomError.h"
 #include "tfadDicomDirectoryScan.h"
 #include "tfadImageGeometry.h"
 #include "tfadProgress.h"
@@ -61,7 +62,7 @@ using VolumeAllocator = std::function<std::int16_t *(const ImageGeometry & geome
  * or unevenly spaced stack is resampled). Geometry comes from
  * ImagePositionPatient and ImageOrientationPatient: tilted stacks are resampled onto the
  * orthogonal grid of their slice planes, and unevenly spaced ones to their median spacing
- * (or refused when `strict`), each with a warning. Throws std::runtime_error with a message
+ * (or refused when `strict`), each with a warning. Throws DicomError with a message
  * naming the file or folder and the problem. ReadDicomSeries (tfadDicomSeriesReader.h) is the
  * same into an ITK image.
  */

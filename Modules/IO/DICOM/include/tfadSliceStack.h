@@ -1,6 +1,7 @@
 #ifndef tfadSliceStack_h
 #define tfadSliceStack_h
 
+#include "tfadDicomError.h"
 #include "tfadImageGeometry.h"
 #include "tfadVolume.h"
 
@@ -51,7 +52,7 @@ struct SliceStackGeometry
   std::string DescribeSpacing() const;
 };
 
-/** Measures a stack; throws std::runtime_error if two slices share a position, axes are degenerate,
+/** Measures a stack; throws DicomError if two slices share a position, axes are degenerate,
  *  a position is not finite or the tilt exceeds kMaximumTiltDegrees. */
 SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & rowAxis,
                                      const glm::dvec3 & columnAxis, double columnSpacing, double rowSpacing,
@@ -65,7 +66,7 @@ SliceStackGeometry AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, 
  * `slices[k]` holds ordered slice k (rows * columns stored values). Pixels equal to `padding`
  * are no data, as points outside the slices are: a point where data make less than half the
  * interpolation weight gets `fill` (the padding value, if there is one), others the weighted
- * mean of the data alone, so padding never blends with tissue. Throws std::runtime_error before allocating a grid larger than
+ * mean of the data alone, so padding never blends with tissue. Throws DicomError before allocating a grid larger than
  * kMaximumResampledSide per side or the memory limit (tfadMemoryLimit.h).
  */
 Volume<std::int16_t> ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std::int16_t *> & slices,

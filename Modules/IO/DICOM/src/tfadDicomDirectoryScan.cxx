@@ -1,4 +1,5 @@
 #include "tfadDicomDirectoryScan.h"
+#include "tfadDicomError.h"
 
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
@@ -59,7 +60,7 @@ CheckedDecimal(DcmDataset & ds, const DcmTagKey & tag, const fs::path & file, un
   const double value = std::strtod(trimmed.c_str(), &end);
   if (trimmed.empty() || end != trimmed.c_str() + trimmed.size() || !std::isfinite(value))
   {
-    throw std::runtime_error(file.string() + ": " + DcmTag(tag).getTagName() + " '" + text.c_str() +
+    throw DicomError(DicomErrorCode::BadAttribute, file.string() + ": " + DcmTag(tag).getTagName() + " '" + text.c_str() +
                              "' is not a finite decimal number");
   }
   return value;
@@ -157,7 +158,7 @@ ReadHeader(const fs::path & file, std::string & note)
   {
     if (HasDicomMagic(file))
     {
-      throw std::runtime_error(file.string() + ": truncated or damaged DICOM file (" + loaded.text() + ")");
+      throw DicomError(DicomErrorCode::Damaged, file.string() + ": truncated or damaged DICOM file (" + loaded.text() + ")");
     }
     note = "skipped " + name + ": not a readable DICOM file (" + loaded.text() + ")";
     return std::nullopt;
@@ -166,7 +167,7 @@ ReadHeader(const fs::path & file, std::string & note)
   {
     if (const std::string problem = FileMetaProblem(file); !problem.empty())
     {
-      throw std::runtime_error(file.string() + ": damaged DICOM file (" + problem + ")");
+      throw DicomError(DicomErrorCode::Damaged, file.string() + ": damaged DICOM file (" + problem + ")");
     }
   }
   DcmDataset &      ds = *format.getDataset();
@@ -240,7 +241,7 @@ ScanDicomPath(const std::string & path)
   const auto      status = fs::status(path, error);
   if (error || !fs::exists(status))
   {
-    throw std::runtime_error(path + ": no such file or folder");
+    throw DicomError(DicomErrorCode::NotFound, path + ": no such file or folder");
   }
   std::vector<fs::path> files;
   if (fs::is_directory(status))
@@ -254,7 +255,7 @@ ScanDicomPath(const std::string & path)
     }
     if (error)
     {
-      throw std::runtime_error(path + ": cannot list the folder (" + error.message() + ")");
+      throw DicomError(DicomErrorCode::Io, path + ": cannot list the folder (" + error.message() + ")");
     }
     std::sort(files.begin(), files.end());
   }
@@ -295,11 +296,11 @@ SelectSeries(const DirectoryScan & scan, const std::string & seriesUID, std::str
   choiceNote.clear();
   if (scan.filesSeen == 0)
   {
-    throw std::runtime_error(scan.path + ": the folder is empty");
+    throw DicomError(DicomErrorCode::NoImages, scan.path + ": the folder is empty");
   }
   if (scan.series.empty())
   {
-    throw std::runtime_error(scan.path + ": no DICOM images among " + std::to_string(scan.filesSeen) + " file(s)" +
+    throw DicomError(DicomErrorCode::NoImages, scan.path + ": no DICOM images among " + std::to_string(scan.filesSeen) + " file(s)" +
                              (scan.notes.empty() ? "" : " (" + scan.notes.front() + ")"));
   }
   if (!seriesUID.empty())
@@ -311,7 +312,7 @@ SelectSeries(const DirectoryScan & scan, const std::string & seriesUID, std::str
         return entry;
       }
     }
-    throw std::runtime_error(scan.path + ": no series with UID " + seriesUID);
+    throw DicomError(DicomErrorCode::NoSuchSeries, scan.path + ": no series with UID " + seriesUID);
   }
   if (scan.series.size() > 1)
   {

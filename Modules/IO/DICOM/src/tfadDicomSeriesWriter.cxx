@@ -1,4 +1,5 @@
 #include "tfadDicomSeriesWriter.h"
+#include "tfadDicomError.h"
 
 #include "tfadDicomSourceAttributes.h"
 
@@ -62,7 +63,7 @@ Put(DcmDataset & dataset, const DcmTagKey & tag, const std::string & value)
   const OFCondition status = dataset.putAndInsertString(tag, value.c_str());
   if (status.bad())
   {
-    throw std::runtime_error(std::string("cannot set DICOM attribute ") + DcmTag(tag).getTagName() + ": " +
+    throw DicomError(DicomErrorCode::Io, std::string("cannot set DICOM attribute ") + DcmTag(tag).getTagName() + ": " +
                              status.text());
   }
 }
@@ -100,7 +101,7 @@ DicomSeriesWriter::DicomSeriesWriter(std::string directory, SeriesAttributes att
   fs::create_directory(m_Folder.TemporaryPath(), error);
   if (error)
   {
-    throw std::runtime_error(m_Directory + ": cannot create the output folder (" + error.message() + ")");
+    throw DicomError(DicomErrorCode::Io, m_Directory + ": cannot create the output folder (" + error.message() + ")");
   }
   if (!m_Attributes.sourceAttributes.empty())
   {
@@ -146,7 +147,7 @@ DicomSeriesWriter::RequireStoredRange(int instanceNumber, const std::int16_t * s
     const bool isPadding = encoding.paddingValue && stored[n] == *encoding.paddingValue;
     if (!isPadding && (stored[n] < encoding.SmallestStoredValue() || stored[n] > encoding.LargestStoredValue()))
     {
-      throw std::runtime_error(m_Directory + ": slice " + std::to_string(instanceNumber) + ": stored value " +
+      throw DicomError(DicomErrorCode::InvalidArgument, m_Directory + ": slice " + std::to_string(instanceNumber) + ": stored value " +
                                std::to_string(stored[n]) + " does not fit in " +
                                std::to_string(encoding.bitsStored) + " bits stored");
     }
@@ -309,7 +310,7 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
     ds.putAndInsertUint16Array(DCM_PixelData, reinterpret_cast<const Uint16 *>(stored), static_cast<unsigned long>(count));
   if (pixels.bad())
   {
-    throw std::runtime_error(std::string("cannot set pixel data: ") + pixels.text());
+    throw DicomError(DicomErrorCode::Io, std::string("cannot set pixel data: ") + pixels.text());
   }
 
   char name[32];
@@ -318,7 +319,7 @@ DicomSeriesWriter::WriteSlice(int instanceNumber, const SliceGrid & grid, const 
   const OFCondition saved = file.saveFile(path.c_str(), EXS_LittleEndianExplicit);
   if (saved.bad())
   {
-    throw std::runtime_error((fs::path(m_Directory) / name).string() + ": cannot write (" + saved.text() + ")");
+    throw DicomError(DicomErrorCode::Io, (fs::path(m_Directory) / name).string() + ": cannot write (" + saved.text() + ")");
   }
 }
 

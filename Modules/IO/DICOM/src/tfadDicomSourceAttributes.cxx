@@ -1,4 +1,5 @@
 #include "tfadDicomSourceAttributes.h"
+#include "tfadDicomError.h"
 
 #include <dcmtk/dcmdata/dcdeftag.h>
 #include <dcmtk/dcmdata/dcfilefo.h>
@@ -35,7 +36,7 @@ CaptureSourceAttributes(const std::string & file, const std::vector<std::string>
   DcmFileFormat format;
   if (const OFCondition status = format.loadFile(file.c_str(), EXS_Unknown, EGL_noChange, 4096); status.bad())
   {
-    throw std::runtime_error(file + ": cannot read its attributes (" + status.text() + ")");
+    throw DicomError(DicomErrorCode::Damaged, file + ": cannot read its attributes (" + status.text() + ")");
   }
   DcmDataset & source = *format.getDataset();
   DcmDataset   kept;
@@ -69,7 +70,7 @@ CaptureSourceAttributes(const std::string & file, const std::vector<std::string>
   out.flushBuffer(data, length);
   if (written.bad())
   {
-    throw std::runtime_error(file + ": cannot keep its attributes (" + written.text() + ")");
+    throw DicomError(DicomErrorCode::Io, file + ": cannot keep its attributes (" + written.text() + ")");
   }
   bytes.resize(std::size_t(length));
   return bytes;
@@ -87,7 +88,7 @@ ParseSourceAttributes(const std::vector<std::uint8_t> & bytes, DcmDataset & data
   parsed.transferEnd();
   if (status.bad())
   {
-    throw std::runtime_error(std::string("the source series' attributes are damaged (") + status.text() + ")");
+    throw DicomError(DicomErrorCode::Damaged, std::string("the source series' attributes are damaged (") + status.text() + ")");
   }
   while (DcmElement * element = parsed.remove(static_cast<unsigned long>(0)))
   {

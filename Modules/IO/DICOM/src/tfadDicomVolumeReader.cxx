@@ -1,4 +1,5 @@
 #include "tfadDicomVolumeReader.h"
+#include "tfadDicomError.h"
 
 #include "tfadDicomSourceAttributes.h"
 #include "tfadMemoryLimit.h"
@@ -35,9 +36,9 @@ FileName(const SliceHeader & slice)
 }
 
 [[noreturn]] void
-Fail(const std::string & where, const std::string & what)
+Fail(DicomErrorCode code, const std::string & where, const std::string & what)
 {
-  throw std::runtime_error(where + ": " + what);
+  throw DicomError(code, where + ": " + what);
 }
 
 /** Everything about the chosen series that can be refused before reading any pixel. */
@@ -51,63 +52,63 @@ Validate(const SeriesEntry & series, const std::string & path, const DicomReadOp
     if (s.samplesPerPixel != 1 || (s.photometricInterpretation != "MONOCHROME1" &&
                                    s.photometricInterpretation != "MONOCHROME2" && !s.photometricInterpretation.empty()))
     {
-      Fail(where, "colour images are not supported (SamplesPerPixel " + std::to_string(s.samplesPerPixel) + ", " +
+      Fail(DicomErrorCode::Unsupported, where, "colour images are not supported (SamplesPerPixel " + std::to_string(s.samplesPerPixel) + ", " +
                     s.photometricInterpretation + ")");
     }
     if (s.numberOfFrames > 1)
     {
-      Fail(where, "multi-frame images are not supported (" + std::to_string(s.numberOfFrames) + " frames)");
+      Fail(DicomErrorCode::Unsupported, where, "multi-frame images are not supported (" + std::to_string(s.numberOfFrames) + " frames)");
     }
     if (s.rows == 0 || s.columns == 0)
     {
-      Fail(where, "the image has no rows or columns");
+      Fail(DicomErrorCode::BadAttribute, where, "the image has no rows or columns");
     }
     if (s.encoding.bitsAllocated != 8 && s.encoding.bitsAllocated != 16)
     {
-      Fail(where, "BitsAllocated " + std::to_string(s.encoding.bitsAllocated) +
+      Fail(DicomErrorCode::Unsupported, where, "BitsAllocated " + std::to_string(s.encoding.bitsAllocated) +
                     " is not supported (8 or 16; stored values must fit in int16)");
     }
     const StoredValueEncoding & e = s.encoding;
     if (!(e.bitsStored >= 1 && e.bitsStored <= e.bitsAllocated && e.highBit + 1 >= e.bitsStored &&
           e.highBit < e.bitsAllocated))
     {
-      Fail(where, "Bits Stored " + std::to_string(e.bitsStored) + " and High Bit " + std::to_string(e.highBit) +
+      Fail(DicomErrorCode::BadAttribute, where, "Bits Stored " + std::to_string(e.bitsStored) + " and High Bit " + std::to_string(e.highBit) +
                     " do not fit in Bits Allocated " + std::to_string(e.bitsAllocated));
     }
     if (s.rows != first.rows || s.columns != first.columns)
     {
-      Fail(path, "slices of conflicting sizes in series " + series.seriesInstanceUID + ": " +
+      Fail(DicomErrorCode::InconsistentSeries, path, "slices of conflicting sizes in series " + series.seriesInstanceUID + ": " +
                    std::to_string(first.columns) + "x" + std::to_string(first.rows) + " in " + FileName(first) +
                    ", " + std::to_string(s.columns) + "x" + std::to_string(s.rows) + " in " + FileName(s));
     }
     if (s.encoding.rescaleSlope != first.encoding.rescaleSlope ||
         s.encoding.rescaleIntercept != first.encoding.rescaleIntercept)
     {
-      Fail(path, "rescale slope/intercept differ between " + FileName(first) + " and " + FileName(s) +
+      Fail(DicomErrorCode::Unsupported, path, "rescale slope/intercept differ between " + FileName(first) + " and " + FileName(s) +
                    "; per-slice rescale is not supported");
     }
     if (series.slices.size() > 1)
     {
       if (!s.imagePosition || !s.imageOrientation)
       {
-        Fail(where, "no ImagePositionPatient/ImageOrientationPatient: slices cannot be placed");
+        Fail(DicomErrorCode::BadAttribute, where, "no ImagePositionPatient/ImageOrientationPatient: slices cannot be placed");
       }
       for (std::size_t n = 0; n < 6; ++n)
       {
         if (std::abs((*s.imageOrientation)[n] - (*first.imageOrientation)[n]) > 1e-4)
         {
-          Fail(path, "slices of different orientations in one series (" + FileName(first) + ", " + FileName(s) + ")");
+          Fail(DicomErrorCode::InconsistentSeries, path, "slices of different orientations in one series (" + FileName(first) + ", " + FileName(s) + ")");
         }
       }
     }
   }
   if (first.encoding.rescaleSlope == 0)
   {
-    Fail(first.path, "RescaleSlope is 0");
+    Fail(DicomErrorCode::BadAttribute, first.path, "RescaleSlope is 0");
   }
   if (series.slices.size() < options.minimumSlices)
   {
-    Fail(path, "series " + series.seriesInstanceUID + " has " + std::to_string(series.slices.size()) +
+    Fail(DicomErrorCode::InconsistentSeries, path, "series " + series.seriesInstanceUID + " has " + std::to_string(series.slices.size()) +
                  " slice(s); a volume needs at least " + std::to_string(options.minimumSlices));
   }
 }
@@ -233,14 +234,14 @@ PixelStream(const SliceHeader & slice)
   DcmFileFormat source;
   if (const OFCondition loaded = source.loadFile(slice.path.c_str()); loaded.bad())
   {
-    Fail(slice.path, std::string("cannot read the pixel data (") + loaded.text() + ")");
+    Fail(DicomErrorCode::Damaged, slice.path, std::string("cannot read the pixel data (") + loaded.text() + ")");
   }
   DcmDataset &           in = *source.getDataset();
   const E_TransferSyntax syntax = in.getOriginalXfer();
   DcmElement *           pixels = nullptr;
   if (in.findAndGetElement(DCM_PixelData, pixels).bad() || pixels == nullptr)
   {
-    Fail(slice.path, "no pixel data");
+    Fail(DicomErrorCode::Damaged, slice.path, "no pixel data");
   }
   DcmFileFormat               minimal;
   DcmDataset &                out = *minimal.getDataset();
@@ -272,7 +273,7 @@ PixelStream(const SliceHeader & slice)
   minimal.transferEnd();
   if (written.bad())
   {
-    Fail(slice.path, std::string("cannot re-encode the pixel data (") + written.text() + ")");
+    Fail(DicomErrorCode::Damaged, slice.path, std::string("cannot re-encode the pixel data (") + written.text() + ")");
   }
   return bytes;
 }
@@ -296,26 +297,26 @@ ReadSlicePixels(const SliceHeader & slice, const SliceStackGeometry & stack, std
   reader.SetStream(stream);
   if (!reader.Read())
   {
-    Fail(slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");
+    Fail(DicomErrorCode::Damaged, slice.path, "cannot read the pixel data (GDCM cannot parse the file or its pixel encoding)");
   }
   const gdcm::Image &       image = reader.GetImage();
   const gdcm::PixelFormat & format = image.GetPixelFormat();
   if (image.GetDimension(0) != stack.columns || image.GetDimension(1) != stack.rows ||
       format.GetSamplesPerPixel() != 1 || int(format.GetBitsAllocated()) != encoding.bitsAllocated)
   {
-    Fail(slice.path, "the pixel data does not match the header (" + std::to_string(image.GetDimension(0)) + "x" +
+    Fail(DicomErrorCode::Damaged, slice.path, "the pixel data does not match the header (" + std::to_string(image.GetDimension(0)) + "x" +
                        std::to_string(image.GetDimension(1)) + ", " + std::to_string(format.GetBitsAllocated()) +
                        " bits allocated)");
   }
   const std::size_t bytes = pixels * std::size_t(encoding.bitsAllocated / 8);
   if (image.GetBufferLength() != bytes)
   {
-    Fail(slice.path, "GDCM decodes " + std::to_string(image.GetBufferLength()) + " bytes of pixel data; " +
+    Fail(DicomErrorCode::Damaged, slice.path, "GDCM decodes " + std::to_string(image.GetBufferLength()) + " bytes of pixel data; " +
                        std::to_string(bytes) + " expected");
   }
   if (const gdcm::ByteValue * native = image.GetDataElement().GetByteValue(); native && native->GetLength() < bytes)
   {
-    Fail(slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
+    Fail(DicomErrorCode::Damaged, slice.path, "the pixel data holds " + std::to_string(native->GetLength()) + " bytes; rows x columns x bits allocated need " +
                        std::to_string(bytes) + " (a truncated file?)");
   }
   const gdcm::TransferSyntax & syntax = image.GetTransferSyntax();
@@ -330,7 +331,7 @@ ReadSlicePixels(const SliceHeader & slice, const SliceStackGeometry & stack, std
     // Decoded in place: the raw cells are as wide as the stored values they become.
     if (!image.GetBuffer(reinterpret_cast<char *>(out)))
     {
-      Fail(slice.path, "cannot decode the pixel data");
+      Fail(DicomErrorCode::Damaged, slice.path, "cannot decode the pixel data");
     }
     StoredFromCells(reinterpret_cast<const std::uint16_t *>(out), pixels, encoding, out, low, high);
   }
@@ -339,7 +340,7 @@ ReadSlicePixels(const SliceHeader & slice, const SliceStackGeometry & stack, std
     std::vector<std::uint8_t> cells(bytes);
     if (!image.GetBuffer(reinterpret_cast<char *>(cells.data())))
     {
-      Fail(slice.path, "cannot decode the pixel data");
+      Fail(DicomErrorCode::Damaged, slice.path, "cannot decode the pixel data");
     }
     StoredFromCells(cells.data(), pixels, encoding, out, low, high);
   }
@@ -370,7 +371,7 @@ ReadStoredPixels(const SeriesEntry & series, const SliceStackGeometry & stack, s
   const int low = *std::min_element(lows.begin(), lows.end()), high = *std::max_element(highs.begin(), highs.end());
   if (high > std::numeric_limits<std::int16_t>::max())
   {
-    Fail(series.slices.front().path, "stored values range from " + std::to_string(low) + " to " + std::to_string(high) +
+    Fail(DicomErrorCode::Unsupported, series.slices.front().path, "stored values range from " + std::to_string(low) + " to " + std::to_string(high) +
                                        ", which int16 cannot hold; not supported");
   }
   return { low, high, std::accumulate(outside.begin(), outside.end(), std::size_t{ 0 }) };
@@ -439,9 +440,9 @@ ReadResampled(const std::string & path, const SeriesEntry & series, const DicomR
                                                     : std::nullopt;
     resampled = ResampleSliceStack(stack, slices, fill, padding);
   }
-  catch (const std::runtime_error & e)
+  catch (const DicomError & e)
   {
-    Fail(path, e.what());
+    throw e.In(path);
   }
   std::vector<std::int16_t>().swap(stored); // hold the volume twice, not three times
   result.geometry = resampled.geometry;
@@ -479,9 +480,9 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
   {
     result.stack = Analyze(series);
   }
-  catch (const std::runtime_error & e)
+  catch (const DicomError & e)
   {
-    Fail(path, e.what());
+    throw e.In(path);
   }
   const SliceStackGeometry & stack = result.stack;
   std::vector<std::string>   instanceUIDs;
@@ -496,7 +497,7 @@ ReadDicomVolume(const std::string & path, const DicomReadOptions & options, cons
   }
   if (!stack.IsUniform() && options.strict)
   {
-    Fail(path, stack.DescribeSpacing() + "; refused (--strict)");
+    Fail(DicomErrorCode::InconsistentSeries, path, stack.DescribeSpacing() + "; refused (--strict)");
   }
 
   if (stack.IsTilted() || !stack.IsUniform())

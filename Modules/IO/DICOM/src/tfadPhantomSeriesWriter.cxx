@@ -1,4 +1,5 @@
 #include "tfadPhantomSeriesWriter.h"
+#include "tfadDicomError.h"
 
 #include "tfadParallel.h"
 
@@ -23,11 +24,11 @@ PhantomScan::PhantomScan(const Phantom & phantom, const PhantomSeriesOptions & o
   const auto & size = m_Options.size;
   if (size[0] > 65535 || size[1] > 65535)
   {
-    throw std::invalid_argument("a slice can have at most 65535 rows and columns");
+    throw DicomError(DicomErrorCode::InvalidArgument, "a slice can have at most 65535 rows and columns");
   }
   if (std::abs(options.tiltDegrees) >= 60)
   {
-    throw std::invalid_argument("gantry tilt must be under 60 degrees");
+    throw DicomError(DicomErrorCode::InvalidArgument, "gantry tilt must be under 60 degrees");
   }
   const glm::dvec3 fov = phantom.FieldOfView();
   m_Spacing = { fov[0] / double(size[0]), fov[1] / double(size[1]), fov[2] / double(size[2]) };
@@ -138,7 +139,7 @@ WritePhantomSeries(const Phantom & phantom, const PhantomSeriesOptions & options
   const PhantomScan scan(phantom, options);
   if (options.gapSlice && *options.gapSlice >= scan.SliceCount())
   {
-    throw std::invalid_argument("gap slice " + std::to_string(*options.gapSlice) + " is outside the " +
+    throw DicomError(DicomErrorCode::InvalidArgument, "gap slice " + std::to_string(*options.gapSlice) + " is outside the " +
                                 std::to_string(scan.SliceCount()) + " slices");
   }
   DicomSeriesWriter        writer(directory, scan.Attributes());

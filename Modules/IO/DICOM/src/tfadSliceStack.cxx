@@ -1,4 +1,5 @@
 #include "tfadSliceStack.h"
+#include "tfadDicomError.h"
 
 #include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
@@ -142,17 +143,17 @@ RequireValidStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
   if (!(std::abs(glm::length(rowAxis) - 1) <= 1e-3 && std::abs(glm::length(columnAxis) - 1) <= 1e-3 &&
         std::abs(glm::dot(rowAxis, columnAxis)) <= 1e-3))
   {
-    throw std::runtime_error("ImageOrientationPatient does not hold two orthogonal unit vectors");
+    throw DicomError(DicomErrorCode::BadAttribute, "ImageOrientationPatient does not hold two orthogonal unit vectors");
   }
   if (!(columnSpacing > 0 && std::isfinite(columnSpacing) && rowSpacing > 0 && std::isfinite(rowSpacing)))
   {
-    throw std::runtime_error("PixelSpacing must be positive and finite");
+    throw DicomError(DicomErrorCode::BadAttribute, "PixelSpacing must be positive and finite");
   }
   for (const glm::dvec3 & p : positions)
   {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
     {
-      throw std::runtime_error("ImagePositionPatient is not three finite numbers");
+      throw DicomError(DicomErrorCode::BadAttribute, "ImagePositionPatient is not three finite numbers");
     }
   }
 }
@@ -168,7 +169,7 @@ MeasureSpacing(SliceStackGeometry & stack)
     const double step = stack.heights[k] - stack.heights[k - 1];
     if (step < kPositionTolerance)
     {
-      throw std::runtime_error("two slices lie at the same position (ordered slices " + std::to_string(k - 1) +
+      throw DicomError(DicomErrorCode::InconsistentSeries, "two slices lie at the same position (ordered slices " + std::to_string(k - 1) +
                                " and " + std::to_string(k) + ")");
     }
     steps.push_back(step);
@@ -201,7 +202,7 @@ MeasureTilt(SliceStackGeometry & stack)
     text << "the slice positions step " << std::hypot(last[0], last[1]) << " mm sideways over " << stack.heights.back()
          << " mm, a gantry tilt of " << stack.tiltDegrees << " degrees; more than " << kMaximumTiltDegrees
          << " degrees is refused (wrong ImagePositionPatient?)";
-    throw std::runtime_error(text.str());
+    throw DicomError(DicomErrorCode::InconsistentSeries, text.str());
   }
 }
 } // namespace
@@ -212,7 +213,7 @@ AnalyzeSliceStack(const std::vector<glm::dvec3> & positions, const glm::dvec3 & 
 {
   if (positions.empty())
   {
-    throw std::runtime_error("no slices");
+    throw DicomError(DicomErrorCode::NoImages, "no slices");
   }
   RequireValidStack(positions, rowAxis, columnAxis, columnSpacing, rowSpacing);
   SliceStackGeometry stack;
@@ -269,7 +270,7 @@ ResampleSliceStack(const SliceStackGeometry & stack, const std::vector<const std
       std::ostringstream text;
       text << std::fixed << std::setprecision(0) << "the resampled grid would be " << sizes[0] << "x" << sizes[1] << "x" << sizes[2]
            << " voxels; at most " << kMaximumResampledSide << " per side (are the slice positions right?)";
-      throw std::runtime_error(text.str());
+      throw DicomError(DicomErrorCode::InconsistentSeries, text.str());
     }
   }
   Volume<std::int16_t> out;

@@ -1,4 +1,5 @@
 #include "tfadDicomSeriesReader.h"
+#include "tfadThrownError.h"
 #include "tfadDicomTestSupport.h"
 #include "tfadPhantomSeriesWriter.h"
 
@@ -27,18 +28,17 @@ SmallScan(std::size_t x, std::size_t y, std::size_t z)
   return options;
 }
 
+/** The message of reading `path`, which must fail with `code`. */
 std::string
-ReadError(const std::string & path, tfad::DicomReadOptions options = {})
+ReadError(const std::string & path, tfad::DicomErrorCode code, tfad::DicomReadOptions options = {})
 {
-  try
+  const auto thrown = tfad::test::ThrownError<tfad::DicomError>([&] { tfad::ReadDicomSeries(path, options); });
+  if (!thrown)
   {
-    tfad::ReadDicomSeries(path, options);
+    return "no error";
   }
-  catch (const std::runtime_error & e)
-  {
-    return e.what();
-  }
-  return "no error";
+  EXPECT_EQ(int(thrown->first), int(code)) << thrown->second;
+  return thrown->second;
 }
 
 void
@@ -211,7 +211,7 @@ TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
 
   tfad::DicomReadOptions strict;
   strict.strict = true;
-  const std::string error = ReadError(folder.string(), strict);
+  const std::string error = ReadError(folder.string(), tfad::DicomErrorCode::InconsistentSeries, strict);
   EXPECT_NE(error.find("slice spacing is not uniform"), std::string::npos) << error;
   EXPECT_NE(error.find("refused (--strict)"), std::string::npos) << error;
 }
@@ -219,13 +219,13 @@ TEST(DicomSeries, MissingSliceIsDetectedResampledOrRefused)
 TEST(DicomSeries, FolderErrorsSayWhatIsWrong)
 {
   const auto empty = FreshTestFolder("empty");
-  EXPECT_EQ(ReadError(empty.string()), empty.string() + ": the folder is empty");
-  EXPECT_EQ(ReadError((empty / "nothing").string()), (empty / "nothing").string() + ": no such file or folder");
+  EXPECT_EQ(ReadError(empty.string(), tfad::DicomErrorCode::NoImages), empty.string() + ": the folder is empty");
+  EXPECT_EQ(ReadError((empty / "nothing").string(), tfad::DicomErrorCode::NotFound), (empty / "nothing").string() + ": no such file or folder");
 
   const auto text = FreshTestFolder("text");
   std::ofstream(text / "notes.txt") << "not a DICOM file\n";
   std::ofstream(text / "b.bin") << std::string(300, '\x7f');
-  const std::string error = ReadError(text.string());
+  const std::string error = ReadError(text.string(), tfad::DicomErrorCode::NoImages);
   EXPECT_EQ(error.rfind(text.string() + ": no DICOM images among 2 file(s)", 0), 0u) << error;
 }
 
@@ -247,7 +247,7 @@ TEST(DicomSeries, TruncatedSliceIsNamed)
   tfad::WritePhantomSeries(phantom, SmallScan(20, 20, 4), folder.string());
   const fs::path victim = folder / "IM00003.dcm";
   fs::resize_file(victim, fs::file_size(victim) - 100);
-  const std::string error = ReadError(folder.string());
+  const std::string error = ReadError(folder.string(), tfad::DicomErrorCode::Damaged);
   EXPECT_NE(error.find("IM00003.dcm"), std::string::npos) << error;
   EXPECT_NE(error.find("truncated"), std::string::npos) << error;
 }
@@ -263,7 +263,7 @@ TEST(DicomSeries, ShortPixelDataIsRefusedNamingTheFileBeforeAnythingIsDecoded)
     const std::vector<Uint16> half(32 * 16, 1000);
     ASSERT_TRUE(ds.putAndInsertUint16Array(DCM_PixelData, half.data(), static_cast<unsigned long>(half.size())).good());
   });
-  const std::string error = ReadError(folder.string());
+  const std::string error = ReadError(folder.string(), tfad::DicomErrorCode::Damaged);
   EXPECT_NE(error.find("IM00002.dcm: the pixel data holds 1024 bytes; rows x columns x bits allocated need 2048"),
             std::string::npos)
     << error;
@@ -292,7 +292,7 @@ TEST(DicomSeries, SeveralSeriesDefaultToTheLargestOrTheOneAskedFor)
   pick.seriesUID = small.attributes.seriesInstanceUID;
   EXPECT_EQ(tfad::ReadDicomSeries(folder.string(), pick).image->GetLargestPossibleRegion().GetSize()[0], 8u);
   pick.seriesUID = "1.2.3";
-  EXPECT_EQ(ReadError(folder.string(), pick), folder.string() + ": no series with UID 1.2.3");
+  EXPECT_EQ(ReadError(folder.string(), tfad::DicomErrorCode::NoSuchSeries, pick), folder.string() + ": no series with UID 1.2.3");
 }
 
 TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
@@ -306,7 +306,7 @@ TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
   EditDicom(folder / "X00002.dcm", [&](DcmDataset & ds) {
     ds.putAndInsertString(DCM_SeriesInstanceUID, first.attributes.seriesInstanceUID.c_str());
   });
-  const std::string error = ReadError(folder.string());
+  const std::string error = ReadError(folder.string(), tfad::DicomErrorCode::InconsistentSeries);
   EXPECT_NE(error.find("slices of conflicting sizes"), std::string::npos) << error;
   EXPECT_NE(error.find("8x8 in IM00001.dcm, 9x8 in X00002.dcm"), std::string::npos) << error;
 }
@@ -314,24 +314,25 @@ TEST(DicomSeries, ConflictingSizesInOneSeriesAreRefused)
 TEST(DicomSeries, UnsupportedImagesGetClearErrors)
 {
   const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
-  const auto          edited = [&](const char * name, const std::function<void(DcmDataset &)> & edit) {
+  const auto          edited = [&](const char * name, tfad::DicomErrorCode code,
+                              const std::function<void(DcmDataset &)> & edit) {
     const auto folder = FreshTestFolder(name);
     tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
     for (const char * file : { "IM00001.dcm", "IM00002.dcm", "IM00003.dcm" })
     {
       EditDicom(folder / file, edit);
     }
-    return ReadError(folder.string());
+    return ReadError(folder.string(), code);
   };
-  EXPECT_NE(edited("colour", [](DcmDataset & ds) {
+  EXPECT_NE(edited("colour", tfad::DicomErrorCode::Unsupported, [](DcmDataset & ds) {
               ds.putAndInsertUint16(DCM_SamplesPerPixel, 3);
               ds.putAndInsertString(DCM_PhotometricInterpretation, "RGB");
             }).find("colour images are not supported (SamplesPerPixel 3, RGB)"),
             std::string::npos);
-  EXPECT_NE(edited("frames", [](DcmDataset & ds) { ds.putAndInsertString(DCM_NumberOfFrames, "2"); })
+  EXPECT_NE(edited("frames", tfad::DicomErrorCode::Unsupported, [](DcmDataset & ds) { ds.putAndInsertString(DCM_NumberOfFrames, "2"); })
               .find("multi-frame images are not supported (2 frames)"),
             std::string::npos);
-  const std::string wide = edited("wide", [](DcmDataset & ds) {
+  const std::string wide = edited("wide", tfad::DicomErrorCode::Unsupported, [](DcmDataset & ds) {
     ds.putAndInsertUint16(DCM_BitsStored, 16);
     ds.putAndInsertUint16(DCM_HighBit, 15);
     ds.putAndInsertString(DCM_RescaleIntercept, "0");
@@ -341,16 +342,16 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
   });
   EXPECT_NE(wide.find("stored values range from 0 to 40000, which int16 cannot hold"), std::string::npos) << wide;
   // Found by tfadFuzzDicomFolder: shifts by these were undefined behaviour.
-  EXPECT_NE(edited("high-bit", [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_HighBit, 39); })
+  EXPECT_NE(edited("high-bit", tfad::DicomErrorCode::BadAttribute, [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_HighBit, 39); })
               .find("Bits Stored 12 and High Bit 39 do not fit in Bits Allocated 16"),
             std::string::npos);
-  EXPECT_NE(edited("bits-stored", [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_BitsStored, 171); })
+  EXPECT_NE(edited("bits-stored", tfad::DicomErrorCode::BadAttribute, [](DcmDataset & ds) { ds.putAndInsertUint16(DCM_BitsStored, 171); })
               .find("Bits Stored 171 and High Bit 11 do not fit in Bits Allocated 16"),
             std::string::npos);
 
   const auto single = FreshTestFolder("single");
   tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 1), single.string());
-  EXPECT_NE(ReadError(single.string()).find("has 1 slice(s); a volume needs at least 2"), std::string::npos);
+  EXPECT_NE(ReadError(single.string(), tfad::DicomErrorCode::InconsistentSeries).find("has 1 slice(s); a volume needs at least 2"), std::string::npos);
   tfad::DicomReadOptions one;
   one.minimumSlices = 1;
   EXPECT_EQ(tfad::ReadDicomSeries(single.string(), one).image->GetLargestPossibleRegion().GetSize()[2], 1u);
@@ -361,7 +362,7 @@ TEST(DicomSeries, UnsupportedImagesGetClearErrors)
   {
     EditDicom(noPixels / name, [](DcmDataset & ds) { delete ds.remove(DCM_PixelData); });
   }
-  const std::string error = ReadError(noPixels.string());
+  const std::string error = ReadError(noPixels.string(), tfad::DicomErrorCode::NoImages);
   EXPECT_NE(error.find("no DICOM images among 2 file(s) (skipped IM00001.dcm: DICOM without pixel data"),
             std::string::npos)
     << error;
@@ -399,27 +400,27 @@ TEST(DicomSeries, MalformedDecimalsAbsurdPositionsAndBitsOutsideBitsStoredAreNot
     return folder;
   };
   const auto nanSlope = edited("nan-slope", [](DcmDataset & ds, int) { ds.putAndInsertString(DCM_RescaleSlope, "nan"); });
-  EXPECT_EQ(ReadError(nanSlope.string()),
+  EXPECT_EQ(ReadError(nanSlope.string(), tfad::DicomErrorCode::BadAttribute),
             (nanSlope / "IM00001.dcm").string() + ": RescaleSlope 'nan' is not a finite decimal number");
   const auto badPosition = edited("bad-position", [](DcmDataset & ds, int) {
     ds.putAndInsertString(DCM_ImagePositionPatient, "0\\1e999\\0");
   });
-  EXPECT_NE(ReadError(badPosition.string()).find("ImagePositionPatient '1e999' is not a finite decimal number"),
+  EXPECT_NE(ReadError(badPosition.string(), tfad::DicomErrorCode::BadAttribute).find("ImagePositionPatient '1e999' is not a finite decimal number"),
             std::string::npos);
 
   // Slices stepping 1e7 mm sideways per 1 mm: an 89.99999 degree "tilt" whose grid would need terabytes.
   const auto sideways = edited("sideways", [](DcmDataset & ds, int k) {
     ds.putAndInsertString(DCM_ImagePositionPatient, (std::to_string(1e7 * k) + "\\0\\" + std::to_string(k)).c_str());
   });
-  EXPECT_NE(ReadError(sideways.string()).find("degrees; more than 45 degrees is refused"), std::string::npos)
-    << ReadError(sideways.string());
+  EXPECT_NE(ReadError(sideways.string(), tfad::DicomErrorCode::InconsistentSeries).find("degrees; more than 45 degrees is refused"), std::string::npos)
+    << ReadError(sideways.string(), tfad::DicomErrorCode::InconsistentSeries);
   // Evenly placed except one slice 1e6 mm away: the uniform grid would have 10^6 planes.
   const auto far = edited("far", [](DcmDataset & ds, int k) {
     ds.putAndInsertString(DCM_ImagePositionPatient, ("0\\0\\" + std::to_string(k == 3 ? 1e6 : double(k))).c_str());
   });
-  EXPECT_NE(ReadError(far.string()).find("the resampled grid would be 8x8x1000000 voxels; at most 65535 per side"),
+  EXPECT_NE(ReadError(far.string(), tfad::DicomErrorCode::InconsistentSeries).find("the resampled grid would be 8x8x1000000 voxels; at most 65535 per side"),
             std::string::npos)
-    << ReadError(far.string());
+    << ReadError(far.string(), tfad::DicomErrorCode::InconsistentSeries);
 
   // 12 bits stored, an overlay bit (15) set in 5 voxels of each slice: ignored, and said.
   const auto overlay = edited("overlay", [](DcmDataset & ds, int) {
@@ -452,7 +453,7 @@ TEST(DicomSeries, ADamagedMetaInformationGroupIsRefusedBeforeGdcmAbortsOnIt)
   file.seekp(std::streamoff(at + 4));
   file.write("]I", 2);
   file.close();
-  EXPECT_EQ(ReadError(folder.string()),
+  EXPECT_EQ(ReadError(folder.string(), tfad::DicomErrorCode::Damaged),
             victim.string() + ": damaged DICOM file (invalid VR in the meta information at (0002,0012))");
 }
 
@@ -474,4 +475,19 @@ TEST(DicomSeries, AttributesWithUnexpectedVrsDoNotReachGdcm)
   const tfad::DicomSeries series = tfad::ReadDicomSeries(folder.string(), {});
   EXPECT_EQ(series.image->GetLargestPossibleRegion().GetSize()[2], 2u);
   EXPECT_EQ(series.metadata.encoding.rescaleSlope, 1.0);
+}
+
+TEST(PhantomSeries, ScansThatDicomCannotHoldAreRefusedBeforeAnythingIsWritten)
+{
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto          folder = FreshTestFolder("refused-phantom") / "series";
+  tfad::PhantomSeriesOptions tilted = SmallScan(8, 8, 4);
+  tilted.tiltDegrees = 60;
+  tfad::test::ExpectError<tfad::DicomError>([&] { tfad::WritePhantomSeries(phantom, tilted, folder.string()); },
+                                            tfad::DicomErrorCode::InvalidArgument, "gantry tilt must be under 60 degrees");
+  tfad::PhantomSeriesOptions gap = SmallScan(8, 8, 4);
+  gap.gapSlice = 4;
+  tfad::test::ExpectError<tfad::DicomError>([&] { tfad::WritePhantomSeries(phantom, gap, folder.string()); },
+                                            tfad::DicomErrorCode::InvalidArgument, "gap slice 4 is outside the 4 slices");
+  EXPECT_FALSE(fs::exists(folder));
 }

@@ -1,4 +1,5 @@
 #include "tfadSliceStack.h"
+#include "tfadThrownError.h"
 
 #include <gtest/gtest.h>
 
@@ -72,7 +73,18 @@ TEST(SliceStack, RefusesTwoSlicesAtOnePosition)
 {
   auto positions = StepAlongZ(3, 1.0);
   positions.push_back(positions[1]);
-  EXPECT_THROW(tfad::AnalyzeSliceStack(positions, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 4, 4), std::runtime_error);
+  tfad::test::ExpectError<tfad::DicomError>(
+    [&] { tfad::AnalyzeSliceStack(positions, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 4, 4); },
+    tfad::DicomErrorCode::InconsistentSeries,
+    "two slices lie at the same position (ordered slices 1 and 2)");
+  tfad::test::ExpectError<tfad::DicomError>(
+    [&] { tfad::AnalyzeSliceStack(StepAlongZ(3, 1.0), { 1, 0, 0 }, { 1, 0, 0 }, 1, 1, 4, 4); },
+    tfad::DicomErrorCode::BadAttribute, "ImageOrientationPatient does not hold two orthogonal unit vectors");
+  tfad::test::ExpectError<tfad::DicomError>(
+    [&] { tfad::AnalyzeSliceStack(StepAlongZ(3, 1.0), { 1, 0, 0 }, { 0, 1, 0 }, 0, 1, 4, 4); },
+    tfad::DicomErrorCode::BadAttribute, "PixelSpacing must be positive and finite");
+  tfad::test::ExpectError<tfad::DicomError>([&] { tfad::AnalyzeSliceStack({}, { 1, 0, 0 }, { 0, 1, 0 }, 1, 1, 4, 4); },
+                                            tfad::DicomErrorCode::NoImages, "no slices");
 }
 
 TEST(SliceStack, ResamplingFillsAGapByLinearInterpolation)

@@ -2,13 +2,44 @@
 #define tfadHttpSource_h
 
 #include "tfadByteSource.h"
+#include "tfadCodecError.h"
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace tfad
 {
+/** Why reading a sidecar over HTTP(S) failed; every RemoteError has one. */
+enum class RemoteErrorCode
+{
+  Connection,   ///< no connection, a timeout, TLS or another transport failure (after its retries)
+  HttpStatus,   ///< a final HTTP status (401, 403, 404, ...), or 408, 429, 5xx after every retry
+  NoByteRanges, ///< the server ignores Range and answers with the whole file
+  BadResponse,  ///< byte ranges other than asked, a missing or invalid Content-Range, no file size
+  Truncated,    ///< responses that end early, after every retry
+  Changed       ///< the file changed on the server since it was opened (ETag or size)
+};
+
+/** \class RemoteError
+ * \brief A sidecar that cannot be read over HTTP(S): to the codec a CodecError (Io), with the
+ * remote cause in RemoteCode().
+ */
+class RemoteError : public CodecError
+{
+public:
+  RemoteError(RemoteErrorCode code, const std::string & url, const std::string & section, const std::string & problem)
+    : CodecError(CodecErrorCode::Io, url, section, problem)
+    , m_RemoteCode(code)
+  {}
+
+  RemoteErrorCode RemoteCode() const { return m_RemoteCode; }
+
+private:
+  RemoteErrorCode m_RemoteCode;
+};
+
 /** How an HttpSource talks to its server. */
 struct HttpOptions
 {
@@ -57,7 +88,7 @@ struct TransferCounts
 class HttpSource final : public ByteSource
 {
 public:
-  /** Opens `url` (http:// or https://); CodecError (Io) naming the URL if it cannot be read. */
+  /** Opens `url` (http:// or https://); RemoteError naming the URL if it cannot be read. */
   explicit HttpSource(const std::string & url, const HttpOptions & options = {});
   ~HttpSource() override;
   HttpSource(const HttpSource &) = delete;
@@ -69,6 +100,8 @@ public:
   Failure             Prefetch(const std::vector<ByteRange> & ranges) const override;
 
   TransferCounts Counts() const;
+  /** Why the last failed ReadAt or Prefetch failed (the reader's CodecError says Io), or none. */
+  std::optional<RemoteErrorCode> LastFailure() const;
   /** False once the server answered a multi-range request with the whole file. */
   bool MultiRange() const;
   /** The entity tag the server gave at opening (empty: none). */

@@ -18,10 +18,14 @@ namespace
 {
 using Clock = std::chrono::steady_clock;
 
-/** A failure that ends a fetch; `transient` ones may be retried. */
+/** A failure that ends a fetch. */
 struct RemoteFailure : std::runtime_error
 {
-  using std::runtime_error::runtime_error;
+  RemoteFailure(RemoteErrorCode why, const std::string & message)
+    : std::runtime_error(message)
+    , code(why)
+  {}
+  RemoteErrorCode code;
 };
 
 std::string
@@ -60,7 +64,7 @@ public:
   {
     if (!easy)
     {
-      throw RemoteFailure("libcurl cannot make a transfer (out of memory?)");
+      throw RemoteFailure(RemoteErrorCode::Connection, "libcurl cannot make a transfer (out of memory?)");
     }
     error[0] = '\0';
   }
@@ -192,7 +196,7 @@ public:
     m_Options.rangesPerRequest = std::max<std::size_t>(1, m_Options.rangesPerRequest);
     if (!m_Multi)
     {
-      throw RemoteFailure("libcurl cannot start (out of memory?)");
+      throw RemoteFailure(RemoteErrorCode::Connection, "libcurl cannot start (out of memory?)");
     }
     curl_multi_setopt(m_Multi.get(), CURLMOPT_MAX_HOST_CONNECTIONS, long(m_Options.connections));
     Fetch({ Request{ { { 0, std::max<std::uint64_t>(1, m_Options.openingBytes) } } } }, true);
@@ -234,9 +238,10 @@ public:
   std::uint64_t     m_Size = 0;
   std::string       m_ETag, m_LastModified;
   bool              m_MultiRange = true;
-  mutable std::mutex m_Mutex; ///< guards the cache and the counts
+  mutable std::mutex m_Mutex; ///< guards the cache, the counts and the last failure
   RangeCache         m_Cache;
   TransferCounts     m_Counts;
+  std::optional<RemoteErrorCode> m_LastFailure; ///< of the last failed fetch
 
 private:
   /** Requests for `missing`: long ranges cut so the connections share the work (and a retry
@@ -304,7 +309,7 @@ private:
     }
     if (curl_multi_add_handle(m_Multi.get(), e) != CURLM_OK)
     {
-      throw RemoteFailure("libcurl cannot start a transfer");
+      throw RemoteFailure(RemoteErrorCode::Connection, "libcurl cannot start a transfer");
     }
     t->added = true;
     std::lock_guard<std::mutex> lock(m_Mutex);
@@ -382,17 +387,19 @@ private:
         OneRangePerRequest(t.request.ranges, waiting); // the whole file for many ranges
         return;
       }
-      throw RemoteFailure("the server ignores byte ranges (HTTP 200 to a Range request); download the file and "
+      throw RemoteFailure(RemoteErrorCode::NoByteRanges, "the server ignores byte ranges (HTTP 200 to a Range request); download the file and "
                           "open the copy");
     }
-    std::string problem;
+    std::string     problem;
+    RemoteErrorCode problemCode{};
     if (code != CURLE_OK)
     {
       if (!Transient(code))
       {
-        throw RemoteFailure(what + ": " + CurlText(code, t.error));
+        throw RemoteFailure(RemoteErrorCode::Connection, what + ": " + CurlText(code, t.error));
       }
       problem = CurlText(code, t.error);
+      problemCode = code == CURLE_PARTIAL_FILE ? RemoteErrorCode::Truncated : RemoteErrorCode::Connection;
     }
     else if (t.status == 206)
     {
@@ -405,7 +412,7 @@ private:
         }
         if (t.request.ranges.size() == 1 || !MultipartBoundary(t.contentType).empty())
         {
-          throw RemoteFailure("the server answered other byte ranges than asked (" + what + ")");
+          throw RemoteFailure(RemoteErrorCode::BadResponse, "the server answered other byte ranges than asked (" + what + ")");
         }
         OneRangePerRequest(unanswered, waiting); // one part for many ranges
         return;
@@ -413,6 +420,7 @@ private:
       catch (const std::invalid_argument & truncated)
       {
         problem = truncated.what(); // a short body: try again
+        problemCode = RemoteErrorCode::Truncated;
       }
     }
     else if (t.status == 416 && opening)
@@ -420,7 +428,7 @@ private:
       const auto range = ParseContentRange(t.contentRange);
       if (!range || !range->total)
       {
-        throw RemoteFailure("the server answered HTTP 416 without the file's size");
+        throw RemoteFailure(RemoteErrorCode::BadResponse, "the server answered HTTP 416 without the file's size");
       }
       Opened(t, *range->total); // an empty file: the reader says what is wrong with it
       return;
@@ -428,14 +436,16 @@ private:
     else if (t.status == 408 || t.status == 429 || t.status >= 500)
     {
       problem = "HTTP " + std::to_string(t.status);
+      problemCode = RemoteErrorCode::HttpStatus;
     }
     else
     {
-      throw RemoteFailure(what + ": " + StatusText(t.status));
+      const RemoteErrorCode why = t.status == 412 ? RemoteErrorCode::Changed : RemoteErrorCode::HttpStatus; // If-Match failed
+      throw RemoteFailure(why, what + ": " + StatusText(t.status));
     }
     if (t.request.attempt + 1 >= m_Options.attempts)
     {
-      throw RemoteFailure(what + ": " + problem + " (after " + std::to_string(m_Options.attempts) + " attempts)");
+      throw RemoteFailure(problemCode, what + ": " + problem + " (after " + std::to_string(m_Options.attempts) + " attempts)");
     }
     Request again = std::move(t.request);
     const unsigned wait = m_Options.backoffMs << std::min(again.attempt, 16u);
@@ -519,7 +529,7 @@ private:
       const auto range = ParseContentRange(t.contentRange);
       if (!range || !range->served)
       {
-        throw RemoteFailure("HTTP 206 without a valid Content-Range (\"" + t.contentRange + "\")");
+        throw RemoteFailure(RemoteErrorCode::BadResponse, "HTTP 206 without a valid Content-Range (\"" + t.contentRange + "\")");
       }
       if (t.body.size() != range->last - range->first + 1)
       {
@@ -532,17 +542,17 @@ private:
     {
       if (!total)
       {
-        throw RemoteFailure("the server did not give the file's size (Content-Range)");
+        throw RemoteFailure(RemoteErrorCode::BadResponse, "the server did not give the file's size (Content-Range)");
       }
       Opened(t, *total);
     }
     else if (!m_ETag.empty() && !t.etag.empty() && t.etag != m_ETag)
     {
-      throw RemoteFailure("changed on the server since it was opened (ETag " + m_ETag + ", now " + t.etag + ")");
+      throw RemoteFailure(RemoteErrorCode::Changed, "changed on the server since it was opened (ETag " + m_ETag + ", now " + t.etag + ")");
     }
     else if (total && *total != m_Size)
     {
-      throw RemoteFailure("changed on the server since it was opened (" + std::to_string(m_Size) + " bytes, now " +
+      throw RemoteFailure(RemoteErrorCode::Changed, "changed on the server since it was opened (" + std::to_string(m_Size) + " bytes, now " +
                           std::to_string(*total) + ")");
     }
     std::lock_guard<std::mutex> lock(m_Mutex);
@@ -577,7 +587,7 @@ HttpSource::HttpSource(const std::string & url, const HttpOptions & options)
   }
   catch (const RemoteFailure & e)
   {
-    throw CodecError(CodecErrorCode::Io, url, "header", e.what());
+    throw RemoteError(e.code, url, "header", e.what());
   }
 }
 
@@ -612,6 +622,8 @@ HttpSource::ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out)
   }
   if (!m_Impl->Copy(offset, length, out))
   {
+    std::lock_guard<std::mutex> lock(m_Impl->m_Mutex);
+    m_Impl->m_LastFailure = RemoteErrorCode::BadResponse;
     return { CodecErrorCode::Io, "the server did not give bytes " + std::to_string(offset) + "+" + std::to_string(length) };
   }
   return {};
@@ -627,6 +639,8 @@ HttpSource::Prefetch(const std::vector<ByteRange> & ranges) const
   }
   catch (const RemoteFailure & e)
   {
+    std::lock_guard<std::mutex> lock(m_Impl->m_Mutex);
+    m_Impl->m_LastFailure = e.code;
     return { CodecErrorCode::Io, e.what() };
   }
   catch (const std::bad_alloc &)
@@ -640,6 +654,13 @@ HttpSource::Counts() const
 {
   std::lock_guard<std::mutex> lock(m_Impl->m_Mutex);
   return m_Impl->m_Counts;
+}
+
+std::optional<RemoteErrorCode>
+HttpSource::LastFailure() const
+{
+  std::lock_guard<std::mutex> lock(m_Impl->m_Mutex);
+  return m_Impl->m_LastFailure;
 }
 
 bool

@@ -136,18 +136,32 @@ ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::Sidecar
   }
 }
 
-/** What a message must say: `expected` inside it. */
+using Why = tfad::RemoteErrorCode;
+
+/** What a failure must say, `expected` inside its message, and why: `why` is the RemoteCode of
+ *  the RemoteError an opening throws, or for a read (the reader's CodecError) the LastFailure
+ *  of `source`. */
 void
-ExpectThrowsWith(const std::function<void()> & run, const std::string & expected)
+ExpectThrowsWith(const std::function<void()> & run, const std::string & expected, Why why,
+                 const tfad::HttpSource * source = nullptr)
 {
   try
   {
     run();
     ADD_FAILURE() << "no exception; expected one saying: " << expected;
   }
-  catch (const std::exception & e)
+  catch (const tfad::RemoteError & e)
   {
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    EXPECT_EQ(int(e.RemoteCode()), int(why)) << e.what();
+    EXPECT_EQ(e.Code(), tfad::CodecErrorCode::Io);
+  }
+  catch (const tfad::CodecError & e)
+  {
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    ASSERT_NE(source, nullptr) << "a read failed; its source tells why: " << e.what();
+    ASSERT_TRUE(source->LastFailure()) << e.what();
+    EXPECT_EQ(int(*source->LastFailure()), int(why)) << e.what();
   }
 }
 } // namespace
@@ -308,19 +322,21 @@ TEST(HttpSource, ErrorsNameTheUrlAndWhatTheServerSaid)
   Served            served;
   const std::string missing = served.server.Url("missing.tfad");
   ExpectThrowsWith([&] { tfad::HttpSource source(missing, ExactOptions()); },
-                   missing + ": header: bytes 0-415: not found (HTTP 404)");
+                   missing + ": header: bytes 0-415: not found (HTTP 404)", Why::HttpStatus);
   const std::string denied = served.server.Url("x.tfad", "private/");
   ExpectThrowsWith([&] { tfad::HttpSource source(denied, ExactOptions()); },
-                   denied + ": header: bytes 0-415: access denied (HTTP 403)");
+                   denied + ": header: bytes 0-415: access denied (HTTP 403)", Why::HttpStatus);
   const std::string noRanges = served.server.Url("x.tfad", "norange/");
   ExpectThrowsWith([&] { tfad::HttpSource source(noRanges, ExactOptions()); },
                    noRanges + ": header: the server ignores byte ranges (HTTP 200 to a Range request); download the "
-                              "file and open the copy");
+                              "file and open the copy",
+                   Why::NoByteRanges);
   // Nothing listening: refused, retried, then a clear failure.
   served.server.Stop();
   ExpectThrowsWith([&] { tfad::HttpSource source(served.server.Url("x.tfad"), ExactOptions()); },
-                   "Couldn't connect to server");
-  ExpectThrowsWith([&] { tfad::HttpSource source(served.server.Url("x.tfad"), ExactOptions()); }, "(after 2 attempts)");
+                   "Couldn't connect to server", Why::Connection);
+  ExpectThrowsWith([&] { tfad::HttpSource source(served.server.Url("x.tfad"), ExactOptions()); }, "(after 2 attempts)",
+                   Why::Connection);
 }
 
 TEST(HttpSource, AServerStoppingBetweenOrDuringReadsFailsNamingTheUrl)
@@ -328,19 +344,22 @@ TEST(HttpSource, AServerStoppingBetweenOrDuringReadsFailsNamingTheUrl)
   Served     served;
   const auto reader = served.Open();
   served.server.Stop();
-  ExpectThrowsWith([&] { DecodeWhole(*reader); }, served.server.Url("x.tfad") + ": data: bytes ");
-  ExpectThrowsWith([&] { DecodeWhole(*reader); }, "Couldn't connect to server");
+  EXPECT_FALSE(served.source->LastFailure());
+  ExpectThrowsWith([&] { DecodeWhole(*reader); }, served.server.Url("x.tfad") + ": data: bytes ", Why::Connection,
+                   served.source);
+  ExpectThrowsWith([&] { DecodeWhole(*reader); }, "Couldn't connect to server", Why::Connection, served.source);
 
   // Stopped while a slow transfer runs (100 KB/s per connection: the file takes seconds).
   tfad::test::NginxServer slow(served.folder / "slow", TFAD_NGINX, "100k");
   WriteSidecar(slow.Root() / "x.tfad");
-  auto http = std::make_unique<tfad::HttpSource>(slow.Url("x.tfad", "slow/"), ExactOptions());
+  auto         http = std::make_unique<tfad::HttpSource>(slow.Url("x.tfad", "slow/"), ExactOptions());
+  const auto * slowSource = http.get();
   const tfad::SidecarReader remote(std::move(http));
   auto decoding = std::async(std::launch::async, [&] { DecodeWhole(remote); });
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ASSERT_EQ(decoding.wait_for(std::chrono::seconds(0)), std::future_status::timeout); // still reading
   slow.Stop();
-  ExpectThrowsWith([&] { decoding.get(); }, slow.Url("x.tfad", "slow/") + ": data: bytes ");
+  ExpectThrowsWith([&] { decoding.get(); }, slow.Url("x.tfad", "slow/") + ": data: bytes ", Why::Connection, slowSource);
 }
 
 TEST(HttpSource, AFileReplacedOnTheServerIsDetected)
@@ -360,7 +379,8 @@ TEST(HttpSource, AFileReplacedOnTheServerIsDetected)
     fs::last_write_time(path, fs::last_write_time(path) + std::chrono::seconds(10));
   }
   ExpectThrowsWith([&] { DecodeWhole(*reader); },
-                   "changed on the server since it was opened (HTTP 412: its ETag no longer matches)");
+                   "changed on the server since it was opened (HTTP 412: its ETag no longer matches)", Why::Changed,
+                   served.source);
 }
 
 namespace
@@ -498,10 +518,26 @@ TEST(HttpSource, ATruncatedResponseIsRetriedThenFails)
   {
     // Cut every time: three attempts, then the reader fails naming the URL and the cause.
     FaultyServer server(bytes, FaultyServer::Fault::Truncate, 1000);
-    ExpectThrowsWith([&] { tfad::SidecarReader reader(std::make_unique<tfad::HttpSource>(server.Url(), options)); },
-                     server.Url() + ": tables: bytes 416-");
-    ExpectThrowsWith([&] { tfad::SidecarReader reader(std::make_unique<tfad::HttpSource>(server.Url(), options)); },
-                     "the response ended early (truncated) (after 3 attempts)");
+    try
+    {
+      tfad::SidecarReader reader(std::make_unique<tfad::HttpSource>(server.Url(), options));
+      ADD_FAILURE() << "read a file whose every response is cut short";
+    }
+    catch (const tfad::CodecError & e)
+    {
+      EXPECT_NE(std::string(e.what()).find(server.Url() + ": tables: bytes 416-"), std::string::npos) << e.what();
+    }
+  }
+  {
+    // The source says why: truncated.
+    FaultyServer              server(bytes, FaultyServer::Fault::Truncate, 1000);
+    const tfad::HttpSource    source(server.Url(), options);
+    std::vector<std::uint8_t> tables(100);
+    const tfad::ByteSource::Failure failure = source.ReadAt(416, tables.size(), tables.data());
+    EXPECT_EQ(failure.code, tfad::CodecErrorCode::Io);
+    EXPECT_NE(failure.text.find("the response ended early (truncated) (after 3 attempts)"), std::string::npos) << failure.text;
+    ASSERT_TRUE(source.LastFailure());
+    EXPECT_EQ(*source.LastFailure(), Why::Truncated);
   }
 }
 
@@ -534,7 +570,7 @@ TEST(HttpSource, AServerThatGoesSilentTimesOutAndIsRetried)
   {
     FaultyServer server(bytes, FaultyServer::Fault::Stall, 1000, true);
     ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
-                     server.Url() + ": header: bytes 0-415: Timeout was reached");
+                     server.Url() + ": header: bytes 0-415: Timeout was reached", Why::Connection);
   }
 }
 

@@ -31,6 +31,8 @@ target_link_libraries(tfadOcclusionFit PRIVATE tfadExperiment)
 # What exact occlusion weights could gain over eq. 7's (docs/Lod.md): a measurement too.
 add_executable(tfadOcclusionCeiling tfadOcclusionCeiling.cxx)
 target_link_libraries(tfadOcclusionCeiling PRIVATE tfadExperiment)
+# The calibrations read the selector's per-block products (a private header of the module).
+target_include_directories(tfadOcclusionCeiling PRIVATE ${PROJECT_SOURCE_DIR}/Modules/LOD/LevelSelection/src)
 # What context modelling could gain on the codec's transform (docs/Codec.md): a measurement too.
 add_executable(tfadCodingCeiling tfadCodingCeiling.cxx)
 target_link_libraries(tfadCodingCeiling PRIVATE tfadSidecar tfadITKBridge)
@@ -38,6 +40,7 @@ target_compile_definitions(tfadCodingCeiling PRIVATE TFAD_SHARED_DATA_DIR="${TFA
 # Fast's calibration against HQ (docs/Lod.md): a measurement too.
 add_executable(tfadFastFit tfadFastFit.cxx)
 target_link_libraries(tfadFastFit PRIVATE tfadLevelSelection)
+target_include_directories(tfadFastFit PRIVATE ${PROJECT_SOURCE_DIR}/Modules/LOD/LevelSelection/src)
 # The selection for MIP and MinIP (docs/Lod.md): a measurement too.
 add_executable(tfadProjectionSelection tfadProjectionSelection.cxx)
 target_link_libraries(tfadProjectionSelection PRIVATE tfadLevelSelection tfadRayCasting tfadImageQuality)

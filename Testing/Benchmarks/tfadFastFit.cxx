@@ -8,6 +8,7 @@
 //
 //   tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadLodSelector.h"
+#include "tfadLodSelectorProbe.h"
 #include "tfadSidecarArgument.h"
 
 #include <cmath>
@@ -87,11 +88,11 @@ main(int argc, char ** argv)
       request.transferFunction = tfad::TransferFunction::Load(tf);
       request.scheme = tfad::LodScheme::HighQuality;
       selector.Select(request);
-      const std::vector<tfad::Significance> hq = selector.LastSignificance();
+      const std::vector<tfad::Significance> hq = tfad::LodSelectorProbe::SignificanceOf(selector);
       request.scheme = tfad::LodScheme::Fast;
       selector.Select(request);
-      const LogRatio bias = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), true);
-      const LogRatio calibrated = LogRatioOf(selector.LastSignificance(), hq, selector.LastClasses(), false);
+      const LogRatio bias = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), true);
+      const LogRatio calibrated = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), false);
       std::cout << std::setw(28) << sidecar.substr(0, 27);
       for (std::size_t n = 0; n < tfad::kFullState; ++n)
       {

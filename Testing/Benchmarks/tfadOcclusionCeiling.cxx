@@ -11,6 +11,7 @@
 //   tfadOcclusionCeiling A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadImageDifference.h"
 #include "tfadLodSelector.h"
+#include "tfadLodSelectorProbe.h"
 #include "tfadMeasurementView.h"
 #include "tfadScene.h"
 #include "tfadSelectionDecoding.h"
@@ -43,9 +44,9 @@ public:
     m_Reference = Render(m_Full);
     // HQ's significance and classes without occlusion, and what every state of a block reads.
     Select(tfad::LodScheme::HighQuality, kRatios[0], false);
-    m_Classes = m_Selector.LastClasses();
+    m_Classes = tfad::LodSelectorProbe::ClassesOf(m_Selector);
     m_Bytes = Bytes();
-    m_Hulls = tfad::Hulls(m_Selector.LastSignificance(), m_Bytes);
+    m_Hulls = tfad::Hulls(tfad::LodSelectorProbe::SignificanceOf(m_Selector), m_Bytes);
     m_Apron = tfad::InterpolationApron(m_Reader.Grid(), m_Classes);
     int low = 32767, high = -32768;
     for (const auto & m : m_Reader.Metadata())

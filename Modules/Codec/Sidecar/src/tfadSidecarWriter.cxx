@@ -23,10 +23,19 @@ namespace tfad
 {
 namespace
 {
+/** The quantisation step of each read level: L16 exact, then the options' four. */
+using QuantizationSteps = std::array<std::uint16_t, kReadLevelCount>;
+
+QuantizationSteps
+StepsOf(const CompressionOptions & options)
+{
+  const auto & q = options.quantization;
+  return { 1, q[0], q[1], q[2], q[3] };
+}
+
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
-TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block,
-               const std::array<std::uint16_t, kReadLevelCount> & steps, const LayerShifts & shifts,
+TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block, const QuantizationSteps & steps, const LayerShifts & shifts,
                HistogramKind histogram, BlockCoefficients & coefficients)
 {
   grid.Extract(voxels, block, coefficients.data());
@@ -138,9 +147,8 @@ std::vector<BlockMetadata>
 DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options)
 {
   Validate(volume, options);
-  const BlockGrid                             grid(volume.geometry.size);
-  const std::array<std::uint16_t, kReadLevelCount> steps{ 1, options.quantization[0], options.quantization[1],
-                                                          options.quantization[2], options.quantization[3] };
+  const BlockGrid            grid(volume.geometry.size);
+  const QuantizationSteps    steps = StepsOf(options);
   std::vector<BlockMetadata> metadata(grid.BlockCount());
   ParallelFor(0, metadata.size(), [&](std::size_t b) {
     BlockCoefficients coefficients;
@@ -158,28 +166,41 @@ struct EncodedSidecar
   std::vector<std::vector<std::uint8_t>> pieces;
 };
 
-EncodedSidecar
-Encode(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options)
+/** Reports the blocks done as a fraction of the whole compression: pass 1 is its first 45%,
+ *  pass 2 the next. */
+class PassProgress
 {
-  Validate(volume, options);
-  const BlockGrid             grid(volume.geometry.size);
-  const std::size_t           blocks = grid.BlockCount();
-  std::array<std::uint16_t, kReadLevelCount> steps{ 1, options.quantization[0], options.quantization[1], options.quantization[2],
-                                      options.quantization[3] };
-  std::atomic<std::size_t> done{ 0 };
-  const auto               report = [&](double start, double span) {
-    if (options.progress)
+public:
+  PassProgress(const CompressionOptions & options, std::size_t blocks, double start)
+    : m_Progress(options.progress)
+    , m_Blocks(double(blocks))
+    , m_Start(start)
+  {}
+  void BlockDone()
+  {
+    if (m_Progress)
     {
-      options.progress(start + span * double(++done) / double(blocks));
+      m_Progress(m_Start + 0.45 * double(++m_Done) / m_Blocks);
     }
-  };
+  }
 
-  // Pass 1: statistics, meta-data, symbol histograms. Blocks go in chunks with histograms
-  // of their own, summed afterwards (integer sums: any order).
-  constexpr std::size_t      kChunk = 64;
-  std::vector<BlockMetadata> metadata(blocks);
-  SegmentHistograms          histograms{};
-  std::mutex                 merge;
+private:
+  const ProgressCallback & m_Progress;
+  double                              m_Blocks, m_Start;
+  std::atomic<std::size_t>            m_Done{ 0 };
+};
+
+/** Pass 1: every block's meta-data and the symbol histograms of the whole volume. Blocks go in
+ *  chunks with histograms of their own, summed afterwards (integer sums: any order). */
+void
+DescribeAndCount(const BlockGrid & grid, const std::int16_t * voxels, const QuantizationSteps & steps,
+                 const CompressionOptions & options, std::vector<BlockMetadata> & metadata, SegmentHistograms & histograms)
+{
+  constexpr std::size_t kChunk = 64;
+  const std::size_t     blocks = grid.BlockCount();
+  PassProgress          progress(options, blocks, 0.0);
+  std::mutex            merge;
+  metadata.resize(blocks);
   ParallelFor(0, (blocks + kChunk - 1) / kChunk, [&](std::size_t chunk) {
     auto              local = std::make_unique<SegmentHistograms>();
     BlockCoefficients coefficients;
@@ -187,7 +208,7 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
     {
       metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, HistogramKind::EqualWidth, coefficients);
       CountBlock(coefficients, options.layerShifts, *local);
-      report(0.0, 0.45);
+      progress.BlockDone();
     }
     std::lock_guard<std::mutex> lock(merge);
     for (std::size_t segment = 0; segment < kSegmentCount; ++segment)
@@ -195,26 +216,42 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
         for (std::size_t s = 0; s < coefficients::kSymbolCount; ++s)
           histograms[segment][c][s] += (*local)[segment][c][s];
   });
-  const CodeBook book = BuildCodeBook(histograms);
+}
 
-  // Pass 2: code every block's segments.
-  std::vector<std::vector<std::uint8_t>>                coded(blocks);
-  std::vector<std::array<std::uint16_t, kSegmentCount>> lengths(blocks);
-  done = 0;
+/** Pass 2: every block's segments, coded with the volume's code book. */
+struct CodedBlocks
+{
+  std::vector<std::vector<std::uint8_t>>                bytes;
+  std::vector<std::array<std::uint16_t, kSegmentCount>> lengths;
+};
+
+CodedBlocks
+CodeBlocks(const BlockGrid & grid, const std::int16_t * voxels, const QuantizationSteps & steps,
+           const CompressionOptions & options, const CodeBook & book)
+{
+  const std::size_t blocks = grid.BlockCount();
+  CodedBlocks       coded{ std::vector<std::vector<std::uint8_t>>(blocks), std::vector<std::array<std::uint16_t, kSegmentCount>>(blocks) };
+  PassProgress      progress(options, blocks, 0.45);
   ParallelFor(0, blocks, [&](std::size_t b) {
     BlockCoefficients coefficients;
     grid.Extract(voxels, b, coefficients.data());
     coefficients[kBlockVoxels] = 0;
     wavelet::Forward53(coefficients.data());
     Quantize(coefficients, steps);
-    EncodeBlock(coefficients, options.layerShifts, book, coded[b], lengths[b]);
-    report(0.45, 0.45);
+    EncodeBlock(coefficients, options.layerShifts, book, coded.bytes[b], coded.lengths[b]);
+    progress.BlockDone();
   });
+  return coded;
+}
 
-  CompressionResult result;
-  result.blockCount = blocks;
-  std::vector<std::uint8_t> metadataBytes(blocks * sidecar::kMetadataRecordSize);
-  std::vector<std::uint8_t> index;
+/** The meta-data and index sections' raw bytes, and the counts of `result` they give. */
+void
+SerializeRecords(const std::vector<BlockMetadata> & metadata, const CodedBlocks & coded, std::vector<std::uint8_t> & metadataBytes,
+                 std::vector<std::uint8_t> & index, CompressionResult & result)
+{
+  const std::size_t blocks = metadata.size();
+  metadataBytes.assign(blocks * sidecar::kMetadataRecordSize, 0);
+  index.clear();
   index.reserve(blocks * sidecar::kIndexRecordSize);
   for (std::size_t b = 0; b < blocks; ++b)
   {
@@ -222,12 +259,79 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
     result.constantBlocks += metadata[b].IsConstant() ? 1 : 0;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
     {
-      index.push_back(static_cast<std::uint8_t>(lengths[b][s]));
-      index.push_back(static_cast<std::uint8_t>(lengths[b][s] >> 8));
-      result.segmentBytes[s] += lengths[b][s];
-      result.partBytes[kSegments[s].part] += lengths[b][s];
+      index.push_back(static_cast<std::uint8_t>(coded.lengths[b][s]));
+      index.push_back(static_cast<std::uint8_t>(coded.lengths[b][s] >> 8));
+      result.segmentBytes[s] += coded.lengths[b][s];
+      result.partBytes[kSegments[s].part] += coded.lengths[b][s];
     }
   }
+  for (const auto & block : coded.bytes)
+  {
+    result.dataBytes += block.size();
+  }
+}
+
+/** The file in order: header, the deflated sections with their CRCs, the source's attributes,
+ *  the block data; with the section offsets in the header and the byte counts in `result`. */
+EncodedSidecar
+Assemble(sidecar::Header header, const CodeBook & book, const std::vector<std::uint8_t> & index,
+         const std::vector<std::uint8_t> & metadataBytes, const std::vector<std::uint8_t> & sourceAttributes,
+         CodedBlocks coded, CompressionResult result)
+{
+  std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
+  const std::vector<std::uint8_t> tables = book.Serialize();
+  AppendWithCrc(sections[sidecar::Tables], sidecar::Deflate(tables));
+  AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index));
+  AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes));
+  const std::array<std::size_t, sidecar::SectionCount> rawLengths{ tables.size(), index.size(), metadataBytes.size(), 0 };
+  std::uint64_t offset = sidecar::kHeaderSize;
+  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  {
+    header.sections[s] = { offset, sections[s].size(), rawLengths[s] };
+    offset += sections[s].size();
+  }
+  std::vector<std::uint8_t> attributes;
+  if (!sourceAttributes.empty())
+  {
+    AppendWithCrc(attributes, sidecar::Deflate(sourceAttributes));
+    header.attributes = { offset, attributes.size(), sourceAttributes.size() };
+    offset += attributes.size();
+  }
+  header.sections[sidecar::Data] = { offset, result.dataBytes, result.dataBytes };
+  result.attributeBytes = attributes.size();
+  result.metadataBytes = offset - result.attributeBytes;
+  result.fileBytes = offset + result.dataBytes;
+
+  EncodedSidecar encoded{ result, {} };
+  encoded.pieces.reserve(2 + sidecar::Data + coded.bytes.size());
+  encoded.pieces.push_back(sidecar::SerializeHeader(header));
+  for (std::size_t s = 0; s < sidecar::Data; ++s)
+  {
+    encoded.pieces.push_back(std::move(sections[s]));
+  }
+  encoded.pieces.push_back(std::move(attributes));
+  for (auto & block : coded.bytes)
+  {
+    encoded.pieces.push_back(std::move(block));
+  }
+  return encoded;
+}
+
+EncodedSidecar
+Encode(const std::int16_t * voxels, const VolumeDescription & volume, const CompressionOptions & options)
+{
+  Validate(volume, options);
+  const BlockGrid             grid(volume.geometry.size);
+  const QuantizationSteps     steps = StepsOf(options);
+  std::vector<BlockMetadata>  metadata;
+  auto                        histograms = std::make_unique<SegmentHistograms>();
+  DescribeAndCount(grid, voxels, steps, options, metadata, *histograms);
+  const CodeBook    book = BuildCodeBook(*histograms);
+  CodedBlocks       coded = CodeBlocks(grid, voxels, steps, options, book);
+  CompressionResult result;
+  result.blockCount = grid.BlockCount();
+  std::vector<std::uint8_t> metadataBytes, index;
+  SerializeRecords(metadata, coded, metadataBytes, index, result);
 
   sidecar::Header header;
   header.geometry = volume.geometry;
@@ -237,51 +341,9 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
   header.fingerprint = Crc32c(voxels, volume.geometry.VoxelCount() * sizeof(std::int16_t));
   header.quantization = steps;
   header.layerShifts = options.layerShifts;
-  header.blockCount = blocks;
-
-  std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
-  const std::vector<std::uint8_t> tables = book.Serialize();
-  AppendWithCrc(sections[sidecar::Tables], sidecar::Deflate(tables));
-  AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index));
-  AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes));
-  const std::array<std::size_t, sidecar::SectionCount> rawLengths{ tables.size(), index.size(),
-                                                                    metadataBytes.size(), 0 };
-  std::uint64_t offset = sidecar::kHeaderSize;
-  for (std::size_t s = 0; s < sidecar::Data; ++s)
-  {
-    header.sections[s] = { offset, sections[s].size(), rawLengths[s] };
-    offset += sections[s].size();
-  }
-  std::vector<std::uint8_t> attributes;
-  if (!volume.sourceAttributes.empty())
-  {
-    AppendWithCrc(attributes, sidecar::Deflate(volume.sourceAttributes));
-    header.attributes = { offset, attributes.size(), volume.sourceAttributes.size() };
-    offset += attributes.size();
-  }
+  header.blockCount = grid.BlockCount();
   header.resampled = volume.resampled;
-  for (const auto & block : coded)
-  {
-    result.dataBytes += block.size();
-  }
-  header.sections[sidecar::Data] = { offset, result.dataBytes, result.dataBytes };
-  result.attributeBytes = attributes.size();
-  result.metadataBytes = offset - result.attributeBytes;
-  result.fileBytes = offset + result.dataBytes;
-
-  EncodedSidecar encoded{ result, {} };
-  encoded.pieces.reserve(2 + sidecar::Data + blocks);
-  encoded.pieces.push_back(sidecar::SerializeHeader(header));
-  for (std::size_t s = 0; s < sidecar::Data; ++s)
-  {
-    encoded.pieces.push_back(std::move(sections[s]));
-  }
-  encoded.pieces.push_back(std::move(attributes));
-  for (auto & block : coded)
-  {
-    encoded.pieces.push_back(std::move(block));
-  }
-  return encoded;
+  return Assemble(header, book, index, metadataBytes, volume.sourceAttributes, std::move(coded), result);
 }
 } // namespace
 

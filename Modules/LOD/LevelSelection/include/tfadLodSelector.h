@@ -106,8 +106,9 @@ class LodSelector
 {
 public:
   explicit LodSelector(const SidecarReader & reader);
-  /** Selects on other meta-data than the file's (one record per block): for comparing the
-   *  file's rounded records with exact ones (DescribeBlocksExactly). */
+  /** Selects on other meta-data than the file's (one record per block): the experiment's
+   *  fast-exact variant selects on exact records (DescribeBlocksExactly) to measure what the
+   *  file's rounded ones cost. */
   LodSelector(const SidecarReader & reader, std::vector<BlockMetadata> metadata);
   ~LodSelector();
 
@@ -125,14 +126,8 @@ public:
   };
   const Counters & StageCounts() const { return m_Counters; }
 
-  /** The significance and classes of the last selection's TF, per block (for calibrations
-   *  such as tfadFastFit); empty before the first. */
-  const std::vector<Significance> & LastSignificance() const;
-  const std::vector<BlockClass> &   LastClasses() const;
-  /** The last selection's weight per block (occlusion, or a projection's); empty without. */
-  const std::vector<float> &        LastWeights() const;
-
 private:
+  friend class LodSelectorProbe; ///< the last selection's per-block products, for calibrations (src/)
   struct Cache;
   // The stages of Select, each redone only when what it depends on changed; each returns its
   // milliseconds, 0 when it was cached.

@@ -1,4 +1,5 @@
 #include "tfadLodSelector.h"
+#include "tfadLodSelectorProbe.h"
 
 #include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
@@ -254,21 +255,21 @@ LodSelector::LodSelector(const SidecarReader & reader, std::vector<BlockMetadata
 LodSelector::~LodSelector() = default;
 
 const std::vector<Significance> &
-LodSelector::LastSignificance() const
+LodSelectorProbe::SignificanceOf(const LodSelector & selector)
 {
-  return m_Cache->significance;
+  return selector.m_Cache->significance;
 }
 
 const std::vector<BlockClass> &
-LodSelector::LastClasses() const
+LodSelectorProbe::ClassesOf(const LodSelector & selector)
 {
-  return m_Cache->classes;
+  return selector.m_Cache->classes;
 }
 
 const std::vector<float> &
-LodSelector::LastWeights() const
+LodSelectorProbe::WeightsOf(const LodSelector & selector)
 {
-  return m_Cache->weights;
+  return selector.m_Cache->weights;
 }
 
 namespace

@@ -1,5 +1,6 @@
 #include "tfadCoreInTissueSidecar.h"
 #include "tfadLodSelector.h"
+#include "tfadLodSelectorProbe.h"
 #include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
@@ -195,16 +196,16 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   const auto weights = tfad::DecodedOcclusionWeights(grid, reader.Header().geometry, opacity, { 0, 0, 1 },
                                                      tfad::OcclusionParameters{}.lightExponent, request.renderStep);
   EXPECT_LT(weights[back], weights[front]);
-  const auto & classes = selector.LastClasses();
+  const auto & classes = tfad::LodSelectorProbe::ClassesOf(selector);
   const double budget = tfad::TwelveBitBytes(reader.Header().geometry.VoxelCount()) / request.ratio - double(reader.MetadataBytes());
   const tfad::LevelSelection expected =
-    tfad::Prioritize(classes, tfad::Hulls(selector.LastSignificance(), bytes), weights, bytes, std::uint64_t(budget),
+    tfad::Prioritize(classes, tfad::Hulls(tfad::LodSelectorProbe::SignificanceOf(selector), bytes), weights, bytes, std::uint64_t(budget),
                      tfad::InterpolationApron(grid, classes));
   EXPECT_EQ(fromBelow.selection.levels, expected.levels);
   EXPECT_EQ(fromBelow.selection.precisions, expected.precisions);
-  EXPECT_EQ(selector.LastWeights(), weights);
+  EXPECT_EQ(tfad::LodSelectorProbe::WeightsOf(selector), weights);
   // Not eq. 7's estimate from the meta-data, which is Fast's.
-  EXPECT_NE(selector.LastWeights(), tfad::OcclusionWeights(grid, reader.Header().geometry,
+  EXPECT_NE(tfad::LodSelectorProbe::WeightsOf(selector), tfad::OcclusionWeights(grid, reader.Header().geometry,
                                                            tfad::EstimateBlockOpacity(reader.Metadata(), content, request.renderStep),
                                                            { 0, 0, 1 }, {}, request.renderStep));
 
@@ -213,11 +214,11 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   tfad::LodSelector later(reader);
   request.occlusion = tfad::OcclusionMode::Off;
   later.Select(request);
-  EXPECT_TRUE(later.LastWeights().empty());
+  EXPECT_TRUE(tfad::LodSelectorProbe::WeightsOf(later).empty());
   request.occlusion = tfad::OcclusionMode::On;
   const auto afterwards = later.Select(request);
   EXPECT_EQ(later.StageCounts().significance, 1u);
-  EXPECT_EQ(later.LastWeights(), weights);
+  EXPECT_EQ(tfad::LodSelectorProbe::WeightsOf(later), weights);
   EXPECT_EQ(afterwards.selection.levels, expected.levels);
   EXPECT_EQ(afterwards.selection.precisions, expected.precisions);
 }

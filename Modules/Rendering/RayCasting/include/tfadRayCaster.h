@@ -113,6 +113,12 @@ private:
    *  empty as a whole, else the cell itself. */
   double LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & cell) const;
 
+  struct CellContext; ///< what the one-ray march knows of the cell a sample lies in (tfadRayCaster.cxx)
+  /** The cell and block of a point `p` on `ray`, and where the ray leaves them (`blocks`: the
+   *  block grid's size). */
+  template <typename TSampler>
+  CellContext Locate(const TSampler & sampler, const IndexRay & ray, const std::array<std::size_t, 3> & blocks,
+                     const glm::dvec3 & p) const;
   /** The ray in index coordinates and where it enters and leaves the volume; false if it misses. */
   bool Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double & tExit) const;
   template <typename TSampler, typename TClassifier>
@@ -124,8 +130,7 @@ private:
   /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
   void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
   template <typename TLanes>
-  __attribute__((target("avx2,fma"))) void MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count,
-                                                        float * const * pixels) const;
+  friend class PacketMarch; ///< MarchPacket's march, defined in tfadRayCasterPackets.cxx
   template <typename TSampler>
   void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
                   std::size_t rowPitch) const;

@@ -175,8 +175,10 @@ RayCaster::LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & c
 
 namespace
 {
+} // namespace
+
 /** The cell a sample lies in, what the march knows of it, and of its block. */
-struct CellContext
+struct RayCaster::CellContext
 {
   double      cellLeave = -kInfinity; ///< where the ray leaves the cell
   double      emptyLeave = -kInfinity; ///< where it leaves the empty space around an empty cell
@@ -185,6 +187,51 @@ struct CellContext
   unsigned    stride = 1; ///< lattice points per sample in the block (adaptive sampling)
   bool        empty = false;
 };
+
+namespace
+{
+/** Fixed sampling: every point k of the lattice of `step` mm. Adaptive, in a block of spacing
+ *  `stride`: only every stride-th lattice point, but the first one past its face at
+ *  `blockLeave` (where a finer block may begin) too; all at L16 this is the fixed lattice. */
+long long
+NextLatticePoint(long long k, long long stride, double blockLeave, double tExit, double step)
+{
+  if (stride <= 1)
+  {
+    return k;
+  }
+  long long next = ((k - 1) / stride + 1) * stride;
+  if (blockLeave < tExit)
+  {
+    next = std::min(next, LatticeBelow(blockLeave, step) + 1);
+  }
+  return std::max(k, next); // a face rounded behind the sample bounds nothing
+}
+
+/** A headlight (Phong, two-sided) on a segment at `p`: diffuse from the angle of the gradient
+ *  (central differences of the interpolated volume, in physical space) to the ray, specular
+ *  along it; flat gradients leave the segment unshaded. */
+template <typename TSampler>
+void
+ShadeSegment(const TSampler & sampler, const ImageGeometry & geometry, const Lighting & light, const glm::dvec3 & p,
+             const glm::dvec3 & direction, SegmentColor & segment)
+{
+  const float      x = float(p[0]), y = float(p[1]), z = float(p[2]);
+  const glm::dvec3 gradient =
+    0.5 * double(sampler(x + 1, y, z) - sampler(x - 1, y, z)) / geometry.spacing[0] * geometry.axes[0] +
+    0.5 * double(sampler(x, y + 1, z) - sampler(x, y - 1, z)) / geometry.spacing[1] * geometry.axes[1] +
+    0.5 * double(sampler(x, y, z + 1) - sampler(x, y, z - 1)) / geometry.spacing[2] * geometry.axes[2];
+  const double length = glm::length(gradient);
+  if (length > RayCaster::kFlatGradient)
+  {
+    const double cosine = std::abs(glm::dot(gradient, direction)) / length;
+    const double shade = light.ambient + light.diffuse * cosine;
+    const double specular = light.specular * std::pow(cosine, light.specularPower) * segment.a;
+    segment.r = float(segment.r * shade + specular);
+    segment.g = float(segment.g * shade + specular);
+    segment.b = float(segment.b * shade + specular);
+  }
+}
 } // namespace
 
 bool
@@ -204,6 +251,30 @@ RayCaster::Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double &
   return tEnter < tExit;
 }
 
+template <typename TSampler>
+RayCaster::CellContext
+RayCaster::Locate(const TSampler & sampler, const IndexRay & ray, const std::array<std::size_t, 3> & blocks,
+                  const glm::dvec3 & p) const
+{
+  std::array<std::size_t, 3> cell{}, block{};
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const auto   c = std::size_t(axis);
+    // Truncation is the floor here: a point below 0 lies in the first voxel's outer half.
+    const double voxel = std::min(std::max(p[axis], 0.0), double(m_Geometry.size[c] - 1));
+    cell[c] = std::size_t(voxel) / kCell;
+    block[c] = cell[c] / 2;
+  }
+  CellContext context;
+  context.cellLeave = ray.Leave(cell, kCell, m_Cells);
+  context.blockLeave = ray.Leave(block, kBlockSide, blocks);
+  context.block = (block[2] * blocks[1] + block[1]) * blocks[0] + block[0];
+  context.stride = m_Settings.adaptiveSampling ? sampler.Spacing(context.block) : 1;
+  context.empty = m_Settings.emptySpaceSkipping && m_EmptyCell[(cell[2] * m_Cells[1] + cell[1]) * m_Cells[0] + cell[0]];
+  context.emptyLeave = context.empty ? LeaveEmpty(ray, cell) : context.cellLeave;
+  return context;
+}
+
 template <typename TSampler, typename TClassifier>
 void
 RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const
@@ -215,25 +286,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     return;
   }
   const std::array<std::size_t, 3> blocks{ (m_Cells[0] + 1) / 2, (m_Cells[1] + 1) / 2, (m_Cells[2] + 1) / 2 };
-  const auto                       locate = [&](const glm::dvec3 & p) {
-    std::array<std::size_t, 3> cell{}, block{};
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const auto   c = std::size_t(axis);
-      // Truncation is the floor here: a point below 0 lies in the first voxel's outer half.
-      const double voxel = std::min(std::max(p[axis], 0.0), double(m_Geometry.size[c] - 1));
-      cell[c] = std::size_t(voxel) / kCell;
-      block[c] = cell[c] / 2;
-    }
-    CellContext context;
-    context.cellLeave = ray3.Leave(cell, kCell, m_Cells);
-    context.blockLeave = ray3.Leave(block, kBlockSide, blocks);
-    context.block = (block[2] * blocks[1] + block[1]) * blocks[0] + block[0];
-    context.stride = m_Settings.adaptiveSampling ? sampler.Spacing(context.block) : 1;
-    context.empty = m_Settings.emptySpaceSkipping && m_EmptyCell[(cell[2] * m_Cells[1] + cell[1]) * m_Cells[0] + cell[0]];
-    context.emptyLeave = context.empty ? LeaveEmpty(ray3, cell) : context.cellLeave;
-    return context;
-  };
+  const auto locate = [&](const glm::dvec3 & p) { return Locate(sampler, ray3, blocks, p); };
   const auto sample = [&](const CellContext & context, const glm::dvec3 & p) {
     return classify.Prepare(sampler.At(context.block, float(p[0]), float(p[1]), float(p[2])));
   };
@@ -248,19 +301,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
   std::uint64_t samples = 1;
   while (tPrevious < tExit && alpha < stop)
   {
-    // Fixed: every point k of the lattice of `step` mm. Adaptive: in a block of spacing r only
-    // every r-th lattice point, but the first one past its face (where a finer block may
-    // begin) too; all at L16 this is the fixed lattice.
-    if (context.stride > 1)
-    {
-      const long long stride = context.stride;
-      long long       next = ((k - 1) / stride + 1) * stride;
-      if (context.blockLeave < tExit)
-      {
-        next = std::min(next, LatticeBelow(context.blockLeave, step) + 1);
-      }
-      k = std::max(k, next); // a face rounded behind the sample bounds nothing
-    }
+    k = NextLatticePoint(k, context.stride, context.blockLeave, tExit, step);
     const double t = std::min(double(k) * step, tExit);
     p = ray3.At(t);
     if (t >= context.cellLeave)
@@ -272,25 +313,8 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
     {
-      // Central differences of the interpolated volume, in physical space.
       ++m_Gradients;
-      const float x = float(p[0]), y = float(p[1]), z = float(p[2]);
-      const glm::dvec3 gradient =
-        0.5 * double(sampler(x + 1, y, z) - sampler(x - 1, y, z)) / m_Geometry.spacing[0] * m_Geometry.axes[0] +
-        0.5 * double(sampler(x, y + 1, z) - sampler(x, y - 1, z)) / m_Geometry.spacing[1] * m_Geometry.axes[1] +
-        0.5 * double(sampler(x, y, z + 1) - sampler(x, y, z - 1)) / m_Geometry.spacing[2] * m_Geometry.axes[2];
-      const double length = glm::length(gradient);
-      if (length > kFlatGradient)
-      {
-        // A headlight (Phong, two-sided): diffuse from the gradient's angle to the ray, specular along it.
-        const Lighting & light = m_Settings.lighting;
-        const double     cosine = std::abs(glm::dot(gradient, ray.direction)) / length;
-        const double     shade = light.ambient + light.diffuse * cosine;
-        const double     specular = light.specular * std::pow(cosine, light.specularPower) * segment.a;
-        segment.r = float(segment.r * shade + specular);
-        segment.g = float(segment.g * shade + specular);
-        segment.b = float(segment.b * shade + specular);
-      }
+      ShadeSegment(sampler, m_Geometry, m_Settings.lighting, p, ray.direction, segment);
     }
     const float transparency = 1 - alpha;
     r += transparency * segment.r;

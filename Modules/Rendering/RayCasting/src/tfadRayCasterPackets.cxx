@@ -265,74 +265,26 @@ public:
 
   TFAD_AVX2 Floats Sample(Floats x, Floats y, Floats z, int * cellIndex) const
   {
-    const Floats p[3] = { _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), m_Last[0]),
-                          _mm256_min_ps(_mm256_max_ps(y, _mm256_setzero_ps()), m_Last[1]),
-                          _mm256_min_ps(_mm256_max_ps(z, _mm256_setzero_ps()), m_Last[2]) };
-    Ints whole[3], block[3];
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      whole[axis] = _mm256_cvttps_epi32(p[axis]);
-      block[axis] = _mm256_min_epi32(_mm256_srli_epi32(whole[axis], 4), m_LastBlock[axis]); // kBlockSide = 16
-    }
-    const Ints cell = _mm256_add_epi32(
-      _mm256_srli_epi32(whole[0], 3),
-      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_srli_epi32(whole[1], 3), _mm256_mullo_epi32(_mm256_srli_epi32(whole[2], 3), m_CellsY)),
-                         m_CellsX));
-    _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
-    const Ints b = _mm256_add_epi32(block[0], _mm256_mullo_epi32(_mm256_add_epi32(block[1], _mm256_mullo_epi32(block[2], m_BlocksY)), m_BlocksX));
-    // Consecutive samples of a packet mostly stay in the same blocks: their fields are kept.
-    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(b, m_CachedBlock)) != -1)
-    {
-      m_Cached = Fields(b);
-      m_CachedBlock = b;
-    }
-    const BlockFields & fields = m_Cached;
+    const Point        point = Locate(x, y, z, cellIndex);
+    const BlockFields & fields = FieldsOf(point.b);
     // Along each axis a point is alone in its block up to the block's last voxel, 16 B + 15, or
     // up to its end with a complete apron (side 17).
-    const Ints one = _mm256_set1_epi32(1);
     const Ints alone = _mm256_sub_epi32(_mm256_set1_epi32(int(kBlockSide) - 1), _mm256_cmpeq_epi32(fields.side, _mm256_set1_epi32(int(kBlockSide) + 1)));
-    Floats     rampStart[3], gapAlong[3];
+    Gaps       gaps;
     for (int axis = 0; axis < 3; ++axis)
     {
-      rampStart[axis] = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_slli_epi32(block[axis], 4), alone));
-      gapAlong[axis] = _mm256_cmp_ps(p[axis], rampStart[axis], _CMP_GT_OQ);
+      gaps.rampStart[axis] = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_slli_epi32(point.block[axis], 4), alone));
+      gaps.along[axis] = _mm256_cmp_ps(point.p[axis], gaps.rampStart[axis], _CMP_GT_OQ);
     }
     const Floats all = _mm256_castsi256_ps(_mm256_set1_epi32(-1));
-    Floats       value = Own(p, block, fields, all);
-    const Floats gap = _mm256_or_ps(gapAlong[0], _mm256_or_ps(gapAlong[1], gapAlong[2]));
+    Floats       value = Own(point.p, point.block, fields, all);
+    const Floats gap = _mm256_or_ps(gaps.along[0], _mm256_or_ps(gaps.along[1], gaps.along[2]));
     if (_mm256_movemask_ps(gap) == 0)
     {
       return value; // most packets: every point alone in its block
     }
-    // In the gap along one axis only: the ramp from the block to the next along that axis
-    // (InterblockSampler::At's shortcut); the points past gaps of two or three axes below.
-    Floats single = _mm256_setzero_ps(), t = _mm256_setzero_ps();
-    Ints   next = b, nextBlock[3] = { block[0], block[1], block[2] };
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      const Floats others = _mm256_or_ps(gapAlong[(axis + 1) % 3], gapAlong[(axis + 2) % 3]);
-      const Floats onlyThis = _mm256_andnot_ps(others, gapAlong[axis]);
-      const Floats hasNext = _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis]));
-      const Floats ramp = _mm256_and_ps(onlyThis, hasNext);
-      const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(p[axis], rampStart[axis]), _mm256_setzero_ps()), Set(1.0f));
-      t = _mm256_blendv_ps(t, along, ramp);
-      next = _mm256_blendv_epi8(next, _mm256_add_epi32(b, m_Stride[axis]), _mm256_castps_si256(ramp));
-      nextBlock[axis] = _mm256_blendv_epi8(nextBlock[axis], _mm256_add_epi32(block[axis], one), _mm256_castps_si256(ramp));
-      single = _mm256_or_ps(single, onlyThis);
-    }
-    const Floats ramping = _mm256_and_ps(single, _mm256_cmp_ps(t, _mm256_setzero_ps(), _CMP_GT_OQ));
-    if (_mm256_movemask_ps(ramping) != 0)
-    {
-      const Floats other = Own(p, nextBlock, NeighbourFields(next), ramping);
-      value = _mm256_blendv_ps(value, _mm256_fmadd_ps(t, _mm256_sub_ps(other, value), value), ramping);
-    }
-    const int gaps = _mm256_movemask_ps(_mm256_andnot_ps(single, gap));
-    if (gaps == 0)
-    {
-      return value;
-    }
-    // In the gaps of two or three axes: InterblockSampler::Blend in the lanes, the blocks at
-    // and after this one weighted by the ramps of their rows.
+    const Floats single = RampAlongOneAxis(point, gaps, value);
+    // In the gaps of two or three axes: InterblockSampler::Blend in the lanes.
     const Floats blended = _mm256_andnot_ps(single, gap);
     const int    lanes = _mm256_movemask_ps(blended);
     if (lanes == 0)
@@ -343,36 +295,127 @@ public:
     {
       // A lane or two (at the edges of fine blocks): the sampler itself is cheaper than eight
       // masked block reads.
-      alignas(32) float values[kLanes], px[kLanes], py[kLanes], pz[kLanes];
-      alignas(32) int   blocks[kLanes];
-      _mm256_store_ps(values, value);
-      _mm256_store_ps(px, p[0]);
-      _mm256_store_ps(py, p[1]);
-      _mm256_store_ps(pz, p[2]);
-      _mm256_store_si256(reinterpret_cast<Ints *>(blocks), b);
-      for (int lane = 0; lane < kLanes; ++lane)
-      {
-        if (lanes >> lane & 1)
-        {
-          values[lane] = m_Sampler.At(std::size_t(blocks[lane]), px[lane], py[lane], pz[lane]);
-        }
-      }
-      return _mm256_load_ps(values);
+      return SamplerInLanes(point, lanes, value);
     }
-    Ints   candidate[8], coordinates[8][3];
-    Floats inside[8];
+    return _mm256_blendv_ps(value, BlendCorners(point, gaps, blended), blended);
+  }
+
+private:
+  /** A point per lane, clamped into the volume, and the block it lies in. */
+  struct Point
+  {
+    Floats p[3];
+    Ints   block[3];
+    Ints   b; ///< the block's linear index
+  };
+  /** Where each lane's ramp to the next block starts along each axis, and whether it is past it. */
+  struct Gaps
+  {
+    Floats rampStart[3], along[3];
+  };
+
+  /** The points and their blocks; stores the empty-space cell each lies in at `cellIndex`. */
+  TFAD_AVX2 Point Locate(Floats x, Floats y, Floats z, int * cellIndex) const
+  {
+    Point point{ { _mm256_min_ps(_mm256_max_ps(x, _mm256_setzero_ps()), m_Last[0]),
+                   _mm256_min_ps(_mm256_max_ps(y, _mm256_setzero_ps()), m_Last[1]),
+                   _mm256_min_ps(_mm256_max_ps(z, _mm256_setzero_ps()), m_Last[2]) },
+                 {},
+                 {} };
+    Ints whole[3];
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      whole[axis] = _mm256_cvttps_epi32(point.p[axis]);
+      point.block[axis] = _mm256_min_epi32(_mm256_srli_epi32(whole[axis], 4), m_LastBlock[axis]); // kBlockSide = 16
+    }
+    const Ints cell = _mm256_add_epi32(
+      _mm256_srli_epi32(whole[0], 3),
+      _mm256_mullo_epi32(_mm256_add_epi32(_mm256_srli_epi32(whole[1], 3), _mm256_mullo_epi32(_mm256_srli_epi32(whole[2], 3), m_CellsY)),
+                         m_CellsX));
+    _mm256_store_si256(reinterpret_cast<Ints *>(cellIndex), cell);
+    point.b = _mm256_add_epi32(point.block[0], _mm256_mullo_epi32(_mm256_add_epi32(point.block[1], _mm256_mullo_epi32(point.block[2], m_BlocksY)), m_BlocksX));
+    return point;
+  }
+
+  /** The fields of the blocks `b`: consecutive samples of a packet mostly stay in the same
+   *  blocks, so their fields are kept. */
+  TFAD_AVX2 const BlockFields & FieldsOf(Ints b) const
+  {
+    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(b, m_CachedBlock)) != -1)
+    {
+      m_Cached = Fields(b);
+      m_CachedBlock = b;
+    }
+    return m_Cached;
+  }
+
+  /** The lanes in the gap along one axis only take the ramp from their block to the next along
+   *  it (InterblockSampler::At's shortcut), into `value`; returns those lanes. */
+  TFAD_AVX2 Floats RampAlongOneAxis(const Point & point, const Gaps & gaps, Floats & value) const
+  {
+    const Ints one = _mm256_set1_epi32(1);
+    Floats     single = _mm256_setzero_ps(), t = _mm256_setzero_ps();
+    Ints       next = point.b, nextBlock[3] = { point.block[0], point.block[1], point.block[2] };
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      const Floats others = _mm256_or_ps(gaps.along[(axis + 1) % 3], gaps.along[(axis + 2) % 3]);
+      const Floats onlyThis = _mm256_andnot_ps(others, gaps.along[axis]);
+      const Floats hasNext = _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], point.block[axis]));
+      const Floats ramp = _mm256_and_ps(onlyThis, hasNext);
+      const Floats along = _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(point.p[axis], gaps.rampStart[axis]), _mm256_setzero_ps()), Set(1.0f));
+      t = _mm256_blendv_ps(t, along, ramp);
+      next = _mm256_blendv_epi8(next, _mm256_add_epi32(point.b, m_Stride[axis]), _mm256_castps_si256(ramp));
+      nextBlock[axis] = _mm256_blendv_epi8(nextBlock[axis], _mm256_add_epi32(point.block[axis], one), _mm256_castps_si256(ramp));
+      single = _mm256_or_ps(single, onlyThis);
+    }
+    const Floats ramping = _mm256_and_ps(single, _mm256_cmp_ps(t, _mm256_setzero_ps(), _CMP_GT_OQ));
+    if (_mm256_movemask_ps(ramping) != 0)
+    {
+      const Floats other = Own(point.p, nextBlock, NeighbourFields(next), ramping);
+      value = _mm256_blendv_ps(value, _mm256_fmadd_ps(t, _mm256_sub_ps(other, value), value), ramping);
+    }
+    return single;
+  }
+
+  /** `value`, with the lanes of `lanes` taken from the one-point sampler. */
+  TFAD_AVX2 Floats SamplerInLanes(const Point & point, int lanes, Floats value) const
+  {
+    alignas(32) float values[kLanes], px[kLanes], py[kLanes], pz[kLanes];
+    alignas(32) int   blocks[kLanes];
+    _mm256_store_ps(values, value);
+    _mm256_store_ps(px, point.p[0]);
+    _mm256_store_ps(py, point.p[1]);
+    _mm256_store_ps(pz, point.p[2]);
+    _mm256_store_si256(reinterpret_cast<Ints *>(blocks), point.b);
+    for (int lane = 0; lane < kLanes; ++lane)
+    {
+      if (lanes >> lane & 1)
+      {
+        values[lane] = m_Sampler.At(std::size_t(blocks[lane]), px[lane], py[lane], pz[lane]);
+      }
+    }
+    return _mm256_load_ps(values);
+  }
+
+  /** InterblockSampler::Blend in the lanes of `blended`: the blocks at and after each point's
+   *  weighted by the ramps of their rows. */
+  TFAD_AVX2 Floats BlendCorners(const Point & point, const Gaps & gaps, Floats blended) const
+  {
+    const Ints one = _mm256_set1_epi32(1);
+    Ints       candidate[8], coordinates[8][3];
+    Floats     inside[8];
     for (unsigned corner = 0; corner < 8; ++corner)
     {
-      candidate[corner] = b;
+      candidate[corner] = point.b;
       inside[corner] = blended;
       for (int axis = 0; axis < 3; ++axis)
       {
-        coordinates[corner][axis] = block[axis];
+        coordinates[corner][axis] = point.block[axis];
         if (corner >> axis & 1u)
         {
-          inside[corner] = _mm256_and_ps(inside[corner], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
+          inside[corner] = _mm256_and_ps(inside[corner], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], point.block[axis])));
           candidate[corner] = _mm256_add_epi32(candidate[corner], m_Stride[axis]);
-          coordinates[corner][axis] = _mm256_add_epi32(block[axis], one);
+          coordinates[corner][axis] = _mm256_add_epi32(point.block[axis], one);
         }
       }
       // Outside the volume the candidate is never read: gather block 0's field instead.
@@ -386,22 +429,21 @@ public:
       {
         // The ramp across the last voxel of the lower block along this axis.
         const bool   upper = corner >> axis & 1u;
-        const Floats ramps = _mm256_and_ps(gapAlong[axis], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], block[axis])));
-        const Floats across = _mm256_min_ps(_mm256_sub_ps(p[axis], rampStart[axis]), Set(1.0f));
+        const Floats ramps = _mm256_and_ps(gaps.along[axis], _mm256_castsi256_ps(_mm256_cmpgt_epi32(m_LastBlock[axis], point.block[axis])));
+        const Floats across = _mm256_min_ps(_mm256_sub_ps(point.p[axis], gaps.rampStart[axis]), Set(1.0f));
         const Floats w = upper ? _mm256_and_ps(ramps, across) : _mm256_blendv_ps(Set(1.0f), _mm256_sub_ps(Set(1.0f), across), ramps);
         weight = _mm256_mul_ps(weight, w);
       }
       const Floats reads = _mm256_cmp_ps(weight, _mm256_setzero_ps(), _CMP_GT_OQ);
       if (_mm256_movemask_ps(reads) != 0)
       {
-        weighted = _mm256_fmadd_ps(weight, Own(p, coordinates[corner], NeighbourFields(candidate[corner]), reads), weighted);
+        weighted = _mm256_fmadd_ps(weight, Own(point.p, coordinates[corner], NeighbourFields(candidate[corner]), reads), weighted);
         total = _mm256_add_ps(total, weight);
       }
     }
-    return _mm256_blendv_ps(value, _mm256_div_ps(weighted, _mm256_max_ps(total, Set(1e-30f))), blended);
+    return _mm256_div_ps(weighted, _mm256_max_ps(total, Set(1e-30f)));
   }
 
-private:
   /** Each lane's point interpolated in the samples of its block `b` (coordinates `block`),
    *  clamped into the block's sample box (InterblockSampler::Own); samples are read only in
    *  the lanes of `lanes`, a discarded block gives its stand-in. */
@@ -500,264 +542,388 @@ RayCaster::PacketsAvailable()
   return available;
 }
 
-TFAD_AVX2 void
-RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const
+/** \class PacketMarch
+ * \brief The pre-integrated, fixed-step march of up to eight rays at once (RayCaster::MarchPacket).
+ *
+ * The constructor sets the lanes up (each ray rebased at its entry, the tables, the shading
+ * frame); Run steps them along the lattice: sample, classify the segment, shade it, composite
+ * it, then jump over empty space where every running lane lies in it.
+ */
+template <typename TLanes>
+class PacketMarch
 {
-  if (m_Interblock)
+public:
+  TFAD_AVX2 PacketMarch(const RayCaster & caster, const TLanes & volume, const Ray * rays, std::size_t count)
+    : m_Caster(caster)
+    , m_Settings(caster.m_Settings)
+    , m_Volume(volume)
+    , m_Count(count)
+    , m_Step(caster.m_Settings.step)
+    , m_Tables{ caster.m_PreIntegrated.Tables(), Set(caster.m_PreIntegrated.Low()), Set(caster.m_PreIntegrated.Last()),
+                _mm256_set1_epi32(caster.m_PreIntegrated.LastCell()) }
   {
-    MarchLanes(PacketBlocks(*m_Interblock, m_Cells), rays, count, pixels);
+    EnterLanes(rays);
+    if (m_Settings.shading)
+    {
+      SetUpShading(rays);
+    }
   }
-  else
+
+  /** Marches every lane to its exit or to opacity and writes the pixels (premultiplied RGBA). */
+  TFAD_AVX2 void Run(float * const * pixels);
+
+private:
+  /** A sample of the volume: its value, where it lies and the empty-space cell it lies in. */
+  struct Fetched
   {
-    MarchLanes(PacketVolume(*m_Trilinear, m_Geometry.size, m_Cells), rays, count, pixels);
+    Floats          value, position[3];
+    alignas(32) int cell[kLanes];
+  };
+  /** A segment's opacity and premultiplied colour per lane. */
+  struct Segment
+  {
+    Floats alpha, colour[3];
+  };
+  /** The lanes' state between two lattice points. */
+  struct Lanes
+  {
+    PreparedLanes previous;
+    Floats        tPrevious, finished, red, green, blue, alpha;
+    long long     k;
+  };
+
+  TFAD_AVX2 void EnterLanes(const Ray * rays);
+  TFAD_AVX2 void SetUpShading(const Ray * rays);
+  TFAD_AVX2 Floats Lattice(long long n) const { return _mm256_min_ps(Set(float(double(n) * m_Step)), m_Exit); }
+  TFAD_AVX2 void   Fetch(Floats t, Fetched & into) const
+  {
+    const Floats relative = _mm256_sub_ps(t, m_Enter);
+    into.position[0] = _mm256_fmadd_ps(relative, m_B[0], m_A[0]);
+    into.position[1] = _mm256_fmadd_ps(relative, m_B[1], m_A[1]);
+    into.position[2] = _mm256_fmadd_ps(relative, m_B[2], m_A[2]);
+    into.value = m_Volume.Sample(into.position[0], into.position[1], into.position[2], into.cell);
   }
-}
+  TFAD_AVX2 Segment Classify(const PreparedLanes & front, const PreparedLanes & back, Floats length, Floats active) const;
+  TFAD_AVX2 void    Shade(const Fetched & sample, Floats active, Segment & segment);
+  /** When every running lane's sample lies in an empty cell, jumps all of them to the last
+   *  lattice point that is still inside every one of those cells or their empty macro-cells (and
+   *  before any waiting lane's start): the segments skipped have no opacity. Refetches the
+   *  sample in flight; returns the samples taken. */
+  TFAD_AVX2 unsigned SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight) const;
+  /** The last lattice point every running lane may jump to through empty space; below `k` when
+   *  one of them is not in empty space. */
+  TFAD_AVX2 long long EmptyUntil(const Fetched & sample, unsigned running, Floats finished, long long k) const;
+
+  const RayCaster &            m_Caster;
+  const RenderSettings &       m_Settings;
+  const TLanes &               m_Volume;
+  std::size_t                  m_Count;
+  double                       m_Step;
+  TablesView                   m_Tables;
+  // Per lane: the ray rebased at its entry, p = a + (t - tEnter) b; lanes without a ray stay done.
+  alignas(32) float            m_TEnter[kLanes] = {}, m_TExit[kLanes] = {};
+  alignas(32) float            m_FirstLattice[kLanes] = {}; // as float: exact below 2^24
+  alignas(32) int              m_Done[kLanes];
+  std::array<IndexRay, kLanes> m_IndexRays{};
+  long long                    m_FirstK = std::numeric_limits<long long>::max();
+  Floats                       m_A[3], m_B[3], m_Enter, m_Exit, m_First;
+  // Shading: the physical ray directions, and the physical gradient per unit of a central
+  // difference along each index axis.
+  Floats                       m_View[3];
+  float                        m_Difference[3][3];
+};
 
 template <typename TLanes>
 TFAD_AVX2 void
-RayCaster::MarchLanes(const TLanes & volume, const Ray * rays, std::size_t count, float * const * pixels) const
+PacketMarch<TLanes>::EnterLanes(const Ray * rays)
 {
-  const double             step = m_Settings.step;
-  // Per lane: the ray rebased at its entry, p = a + (t - tEnter) b; lanes without a ray stay done.
-  alignas(32) float          a[3][kLanes] = {}, b[3][kLanes] = {}, tEnter[kLanes] = {}, tExit[kLanes] = {};
-  alignas(32) float          firstLattice[kLanes] = {}; // as float: exact below 2^24
-  alignas(32) int            done[kLanes];
-  std::array<IndexRay, kLanes> indexRays{};
-  long long                    k = std::numeric_limits<long long>::max();
+  alignas(32) float a[3][kLanes] = {}, b[3][kLanes] = {};
   for (int lane = 0; lane < kLanes; ++lane)
   {
     double enter = 0, exit = 0;
-    done[lane] = -1;
-    if (std::size_t(lane) >= count || !Enter(rays[lane], indexRays[std::size_t(lane)], enter, exit))
+    m_Done[lane] = -1;
+    if (std::size_t(lane) >= m_Count || !m_Caster.Enter(rays[lane], m_IndexRays[std::size_t(lane)], enter, exit))
     {
       continue;
     }
-    done[lane] = 0;
-    const IndexRay & ray = indexRays[std::size_t(lane)];
+    m_Done[lane] = 0;
+    const IndexRay & ray = m_IndexRays[std::size_t(lane)];
     const glm::dvec3 start = ray.At(enter);
     for (int axis = 0; axis < 3; ++axis)
     {
       a[axis][lane] = float(start[axis]);
       b[axis][lane] = float(ray.b[axis]);
     }
-    tEnter[lane] = float(enter);
-    tExit[lane] = float(exit);
-    const long long first = LatticeBelow(enter, step) + 1;
-    firstLattice[lane] = float(first);
-    k = std::min(k, first);
+    m_TEnter[lane] = float(enter);
+    m_TExit[lane] = float(exit);
+    const long long first = LatticeBelow(enter, m_Step) + 1;
+    m_FirstLattice[lane] = float(first);
+    m_FirstK = std::min(m_FirstK, first);
   }
-  if (k == std::numeric_limits<long long>::max())
+  for (int axis = 0; axis < 3; ++axis)
   {
-    return;
+    m_A[axis] = _mm256_load_ps(a[axis]);
+    m_B[axis] = _mm256_load_ps(b[axis]);
   }
-  const Floats ax = _mm256_load_ps(a[0]), ay = _mm256_load_ps(a[1]), az = _mm256_load_ps(a[2]);
-  const Floats bx = _mm256_load_ps(b[0]), by = _mm256_load_ps(b[1]), bz = _mm256_load_ps(b[2]);
-  const Floats enter = _mm256_load_ps(tEnter), exit = _mm256_load_ps(tExit), first = _mm256_load_ps(firstLattice);
-  Floats       finished = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const Ints *>(done)));
+  m_Enter = _mm256_load_ps(m_TEnter);
+  m_Exit = _mm256_load_ps(m_TExit);
+  m_First = _mm256_load_ps(m_FirstLattice);
+}
 
-  const TablesView   tables{ m_PreIntegrated.Tables(), Set(m_PreIntegrated.Low()), Set(m_PreIntegrated.Last()),
-                           _mm256_set1_epi32(m_PreIntegrated.LastCell()) };
-  // A sample of the volume: its value, where it lies and the empty-space cell it lies in.
-  struct Fetched
-  {
-    Floats          value, position[3];
-    alignas(32) int cell[kLanes];
-  };
-  const Floats one = Set(1.0f), signMask = Set(-0.0f);
-  const auto   fetch = [&](Floats t, Fetched & into) TFAD_AVX2 {
-    const Floats relative = _mm256_sub_ps(t, enter);
-    into.position[0] = _mm256_fmadd_ps(relative, bx, ax);
-    into.position[1] = _mm256_fmadd_ps(relative, by, ay);
-    into.position[2] = _mm256_fmadd_ps(relative, bz, az);
-    into.value = volume.Sample(into.position[0], into.position[1], into.position[2], into.cell);
-  };
-  const auto lattice = [&](long long n) TFAD_AVX2 { return _mm256_min_ps(Set(float(double(n) * step)), exit); };
-  // Shading: the physical ray directions, and the index axes scaled for central differences.
+template <typename TLanes>
+TFAD_AVX2 void
+PacketMarch<TLanes>::SetUpShading(const Ray * rays)
+{
   alignas(32) float direction[3][kLanes] = {};
-  for (std::size_t lane = 0; lane < count; ++lane)
+  for (std::size_t lane = 0; lane < m_Count; ++lane)
   {
     for (int c = 0; c < 3; ++c)
     {
       direction[c][lane] = float(rays[lane].direction[c]);
     }
   }
-  const Floats view[3] = { _mm256_load_ps(direction[0]), _mm256_load_ps(direction[1]), _mm256_load_ps(direction[2]) };
-  float        difference[3][3]; // physical gradient per unit of a central difference along each index axis
+  for (int c = 0; c < 3; ++c)
+  {
+    m_View[c] = _mm256_load_ps(direction[c]);
+  }
+  const ImageGeometry & geometry = m_Caster.m_Geometry;
   for (int axis = 0; axis < 3; ++axis)
   {
     for (int c = 0; c < 3; ++c)
     {
-      difference[axis][c] = float(0.5 * m_Geometry.axes[std::size_t(axis)][c] / m_Geometry.spacing[axis]);
+      m_Difference[axis][c] = float(0.5 * geometry.axes[std::size_t(axis)][c] / geometry.spacing[axis]);
     }
   }
+}
 
+template <typename TLanes>
+TFAD_AVX2 void
+PacketMarch<TLanes>::Run(float * const * pixels)
+{
+  if (m_FirstK == std::numeric_limits<long long>::max())
+  {
+    return;
+  }
+  const Floats one = Set(1.0f), stop = Set(float(m_Settings.earlyTermination));
+  Lanes        lanes{};
+  lanes.finished = _mm256_castsi256_ps(_mm256_load_si256(reinterpret_cast<const Ints *>(m_Done)));
+  lanes.k = m_FirstK;
   // Two samples in flight: the next lattice point's volume reads are issued before this one is
   // classified and composited, so that their latency overlaps that work (the march is bound by
   // the gathers' latency, one sample's chain after the other's).
   Fetched fetched[2];
-  fetch(enter, fetched[0]);
-  PreparedLanes previous = tables.Prepare(fetched[0].value);
-  Floats        tPrevious = enter;
-  int           now = 0;
-  fetch(lattice(k), fetched[now]);
-  Floats        red = _mm256_setzero_ps(), green = red, blue = red, alpha = red;
-  const Floats  stop = Set(float(m_Settings.earlyTermination));
-  std::uint64_t samples = std::uint64_t(8 - __builtin_popcount(unsigned(_mm256_movemask_ps(finished))));
-  while (_mm256_movemask_ps(finished) != 0xff)
+  Fetch(m_Enter, fetched[0]);
+  lanes.previous = m_Tables.Prepare(fetched[0].value);
+  lanes.tPrevious = m_Enter;
+  int now = 0;
+  Fetch(Lattice(lanes.k), fetched[now]);
+  std::uint64_t samples = std::uint64_t(8 - __builtin_popcount(unsigned(_mm256_movemask_ps(lanes.finished))));
+  while (_mm256_movemask_ps(lanes.finished) != 0xff)
   {
-    const Floats started = _mm256_cmp_ps(first, Set(float(k)), _CMP_LE_OQ);
-    const Floats active = _mm256_andnot_ps(finished, started);
-    const Floats    t = lattice(k);
+    const Floats    started = _mm256_cmp_ps(m_First, Set(float(lanes.k)), _CMP_LE_OQ);
+    const Floats    active = _mm256_andnot_ps(lanes.finished, started);
+    const Floats    t = Lattice(lanes.k);
     const Fetched & sample = fetched[now];
-    fetch(lattice(k + 1), fetched[now ^ 1]);
+    Fetch(Lattice(lanes.k + 1), fetched[now ^ 1]);
     now ^= 1;
-    const PreparedLanes value = tables.Prepare(sample.value);
+    const PreparedLanes value = m_Tables.Prepare(sample.value);
     samples += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(active))));
-    // The segment: pre-integrated, or the TF at the middle where front and back (nearly) agree.
-    const Floats length = _mm256_sub_ps(t, tPrevious);
-    const Floats span = _mm256_sub_ps(value.value, previous.value);
-    const Floats extinction = _mm256_add_ps(_mm256_sub_ps(value.extinctionHigh, previous.extinctionHigh),
-                                            _mm256_sub_ps(value.extinctionRest, previous.extinctionRest));
-    const Floats flat = _mm256_cmp_ps(_mm256_andnot_ps(signMask, span), Set(1e-2f), _CMP_LT_OQ);
-    const Floats moving = _mm256_cmp_ps(_mm256_andnot_ps(signMask, extinction), Set(1e-12f), _CMP_GT_OQ);
-    Floats       segmentAlpha = _mm256_setzero_ps(), colour[3] = { segmentAlpha, segmentAlpha, segmentAlpha };
-    if (_mm256_movemask_ps(_mm256_and_ps(moving, active)) != 0)
-    {
-      segmentAlpha = _mm256_and_ps(moving, OpacityOf(_mm256_mul_ps(_mm256_div_ps(extinction, span), length)));
-      const Floats scale = _mm256_and_ps(moving, _mm256_div_ps(segmentAlpha, extinction));
-      Floats       front[3], back[3];
-      tables.ColourIntegral(previous.value, front);
-      tables.ColourIntegral(value.value, back);
-      for (int c = 0; c < 3; ++c)
-      {
-        colour[c] = _mm256_mul_ps(_mm256_sub_ps(back[c], front[c]), scale);
-      }
-    }
-    if (_mm256_movemask_ps(_mm256_and_ps(flat, active)) != 0)
-    {
-      Floats pointColour[3], tau;
-      tables.PointAt(_mm256_mul_ps(Set(0.5f), _mm256_add_ps(value.value, previous.value)), pointColour, tau);
-      const Floats pointAlpha = OpacityOf(_mm256_mul_ps(tau, length));
-      for (int c = 0; c < 3; ++c)
-      {
-        colour[c] = _mm256_blendv_ps(colour[c], _mm256_mul_ps(pointColour[c], pointAlpha), flat);
-      }
-      segmentAlpha = _mm256_blendv_ps(segmentAlpha, pointAlpha, flat);
-    }
+    Segment segment = Classify(lanes.previous, value, _mm256_sub_ps(t, lanes.tPrevious), active);
     if (m_Settings.shading)
     {
-      const Floats lit = _mm256_and_ps(active, _mm256_cmp_ps(segmentAlpha, _mm256_setzero_ps(), _CMP_GT_OQ));
-      if (const int litLanes = _mm256_movemask_ps(lit); litLanes != 0)
-      {
-        // A headlight, as the one-ray march: central differences of the interpolated volume.
-        m_Gradients += unsigned(__builtin_popcount(unsigned(litLanes)));
-        alignas(32) int scratch[kLanes];
-        Floats          gradient[3] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() };
-        const Floats    at[3] = { sample.position[0], sample.position[1], sample.position[2] };
-        for (int axis = 0; axis < 3; ++axis)
-        {
-          Floats up[3] = { at[0], at[1], at[2] }, down[3] = { at[0], at[1], at[2] };
-          up[axis] = _mm256_add_ps(at[axis], one);
-          down[axis] = _mm256_sub_ps(at[axis], one);
-          const Floats d = _mm256_sub_ps(volume.Sample(up[0], up[1], up[2], scratch), volume.Sample(down[0], down[1], down[2], scratch));
-          for (int c = 0; c < 3; ++c)
-          {
-            gradient[c] = _mm256_fmadd_ps(d, Set(difference[axis][c]), gradient[c]);
-          }
-        }
-        const Floats norm = _mm256_sqrt_ps(_mm256_fmadd_ps(gradient[0], gradient[0],
-                                                             _mm256_fmadd_ps(gradient[1], gradient[1], _mm256_mul_ps(gradient[2], gradient[2]))));
-        const Floats shaded = _mm256_and_ps(lit, _mm256_cmp_ps(norm, Set(float(kFlatGradient)), _CMP_GT_OQ));
-        const Floats along = _mm256_fmadd_ps(gradient[0], view[0], _mm256_fmadd_ps(gradient[1], view[1], _mm256_mul_ps(gradient[2], view[2])));
-        const Floats cosine = _mm256_div_ps(_mm256_andnot_ps(signMask, along), _mm256_max_ps(norm, Set(float(kFlatGradient))));
-        const Lighting & light = m_Settings.lighting;
-        const Floats     shade = _mm256_fmadd_ps(Set(float(light.diffuse)), cosine, Set(float(light.ambient)));
-        // cosine^power for a whole power, by squaring (RenderWith sends other powers one ray at a time).
-        Floats raised = one, square = cosine;
-        for (auto power = static_cast<unsigned long>(light.specularPower); power > 0; power >>= 1)
-        {
-          raised = (power & 1) ? _mm256_mul_ps(raised, square) : raised;
-          square = _mm256_mul_ps(square, square);
-        }
-        const Floats specular = _mm256_mul_ps(_mm256_mul_ps(Set(float(light.specular)), raised), segmentAlpha);
-        for (int c = 0; c < 3; ++c)
-        {
-          colour[c] = _mm256_blendv_ps(colour[c], _mm256_fmadd_ps(colour[c], shade, specular), shaded);
-        }
-      }
+      Shade(sample, active, segment);
     }
-    const Floats transparency = _mm256_and_ps(active, _mm256_sub_ps(one, alpha));
-    red = _mm256_fmadd_ps(transparency, colour[0], red);
-    green = _mm256_fmadd_ps(transparency, colour[1], green);
-    blue = _mm256_fmadd_ps(transparency, colour[2], blue);
-    alpha = _mm256_fmadd_ps(transparency, segmentAlpha, alpha);
+    // Front to back.
+    const Floats transparency = _mm256_and_ps(active, _mm256_sub_ps(one, lanes.alpha));
+    lanes.red = _mm256_fmadd_ps(transparency, segment.colour[0], lanes.red);
+    lanes.green = _mm256_fmadd_ps(transparency, segment.colour[1], lanes.green);
+    lanes.blue = _mm256_fmadd_ps(transparency, segment.colour[2], lanes.blue);
+    lanes.alpha = _mm256_fmadd_ps(transparency, segment.alpha, lanes.alpha);
     const auto keep = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, active); };
-    keep(previous.value, value.value);
-    keep(previous.extinctionHigh, value.extinctionHigh);
-    keep(previous.extinctionRest, value.extinctionRest);
-    keep(tPrevious, t);
-    finished = _mm256_or_ps(finished, _mm256_and_ps(active, _mm256_or_ps(_mm256_cmp_ps(t, exit, _CMP_GE_OQ),
-                                                                           _mm256_cmp_ps(alpha, stop, _CMP_GE_OQ))));
-    ++k;
-    // Empty space: when every running lane's sample lies in an empty cell, jump all of them to
-    // the last lattice point that is still inside every one of those cells or their empty
-    // macro-cells (and before any waiting lane's start); the segments skipped have no opacity.
-    const unsigned running = unsigned(_mm256_movemask_ps(_mm256_andnot_ps(finished, started)));
-    if (!m_Settings.emptySpaceSkipping || running == 0)
+    keep(lanes.previous.value, value.value);
+    keep(lanes.previous.extinctionHigh, value.extinctionHigh);
+    keep(lanes.previous.extinctionRest, value.extinctionRest);
+    keep(lanes.tPrevious, t);
+    lanes.finished = _mm256_or_ps(lanes.finished, _mm256_and_ps(active, _mm256_or_ps(_mm256_cmp_ps(t, m_Exit, _CMP_GE_OQ),
+                                                                                       _mm256_cmp_ps(lanes.alpha, stop, _CMP_GE_OQ))));
+    ++lanes.k;
+    if (m_Settings.emptySpaceSkipping)
     {
-      continue;
-    }
-    long long target = std::numeric_limits<long long>::max();
-    for (int lane = 0; lane < kLanes && target >= k; ++lane)
-    {
-      if (!(running >> lane & 1u))
-      {
-        if (!done[lane] && !((unsigned(_mm256_movemask_ps(finished)) >> lane) & 1u))
-        {
-          target = std::min(target, static_cast<long long>(firstLattice[lane]) - 1); // waiting to start
-        }
-        continue;
-      }
-      const auto cell = std::size_t(sample.cell[lane]);
-      if (!m_EmptyCell[cell])
-      {
-        target = std::numeric_limits<long long>::min();
-        break;
-      }
-      const std::array<std::size_t, 3> c{ cell % m_Cells[0], (cell / m_Cells[0]) % m_Cells[1], cell / (m_Cells[0] * m_Cells[1]) };
-      const double leave = std::min(LeaveEmpty(indexRays[std::size_t(lane)], c), double(tExit[lane]));
-      target = std::min(target, LatticeBelow(leave, step));
-    }
-    if (target >= k && target != std::numeric_limits<long long>::max())
-    {
-      k = target;
-      const Floats jump = lattice(k);
-      const Floats moved = _mm256_andnot_ps(finished, started);
-      Fetched      at;
-      fetch(jump, at);
-      const PreparedLanes landed = tables.Prepare(at.value);
-      const auto place = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, moved); };
-      place(previous.value, landed.value);
-      place(previous.extinctionHigh, landed.extinctionHigh);
-      place(previous.extinctionRest, landed.extinctionRest);
-      place(tPrevious, jump);
-      samples += unsigned(__builtin_popcount(running));
-      ++k;
-      fetch(lattice(k), fetched[now]); // the sample in flight was for the lattice point before the jump
+      samples += SkipEmptySpace(sample, started, lanes, fetched[now]);
     }
   }
-  m_Samples += samples;
+  m_Caster.m_Samples += samples;
   alignas(32) float out[4][kLanes];
-  _mm256_store_ps(out[0], red);
-  _mm256_store_ps(out[1], green);
-  _mm256_store_ps(out[2], blue);
-  _mm256_store_ps(out[3], alpha);
-  for (std::size_t lane = 0; lane < count; ++lane)
+  _mm256_store_ps(out[0], lanes.red);
+  _mm256_store_ps(out[1], lanes.green);
+  _mm256_store_ps(out[2], lanes.blue);
+  _mm256_store_ps(out[3], lanes.alpha);
+  for (std::size_t lane = 0; lane < m_Count; ++lane)
   {
     for (int c = 0; c < 4; ++c)
     {
       pixels[lane][c] = out[c][lane];
     }
+  }
+}
+
+template <typename TLanes>
+TFAD_AVX2 typename PacketMarch<TLanes>::Segment
+PacketMarch<TLanes>::Classify(const PreparedLanes & front, const PreparedLanes & back, Floats length, Floats active) const
+{
+  // Pre-integrated, or the TF at the middle where front and back (nearly) agree.
+  const Floats signMask = Set(-0.0f);
+  const Floats span = _mm256_sub_ps(back.value, front.value);
+  const Floats extinction = _mm256_add_ps(_mm256_sub_ps(back.extinctionHigh, front.extinctionHigh),
+                                          _mm256_sub_ps(back.extinctionRest, front.extinctionRest));
+  const Floats flat = _mm256_cmp_ps(_mm256_andnot_ps(signMask, span), Set(1e-2f), _CMP_LT_OQ);
+  const Floats moving = _mm256_cmp_ps(_mm256_andnot_ps(signMask, extinction), Set(1e-12f), _CMP_GT_OQ);
+  Segment      segment{ _mm256_setzero_ps(), { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() } };
+  if (_mm256_movemask_ps(_mm256_and_ps(moving, active)) != 0)
+  {
+    segment.alpha = _mm256_and_ps(moving, OpacityOf(_mm256_mul_ps(_mm256_div_ps(extinction, span), length)));
+    const Floats scale = _mm256_and_ps(moving, _mm256_div_ps(segment.alpha, extinction));
+    Floats       frontIntegral[3], backIntegral[3];
+    m_Tables.ColourIntegral(front.value, frontIntegral);
+    m_Tables.ColourIntegral(back.value, backIntegral);
+    for (int c = 0; c < 3; ++c)
+    {
+      segment.colour[c] = _mm256_mul_ps(_mm256_sub_ps(backIntegral[c], frontIntegral[c]), scale);
+    }
+  }
+  if (_mm256_movemask_ps(_mm256_and_ps(flat, active)) != 0)
+  {
+    Floats pointColour[3], tau;
+    m_Tables.PointAt(_mm256_mul_ps(Set(0.5f), _mm256_add_ps(back.value, front.value)), pointColour, tau);
+    const Floats pointAlpha = OpacityOf(_mm256_mul_ps(tau, length));
+    for (int c = 0; c < 3; ++c)
+    {
+      segment.colour[c] = _mm256_blendv_ps(segment.colour[c], _mm256_mul_ps(pointColour[c], pointAlpha), flat);
+    }
+    segment.alpha = _mm256_blendv_ps(segment.alpha, pointAlpha, flat);
+  }
+  return segment;
+}
+
+template <typename TLanes>
+TFAD_AVX2 void
+PacketMarch<TLanes>::Shade(const Fetched & sample, Floats active, Segment & segment)
+{
+  const Floats lit = _mm256_and_ps(active, _mm256_cmp_ps(segment.alpha, _mm256_setzero_ps(), _CMP_GT_OQ));
+  const int    litLanes = _mm256_movemask_ps(lit);
+  if (litLanes == 0)
+  {
+    return;
+  }
+  // A headlight, as the one-ray march: central differences of the interpolated volume.
+  m_Caster.m_Gradients += unsigned(__builtin_popcount(unsigned(litLanes)));
+  const Floats    one = Set(1.0f), signMask = Set(-0.0f);
+  alignas(32) int scratch[kLanes];
+  Floats          gradient[3] = { _mm256_setzero_ps(), _mm256_setzero_ps(), _mm256_setzero_ps() };
+  const Floats    at[3] = { sample.position[0], sample.position[1], sample.position[2] };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    Floats up[3] = { at[0], at[1], at[2] }, down[3] = { at[0], at[1], at[2] };
+    up[axis] = _mm256_add_ps(at[axis], one);
+    down[axis] = _mm256_sub_ps(at[axis], one);
+    const Floats d = _mm256_sub_ps(m_Volume.Sample(up[0], up[1], up[2], scratch), m_Volume.Sample(down[0], down[1], down[2], scratch));
+    for (int c = 0; c < 3; ++c)
+    {
+      gradient[c] = _mm256_fmadd_ps(d, Set(m_Difference[axis][c]), gradient[c]);
+    }
+  }
+  const Floats norm = _mm256_sqrt_ps(_mm256_fmadd_ps(gradient[0], gradient[0],
+                                                       _mm256_fmadd_ps(gradient[1], gradient[1], _mm256_mul_ps(gradient[2], gradient[2]))));
+  const Floats shaded = _mm256_and_ps(lit, _mm256_cmp_ps(norm, Set(float(RayCaster::kFlatGradient)), _CMP_GT_OQ));
+  const Floats along = _mm256_fmadd_ps(gradient[0], m_View[0], _mm256_fmadd_ps(gradient[1], m_View[1], _mm256_mul_ps(gradient[2], m_View[2])));
+  const Floats cosine = _mm256_div_ps(_mm256_andnot_ps(signMask, along), _mm256_max_ps(norm, Set(float(RayCaster::kFlatGradient))));
+  const Lighting & light = m_Settings.lighting;
+  const Floats     shade = _mm256_fmadd_ps(Set(float(light.diffuse)), cosine, Set(float(light.ambient)));
+  // cosine^power for a whole power, by squaring (RenderWith sends other powers one ray at a time).
+  Floats raised = one, square = cosine;
+  for (auto power = static_cast<unsigned long>(light.specularPower); power > 0; power >>= 1)
+  {
+    raised = (power & 1) ? _mm256_mul_ps(raised, square) : raised;
+    square = _mm256_mul_ps(square, square);
+  }
+  const Floats specular = _mm256_mul_ps(_mm256_mul_ps(Set(float(light.specular)), raised), segment.alpha);
+  for (int c = 0; c < 3; ++c)
+  {
+    segment.colour[c] = _mm256_blendv_ps(segment.colour[c], _mm256_fmadd_ps(segment.colour[c], shade, specular), shaded);
+  }
+}
+
+template <typename TLanes>
+TFAD_AVX2 unsigned
+PacketMarch<TLanes>::SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight) const
+{
+  const unsigned running = unsigned(_mm256_movemask_ps(_mm256_andnot_ps(lanes.finished, started)));
+  if (running == 0)
+  {
+    return 0;
+  }
+  const long long target = EmptyUntil(sample, running, lanes.finished, lanes.k);
+  if (target < lanes.k || target == std::numeric_limits<long long>::max())
+  {
+    return 0;
+  }
+  lanes.k = target;
+  const Floats jump = Lattice(lanes.k);
+  const Floats moved = _mm256_andnot_ps(lanes.finished, started);
+  Fetched      at;
+  Fetch(jump, at);
+  const PreparedLanes landed = m_Tables.Prepare(at.value);
+  const auto place = [&](Floats & kept, Floats fresh) TFAD_AVX2 { kept = _mm256_blendv_ps(kept, fresh, moved); };
+  place(lanes.previous.value, landed.value);
+  place(lanes.previous.extinctionHigh, landed.extinctionHigh);
+  place(lanes.previous.extinctionRest, landed.extinctionRest);
+  place(lanes.tPrevious, jump);
+  ++lanes.k;
+  Fetch(Lattice(lanes.k), inFlight); // the sample in flight was for the lattice point before the jump
+  return unsigned(__builtin_popcount(running));
+}
+
+template <typename TLanes>
+TFAD_AVX2 long long
+PacketMarch<TLanes>::EmptyUntil(const Fetched & sample, unsigned running, Floats finished, long long k) const
+{
+  const auto &          cells = m_Caster.m_Cells;
+  const unsigned        finishedLanes = unsigned(_mm256_movemask_ps(finished));
+  long long             target = std::numeric_limits<long long>::max();
+  for (int lane = 0; lane < kLanes && target >= k; ++lane)
+  {
+    if (!(running >> lane & 1u))
+    {
+      if (!m_Done[lane] && !((finishedLanes >> lane) & 1u))
+      {
+        target = std::min(target, static_cast<long long>(m_FirstLattice[lane]) - 1); // waiting to start
+      }
+      continue;
+    }
+    const auto cell = std::size_t(sample.cell[lane]);
+    if (!m_Caster.m_EmptyCell[cell])
+    {
+      return std::numeric_limits<long long>::min();
+    }
+    const std::array<std::size_t, 3> c{ cell % cells[0], (cell / cells[0]) % cells[1], cell / (cells[0] * cells[1]) };
+    const double leave = std::min(m_Caster.LeaveEmpty(m_IndexRays[std::size_t(lane)], c), double(m_TExit[lane]));
+    target = std::min(target, LatticeBelow(leave, m_Step));
+  }
+  return target;
+}
+
+TFAD_AVX2 void
+RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const
+{
+  if (m_Interblock)
+  {
+    const PacketBlocks volume(*m_Interblock, m_Cells);
+    PacketMarch<PacketBlocks>(*this, volume, rays, count).Run(pixels);
+  }
+  else
+  {
+    const PacketVolume volume(*m_Trilinear, m_Geometry.size, m_Cells);
+    PacketMarch<PacketVolume>(*this, volume, rays, count).Run(pixels);
   }
 }
 

@@ -3,8 +3,11 @@
 # Each module folder declares itself in tfad-module.cmake, as ITK's itk-module.cmake does:
 #   tfad_module_declaration(tfadSidecar
 #     DESCRIPTION "..."
-#     DEPENDS tfadCommon ...        # the TFAD modules its public headers and sources use
-#     TEST_DEPENDS tfadDICOM ...)   # the further TFAD modules its tests use
+#     DEPENDS tfadCommon ...            # the TFAD modules its public headers use
+#     PRIVATE_DEPENDS tfadEntropy ...   # those only its sources use
+#     TEST_DEPENDS tfadDICOM ...)       # the further TFAD modules its tests use
+# INTERNAL marks a module whose headers are no one's public API (its library is exported, for
+# the static libraries that link it, but its headers are not installed).
 # The top-level CMakeLists.txt adds the modules in the order of the data flow with
 # tfad_add_module; Testing/Layering reads the same declarations and that order.
 #
@@ -27,10 +30,10 @@ target_link_libraries(tfadITK INTERFACE ${ITK_LIBRARIES})
 set_target_properties(tfadITK PROPERTIES EXPORT_NAME ITK)
 install(TARGETS tfadITK EXPORT TFADTargets)
 
-# The declaration (in a module's tfad-module.cmake): sets TFAD_MODULE_NAME, _DESCRIPTION,
-# _DEPENDS and _TEST_DEPENDS for the module's CMakeLists.txt.
+# The declaration (in a module's tfad-module.cmake): sets TFAD_MODULE_NAME, _INTERNAL,
+# _DESCRIPTION, _DEPENDS, _PRIVATE_DEPENDS and _TEST_DEPENDS for the module's CMakeLists.txt.
 macro(tfad_module_declaration name)
-  cmake_parse_arguments(TFAD_MODULE "" "DESCRIPTION" "DEPENDS;TEST_DEPENDS" ${ARGN})
+  cmake_parse_arguments(TFAD_MODULE "INTERNAL" "DESCRIPTION" "DEPENDS;PRIVATE_DEPENDS;TEST_DEPENDS" ${ARGN})
   set(TFAD_MODULE_NAME ${name})
 endmacro()
 
@@ -45,14 +48,17 @@ function(tfad_module_target name)
   cmake_parse_arguments(M "" "" "LIBRARIES;PRIVATE_LIBRARIES" ${ARGN})
   target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${TFAD_INSTALL_INCLUDE_DIR}>)
-  target_link_libraries(${name} PUBLIC ${TFAD_MODULE_DEPENDS} ${M_LIBRARIES} PRIVATE ${M_PRIVATE_LIBRARIES})
+  target_link_libraries(${name} PUBLIC ${TFAD_MODULE_DEPENDS} ${M_LIBRARIES}
+                                PRIVATE ${TFAD_MODULE_PRIVATE_DEPENDS} ${M_PRIVATE_LIBRARIES})
   target_compile_options(${name} PRIVATE ${TFAD_WARNINGS})
   string(REGEX REPLACE "^tfad" "" exportName ${name})
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${exportName})
   add_library(TFAD::${exportName} ALIAS ${name})
   install(TARGETS ${name} EXPORT TFADTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-  file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h)
-  install(FILES ${headers} DESTINATION ${TFAD_INSTALL_INCLUDE_DIR})
+  if(NOT TFAD_MODULE_INTERNAL)
+    file(GLOB headers ${CMAKE_CURRENT_SOURCE_DIR}/include/*.h)
+    install(FILES ${headers} DESTINATION ${TFAD_INSTALL_INCLUDE_DIR})
+  endif()
 endfunction()
 
 # tfad_module(SOURCES ... [LIBRARIES ...] [PRIVATE_LIBRARIES ...]): the declared module's
@@ -86,5 +92,5 @@ function(tfad_module_test)
   endif()
   cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
   tfad_test_executable(${TFAD_MODULE_NAME}Tests SOURCES ${T_SOURCES}
-                       DEPENDS ${TFAD_MODULE_NAME} ${TFAD_MODULE_TEST_DEPENDS} ${T_LIBRARIES})
+                       DEPENDS ${TFAD_MODULE_NAME} ${TFAD_MODULE_PRIVATE_DEPENDS} ${TFAD_MODULE_TEST_DEPENDS} ${T_LIBRARIES})
 endfunction()

@@ -35,7 +35,8 @@ target_link_libraries(tfadOcclusionCeiling PRIVATE tfadExperiment)
 target_include_directories(tfadOcclusionCeiling PRIVATE ${PROJECT_SOURCE_DIR}/Modules/LOD/LevelSelection/src)
 # What context modelling could gain on the codec's transform (docs/Codec.md): a measurement too.
 add_executable(tfadCodingCeiling tfadCodingCeiling.cxx)
-target_link_libraries(tfadCodingCeiling PRIVATE tfadSidecar tfadITKBridge)
+target_link_libraries(tfadCodingCeiling PRIVATE tfadSidecar tfadEntropy tfadITKBridge)
+target_include_directories(tfadCodingCeiling PRIVATE ${PROJECT_SOURCE_DIR}/Modules/Codec/Sidecar/src) # the block coder
 target_compile_definitions(tfadCodingCeiling PRIVATE TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}")
 # Fast's calibration against HQ (docs/Lod.md): a measurement too.
 add_executable(tfadFastFit tfadFastFit.cxx)

@@ -3,14 +3,16 @@
 bridge includes ITK.
 
 Each module declares itself in its folder's tfad-module.cmake (tfad_module_declaration: the
-library's name, DEPENDS, TEST_DEPENDS); the top-level CMakeLists.txt adds the modules in the
-order of the data flow (tfad_add_module). The check fails when
+library's name, INTERNAL, DEPENDS, PRIVATE_DEPENDS, TEST_DEPENDS); the top-level CMakeLists.txt
+adds the modules in the order of the data flow (tfad_add_module). The check fails when
 - a module folder has no declaration, or one the top-level CMakeLists.txt does not add,
 - a library is not named after its folder (tfad<Folder>),
-- a module depends (DEPENDS or TEST_DEPENDS) on one that is not a declared module, or (DEPENDS)
-  on one that the data flow does not place before it,
-- a source or header includes a TFAD header of a module it does not depend on (directly or
-  through others; a test also through its TEST_DEPENDS),
+- a module depends on one that is not a declared module, or (DEPENDS, PRIVATE_DEPENDS) on one
+  that the data flow does not place before it,
+- a module whose headers are installed depends publicly on an INTERNAL one (whose are not),
+- a file includes a TFAD header of a module it does not depend on: a public header through
+  DEPENDS (directly or through others), a source also through PRIVATE_DEPENDS, a test also
+  through TEST_DEPENDS,
 - a file that cannot reach the ITK bridge includes an ITK header.
 `--self-test` runs the check on a small made-up tree with one breach of each kind.
 """
@@ -47,7 +49,8 @@ def module_folders(root):
 
 
 def declaration(root, folder):
-    """(name, depends, test_depends) from the folder's tfad-module.cmake, or None."""
+    """(name, internal, depends, private_depends, test_depends) from the folder's
+    tfad-module.cmake, or None."""
     path = os.path.join(root, folder, "tfad-module.cmake")
     if not os.path.isfile(path):
         return None
@@ -57,40 +60,47 @@ def declaration(root, folder):
     if not match:
         return None
     words = match.group(2).split()
-    lists, current = {"DEPENDS": [], "TEST_DEPENDS": []}, None
+    lists, current = {"DEPENDS": [], "PRIVATE_DEPENDS": [], "TEST_DEPENDS": []}, None
     for word in words:
-        if word in ("DEPENDS", "TEST_DEPENDS", "DESCRIPTION"):
+        if word in ("DEPENDS", "PRIVATE_DEPENDS", "TEST_DEPENDS", "DESCRIPTION"):
             current = word
+        elif word == "INTERNAL":
+            current = None
         elif current in lists:
             lists[current].append(word)
-    return match.group(1), lists["DEPENDS"], lists["TEST_DEPENDS"]
+    return (match.group(1), "INTERNAL" in words, lists["DEPENDS"], lists["PRIVATE_DEPENDS"],
+            lists["TEST_DEPENDS"])
 
 
 def check(root):
     problems = []
     order = data_flow(root)
     rank = {folder: i for i, folder in enumerate(order)}
-    modules = {}  # library -> (folder, depends, test_depends)
+    modules = {}  # library -> (folder, internal, depends, private_depends, test_depends)
     for folder in module_folders(root):
         declared = declaration(root, folder)
         if declared is None:
             problems.append(f"{folder}: no tfad-module.cmake with a tfad_module_declaration")
             continue
-        name, depends, test_depends = declared
+        name = declared[0]
         if folder not in rank:
             problems.append(f"{folder}: not placed in the data flow (no tfad_add_module in CMakeLists.txt)")
         if name != "tfad" + os.path.basename(folder):
             problems.append(f"{folder}: the library {name} is not named after its folder (tfad{os.path.basename(folder)})")
-        modules[name] = (folder, depends, test_depends)
+        modules[name] = (folder,) + declared[1:]
 
-    for name, (folder, depends, test_depends) in modules.items():
-        for target in depends + test_depends:
+    for name, (folder, internal, depends, private_depends, test_depends) in modules.items():
+        for target in depends + private_depends + test_depends:
             if target not in modules:
                 problems.append(f"{folder}: depends on {target}, which is not a declared module")
-        for target in depends:
+        for target in depends + private_depends:
             target_folder = modules.get(target, (None,))[0]
             if folder in rank and target_folder in rank and rank[target_folder] >= rank[folder]:
                 problems.append(f"{folder} depends on {target_folder}, which comes after it in the data flow")
+        for target in depends:
+            if not internal and target in modules and modules[target][1]:
+                problems.append(f"{folder}: its installed headers depend on {target}, which is INTERNAL "
+                                "(make it a PRIVATE_DEPENDS)")
 
     def closure(starts):
         seen, stack = set(), list(starts)
@@ -98,25 +108,26 @@ def check(root):
             library = stack.pop()
             if library in modules and library not in seen:
                 seen.add(library)
-                stack.extend(modules[library][1])
+                stack.extend(modules[library][2])
         return seen
 
     owner = {}
-    for name, (folder, _, _) in modules.items():
+    for name, (folder, *_) in modules.items():
         include = os.path.join(root, folder, "include")
         for header in os.listdir(include) if os.path.isdir(include) else ():
             owner[header] = name
-    for name, (folder, depends, test_depends) in modules.items():
-        library_reach = closure([name])
-        test_reach = closure([name] + test_depends)
+    for name, (folder, internal, depends, private_depends, test_depends) in modules.items():
+        public_reach = closure([name])
+        source_reach = closure([name] + private_depends)
+        test_reach = closure([name] + private_depends + test_depends)
         for directory, _, files in os.walk(os.path.join(root, folder)):
             for file_name in files:
                 if not file_name.endswith((".h", ".cxx", ".hxx")):
                     continue
                 file = os.path.join(directory, file_name)
                 relative = os.path.relpath(file, root)
-                is_test = os.sep + "test" + os.sep in file
-                reachable = test_reach if is_test else library_reach
+                part = os.path.relpath(directory, os.path.join(root, folder)).split(os.sep)[0]
+                reachable = {"test": test_reach, "include": public_reach}.get(part, source_reach)
                 for included in INCLUDE.findall(open(file, errors="replace").read()):
                     if included.startswith("itk") and BRIDGE not in reachable:
                         problems.append(f"{relative}: includes the ITK header {included} outside the ITK bridge")
@@ -143,14 +154,20 @@ def self_test():
         module("Modules/LOD/LevelSelection", "tfadLevelSelection DEPENDS tfadCommon", "tfadLevelSelection.h")
         module("Modules/Core/Phantoms", "tfadPhantoms DEPENDS tfadSidecar", "tfadPhantoms.h")
         module("Modules/Metrics/Quality", "tfadMetrics", "tfadMetrics.h")
+        module("Modules/Codec/Entropy", "tfadEntropy INTERNAL", "tfadEntropy.h")
+        module("Modules/Codec/Wavelet", "tfadWavelet DEPENDS tfadEntropy PRIVATE_DEPENDS tfadCommon", "tfadWavelet.h",
+               '#include "tfadCommon.h"\n')
         write("Modules/IO/Images/include/tfadImages.h", "\n")
         write("CMakeLists.txt", "".join(f"tfad_add_module(Modules/{m})\n" for m in
-                                        ("Core/Common", "Core/Phantoms", "Codec/Sidecar", "LOD/LevelSelection")))
+                                        ("Core/Common", "Core/Phantoms", "Codec/Entropy", "Codec/Wavelet",
+                                         "Codec/Sidecar", "LOD/LevelSelection")))
         found, _ = check(root)
     expected = ["includes the ITK header itkImage.h", "includes tfadLevelSelection.h of Modules/LOD/LevelSelection",
                 "Modules/Core/Phantoms depends on Modules/Codec/Sidecar", "Modules/Metrics/Quality: not placed",
                 "the library tfadMetrics is not named after its folder", "depends on tfadNowhere, which is not a declared",
-                "Modules/IO/Images: no tfad-module.cmake"]
+                "Modules/IO/Images: no tfad-module.cmake",
+                "Modules/Codec/Wavelet: its installed headers depend on tfadEntropy, which is INTERNAL",
+                "Modules/Codec/Wavelet/include/tfadWavelet.h: includes tfadCommon.h of Modules/Core/Common"]
     missing = [e for e in expected if not any(e in p for p in found)]
     for e in missing:
         print("self-test: not found:", e)

@@ -1,2 +1,2 @@
-tfad_module_declaration(tfadEntropy
-  DESCRIPTION "rANS entropy coding of wavelet coefficients")
+tfad_module_declaration(tfadEntropy INTERNAL
+  DESCRIPTION "rANS entropy coding of wavelet coefficients (the codec's own: its headers are not installed)")

@@ -1,7 +1,7 @@
 #ifndef tfadSidecarFormat_h
 #define tfadSidecarFormat_h
 
-#include "tfadBlockCoder.h"
+#include "tfadSegments.h"
 #include "tfadBlockMetadata.h"
 #include "tfadImageGeometry.h"
 #include "tfadStoredValueEncoding.h"

@@ -1,7 +1,7 @@
 #ifndef tfadSidecarReader_h
 #define tfadSidecarReader_h
 
-#include "tfadBlockCoder.h"
+#include "tfadSegments.h"
 #include "tfadByteSource.h"
 #include "tfadBlockGrid.h"
 #include "tfadBlockMetadata.h"
@@ -18,6 +18,8 @@
 
 namespace tfad
 {
+class CodeBook;
+
 /** \brief Random access to a `.tfad` sidecar.
  *
  * Opening reads and checks the header, the tables, the block index and the block
@@ -156,7 +158,7 @@ private:
   std::string                  m_Path;
   sidecar::Header              m_Header;
   BlockGrid                    m_Grid;
-  CodeBook                     m_Book;
+  std::unique_ptr<const CodeBook> m_Book; ///< private to the codec (src/tfadBlockCoder.h)
   std::vector<std::uint16_t>   m_SegmentLengths;
   std::vector<std::uint64_t>   m_BlockOffsets; ///< from the start of the file
   std::vector<BlockMetadata>   m_Metadata;

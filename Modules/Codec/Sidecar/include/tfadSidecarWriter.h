@@ -1,7 +1,7 @@
 #ifndef tfadSidecarWriter_h
 #define tfadSidecarWriter_h
 
-#include "tfadBlockCoder.h"
+#include "tfadSegments.h"
 #include "tfadBlockMetadata.h"
 #include "tfadImageGeometry.h"
 #include "tfadLevel.h"

@@ -1,5 +1,7 @@
 #include "tfadSidecarReader.h"
 
+#include "tfadBlockCoder.h"
+
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
 #include "tfadMemoryLimit.h"
@@ -113,7 +115,7 @@ SidecarReader::ReadTables()
   }
   const std::vector<std::uint8_t> tables =
     sidecar::Inflate(tablesDeflated.data(), tablesDeflated.size(), tableBytes, path, "tables");
-  m_Book = CodeBook::Parse(tables.data(), tables.size(), path);
+  m_Book = std::make_unique<const CodeBook>(CodeBook::Parse(tables.data(), tables.size(), path));
 }
 
 void
@@ -321,7 +323,7 @@ SidecarReader::DecodeQuantized(const std::uint8_t * buffer, const SegmentPlaceme
   }
   std::size_t       failed = 0;
   const PartProblem problem =
-    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, m_Book, coefficients, &failed);
+    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, *m_Book, coefficients, &failed);
   if (!problem.text.empty())
   {
     const Segment & segment = kSegments[failed];

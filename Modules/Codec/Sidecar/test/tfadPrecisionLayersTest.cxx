@@ -1,5 +1,6 @@
 // Precision layers: every (level, precision) a block can be read at decodes to the stated
 // reconstruction, reads exactly its segments, and the coarse layers are the WQ quantiser.
+#include "tfadBlockCoder.h"
 #include "tfadCoefficientCoder.h"
 #include "tfadCrc32c.h"
 #include "tfadLifting53.h"

@@ -1,6 +1,6 @@
 #include "tfadSelectionDecoding.h"
 
-#include "tfadBlockCoder.h"
+#include "tfadSegments.h"
 #include "tfadLifting53.h"
 #include "tfadParallel.h"
 

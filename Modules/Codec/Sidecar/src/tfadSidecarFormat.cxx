@@ -76,6 +76,7 @@ constexpr std::size_t kSectionTable = 288;
 constexpr std::size_t kLayerShifts = 384;
 constexpr std::size_t kFlags = 390;
 constexpr std::size_t kAttributes = 392;
+constexpr std::size_t kReservedEnd = 408; ///< the version 3 fields end here; then reserved bytes
 constexpr std::uint8_t kResampledFlag = 1;
 constexpr std::size_t kHeaderCrc = kHeaderSize - 4;
 } // namespace
@@ -159,6 +160,23 @@ SerializeHeader(const Header & h)
 namespace
 {
 /** \brief Reads a header's fields in the order they are checked, each refusal a CodecError naming the file. */
+/** The characters of the DICOM value representations the header's text goes into (PS3.5 6.2). */
+bool
+IsCodeStringCharacter(char c)
+{
+  return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == ' ' || c == '_';
+}
+bool
+IsUidCharacter(char c)
+{
+  return (c >= '0' && c <= '9') || c == '.';
+}
+bool
+IsLongStringCharacter(char c)
+{
+  return c >= 0x20 && c <= 0x7e && c != '\\';
+}
+
 class HeaderParser
 {
 public:
@@ -178,6 +196,9 @@ public:
   void ParseSections(Header & h) const;
 
 private:
+  /** A zero-padded text field whose characters `allowed` takes, zeros after its end. */
+  std::string TextField(const char * name, std::size_t at, std::size_t width, bool (*allowed)(char)) const;
+
   ConstBytes          m_In;
   std::uint64_t       m_FileSize;
   const std::string & m_File;
@@ -221,6 +242,14 @@ HeaderParser::ParseEncoding(Header & h) const
   e.bitsAllocated = in.Get<std::uint8_t>(kBitsAllocatedAt);
   e.bitsStored = in.Get<std::uint8_t>(kBitsStoredAt);
   e.highBit = in.Get<std::uint8_t>(kHighBitAt);
+  for (const auto & [name, at] : { std::pair{ "signed", kSignedAt }, std::pair{ "padding", kHasPaddingAt } })
+  {
+    if (in.Get<std::uint8_t>(at) > 1)
+    {
+      Fail(CodecErrorCode::Corrupt, std::string("the ") + name + " flag is " + std::to_string(in.Get<std::uint8_t>(at)) +
+                                      ", not 0 or 1");
+    }
+  }
   e.isSigned = in.Get<std::uint8_t>(kSignedAt) != 0;
   if (in.Get<std::uint8_t>(kHasPaddingAt) != 0)
   {
@@ -234,16 +263,38 @@ HeaderParser::ParseEncoding(Header & h) const
   }
   e.rescaleSlope = in.Get<double>(kSlopeAt);
   e.rescaleIntercept = in.Get<double>(kInterceptAt);
-  if (!(std::isfinite(e.rescaleSlope) && e.rescaleSlope != 0 && std::isfinite(e.rescaleIntercept)))
+  if (const std::string problem = RescaleProblem(e); !problem.empty())
   {
-    std::ostringstream text;
-    text << "rescale slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept
-         << ": the slope must be finite and not 0, the intercept finite";
-    Fail(CodecErrorCode::Corrupt, text.str());
+    Fail(CodecErrorCode::Corrupt, problem);
   }
-  e.rescaleType = in.Text(kRescaleTypeAt, kRescaleTypeWidth);
-  h.modality = in.Text(kModalityAt, kModalityWidth);
-  h.seriesInstanceUID = in.Text(kSeriesUidAt, kSeriesUidWidth);
+  // Text that goes into DICOM: each field in its VR's characters (PS3.5 6.2), so that a
+  // decompressed series is valid DICOM.
+  e.rescaleType = TextField("rescale type", kRescaleTypeAt, kRescaleTypeWidth, IsLongStringCharacter);
+  h.modality = TextField("modality", kModalityAt, kModalityWidth, IsCodeStringCharacter);
+  h.seriesInstanceUID = TextField("series UID", kSeriesUidAt, kSeriesUidWidth, IsUidCharacter);
+}
+
+std::string
+HeaderParser::TextField(const char * name, std::size_t at, std::size_t width, bool (*allowed)(char)) const
+{
+  const std::string text = m_In.Text(at, width);
+  for (std::size_t k = text.size(); k < width; ++k)
+  {
+    if (m_In.Get<std::uint8_t>(at + k) != 0)
+    {
+      Fail(CodecErrorCode::Corrupt, std::string("the ") + name + " field has bytes after its end");
+    }
+  }
+  for (const char c : text)
+  {
+    if (!allowed(c))
+    {
+      std::ostringstream byte;
+      byte << "0x" << std::hex << int(static_cast<unsigned char>(c));
+      Fail(CodecErrorCode::Corrupt, std::string("the ") + name + " holds the byte " + byte.str() + ", which its VR does not allow");
+    }
+  }
+  return text;
 }
 
 void
@@ -284,6 +335,16 @@ HeaderParser::ParseCoding(Header & h) const
     Fail(CodecErrorCode::Corrupt, "unknown flags " + std::to_string(flags));
   }
   h.resampled = (flags & kResampledFlag) != 0;
+  // Reserved bytes are zero; in version 2 files, so are the version 3 fields (flags, attributes).
+  for (std::size_t at = kFlags; at < kHeaderCrc; ++at)
+  {
+    const bool version3Field = at == kFlags || (at >= kAttributes && at < kReservedEnd);
+    if ((!version3Field || h.version < 3) && in.Get<std::uint8_t>(at) != 0)
+    {
+      Fail(CodecErrorCode::Corrupt, "byte " + std::to_string(at) + " is not zero (" +
+                                      (version3Field ? "a version 3 field in a version 2 file" : "reserved") + ")");
+    }
+  }
 }
 
 void

@@ -68,12 +68,28 @@ protected:
     return OpenAndDecode(damaged);
   }
 
+  /** Changes header bytes (offset, value) and repairs the header CRC, so only they are wrong. */
+  std::string WithHeaderFields(const std::vector<std::pair<std::size_t, std::uint8_t>> & changes)
+  {
+    Bytes copy = bytes;
+    for (const auto & [offset, value] : changes)
+    {
+      copy[offset] = value;
+    }
+    return WithRepairedHeader(std::move(copy));
+  }
+
   /** Changes a header field and repairs the header CRC, so only the field is wrong. */
   template <typename T>
   std::string WithHeaderField(std::size_t offset, T value)
   {
     Bytes copy = bytes;
     std::memcpy(copy.data() + offset, &value, sizeof(T));
+    return WithRepairedHeader(std::move(copy));
+  }
+
+  std::string WithRepairedHeader(Bytes copy)
+  {
     const std::uint32_t crc = tfad::Crc32c(copy.data(), tfad::sidecar::kHeaderSize - 4);
     std::memcpy(copy.data() + tfad::sidecar::kHeaderSize - 4, &crc, 4);
     return With(copy);
@@ -168,10 +184,28 @@ TEST_F(SidecarCorruption, HeaderValuesWithARepairedChecksumAreCheckedNotTrusted)
   EXPECT_EQ(WithHeaderField<double>(76 + 24, 0.5),
             file + ": header: geometry: direction [0.5, 1, 0] is not a finite unit vector");
   EXPECT_EQ(WithHeaderField<double>(52, INFINITY), file + ": header: geometry: origin [inf, 20.5, 300] is not finite");
-  EXPECT_EQ(WithHeaderField<double>(156, 0.0),
-            file + ": header: rescale slope 0, intercept -1024: the slope must be finite and not 0, the intercept finite");
-  EXPECT_EQ(WithHeaderField<double>(156, std::nan("")),
-            file + ": header: rescale slope nan, intercept -1024: the slope must be finite and not 0, the intercept finite");
+  const std::string slopeRule = ": the slope must be 1e-09 to 1e+06 in magnitude, the intercept at most 1e+09";
+  EXPECT_EQ(WithHeaderField<double>(156, 0.0), file + ": header: rescale slope 0, intercept -1024" + slopeRule);
+  EXPECT_EQ(WithHeaderField<double>(156, std::nan("")), file + ": header: rescale slope nan, intercept -1024" + slopeRule);
+  // Finite values that decode to nonsense, or hang a render: infinite HU, a volume far off.
+  EXPECT_EQ(WithHeaderField<double>(156, 1e308), file + ": header: rescale slope 1e+308, intercept -1024" + slopeRule);
+  EXPECT_EQ(WithHeaderField<double>(52, 1e300),
+            file + ": header: geometry: origin [1e+300, 20.5, 300] is more than 1e+06 mm from 0");
+  const std::string spacing = WithHeaderField<double>(28, 1e300);
+  EXPECT_EQ(spacing.rfind(file + ": header: geometry: spacing [1e+300, ", 0), 0u) << spacing;
+  EXPECT_NE(spacing.find("] is outside 0.0001 to 1000 mm"), std::string::npos) << spacing;
+  // Flags that are 0 or 1, reserved bytes, and text in its DICOM value representation.
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(152, 2), file + ": header: the signed flag is 2, not 0 or 1");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(153, 2), file + ": header: the padding flag is 2, not 0 or 1");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(391, 1), file + ": header: byte 391 is not zero (reserved)");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(409, 7), file + ": header: byte 409 is not zero (reserved)");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(188, 0xff),
+            file + ": header: the modality holds the byte 0xff, which its VR does not allow");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(204, 'x'),
+            file + ": header: the series UID holds the byte 0x78, which its VR does not allow");
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(188 + 15, 'A'), file + ": header: the modality field has bytes after its end");
+  EXPECT_EQ(WithHeaderFields({ { 8, 2 }, { 390, 1 } }),
+            file + ": header: byte 390 is not zero (a version 3 field in a version 2 file)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(150, 17), file + ": header: stored value encoding: 17 bits stored, high bit 11, 16 allocated");
   // Values the format cannot check on their own: caught by the fingerprint of a whole decode.
   const std::string altered = file + ": data: the decoded volume does not match the fingerprint of the series it was "

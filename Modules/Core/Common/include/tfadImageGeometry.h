@@ -37,9 +37,18 @@ struct ImageGeometry
   }
 };
 
+/** The ranges a scanned volume can have, in mm: from a microscope's voxels to a whole body's
+ *  scan, far inside what a double resolves along a ray of 0.01 mm steps (render loops stay
+ *  bounded, the lattice exact). */
+constexpr double kMinimumSpacing = 1e-4;
+constexpr double kMaximumSpacing = 1e3;
+constexpr double kMaximumExtent = 1e4;     ///< size times spacing along each axis
+constexpr double kMaximumCoordinate = 1e6; ///< of the origin, and of a camera's points
+
 /** What is wrong with a geometry where it enters (DICOM, image files, the sidecar header), or
  *  empty: every size positive, spacing positive and finite, origin finite, axes finite unit
- *  vectors orthogonal to each other (within 1e-3, what DICOM's decimal strings hold). */
+ *  vectors orthogonal to each other (within 1e-3, what DICOM's decimal strings hold), and
+ *  spacing, extent and origin within the ranges above. */
 std::string GeometryProblem(const ImageGeometry & geometry);
 
 } // namespace tfad

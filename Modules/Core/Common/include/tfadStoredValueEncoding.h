@@ -38,6 +38,17 @@ struct StoredValueEncoding
   std::int16_t StoredFromModality(double value) const;
 };
 
+/** Bounds of the rescale a scanner writes (CT: slope 1, intercept -1024; PET: small slopes):
+ *  beyond them modality values leave float's precision or range (RescaleSlope 1e308 gives
+ *  infinities). */
+constexpr double kMaximumRescaleSlope = 1e6;
+constexpr double kMinimumRescaleSlope = 1e-9; ///< in magnitude
+constexpr double kMaximumRescaleIntercept = 1e9;
+
+/** What is wrong with an encoding's rescale, or empty: the slope finite, not 0 and within the
+ *  bounds above in magnitude, the intercept finite and within its bound. */
+std::string RescaleProblem(const StoredValueEncoding & encoding);
+
 } // namespace tfad
 
 #endif

@@ -16,6 +16,14 @@ Finite(const glm::dvec3 & v)
 }
 
 std::string
+Number(double v)
+{
+  std::ostringstream text;
+  text << v;
+  return text.str();
+}
+
+std::string
 Text(const glm::dvec3 & v)
 {
   std::ostringstream text;
@@ -38,6 +46,22 @@ GeometryProblem(const ImageGeometry & g)
   if (!Finite(g.origin))
   {
     return "origin " + Text(g.origin) + " is not finite";
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(g.spacing[a] >= kMinimumSpacing && g.spacing[a] <= kMaximumSpacing))
+    {
+      return "spacing " + Text(g.spacing) + " is outside " + Number(kMinimumSpacing) + " to " + Number(kMaximumSpacing) + " mm";
+    }
+    if (!(double(g.size[std::size_t(a)]) * g.spacing[a] <= kMaximumExtent))
+    {
+      return "an extent of " + Number(double(g.size[std::size_t(a)]) * g.spacing[a]) + " mm along axis " + std::to_string(a) +
+             "; at most " + Number(kMaximumExtent) + " mm";
+    }
+    if (!(std::abs(g.origin[a]) <= kMaximumCoordinate))
+    {
+      return "origin " + Text(g.origin) + " is more than " + Number(kMaximumCoordinate) + " mm from 0";
+    }
   }
   for (const glm::dvec3 & axis : g.axes)
   {

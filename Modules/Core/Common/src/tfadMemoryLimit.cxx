@@ -19,7 +19,8 @@ ParseLimit(const std::string & text)
   unsigned long long  value = 0;
   try
   {
-    value = std::stoull(text, &end);
+    // std::stoull takes "-1" as 2^64 - 1: only digits may start a count.
+    value = std::isdigit(static_cast<unsigned char>(text[0])) ? std::stoull(text, &end) : 0;
   }
   catch (const std::logic_error &)
   {

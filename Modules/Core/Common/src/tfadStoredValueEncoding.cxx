@@ -1,5 +1,7 @@
 #include "tfadStoredValueEncoding.h"
 
+#include <sstream>
+
 #include <algorithm>
 #include <cmath>
 
@@ -44,6 +46,22 @@ StoredValueEncoding::StoredFromModality(double value) const
 {
   const double stored = std::round((value - rescaleIntercept) / rescaleSlope);
   return static_cast<std::int16_t>(std::clamp(stored, double(SmallestStoredValue()), double(LargestStoredValue())));
+}
+
+std::string
+RescaleProblem(const StoredValueEncoding & e)
+{
+  const double slope = std::abs(e.rescaleSlope);
+  if (std::isfinite(slope) && slope >= kMinimumRescaleSlope && slope <= kMaximumRescaleSlope &&
+      std::abs(e.rescaleIntercept) <= kMaximumRescaleIntercept)
+  {
+    return {};
+  }
+  std::ostringstream text;
+  text << "rescale slope " << e.rescaleSlope << ", intercept " << e.rescaleIntercept << ": the slope must be "
+       << kMinimumRescaleSlope << " to " << kMaximumRescaleSlope << " in magnitude, the intercept at most "
+       << kMaximumRescaleIntercept;
+  return text.str();
 }
 
 } // namespace tfad

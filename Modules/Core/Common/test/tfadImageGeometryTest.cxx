@@ -37,4 +37,15 @@ TEST(ImageGeometry, ProblemsAreNamed)
   g.spacing = { 1, 1, 1 };
   g.origin = { 0, 0, INFINITY };
   EXPECT_EQ(tfad::GeometryProblem(g), "origin [0, 0, inf] is not finite");
+  // Finite values no CT has: the render would never end.
+  g.origin = { 0, 0, 1e300 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "origin [0, 0, 1e+300] is more than 1e+06 mm from 0");
+  g.origin = { 0, 0, 0 };
+  g.spacing = { 1, 1e300, 1 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "spacing [1, 1e+300, 1] is outside 0.0001 to 1000 mm");
+  g.spacing = { 1, 1e-300, 1 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "spacing [1, 1e-300, 1] is outside 0.0001 to 1000 mm");
+  g.spacing = { 1, 1, 1 };
+  g.size = { 4, 4, 20000 };
+  EXPECT_EQ(tfad::GeometryProblem(g), "an extent of 20000 mm along axis 2; at most 10000 mm");
 }

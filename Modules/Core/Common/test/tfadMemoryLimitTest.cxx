@@ -41,8 +41,19 @@ TEST(MemoryLimit, ComesFromTheEnvironmentOrTheMachine)
     LimitScope limit("1000");
     EXPECT_EQ(tfad::MemoryLimit(), 1000u);
   }
-  LimitScope limit("lots");
-  EXPECT_THROW(tfad::MemoryLimit(), std::runtime_error);
+  for (const char * bad : { "lots", "-1", "+5", " 5", "0", "5X" })
+  {
+    LimitScope limit(bad);
+    try
+    {
+      tfad::MemoryLimit();
+      ADD_FAILURE() << bad << " accepted";
+    }
+    catch (const std::runtime_error & e)
+    {
+      EXPECT_EQ(std::string(e.what()), "TFAD_MEMORY_LIMIT '" + std::string(bad) + "': not a byte count (e.g. 8G, 512M, 1000000)");
+    }
+  }
 }
 
 TEST(MemoryLimit, AllocationsPastItOrPast64BitsAreRefusedWithTheirSize)

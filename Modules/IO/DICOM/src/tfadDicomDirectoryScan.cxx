@@ -213,7 +213,13 @@ ReadHeader(const fs::path & file, std::string & note)
   e.bitsAllocated = UnsignedShort(ds, DCM_BitsAllocated, 0);
   e.bitsStored = UnsignedShort(ds, DCM_BitsStored, e.bitsAllocated);
   e.highBit = UnsignedShort(ds, DCM_HighBit, e.bitsStored - 1);
-  e.isSigned = UnsignedShort(ds, DCM_PixelRepresentation, 0) == 1;
+  const int representation = UnsignedShort(ds, DCM_PixelRepresentation, 0);
+  if (representation > 1)
+  {
+    throw DicomError(DicomErrorCode::BadAttribute, file.string() + ": PixelRepresentation " + std::to_string(representation) +
+                                                     " is neither 0 (unsigned) nor 1 (two's complement)");
+  }
+  e.isSigned = representation == 1;
   e.rescaleSlope = CheckedDecimal(ds, DCM_RescaleSlope, file).value_or(1.0);
   e.rescaleIntercept = CheckedDecimal(ds, DCM_RescaleIntercept, file).value_or(0.0);
   e.rescaleType = String(ds, DCM_RescaleType);

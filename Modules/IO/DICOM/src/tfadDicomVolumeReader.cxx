@@ -102,9 +102,9 @@ Validate(const SeriesEntry & series, const std::string & path, const DicomReadOp
       }
     }
   }
-  if (first.encoding.rescaleSlope == 0)
+  if (const std::string problem = RescaleProblem(first.encoding); !problem.empty())
   {
-    Fail(DicomErrorCode::BadAttribute, first.path, "RescaleSlope is 0");
+    Fail(DicomErrorCode::BadAttribute, first.path, problem);
   }
   if (series.slices.size() < options.minimumSlices)
   {

@@ -402,6 +402,15 @@ TEST(DicomSeries, MalformedDecimalsAbsurdPositionsAndBitsOutsideBitsStoredAreNot
   const auto nanSlope = edited("nan-slope", [](DcmDataset & ds, int) { ds.putAndInsertString(DCM_RescaleSlope, "nan"); });
   EXPECT_EQ(ReadError(nanSlope.string(), tfad::DicomErrorCode::BadAttribute),
             (nanSlope / "IM00001.dcm").string() + ": RescaleSlope 'nan' is not a finite decimal number");
+  // Finite, but HU of 1e308 per stored value are infinities in float.
+  const auto hugeSlope = edited("huge-slope", [](DcmDataset & ds, int) { ds.putAndInsertString(DCM_RescaleSlope, "1e308"); });
+  const std::string huge = ReadError(hugeSlope.string(), tfad::DicomErrorCode::BadAttribute);
+  EXPECT_NE(huge.find("IM00001.dcm: rescale slope 1e+308, intercept "), std::string::npos) << huge;
+  EXPECT_NE(huge.find(": the slope must be 1e-09 to 1e+06 in magnitude"), std::string::npos) << huge;
+  const auto representation = edited("representation", [](DcmDataset & ds, int) { ds.putAndInsertUint16(DCM_PixelRepresentation, 2); });
+  const std::string two = ReadError(representation.string(), tfad::DicomErrorCode::BadAttribute);
+  EXPECT_NE(two.find("IM0000"), std::string::npos) << two;
+  EXPECT_NE(two.find(".dcm: PixelRepresentation 2 is neither 0 (unsigned) nor 1 (two's complement)"), std::string::npos) << two;
   const auto badPosition = edited("bad-position", [](DcmDataset & ds, int) {
     ds.putAndInsertString(DCM_ImagePositionPatient, "0\\1e999\\0");
   });

@@ -248,7 +248,10 @@ RayCaster::Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double &
   const LineSpan span = ClipLineToBox(indexRay.a, indexRay.b, glm::dvec3(-0.5), size - 0.5, { 0, kInfinity });
   tEnter = span.enter;
   tExit = span.exit;
-  return tEnter < tExit;
+  // A lattice point k * step must stay exact in a double and advance with k: beyond 2^50 steps
+  // (a camera or volume the validations let through only by mistake) the march would not end.
+  constexpr double kMostSteps = 1125899906842624.0; // 2^50
+  return tEnter < tExit && tExit / m_Settings.step < kMostSteps;
 }
 
 template <typename TSampler>

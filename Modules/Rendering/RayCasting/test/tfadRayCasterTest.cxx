@@ -401,3 +401,26 @@ TEST(RayCaster, MaximumAndMinimumIntensityShowTheTfAtTheExtremeValueOnTheRay)
     EXPECT_EQ(Render(s, tf, camera, settings), image) << tfad::CompositingName(compositing);
   }
 }
+
+TEST(RayCaster, ACameraTooFarForItsLatticeRendersNothingInsteadOfMarchingForever)
+{
+  // The scene validations keep cameras within 1e6 mm; a program that builds one itself can go
+  // further. From 1e300 mm a ray's lattice points k * step no longer advance with k: the ray
+  // is taken as missing the volume (a ctest timeout, not this expectation, catches a hang).
+  const Scene      s = MakeScene({ 16, 16, 16 }, { 1, 1, 1 }, [](auto, auto, auto) { return 1000; });
+  tfad::Camera     camera = tfad::Camera::Orbit(s.geometry, 0, 0, 0, 1);
+  const glm::dvec3 direction = camera.ViewDirection();
+  camera.eye = camera.target - 1e300 * direction;
+  for (bool packets : { false, true })
+  {
+    tfad::RenderSettings settings = Small(8);
+    settings.rayPackets = packets;
+    for (const float value : Render(s, Step(500, 1.0), camera, settings))
+    {
+      EXPECT_EQ(value, 0.0f);
+    }
+  }
+  // At 1e5 mm (within the validated range) the same volume is there.
+  camera.eye = camera.target - 1e5 * direction;
+  EXPECT_GT(Render(s, Step(500, 1.0), camera, Small(8))[4 * (4 * 8 + 4) + 3], 0.99f);
+}

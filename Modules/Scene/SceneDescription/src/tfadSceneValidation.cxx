@@ -1,5 +1,6 @@
 #include "tfadSceneValidation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -45,6 +46,18 @@ RequireFinite(const char * field, const glm::dvec3 & v)
                              "]: must be three finite numbers");
   }
 }
+
+/** A point in mm: finite and, as a volume's origin, within kMaximumCoordinate of 0. */
+void
+RequirePoint(const char * field, const glm::dvec3 & v)
+{
+  RequireFinite(field, v);
+  if (std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) }) > kMaximumCoordinate)
+  {
+    throw SceneError(SceneErrorCode::OutOfRange, std::string(field) + " [" + Text(v.x) + ", " + Text(v.y) + ", " + Text(v.z) +
+                                                   "]: must lie within " + Text(kMaximumCoordinate) + " mm of 0");
+  }
+}
 } // namespace
 
 void
@@ -55,13 +68,16 @@ ValidateCamera(const CameraSpec & camera)
   RequireWithin("camera.roll", camera.roll, -kMaximumAngle, kMaximumAngle);
   RequireWithin("camera.zoom", camera.zoom, kMinimumZoom, kMaximumZoom);
   RequireWithin("camera.viewAngle", camera.viewAngle, kMinimumViewAngle, kMaximumViewAngle);
-  for (const auto & [field, vector] : { std::pair{ "camera.eye", &camera.eye }, std::pair{ "camera.target", &camera.target },
-                                        std::pair{ "camera.up", &camera.up } })
+  for (const auto & [field, point] : { std::pair{ "camera.eye", &camera.eye }, std::pair{ "camera.target", &camera.target } })
   {
-    if (*vector)
+    if (*point)
     {
-      RequireFinite(field, **vector);
+      RequirePoint(field, **point);
     }
+  }
+  if (camera.up)
+  {
+    RequireFinite("camera.up", *camera.up);
   }
   if (camera.eye && camera.target && glm::length(*camera.target - *camera.eye) < 1e-9)
   {
@@ -71,9 +87,10 @@ ValidateCamera(const CameraSpec & camera)
   {
     throw SceneError(SceneErrorCode::Camera, "camera.up: a zero vector");
   }
-  if (camera.fieldHeight && !(*camera.fieldHeight > 0 && std::isfinite(*camera.fieldHeight)))
+  if (camera.fieldHeight && !(*camera.fieldHeight > 0 && *camera.fieldHeight <= kMaximumCoordinate))
   {
-    throw SceneError(SceneErrorCode::OutOfRange, "camera.fieldHeight " + Text(*camera.fieldHeight) + ": must be a positive number of mm");
+    throw SceneError(SceneErrorCode::OutOfRange, "camera.fieldHeight " + Text(*camera.fieldHeight) +
+                                                   ": must be a positive number of mm, at most " + Text(kMaximumCoordinate));
   }
 }
 

@@ -122,7 +122,12 @@ TEST(Scene, ValuesThatGiveBlankImagesOrEndlessRendersAreRefusedNamingTheField)
                    "camera.eye and camera.target: the same point, no view direction");
   ExpectSceneError(R"({"camera": {"up": [0, 0, 0]}})", Code::Camera, "camera.up: a zero vector");
   range(R"({"camera": {"eye": [0, -1, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 0}})",
-        "camera.fieldHeight 0: must be a positive number of mm");
+        "camera.fieldHeight 0: must be a positive number of mm, at most 1e+06");
+  // Finite but beyond any scanner: a ray from there would never reach its lattice's next point.
+  range(R"({"camera": {"eye": [0, -1e308, 0], "target": [0, 0, 0], "up": [0, 0, 1]}})",
+        "camera.eye [0, -1e+308, 0]: must lie within 1e+06 mm of 0");
+  range(R"({"camera": {"eye": [0, -1, 0], "target": [0, 0, 0], "up": [0, 0, 1], "fieldHeight": 1e308}})",
+        "camera.fieldHeight 1e+308: must be a positive number of mm, at most 1e+06");
   range(R"({"effects": {"earlyTermination": 0}})", "effects.earlyTermination 0: must be a number from 0.5 to 1");
   range(R"({"step": 1e-300})", "step 1e-300: must be a number from 0.01 to 100");
   range(R"({"background": [0, 2, 0]})", "background 2: must be a number from 0 to 1");

@@ -1,4 +1,5 @@
 // tfad: transfer-function based adaptive decompression, from the command line.
+#include "tfadMemoryLimit.h"
 #include "tfadCommands.h"
 #include "tfadDicomVolumeReader.h"
 #include "tfadImageFiles.h"
@@ -217,6 +218,14 @@ main(int argc, char ** argv)
   catch (const itk::ExceptionObject & e)
   {
     std::cerr << "tfad" << CommandName(app) << ": error: " << tfad::cli::ItkProblem(e) << '\n';
+    return 1;
+  }
+  catch (const std::bad_alloc &)
+  {
+    // An allocation that passed the memory limit's checks and still failed (other programs,
+    // an address-space limit): say so, and what to set.
+    std::cerr << "tfad" << CommandName(app) << ": error: out of memory (limit " << tfad::ByteCountText(tfad::MemoryLimit())
+              << "); free memory, or set TFAD_MEMORY_LIMIT to what this machine can give\n";
     return 1;
   }
   catch (const std::exception & e)

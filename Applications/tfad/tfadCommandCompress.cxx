@@ -1,3 +1,4 @@
+#include "tfadSidecarLocation.h"
 #include "tfadCommands.h"
 #include "tfadReadableText.h"
 #include "tfadLevel.h"
@@ -76,7 +77,7 @@ RunCompress(const CompressArguments & args)
   const auto     start = std::chrono::steady_clock::now();
   InputVolume    input;
   {
-    ProgressBar progress("reading " + args.input);
+    ProgressBar progress("reading " + RedactedLocation(args.input));
     input = ReadInputVolume(args.input, args.series, progress.Callback());
   }
   for (const std::string & warning : input.warnings)

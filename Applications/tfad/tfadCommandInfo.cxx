@@ -402,13 +402,13 @@ RunInfo(const InfoArguments & args)
     const SidecarReader reader(OpenSidecarSource(args.input));
     if (args.json)
     {
-      Json info = SidecarInfoJson(reader, args.input);
+      Json info = SidecarInfoJson(reader, RedactedLocation(args.input));
       info["transfer"] = TransferJson(reader);
       std::cout << info.dump(2) << '\n';
     }
     else
     {
-      PrintSidecarInfo(reader, args.input);
+      PrintSidecarInfo(reader, RedactedLocation(args.input));
       PrintTransfer(std::cout, reader);
     }
     return;

@@ -365,7 +365,7 @@ RunRender(const RenderArguments & args, const CLI::App & command)
   }
   else
   {
-    ProgressBar progress("reading " + scene.volume);
+    ProgressBar progress("reading " + RedactedLocation(scene.volume));
     input = ReadInputVolume(scene.volume, args.series, progress.Callback());
     if (const std::string lod = args.lod.Given(command); !lod.empty())
     {

@@ -171,8 +171,16 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
                                 "TFAD_MEMORY_LIMIT=100K");
   EXPECT_EQ(limited.err, "tfad decompress: error: " + (folder / "v.tfad").string() +
                            ": the volume needs 135 KiB (48 x 40 x 36 x 2 bytes), more than the memory limit of 100 KiB "
-                           "(the machine's memory, or TFAD_MEMORY_LIMIT)\n");
+                           "(the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)\n");
   EXPECT_FALSE(fs::exists(folder / "x.nii"));
+  // A render's multiresolution volume is held to the limit too.
+  const std::string tf = std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/abdomen.json";
+  const Result rendered = Tfad("render " + (folder / "v.tfad").string() + " --scheme full --tf " + tf + " -o " +
+                                (folder / "r.exr").string(), "TFAD_MEMORY_LIMIT=100K");
+  EXPECT_EQ(rendered.exitCode, 1);
+  EXPECT_TRUE(Contains(rendered.err, ": the selected blocks' samples needs ")) << rendered.err;
+  EXPECT_TRUE(Contains(rendered.err, "more than the memory limit of 100 KiB")) << rendered.err;
+  EXPECT_FALSE(fs::exists(folder / "r.exr"));
 }
 
 TEST(BadInput, MessagesHaveOneFormAndSayWhy)

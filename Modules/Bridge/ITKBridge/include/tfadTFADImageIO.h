@@ -80,6 +80,7 @@ private:
   void ReadStored(std::int16_t * out);
 
   std::unique_ptr<SidecarReader> m_Reader;
+  std::string                    m_ReaderFileName; ///< what m_Reader was opened from (its Path() hides a URL's credentials)
   Level                          m_ReadLevel = Level::L16;
   bool                           m_StoredValues = false;
 };

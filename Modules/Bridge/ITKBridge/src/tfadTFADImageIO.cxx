@@ -121,11 +121,12 @@ TFADImageIO::CanReadFile(const char * fileName)
 const SidecarReader &
 TFADImageIO::Reader()
 {
-  if (!m_Reader || m_Reader->Path() != this->GetFileName())
+  if (!m_Reader || m_ReaderFileName != this->GetFileName())
   {
     try
     {
       m_Reader = std::make_unique<SidecarReader>(OpenSidecarSource(this->GetFileName()));
+      m_ReaderFileName = this->GetFileName();
     }
     catch (const CodecError & e)
     {

@@ -1,4 +1,5 @@
 #include "tfadHttpSource.h"
+#include "tfadSidecarLocation.h"
 
 #include "tfadHttpRanges.h"
 #include "tfadRangeCache.h"
@@ -189,6 +190,7 @@ class HttpSource::Impl
 public:
   Impl(const std::string & url, const HttpOptions & options)
     : m_Url(url)
+    , m_Name(RedactedLocation(url))
     , m_Options(options)
   {
     m_Options.connections = std::max(1u, m_Options.connections);
@@ -234,6 +236,7 @@ public:
   }
 
   const std::string m_Url;
+  const std::string m_Name; ///< the URL as messages show it, without its credentials
   HttpOptions       m_Options;
   std::uint64_t     m_Size = 0;
   std::string       m_ETag, m_LastModified;
@@ -587,7 +590,7 @@ HttpSource::HttpSource(const std::string & url, const HttpOptions & options)
   }
   catch (const RemoteFailure & e)
   {
-    throw RemoteError(e.code, url, "header", e.what());
+    throw RemoteError(e.code, RedactedLocation(url), "header", e.what());
   }
 }
 
@@ -596,7 +599,7 @@ HttpSource::~HttpSource() = default;
 const std::string &
 HttpSource::Name() const
 {
-  return m_Impl->m_Url;
+  return m_Impl->m_Name;
 }
 
 std::uint64_t

@@ -554,6 +554,31 @@ TEST(SidecarLocation, TellsUrlsAndSidecarsApart)
   EXPECT_FALSE(tfad::NamesSidecar("local/x.tfad?"));
 }
 
+TEST(SidecarLocation, CredentialsInAUrlAreNeverShown)
+{
+  EXPECT_EQ(tfad::RedactedLocation("https://ann:s3cret@host:8443/ct/x.tfad?a=b@c"), "https://***@host:8443/ct/x.tfad?a=b@c");
+  EXPECT_EQ(tfad::RedactedLocation("http://TOKEN@host/x.tfad"), "http://***@host/x.tfad");
+  EXPECT_EQ(tfad::RedactedLocation("http://host/x@y.tfad"), "http://host/x@y.tfad");
+  EXPECT_EQ(tfad::RedactedLocation("local/ann:pw@x.tfad"), "local/ann:pw@x.tfad");
+  // In the messages of a failed opening, and in the reader's path.
+  Served            served;
+  const std::string url = served.server.Url("missing.tfad");
+  const std::string withPassword = "http://ann:s3cret@" + url.substr(std::string("http://").size());
+  try
+  {
+    tfad::HttpSource source(withPassword, ExactOptions());
+    ADD_FAILURE() << "opened a missing file";
+  }
+  catch (const tfad::RemoteError & e)
+  {
+    EXPECT_EQ(std::string(e.what()).find("s3cret"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(tfad::RedactedLocation(withPassword) + ": header: ", 0), 0u) << e.what();
+  }
+  const std::string good = served.server.Url("x.tfad");
+  const tfad::SidecarReader reader(std::make_unique<tfad::HttpSource>("http://ann:s3cret@" + good.substr(7), ExactOptions()));
+  EXPECT_EQ(reader.Path(), "http://***@" + good.substr(7));
+}
+
 TEST(HttpSource, AServerThatGoesSilentTimesOutAndIsRetried)
 {
   const fs::path    folder = tfad::test::FreshTestFolder();

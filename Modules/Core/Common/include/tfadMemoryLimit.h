@@ -10,7 +10,7 @@ namespace tfad
 /** \brief The most memory one volume-sized allocation may take, in bytes.
  *
  * TFAD_MEMORY_LIMIT if set (bytes, or with a K, M, G or T suffix, powers of 1024), else the
- * machine's physical memory. Sizes come from headers that may lie (a 4 MB file can announce
+ * machine's physical memory; at most the process's address-space limit (ulimit -v). Sizes come from headers that may lie (a 4 MB file can announce
  * 4096^3 voxels); an allocation past the limit is refused with its size before it is made,
  * instead of swapping the machine or dying in the kernel's OOM killer.
  */

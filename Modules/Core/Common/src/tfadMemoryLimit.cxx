@@ -1,7 +1,9 @@
 #include "tfadMemoryLimit.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <limits>
@@ -48,13 +50,19 @@ ParseLimit(const std::string & text)
 std::uint64_t
 MemoryLimit()
 {
+  const long    pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  std::uint64_t limit = pages > 0 && pageSize > 0 ? std::uint64_t(pages) * std::uint64_t(pageSize)
+                                                  : std::numeric_limits<std::uint64_t>::max();
   if (const char * text = std::getenv("TFAD_MEMORY_LIMIT"); text != nullptr && *text != '\0')
   {
-    return ParseLimit(text);
+    limit = ParseLimit(text);
   }
-  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-  return pages > 0 && pageSize > 0 ? std::uint64_t(pages) * std::uint64_t(pageSize)
-                                   : std::numeric_limits<std::uint64_t>::max();
+  // An address-space limit (ulimit -v) allows no more, whatever the machine has or one asks.
+  if (rlimit space{}; ::getrlimit(RLIMIT_AS, &space) == 0 && space.rlim_cur != RLIM_INFINITY)
+  {
+    limit = std::min<std::uint64_t>(limit, space.rlim_cur);
+  }
+  return limit;
 }
 
 std::string
@@ -99,7 +107,7 @@ RequireMemory(std::initializer_list<std::uint64_t> factors, const std::string & 
   {
     throw std::runtime_error(what + " needs " + (overflow ? "more than 2^64 bytes" : ByteCountText(bytes)) + " (" +
                              product.str() + " bytes), more than the memory limit of " + ByteCountText(limit) +
-                             " (the machine's memory, or TFAD_MEMORY_LIMIT)");
+                             " (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   }
   return bytes;
 }

@@ -1,5 +1,9 @@
 #include "tfadMemoryLimit.h"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -56,13 +60,31 @@ TEST(MemoryLimit, ComesFromTheEnvironmentOrTheMachine)
   }
 }
 
+TEST(MemoryLimit, AnAddressSpaceLimitLowersIt)
+{
+  // In a child: the limit is the process's, and this one must not be left with it.
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0)
+  {
+    const rlimit space{ rlim_t(3) << 30, rlim_t(3) << 30 };
+    const bool   lowered = ::setrlimit(RLIMIT_AS, &space) == 0 && tfad::MemoryLimit() == (std::uint64_t(3) << 30);
+    ::setenv("TFAD_MEMORY_LIMIT", "8G", 1); // asking for more than the process may have gives what it may
+    const bool capped = tfad::MemoryLimit() == (std::uint64_t(3) << 30);
+    ::_exit(lowered && capped ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "status " << status;
+}
+
 TEST(MemoryLimit, AllocationsPastItOrPast64BitsAreRefusedWithTheirSize)
 {
   LimitScope limit("1M");
   EXPECT_EQ(tfad::RequireMemory({ 512, 512, 2 }, "the volume"), 524288u);
   EXPECT_EQ(ErrorOf({ 512, 512, 3, 2 }),
             "the volume needs 1.5 MiB (512 x 512 x 3 x 2 bytes), more than the memory limit of 1 MiB (the machine's "
-            "memory, or TFAD_MEMORY_LIMIT)");
+            "memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   EXPECT_EQ(ErrorOf({ 1u << 31, 1u << 31, 1u << 31, 2 }).rfind("the volume needs more than 2^64 bytes", 0), 0u);
   EXPECT_EQ(tfad::ByteCountText(std::uint64_t(4.8 * 1024 * 1024 * 1024)), "4.8 GiB");
 }

@@ -1,5 +1,6 @@
 #include "tfadSelectionDecoding.h"
 
+#include "tfadMemoryLimit.h"
 #include "tfadSegments.h"
 #include "tfadLifting53.h"
 #include "tfadParallel.h"
@@ -110,6 +111,7 @@ UpdateMultiresolutionVolume(const SidecarReader & reader, const LevelSelection &
   }
   std::uint64_t                             samples = 0;
   std::vector<MultiresolutionVolume::Entry> index = IndexOf(selection, blocks, samples);
+  RequireMemory({ samples, sizeof(std::int16_t) }, reader.Path() + ": the selected blocks' samples");
   MultiresolutionVolume::SamplePool pool(samples);
   const bool                 exact = reader.Header().IsLossless();
   const auto                 decodes = [&](std::size_t b) {

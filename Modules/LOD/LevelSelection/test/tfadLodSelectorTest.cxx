@@ -243,7 +243,7 @@ TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
   }
   ::unsetenv("TFAD_MEMORY_LIMIT");
   EXPECT_EQ(error, "HQ's occlusion (one byte per voxel) needs 72 KiB (18 x 4096 bytes), more than the memory limit "
-                   "of 50 KiB (the machine's memory, or TFAD_MEMORY_LIMIT)");
+                   "of 50 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume
   EXPECT_NO_THROW(selector.Select(request));
 }

@@ -106,6 +106,25 @@ ReadCamera(const nlohmann::json & c, CameraSpec & camera)
     camera.fieldHeight = c["fieldHeight"].get<double>();
 }
 
+/** The image's width and height: whole numbers of pixels (JSON's 1.5 would truncate to 1). */
+void
+ReadImageSize(const nlohmann::json & image, RenderSettings & settings)
+{
+  for (const auto & [name, side] : { std::pair{ "width", &settings.width }, std::pair{ "height", &settings.height } })
+  {
+    if (!image.contains(name))
+    {
+      continue;
+    }
+    const nlohmann::json & value = image[name];
+    if (!value.is_number_integer() || value.get<long long>() < 0)
+    {
+      throw SceneError(SceneErrorCode::Shape, std::string("image.") + name + " " + value.dump() + ": must be a whole number of pixels");
+    }
+    *side = value.get<std::size_t>();
+  }
+}
+
 void
 ReadEffects(const nlohmann::json & e, Scene & scene)
 {
@@ -177,8 +196,7 @@ Scene::FromJson(const std::string & text, const std::string & folder)
     }
     if (j.contains("image"))
     {
-      scene.settings.width = j["image"].value("width", scene.settings.width);
-      scene.settings.height = j["image"].value("height", scene.settings.height);
+      ReadImageSize(j["image"], scene.settings);
     }
     if (j.contains("background"))
     {

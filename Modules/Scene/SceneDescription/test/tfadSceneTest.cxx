@@ -81,6 +81,9 @@ TEST(Scene, DefaultsInlineTransferFunctionAndErrors)
   ASSERT_TRUE(scheme);
   EXPECT_EQ(scheme->first, Code::UnknownName) << scheme->second;
   ExpectSceneError(R"({"camera": {"eye": [0, 1]}})", Code::Shape, "a vector is [x, y, z]");
+  ExpectSceneError(R"({"image": {"width": 1.5}})", Code::Shape, "image.width 1.5: must be a whole number of pixels");
+  ExpectSceneError(R"({"image": {"height": -3}})", Code::Shape, "image.height -3: must be a whole number of pixels");
+  ExpectSceneError(R"({"image": {"height": "tall"}})", Code::Shape, "image.height \"tall\": must be a whole number of pixels");
   const auto syntax = tfad::test::ThrownError<tfad::SceneError>([] { tfad::Scene::FromJson("{\"step\": "); });
   ASSERT_TRUE(syntax);
   EXPECT_EQ(syntax->first, Code::Syntax);

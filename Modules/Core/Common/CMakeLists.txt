@@ -1,5 +1,5 @@
 tfad_module(
-  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadImageGeometry.cxx src/tfadMemoryLimit.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx src/tfadDisplayColor.cxx src/tfadMultiresolutionVolume.cxx src/tfadReadableText.cxx
+  SOURCES src/tfadParallel.cxx src/tfadAtomicFile.cxx src/tfadImageGeometry.cxx src/tfadMemoryLimit.cxx src/tfadCrc32c.cxx src/tfadBlockGrid.cxx src/tfadStoredValueEncoding.cxx src/tfadDisplayColor.cxx src/tfadMultiresolutionVolume.cxx src/tfadReadableText.cxx src/tfadTextFile.cxx
   LIBRARIES Threads::Threads glm::glm)
 
 tfad_module_test(

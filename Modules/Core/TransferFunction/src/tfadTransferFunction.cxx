@@ -1,5 +1,7 @@
 #include "tfadTransferFunction.h"
 
+#include "tfadTextFile.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -37,14 +39,17 @@ Interpolate(const std::vector<TPoint> & points, double value, TGet && get)
 std::string
 ReadText(const std::string & path)
 {
-  std::ifstream in(path);
-  if (!in)
+  TextFile file = ReadTextFile(path, kMostTextFileBytes);
+  if (file.status == TextFile::Status::CannotOpen)
   {
     throw TransferFunctionError(TransferFunctionErrorCode::Io, path + ": cannot open the transfer function");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  if (file.status == TextFile::Status::TooLarge)
+  {
+    throw TransferFunctionError(TransferFunctionErrorCode::Io, path + ": more than " + std::to_string(kMostTextFileBytes >> 20) +
+                                                                 " MiB; not a transfer function or preset file");
+  }
+  return std::move(file.text);
 }
 
 /** The numbers of a Slicer list attribute "N v1 v2 ... vN". */

@@ -87,6 +87,11 @@ TEST(TransferFunction, BadJsonSaysWhat)
   ASSERT_TRUE(unreadable);
   EXPECT_EQ(unreadable->first, Code::Io);
   EXPECT_EQ(unreadable->second, "/nonexistent/tf.json: cannot open the transfer function");
+  // A device or a huge file is not read to its end.
+  const auto endless = tfad::test::ThrownError<tfad::TransferFunctionError>([] { tfad::TransferFunction::Load("/dev/zero"); });
+  ASSERT_TRUE(endless);
+  EXPECT_EQ(endless->first, Code::Io);
+  EXPECT_EQ(endless->second, "/dev/zero: more than 16 MiB; not a transfer function or preset file");
 }
 
 TEST(TransferFunction, ImportsSlicerPresets)

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -134,12 +135,15 @@ RequireCompleteGzipNifti(const std::string & path, std::uint64_t voxelBytes)
   }
 }
 
-/** Bytes a zlib stream inflates to; refuses a stream that is damaged or does not end. */
+/** Bytes a zlib stream (gzip with `gzip`) inflates to, counted up to `enough` (then the voxels
+ *  are all there, however much more a bomb would give); refuses a stream that is damaged or
+ *  ends early. */
 std::uint64_t
-InflatedSize(std::ifstream & in, const std::string & path)
+InflatedSize(std::ifstream & in, const std::string & path, bool gzip = false,
+             std::uint64_t enough = std::numeric_limits<std::uint64_t>::max())
 {
   z_stream stream{};
-  if (inflateInit(&stream) != Z_OK)
+  if (inflateInit2(&stream, gzip ? 16 + MAX_WBITS : MAX_WBITS) != Z_OK)
   {
     Fail(path, "cannot start zlib");
   }
@@ -165,6 +169,11 @@ InflatedSize(std::ifstream & in, const std::string & path)
     if (status != Z_OK && status != Z_STREAM_END)
     {
       break;
+    }
+    if (total >= enough)
+    {
+      inflateEnd(&stream);
+      return total;
     }
   }
   inflateEnd(&stream);
@@ -256,6 +265,84 @@ RequireCompleteMetaImage(const std::string & path, std::uint64_t voxelBytes)
     Fail(where, Incomplete(inflated, voxelBytes));
   }
 }
+/** A NRRD file's fields ("key: value") up to the blank line that ends its header; `end` is
+ *  where the attached data starts. At most 1 MiB of header. */
+std::map<std::string, std::string>
+NrrdFields(const std::string & path, std::uint64_t & end)
+{
+  std::ifstream                      in(path, std::ios::binary);
+  std::map<std::string, std::string> fields;
+  std::string                        line;
+  if (!std::getline(in, line) || line.rfind("NRRD", 0) != 0)
+  {
+    Fail(path, "not a NRRD file (no NRRD magic)");
+  }
+  while (std::getline(in, line) && !(line.empty() || line == "\r"))
+  {
+    if (in.tellg() > std::streamoff(1 << 20))
+    {
+      Fail(path, "a NRRD header longer than 1 MiB");
+    }
+    const auto colon = line.find(": ");
+    if (line[0] != '#' && colon != std::string::npos && line.find(":=") == std::string::npos)
+    {
+      std::string key = line.substr(0, colon);
+      key.erase(std::remove(key.begin(), key.end(), ' '), key.end()); // "data file" and "datafile"
+      const auto last = line.find_last_not_of(" \t\r");
+      fields[key] = line.substr(colon + 2, last == std::string::npos ? 0 : last + 1 - colon - 2);
+    }
+  }
+  end = in ? std::uint64_t(std::streamoff(in.tellg())) : fs::file_size(path);
+  return fields;
+}
+
+void
+RequireCompleteNrrd(const std::string & path, std::uint64_t voxelBytes)
+{
+  std::uint64_t                            start = 0;
+  const std::map<std::string, std::string> fields = NrrdFields(path, start);
+  std::string                              where = path;
+  if (const auto data = fields.find("datafile"); data != fields.end())
+  {
+    if (data->second.find('%') != std::string::npos || data->second.rfind("LIST", 0) == 0)
+    {
+      return; // slices in files of their own
+    }
+    where = (fs::path(path).parent_path() / data->second).string();
+    start = 0;
+  }
+  std::error_code     error;
+  const std::uint64_t size = fs::file_size(where, error);
+  if (error)
+  {
+    Fail(where, "the voxel file the header names cannot be read (" + error.message() + ")");
+  }
+  if (const auto skip = fields.find("byteskip"); skip != fields.end() && std::stoll(skip->second) > 0)
+  {
+    start += std::uint64_t(std::stoll(skip->second));
+  }
+  const std::uint64_t available = size - std::min(size, start);
+  const std::string   encoding = fields.count("encoding") ? fields.at("encoding") : "raw";
+  if (encoding == "gzip" || encoding == "gz")
+  {
+    std::ifstream in(where, std::ios::binary);
+    in.seekg(std::streamoff(start));
+    if (const std::uint64_t inflated = InflatedSize(in, where, true, voxelBytes); inflated < voxelBytes)
+    {
+      Fail(where, Incomplete(inflated, voxelBytes));
+    }
+    return;
+  }
+  // Raw holds the bytes; text at least a character per value, hex two per byte.
+  const std::uint64_t least = encoding == "raw"                                                ? voxelBytes
+                              : encoding == "hex"                                              ? 2 * voxelBytes
+                              : encoding == "ascii" || encoding == "text" || encoding == "txt" ? voxelBytes / 8
+                                                                                               : 0;
+  if (available < least)
+  {
+    Fail(where, Incomplete(available, least));
+  }
+}
 } // namespace
 
 void
@@ -275,6 +362,10 @@ RequireCompleteImageFile(const std::string & path, std::uint64_t voxelBytes)
     {
       RequireCompleteMetaImage(path, voxelBytes);
     }
+    else if (EndsWith(path, ".nrrd") || EndsWith(path, ".nhdr"))
+    {
+      RequireCompleteNrrd(path, voxelBytes);
+    }
   }
   catch (const fs::filesystem_error & e)
   {
@@ -282,7 +373,7 @@ RequireCompleteImageFile(const std::string & path, std::uint64_t voxelBytes)
   }
   catch (const std::logic_error &) // std::stoll on a header field that is not a number
   {
-    Fail(path, "MetaImage header field is not a number");
+    Fail(path, "a header field is not a number");
   }
 }
 

@@ -112,3 +112,52 @@ TEST(ImageFileCompleteness, MetaImageRawCompressedAndExternalData)
                                               ": holds 999 of the 1000 bytes of voxels its header announces "
                                               "(truncated, or written to a full disk)");
 }
+
+TEST(ImageFileCompleteness, NrrdIsCheckedBeforeItsVolumeIsAllocated)
+{
+  const fs::path    folder = tfad::test::FreshTestFolder();
+  const std::string header = "NRRD0004\n# a comment\ntype: short\ndimension: 3\nsizes: 1024 1024 1024\n";
+  const auto        nrrd = [&](const std::string & name, const std::string & fields, const std::string & data) {
+    std::ofstream(folder / name, std::ios::binary) << header << fields << "\n" << data;
+    return folder / name;
+  };
+  const auto refused = [&](const fs::path & path, std::uint64_t voxelBytes) {
+    try
+    {
+      tfad::RequireCompleteImageFile(path.string(), voxelBytes);
+    }
+    catch (const std::runtime_error & e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::uint64_t announced = std::uint64_t(1) << 31; // 1024^3 shorts
+  // 1 KB of raw data under a header that announces 2 GiB.
+  const fs::path raw = nrrd("raw.nrrd", "encoding: raw\n", std::string(1024, '\0'));
+  EXPECT_EQ(refused(raw, announced), raw.string() + ": holds 1024 of the 2147483648 bytes of voxels its header announces "
+                                                    "(truncated, or written to a full disk)");
+  EXPECT_EQ(refused(raw, 1024), "");
+  // A gzip stream of 16 MiB of zeros: counted, not inflated into memory, and short of 2 GiB.
+  const fs::path bomb = folder / "bomb.nrrd";
+  std::ofstream(bomb, std::ios::binary) << header << "encoding: gzip\n\n";
+  {
+    gzFile out = gzopen(bomb.string().c_str(), "ab");
+    const std::vector<char> zeros(1 << 20, 0);
+    for (int k = 0; k < 16; ++k)
+    {
+      gzwrite(out, zeros.data(), unsigned(zeros.size()));
+    }
+    gzclose(out);
+  }
+  EXPECT_EQ(refused(bomb, announced), bomb.string() + ": holds 16777216 of the 2147483648 bytes of voxels its header "
+                                                      "announces (truncated, or written to a full disk)");
+  EXPECT_EQ(refused(bomb, 1 << 20), ""); // enough for a smaller volume: counting stops there
+  // Detached data, and what is not NRRD.
+  std::ofstream(folder / "voxels.raw", std::ios::binary) << std::string(100, '\0');
+  const fs::path detached = nrrd("detached.nhdr", "encoding: raw\ndata file: voxels.raw\n", "");
+  EXPECT_EQ(refused(detached, 200), (folder / "voxels.raw").string() + ": holds 100 of the 200 bytes of voxels its header "
+                                                                       "announces (truncated, or written to a full disk)");
+  std::ofstream(folder / "fake.nrrd") << "not a nrrd\n";
+  EXPECT_EQ(refused(folder / "fake.nrrd", 1), (folder / "fake.nrrd").string() + ": not a NRRD file (no NRRD magic)");
+}

@@ -1,6 +1,7 @@
 #include "tfadScene.h"
 
 #include "tfadSidecarLocation.h"
+#include "tfadTextFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -59,16 +60,18 @@ CameraSpec::Resolve(const ImageGeometry & volume) const
 Scene
 Scene::Load(const std::string & path)
 {
-  std::ifstream in(path);
-  if (!in)
+  const TextFile file = ReadTextFile(path, kMostTextFileBytes);
+  if (file.status == TextFile::Status::CannotOpen)
   {
     throw SceneError(SceneErrorCode::Io, path + ": cannot open the scene");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (file.status == TextFile::Status::TooLarge)
+  {
+    throw SceneError(SceneErrorCode::Io, path + ": more than " + std::to_string(kMostTextFileBytes >> 20) + " MiB; not a scene file");
+  }
   try
   {
-    return FromJson(text.str(), std::filesystem::path(path).parent_path().string());
+    return FromJson(file.text, std::filesystem::path(path).parent_path().string());
   }
   catch (const SceneError & e)
   {

@@ -102,6 +102,8 @@ TEST(Scene, AFileThatCannotBeReadOrHoldsABadTransferFunctionIsRefusedNamingTheFi
   const std::string missing = "/nonexistent/scene.json";
   tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::Load(missing); }, Code::Io,
                                             missing + ": cannot open the scene");
+  tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::Load("/dev/zero"); }, Code::Io,
+                                            "/dev/zero: more than 16 MiB; not a scene file");
   const std::string path = (tfad::test::FreshTestFolder() / "scene.json").string();
   std::ofstream(path) << R"({"camera": {"zoom": 0}})";
   tfad::test::ExpectError<tfad::SceneError>([&] { tfad::Scene::Load(path); }, Code::OutOfRange,

@@ -9,7 +9,9 @@ namespace tfad
  *
  * Write to TemporaryPath() (same folder, same extension, so format detection by name still
  * works; create it as a folder for a DICOM series), then Commit(): the data is flushed to
- * disk and renamed over the final path. If Commit() is never reached, the destructor removes
+ * disk and renamed over the final path: replacing the file that was there when the AtomicFile
+ * was made, or, if there was none, only while there still is none (two programs writing the
+ * same new output: the second fails, neither replaces the other). If Commit() is never reached, the destructor removes
  * the temporary and any existing file at the final path is left untouched. Temporaries are
  * named ".<stem>.part<pid>-<n><extension>"; those a killed run left for the same output (their
  * process is gone) are removed when the next one is made.
@@ -28,7 +30,11 @@ public:
   void Commit();
 
 private:
+  /** The rename for an output that was new: fails if the final path exists now. */
+  void MoveIntoNewPlace() const;
+
   std::string m_FinalPath;
+  bool        m_Replaces; ///< the final path existed when writing began
   std::string m_TemporaryPath;
   bool        m_Committed = false;
 };

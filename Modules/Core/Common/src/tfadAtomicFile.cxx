@@ -1,6 +1,7 @@
 #include "tfadAtomicFile.h"
 
 #include <fcntl.h>
+#include <stdio.h> // renameat2
 #include <signal.h>
 #include <unistd.h>
 
@@ -81,6 +82,7 @@ SyncPath(const std::string & path, int flags)
 
 AtomicFile::AtomicFile(std::string finalPath)
   : m_FinalPath(std::move(finalPath))
+  , m_Replaces(fs::exists(fs::symlink_status(m_FinalPath)))
 {
   static std::atomic<unsigned> counter{ 0 };
   const fs::path    target(m_FinalPath);
@@ -121,15 +123,53 @@ AtomicFile::Commit()
   {
     SyncPath(m_TemporaryPath, O_RDONLY);
   }
-  std::error_code error;
-  fs::rename(m_TemporaryPath, m_FinalPath, error);
-  if (error)
+  if (m_Replaces)
   {
-    throw std::runtime_error(m_FinalPath + ": cannot move the finished file into place (" + error.message() + ")");
+    std::error_code error;
+    fs::rename(m_TemporaryPath, m_FinalPath, error);
+    if (error)
+    {
+      throw std::runtime_error(m_FinalPath + ": cannot move the finished file into place (" + error.message() + ")");
+    }
+  }
+  else
+  {
+    MoveIntoNewPlace();
   }
   m_Committed = true;
   const fs::path folder = fs::path(m_FinalPath).parent_path();
   SyncPath(folder.empty() ? "." : folder.string(), O_RDONLY | O_DIRECTORY);
+}
+
+void
+AtomicFile::MoveIntoNewPlace() const
+{
+  // The final path was new when writing began: it must still be, or another program (a second
+  // tfad writing the same output) made it meanwhile, and neither may replace the other's.
+  if (::renameat2(AT_FDCWD, m_TemporaryPath.c_str(), AT_FDCWD, m_FinalPath.c_str(), RENAME_NOREPLACE) == 0)
+  {
+    return;
+  }
+  int problem = errno;
+  if (problem == EINVAL || problem == ENOSYS) // a file system without it: link, then drop the temporary
+  {
+    problem = fs::is_directory(m_TemporaryPath) ? ENOTSUP : (::link(m_TemporaryPath.c_str(), m_FinalPath.c_str()) == 0 ? 0 : errno);
+    if (problem == 0)
+    {
+      ::unlink(m_TemporaryPath.c_str());
+      return;
+    }
+    if (problem == ENOTSUP && !fs::exists(fs::symlink_status(m_FinalPath)) && ::rename(m_TemporaryPath.c_str(), m_FinalPath.c_str()) == 0)
+    {
+      return;
+    }
+  }
+  if (problem == EEXIST)
+  {
+    throw std::runtime_error(m_FinalPath + ": appeared while this output was written (another program writing it?); "
+                                           "neither replaces the other");
+  }
+  throw std::runtime_error(m_FinalPath + ": cannot move the finished file into place (" + std::strerror(problem) + ")");
 }
 
 void

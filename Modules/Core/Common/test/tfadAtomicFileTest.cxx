@@ -39,6 +39,41 @@ TEST(AtomicFile, CommitReplacesTheFinalFile)
   EXPECT_EQ(std::distance(fs::directory_iterator(target.parent_path()), fs::directory_iterator()), 1);
 }
 
+TEST(AtomicFile, ANewOutputThatAnotherProgramMadeMeanwhileIsNotReplaced)
+{
+  const fs::path folder = tfad::test::FreshTestFolder();
+  for (const bool asFolder : { false, true })
+  {
+    const fs::path   target = folder / (asFolder ? "series" : "x.tfad");
+    tfad::AtomicFile mine(target.string());
+    if (asFolder)
+    {
+      fs::create_directory(mine.TemporaryPath());
+      std::ofstream(fs::path(mine.TemporaryPath()) / "IM1.dcm") << "mine";
+      fs::create_directory(target);
+      std::ofstream(target / "IM1.dcm") << "theirs";
+    }
+    else
+    {
+      std::ofstream(mine.TemporaryPath()) << "mine";
+      std::ofstream(target) << "theirs"; // the other writer finished first
+    }
+    try
+    {
+      mine.Commit();
+      ADD_FAILURE() << "replaced " << target;
+    }
+    catch (const std::runtime_error & e)
+    {
+      EXPECT_EQ(std::string(e.what()), target.string() + ": appeared while this output was written (another program "
+                                                          "writing it?); neither replaces the other");
+    }
+    EXPECT_EQ(Contents(asFolder ? target / "IM1.dcm" : target), "theirs");
+  }
+  // Both temporaries are gone with their AtomicFiles.
+  EXPECT_EQ(std::distance(fs::directory_iterator(folder), fs::directory_iterator()), 2);
+}
+
 TEST(AtomicFile, AbandonedWriteLeavesNothingAndKeepsTheOldFile)
 {
   const fs::path folder = tfad::test::FreshTestFolder();

@@ -404,7 +404,7 @@ RunInfo(const InfoArguments & args)
     {
       Json info = SidecarInfoJson(reader, RedactedLocation(args.input));
       info["transfer"] = TransferJson(reader);
-      std::cout << info.dump(2) << '\n';
+      std::cout << info.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     }
     else
     {
@@ -417,7 +417,7 @@ RunInfo(const InfoArguments & args)
   const DicomSeries   series = ReadDescribedSeries(args);
   if (args.json)
   {
-    std::cout << DicomInfoJson(scan, series).dump(2) << '\n';
+    std::cout << DicomInfoJson(scan, series).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   }
   else
   {

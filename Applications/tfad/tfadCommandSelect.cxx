@@ -51,7 +51,7 @@ RunSelect(const SelectArguments & args, const CLI::App & command)
   {
     auto selection = SelectionJson(outcome, lod, reader.Grid().BlockCount());
     selection["transfer"] = TransferJson(reader);
-    std::cout << selection.dump(2) << '\n';
+    std::cout << selection.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   }
   else
   {

@@ -45,7 +45,8 @@ public:
   };
 
   TransferFunction() = default;
-  /** Points are sorted by value; throws TransferFunctionError (OutOfRange) for values out of [0, 1] or no points. */
+  /** Points are sorted by value; throws TransferFunctionError (OutOfRange) for colours or
+   *  opacities out of [0, 1], values beyond 1e7 in magnitude, no points or more than 100000. */
   TransferFunction(std::string name, std::vector<ColorPoint> color, std::vector<OpacityPoint> opacity);
 
   const std::string &               Name() const { return m_Name; }
@@ -102,6 +103,8 @@ public:
     float tau;     ///< extinction per mm
   };
 
+  /** Throws TransferFunctionError (OutOfRange) when the TF has opacity over the range only
+   *  between its stored values (finer than their step): the render would be blank. */
   TransferFunctionTable(const TransferFunction & tf, const StoredValueEncoding & encoding, int lowStored, int highStored);
 
   int                        Low() const { return m_Low; }

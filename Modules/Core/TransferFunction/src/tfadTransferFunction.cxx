@@ -15,6 +15,10 @@ namespace tfad
 namespace
 {
 constexpr double kMaxOpacity = 0.99999; // a finite extinction: full opacity would be tau = infinity
+// Bounds of a TF's points: values any modality writes (beyond them their differences overflow),
+// and a count far above any preset's (Slicer's have a few dozen).
+constexpr double      kMostValue = 1e7;
+constexpr std::size_t kMostPoints = 100000;
 
 template <typename TPoint, typename TGet>
 double
@@ -127,6 +131,28 @@ TransferFunction::TransferFunction(std::string name, std::vector<ColorPoint> col
   if (m_Color.empty() || m_Opacity.empty())
   {
     throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, "a transfer function needs at least one colour and one opacity point");
+  }
+  if (m_Color.size() + m_Opacity.size() > kMostPoints)
+  {
+    throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, std::to_string(m_Color.size() + m_Opacity.size()) +
+                                                                         " points; a transfer function has at most " +
+                                                                         std::to_string(kMostPoints));
+  }
+  const auto checkValue = [](double value) {
+    if (!(std::abs(value) <= kMostValue))
+    {
+      std::ostringstream text;
+      text << "a point at value " << value << "; points lie within " << kMostValue << " of 0 (CT's values lie within 4000)";
+      throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, text.str());
+    }
+  };
+  for (const ColorPoint & c : m_Color)
+  {
+    checkValue(c.value);
+  }
+  for (const OpacityPoint & o : m_Opacity)
+  {
+    checkValue(o.value);
   }
   for (const ColorPoint & c : m_Color)
   {
@@ -352,11 +378,25 @@ TransferFunctionTable::TransferFunctionTable(const TransferFunction & tf, const 
   , m_DisplayColors(tf.DisplayColors())
 {
   m_Entries.resize(std::size_t(m_High - m_Low + 1));
+  bool anyOpacity = false;
   for (int s = m_Low; s <= m_High; ++s)
   {
     const ColorOpacity c = tf.Evaluate(encoding.rescaleSlope * s + encoding.rescaleIntercept);
     const double       alpha = std::min(double(c.alpha), kMaxOpacity);
     m_Entries[std::size_t(s - m_Low)] = { c.r, c.g, c.b, float(-std::log1p(-alpha)) };
+    anyOpacity = anyOpacity || alpha > 0;
+  }
+  // A TF whose opacity lies only between the values the volume can hold (teeth finer than its
+  // step) would render blank: say so rather than show nothing.
+  const double lowValue = encoding.rescaleSlope * m_Low + encoding.rescaleIntercept;
+  const double highValue = encoding.rescaleSlope * m_High + encoding.rescaleIntercept;
+  if (!anyOpacity && tf.MaxOpacity(std::min(lowValue, highValue), std::max(lowValue, highValue)) > 0)
+  {
+    std::ostringstream text;
+    text << "transfer function " << (tf.Name().empty() ? std::string("(unnamed)") : tf.Name())
+         << ": its opacity lies only between the values the volume holds (steps of " << std::abs(encoding.rescaleSlope)
+         << " from " << lowValue << " to " << highValue << "), so nothing would show; give its points at least that far apart";
+    throw TransferFunctionError(TransferFunctionErrorCode::OutOfRange, text.str());
   }
 }
 

@@ -163,6 +163,37 @@ TEST(TransferFunction, SlicerPresetsBringTheirShadingAndMipTheirCompositing)
                     Code::OutOfRange, "Slicer preset X: specularPower must lie in [0, 128], not 300.000000");
 }
 
+TEST(TransferFunction, ExtremesAreRefusedNotRenderedBlank)
+{
+  // Points at +-1e308: their differences overflow, the TF would be NaN everywhere.
+  ExpectJsonError(R"({"color": [[0, 1, 1, 1]], "opacity": [[-1e308, 0], [1e308, 1]]})", Code::OutOfRange,
+                  "transfer function: a point at value -1e+308; points lie within 1e+07 of 0 (CT's values lie within 4000)");
+  std::vector<tfad::TransferFunction::OpacityPoint> many(100001, { 0, 0 });
+  for (std::size_t k = 0; k < many.size(); ++k)
+  {
+    many[k].value = double(k);
+  }
+  tfad::test::ExpectError<tfad::TransferFunctionError>([&] { tfad::TransferFunction("many", { { 0, 1, 1, 1 } }, many); },
+                                                       Code::OutOfRange, "100002 points; a transfer function has at most 100000");
+  // Teeth between whole HU: opacity at every half value, none at the whole ones the volume holds.
+  std::vector<tfad::TransferFunction::OpacityPoint> teeth;
+  for (int v = -100; v < 100; ++v)
+  {
+    teeth.push_back({ v - 0.25, 0 });
+    teeth.push_back({ v + 0.5, 0.8 });
+    teeth.push_back({ v + 0.75, 0 });
+    teeth.push_back({ v + 1.0, 0 });
+  }
+  const tfad::TransferFunction comb("comb", { { 0, 1, 1, 1 } }, teeth);
+  const tfad::StoredValueEncoding hu = tfad::StoredValueEncoding::PlainInt16();
+  tfad::test::ExpectError<tfad::TransferFunctionError>(
+    [&] { tfad::TransferFunctionTable(comb, hu, -50, 50); }, Code::OutOfRange,
+    "transfer function comb: its opacity lies only between the values the volume holds (steps of 1 from -50 to 50), so "
+    "nothing would show; give its points at least that far apart");
+  // The same TF over values it has no opacity at all for is just transparent.
+  EXPECT_NO_THROW(tfad::TransferFunctionTable(comb, hu, 200, 300));
+}
+
 TEST(TransferFunctionTable, EveryStoredValueHasItsEntryWithStepCorrectedOpacity)
 {
   const tfad::TransferFunction tf = tfad::TransferFunction::FromJson(kJson);

@@ -146,6 +146,79 @@ FileMetaProblem(const fs::path & file)
   return "the meta information does not end";
 }
 
+/** The stored value encoding: Image Pixel module and rescale. */
+StoredValueEncoding
+ReadEncoding(DcmDataset & ds, const fs::path & file)
+{
+  StoredValueEncoding e;
+  e.bitsAllocated = UnsignedShort(ds, DCM_BitsAllocated, 0);
+  e.bitsStored = UnsignedShort(ds, DCM_BitsStored, e.bitsAllocated);
+  e.highBit = UnsignedShort(ds, DCM_HighBit, e.bitsStored - 1);
+  const int representation = UnsignedShort(ds, DCM_PixelRepresentation, 0);
+  if (representation > 1)
+  {
+    throw DicomError(DicomErrorCode::BadAttribute, file.string() + ": PixelRepresentation " + std::to_string(representation) +
+                                                     " is neither 0 (unsigned) nor 1 (two's complement)");
+  }
+  e.isSigned = representation == 1;
+  e.rescaleSlope = CheckedDecimal(ds, DCM_RescaleSlope, file).value_or(1.0);
+  e.rescaleIntercept = CheckedDecimal(ds, DCM_RescaleIntercept, file).value_or(0.0);
+  e.rescaleType = String(ds, DCM_RescaleType);
+  if (Uint16 raw = 0; ds.findAndGetUint16(DCM_PixelPaddingValue, raw).good())
+  {
+    e.paddingValue = e.isSigned ? int(static_cast<Sint16>(raw)) : int(raw);
+  }
+  else if (Sint16 signedRaw = 0; ds.findAndGetSint16(DCM_PixelPaddingValue, signedRaw).good())
+  {
+    e.paddingValue = int(signedRaw);
+  }
+  return e;
+}
+
+/** The attributes of an image slice TFAD uses, its text in UTF-8. */
+SliceHeader
+ReadSliceAttributes(DcmDataset & ds, const fs::path & file)
+{
+  SliceHeader h;
+  h.path = file.string();
+  h.sopInstanceUID = String(ds, DCM_SOPInstanceUID);
+  h.studyInstanceUID = String(ds, DCM_StudyInstanceUID);
+  h.seriesInstanceUID = String(ds, DCM_SeriesInstanceUID);
+  h.seriesDescription = String(ds, DCM_SeriesDescription);
+  h.modality = String(ds, DCM_Modality);
+  h.photometricInterpretation = String(ds, DCM_PhotometricInterpretation);
+  h.instanceNumber = static_cast<int>(Decimal(ds, DCM_InstanceNumber).value_or(0));
+  h.rows = static_cast<std::size_t>(UnsignedShort(ds, DCM_Rows, 0));
+  h.columns = static_cast<std::size_t>(UnsignedShort(ds, DCM_Columns, 0));
+  h.samplesPerPixel = UnsignedShort(ds, DCM_SamplesPerPixel, 1);
+  h.numberOfFrames = static_cast<int>(Decimal(ds, DCM_NumberOfFrames).value_or(1));
+  if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient, file))
+  {
+    h.imagePosition = glm::dvec3{ (*p)[0], (*p)[1], (*p)[2] };
+  }
+  h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient, file);
+  h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing, file);
+  h.sliceThickness = Decimal(ds, DCM_SliceThickness).value_or(0);
+  h.windowCenter = Decimal(ds, DCM_WindowCenter);
+  h.windowWidth = Decimal(ds, DCM_WindowWidth);
+  h.gantryTiltTag = Decimal(ds, DCM_GantryDetectorTilt);
+  h.encoding = ReadEncoding(ds, file);
+  return h;
+}
+
+/** The transfer syntaxes whose pixel data GDCM decodes: native, RLE, JPEG, JPEG-LS, JPEG 2000. */
+bool
+PixelsDecodable(const std::string & transferSyntax)
+{
+  static const char * const decodable[] = {
+    UID_LittleEndianImplicitTransferSyntax,   UID_LittleEndianExplicitTransferSyntax,   UID_BigEndianExplicitTransferSyntax,
+    UID_RLELosslessTransferSyntax,            UID_JPEGProcess1TransferSyntax,           UID_JPEGProcess2_4TransferSyntax,
+    UID_JPEGProcess14TransferSyntax,          UID_JPEGProcess14SV1TransferSyntax,       UID_JPEGLSLosslessTransferSyntax,
+    UID_JPEGLSLossyTransferSyntax,            UID_JPEG2000LosslessOnlyTransferSyntax,   UID_JPEG2000TransferSyntax,
+  };
+  return std::find(std::begin(decodable), std::end(decodable), transferSyntax) != std::end(decodable);
+}
+
 /** Reads one file's header; returns a note instead when it is not an image we can use. */
 std::optional<SliceHeader>
 ReadHeader(const fs::path & file, std::string & note)
@@ -184,55 +257,24 @@ ReadHeader(const fs::path & file, std::string & note)
     note = "skipped " + name + ": DICOM without pixel data" + (sopClass.empty() ? "" : " (SOP class " + sopClass + ")");
     return std::nullopt;
   }
-
-  SliceHeader h;
-  h.path = file.string();
-  h.sopInstanceUID = String(ds, DCM_SOPInstanceUID);
-  h.studyInstanceUID = String(ds, DCM_StudyInstanceUID);
-  h.seriesInstanceUID = String(ds, DCM_SeriesInstanceUID);
-  h.seriesDescription = String(ds, DCM_SeriesDescription);
-  h.modality = String(ds, DCM_Modality);
-  h.photometricInterpretation = String(ds, DCM_PhotometricInterpretation);
-  h.instanceNumber = static_cast<int>(Decimal(ds, DCM_InstanceNumber).value_or(0));
-  h.rows = static_cast<std::size_t>(UnsignedShort(ds, DCM_Rows, 0));
-  h.columns = static_cast<std::size_t>(UnsignedShort(ds, DCM_Columns, 0));
-  h.samplesPerPixel = UnsignedShort(ds, DCM_SamplesPerPixel, 1);
-  h.numberOfFrames = static_cast<int>(Decimal(ds, DCM_NumberOfFrames).value_or(1));
-  if (const auto p = Decimals<3>(ds, DCM_ImagePositionPatient, file))
+  // Before GDCM sees the pixels (it aborts on some, Deflated Explicit VR among them).
+  const std::string syntax = HasDicomMagic(file) ? String(*format.getMetaInfo(), DCM_TransferSyntaxUID)
+                                                 : std::string(UID_LittleEndianImplicitTransferSyntax);
+  if (!PixelsDecodable(syntax))
   {
-    h.imagePosition = glm::dvec3{ (*p)[0], (*p)[1], (*p)[2] };
+    const DcmXfer known(syntax.c_str());
+    throw DicomError(DicomErrorCode::Unsupported, file.string() + ": the transfer syntax " + syntax +
+                                                    (known.getXfer() != EXS_Unknown ? std::string(" (") + known.getXferName() + ")" : "") +
+                                                    " is not supported; convert the series to explicit VR little endian "
+                                                    "(dcmconv +te) first");
   }
-  h.imageOrientation = Decimals<6>(ds, DCM_ImageOrientationPatient, file);
-  h.pixelSpacing = Decimals<2>(ds, DCM_PixelSpacing, file);
-  h.sliceThickness = Decimal(ds, DCM_SliceThickness).value_or(0);
-  h.windowCenter = Decimal(ds, DCM_WindowCenter);
-  h.windowWidth = Decimal(ds, DCM_WindowWidth);
-  h.gantryTiltTag = Decimal(ds, DCM_GantryDetectorTilt);
-
-  StoredValueEncoding & e = h.encoding;
-  e.bitsAllocated = UnsignedShort(ds, DCM_BitsAllocated, 0);
-  e.bitsStored = UnsignedShort(ds, DCM_BitsStored, e.bitsAllocated);
-  e.highBit = UnsignedShort(ds, DCM_HighBit, e.bitsStored - 1);
-  const int representation = UnsignedShort(ds, DCM_PixelRepresentation, 0);
-  if (representation > 1)
+  // Text in UTF-8 whatever SpecificCharacterSet says, for the text and JSON output (a set iconv
+  // does not know leaves it as stored; the JSON output then replaces what is not UTF-8).
+  if (ds.tagExistsWithValue(DCM_SpecificCharacterSet))
   {
-    throw DicomError(DicomErrorCode::BadAttribute, file.string() + ": PixelRepresentation " + std::to_string(representation) +
-                                                     " is neither 0 (unsigned) nor 1 (two's complement)");
+    ds.convertToUTF8();
   }
-  e.isSigned = representation == 1;
-  e.rescaleSlope = CheckedDecimal(ds, DCM_RescaleSlope, file).value_or(1.0);
-  e.rescaleIntercept = CheckedDecimal(ds, DCM_RescaleIntercept, file).value_or(0.0);
-  e.rescaleType = String(ds, DCM_RescaleType);
-  if (Uint16 raw = 0; ds.findAndGetUint16(DCM_PixelPaddingValue, raw).good())
-  {
-    e.paddingValue = e.isSigned ? int(static_cast<Sint16>(raw)) : int(raw);
-  }
-  else if (Sint16 signedRaw = 0; ds.findAndGetSint16(DCM_PixelPaddingValue, signedRaw).good())
-  {
-    e.paddingValue = int(signedRaw);
-  }
-
-  return h;
+  return ReadSliceAttributes(ds, file);
 }
 } // namespace
 

@@ -500,3 +500,39 @@ TEST(PhantomSeries, ScansThatDicomCannotHoldAreRefusedBeforeAnythingIsWritten)
                                             tfad::DicomErrorCode::InvalidArgument, "gap slice 4 is outside the 4 slices");
   EXPECT_FALSE(fs::exists(folder));
 }
+
+TEST(DicomSeries, ATransferSyntaxGdcmCannotDecodeIsRefusedNotAborted)
+{
+  // Deflated Explicit VR Little Endian (pydicom writes it): GDCM aborts on its pixel data.
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto          folder = FreshTestFolder("deflated");
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 3), folder.string());
+  for (const char * name : { "IM00001.dcm", "IM00002.dcm", "IM00003.dcm" })
+  {
+    DcmFileFormat format;
+    ASSERT_TRUE(format.loadFile((folder / name).string().c_str()).good());
+    ASSERT_TRUE(format.saveFile((folder / name).string().c_str(), EXS_DeflatedLittleEndianExplicit).good());
+  }
+  const std::string error = ReadError(folder.string(), tfad::DicomErrorCode::Unsupported);
+  EXPECT_NE(error.find(".dcm: the transfer syntax 1.2.840.10008.1.2.1.99 (Deflated Explicit VR Little Endian) is not "
+                       "supported; convert the series to explicit VR little endian (dcmconv +te) first"),
+            std::string::npos)
+    << error;
+}
+
+TEST(DicomSeries, TextInALatinCharacterSetIsReadAsUtf8)
+{
+  const tfad::Phantom phantom = tfad::Phantom::Create("abdomen", 1);
+  const auto          folder = FreshTestFolder("latin1");
+  tfad::WritePhantomSeries(phantom, SmallScan(8, 8, 2), folder.string());
+  for (const char * name : { "IM00001.dcm", "IM00002.dcm" })
+  {
+    EditDicom(folder / name, [](DcmDataset & ds) {
+      ds.putAndInsertString(DCM_SpecificCharacterSet, "ISO_IR 100");
+      ds.putAndInsertString(DCM_SeriesDescription, "T\xEAte et cr\xE2ne"); // Latin-1: "Tête et crâne"
+    });
+  }
+  const tfad::DirectoryScan scan = tfad::ScanDicomPath(folder.string());
+  ASSERT_EQ(scan.series.size(), 1u);
+  EXPECT_EQ(scan.series.front().slices.front().seriesDescription, "T\xC3\xAAte et cr\xC3\xA2ne");
+}

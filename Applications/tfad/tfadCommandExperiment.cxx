@@ -1,3 +1,4 @@
+#include "tfadAtomicFile.h"
 #include "tfadCommands.h"
 #include "tfadSceneValidation.h"
 #include "tfadExperimentReport.h"
@@ -227,7 +228,26 @@ RunPaper(const ExperimentArguments & args, const CLI::App & command, const fs::p
     index << "<li><a href=\"" << series << "/index.html\">" << series << "</a> (real CT)</li>\n";
   }
   index << "</ul>\n<pre>" << EscapeXml(tables.str()) << "</pre>\n</body></html>\n";
-  std::cout << '\n' << tables.str() << "report: " << (folder / "index.html").string() << '\n';
+  std::cout << '\n' << tables.str();
+}
+
+/** Moves a finished report into place: the whole folder when the output is new or empty, else
+ *  (--force) each of its files over the output's, the output's other files kept. */
+void
+CommitReport(AtomicFile & report)
+{
+  std::error_code error;
+  if (!fs::is_directory(report.FinalPath(), error) || fs::is_empty(report.FinalPath(), error))
+  {
+    report.Commit();
+    return;
+  }
+  for (const auto & entry : fs::directory_iterator(report.TemporaryPath()))
+  {
+    const fs::path target = fs::path(report.FinalPath()) / entry.path().filename();
+    fs::remove_all(target);
+    fs::rename(entry.path(), target);
+  }
 }
 
 void
@@ -240,10 +260,16 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
     RequireNewOrEmptyFolder(args.output, "choose a new one, or --force writes the report into it (replacing the "
                                          "report's own files, keeping the others)");
   }
+  // Everything is written beside the output and moved into place when it is complete: a
+  // failure leaves no folder, images or half a report behind.
+  AtomicFile     report(args.output);
+  const fs::path work(report.TemporaryPath());
   if (args.paper || (args.quick && args.input.empty() && args.phantom.empty()))
   {
-    fs::create_directories(folder);
-    RunPaper(args, command, folder);
+    fs::create_directories(work);
+    RunPaper(args, command, work);
+    CommitReport(report);
+    std::cout << "report: " << (folder / "index.html").string() << '\n';
     return;
   }
   if (args.input.empty() == args.phantom.empty())
@@ -262,9 +288,10 @@ RunExperimentCommand(const ExperimentArguments & args, const CLI::App & command)
   settings.name = !args.phantom.empty() ? args.phantom : fs::path(args.input).filename().string();
   ApplyArguments(args, command, settings);
   PlanRuns(settings, false); // bad settings fail before any work, and before the folder is made
-  fs::create_directories(folder);
-  const std::string      sidecar = SidecarFor(args, folder);
-  const ExperimentResult result = RunInto(sidecar, settings, folder);
+  fs::create_directories(work);
+  const std::string      sidecar = SidecarFor(args, work);
+  const ExperimentResult result = RunInto(sidecar, settings, work);
+  CommitReport(report);
   PrintHeadline(result, std::cout);
   std::cout << "report: " << (folder / "index.html").string() << " (" << result.runs.size() << " runs; "
             << (folder / "results.csv").string() << ")\n";

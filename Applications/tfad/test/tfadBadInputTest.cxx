@@ -60,6 +60,19 @@ TEST(BadInput, AFullDiskIsAnErrorAndLeavesNoFile)
                              "ulimit -f 30;");
   EXPECT_EQ(render.exitCode, 1);
   EXPECT_EQ(EntryCount(out), 0u);
+  // An experiment that fails half-way (its images past the limit) leaves no report, no images
+  // and no empty folder; nor does one with a bad flag.
+  const std::string report = (out / "report").string();
+  const Result experiment = Tfad("experiment " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " -o " + report +
+                                   " --schemes fast --ratios 15 --repeats 1 --no-sweep --size 64",
+                                 "ulimit -f 30;");
+  EXPECT_EQ(experiment.exitCode, 1) << experiment.err;
+  EXPECT_TRUE(Contains(experiment.err, "tfad experiment: error: ")) << experiment.err;
+  EXPECT_EQ(EntryCount(out), 0u);
+  const Result badFlag = Tfad("experiment " + (folder / "v.tfad").string() + " --tf " + kTransferFunction + " -o " + report +
+                              " --schemes best");
+  EXPECT_NE(badFlag.exitCode, 0);
+  EXPECT_EQ(EntryCount(out), 0u);
 }
 
 TEST(BadInput, TruncatedImageFilesAreRefused)

@@ -48,7 +48,10 @@ struct HttpOptions
   unsigned    attempts = 4;           ///< tries of a request that fails transiently before giving up
   unsigned    backoffMs = 200;        ///< wait before the second try, doubled before each next one
   long        connectTimeoutMs = 10000;
-  long        stallSeconds = 30; ///< a transfer that receives nothing this long fails (and is retried)
+  long        stallSeconds = 30; ///< a transfer slower than minimumBytesPerSecond this long fails (and is retried)
+  long        minimumBytesPerSecond = 1024; ///< below this rate for stallSeconds: a trickle, not a server
+  long        requestSeconds = 300;         ///< a request that takes longer fails (and is retried)
+  long        fetchSeconds = 900; ///< a read (all its requests, retries included) that takes longer fails
   /** Gaps between wanted ranges fetched rather than split at: below a multipart part's framing
    *  (~100 bytes of boundary and headers), and without multi-range below the cost of a request. */
   std::uint64_t multiRangeGap = 128;
@@ -78,7 +81,10 @@ struct TransferCounts
  * destroyed, so a new viewpoint, TF or ratio fetches only what it adds.
  *
  * Transient failures (refused or dropped connections, truncated responses, stalls, 408, 429,
- * 5xx) are retried with exponential backoff; 401, 403, 404 fail at once. Each request carries
+ * 5xx) are retried with exponential backoff; 401, 403, 404 fail at once. A hostile or broken
+ * server cannot hold a reader: a response is never kept beyond the bytes its ranges ask for
+ * (plus multipart framing), a transfer below minimumBytesPerSecond for stallSeconds or longer
+ * than requestSeconds fails, and so does a read still unanswered after fetchSeconds. Each request carries
  * If-Match with the ETag seen at opening (If-Unmodified-Since with a weak or no ETag), and
  * each response's size and ETag are checked: a file replaced on the server fails with a clear
  * error instead of mixing two files. A server that ignores Range (answers 200) is refused:

@@ -123,6 +123,11 @@ public:
     }
     if (t.status == 206)
     {
+      if (t.body.size() + size * count > t.mostBody)
+      {
+        t.overlong = true; // an endless or inflated answer: stop before holding it
+        return 0;
+      }
       t.body.insert(t.body.end(), data, data + size * count);
     }
     return size * count;
@@ -137,7 +142,9 @@ public:
   std::string               contentType, contentRange, etag, lastModified;
   std::vector<std::uint8_t> body;
   std::uint64_t             received = 0;
+  std::uint64_t             mostBody = 0; ///< the bytes asked for and the framing of their parts
   bool                      wholeFile = false;
+  bool                      overlong = false; ///< the body grew past mostBody
   char                      error[CURL_ERROR_SIZE];
 };
 
@@ -283,6 +290,12 @@ private:
   {
     auto  t = std::make_unique<Transfer>(m_Multi.get(), std::move(request));
     CURL * e = t->easy;
+    // A multipart part's framing (boundary, type, range) is about a hundred bytes.
+    t->mostBody = 1024;
+    for (const ByteRange & r : t->request.ranges)
+    {
+      t->mostBody += r.length + 512;
+    }
     const std::string ranges = RangeList(t->request.ranges);
     curl_easy_setopt(e, CURLOPT_URL, m_Url.c_str());
     curl_easy_setopt(e, CURLOPT_RANGE, ranges.c_str()); // copied by libcurl
@@ -296,8 +309,9 @@ private:
     curl_easy_setopt(e, CURLOPT_FOLLOWLOCATION, 1L);
     curl_easy_setopt(e, CURLOPT_MAXREDIRS, 5L);
     curl_easy_setopt(e, CURLOPT_CONNECTTIMEOUT_MS, m_Options.connectTimeoutMs);
-    curl_easy_setopt(e, CURLOPT_LOW_SPEED_LIMIT, 1L);
+    curl_easy_setopt(e, CURLOPT_LOW_SPEED_LIMIT, std::max(1L, m_Options.minimumBytesPerSecond));
     curl_easy_setopt(e, CURLOPT_LOW_SPEED_TIME, std::max(1L, m_Options.stallSeconds));
+    curl_easy_setopt(e, CURLOPT_TIMEOUT_MS, std::max(1L, m_Options.requestSeconds) * 1000L);
     curl_easy_setopt(e, CURLOPT_USERAGENT, "tfad");
     if (!opening)
     {
@@ -327,9 +341,16 @@ private:
     std::deque<Request>                    waiting(std::make_move_iterator(requests.begin()),
                                                    std::make_move_iterator(requests.end()));
     std::vector<std::unique_ptr<Transfer>> running;
+    const auto                             deadline = Clock::now() + std::chrono::seconds(std::max(1L, m_Options.fetchSeconds));
     while (!waiting.empty() || !running.empty())
     {
       const auto now = Clock::now();
+      if (now > deadline)
+      {
+        throw RemoteFailure(RemoteErrorCode::Connection, BytesText((waiting.empty() ? running.front()->request : waiting.front()).ranges) +
+                                                           ": no answer within " + std::to_string(m_Options.fetchSeconds) +
+                                                           " s (HttpOptions::fetchSeconds), retries included");
+      }
       for (auto r = waiting.begin(); r != waiting.end() && running.size() < m_Options.connections;)
       {
         if (r->notBefore <= now)
@@ -383,6 +404,11 @@ private:
       m_Counts.bodyBytes += t.received;
     }
     const std::string what = BytesText(t.request.ranges);
+    if (t.overlong)
+    {
+      throw RemoteFailure(RemoteErrorCode::BadResponse, what + ": the server sent more than the " + std::to_string(t.mostBody) +
+                                                          " bytes these ranges and their framing take");
+    }
     if (t.wholeFile)
     {
       if (t.request.ranges.size() > 1)

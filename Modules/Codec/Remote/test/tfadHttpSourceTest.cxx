@@ -393,7 +393,9 @@ public:
   enum class Fault
   {
     Truncate,
-    Stall
+    Stall,
+    Endless, ///< a body that never ends, announced as 1 TiB
+    Trickle  ///< the right body at 10 bytes a second
   };
   FaultyServer(std::vector<std::uint8_t> file, Fault fault, int faulty, bool atOpening = false)
     : m_File(std::move(file))
@@ -461,13 +463,44 @@ private:
         ::close(connection);
         continue;
       }
+      const bool          endless = faulty && m_Fault == Fault::Endless;
       const std::string   head = "HTTP/1.1 206 Partial Content\r\nContent-Range: bytes " + std::to_string(first) + "-" +
                                std::to_string(last) + "/" + std::to_string(m_File.size()) +
-                               "\r\nContent-Length: " + std::to_string(length) +
+                               "\r\nContent-Length: " + std::to_string(endless ? std::uint64_t(1) << 40 : length) +
                                "\r\nETag: \"fixed\"\r\nConnection: close\r\n\r\n";
       ::send(connection, head.data(), head.size(), MSG_NOSIGNAL);
-      ::send(connection, m_File.data() + first, std::size_t(faulty ? length / 2 : length), MSG_NOSIGNAL);
+      if (endless || (faulty && m_Fault == Fault::Trickle))
+      {
+        SendUntilHungUp(connection, first, length, endless);
+      }
+      else
+      {
+        ::send(connection, m_File.data() + first, std::size_t(faulty ? length / 2 : length), MSG_NOSIGNAL);
+      }
       ::close(connection);
+    }
+  }
+
+  /** Endless: 64 KiB after 64 KiB for ever; else the range, 10 bytes a second. Until the
+   *  client hangs up or the test ends. */
+  void SendUntilHungUp(int connection, std::uint64_t first, std::uint64_t length, bool endless)
+  {
+    const std::vector<std::uint8_t> chunk(65536, 0x55);
+    for (std::uint64_t sent = 0; !m_Stop && (endless || sent < length);)
+    {
+      const std::size_t n = endless ? chunk.size() : std::size_t(std::min<std::uint64_t>(10, length - sent));
+      if (::send(connection, endless ? chunk.data() : m_File.data() + first + sent, n, MSG_NOSIGNAL) <= 0)
+      {
+        return;
+      }
+      sent += n;
+      if (!endless)
+      {
+        for (int tick = 0; tick < 10 && !m_Stop; ++tick)
+        {
+          std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+      }
     }
   }
 
@@ -613,4 +646,36 @@ TEST(HttpSource, AServerAnsweringOneRangeOfManyIsAskedRangeByRange)
   tfad::UpdateMultiresolutionVolume(reader, Selection(std::vector<Level>(reader.Grid().BlockCount(), Level::L2)), volume);
   EXPECT_FALSE(source->MultiRange());
   ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), Level::L2);
+}
+
+TEST(HttpSource, AHostileServerCannotHoldTheReaderOrItsMemory)
+{
+  const fs::path    folder = tfad::test::FreshTestFolder();
+  const auto        bytes = SidecarBytes(folder);
+  tfad::HttpOptions options = OneRangeOptions();
+  options.attempts = 2;
+  options.stallSeconds = 1;
+  {
+    // An endless body announced as 1 TiB: cut at what the range asks for, not buffered.
+    FaultyServer server(bytes, FaultyServer::Fault::Endless, 1000, true);
+    ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
+                     server.Url() + ": header: bytes 0-415: the server sent more than the 1952 bytes these ranges and "
+                                    "their framing take",
+                     Why::BadResponse);
+  }
+  {
+    // The right bytes at 10 a second: below the minimum rate, given up after the retries.
+    FaultyServer server(bytes, FaultyServer::Fault::Trickle, 1000, true);
+    const auto   start = std::chrono::steady_clock::now();
+    ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); }, "(after 2 attempts)", Why::Connection);
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(20));
+  }
+  {
+    // A read's overall deadline, whatever its requests do.
+    FaultyServer server(bytes, FaultyServer::Fault::Trickle, 1000, true);
+    options.stallSeconds = 30;
+    options.fetchSeconds = 1;
+    ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
+                     "no answer within 1 s (HttpOptions::fetchSeconds), retries included", Why::Connection);
+  }
 }

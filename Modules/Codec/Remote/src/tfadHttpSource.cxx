@@ -396,6 +396,24 @@ private:
     }
   }
 
+  /** A body past what was asked (throws), or the whole file for a Range request: asked again
+   *  one range per request when it asked for many, else refused (throws). */
+  void RefuseUnboundedAnswer(const Transfer & t, const std::string & what, std::deque<Request> & waiting)
+  {
+    if (t.overlong)
+    {
+      throw RemoteFailure(RemoteErrorCode::BadResponse, what + ": the server sent more than the " + std::to_string(t.mostBody) +
+                                                          " bytes these ranges and their framing take");
+    }
+    if (t.request.ranges.size() > 1)
+    {
+      OneRangePerRequest(t.request.ranges, waiting);
+      return;
+    }
+    throw RemoteFailure(RemoteErrorCode::NoByteRanges,
+                        "the server ignores byte ranges (HTTP 200 to a Range request); download the file and open the copy");
+  }
+
   /** Takes a finished try into the cache, or queues its retry, or throws. */
   void Finish(Transfer & t, CURLcode code, bool opening, std::deque<Request> & waiting)
   {
@@ -404,20 +422,10 @@ private:
       m_Counts.bodyBytes += t.received;
     }
     const std::string what = BytesText(t.request.ranges);
-    if (t.overlong)
+    if (t.overlong || t.wholeFile)
     {
-      throw RemoteFailure(RemoteErrorCode::BadResponse, what + ": the server sent more than the " + std::to_string(t.mostBody) +
-                                                          " bytes these ranges and their framing take");
-    }
-    if (t.wholeFile)
-    {
-      if (t.request.ranges.size() > 1)
-      {
-        OneRangePerRequest(t.request.ranges, waiting); // the whole file for many ranges
-        return;
-      }
-      throw RemoteFailure(RemoteErrorCode::NoByteRanges, "the server ignores byte ranges (HTTP 200 to a Range request); download the file and "
-                          "open the copy");
+      RefuseUnboundedAnswer(t, what, waiting);
+      return;
     }
     std::string     problem;
     RemoteErrorCode problemCode{};

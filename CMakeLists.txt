@@ -77,9 +77,7 @@ add_subdirectory(Testing/Plugin)
 if(TFAD_BUILD_TESTING AND NOT TFAD_SANITIZE AND NOT TFAD_FUZZ)
   add_subdirectory(Examples)
 endif()
-if(TFAD_FUZZ)
-  add_subdirectory(Testing/Fuzz)
-endif()
+add_subdirectory(Testing/Fuzz)
 
 # The package: find_package(TFAD) with exported TFAD:: targets.
 include(CMakePackageConfigHelpers)

@@ -1,4 +1,5 @@
 // The report as a reader sees it: rendered by headless Chromium, every image and plot drawn.
+#include "tfadPrerequisite.h"
 #include "tfadExperimentReport.h"
 #include "tfadExperimentTestData.h"
 #include "tfadTestFolder.h"
@@ -130,7 +131,7 @@ TEST(ReportInBrowser, EveryImageAndPlotIsDrawn)
   const std::string browser = FindChromium();
   if (browser.empty())
   {
-    GTEST_SKIP() << "no chromium on the path (scripts/setup.sh installs Debian's)";
+    TFAD_PREREQUISITE_MISSING("no chromium on the path (scripts/setup.sh installs Debian's)");
   }
   const fs::path           folder = tfad::test::FreshTestFolder();
   tfad::ExperimentSettings settings = tfad::test::QuickSettings();

@@ -1,5 +1,6 @@
 // The classes of bad input and faults, each through the real executable: a clear error
 // naming the file, exit 1, and nothing under a final name.
+#include "tfadPrerequisite.h"
 #include "tfadCommandLineTestSupport.h"
 #include "tfadTestFolder.h"
 
@@ -303,7 +304,7 @@ TEST(BadInput, ADecompressedRealTiltedSeriesPassesTheIodCheck)
   const fs::path series = fs::path(TFAD_SHARED_DATA_DIR) / "dcm_qa_ct" / "philips-tilt-s3010";
   if (!fs::exists(series))
   {
-    GTEST_SKIP() << "shared test data dcm_qa_ct is absent";
+    TFAD_PREREQUISITE_MISSING("shared test data dcm_qa_ct is absent");
   }
   const fs::path folder = tfad::test::FreshTestFolder();
   ASSERT_EQ(Tfad("compress " + series.string() + " -o " + (folder / "tilt.tfad").string()).exitCode, 0);

@@ -1,3 +1,4 @@
+#include "tfadPrerequisite.h"
 #include "tfadImageIOFactories.h"
 
 #include <itkImage.h>
@@ -140,7 +141,7 @@ TEST(CommandLine, RealSeriesInfo)
   const fs::path series = fs::path(TFAD_SHARED_DATA_DIR) / "dcm_qa_ct/philips-s2010";
   if (!fs::exists(series))
   {
-    GTEST_SKIP() << "shared test data dcm_qa_ct is absent";
+    TFAD_PREREQUISITE_MISSING("shared test data dcm_qa_ct is absent");
   }
   const Result info = Tfad("info " + series.string());
   ASSERT_EQ(info.exitCode, 0) << info.err;

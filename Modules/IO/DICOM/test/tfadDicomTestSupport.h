@@ -1,6 +1,7 @@
 #ifndef tfadDicomTestSupport_h
 #define tfadDicomTestSupport_h
 
+#include "tfadPrerequisite.h"
 #include "tfadTestFolder.h"
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ SharedData(const std::string & relative)
   const std::string var = ::tfad::test::SharedData(relative);                                            \
   if (var.empty())                                                                                       \
   {                                                                                                      \
-    GTEST_SKIP() << "shared test data " << (relative) << " is absent (expected under " TFAD_SHARED_DATA_DIR ")"; \
+    TFAD_PREREQUISITE_MISSING(std::string("shared test data ") + (relative) + " is absent (expected under " TFAD_SHARED_DATA_DIR ")"); \
   }
 
 #endif

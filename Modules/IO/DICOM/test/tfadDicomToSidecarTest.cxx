@@ -1,4 +1,5 @@
 // DICOM series -> .tfad -> volume, bit for bit, for the kinds of series TFAD meets.
+#include "tfadPrerequisite.h"
 #include "tfadDicomSeriesReader.h"
 #include "tfadPhantomSeriesWriter.h"
 #include "tfadSidecarReader.h"
@@ -66,7 +67,7 @@ TEST(DicomToSidecar, RealSeriesFromSharedData)
   const fs::path data = fs::path(TFAD_SHARED_DATA_DIR);
   if (!fs::exists(data / "dcm_qa_ct"))
   {
-    GTEST_SKIP() << "shared test data dcm_qa_ct is absent (expected under " << data << ")";
+    TFAD_PREREQUISITE_MISSING("shared test data dcm_qa_ct is absent (expected under " + data.string() + ")");
   }
   const fs::path folder = tfad::test::FreshTestFolder();
   ExpectBitExact((data / "dcm_qa_ct/philips-s2010").string(), folder / "s2010.tfad");

@@ -1,3 +1,4 @@
+#include "tfadPrerequisite.h"
 #include "tfadInterblockSampler.h"
 #include "tfadVolumeRenderer.h"
 
@@ -498,7 +499,7 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
 {
   if (!tfad::RayCaster::PacketsAvailable())
   {
-    GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
+    TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: packets are not used");
   }
   // Every level beside every other, discarded blocks, an L1 block last in the pool (its one
   // sample is the pool's last), random mixes where L16 blocks with complete aprons border

@@ -1,3 +1,4 @@
+#include "tfadPrerequisite.h"
 #include "tfadImageDifference.h"
 #include "tfadDisplayColor.h"
 #include "tfadRayCaster.h"
@@ -247,7 +248,7 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
 {
   if (!tfad::RayCaster::PacketsAvailable())
   {
-    GTEST_SKIP() << "this CPU has no AVX2: packets are not used";
+    TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: packets are not used");
   }
   // Odd sizes (cells and packets cut at the edges), a one-voxel slab, noise across a TF
   // threshold, views along axes, oblique and from inside, in images whose width is not a

@@ -1,4 +1,5 @@
 #include "tfadCrc32c.h"
+#include "tfadCrc32cKernels.h"
 
 #include <array>
 #include <cstring>
@@ -38,6 +39,10 @@ struct Tables
   }
 };
 
+} // namespace
+
+namespace crc32c
+{
 std::uint32_t
 Software(const unsigned char * p, std::size_t size, std::uint32_t crc)
 {
@@ -80,8 +85,21 @@ Hardware(const unsigned char * p, std::size_t size, std::uint32_t crc)
   }
   return c32;
 }
+
+bool
+HardwareAvailable()
+{
+  static const bool hasSse42 = __builtin_cpu_supports("sse4.2");
+  return hasSse42;
+}
+#else
+bool
+HardwareAvailable()
+{
+  return false;
+}
 #endif
-} // namespace
+} // namespace crc32c
 
 std::uint32_t
 Crc32c(const void * data, std::size_t size, std::uint32_t crc)
@@ -89,10 +107,9 @@ Crc32c(const void * data, std::size_t size, std::uint32_t crc)
   const auto * p = static_cast<const unsigned char *>(data);
   crc = ~crc;
 #if defined(__x86_64__)
-  static const bool hasSse42 = __builtin_cpu_supports("sse4.2");
-  crc = hasSse42 ? Hardware(p, size, crc) : Software(p, size, crc);
+  crc = crc32c::HardwareAvailable() ? crc32c::Hardware(p, size, crc) : crc32c::Software(p, size, crc);
 #else
-  crc = Software(p, size, crc);
+  crc = crc32c::Software(p, size, crc);
 #endif
   return ~crc;
 }

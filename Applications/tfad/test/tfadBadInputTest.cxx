@@ -163,8 +163,9 @@ TEST(BadInput, AKilledSeriesWriteLeavesNoSeriesAndTheNextRunClearsItsRemains)
   const fs::path folder = tfad::test::FreshTestFolder();
   const fs::path series = folder / "big";
   // Killed a moment after it starts writing slices: nothing may appear under the final name.
+  // Killed once its first slice is written (600 slices take seconds more): no fixed delay.
   const Result killed = Tfad("phantom abdomen -o " + series.string() + " --size 256 256 600 & pid=$!; "
-                             "while ! ls -a " + folder.string() + " | grep -q part; do sleep 0.01; done; sleep 0.2; "
+                             "while [ -z \"$(ls " + folder.string() + "/.big.part*/ 2>/dev/null)\" ]; do sleep 0.01; done; "
                              "kill -9 $pid; wait $pid; echo; true;", "");
   (void)killed;
   EXPECT_FALSE(fs::exists(series));

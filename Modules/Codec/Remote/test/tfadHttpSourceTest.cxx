@@ -355,8 +355,13 @@ TEST(HttpSource, AServerStoppingBetweenOrDuringReadsFailsNamingTheUrl)
   auto         http = std::make_unique<tfad::HttpSource>(slow.Url("x.tfad", "slow/"), ExactOptions());
   const auto * slowSource = http.get();
   const tfad::SidecarReader remote(std::move(http));
-  auto decoding = std::async(std::launch::async, [&] { DecodeWhole(remote); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const std::uint64_t requestsAtOpening = slowSource->Counts().requests;
+  auto                decoding = std::async(std::launch::async, [&] { DecodeWhole(remote); });
+  // Stopped once the decode's first request is on its way (the whole file takes seconds).
+  while (slowSource->Counts().requests == requestsAtOpening &&
+         decoding.wait_for(std::chrono::milliseconds(5)) == std::future_status::timeout)
+  {
+  }
   ASSERT_EQ(decoding.wait_for(std::chrono::seconds(0)), std::future_status::timeout); // still reading
   slow.Stop();
   ExpectThrowsWith([&] { decoding.get(); }, slow.Url("x.tfad", "slow/") + ": data: bytes ", Why::Connection, slowSource);

@@ -1,3 +1,4 @@
+#include "tfadTestFolder.h"
 #include "tfadAdaptiveDecompressionImageFilter.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadImageDifference.h"
@@ -25,8 +26,7 @@ AbdomenSidecar()
   static std::shared_ptr<const tfad::SidecarReader> reader;
   if (!reader)
   {
-    const auto folder = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / "AdaptiveDecompression";
-    std::filesystem::create_directories(folder);
+    const auto folder = tfad::test::FreshTestFolder("AdaptiveDecompression"); // the running test's: ctest runs tests in parallel
     const tfad::Phantom        phantom = tfad::Phantom::Create("abdomen", 5);
     tfad::PhantomSeriesOptions options;
     options.size = { 192, 192, 144 };

@@ -1,6 +1,7 @@
 #ifndef tfadCoreInTissueSidecar_h
 #define tfadCoreInTissueSidecar_h
 
+#include "tfadTestFolder.h"
 #include "tfadSidecarWriter.h"
 
 #include <cmath>
@@ -16,8 +17,9 @@ namespace tfad::test
 inline std::string
 CoreInTissueSidecar(const std::string & folder, const std::string & name, std::array<std::size_t, 3> size = { 48, 48, 32 })
 {
-  const auto directory = std::filesystem::path(TFAD_TEST_OUTPUT_DIR) / folder;
-  std::filesystem::create_directories(directory);
+  // The running test's own folder: ctest runs tests in parallel processes, and two writing
+  // one path would collide (a new output is never replaced by another writer's).
+  const auto directory = FreshTestFolder(folder);
   std::vector<std::int16_t> voxels;
   for (std::size_t z = 0; z < size[2]; ++z)
     for (std::size_t y = 0; y < size[1]; ++y)

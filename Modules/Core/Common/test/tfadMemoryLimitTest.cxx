@@ -67,11 +67,14 @@ TEST(MemoryLimit, AnAddressSpaceLimitLowersIt)
   ASSERT_GE(child, 0);
   if (child == 0)
   {
-    const rlimit space{ rlim_t(3) << 30, rlim_t(3) << 30 };
-    const bool   lowered = ::setrlimit(RLIMIT_AS, &space) == 0 && tfad::MemoryLimit() == (std::uint64_t(3) << 30);
+    // Nothing is allocated past the new limit (a sanitizer's allocator would fail there).
     ::setenv("TFAD_MEMORY_LIMIT", "8G", 1); // asking for more than the process may have gives what it may
-    const bool capped = tfad::MemoryLimit() == (std::uint64_t(3) << 30);
-    ::_exit(lowered && capped ? 0 : 1);
+    const rlimit space{ rlim_t(3) << 30, rlim_t(3) << 30 };
+    const bool   set = ::setrlimit(RLIMIT_AS, &space) == 0;
+    const bool   capped = tfad::MemoryLimit() == (std::uint64_t(3) << 30);
+    ::unsetenv("TFAD_MEMORY_LIMIT");
+    const bool lowered = tfad::MemoryLimit() == (std::uint64_t(3) << 30);
+    ::_exit(set && capped && lowered ? 0 : 1);
   }
   int status = 0;
   ASSERT_EQ(::waitpid(child, &status, 0), child);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 #include <iterator>
 
 #include <algorithm>
@@ -179,7 +181,9 @@ TEST(Experiment, TimingsComeFromInterleavedRounds)
   settings.renderSweep = false;
   settings.render.width = settings.render.height = 48;
   settings.repeats = 3;
+  const auto                   start = std::chrono::steady_clock::now();
   const tfad::ExperimentResult result = tfad::RunExperiment(sidecar, settings, (folder / "report").string());
+  const double wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   // At least the rounds asked for; more (up to twice) only while a spread exceeds 20%.
   EXPECT_GE(result.rounds, 3u);
   EXPECT_LE(result.rounds, 6u);
@@ -197,6 +201,14 @@ TEST(Experiment, TimingsComeFromInterleavedRounds)
     EXPECT_GE(run.total.max, run.select.min + run.decode.min + run.render.min) << run.label;
     EXPECT_LE(run.total.min, run.select.max + run.decode.max + run.render.max) << run.label;
   }
+  // Against a clock of the test's own: every round of every run fits in the time that passed.
+  double timedMs = 0;
+  for (const tfad::RunRecord & run : result.runs)
+  {
+    timedMs += double(run.total.rounds) * run.total.min;
+  }
+  EXPECT_GT(timedMs, 0);
+  EXPECT_LE(timedMs, wallMs);
   // The warning's spread is that of the plotted times: each run's total and interblock render.
   double largest = 0;
   for (const tfad::RunRecord & run : result.runs)

@@ -1,7 +1,22 @@
-#include "tfadDisplayColor.h"
 #include "tfadRgbaToSrgbImageFilter.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+/** The expected 8-bit value, from IEC 61966-2-1 directly (not TFAD's SrgbEncode): premultiplied
+ *  linear colour over the background, then the sRGB curve, rounded. */
+int
+ExpectedSrgb8(double premultiplied, double alpha, double background)
+{
+  const double linear = std::clamp(premultiplied + (1 - alpha) * background, 0.0, 1.0);
+  const double encoded = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+  return int(std::lround(255 * encoded));
+}
+} // namespace
 
 TEST(RgbaToSrgbImageFilter, CompositesOverTheBackgroundAndEncodesAsTheRendersPng)
 {
@@ -26,10 +41,9 @@ TEST(RgbaToSrgbImageFilter, CompositesOverTheBackgroundAndEncodesAsTheRendersPng
   const auto * out = filter->GetOutput()->GetBufferPointer();
   for (std::size_t n = 0; n < 6; ++n)
   {
-    const auto expected = tfad::CompositeToSrgb8(pixels[n], { 0.1, 0.5, 1.0 });
-    EXPECT_EQ(out[n].GetRed(), expected[0]) << n;
-    EXPECT_EQ(out[n].GetGreen(), expected[1]) << n;
-    EXPECT_EQ(out[n].GetBlue(), expected[2]) << n;
+    EXPECT_EQ(int(out[n].GetRed()), ExpectedSrgb8(pixels[n][0], pixels[n][3], 0.1)) << n;
+    EXPECT_EQ(int(out[n].GetGreen()), ExpectedSrgb8(pixels[n][1], pixels[n][3], 0.5)) << n;
+    EXPECT_EQ(int(out[n].GetBlue()), ExpectedSrgb8(pixels[n][2], pixels[n][3], 1.0)) << n;
   }
   // Transparent shows the background; opaque white is 255; sRGB of linear 0.2 is 124.
   EXPECT_EQ(out[0].GetBlue(), 255);

@@ -1,7 +1,6 @@
 #include "tfadTextFile.h"
 
 #include <fstream>
-#include <vector>
 
 namespace tfad
 {
@@ -13,14 +12,18 @@ ReadTextFile(const std::string & path, std::size_t most)
   {
     return { TextFile::Status::CannotOpen, {} };
   }
-  std::vector<char> buffer(most + 1);
-  in.read(buffer.data(), std::streamsize(buffer.size()));
-  const auto got = std::size_t(in.gcount());
-  if (got > most)
+  // In chunks: memory follows the file (a TF is a few KB), never the bound.
+  TextFile file;
+  char     chunk[65536];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
   {
-    return { TextFile::Status::TooLarge, {} };
+    file.text.append(chunk, std::size_t(in.gcount()));
+    if (file.text.size() > most)
+    {
+      return { TextFile::Status::TooLarge, {} };
+    }
   }
-  return { TextFile::Status::Read, std::string(buffer.data(), got) };
+  return file;
 }
 
 } // namespace tfad

@@ -72,6 +72,7 @@ add_subdirectory(Testing/Benchmarks)
 add_subdirectory(Testing/Layering)
 add_subdirectory(Testing/Style)
 add_subdirectory(Testing/Plugin)
+add_subdirectory(Testing/Figures)
 # The package test builds a consumer against an install, as a user does: in the plain build
 # only (a sanitized install would need the sanitizer's runtime in the consumer too).
 if(TFAD_BUILD_TESTING AND NOT TFAD_SANITIZE AND NOT TFAD_FUZZ)

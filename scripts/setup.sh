@@ -14,7 +14,7 @@ packages=(
   dicom3tools                     # dciodvfy: the tests check written series against the CT IOD
   chromium fonts-dejavu-core      # a test renders the experiment's report headless and checks every figure
   libcurl4-openssl-dev            # reading a sidecar over HTTP(S)
-  nginx-light                     # the remote-reading tests serve sidecars from a loopback nginx
+  nginx-light openssl             # the remote-reading tests serve sidecars from a loopback nginx, also over HTTPS
   universal-ctags                 # a test measures the length of every function
 )
 if [[ "${1:-}" == "--benchmarks" ]]; then

@@ -233,6 +233,28 @@ ShowProgress(itk::ProcessObject & filter, ProgressBar & bar)
   filter.AddObserver(itk::ProgressEvent(), observer);
 }
 
+/** The samples the rays took; with adaptive sampling, by the level of the blocks they lie in. */
+void
+PrintSamples(std::ostream & out, const RayCaster & caster, bool adaptive)
+{
+  const std::uint64_t total = caster.Samples();
+  out << "  samples   " << total;
+  if (adaptive && total > 0)
+  {
+    const RayCaster::SpacingCounts counts = caster.SamplesBySpacing();
+    const char *                   levels[] = { "L16", "L8", "L4", "L2", "L1 or discarded" };
+    const char *                   separator = " (";
+    for (std::size_t n = 0; n < counts.size(); ++n)
+    {
+      out << separator << levels[n] << " " << std::fixed << std::setprecision(1) << 100.0 * double(counts[n]) / double(total)
+          << "%" << std::defaultfloat << std::setprecision(6);
+      separator = ", ";
+    }
+    out << ")";
+  }
+  out << "\n";
+}
+
 /** A sidecar rendered from its blocks at their own levels: select, decode the samples, ray cast. */
 RgbaImage
 RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const Camera & camera, double & milliseconds)
@@ -278,6 +300,7 @@ RenderMultiresolution(const SidecarReader & reader, const Scene & scene, const C
   const auto           renderStart = std::chrono::steady_clock::now();
   RgbaImage            image = renderer.Render(camera, progress.Callback());
   milliseconds = MillisecondsSince(renderStart);
+  PrintSamples(std::cout, renderer.Caster(), scene.settings.adaptiveSampling);
   return image;
 }
 

@@ -5,13 +5,12 @@
 //   tfadCodecBenchmark [--volumes=philips-s2010,philips-tilt-s3010,abdomen,chest,heart] [google benchmark flags]
 #include "tfadBenchmarkVolumes.h"
 #include "tfadParallel.h"
+#include "tfadReferenceCodecs.h"
 #include "tfadSidecarReader.h"
 #include "tfadThreadCountScope.h"
 #include "tfadSidecarWriter.h"
 
 #include <benchmark/benchmark.h>
-#include <charls/charls.h>
-#include <openjpeg.h>
 
 #include <cstring>
 #include <filesystem>
@@ -85,18 +84,13 @@ TfadDecode(benchmark::State & state, const TestVolume * v, unsigned threads, dou
 void
 CharlsCodec(benchmark::State & state, const TestVolume * v, bool decode)
 {
-  const charls::frame_info             frame{ std::uint32_t(v->geometry.size[0]), std::uint32_t(v->geometry.size[1]), 12, 1 };
   std::vector<std::vector<std::uint8_t>> encoded(v->geometry.size[2]);
-  std::vector<std::uint16_t>           slice(v->SliceVoxels());
-  const auto                           encodeAll = [&] {
+  std::vector<std::uint16_t>             slice(v->SliceVoxels());
+  const auto                             encodeAll = [&] {
     for (std::size_t k = 0; k < encoded.size(); ++k)
     {
-      std::memcpy(slice.data(), v->voxels.data() + k * slice.size(), slice.size() * 2);
-      charls::jpegls_encoder encoder;
-      encoder.frame_info(frame);
-      encoded[k].resize(encoder.estimated_destination_size());
-      encoder.destination(encoded[k]);
-      encoded[k].resize(encoder.encode(slice));
+      encoded[k] = tfad::benchmarks::CharLsEncode(v->voxels.data() + k * slice.size(), std::uint32_t(v->geometry.size[0]),
+                                                  std::uint32_t(v->geometry.size[1]));
     }
   };
   encodeAll();
@@ -124,115 +118,6 @@ CharlsCodec(benchmark::State & state, const TestVolume * v, bool decode)
   state.counters["ratio"] = v->TwelveBitBytes() / double(total);
 }
 
-/** An OpenJPEG stream over a byte vector, both ways. */
-struct MemoryStream
-{
-  std::vector<std::uint8_t> bytes;
-  std::size_t               position = 0;
-
-  opj_stream_t * Open(bool input)
-  {
-    opj_stream_t * stream = opj_stream_create(1 << 16, input ? OPJ_TRUE : OPJ_FALSE);
-    opj_stream_set_user_data(stream, this, nullptr);
-    opj_stream_set_user_data_length(stream, bytes.size());
-    opj_stream_set_read_function(stream, [](void * buffer, OPJ_SIZE_T n, void * user) -> OPJ_SIZE_T {
-      auto *            s = static_cast<MemoryStream *>(user);
-      const std::size_t left = s->bytes.size() - s->position;
-      if (left == 0)
-      {
-        return OPJ_SIZE_T(-1);
-      }
-      n = std::min<std::size_t>(n, left);
-      std::memcpy(buffer, s->bytes.data() + s->position, n);
-      s->position += n;
-      return n;
-    });
-    opj_stream_set_write_function(stream, [](void * buffer, OPJ_SIZE_T n, void * user) -> OPJ_SIZE_T {
-      auto * s = static_cast<MemoryStream *>(user);
-      s->bytes.resize(std::max(s->bytes.size(), s->position + n));
-      std::memcpy(s->bytes.data() + s->position, buffer, n);
-      s->position += n;
-      return n;
-    });
-    opj_stream_set_skip_function(stream, [](OPJ_OFF_T n, void * user) -> OPJ_OFF_T {
-      auto * s = static_cast<MemoryStream *>(user);
-      s->position = std::size_t(OPJ_OFF_T(s->position) + n);
-      return n;
-    });
-    opj_stream_set_seek_function(stream, [](OPJ_OFF_T n, void * user) -> OPJ_BOOL {
-      static_cast<MemoryStream *>(user)->position = std::size_t(n);
-      return OPJ_TRUE;
-    });
-    return stream;
-  }
-};
-
-std::vector<std::uint8_t>
-OpenJpegEncode(const std::int16_t * pixels, std::uint32_t width, std::uint32_t height)
-{
-  opj_image_cmptparm_t component{};
-  component.dx = component.dy = 1;
-  component.w = width;
-  component.h = height;
-  component.prec = 12;
-  component.sgnd = 0;
-  opj_image_t * image = opj_image_create(1, &component, OPJ_CLRSPC_GRAY);
-  image->x1 = width;
-  image->y1 = height;
-  for (std::size_t n = 0; n < std::size_t(width) * height; ++n)
-  {
-    image->comps[0].data[n] = pixels[n];
-  }
-  opj_cparameters_t parameters;
-  opj_set_default_encoder_parameters(&parameters);
-  parameters.tcp_numlayers = 1;
-  parameters.tcp_rates[0] = 0; // lossless
-  parameters.cp_disto_alloc = 1;
-  parameters.irreversible = 0; // the reversible 5/3
-  opj_codec_t * codec = opj_create_compress(OPJ_CODEC_J2K);
-  opj_setup_encoder(codec, &parameters, image);
-  MemoryStream   memory;
-  opj_stream_t * stream = memory.Open(false);
-  const bool     ok = opj_start_compress(codec, image, stream) && opj_encode(codec, stream) && opj_end_compress(codec, stream);
-  opj_stream_destroy(stream);
-  opj_destroy_codec(codec);
-  opj_image_destroy(image);
-  if (!ok)
-  {
-    throw std::runtime_error("OpenJPEG could not encode");
-  }
-  return memory.bytes;
-}
-
-void
-OpenJpegDecode(const std::vector<std::uint8_t> & bytes, std::int16_t * out)
-{
-  MemoryStream memory{ bytes, 0 };
-  opj_dparameters_t parameters;
-  opj_set_default_decoder_parameters(&parameters);
-  opj_codec_t * codec = opj_create_decompress(OPJ_CODEC_J2K);
-  opj_setup_decoder(codec, &parameters);
-  opj_stream_t * stream = memory.Open(true);
-  opj_image_t *  image = nullptr;
-  const bool     ok = opj_read_header(stream, codec, &image) && opj_decode(codec, stream, image) &&
-                  opj_end_decompress(codec, stream);
-  if (ok)
-  {
-    const std::size_t count = std::size_t(image->comps[0].w) * image->comps[0].h;
-    for (std::size_t n = 0; n < count; ++n)
-    {
-      out[n] = static_cast<std::int16_t>(image->comps[0].data[n]);
-    }
-  }
-  opj_image_destroy(image);
-  opj_stream_destroy(stream);
-  opj_destroy_codec(codec);
-  if (!ok)
-  {
-    throw std::runtime_error("OpenJPEG could not decode");
-  }
-}
-
 void
 OpenJpegCodec(benchmark::State & state, const TestVolume * v, bool decode)
 {
@@ -241,7 +126,7 @@ OpenJpegCodec(benchmark::State & state, const TestVolume * v, bool decode)
   const auto encodeAll = [&] {
     for (std::size_t k = 0; k < encoded.size(); ++k)
     {
-      encoded[k] = OpenJpegEncode(v->voxels.data() + k * v->SliceVoxels(), w, h);
+      encoded[k] = tfad::benchmarks::OpenJpegEncode(v->voxels.data() + k * v->SliceVoxels(), w, h);
     }
   };
   encodeAll();
@@ -257,7 +142,7 @@ OpenJpegCodec(benchmark::State & state, const TestVolume * v, bool decode)
     {
       for (const auto & e : encoded)
       {
-        OpenJpegDecode(e, slice.data());
+        tfad::benchmarks::OpenJpegDecode(e, slice.data());
       }
     }
     else

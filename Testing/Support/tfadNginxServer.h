@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -28,18 +29,26 @@ namespace tfad::test
  * - /slow-untyped/: the same without a Content-Type (nginx then frames each part of a
  *   multi-range answer without one: 67 bytes instead of 107);
  * - /private/: 403 for everything.
+ * With `tls` it serves HTTPS only, under a certificate for 127.0.0.1 made for it by openssl
+ * (Certificate(): the PEM file a client must trust).
  */
 class NginxServer
 {
 public:
-  NginxServer(const std::filesystem::path & folder, const std::string & nginx, const std::string & slowRate = "200k")
+  NginxServer(const std::filesystem::path & folder, const std::string & nginx, const std::string & slowRate = "200k",
+              bool tls = false)
     : m_Folder(folder)
+    , m_Tls(tls)
   {
     if (nginx.empty() || !std::filesystem::exists(nginx))
     {
       throw std::runtime_error("nginx not found (scripts/setup.sh installs Debian's nginx)");
     }
     std::filesystem::create_directories(Root());
+    if (tls)
+    {
+      MakeCertificate();
+    }
     for (int attempt = 0; attempt < 5 && m_Process <= 0; ++attempt)
     {
       m_Port = FreePort();
@@ -71,8 +80,10 @@ public:
   /** The URL of a file of Root() under `location` ("" or "single/", "norange/", "slow/", "private/"). */
   std::string Url(const std::string & name, const std::string & location = "") const
   {
-    return "http://127.0.0.1:" + std::to_string(m_Port) + "/" + location + name;
+    return (m_Tls ? "https" : "http") + std::string("://127.0.0.1:") + std::to_string(m_Port) + "/" + location + name;
   }
+  /** With TLS: the server's self-signed certificate, the one authority a client must trust. */
+  std::filesystem::path Certificate() const { return m_Folder / "certificate.pem"; }
   /** Stops the server at once (SIGTERM: open connections are dropped). */
   void Stop()
   {
@@ -98,6 +109,19 @@ private:
     return ntohs(address.sin_port);
   }
 
+  void MakeCertificate() const
+  {
+    const std::string command = "openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 2 "
+                                "-subj /CN=127.0.0.1 -addext subjectAltName=IP:127.0.0.1 -keyout " +
+                                (m_Folder / "key.pem").string() + " -out " + Certificate().string() + " 2>" +
+                                (m_Folder / "openssl.log").string();
+    if (std::system(command.c_str()) != 0)
+    {
+      throw std::runtime_error("openssl could not make a certificate (scripts/setup.sh installs openssl): see " +
+                               (m_Folder / "openssl.log").string());
+    }
+  }
+
   void WriteConfig(const std::string & slowRate) const
   {
     const std::string d = m_Folder.string(), www = Root().string() + "/";
@@ -108,7 +132,12 @@ private:
         << "  client_body_temp_path " << d << "/body;\n  proxy_temp_path " << d << "/proxy;\n"
         << "  fastcgi_temp_path " << d << "/fastcgi;\n  uwsgi_temp_path " << d << "/uwsgi;\n"
         << "  scgi_temp_path " << d << "/scgi;\n  default_type application/octet-stream;\n"
-        << "  server {\n    listen 127.0.0.1:" << m_Port << ";\n    root " << www << ";\n"
+        << "  server {\n    listen 127.0.0.1:" << m_Port << (m_Tls ? " ssl" : "") << ";\n    root " << www << ";\n";
+    if (m_Tls)
+    {
+      out << "    ssl_certificate " << Certificate().string() << ";\n    ssl_certificate_key " << d << "/key.pem;\n";
+    }
+    out
         << "    location /single/ { alias " << www << "; max_ranges 1; }\n"
         << "    location /norange/ { alias " << www << "; max_ranges 0; }\n"
         << "    location /slow/ { alias " << www << "; limit_rate " << slowRate << "; }\n"
@@ -142,6 +171,7 @@ private:
   }
 
   std::filesystem::path m_Folder;
+  bool                  m_Tls = false;
   int                   m_Port = 0;
   pid_t                 m_Process = -1;
 };

@@ -80,8 +80,10 @@ struct RunRecord
    *  level, interblock interpolation), against the same reference as the expanded render. */
   struct MultiresolutionRender
   {
-    double deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
-    Timing render;
+    double        deltaERms = 0, deltaE6 = 0, maxDeltaE = 0;
+    Timing        render;
+    std::uint64_t samples = 0;       ///< taken along the rays
+    std::uint64_t samplesInL16 = 0;  ///< of those, in L16 blocks (counted with adaptive sampling only)
   };
   MultiresolutionRender interblockAdaptive; ///< each block sampled at its own spacing
   MultiresolutionRender interblockFixed;    ///< every block at the render step

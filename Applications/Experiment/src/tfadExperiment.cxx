@@ -120,13 +120,20 @@ public:
     , m_Camera(camera)
   {}
 
-  /** Renders once; the time excludes building the pipeline (value range, TF table, empty-space map). */
+  /** Renders once; the time excludes building the pipeline (value range, TF table, empty-space
+   *  map). `samples`, if given, gets the samples taken and (adaptive sampling) those in L16 blocks. */
   template <typename TVolume>
-  RgbaImage Render(const TVolume & volume, const RenderSettings & settings, std::vector<double> & milliseconds) const
+  RgbaImage Render(const TVolume & volume, const RenderSettings & settings, std::vector<double> & milliseconds,
+                   RunRecord::MultiresolutionRender * samples = nullptr) const
   {
     const VolumeRenderer renderer(Voxels(volume), m_Geometry, m_TransferFunction, m_Encoding, settings);
     RgbaImage            image;
     milliseconds.push_back(Milliseconds([&] { image = renderer.Render(m_Camera); }));
+    if (samples != nullptr)
+    {
+      samples->samples = renderer.Caster().Samples();
+      samples->samplesInL16 = renderer.Caster().SamplesBySpacing()[0];
+    }
     return image;
   }
 
@@ -630,11 +637,11 @@ ExperimentRunner::VisitSelection(std::size_t k, bool measure)
   RenderSettings fixed = m_Settings.render, adaptive = m_Settings.render;
   fixed.adaptiveSampling = false;
   adaptive.adaptiveSampling = true;
-  const RgbaImage interblockAdaptive = m_Renderer.Render(resident, adaptive, t.adaptive);
-  const RgbaImage interblockFixed = m_Renderer.Render(resident, fixed, t.fixed);
+  RunRecord & run = m_Runs[k];
+  const RgbaImage interblockAdaptive = m_Renderer.Render(resident, adaptive, t.adaptive, &run.interblockAdaptive);
+  const RgbaImage interblockFixed = m_Renderer.Render(resident, fixed, t.fixed, &run.interblockFixed);
   if (measure)
   {
-    RunRecord & run = m_Runs[k];
     run.residentBytes = resident.MemoryBytes();
     run.bytesRead = reader.MetadataBytes() + blockBytes;
     Measure(run, outcome, image, interblockAdaptive, interblockFixed);

@@ -143,7 +143,8 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
          "volume_psnr_db,L16,L8,L4,L2,L1,discarded,reduced_precision,select_ms,decode_ms,render_ms,total_ms,total_ms_min,"
          "total_ms_max,rounds,threads,step_mm,"
          "pre_integration,resident_bytes,interblock_dE_rms,interblock_dE6,interblock_max_dE,interblock_render_ms,"
-         "interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,interblock_fixed_render_ms,image,note\n";
+         "interblock_samples,interblock_samples_in_l16,interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,"
+         "interblock_fixed_render_ms,interblock_fixed_samples,image,note\n";
   out << std::setprecision(10);
   for (const RunRecord & r : result.runs)
   {
@@ -162,10 +163,12 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
     out << ',' << r.reducedPrecision << ',' << r.select.median << ',' << r.decode.median << ',' << r.render.median << ','
         << r.total.median << ',' << r.total.min << ',' << r.total.max << ',' << r.total.rounds << ',' << result.threads << ',' << r.step << ',' << (r.preIntegration ? "on" : "off")
         << ',' << r.residentBytes;
-    for (const auto & m : { r.interblockAdaptive, r.interblockFixed })
-    {
-      out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.render.median;
-    }
+    const auto multiresolution = [&](const RunRecord::MultiresolutionRender & m) {
+      out << ',' << m.deltaERms << ',' << m.deltaE6 << ',' << m.maxDeltaE << ',' << m.render.median << ',' << m.samples;
+    };
+    multiresolution(r.interblockAdaptive);
+    out << ',' << r.interblockAdaptive.samplesInL16; // counted with adaptive sampling only
+    multiresolution(r.interblockFixed);
     out << ',' << r.label << ".png," << CsvField(r.note) << '\n';
   }
   out.close();

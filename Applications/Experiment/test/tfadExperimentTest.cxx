@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 namespace
@@ -39,6 +41,90 @@ ReadCsv(const std::filesystem::path & path)
   return rows;
 }
 
+/** A number as the report prints it ("2.1:1", "71 MB", "7.1 ms", "1.07 s", "1.00&times;"), in
+ *  the CSV's unit (ratio, bytes, ms), with half a unit of its last digit: what it can differ by. */
+struct Printed
+{
+  double value = 0;
+  double tolerance = 0;
+};
+
+Printed
+ParsePrinted(const std::string & cell)
+{
+  std::size_t  used = 0;
+  const double number = std::stod(cell, &used);
+  const std::size_t point = cell.find('.');
+  const int    decimals = point != std::string::npos && point < used ? int(used - point - 1) : 0;
+  const std::string unit = cell.substr(used, cell.find(' ', used + 1) - used);
+  static const std::map<std::string, double> scales{ { " B", 1 },    { " kB", 1e3 }, { " MB", 1e6 }, { " GB", 1e9 },
+                                                      { " ms", 1 },   { " s", 1e3 },  { " µs", 1e-3 } };
+  const auto   known = scales.find(unit);
+  const double scale = known == scales.end() ? 1 : known->second; // a plain number (a ratio, ΔE) has none
+  return { number * scale, 0.5 * std::pow(10.0, -decimals) * scale };
+}
+
+/** The cells of each row of the first <table> of `html` ("<small>" notes left out). */
+std::vector<std::vector<std::string>>
+FirstTableRows(const std::string & html)
+{
+  const std::size_t begin = html.find("<table>"), end = html.find("</table>", begin);
+  std::vector<std::vector<std::string>> rows;
+  for (std::size_t row = html.find("<tr><td>", begin); row < end; row = html.find("<tr><td>", row + 1))
+  {
+    std::vector<std::string> cells;
+    const std::size_t        rowEnd = html.find("</tr>", row);
+    for (std::size_t cell = html.find("<td>", row); cell < rowEnd; cell = html.find("<td>", cell + 1))
+    {
+      std::string text = html.substr(cell + 4, html.find("</td>", cell) - cell - 4);
+      text = text.substr(0, text.find(" <small>"));
+      cells.push_back(text);
+    }
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/** Every number of the report's headline table is the CSV's, as printed: each row is the one
+ *  run whose ΔE_RMS and max ΔE print as its own. */
+void
+ExpectHeadlineIsTheCsv(const std::string & html, const std::vector<std::vector<std::string>> & csv)
+{
+  std::map<std::string, std::size_t> column;
+  for (std::size_t n = 0; n < csv[0].size(); ++n)
+  {
+    column[csv[0][n]] = n;
+  }
+  const auto value = [&](const std::vector<std::string> & row, const char * name) { return std::stod(row.at(column.at(name))); };
+  const double fullTime = value(csv[1], "total_ms"); // the first run is the full read
+  const auto   table = FirstTableRows(html);
+  ASSERT_GE(table.size(), 5u);
+  for (const auto & cells : table)
+  {
+    ASSERT_EQ(cells.size(), 10u) << cells[0];
+    std::vector<const std::vector<std::string> *> matches;
+    for (std::size_t r = 1; r < csv.size(); ++r)
+    {
+      const Printed deltaE = ParsePrinted(cells[3]), maxDeltaE = ParsePrinted(cells[4]);
+      if (std::abs(value(csv[r], "dE_rms") - deltaE.value) <= deltaE.tolerance &&
+          std::abs(value(csv[r], "max_dE") - maxDeltaE.value) <= maxDeltaE.tolerance &&
+          std::abs(value(csv[r], "achieved_ratio") - ParsePrinted(cells[1]).value) <= ParsePrinted(cells[1]).tolerance)
+      {
+        matches.push_back(&csv[r]);
+      }
+    }
+    ASSERT_GE(matches.size(), 1u) << cells[0] << ": no run of the CSV prints as this row";
+    const auto & run = *matches.front();
+    const std::pair<std::size_t, double> expected[] = { { 2, value(run, "bytes_read") }, { 5, value(run, "select_ms") },
+                                                        { 6, value(run, "decode_ms") },  { 7, value(run, "render_ms") },
+                                                        { 8, value(run, "total_ms") },   { 9, value(run, "total_ms") / fullTime } };
+    for (const auto & [cell, number] : expected)
+    {
+      const Printed printed = ParsePrinted(cells[cell]);
+      EXPECT_NEAR(printed.value, number, printed.tolerance) << cells[0] << ", column " << cell << ": " << cells[cell];
+    }
+  }
+}
 } // namespace
 
 TEST(Experiment, EveryRunMeasuredAndReported)
@@ -109,6 +195,14 @@ TEST(Experiment, EveryRunMeasuredAndReported)
         << run.label;
       EXPECT_GT(run.interblockAdaptive.render.median, 0) << run.label;
       EXPECT_GT(run.interblockFixed.render.median, 0) << run.label;
+      // The samples, and with adaptive sampling those in L16 blocks (all of them when every block is at L16).
+      EXPECT_GT(run.interblockFixed.samples, 0u) << run.label;
+      EXPECT_EQ(run.interblockFixed.samplesInL16, 0u) << run.label;
+      EXPECT_LE(run.interblockAdaptive.samplesInL16, run.interblockAdaptive.samples) << run.label;
+      if (run.distribution[0] == std::accumulate(run.distribution.begin(), run.distribution.end(), std::size_t(0)))
+      {
+        EXPECT_EQ(run.interblockAdaptive.samplesInL16, run.interblockAdaptive.samples) << run.label;
+      }
       EXPECT_TRUE(std::isfinite(run.interblockAdaptive.deltaERms) && std::isfinite(run.interblockFixed.deltaERms));
     }
   }
@@ -160,6 +254,7 @@ TEST(Experiment, EveryRunMeasuredAndReported)
             std::string::npos);
   EXPECT_NE(html.find("Load average (1, 5, 15 minutes)"), std::string::npos);
   EXPECT_NE(html.find("Only 1 timing round: the spread"), std::string::npos); // QuickSettings: one round
+  ExpectHeadlineIsTheCsv(html, rows);
   // Every render as EXR and PNG; no WQ file is left behind.
   for (const tfad::RunRecord & run : result.runs)
   {

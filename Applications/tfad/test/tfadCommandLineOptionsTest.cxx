@@ -34,18 +34,22 @@ protected:
 
   std::string Path(const std::string & name) const { return (folder / name).string(); }
 
-  /** Renders with `options` (beside the base's) and returns the render's output. */
-  Result Render(const std::string & name, const std::string & options)
+  /** Renders at full resolution with `options` (beside the base's) and returns the render's output. */
+  Result Render(const std::string & name, const std::string & options) { return RenderWith(name, "--scheme full " + options); }
+  /** Renders with `options` alone, the TF and size aside. */
+  Result RenderWith(const std::string & name, const std::string & options)
   {
-    const Result r = Tfad("render " + Path("v.tfad") + " --tf " + kTf + " --scheme full --width 48 --height 48 " + options +
-                          " -o " + Path(name + ".exr"));
+    const Result r = Tfad("render " + Path("v.tfad") + " --tf " + kTf + " --width 48 --height 48 " + options + " -o " +
+                          Path(name + ".exr"));
     EXPECT_EQ(r.exitCode, 0) << options << "\n" << r.err;
     return r;
   }
   /** ΔE_RMS of a render against the base. */
-  double DeltaE(const std::string & name)
+  double DeltaE(const std::string & name) { return DeltaE("base", name); }
+  /** ΔE_RMS of render `b` against render `a`. */
+  double DeltaE(const std::string & a, const std::string & b)
   {
-    const Result diff = Tfad("diff " + Path("base.exr") + " " + Path(name + ".exr"));
+    const Result diff = Tfad("diff " + Path(a + ".exr") + " " + Path(b + ".exr"));
     EXPECT_EQ(diff.exitCode, 0) << diff.err;
     return std::stod(diff.out.substr(diff.out.find("ΔE_RMS") + std::string("ΔE_RMS").size()));
   }
@@ -126,4 +130,38 @@ TEST_F(CommandLineOptions, SeriesAndLayerShiftsAreTaken)
   ASSERT_EQ(Tfad("compress " + Path("dicom") + " --layer-shifts 4,1,0,5,2,0 -o " + Path("shifted.tfad")).exitCode, 0);
   const Result shifted = Tfad("info " + Path("shifted.tfad"));
   EXPECT_TRUE(Contains(shifted.out, "L8 drops 4, 1, 0 bits; L16 drops 5, 2, 0 bits")) << shifted.out;
+}
+
+TEST_F(CommandLineOptions, ProjectionsFromTheBlocksAreTheFullResolutionProjections)
+{
+  // MIP and MinIP from the multiresolution volume (interblock, the default for a .tfad) against
+  // the expanded full-resolution volume, and at HQ 15:1 against the expanded blocks of the same
+  // selection: the same function to float rounding (docs/Multiresolution.md). HQ's selection for
+  // a projection takes no occlusion; its MIP stays near the full one, and its MinIP is the full
+  // one: every ray's minimum is the air before the body, which a block of one value keeps exactly.
+  const Result composite = RenderWith("composite", "--scheme full --compositing composite");
+  EXPECT_EQ(DeltaE("composite"), 0.0); // the TF's own compositing
+  for (const std::string compositing : { "mip", "minip" })
+  {
+    const std::string c = " --compositing " + compositing;
+    RenderWith(compositing + "-expanded", "--scheme full --interpolation expand" + c);
+    RenderWith(compositing, "--scheme full" + c);
+    RenderWith(compositing + "-hq-expanded", "--scheme hq --ratio 15 --interpolation expand" + c);
+    const Result hq = RenderWith(compositing + "-hq", "--scheme hq --ratio 15" + c);
+    EXPECT_TRUE(Contains(hq.out, "occlusion off")) << hq.out;
+    EXPECT_GT(DeltaE(compositing), 5.0) << compositing << " is not the composite image";
+    EXPECT_LT(DeltaE(compositing + "-expanded", compositing), 0.05) << compositing;
+    EXPECT_LT(DeltaE(compositing + "-hq-expanded", compositing + "-hq"), 0.05) << compositing;
+    const double reduced = DeltaE(compositing, compositing + "-hq");
+    if (compositing == "mip")
+    {
+      EXPECT_GT(reduced, 0.1);
+      EXPECT_LT(reduced, 3.0);
+    }
+    else
+    {
+      EXPECT_EQ(reduced, 0.0);
+    }
+  }
+  EXPECT_GT(DeltaE("mip", "minip"), 5.0);
 }

@@ -1,5 +1,5 @@
-// The paper's setting as `tfad experiment --paper --quick` runs it (2 to 3 minutes): every table,
-// and the figures that do not depend on timing, exactly or to the digits they are printed with.
+// The paper's setting as `tfad experiment --paper --quick` runs it (2 to 5 minutes): every table,
+// and every line of figures that do not depend on timing, as docs/Results.md quotes them.
 #include "tfadCommandLineTestSupport.h"
 #include "tfadTestFolder.h"
 
@@ -48,13 +48,20 @@ TEST(PaperSetting, QuickRunsEveryTableWithItsFigures)
     EXPECT_TRUE(fs::exists(folder / phantom / "index.html")) << phantom;
     EXPECT_TRUE(Contains(Text(folder / "index.html"), std::string("href=\"") + phantom + "/index.html\"")) << phantom;
   }
-  // Timing-free figures, as printed: the quick phantoms' lossless and virtually lossless
-  // ratios, WQ's ratios and the chest's LOD counts (docs/Experiment.md, "--paper").
-  EXPECT_TRUE(Contains(tables, "virtually lossless: ours 3.83:1 at ΔE 0.10 (2.06x lossless 1.86:1)")) << tables;
-  EXPECT_TRUE(Contains(tables, "virtually lossless: ours 5.04:1 at ΔE 0.09 (2.57x lossless 1.96:1)")) << tables;
-  EXPECT_TRUE(Contains(tables, "WQ1 1/1/2/4          2.93")) << tables;
-  EXPECT_TRUE(Contains(tables, "WQ2 2/4/8/16         7.25")) << tables;
-  EXPECT_TRUE(Contains(tables, "WQ3 4/8/16/32       13.12")) << tables;
-  EXPECT_TRUE(Contains(tables, "10   hq   ours                         305     3     0     2   202     0")) << tables;
-  EXPECT_TRUE(Contains(tables, "35   fast ours                          50   132    61    25   244     0")) << tables;
+  // Every timing-free line of the tables, as docs/Results.md quotes them ("The paper's setting,
+  // quick"): the ratios at equal ΔE, virtually lossless, WQ, occlusion gains and LOD counts.
+  const std::string results = Text(fs::path(TFAD_SOURCE_DIR) / "docs/Results.md");
+  std::istringstream lines(tables);
+  int                checked = 0;
+  for (std::string line; std::getline(lines, line);)
+  {
+    const bool timed = line.rfind("Fast selection", 0) == 0 || line.rfind("quick (", 0) == 0;
+    if (line.empty() || timed)
+    {
+      continue;
+    }
+    EXPECT_TRUE(Contains(results, line + "\n")) << "docs/Results.md does not quote the line\n" << line;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 38);
 }

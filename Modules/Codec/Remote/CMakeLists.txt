@@ -11,7 +11,8 @@ tfad_module_test(
   SOURCES
     test/tfadRangeCacheTest.cxx
     test/tfadHttpRangesTest.cxx
-    test/tfadHttpSourceTest.cxx)
+    test/tfadHttpSourceTest.cxx
+    test/tfadHttpStatusTest.cxx)
 if(TARGET tfadRemoteTests)
   # The server the tests start: scripts/setup.sh installs it; a missing one fails the tests.
   target_compile_definitions(tfadRemoteTests PRIVATE TFAD_NGINX="${TFAD_NGINX}")

@@ -9,7 +9,11 @@
 #include "tfadThreadCountScope.h"
 #include "tfadVolumeRenderer.h"
 
+#include <itkCommand.h>
+#include <itkExtractImageFilter.h>
+#include <itkImageRegionConstIteratorWithIndex.h>
 #include <itkMetaDataObject.h>
+#include <itkStreamingImageFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -202,6 +206,53 @@ TEST(AdaptiveDecompression, TheLevelMapIsTheSecondOutputAndProgressRunsToOne)
   double intercept = 0;
   EXPECT_TRUE(itk::ExposeMetaData<double>(filter->GetOutput()->GetMetaDataDictionary(), "tfad.RescaleIntercept", intercept));
   EXPECT_EQ(intercept, reader->Header().encoding.rescaleIntercept);
+}
+
+TEST(AdaptiveDecompression, AStreamedOrPartialRequestDecodesTheWholeVolumeOnce)
+{
+  // Blocks are decoded whole, so the filter enlarges any request to the whole volume: a
+  // consumer streaming in pieces, or asking for a region, gets the volume decoded once.
+  using Volume = tfad::AdaptiveDecompressionImageFilter::OutputImageType;
+  const auto make = [] {
+    auto filter = tfad::AdaptiveDecompressionImageFilter::New();
+    filter->SetSidecar(AbdomenSidecar());
+    filter->SetTransferFunction(AbdomenTf());
+    filter->SetLodSettings({ tfad::LodScheme::Fast, 15, tfad::OcclusionMode::Off, {} });
+    return filter;
+  };
+  const auto whole = make();
+  whole->Update();
+  const Volume::RegionType everything = whole->GetOutput()->GetLargestPossibleRegion();
+
+  const auto streamed = make();
+  unsigned   runs = 0;
+  auto       counter = itk::CStyleCommand::New();
+  counter->SetClientData(&runs);
+  counter->SetCallback([](itk::Object *, const itk::EventObject &, void * data) { ++*static_cast<unsigned *>(data); });
+  streamed->AddObserver(itk::StartEvent(), counter);
+  auto streamer = itk::StreamingImageFilter<Volume, Volume>::New();
+  streamer->SetInput(streamed->GetOutput());
+  streamer->SetNumberOfStreamDivisions(4);
+  streamer->Update();
+  EXPECT_EQ(runs, 1u);
+  EXPECT_EQ(streamed->GetOutput()->GetBufferedRegion(), everything);
+  const std::size_t voxels = everything.GetNumberOfPixels();
+  ASSERT_EQ(streamer->GetOutput()->GetBufferedRegion(), everything);
+  EXPECT_TRUE(std::equal(whole->GetOutput()->GetBufferPointer(), whole->GetOutput()->GetBufferPointer() + voxels,
+                         streamer->GetOutput()->GetBufferPointer()));
+
+  const auto                      partial = make();
+  auto                            extract = itk::ExtractImageFilter<Volume, Volume>::New();
+  const Volume::RegionType        region({ { 37, 5, 60 } }, { { 50, 41, 23 } });
+  extract->SetInput(partial->GetOutput());
+  extract->SetExtractionRegion(region);
+  extract->SetDirectionCollapseToIdentity();
+  extract->Update();
+  EXPECT_EQ(partial->GetOutput()->GetBufferedRegion(), everything);
+  for (itk::ImageRegionConstIteratorWithIndex<Volume> it(extract->GetOutput(), region); !it.IsAtEnd(); ++it)
+  {
+    ASSERT_EQ(it.Get(), whole->GetOutput()->GetPixel(it.GetIndex())) << it.GetIndex();
+  }
 }
 
 TEST(MultiresolutionRendering, AllAtL16IsTheFullRenderAndReducedItHoldsOnlyTheSelectedSamples)

@@ -5,6 +5,7 @@
 #include "tfadVolumeRenderer.h"
 
 #include <itkImageRegionIteratorWithIndex.h>
+#include <itkStreamingImageFilter.h>
 
 #include <gtest/gtest.h>
 
@@ -112,6 +113,24 @@ TEST(RayCastImageFilter, RendersTheRequestedRegionOnly)
   {
     ASSERT_EQ(it.Get(), full->GetOutput()->GetPixel(it.GetIndex())) << it.GetIndex();
   }
+}
+
+TEST(RayCastImageFilter, AStreamedRenderAsksTheWholeVolumeAndIsTheRenderMadeAtOnce)
+{
+  using Output = tfad::RayCastImageFilter::OutputImageType;
+  const auto input = Sphere();
+  auto       full = SphereFilter(input);
+  full->Update();
+  // The input asked for a corner only before: any ray may cross any voxel, so the filter asks all.
+  input->SetRequestedRegion(Input::RegionType({ { 0, 0, 0 } }, { { 8, 8, 8 } }));
+  auto part = SphereFilter(input);
+  auto streamer = itk::StreamingImageFilter<Output, Output>::New();
+  streamer->SetInput(part->GetOutput());
+  streamer->SetNumberOfStreamDivisions(3);
+  streamer->Update();
+  EXPECT_EQ(input->GetRequestedRegion(), input->GetLargestPossibleRegion());
+  EXPECT_LT(part->GetOutput()->GetBufferedRegion().GetNumberOfPixels(), 40u * 30u); // the last piece
+  EXPECT_EQ(Pixels(streamer->GetOutput()), Pixels(full->GetOutput()));
 }
 
 TEST(RayCastImageFilter, ProgressCountsEachPixelOnceAndTheEncodingComesWithTheImage)

@@ -57,6 +57,9 @@ struct HttpOptions
   std::uint64_t multiRangeGap = 128;
   std::uint64_t singleRangeGap = 16 * 1024;
   std::uint64_t openingBytes = 64 * 1024; ///< fetched at opening: the header and, mostly, the tables
+  /** HTTPS: the certificates (a PEM file) a server's must chain to; empty: the system's store
+   *  (/etc/ssl/certs, where update-ca-certificates adds a site's own CA). Always verified. */
+  std::string certificateAuthorities;
 };
 
 /** What an HttpSource has moved, for as long as it is open. */

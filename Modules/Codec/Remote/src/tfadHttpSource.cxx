@@ -184,6 +184,10 @@ CurlText(CURLcode code, const char * detail)
     return "the response ended early (truncated)";
   }
   std::string text = curl_easy_strerror(code);
+  if (code == CURLE_PEER_FAILED_VERIFICATION)
+  {
+    text = "the server's certificate is not trusted (the system's certificate store, or HttpOptions::certificateAuthorities)";
+  }
   if (detail[0] != '\0' && text != detail)
   {
     text += " (" + Trimmed(detail) + ")";
@@ -313,6 +317,10 @@ private:
     curl_easy_setopt(e, CURLOPT_LOW_SPEED_TIME, std::max(1L, m_Options.stallSeconds));
     curl_easy_setopt(e, CURLOPT_TIMEOUT_MS, std::max(1L, m_Options.requestSeconds) * 1000L);
     curl_easy_setopt(e, CURLOPT_USERAGENT, "tfad");
+    if (!m_Options.certificateAuthorities.empty())
+    {
+      curl_easy_setopt(e, CURLOPT_CAINFO, m_Options.certificateAuthorities.c_str());
+    }
     if (!opening)
     {
       // The file as opened, or a clear failure (412) instead of parts of another file.

@@ -1,6 +1,7 @@
 #include "tfadHttpSource.h"
 #include "tfadLodSelector.h"
 #include "tfadNginxServer.h"
+#include "tfadRemoteTestSupport.h"
 #include "tfadSelectionDecoding.h"
 #include "tfadSidecarLocation.h"
 #include "tfadSidecarWriter.h"
@@ -16,46 +17,8 @@
 namespace
 {
 using tfad::Level;
+using namespace tfad::test;
 namespace fs = std::filesystem;
-
-/** A 96 x 80 x 48 volume (stored = HU + 1024): a dense core in noisy soft tissue, air around. */
-std::vector<std::int16_t>
-Voxels()
-{
-  std::vector<std::int16_t> voxels;
-  std::uint32_t             hash = 11;
-  for (std::size_t z = 0; z < 48; ++z)
-    for (std::size_t y = 0; y < 80; ++y)
-      for (std::size_t x = 0; x < 96; ++x)
-      {
-        hash = hash * 1664525u + 1013904223u;
-        const double r = std::hypot(double(x) - 48, double(y) - 40);
-        const double hu = r < 12 ? 400 + 3 * double(z) : r < 34 ? 40 + double(hash >> 26) : -1000;
-        voxels.push_back(static_cast<std::int16_t>(hu + 1024));
-      }
-  return voxels;
-}
-
-void
-WriteSidecar(const fs::path & path)
-{
-  tfad::VolumeDescription volume;
-  volume.geometry.size = { 96, 80, 48 };
-  tfad::CompressVolume(Voxels().data(), volume, {}, path.string());
-}
-
-/** Options that fetch exactly the bytes asked for, and retry fast. */
-tfad::HttpOptions
-ExactOptions()
-{
-  tfad::HttpOptions options;
-  options.multiRangeGap = 0;
-  options.singleRangeGap = 0;
-  options.openingBytes = 416; // the header alone
-  options.attempts = 2;
-  options.backoffMs = 10;
-  return options;
-}
 
 /** An nginx serving one sidecar, x.tfad, with a reader of the same file on disk. */
 struct Served
@@ -80,25 +43,6 @@ struct Served
   const tfad::HttpSource * source = nullptr;
 };
 
-std::vector<std::int16_t>
-DecodeWhole(const tfad::SidecarReader & reader)
-{
-  std::vector<std::int16_t> volume(reader.Header().geometry.VoxelCount());
-  reader.DecodeVolume(Level::L16, volume.data());
-  return volume;
-}
-
-tfad::LevelSelection
-Selection(std::vector<Level> levels)
-{
-  tfad::LevelSelection selection;
-  selection.precisions.assign(levels.size(), std::uint8_t(tfad::kExactPrecision));
-  selection.standIns.assign(levels.size(), 0);
-  selection.levels = std::move(levels);
-  selection.Count();
-  return selection;
-}
-
 /** The ranges every block at `level` (exact) reads, segment by segment, merged where one ends
  *  where the next begins (a block of one value stores nothing beyond L1), and their bytes. */
 std::pair<std::size_t, std::uint64_t>
@@ -121,48 +65,6 @@ SelectedRanges(const tfad::SidecarReader & reader, Level level)
     }
   }
   return { ranges, bytes };
-}
-
-/** Every block of `volume` holds what `local` decodes at `level`. */
-void
-ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::SidecarReader & local, Level level)
-{
-  std::vector<std::int16_t> expected(tfad::SampleCount(level)), held(expected.size());
-  for (std::size_t b = 0; b < local.Grid().BlockCount(); ++b)
-  {
-    local.DecodeBlockSamples(b, level, expected.data());
-    tfad::MultiresolutionVolume::Load(level, volume.Samples(b), held.data());
-    ASSERT_EQ(held, expected) << "block " << b;
-  }
-}
-
-using Why = tfad::RemoteErrorCode;
-
-/** What a failure must say, `expected` inside its message, and why: `why` is the RemoteCode of
- *  the RemoteError an opening throws, or for a read (the reader's CodecError) the LastFailure
- *  of `source`. */
-void
-ExpectThrowsWith(const std::function<void()> & run, const std::string & expected, Why why,
-                 const tfad::HttpSource * source = nullptr)
-{
-  try
-  {
-    run();
-    ADD_FAILURE() << "no exception; expected one saying: " << expected;
-  }
-  catch (const tfad::RemoteError & e)
-  {
-    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
-    EXPECT_EQ(int(e.RemoteCode()), int(why)) << e.what();
-    EXPECT_EQ(e.Code(), tfad::CodecErrorCode::Io);
-  }
-  catch (const tfad::CodecError & e)
-  {
-    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
-    ASSERT_NE(source, nullptr) << "a read failed; its source tells why: " << e.what();
-    ASSERT_TRUE(source->LastFailure()) << e.what();
-    EXPECT_EQ(int(*source->LastFailure()), int(why)) << e.what();
-  }
 }
 } // namespace
 
@@ -388,155 +290,6 @@ TEST(HttpSource, AFileReplacedOnTheServerIsDetected)
                    served.source);
 }
 
-namespace
-{
-/** A server that answers one range per request, and fails the first `faulty` requests after
- *  the one at opening: cuts their bodies short, or sends nothing until the client gives up. */
-class FaultyServer
-{
-public:
-  enum class Fault
-  {
-    Truncate,
-    Stall,
-    Endless, ///< a body that never ends, announced as 1 TiB
-    Trickle  ///< the right body at 10 bytes a second
-  };
-  FaultyServer(std::vector<std::uint8_t> file, Fault fault, int faulty, bool atOpening = false)
-    : m_File(std::move(file))
-    , m_Fault(fault)
-    , m_First(atOpening ? 0 : 1)
-    , m_Faulty(faulty)
-  {
-    m_Listen = ::socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    socklen_t length = sizeof address;
-    ::bind(m_Listen, reinterpret_cast<sockaddr *>(&address), sizeof address);
-    ::listen(m_Listen, 16);
-    ::getsockname(m_Listen, reinterpret_cast<sockaddr *>(&address), &length);
-    m_Port = ntohs(address.sin_port);
-    m_Thread = std::thread([this] { Serve(); });
-  }
-  ~FaultyServer()
-  {
-    m_Stop = true;
-    m_Thread.join();
-    ::close(m_Listen);
-  }
-  std::string Url() const { return "http://127.0.0.1:" + std::to_string(m_Port) + "/x.tfad"; }
-  int         Requests() const { return m_Requests; }
-
-private:
-  void Serve()
-  {
-    while (!m_Stop)
-    {
-      pollfd waiting{ m_Listen, POLLIN, 0 };
-      if (::poll(&waiting, 1, 20) <= 0)
-      {
-        continue;
-      }
-      const int   connection = ::accept(m_Listen, nullptr, nullptr);
-      std::string request;
-      char        buffer[4096];
-      while (request.find("\r\n\r\n") == std::string::npos)
-      {
-        const ssize_t n = ::recv(connection, buffer, sizeof buffer, 0);
-        if (n <= 0)
-          break;
-        request.append(buffer, std::size_t(n));
-      }
-      const std::size_t range = request.find("Range: bytes=");
-      std::uint64_t     first = 0, last = 0;
-      if (range != std::string::npos)
-      {
-        std::sscanf(request.c_str() + range, "Range: bytes=%lu-%lu", &first, &last);
-      }
-      last = std::min<std::uint64_t>(last, m_File.size() - 1);
-      const std::uint64_t length = last - first + 1;
-      const int           index = m_Requests++;
-      const bool          faulty = index >= m_First && index < m_First + m_Faulty;
-      if (faulty && m_Fault == Fault::Stall)
-      {
-        // Read nothing more and send nothing until the client hangs up (or the test ends).
-        pollfd hangUp{ connection, POLLIN, 0 };
-        while (!m_Stop && ::poll(&hangUp, 1, 20) == 0)
-        {
-        }
-        ::close(connection);
-        continue;
-      }
-      const bool          endless = faulty && m_Fault == Fault::Endless;
-      const std::string   head = "HTTP/1.1 206 Partial Content\r\nContent-Range: bytes " + std::to_string(first) + "-" +
-                               std::to_string(last) + "/" + std::to_string(m_File.size()) +
-                               "\r\nContent-Length: " + std::to_string(endless ? std::uint64_t(1) << 40 : length) +
-                               "\r\nETag: \"fixed\"\r\nConnection: close\r\n\r\n";
-      ::send(connection, head.data(), head.size(), MSG_NOSIGNAL);
-      if (endless || (faulty && m_Fault == Fault::Trickle))
-      {
-        SendUntilHungUp(connection, first, length, endless);
-      }
-      else
-      {
-        ::send(connection, m_File.data() + first, std::size_t(faulty ? length / 2 : length), MSG_NOSIGNAL);
-      }
-      ::close(connection);
-    }
-  }
-
-  /** Endless: 64 KiB after 64 KiB for ever; else the range, 10 bytes a second. Until the
-   *  client hangs up or the test ends. */
-  void SendUntilHungUp(int connection, std::uint64_t first, std::uint64_t length, bool endless)
-  {
-    const std::vector<std::uint8_t> chunk(65536, 0x55);
-    for (std::uint64_t sent = 0; !m_Stop && (endless || sent < length);)
-    {
-      const std::size_t n = endless ? chunk.size() : std::size_t(std::min<std::uint64_t>(10, length - sent));
-      if (::send(connection, endless ? chunk.data() : m_File.data() + first + sent, n, MSG_NOSIGNAL) <= 0)
-      {
-        return;
-      }
-      sent += n;
-      if (!endless)
-      {
-        for (int tick = 0; tick < 10 && !m_Stop; ++tick)
-        {
-          std::this_thread::sleep_for(std::chrono::milliseconds(100));
-        }
-      }
-    }
-  }
-
-  std::vector<std::uint8_t> m_File;
-  Fault                     m_Fault;
-  int                       m_First;
-  int                       m_Faulty;
-  int                       m_Listen = -1;
-  int                       m_Port = 0;
-  std::atomic<int>          m_Requests{ 0 };
-  std::atomic<bool>         m_Stop{ false };
-  std::thread               m_Thread;
-};
-
-std::vector<std::uint8_t>
-SidecarBytes(const fs::path & folder)
-{
-  WriteSidecar(folder / "x.tfad");
-  std::ifstream in(folder / "x.tfad", std::ios::binary);
-  return { std::istreambuf_iterator<char>(in), {} };
-}
-
-/** For FaultyServer: one range per request. */
-tfad::HttpOptions
-OneRangeOptions()
-{
-  tfad::HttpOptions options = ExactOptions();
-  options.rangesPerRequest = 1;
-  return options;
-}
-} // namespace
 
 TEST(HttpSource, ATruncatedResponseIsRetriedThenFails)
 {
@@ -642,7 +395,7 @@ TEST(HttpSource, AServerAnsweringOneRangeOfManyIsAskedRangeByRange)
   // FaultyServer without faults answers the first range of a request only (as some object
   // stores do): the source notices the rest unanswered and goes on one range per request.
   const fs::path folder = tfad::test::FreshTestFolder();
-  FaultyServer   server(SidecarBytes(folder), FaultyServer::Fault::Truncate, 0);
+  FaultyServer   server(SidecarBytes(folder), FaultyServer::Fault::None, 0);
   auto           http = std::make_unique<tfad::HttpSource>(server.Url(), ExactOptions());
   const auto *   source = http.get();
   const tfad::SidecarReader   reader(std::move(http));
@@ -683,4 +436,23 @@ TEST(HttpSource, AHostileServerCannotHoldTheReaderOrItsMemory)
     ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
                      "no answer within 1 s (HttpOptions::fetchSeconds), retries included", Why::Connection);
   }
+}
+
+TEST(HttpSource, HttpsReadsOnlyFromAServerItsCertificateAuthoritiesVouchFor)
+{
+  const fs::path          folder = tfad::test::FreshTestFolder();
+  tfad::test::NginxServer server(folder / "nginx", TFAD_NGINX, "200k", true);
+  WriteSidecar(server.Root() / "x.tfad");
+  const std::string url = server.Url("x.tfad");
+  ASSERT_EQ(url.rfind("https://", 0), 0u) << url;
+  // A self-signed certificate the system does not know: refused, naming why.
+  tfad::HttpOptions options = ExactOptions();
+  ExpectThrowsWith([&] { tfad::HttpSource source(url, options); },
+                   url + ": header: bytes 0-415: the server's certificate is not trusted (the system's certificate "
+                         "store, or HttpOptions::certificateAuthorities) (",
+                   Why::Connection);
+  // Trusted: read bit-exactly.
+  options.certificateAuthorities = server.Certificate().string();
+  const tfad::SidecarReader reader(std::make_unique<tfad::HttpSource>(url, options));
+  EXPECT_EQ(DecodeWhole(reader), DecodeWhole(tfad::SidecarReader((server.Root() / "x.tfad").string())));
 }

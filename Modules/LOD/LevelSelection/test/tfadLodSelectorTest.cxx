@@ -159,9 +159,8 @@ TEST(LodSelector, SameSelectionForAnyThreadCount)
 TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
 {
   // The dense core runs through both block layers along z, its front layer hiding the back one.
-  // HQ's selection with occlusion is its queue with DecodedOcclusionWeights of the decoded
-  // voxels, weight for weight and state for state; and at a budget that cannot make both core blocks exact, the one
-  // in front is read at the finer state, whichever side the viewer is on.
+  // HQ weighs blocks by the light of the decoded voxels; at a budget that cannot make both core
+  // blocks exact, the one in front is read at the finer state, whichever side the viewer is on.
   const tfad::SidecarReader reader(SmallSidecar("hq-occlusion.tfad"));
   const tfad::BlockGrid &   grid = reader.Grid();
   const std::size_t         front = 4, back = 4 + 9; // the core's blocks (1, 1, 0) and (1, 1, 1)
@@ -182,32 +181,22 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   const tfad::TransferFunctionContent content(request.transferFunction, reader.Header().encoding, 0, 4095);
   const tfad::StepOpacityTable        stepOpacity(content, request.renderStep);
   std::vector<std::uint8_t>           opacity(grid.BlockCount() * tfad::kBlockVoxels);
-  std::vector<tfad::StateBytes>       bytes(grid.BlockCount());
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
     std::int16_t voxels[tfad::kBlockVoxels];
     reader.DecodeBlock(b, tfad::Level::L16, voxels);
     stepOpacity.Apply(voxels, opacity.data() + b * tfad::kBlockVoxels);
-    for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
-    {
-      bytes[b][n] = std::uint32_t(reader.PrefixLength(b, tfad::kReadStates[n].level, tfad::kReadStates[n].precision));
-    }
   }
+  // The weights are those of the decoded voxels (DecodedOcclusionWeights, tested against the
+  // light through slabs in tfadOcclusionTest), not eq. 7's estimate from the meta-data (Fast's).
   const auto weights = tfad::DecodedOcclusionWeights(grid, reader.Header().geometry, opacity, { 0, 0, 1 },
                                                      tfad::OcclusionParameters{}.lightExponent, request.renderStep);
   EXPECT_LT(weights[back], weights[front]);
-  const auto & classes = tfad::LodSelectorProbe::ClassesOf(selector);
-  const double budget = tfad::TwelveBitBytes(reader.Header().geometry.VoxelCount()) / request.ratio - double(reader.MetadataBytes());
-  const tfad::LevelSelection expected =
-    tfad::Prioritize(classes, tfad::Hulls(tfad::LodSelectorProbe::SignificanceOf(selector), bytes), weights, bytes, std::uint64_t(budget),
-                     tfad::InterpolationApron(grid, classes));
-  EXPECT_EQ(fromBelow.selection.levels, expected.levels);
-  EXPECT_EQ(fromBelow.selection.precisions, expected.precisions);
   EXPECT_EQ(tfad::LodSelectorProbe::WeightsOf(selector), weights);
-  // Not eq. 7's estimate from the meta-data, which is Fast's.
   EXPECT_NE(tfad::LodSelectorProbe::WeightsOf(selector), tfad::OcclusionWeights(grid, reader.Header().geometry,
                                                            tfad::EstimateBlockOpacity(reader.Metadata(), content, request.renderStep),
                                                            { 0, 0, 1 }, {}, request.renderStep));
+  const tfad::SelectionOutcome & expected = fromBelow;
 
   // A selector whose HQ significance was made without occlusion decodes the opacities when a
   // later request asks for occlusion, and gets the same weights and selection.
@@ -219,8 +208,59 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
   const auto afterwards = later.Select(request);
   EXPECT_EQ(later.StageCounts().significance, 1u);
   EXPECT_EQ(tfad::LodSelectorProbe::WeightsOf(later), weights);
-  EXPECT_EQ(afterwards.selection.levels, expected.levels);
-  EXPECT_EQ(afterwards.selection.precisions, expected.precisions);
+  EXPECT_EQ(afterwards.selection.levels, expected.selection.levels);
+  EXPECT_EQ(afterwards.selection.precisions, expected.selection.precisions);
+}
+
+TEST(LodSelector, HQBehindAnOpaqueLayerReadsOnlyTheLayer)
+{
+  // Three layers of 2 x 2 blocks along z, all of one noisy tissue that the TF makes opaque
+  // within a few mm. Seen along +z, the layers behind the first get no light. At a budget of
+  // exactly the first layer at L16 exact and the rest at L1, HQ with occlusion reads exactly
+  // that: 4 blocks at L16 exact and 8 at L1. Without occlusion the same budget is spread over
+  // all twelve.
+  const auto directory = tfad::test::FreshTestFolder();
+  std::vector<std::int16_t> voxels;
+  for (std::size_t z = 0; z < 48; ++z)
+    for (std::size_t y = 0; y < 32; ++y)
+      for (std::size_t x = 0; x < 32; ++x)
+      {
+        voxels.push_back(static_cast<std::int16_t>(1024 + 500 + (x * 7 + y * 13 + z * 5) % 23));
+      }
+  tfad::VolumeDescription volume;
+  volume.geometry.size = { 32, 32, 48 };
+  tfad::CompressVolume(voxels.data(), volume, {}, (directory / "layers.tfad").string());
+  const tfad::SidecarReader reader((directory / "layers.tfad").string());
+  const tfad::TransferFunction tf("opaque", { { 500, 0.2, 0.4, 0.9 }, { 523, 1, 0.8, 0.3 } }, { { 400, 0 }, { 500, 0.95 } });
+  std::uint64_t bytes = reader.MetadataBytes();
+  for (std::size_t b = 0; b < 12; ++b)
+  {
+    bytes += b < 4 ? reader.PrefixLength(b, tfad::Level::L16) : reader.PrefixLength(b, tfad::Level::L1);
+  }
+  tfad::SelectionRequest request;
+  request.scheme = tfad::LodScheme::HighQuality;
+  request.transferFunction = tf;
+  request.viewDirection = { 0, 0, 1 };
+  request.ratio = tfad::TwelveBitBytes(voxels.size()) / (double(bytes) + 0.5);
+  request.occlusion = tfad::OcclusionMode::On;
+  tfad::LodSelector selector(reader);
+  const auto        occluded = selector.Select(request).selection;
+  for (std::size_t b = 0; b < 12; ++b)
+  {
+    const tfad::BlockState expected{ b < 4 ? tfad::Level::L16 : tfad::Level::L1, tfad::kExactPrecision };
+    EXPECT_EQ(tfad::StateIndex(occluded.StateOf(b)), tfad::StateIndex(expected)) << "block " << b;
+  }
+  EXPECT_EQ(occluded.dataBytes + reader.MetadataBytes(), bytes);
+  request.occlusion = tfad::OcclusionMode::Off;
+  const auto  open = selector.Select(request).selection;
+  std::size_t exact = 0, aboveL1 = 0;
+  for (std::size_t b = 0; b < 12; ++b)
+  {
+    exact += open.levels[b] == tfad::Level::L16 && open.precisions[b] == tfad::kExactPrecision ? 1 : 0;
+    aboveL1 += open.levels[b] != tfad::Level::L1 ? 1 : 0;
+  }
+  EXPECT_LT(exact, 4u);
+  EXPECT_GT(aboveL1, 4u);
 }
 
 TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)

@@ -45,6 +45,25 @@ LatticeBelow(double t, double step)
   return static_cast<long long>(t / step);
 }
 
+/** The next lattice point at or after `k` a ray samples. Fixed sampling: k itself. Adaptive, in
+ *  a block of spacing `stride`: only every stride-th lattice point, but the first one past its
+ *  face at `blockLeave` (where a finer block may begin) too; all at L16 this is the fixed
+ *  lattice. */
+inline long long
+NextLatticePoint(long long k, long long stride, double blockLeave, double tExit, double step)
+{
+  if (stride <= 1)
+  {
+    return k;
+  }
+  long long next = ((k - 1) / stride + 1) * stride;
+  if (blockLeave < tExit)
+  {
+    next = std::min(next, LatticeBelow(blockLeave, step) + 1);
+  }
+  return std::max(k, next); // a face rounded behind the sample bounds nothing
+}
+
 } // namespace tfad
 
 #endif

@@ -10,6 +10,7 @@
 #include "tfadTrilinearSampler.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <limits>
@@ -34,13 +35,14 @@ struct RenderSettings
   Compositing compositing = Compositing::Emission;
   /** A multiresolution volume's blocks sampled at their own spacing (step x 16 / side), the
    *  opacity corrected for each segment's length; off (the default): every block at `step`.
-   *  Measured on philips-s2010 (docs/Multiresolution.md): 20-30% less render time for 15-50%
-   *  more dE_RMS at 8:1 to 30:1, so it is a choice, not the default. */
+   *  At Fast 15:1 and 30:1 on the real CT and the abdomen phantom 99-100% of a frame's samples
+   *  lie in L16 blocks (docs/Multiresolution.md, "Where a frame's samples lie"), so it saves
+   *  1-7% of the samples and the packets' lanes, apart in their lattices, take longer: a
+   *  choice, not the default. */
   bool        adaptiveSampling = false;
   /** Eight rays at a time in AVX2 registers where the CPU has it and the render is
-   *  pre-integrated and (for a multiresolution volume) at a fixed step: the same
-   *  image as one ray at a time within 5e-4 per channel (2e-3 shaded: float positions;
-   *  tested), about twice as fast. */
+   *  pre-integrated: the same image as one ray at a time within 5e-4 per channel (2e-3
+   *  shaded: float positions; tested, fixed and adaptive), about twice as fast. */
   bool        rayPackets = true;
 };
 
@@ -86,6 +88,19 @@ public:
   std::uint64_t GradientEvaluations() const { return m_Gradients; }
   /** Volume samples taken along rays so far. */
   std::uint64_t Samples() const { return m_Samples; }
+  /** Samples per spacing 1, 2, 4, 8, 16 voxels of the block they lie in. */
+  using SpacingCounts = std::array<std::uint64_t, 5>;
+  /** With adaptive sampling of a multiresolution volume, the samples so far by the spacing of
+   *  their blocks (L16, L8, L4, L2, L1 or discarded): where a frame's samples go. Zero otherwise. */
+  SpacingCounts SamplesBySpacing() const
+  {
+    SpacingCounts counts{};
+    for (std::size_t n = 0; n < counts.size(); ++n)
+    {
+      counts[n] = m_SamplesBySpacing[n];
+    }
+    return counts;
+  }
 
   /** Voxels per side of the empty-space cells. */
   static constexpr std::size_t kCellSide = kBlockSide / 2;
@@ -129,7 +144,7 @@ private:
   void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
   /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
   void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
-  template <typename TLanes>
+  template <typename TLanes, bool kAdaptive>
   friend class PacketMarch; ///< MarchPacket's march, defined in tfadRayCasterPackets.cxx
   template <typename TSampler>
   void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
@@ -149,6 +164,15 @@ private:
   std::optional<InterblockSampler>   m_Interblock;
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
   mutable std::atomic<std::uint64_t> m_Samples{ 0 };
+  mutable std::array<std::atomic<std::uint64_t>, 5> m_SamplesBySpacing{};
+  /** Adds a ray's or a packet's counts (adaptive sampling only: otherwise nothing is counted). */
+  void AddBySpacing(const SpacingCounts & counts) const
+  {
+    for (std::size_t n = 0; n < counts.size() && m_Settings.adaptiveSampling; ++n)
+    {
+      m_SamplesBySpacing[n] += counts[n];
+    }
+  }
 };
 
 } // namespace tfad

@@ -173,10 +173,6 @@ RayCaster::LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & c
            : ray.Leave(cell, kCell, m_Cells);
 }
 
-namespace
-{
-} // namespace
-
 /** The cell a sample lies in, what the march knows of it, and of its block. */
 struct RayCaster::CellContext
 {
@@ -190,24 +186,6 @@ struct RayCaster::CellContext
 
 namespace
 {
-/** Fixed sampling: every point k of the lattice of `step` mm. Adaptive, in a block of spacing
- *  `stride`: only every stride-th lattice point, but the first one past its face at
- *  `blockLeave` (where a finer block may begin) too; all at L16 this is the fixed lattice. */
-long long
-NextLatticePoint(long long k, long long stride, double blockLeave, double tExit, double step)
-{
-  if (stride <= 1)
-  {
-    return k;
-  }
-  long long next = ((k - 1) / stride + 1) * stride;
-  if (blockLeave < tExit)
-  {
-    next = std::min(next, LatticeBelow(blockLeave, step) + 1);
-  }
-  return std::max(k, next); // a face rounded behind the sample bounds nothing
-}
-
 /** A headlight (Phong, two-sided) on a segment at `p`: diffuse from the angle of the gradient
  *  (central differences of the interpolated volume, in physical space) to the ray, specular
  *  along it; flat gradients leave the segment unshaded. */
@@ -301,7 +279,10 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
   CellContext  context = locate(p);
   auto         previous = sample(context, p);
   auto         k = LatticeBelow(tEnter, step) + 1;
-  std::uint64_t samples = 1;
+  std::uint64_t samples = 0;
+  SpacingCounts bySpacing{}; // kept with adaptive sampling only (AddBySpacing)
+  const auto    count = [&] { ++samples, ++bySpacing[std::size_t(__builtin_ctz(context.stride))]; };
+  count();
   while (tPrevious < tExit && alpha < stop)
   {
     k = NextLatticePoint(k, context.stride, context.blockLeave, tExit, step);
@@ -311,7 +292,7 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
     {
       context = locate(p);
     }
-    ++samples;
+    count();
     const auto   value = sample(context, p);
     SegmentColor segment = classify.Segment(previous, value, static_cast<float>(t - tPrevious));
     if (m_Settings.shading && segment.a > 0)
@@ -342,12 +323,13 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
           context = locate(p);
         }
         previous = sample(context, p);
-        ++samples;
+        count();
         ++k;
       }
     }
   }
   m_Samples += samples;
+  AddBySpacing(bySpacing);
   pixel[0] = r;
   pixel[1] = g;
   pixel[2] = bl;
@@ -402,7 +384,7 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
   const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && PacketsAvailable() &&
                        m_Settings.compositing == Compositing::Emission &&
                        m_Settings.lighting.specularPower == std::round(m_Settings.lighting.specularPower) &&
-                       m_PacketIndexFits && (std::is_same_v<TSampler, TrilinearSampler> || !m_Settings.adaptiveSampling);
+                       m_PacketIndexFits;
   if (packets)
   {
     for (std::size_t j = region.y0; j < region.y1; ++j)

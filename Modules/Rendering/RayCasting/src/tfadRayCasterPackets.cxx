@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #define TFAD_AVX2 __attribute__((target("avx2,fma")))
 
@@ -543,13 +544,15 @@ RayCaster::PacketsAvailable()
 }
 
 /** \class PacketMarch
- * \brief The pre-integrated, fixed-step march of up to eight rays at once (RayCaster::MarchPacket).
+ * \brief The pre-integrated march of up to eight rays at once (RayCaster::MarchPacket).
  *
  * The constructor sets the lanes up (each ray rebased at its entry, the tables, the shading
  * frame); Run steps them along the lattice: sample, classify the segment, shade it, composite
- * it, then jump over empty space where every running lane lies in it.
+ * it, then jump over empty space where every running lane lies in it. With adaptive sampling
+ * each lane keeps its own lattice (its block's stride, the first point past its face) and skips
+ * empty space on its own, as one ray does; the packet steps to the next point any lane needs.
  */
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 class PacketMarch
 {
 public:
@@ -591,6 +594,16 @@ private:
     Floats        tPrevious, finished, red, green, blue, alpha;
     long long     k;
   };
+  /** Adaptive sampling: each lane's next lattice point, as the one-ray march's NextLatticePoint
+   *  from the block its last sample lies in (all 1 with fixed sampling). Lattice points as
+   *  floats: exact below 2^24, as m_FirstLattice. */
+  struct Lattices
+  {
+    alignas(32) float next[kLanes];
+    alignas(32) float stride[kLanes];    ///< the block's spacing: lattice points per sample
+    alignas(32) float pastFace[kLanes];  ///< the first lattice point past the block's face (+inf: none before the exit)
+    alignas(32) float landing[kLanes];   ///< where the lane last landed after empty space (no jump from there)
+  };
 
   TFAD_AVX2 void EnterLanes(const Ray * rays);
   TFAD_AVX2 void SetUpShading(const Ray * rays);
@@ -609,10 +622,29 @@ private:
    *  lattice point that is still inside every one of those cells or their empty macro-cells (and
    *  before any waiting lane's start): the segments skipped have no opacity. Refetches the
    *  sample in flight; returns the samples taken. */
-  TFAD_AVX2 unsigned SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight) const;
+  TFAD_AVX2 unsigned SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight);
   /** The last lattice point every running lane may jump to through empty space; below `k` when
    *  one of them is not in empty space. */
   TFAD_AVX2 long long EmptyUntil(const Fetched & sample, unsigned running, Floats finished, long long k) const;
+  /** Adaptive sampling: the lanes of `moved` sampled at lattice point `k` (in the cells
+   *  `cell`) go on at their blocks' next lattice points; a lane past its block's face looks its
+   *  new block up. Each skips empty space on its own, as one ray does: from a sample in an
+   *  empty cell to the last lattice point inside its empty space (the segment has no opacity). */
+  TFAD_AVX2 void Advance(Floats moved, long long k, const int * cell);
+  /** The block a lane's point at `t` lies in: its spacing and first lattice point past its face. */
+  void EnterBlock(int lane, double t);
+  /** Counts the lanes of `sampled` by their blocks' spacing (adaptive sampling). */
+  TFAD_AVX2 void CountBySpacing(Floats sampled)
+  {
+    const Floats stride = _mm256_load_ps(m_Lattices.stride);
+    for (std::size_t n = 0; n < m_BySpacing.size(); ++n)
+    {
+      const Floats at = _mm256_and_ps(sampled, _mm256_cmp_ps(stride, Set(float(1u << n)), _CMP_EQ_OQ));
+      m_BySpacing[n] += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(at))));
+    }
+  }
+  /** The next lattice point any lane not `finished` samples (adaptive sampling; else k + 1). */
+  TFAD_AVX2 long long NextK(long long k, Floats finished) const;
 
   const RayCaster &            m_Caster;
   const RenderSettings &       m_Settings;
@@ -631,11 +663,13 @@ private:
   // difference along each index axis.
   Floats                       m_View[3];
   float                        m_Difference[3][3];
+  Lattices                     m_Lattices;       // adaptive sampling only
+  RayCaster::SpacingCounts     m_BySpacing{};    // adaptive sampling only
 };
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 void
-PacketMarch<TLanes>::EnterLanes(const Ray * rays)
+PacketMarch<TLanes, kAdaptive>::EnterLanes(const Ray * rays)
 {
   alignas(32) float a[3][kLanes] = {}, b[3][kLanes] = {};
   for (int lane = 0; lane < kLanes; ++lane)
@@ -660,6 +694,21 @@ PacketMarch<TLanes>::EnterLanes(const Ray * rays)
     m_FirstLattice[lane] = float(first);
     m_FirstK = std::min(m_FirstK, first);
   }
+  for (int lane = 0; lane < kLanes && kAdaptive; ++lane)
+  {
+    m_Lattices.next[lane] = m_FirstLattice[lane];
+    m_Lattices.stride[lane] = 1;
+    m_Lattices.pastFace[lane] = std::numeric_limits<float>::infinity();
+    m_Lattices.landing[lane] = -1;
+    if (m_Done[lane] == 0)
+    {
+      // As one ray: the first lattice point the entry's block samples.
+      EnterBlock(lane, double(m_TEnter[lane]));
+      ++m_BySpacing[std::size_t(__builtin_ctz(unsigned(m_Lattices.stride[lane])))]; // the entry's sample
+      const float first = m_FirstLattice[lane], stride = m_Lattices.stride[lane];
+      m_Lattices.next[lane] = std::max(first, std::min(std::ceil(first / stride) * stride, m_Lattices.pastFace[lane]));
+    }
+  }
   for (int axis = 0; axis < 3; ++axis)
   {
     m_A[axis] = _mm256_load_ps(a[axis]);
@@ -670,9 +719,9 @@ PacketMarch<TLanes>::EnterLanes(const Ray * rays)
   m_First = _mm256_load_ps(m_FirstLattice);
 }
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 void
-PacketMarch<TLanes>::SetUpShading(const Ray * rays)
+PacketMarch<TLanes, kAdaptive>::SetUpShading(const Ray * rays)
 {
   alignas(32) float direction[3][kLanes] = {};
   for (std::size_t lane = 0; lane < m_Count; ++lane)
@@ -696,9 +745,9 @@ PacketMarch<TLanes>::SetUpShading(const Ray * rays)
   }
 }
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 void
-PacketMarch<TLanes>::Run(float * const * pixels)
+PacketMarch<TLanes, kAdaptive>::Run(float * const * pixels)
 {
   if (m_FirstK == std::numeric_limits<long long>::max())
   {
@@ -721,10 +770,17 @@ PacketMarch<TLanes>::Run(float * const * pixels)
   while (_mm256_movemask_ps(lanes.finished) != 0xff)
   {
     const Floats    started = _mm256_cmp_ps(m_First, Set(float(lanes.k)), _CMP_LE_OQ);
-    const Floats    active = _mm256_andnot_ps(lanes.finished, started);
+    const Floats    due = kAdaptive ? _mm256_cmp_ps(_mm256_load_ps(m_Lattices.next), Set(float(lanes.k)), _CMP_EQ_OQ) : started;
+    const Floats    active = _mm256_andnot_ps(lanes.finished, due);
     const Floats    t = Lattice(lanes.k);
     const Fetched & sample = fetched[now];
-    Fetch(Lattice(lanes.k + 1), fetched[now ^ 1]);
+    if constexpr (kAdaptive)
+    {
+      Advance(active, lanes.k, sample.cell);
+      CountBySpacing(active);
+    }
+    const long long next = NextK(lanes.k, lanes.finished);
+    Fetch(Lattice(next), fetched[now ^ 1]);
     now ^= 1;
     const PreparedLanes value = m_Tables.Prepare(sample.value);
     samples += unsigned(__builtin_popcount(unsigned(_mm256_movemask_ps(active))));
@@ -746,13 +802,14 @@ PacketMarch<TLanes>::Run(float * const * pixels)
     keep(lanes.tPrevious, t);
     lanes.finished = _mm256_or_ps(lanes.finished, _mm256_and_ps(active, _mm256_or_ps(_mm256_cmp_ps(t, m_Exit, _CMP_GE_OQ),
                                                                                        _mm256_cmp_ps(lanes.alpha, stop, _CMP_GE_OQ))));
-    ++lanes.k;
-    if (m_Settings.emptySpaceSkipping)
+    lanes.k = next;
+    if (!kAdaptive && m_Settings.emptySpaceSkipping) // adaptive lanes skip on their own (Advance)
     {
       samples += SkipEmptySpace(sample, started, lanes, fetched[now]);
     }
   }
   m_Caster.m_Samples += samples;
+  m_Caster.AddBySpacing(m_BySpacing);
   alignas(32) float out[4][kLanes];
   _mm256_store_ps(out[0], lanes.red);
   _mm256_store_ps(out[1], lanes.green);
@@ -767,9 +824,9 @@ PacketMarch<TLanes>::Run(float * const * pixels)
   }
 }
 
-template <typename TLanes>
-TFAD_AVX2 typename PacketMarch<TLanes>::Segment
-PacketMarch<TLanes>::Classify(const PreparedLanes & front, const PreparedLanes & back, Floats length, Floats active) const
+template <typename TLanes, bool kAdaptive>
+TFAD_AVX2 typename PacketMarch<TLanes, kAdaptive>::Segment
+PacketMarch<TLanes, kAdaptive>::Classify(const PreparedLanes & front, const PreparedLanes & back, Floats length, Floats active) const
 {
   // Pre-integrated, or the TF at the middle where front and back (nearly) agree.
   const Floats signMask = Set(-0.0f);
@@ -805,9 +862,9 @@ PacketMarch<TLanes>::Classify(const PreparedLanes & front, const PreparedLanes &
   return segment;
 }
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 void
-PacketMarch<TLanes>::Shade(const Fetched & sample, Floats active, Segment & segment)
+PacketMarch<TLanes, kAdaptive>::Shade(const Fetched & sample, Floats active, Segment & segment)
 {
   const Floats lit = _mm256_and_ps(active, _mm256_cmp_ps(segment.alpha, _mm256_setzero_ps(), _CMP_GT_OQ));
   const int    litLanes = _mm256_movemask_ps(lit);
@@ -853,9 +910,9 @@ PacketMarch<TLanes>::Shade(const Fetched & sample, Floats active, Segment & segm
   }
 }
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 unsigned
-PacketMarch<TLanes>::SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight) const
+PacketMarch<TLanes, kAdaptive>::SkipEmptySpace(const Fetched & sample, Floats started, Lanes & lanes, Fetched & inFlight)
 {
   const unsigned running = unsigned(_mm256_movemask_ps(_mm256_andnot_ps(lanes.finished, started)));
   if (running == 0)
@@ -878,14 +935,92 @@ PacketMarch<TLanes>::SkipEmptySpace(const Fetched & sample, Floats started, Lane
   place(lanes.previous.extinctionHigh, landed.extinctionHigh);
   place(lanes.previous.extinctionRest, landed.extinctionRest);
   place(lanes.tPrevious, jump);
-  ++lanes.k;
+  lanes.k = NextK(lanes.k, lanes.finished);
   Fetch(Lattice(lanes.k), inFlight); // the sample in flight was for the lattice point before the jump
   return unsigned(__builtin_popcount(running));
 }
 
-template <typename TLanes>
+template <typename TLanes, bool kAdaptive>
+TFAD_AVX2 void
+PacketMarch<TLanes, kAdaptive>::Advance(Floats moved, long long k, const int * cell)
+{
+  const Floats here = Set(float(k));
+  const Floats crossed = _mm256_and_ps(moved, _mm256_cmp_ps(here, _mm256_load_ps(m_Lattices.pastFace), _CMP_GE_OQ));
+  for (unsigned lanes = unsigned(_mm256_movemask_ps(crossed)); lanes != 0; lanes &= lanes - 1)
+  {
+    const int lane = __builtin_ctz(lanes);
+    EnterBlock(lane, std::min(double(k) * m_Step, double(m_TExit[lane])));
+  }
+  // The stride's next multiple after k, unless the face comes first; never before k + 1.
+  const Floats after = _mm256_add_ps(here, Set(1.0f)), stride = _mm256_load_ps(m_Lattices.stride);
+  const Floats multiple = _mm256_mul_ps(_mm256_ceil_ps(_mm256_div_ps(after, stride)), stride);
+  const Floats next = _mm256_max_ps(after, _mm256_min_ps(multiple, _mm256_load_ps(m_Lattices.pastFace)));
+  _mm256_store_ps(m_Lattices.next, _mm256_blendv_ps(_mm256_load_ps(m_Lattices.next), next, moved));
+  if (!m_Settings.emptySpaceSkipping)
+  {
+    return;
+  }
+  const auto & cells = m_Caster.m_Cells;
+  for (unsigned lanes = unsigned(_mm256_movemask_ps(moved)); lanes != 0; lanes &= lanes - 1)
+  {
+    const int  lane = __builtin_ctz(lanes);
+    const auto c = std::size_t(cell[lane]);
+    if (!m_Caster.m_EmptyCell[c] || m_Lattices.landing[lane] == float(k))
+    {
+      continue;
+    }
+    const double exit = double(m_TExit[lane]);
+    const double leave = m_Caster.LeaveEmpty(m_IndexRays[std::size_t(lane)],
+                                             { c % cells[0], (c / cells[0]) % cells[1], c / (cells[0] * cells[1]) });
+    const long long last = LatticeBelow(std::min(leave, exit), m_Step);
+    if (last > k && double(last) * m_Step < exit && float(last) > m_Lattices.next[lane])
+    {
+      m_Lattices.next[lane] = m_Lattices.landing[lane] = float(last);
+    }
+  }
+}
+
+template <typename TLanes, bool kAdaptive>
+void
+PacketMarch<TLanes, kAdaptive>::EnterBlock(int lane, double t)
+{
+  // As the one-ray march locates a point (RayCaster::Locate): in double, clamped into the volume.
+  const IndexRay &           ray = m_IndexRays[std::size_t(lane)];
+  const double               exit = double(m_TExit[lane]);
+  const glm::dvec3           p = ray.At(t);
+  const auto &               cells = m_Caster.m_Cells;
+  const std::array<std::size_t, 3> blocks{ (cells[0] + 1) / 2, (cells[1] + 1) / 2, (cells[2] + 1) / 2 };
+  std::array<std::size_t, 3> box{};
+  for (std::size_t axis = 0; axis < 3; ++axis)
+  {
+    const double voxel = std::min(std::max(p[int(axis)], 0.0), double(m_Caster.m_Geometry.size[axis] - 1));
+    box[axis] = std::size_t(voxel) / kBlockSide;
+  }
+  const double leave = ray.Leave(box, kBlockSide, blocks);
+  m_Lattices.stride[lane] = float(m_Caster.m_Interblock->Spacing((box[2] * blocks[1] + box[1]) * blocks[0] + box[0]));
+  m_Lattices.pastFace[lane] = leave < exit ? float(LatticeBelow(leave, m_Step) + 1) : std::numeric_limits<float>::infinity();
+}
+
+template <typename TLanes, bool kAdaptive>
 TFAD_AVX2 long long
-PacketMarch<TLanes>::EmptyUntil(const Fetched & sample, unsigned running, Floats finished, long long k) const
+PacketMarch<TLanes, kAdaptive>::NextK(long long k, Floats finished) const
+{
+  if constexpr (!kAdaptive)
+  {
+    return k + 1;
+  }
+  // The smallest next point of the lanes still marching.
+  Floats next = _mm256_blendv_ps(_mm256_load_ps(m_Lattices.next), Set(std::numeric_limits<float>::infinity()), finished);
+  next = _mm256_min_ps(next, _mm256_permute2f128_ps(next, next, 1));
+  next = _mm256_min_ps(next, _mm256_shuffle_ps(next, next, _MM_SHUFFLE(1, 0, 3, 2)));
+  next = _mm256_min_ps(next, _mm256_shuffle_ps(next, next, _MM_SHUFFLE(2, 3, 0, 1)));
+  const float earliest = _mm256_cvtss_f32(next);
+  return earliest == std::numeric_limits<float>::infinity() ? k + 1 : static_cast<long long>(earliest);
+}
+
+template <typename TLanes, bool kAdaptive>
+TFAD_AVX2 long long
+PacketMarch<TLanes, kAdaptive>::EmptyUntil(const Fetched & sample, unsigned running, Floats finished, long long k) const
 {
   const auto &          cells = m_Caster.m_Cells;
   const unsigned        finishedLanes = unsigned(_mm256_movemask_ps(finished));
@@ -918,12 +1053,19 @@ RayCaster::MarchPacket(const Ray * rays, std::size_t count, float * const * pixe
   if (m_Interblock)
   {
     const PacketBlocks volume(*m_Interblock, m_Cells);
-    PacketMarch<PacketBlocks>(*this, volume, rays, count).Run(pixels);
+    if (m_Settings.adaptiveSampling)
+    {
+      PacketMarch<PacketBlocks, true>(*this, volume, rays, count).Run(pixels);
+    }
+    else
+    {
+      PacketMarch<PacketBlocks, false>(*this, volume, rays, count).Run(pixels);
+    }
   }
   else
   {
     const PacketVolume volume(*m_Trilinear, m_Geometry.size, m_Cells);
-    PacketMarch<PacketVolume>(*this, volume, rays, count).Run(pixels);
+    PacketMarch<PacketVolume, false>(*this, volume, rays, count).Run(pixels); // one lattice at full resolution
   }
 }
 

@@ -335,7 +335,7 @@ TEST(InterblockSampler, AnL1BlockIsConstantOverTheWholeBlockAsItsExpandedReconst
 TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
 {
   // A constant value at L4 everywhere: constant extinction, so any segmentation of the ray
-  // gives the same opacity, exactly 1 - exp(-tau L).
+  // gives the same opacity, exactly 1 - exp(-tau L). One ray at a time and in packets.
   const std::array<std::size_t, 3> size{ 64, 64, 64 };
   const auto volume = Make(size, std::vector<Level>(64, Level::L4), [](double, double, double) { return 200.0; });
   const tfad::ImageGeometry geometry = GeometryOf(size, { 1, 1, 1 });
@@ -343,29 +343,36 @@ TEST(AdaptiveSampling, CoarseBlocksTakeFewerSamplesAndTheOpticalDepthStaysExact)
   tfad::StoredValueEncoding identity = Unscaled();
   identity.bitsStored = 16;
   identity.isSigned = true;
-  tfad::RenderSettings settings;
-  settings.width = settings.height = 24;
-  settings.step = 0.5;
-  settings.earlyTermination = 1;
-  settings.emptySpaceSkipping = false;
   const tfad::Camera camera = tfad::Camera::Orbit(geometry, 0, 0, 0, 1.5); // axis-parallel rays
-  std::vector<std::vector<float>> images;
-  std::vector<std::uint64_t>      samples;
-  for (const bool adaptive : { false, true })
-  {
-    settings.adaptiveSampling = adaptive;
-    const tfad::VolumeRenderer renderer(volume, geometry, tf, identity, settings);
-    images.push_back(renderer.Render(camera).pixels);
-    samples.push_back(renderer.Caster().Samples());
-  }
-  // 64 voxels of depth: 128 samples a ray fixed, at L4 every 4th lattice point plus those past faces.
-  EXPECT_LT(double(samples[1]), 0.35 * double(samples[0]));
   const double tau = -std::log(1 - 0.02);
   const std::size_t centre = 4 * (12 * 24 + 12);
-  EXPECT_NEAR(images[0][centre + 3], 1 - std::exp(-tau * 64), 1e-5);
-  for (std::size_t n = 0; n < images[0].size(); ++n)
+  for (const bool packets : { false, true })
   {
-    ASSERT_NEAR(images[1][n], images[0][n], 2e-5) << n;
+    tfad::RenderSettings settings;
+    settings.width = settings.height = 24;
+    settings.step = 0.5;
+    settings.earlyTermination = 1;
+    settings.emptySpaceSkipping = false;
+    settings.rayPackets = packets;
+    std::vector<std::vector<float>> images;
+    std::vector<std::uint64_t>      samples;
+    for (const bool adaptive : { false, true })
+    {
+      settings.adaptiveSampling = adaptive;
+      const tfad::VolumeRenderer renderer(volume, geometry, tf, identity, settings);
+      images.push_back(renderer.Render(camera).pixels);
+      samples.push_back(renderer.Caster().Samples());
+      // Adaptive, every sample is counted in its block's spacing, 4 voxels; fixed, none is.
+      const tfad::RayCaster::SpacingCounts expected{ 0, 0, adaptive ? samples.back() : 0, 0, 0 };
+      EXPECT_EQ(renderer.Caster().SamplesBySpacing(), expected) << (adaptive ? "adaptive" : "fixed") << ", packets " << packets;
+    }
+    // 64 voxels of depth: 128 samples a ray fixed, at L4 every 4th lattice point plus those past faces.
+    EXPECT_LT(double(samples[1]), 0.35 * double(samples[0])) << "packets " << packets;
+    EXPECT_NEAR(images[0][centre + 3], 1 - std::exp(-tau * 64), 1e-5) << "packets " << packets;
+    for (std::size_t n = 0; n < images[0].size(); ++n)
+    {
+      ASSERT_NEAR(images[1][n], images[0][n], 2e-5) << n << ", packets " << packets;
+    }
   }
 }
 
@@ -523,24 +530,42 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
                                            std::pair{ tfad::Camera::Orbit(geometry, 90, 0, 0, 1.3), false },
                                            std::pair{ tfad::Camera::Orbit(geometry, 37, 24, 5, 1.1), true } })
     {
-      tfad::RenderSettings one;
-      one.shading = shaded;
-      one.width = one.height = 97;
-      one.step = 0.41;
-      one.rayPackets = false;
-      tfad::RenderSettings packets = one;
-      packets.rayPackets = true;
-      const auto a = tfad::VolumeRenderer(volume, geometry, tf, identity, one).Render(camera).pixels;
-      const auto b = tfad::VolumeRenderer(volume, geometry, tf, identity, packets).Render(camera).pixels;
-      float      largest = 0, opaque = 0;
-      for (std::size_t n = 0; n < a.size(); ++n)
+      std::uint64_t fixedSamples = 0;
+      for (const bool adaptive : { false, true })
       {
-        largest = std::max(largest, std::abs(a[n] - b[n]));
-        opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
+        tfad::RenderSettings one;
+        one.shading = shaded;
+        one.width = one.height = 97;
+        one.step = 0.41;
+        one.rayPackets = false;
+        one.adaptiveSampling = adaptive;
+        tfad::RenderSettings packets = one;
+        packets.rayPackets = true;
+        const tfad::VolumeRenderer byRay(volume, geometry, tf, identity, one), byPacket(volume, geometry, tf, identity, packets);
+        const auto a = byRay.Render(camera).pixels;
+        const auto b = byPacket.Render(camera).pixels;
+        float      largest = 0, opaque = 0;
+        for (std::size_t n = 0; n < a.size(); ++n)
+        {
+          largest = std::max(largest, std::abs(a[n] - b[n]));
+          opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
+        }
+        const std::string what = std::string(levels[0] == Level::Discarded ? "all discarded" : "mixed") +
+                                 (adaptive ? ", adaptive" : ", fixed") + (shaded ? ", shaded" : "");
+        // Shaded, the specular's 40th power of the gradient's angle magnifies float rounding.
+        EXPECT_LT(largest, shaded ? 2e-3f : 5e-4f) << what;
+        EXPECT_GT(opaque, 0.3f) << what; // the stand-in 700 is opaque: every view shows something
+        // Adaptive, coarse blocks take fewer samples, the packets' lanes the same lattice
+        // points as one ray (to a point where a float position and a double one fall on either
+        // side of a face).
+        if (adaptive && levels[0] != Level::Discarded)
+        {
+          EXPECT_LT(byPacket.Caster().Samples(), fixedSamples) << what;
+          EXPECT_NEAR(double(byPacket.Caster().Samples()), double(byRay.Caster().Samples()), 1e-3 * double(byRay.Caster().Samples()))
+            << what;
+        }
+        fixedSamples = byPacket.Caster().Samples();
       }
-      // Shaded, the specular's 40th power of the gradient's angle magnifies float rounding.
-      EXPECT_LT(largest, shaded ? 2e-3f : 5e-4f) << (levels[0] == Level::Discarded ? "all discarded" : "mixed");
-      EXPECT_GT(opaque, 0.3f); // the stand-in 700 is opaque: every view shows something
     }
   }
 }

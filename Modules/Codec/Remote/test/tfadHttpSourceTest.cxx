@@ -235,8 +235,9 @@ TEST(HttpSource, ErrorsNameTheUrlAndWhatTheServerSaid)
                    Why::NoByteRanges);
   // Nothing listening: refused, retried, then a clear failure.
   served.server.Stop();
+  // (After the section and range comes libcurl's own wording, which is not ours to pin.)
   ExpectThrowsWith([&] { tfad::HttpSource source(served.server.Url("x.tfad"), ExactOptions()); },
-                   "Couldn't connect to server", Why::Connection);
+                   served.server.Url("x.tfad") + ": header: bytes 0-415: ", Why::Connection);
   ExpectThrowsWith([&] { tfad::HttpSource source(served.server.Url("x.tfad"), ExactOptions()); }, "(after 2 attempts)",
                    Why::Connection);
 }
@@ -249,7 +250,7 @@ TEST(HttpSource, AServerStoppingBetweenOrDuringReadsFailsNamingTheUrl)
   EXPECT_FALSE(served.source->LastFailure());
   ExpectThrowsWith([&] { DecodeWhole(*reader); }, served.server.Url("x.tfad") + ": data: bytes ", Why::Connection,
                    served.source);
-  ExpectThrowsWith([&] { DecodeWhole(*reader); }, "Couldn't connect to server", Why::Connection, served.source);
+  ExpectThrowsWith([&] { DecodeWhole(*reader); }, "(after 2 attempts)", Why::Connection, served.source);
 
   // Stopped while a slow transfer runs (100 KB/s per connection: the file takes seconds).
   tfad::test::NginxServer slow(served.folder / "slow", TFAD_NGINX, "100k");
@@ -386,7 +387,7 @@ TEST(HttpSource, AServerThatGoesSilentTimesOutAndIsRetried)
   {
     FaultyServer server(bytes, FaultyServer::Fault::Stall, 1000, true);
     ExpectThrowsWith([&] { tfad::HttpSource source(server.Url(), options); },
-                     server.Url() + ": header: bytes 0-415: Timeout was reached", Why::Connection);
+                     server.Url() + ": header: bytes 0-415: ", Why::Connection);
   }
 }
 

@@ -172,7 +172,8 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   EXPECT_EQ(WithHeaderField<std::uint8_t>(384, 9), file + ": header: layer shifts: each layer must restore 0 to 4 bits");
   EXPECT_EQ(WithHeaderField<std::uint64_t>(288, 417), file + ": tables: section is not where the header says");
   EXPECT_EQ(With(Bytes{}), file + ": header: bad magic: not a .tfad file");
-  EXPECT_EQ(OpenAndDecode(folder / "missing.tfad"), (folder / "missing.tfad").string() + ": file: cannot open (No such file or directory)");
+  // The reason in brackets is the system's (strerror): its wording is not ours to pin.
+  EXPECT_EQ(OpenAndDecode(folder / "missing.tfad").rfind((folder / "missing.tfad").string() + ": file: cannot open (", 0), 0u);
 }
 
 TEST_F(SidecarCorruption, HeaderValuesWithARepairedChecksumAreCheckedNotTrusted)

@@ -165,12 +165,16 @@ private:
   mutable std::atomic<std::uint64_t> m_Gradients{ 0 };
   mutable std::atomic<std::uint64_t> m_Samples{ 0 };
   mutable std::array<std::atomic<std::uint64_t>, 5> m_SamplesBySpacing{};
-  /** Adds a ray's or a packet's counts (adaptive sampling only: otherwise nothing is counted). */
+  /** Adds a ray's or a packet's counts (adaptive sampling only: otherwise nothing is counted);
+   *  only the levels it met, as every add is an atomic the threads share. */
   void AddBySpacing(const SpacingCounts & counts) const
   {
     for (std::size_t n = 0; n < counts.size() && m_Settings.adaptiveSampling; ++n)
     {
-      m_SamplesBySpacing[n] += counts[n];
+      if (counts[n] != 0)
+      {
+        m_SamplesBySpacing[n] += counts[n];
+      }
     }
   }
 };

@@ -59,6 +59,6 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   }
   tfad::BlockCoefficients block;
   std::size_t             failed = 0;
-  tfad::DecodeSegments(segments, lengths, level, precision, tfad::kDefaultLayerShifts, book, block, &failed);
+  tfad::DecodeSegments(segments, lengths, level, precision, tfad::kDefaultLayerShifts, book, 0, block, &failed);
   return 0;
 }

@@ -2,6 +2,8 @@
 // naming the file, exit 1, and nothing under a final name.
 #include "tfadPrerequisite.h"
 #include "tfadCommandLineTestSupport.h"
+#include "tfadCrc32c.h"
+#include "tfadSidecarFormat.h"
 #include "tfadTestFolder.h"
 
 #include <dcmtk/dcmdata/dcdeftag.h>
@@ -9,7 +11,9 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 #include <tuple>
 
@@ -196,6 +200,29 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
   EXPECT_TRUE(Contains(rendered.err, ": the selected blocks' samples needs ")) << rendered.err;
   EXPECT_TRUE(Contains(rendered.err, "more than the memory limit of 100 KiB")) << rendered.err;
   EXPECT_FALSE(fs::exists(folder / "r.exr"));
+  // Fields forged consistently, the header's CRC recomputed: a WQ step on the lossless file, and
+  // the z size 36 -> 33 (the same three block layers). Both are refused on opening.
+  for (const auto & [offset, value] : { std::pair<std::size_t, std::uint16_t>{ 272, 2 }, { 24, 33 } })
+  {
+    std::string bytes;
+    {
+      std::ifstream in(folder / "v.tfad", std::ios::binary);
+      bytes.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    std::memcpy(bytes.data() + offset, &value, sizeof(value));
+    const std::uint32_t crc = tfad::Crc32c(bytes.data(), tfad::sidecar::kHeaderSize - 4);
+    std::memcpy(bytes.data() + tfad::sidecar::kHeaderSize - 4, &crc, sizeof(crc));
+    const fs::path forged = folder / ("forged-" + std::to_string(offset) + ".tfad");
+    std::ofstream(forged, std::ios::binary) << bytes;
+    const std::string refusal = forged.string() + ": tables: checksum mismatch (the section, or the header fields it is "
+                                                  "bound to, changed)\n";
+    const Result info = Tfad("info " + forged.string());
+    EXPECT_EQ(info.exitCode, 1) << offset;
+    EXPECT_EQ(info.err, "tfad info: error: " + refusal) << offset;
+    const Result render = Tfad("render " + forged.string() + " --scheme full --tf " + tf + " -o " + (folder / "f.png").string());
+    EXPECT_EQ(render.err, "tfad render: error: " + refusal) << offset;
+    EXPECT_FALSE(fs::exists(folder / "f.png"));
+  }
 }
 
 TEST(BadInput, MessagesHaveOneFormAndSayWhy)

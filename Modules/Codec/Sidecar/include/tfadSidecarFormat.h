@@ -13,7 +13,7 @@
 
 namespace tfad
 {
-/** \brief The `.tfad` sidecar format, version 3: layout constants and (de)serialisation.
+/** \brief The `.tfad` sidecar format, version 4: layout constants and (de)serialisation.
  *
  * docs/SidecarFormat.md specifies every byte; this header is its implementation.
  * All integers and floats are little endian.
@@ -21,8 +21,9 @@ namespace tfad
 namespace sidecar
 {
 constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x1A, '\n' };
-constexpr std::uint32_t               kVersion = 3;
+constexpr std::uint32_t               kVersion = 4;
 constexpr std::uint32_t               kOldestReadableVersion = 2; ///< version 2: no attributes, no flags
+constexpr std::uint32_t               kFirstBoundVersion = 4;     ///< the first whose CRCs continue the binding
 constexpr std::size_t                 kHeaderSize = 416;
 constexpr std::size_t                 kIndexRecordSize = 2 * kSegmentCount; ///< a u16 length per segment
 constexpr std::size_t                 kMetadataRecordSize = 19;
@@ -62,12 +63,20 @@ struct Header
    *  storedLength 0: none. Opaque to the codec: IO/DICOM writes and reads them. */
   SectionEntry                       attributes;
   bool                               resampled = false; ///< the voxels were resampled from the slices (tilt, spacing)
+  /** What every CRC of the file but the header's own continues from (Binding; version 4 on):
+   *  a header rewritten with a valid CRC no longer matches its sections and blocks. Versions 2
+   *  and 3 start their CRCs afresh: 0. */
+  std::uint32_t                      binding = 0;
 
   bool IsLossless() const;
 };
 
 /** The 416 header bytes, with their CRC. */
 std::vector<std::uint8_t> SerializeHeader(const Header & header);
+/** \brief The CRC-32C of the header's bytes 0-411 with the section table and the attributes'
+ *  lengths (what the writer knows only after the blocks) read as zero: every field that says
+ *  what the blocks decode to. For a version 2 or 3 header, 0. */
+std::uint32_t Binding(const Header & header);
 /** Parses and validates the header; throws CodecError naming `file` and the "header" section. */
 Header ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize, const std::string & file);
 

@@ -268,9 +268,9 @@ WalkSegments(const BlockCoefficients & exact, const LayerShifts & shifts, TVisit
 }
 
 void
-AppendCrc(std::vector<std::uint8_t> & out, std::size_t start)
+AppendCrc(std::vector<std::uint8_t> & out, std::size_t start, std::uint32_t binding)
 {
-  const std::uint32_t crc = Crc32c(out.data() + start, out.size() - start);
+  const std::uint32_t crc = Crc32c(out.data() + start, out.size() - start, binding);
   for (unsigned byte = 0; byte < 4; ++byte)
   {
     out.push_back(static_cast<std::uint8_t>(crc >> (8 * byte)));
@@ -300,13 +300,14 @@ CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentH
 }
 
 void
-EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book,
+EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
             std::vector<std::uint8_t> & out, std::array<std::uint16_t, kSegmentCount> & lengths)
 {
   struct Coder
   {
     const BlockCoefficients &                  exact;
     const CodeBook &                           book;
+    std::uint32_t                              binding;
     std::vector<std::uint8_t> &                out;
     std::array<std::uint16_t, kSegmentCount> & lengths;
     rans::Encoder &                            encoder;
@@ -327,18 +328,19 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
     {
       const std::size_t start = out.size();
       encoder.Finish(out);
-      AppendCrc(out, start);
+      AppendCrc(out, start, binding);
       lengths[s] = static_cast<std::uint16_t>(out.size() - start);
     }
   };
   thread_local rans::Encoder encoder; // its buffers outlive the block
-  WalkSegments(block, shifts, Coder{ block, book, out, lengths, encoder });
+  WalkSegments(block, shifts, Coder{ block, book, binding, out, lengths, encoder });
 }
 
 PartProblem
 DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
             const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
-            const LayerShifts & shifts, const CodeBook & book, BlockCoefficients & block, std::size_t * failedSegment)
+            const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding, BlockCoefficients & block,
+            std::size_t * failedSegment)
 {
   block.fill(0);
   for (std::size_t s = 0; s < kSegmentCount; ++s)
@@ -364,7 +366,7 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
     const std::uint8_t * bytes = segments[s];
     const std::uint32_t  stored = std::uint32_t(bytes[length - 4]) | (std::uint32_t(bytes[length - 3]) << 8) |
                                  (std::uint32_t(bytes[length - 2]) << 16) | (std::uint32_t(bytes[length - 1]) << 24);
-    if (Crc32c(bytes, length - 4) != stored)
+    if (Crc32c(bytes, length - 4, binding) != stored)
     {
       return { CodecErrorCode::Checksum, "checksum mismatch" };
     }

@@ -59,10 +59,12 @@ bool Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kRead
 /** Adds the symbols of a block's segments to the histograms (quantised coefficients in). */
 void CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentHistograms & histograms);
 
-/** \brief Codes a block's segments, appending each non-empty one as [rANS stream][CRC-32C of it]
- *  to `out`; lengths[s] gets the stored bytes of segment s (0: empty, nothing stored). */
+/** \brief Codes a block's segments, appending each non-empty one as [rANS stream][CRC-32C of it,
+ *  continuing from `binding` (sidecar::Binding)] to `out`; lengths[s] gets the stored bytes of
+ *  segment s (0: empty, nothing stored). */
 void EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book,
-                 std::vector<std::uint8_t> & out, std::array<std::uint16_t, kSegmentCount> & lengths);
+                 std::uint32_t binding, std::vector<std::uint8_t> & out,
+                 std::array<std::uint16_t, kSegmentCount> & lengths);
 
 /** What is wrong with a stored segment: its error code and a few words; no words, nothing. */
 struct PartProblem
@@ -73,11 +75,12 @@ struct PartProblem
 
 /** \brief Decodes the segments a block at (level, precision) reads, given in kSegments order
  *  (segments[s] points at segment s's stored bytes, lengths[s] long; unread ones are ignored),
- *  into quantised coefficients at full scale: layers undone to the midpoint of what is left. */
+ *  into quantised coefficients at full scale: layers undone to the midpoint of what is left.
+ *  Each segment's CRC continues from `binding`, as EncodeBlock wrote it. */
 PartProblem DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
                         const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
-                        const LayerShifts & shifts, const CodeBook & book, BlockCoefficients & block,
-                        std::size_t * failedSegment);
+                        const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
+                        BlockCoefficients & block, std::size_t * failedSegment);
 
 } // namespace tfad
 

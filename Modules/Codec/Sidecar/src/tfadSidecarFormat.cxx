@@ -159,7 +159,25 @@ SerializeHeader(const Header & h)
 
 namespace
 {
-/** \brief Reads a header's fields in the order they are checked, each refusal a CodecError naming the file. */
+std::uint32_t
+BindingOfBytes(const std::uint8_t * header)
+{
+  std::array<std::uint8_t, kHeaderCrc> bound;
+  std::memcpy(bound.data(), header, bound.size());
+  std::fill(bound.begin() + kSectionTable, bound.begin() + kLayerShifts, std::uint8_t(0));
+  std::fill(bound.begin() + kAttributes, bound.begin() + kReservedEnd, std::uint8_t(0));
+  return Crc32c(bound.data(), bound.size());
+}
+} // namespace
+
+std::uint32_t
+Binding(const Header & header)
+{
+  return header.version < kFirstBoundVersion ? 0 : BindingOfBytes(SerializeHeader(header).data());
+}
+
+namespace
+{
 /** The characters of the DICOM value representations the header's text goes into (PS3.5 6.2). */
 bool
 IsCodeStringCharacter(char c)
@@ -177,6 +195,7 @@ IsLongStringCharacter(char c)
   return c >= 0x20 && c <= 0x7e && c != '\\';
 }
 
+/** \brief Reads a header's fields in the order they are checked, each refusal a CodecError naming the file. */
 class HeaderParser
 {
 public:
@@ -313,7 +332,7 @@ HeaderParser::ParseCoding(Header & h) const
   h.blockCount = in.Get<std::uint32_t>(kBlockCountAt);
   if (const std::uint32_t segments = in.Get<std::uint32_t>(kSegmentCountAt); segments != kSegmentCount)
   {
-    Fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 and 3 have " +
+    Fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 to 4 have " +
                                     std::to_string(kSegmentCount) + ")");
   }
   for (std::size_t part = 0; part < 2; ++part)
@@ -425,6 +444,7 @@ ParseHeader(const std::uint8_t * bytes, std::size_t size, std::uint64_t fileSize
   parser.ParseEncoding(h);
   parser.ParseCoding(h);
   parser.ParseSections(h);
+  h.binding = h.version < kFirstBoundVersion ? 0 : BindingOfBytes(bytes);
   return h;
 }
 

@@ -15,9 +15,9 @@ namespace tfad
 {
 namespace
 {
-/** A section's bytes without their trailing CRC, after checking it. */
+/** A section's bytes without their trailing CRC, after checking it (continuing from the header's binding). */
 std::vector<std::uint8_t>
-CheckedSection(std::vector<std::uint8_t> bytes, const std::string & file, const char * section)
+CheckedSection(std::vector<std::uint8_t> bytes, std::uint32_t binding, const std::string & file, const char * section)
 {
   if (bytes.size() < 4)
   {
@@ -26,9 +26,11 @@ CheckedSection(std::vector<std::uint8_t> bytes, const std::string & file, const 
   std::uint32_t stored;
   std::memcpy(&stored, bytes.data() + bytes.size() - 4, 4);
   bytes.resize(bytes.size() - 4);
-  if (Crc32c(bytes.data(), bytes.size()) != stored)
+  if (Crc32c(bytes.data(), bytes.size(), binding) != stored)
   {
-    throw CodecError(CodecErrorCode::Checksum, file, section, "checksum mismatch");
+    throw CodecError(CodecErrorCode::Checksum, file, section,
+                     binding == 0 ? "checksum mismatch"
+                                  : "checksum mismatch (the section, or the header fields it is bound to, changed)");
   }
   return bytes;
 }
@@ -83,7 +85,7 @@ SidecarReader::ReadSection(const sidecar::SectionEntry & entry, const char * nam
 {
   std::vector<std::uint8_t> bytes(entry.storedLength);
   ReadAt(entry.offset, bytes.size(), bytes.data(), name);
-  return CheckedSection(std::move(bytes), m_Path, name);
+  return CheckedSection(std::move(bytes), m_Header.binding, m_Path, name);
 }
 
 void
@@ -323,7 +325,7 @@ SidecarReader::DecodeQuantized(const std::uint8_t * buffer, const SegmentPlaceme
   }
   std::size_t       failed = 0;
   const PartProblem problem =
-    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, *m_Book, coefficients, &failed);
+    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, *m_Book, m_Header.binding, coefficients, &failed);
   if (!problem.text.empty())
   {
     const Segment & segment = kSegments[failed];

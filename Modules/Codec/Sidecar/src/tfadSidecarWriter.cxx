@@ -107,10 +107,10 @@ BuildCodeBook(const SegmentHistograms & histograms)
 }
 
 void
-AppendWithCrc(std::vector<std::uint8_t> & out, const std::vector<std::uint8_t> & section)
+AppendWithCrc(std::vector<std::uint8_t> & out, const std::vector<std::uint8_t> & section, std::uint32_t binding)
 {
   out.insert(out.end(), section.begin(), section.end());
-  const std::uint32_t crc = Crc32c(section.data(), section.size());
+  const std::uint32_t crc = Crc32c(section.data(), section.size(), binding);
   const auto *        bytes = reinterpret_cast<const std::uint8_t *>(&crc);
   out.insert(out.end(), bytes, bytes + 4);
 }
@@ -227,7 +227,7 @@ struct CodedBlocks
 
 CodedBlocks
 CodeBlocks(const BlockGrid & grid, const std::int16_t * voxels, const QuantizationSteps & steps,
-           const CompressionOptions & options, const CodeBook & book)
+           const CompressionOptions & options, const CodeBook & book, std::uint32_t binding)
 {
   const std::size_t blocks = grid.BlockCount();
   CodedBlocks       coded{ std::vector<std::vector<std::uint8_t>>(blocks), std::vector<std::array<std::uint16_t, kSegmentCount>>(blocks) };
@@ -238,7 +238,7 @@ CodeBlocks(const BlockGrid & grid, const std::int16_t * voxels, const Quantizati
     coefficients[kBlockVoxels] = 0;
     wavelet::Forward53(coefficients.data());
     Quantize(coefficients, steps);
-    EncodeBlock(coefficients, options.layerShifts, book, coded.bytes[b], coded.lengths[b]);
+    EncodeBlock(coefficients, options.layerShifts, book, binding, coded.bytes[b], coded.lengths[b]);
     progress.BlockDone();
   });
   return coded;
@@ -280,9 +280,9 @@ Assemble(sidecar::Header header, const CodeBook & book, const std::vector<std::u
 {
   std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
   const std::vector<std::uint8_t> tables = book.Serialize();
-  AppendWithCrc(sections[sidecar::Tables], sidecar::Deflate(tables));
-  AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index));
-  AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes));
+  AppendWithCrc(sections[sidecar::Tables], sidecar::Deflate(tables), header.binding);
+  AppendWithCrc(sections[sidecar::Index], sidecar::Deflate(index), header.binding);
+  AppendWithCrc(sections[sidecar::Metadata], sidecar::Deflate(metadataBytes), header.binding);
   const std::array<std::size_t, sidecar::SectionCount> rawLengths{ tables.size(), index.size(), metadataBytes.size(), 0 };
   std::uint64_t offset = sidecar::kHeaderSize;
   for (std::size_t s = 0; s < sidecar::Data; ++s)
@@ -293,7 +293,7 @@ Assemble(sidecar::Header header, const CodeBook & book, const std::vector<std::u
   std::vector<std::uint8_t> attributes;
   if (!sourceAttributes.empty())
   {
-    AppendWithCrc(attributes, sidecar::Deflate(sourceAttributes));
+    AppendWithCrc(attributes, sidecar::Deflate(sourceAttributes), header.binding);
     header.attributes = { offset, attributes.size(), sourceAttributes.size() };
     offset += attributes.size();
   }
@@ -326,13 +326,8 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
   std::vector<BlockMetadata>  metadata;
   auto                        histograms = std::make_unique<SegmentHistograms>();
   DescribeAndCount(grid, voxels, steps, options, metadata, *histograms);
-  const CodeBook    book = BuildCodeBook(*histograms);
-  CodedBlocks       coded = CodeBlocks(grid, voxels, steps, options, book);
-  CompressionResult result;
-  result.blockCount = grid.BlockCount();
-  std::vector<std::uint8_t> metadataBytes, index;
-  SerializeRecords(metadata, coded, metadataBytes, index, result);
-
+  const CodeBook book = BuildCodeBook(*histograms);
+  // The header's fields first: the CRCs of the blocks and sections continue from their binding.
   sidecar::Header header;
   header.geometry = volume.geometry;
   header.encoding = volume.encoding;
@@ -343,6 +338,12 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
   header.layerShifts = options.layerShifts;
   header.blockCount = grid.BlockCount();
   header.resampled = volume.resampled;
+  header.binding = sidecar::Binding(header);
+  CodedBlocks       coded = CodeBlocks(grid, voxels, steps, options, book, header.binding);
+  CompressionResult result;
+  result.blockCount = grid.BlockCount();
+  std::vector<std::uint8_t> metadataBytes, index;
+  SerializeRecords(metadata, coded, metadataBytes, index, result);
   return Assemble(header, book, index, metadataBytes, volume.sourceAttributes, std::move(coded), result);
 }
 } // namespace

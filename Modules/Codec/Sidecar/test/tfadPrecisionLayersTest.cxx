@@ -249,7 +249,7 @@ TEST(PrecisionLayers, ACraftedCoefficientBeyondTheRangeIsCorruptionNotOverflow)
     tfad::BlockCoefficients decoded;
     std::size_t             failed = 0;
     const tfad::PartProblem problem = tfad::DecodeSegments(segments, lengths, tfad::Level::L16, precision,
-                                                           tfad::kDefaultLayerShifts, book, decoded, &failed);
+                                                           tfad::kDefaultLayerShifts, book, 0, decoded, &failed);
     EXPECT_EQ(problem.code, tfad::CodecErrorCode::Corrupt) << precision;
     EXPECT_EQ(problem.text, "a coefficient beyond the coder's range") << precision;
     EXPECT_EQ(tfad::kSegments[failed].part, 4u) << precision;

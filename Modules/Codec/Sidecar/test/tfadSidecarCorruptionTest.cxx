@@ -143,9 +143,10 @@ TEST_F(SidecarCorruption, AFlippedBitInEachSectionIsCaught)
     return With(copy);
   };
   EXPECT_EQ(flipped(200), file + ": header: checksum mismatch");
-  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Tables].offset + 7), file + ": tables: checksum mismatch");
-  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Index].offset + 3), file + ": index: checksum mismatch");
-  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Metadata].offset + 5), file + ": metadata: checksum mismatch");
+  const std::string bound = ": checksum mismatch (the section, or the header fields it is bound to, changed)";
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Tables].offset + 7), file + ": tables" + bound);
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Index].offset + 3), file + ": index" + bound);
+  EXPECT_EQ(flipped(header.sections[tfad::sidecar::Metadata].offset + 5), file + ": metadata" + bound);
   const std::uint64_t data = header.sections[tfad::sidecar::Data].offset;
   EXPECT_EQ(flipped(data), file + ": data: block 0 part L1: checksum mismatch");
   EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 0 part L2: checksum mismatch");
@@ -158,15 +159,15 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   Bytes             magic = bytes;
   magic[1] = 'X';
   EXPECT_EQ(With(magic), file + ": header: bad magic: not a .tfad file");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 4), file + ": header: format version 4 is newer than this reader's (3)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 5), file + ": header: format version 5 is newer than this reader's (4)");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 1),
-            file + ": header: format version 1 is older than this reader's (3); compress the series again");
+            file + ": header: format version 1 is older than this reader's (4); compress the series again");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(390, 2), file + ": header: unknown flags 2");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
   EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: geometry: spacing [-1, 0.8, 1.25] is not positive and finite");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (versions 2 and 3 have 9)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (versions 2 to 4 have 9)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(386, 1),
             file + ": header: layer shifts: the last layer must restore every bit (shift 0)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(384, 9), file + ": header: layer shifts: each layer must restore 0 to 4 bits");
@@ -208,11 +209,44 @@ TEST_F(SidecarCorruption, HeaderValuesWithARepairedChecksumAreCheckedNotTrusted)
   EXPECT_EQ(WithHeaderFields({ { 8, 2 }, { 390, 1 } }),
             file + ": header: byte 390 is not zero (a version 3 field in a version 2 file)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(150, 17), file + ": header: stored value encoding: 17 bits stored, high bit 11, 16 allocated");
-  // Values the format cannot check on their own: caught by the fingerprint of a whole decode.
-  const std::string altered = file + ": data: the decoded volume does not match the fingerprint of the series it was "
-                                     "made from (a damaged or altered header?)";
+}
+
+TEST_F(SidecarCorruption, HeaderFieldsChangedConsistentlyNoLongerMatchTheSectionsTheyAreBoundTo)
+{
+  // Values no field check can refuse: each is refused when the file opens, as its first section's
+  // CRC continues from the header's binding (version 4).
+  const std::string altered = damaged.string() + ": tables: checksum mismatch (the section, or the header fields it is "
+                                                 "bound to, changed)";
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 18), altered); // z size 20 -> 18, the same two block layers
+  EXPECT_EQ(WithHeaderField<std::uint16_t>(272, 2), altered); // a WQ step on a lossless file
+  EXPECT_EQ(WithHeaderField<std::uint16_t>(278, 7), altered); // L16's step
+  EXPECT_EQ(WithHeaderField<std::uint8_t>(385, 1), altered);  // L8's layer shifts 5, 2, 0 -> 5, 1, 0
+  EXPECT_EQ(WithHeaderField<double>(156, 2.0), altered);      // the rescale slope
+  EXPECT_EQ(WithHeaderField<double>(28, 0.5), altered);       // the spacing
   EXPECT_EQ(WithHeaderField<std::uint32_t>(268, header.fingerprint ^ 1u), altered);
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 3), damaged.string() + ": tables: checksum mismatch"); // as version 3
+  // A block read on its own is bound as well: its segments' CRCs continue from the binding.
+  Bytes forged = bytes;
+  std::uint16_t step = 2;
+  std::memcpy(forged.data() + 272, &step, sizeof(step));
+  const std::uint32_t crc = tfad::Crc32c(forged.data(), tfad::sidecar::kHeaderSize - 4);
+  std::memcpy(forged.data() + tfad::sidecar::kHeaderSize - 4, &crc, 4);
+  tfad::sidecar::Header forgedHeader =
+    tfad::sidecar::ParseHeader(forged.data(), forged.size(), forged.size(), damaged.string());
+  EXPECT_NE(forgedHeader.binding, header.binding);
+  forgedHeader.quantization[1] = 1;
+  EXPECT_EQ(tfad::sidecar::Binding(forgedHeader), header.binding);
+}
+
+TEST_F(SidecarCorruption, VersionThreeFilesKeepTheFingerprintCheck)
+{
+  // Before the binding, a lossless file read whole compares its voxels with the fingerprint.
+  const std::filesystem::path v3 = std::filesystem::path(TFAD_GOLDEN_DIR) / "golden-lossless-v3.tfad";
+  bytes = ReadFile(v3);
+  const std::string altered = damaged.string() + ": data: the decoded volume does not match the fingerprint of the "
+                                                 "series it was made from (a damaged or altered header?)";
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(268, tfad::SidecarReader(v3.string()).Header().fingerprint ^ 1u), altered);
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 17), altered); // y size 18 -> 17, the same two block rows
 }
 
 TEST_F(SidecarCorruption, EveryTruncationAndEveryByteFlipIsAnErrorNotACrash)
@@ -257,7 +291,7 @@ TEST_F(SidecarCorruption, EachKindOfDamageHasItsCode)
   EXPECT_EQ(codeOf(Bytes(bytes.begin(), bytes.begin() + 100)), tfad::CodecErrorCode::Truncated);
   EXPECT_EQ(codeOf(magic), tfad::CodecErrorCode::BadMagic);
   EXPECT_EQ(codeOf(flipped), tfad::CodecErrorCode::Checksum);
-  WithHeaderField<std::uint32_t>(8, 4);
+  WithHeaderField<std::uint32_t>(8, 5);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
   WithHeaderField<std::uint32_t>(8, 1);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);

@@ -75,6 +75,7 @@ const std::pair<const char *, std::array<std::uint32_t, tfad::kPrecisionCount>> 
   { "golden-voxel.tfad", { 0x22ffd5b6, 0x22ffd5b6, 0x22ffd5b6 } },
   { "golden-attributes.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } }, // the lossless file's voxels
   { "golden-lossless-v2.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
+  { "golden-lossless-v3.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
 };
 } // namespace
 
@@ -154,14 +155,35 @@ TEST(SidecarGolden, AttributesAreNotCountedAsWhatASelectionReads)
             with.MetadataBytes() + with.Header().attributes.storedLength + with.DataBytes());
 }
 
-TEST(SidecarGolden, VersionTwoFilesStillRead)
+TEST(SidecarGolden, VersionTwoAndThreeFilesStillRead)
 {
-  // Format version 2 (before attributes and flags), as version 2 writers made it.
-  const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / "golden-lossless-v2.tfad").string());
-  EXPECT_EQ(reader.Header().version, 2u);
-  EXPECT_TRUE(reader.SourceAttributes().empty());
-  EXPECT_FALSE(reader.Header().resampled);
-  std::vector<std::int16_t> decoded(20 * 18 * 3);
-  reader.DecodeVolume(tfad::Level::L16, decoded.data());
-  EXPECT_EQ(decoded, GoldenVolume(20, 18, 3));
+  // As their writers made them: version 2 before attributes and flags, both before the binding.
+  for (const std::uint32_t version : { 2u, 3u })
+  {
+    const std::string         name = "golden-lossless-v" + std::to_string(version) + ".tfad";
+    const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / name).string());
+    EXPECT_EQ(reader.Header().version, version);
+    EXPECT_EQ(reader.Header().binding, 0u) << name;
+    EXPECT_TRUE(reader.SourceAttributes().empty());
+    EXPECT_FALSE(reader.Header().resampled);
+    std::vector<std::int16_t> decoded(20 * 18 * 3);
+    reader.DecodeVolume(tfad::Level::L16, decoded.data());
+    EXPECT_EQ(decoded, GoldenVolume(20, 18, 3)) << name;
+  }
+}
+
+TEST(SidecarGolden, EachFileIsBoundToItsHeader)
+{
+  // The bindings docs/SidecarFormat.md publishes, from the header's bytes and from its fields.
+  const std::pair<const char *, std::uint32_t> bindings[] = { { "golden-lossless.tfad", 0xc30daa81 },
+                                                              { "golden-wq.tfad", 0xb0a69f6c },
+                                                              { "golden-voxel.tfad", 0x5a2ed0d2 },
+                                                              { "golden-attributes.tfad", 0x9f184435 } };
+  for (const auto & [name, binding] : bindings)
+  {
+    const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / name).string());
+    EXPECT_EQ(reader.Header().version, tfad::sidecar::kVersion) << name;
+    EXPECT_EQ(reader.Header().binding, binding) << name << std::hex << ": 0x" << reader.Header().binding;
+    EXPECT_EQ(tfad::sidecar::Binding(reader.Header()), binding) << name;
+  }
 }

@@ -10,7 +10,7 @@ packages=(
   libinsighttoolkit5-dev libdcmtk-dev libgdcm-dev
   libopenexr-dev libglm-dev libpng-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev zlib1g-dev
-  libcharls-dev libopenjp2-7-dev  # benchmarks only: the codecs TFAD is measured against
+  libcharls-dev libopenjp2-7-dev libopenjph-dev  # benchmarks only: the codecs TFAD is measured against
   dicom3tools                     # dciodvfy: the tests check written series against the CT IOD
   chromium fonts-dejavu-core      # a test renders the experiment's report headless and checks every figure
   libcurl4-openssl-dev            # reading a sidecar over HTTP(S)

@@ -1,11 +1,14 @@
-# Benchmarks (Google Benchmark). The codec benchmark also runs CharLS and OpenJPEG on the
-# same volumes; it is built when those libraries are installed (scripts/setup.sh installs them).
+# Benchmarks (Google Benchmark). The codec benchmark also runs CharLS, OpenJPEG and OpenJPH on
+# the same volumes; it is built when those libraries are installed (scripts/setup.sh installs them).
 find_package(benchmark CONFIG)
 find_package(charls CONFIG QUIET)
 find_package(OpenJPEG CONFIG QUIET)
-if(benchmark_FOUND AND charls_FOUND AND OpenJPEG_FOUND)
+find_library(OPENJPH_LIBRARY openjph) # Debian's openjph.pc names no library
+find_path(OPENJPH_INCLUDE_DIR openjph/ojph_codestream.h)
+if(benchmark_FOUND AND charls_FOUND AND OpenJPEG_FOUND AND OPENJPH_LIBRARY AND OPENJPH_INCLUDE_DIR)
   add_executable(tfadCodecBenchmark tfadCodecBenchmark.cxx)
-  target_link_libraries(tfadCodecBenchmark PRIVATE tfadSidecar tfadITKBridge benchmark::benchmark charls ${OPENJPEG_LIBRARIES})
+  target_link_libraries(tfadCodecBenchmark PRIVATE tfadSidecar tfadITKBridge benchmark::benchmark charls ${OPENJPEG_LIBRARIES}
+                                                   ${OPENJPH_LIBRARY})
   target_include_directories(tfadCodecBenchmark SYSTEM PRIVATE ${OPENJPEG_INCLUDE_DIRS})
   target_compile_definitions(tfadCodecBenchmark PRIVATE TFAD_SHARED_DATA_DIR="${TFAD_SHARED_DATA_DIR}")
   target_include_directories(tfadCodecBenchmark PRIVATE ${PROJECT_SOURCE_DIR}/Testing/Support)
@@ -45,6 +48,6 @@ target_include_directories(tfadFastFit PRIVATE ${PROJECT_SOURCE_DIR}/Modules/LOD
 # The selection for MIP and MinIP (docs/Lod.md): a measurement too.
 add_executable(tfadProjectionSelection tfadProjectionSelection.cxx)
 target_link_libraries(tfadProjectionSelection PRIVATE tfadLevelSelection tfadRayCasting tfadImageQuality)
-if(NOT (benchmark_FOUND AND charls_FOUND AND OpenJPEG_FOUND))
-  message(STATUS "tfadCodecBenchmark not built: needs libbenchmark-dev, libcharls-dev and libopenjp2-7-dev")
+if(NOT (benchmark_FOUND AND charls_FOUND AND OpenJPEG_FOUND AND OPENJPH_LIBRARY AND OPENJPH_INCLUDE_DIR))
+  message(STATUS "tfadCodecBenchmark not built: needs libbenchmark-dev, libcharls-dev, libopenjp2-7-dev and libopenjph-dev")
 endif()

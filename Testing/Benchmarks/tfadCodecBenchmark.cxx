@@ -81,52 +81,18 @@ TfadDecode(benchmark::State & state, const TestVolume * v, unsigned threads, dou
     benchmark::Counter(double(bytes) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+/** A reference codec, slice by slice: every slice coded once for the ratio, then the whole volume
+ *  encoded or decoded per iteration. */
+template <typename TEncode, typename TDecode>
 void
-CharlsCodec(benchmark::State & state, const TestVolume * v, bool decode)
-{
-  std::vector<std::vector<std::uint8_t>> encoded(v->geometry.size[2]);
-  std::vector<std::uint16_t>             slice(v->SliceVoxels());
-  const auto                             encodeAll = [&] {
-    for (std::size_t k = 0; k < encoded.size(); ++k)
-    {
-      encoded[k] = tfad::benchmarks::CharLsEncode(v->voxels.data() + k * slice.size(), std::uint32_t(v->geometry.size[0]),
-                                                  std::uint32_t(v->geometry.size[1]));
-    }
-  };
-  encodeAll();
-  std::size_t total = 0;
-  for (const auto & e : encoded)
-  {
-    total += e.size();
-  }
-  for (auto _ : state)
-  {
-    if (decode)
-    {
-      for (const auto & e : encoded)
-      {
-        charls::jpegls_decoder::decode(e, slice);
-        benchmark::DoNotOptimize(slice.data());
-      }
-    }
-    else
-    {
-      encodeAll();
-    }
-  }
-  state.SetBytesProcessed(std::int64_t(state.iterations() * v->voxels.size() * 2));
-  state.counters["ratio"] = v->TwelveBitBytes() / double(total);
-}
-
-void
-OpenJpegCodec(benchmark::State & state, const TestVolume * v, bool decode)
+SliceCodec(benchmark::State & state, const TestVolume * v, bool decode, TEncode encodeSlice, TDecode decodeSlice)
 {
   const auto w = std::uint32_t(v->geometry.size[0]), h = std::uint32_t(v->geometry.size[1]);
   std::vector<std::vector<std::uint8_t>> encoded(v->geometry.size[2]);
-  const auto encodeAll = [&] {
+  const auto                             encodeAll = [&] {
     for (std::size_t k = 0; k < encoded.size(); ++k)
     {
-      encoded[k] = tfad::benchmarks::OpenJpegEncode(v->voxels.data() + k * v->SliceVoxels(), w, h);
+      encoded[k] = encodeSlice(v->voxels.data() + k * v->SliceVoxels(), w, h);
     }
   };
   encodeAll();
@@ -142,7 +108,8 @@ OpenJpegCodec(benchmark::State & state, const TestVolume * v, bool decode)
     {
       for (const auto & e : encoded)
       {
-        tfad::benchmarks::OpenJpegDecode(e, slice.data());
+        decodeSlice(e, slice.data());
+        benchmark::DoNotOptimize(slice.data());
       }
     }
     else
@@ -212,10 +179,20 @@ main(int argc, char ** argv)
       const std::string name = "tfad_decode_partial/" + v.name + "/L16_share:" + std::to_string(int(share * 100));
       add(benchmark::RegisterBenchmark(name.c_str(), TfadDecode, &v, 1u, share));
     }
-    add(benchmark::RegisterBenchmark(("charls_encode/" + v.name).c_str(), CharlsCodec, &v, false));
-    add(benchmark::RegisterBenchmark(("charls_decode/" + v.name).c_str(), CharlsCodec, &v, true));
-    add(benchmark::RegisterBenchmark(("openjpeg_encode/" + v.name).c_str(), OpenJpegCodec, &v, false));
-    add(benchmark::RegisterBenchmark(("openjpeg_decode/" + v.name).c_str(), OpenJpegCodec, &v, true));
+    using namespace tfad::benchmarks;
+    for (const bool decode : { false, true })
+    {
+      const std::string direction = decode ? "_decode/" : "_encode/";
+      add(benchmark::RegisterBenchmark(("charls" + direction + v.name).c_str(), [&v, decode](benchmark::State & s) {
+        SliceCodec(s, &v, decode, CharLsEncode, CharLsDecode);
+      }));
+      add(benchmark::RegisterBenchmark(("openjpeg" + direction + v.name).c_str(), [&v, decode](benchmark::State & s) {
+        SliceCodec(s, &v, decode, OpenJpegEncode, OpenJpegDecode);
+      }));
+      add(benchmark::RegisterBenchmark(("openjph" + direction + v.name).c_str(), [&v, decode](benchmark::State & s) {
+        SliceCodec(s, &v, decode, OpenJphEncode, OpenJphDecode);
+      }));
+    }
   }
   benchmark::RunSpecifiedBenchmarks();
   for (const TestVolume & v : volumes)

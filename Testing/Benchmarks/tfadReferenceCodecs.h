@@ -2,10 +2,16 @@
 #define tfadReferenceCodecs_h
 
 // The codecs TFAD is measured against, slice by slice as a DICOM file stores them: CharLS
-// (JPEG-LS) and OpenJPEG (JPEG 2000, reversible 5/3), both lossless at 12 bits. Shared by the
-// codec benchmark and the test of the figures docs/Results.md quotes from it.
+// (JPEG-LS), OpenJPEG (JPEG 2000, reversible 5/3) and OpenJPH (HTJ2K, JPEG 2000's
+// high-throughput block coder, reversible 5/3), all lossless at 12 bits. Shared by the codec
+// benchmark and the test of the figures docs/Results.md quotes from it.
 #include <charls/charls.h>
 #include <openjpeg.h>
+#include <openjph/ojph_arch.h> // OJPH_EXPORT, which the other headers use
+#include <openjph/ojph_codestream.h>
+#include <openjph/ojph_file.h>
+#include <openjph/ojph_mem.h>
+#include <openjph/ojph_params.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -28,6 +34,13 @@ CharLsEncode(const std::int16_t * pixels, std::uint32_t width, std::uint32_t hei
   encoder.destination(encoded);
   encoded.resize(encoder.encode(slice));
   return encoded;
+}
+
+inline void
+CharLsDecode(const std::vector<std::uint8_t> & bytes, std::int16_t * out)
+{
+  charls::jpegls_decoder decoder(bytes, true);
+  decoder.decode(out, decoder.destination_size());
 }
 
 /** An OpenJPEG stream over a byte vector, both ways. */
@@ -138,6 +151,62 @@ OpenJpegDecode(const std::vector<std::uint8_t> & bytes, std::int16_t * out)
   {
     throw std::runtime_error("OpenJPEG could not decode");
   }
+}
+
+/** One 12-bit slice as a lossless HTJ2K code stream: OpenJPH's defaults (five levels, 64 x 64
+ *  code blocks), as its own `ojph_compress -reversible true` writes. */
+inline std::vector<std::uint8_t>
+OpenJphEncode(const std::int16_t * pixels, std::uint32_t width, std::uint32_t height)
+{
+  ojph::codestream codestream;
+  ojph::param_siz  siz = codestream.access_siz();
+  siz.set_image_extent(ojph::point(width, height));
+  siz.set_num_components(1);
+  siz.set_component(0, ojph::point(1, 1), 12, false);
+  siz.set_image_offset(ojph::point(0, 0));
+  siz.set_tile_size(ojph::size(width, height));
+  siz.set_tile_offset(ojph::point(0, 0));
+  ojph::param_cod cod = codestream.access_cod();
+  cod.set_num_decomposition(5);
+  cod.set_block_dims(64, 64);
+  cod.set_color_transform(false);
+  cod.set_reversible(true);
+  codestream.set_planar(false);
+  ojph::mem_outfile file;
+  file.open();
+  codestream.write_headers(&file);
+  ojph::ui32       component = 0;
+  ojph::line_buf * line = codestream.exchange(nullptr, component);
+  for (std::uint32_t y = 0; y < height; ++y)
+  {
+    std::copy(pixels + std::size_t(y) * width, pixels + std::size_t(y + 1) * width, line->i32);
+    line = codestream.exchange(line, component);
+  }
+  codestream.flush();
+  std::vector<std::uint8_t> encoded(file.get_data(), file.get_data() + file.tell());
+  codestream.close(); // closes the file too: its bytes are copied first
+  return encoded;
+}
+
+inline void
+OpenJphDecode(const std::vector<std::uint8_t> & bytes, std::int16_t * out)
+{
+  ojph::codestream codestream;
+  ojph::mem_infile file;
+  file.open(bytes.data(), bytes.size());
+  codestream.read_headers(&file);
+  codestream.create();
+  const ojph::point extent = codestream.access_siz().get_image_extent();
+  for (std::uint32_t y = 0; y < extent.y; ++y)
+  {
+    ojph::ui32             component = 0;
+    const ojph::line_buf * line = codestream.pull(component);
+    for (std::uint32_t x = 0; x < extent.x; ++x)
+    {
+      out[std::size_t(y) * extent.x + x] = static_cast<std::int16_t>(line->i32[x]);
+    }
+  }
+  codestream.close();
 }
 
 } // namespace tfad::benchmarks

@@ -1,5 +1,5 @@
 // The codec's figures that do not depend on timing, as docs/Results.md quotes them: the lossless
-// ratios of TFAD, CharLS and OpenJPEG on the volumes it names, and what context modelling and
+// ratios of TFAD, CharLS, OpenJPEG and OpenJPH on the volumes it names, and what context modelling and
 // the transform allow on philips-s2010 (tfadCodingCeiling).
 #include "tfadBenchmarkVolumes.h"
 #include "tfadCommandLineTestSupport.h"
@@ -46,7 +46,7 @@ RealCtPresent()
 class CodecFigures : public ::testing::TestWithParam<const char *>
 {};
 
-TEST_P(CodecFigures, LosslessRatiosAgainstCharLsAndOpenJpeg)
+TEST_P(CodecFigures, LosslessRatiosAgainstCharLsOpenJpegAndOpenJph)
 {
 #ifdef TFAD_SANITIZED
   GTEST_SKIP() << "half a minute of JPEG 2000 coding: the Release run has it";
@@ -63,10 +63,22 @@ TEST_P(CodecFigures, LosslessRatiosAgainstCharLsAndOpenJpeg)
   const double twelveBit = v.TwelveBitBytes();
   const double charls = twelveBit / double(SliceBytes(v, tfad::benchmarks::CharLsEncode));
   const double openjpeg = twelveBit / double(SliceBytes(v, tfad::benchmarks::OpenJpegEncode));
-  // The row of the table "Lossless ratios": | volume | TFAD (data alone) | CharLS | OpenJPEG |
+  const double openjph = twelveBit / double(SliceBytes(v, tfad::benchmarks::OpenJphEncode));
+  // Ratios of lossless codecs only: the middle slice comes back from each, voxel for voxel.
+  const std::int16_t *      middle = v.voxels.data() + v.geometry.size[2] / 2 * v.SliceVoxels();
+  const auto                w = std::uint32_t(v.geometry.size[0]), h = std::uint32_t(v.geometry.size[1]);
+  const std::vector<std::int16_t> original(middle, middle + v.SliceVoxels());
+  std::vector<std::int16_t> decoded(v.SliceVoxels());
+  tfad::benchmarks::CharLsDecode(tfad::benchmarks::CharLsEncode(middle, w, h), decoded.data());
+  EXPECT_EQ(decoded, original) << "CharLS";
+  tfad::benchmarks::OpenJpegDecode(tfad::benchmarks::OpenJpegEncode(middle, w, h), decoded.data());
+  EXPECT_EQ(decoded, original) << "OpenJPEG";
+  tfad::benchmarks::OpenJphDecode(tfad::benchmarks::OpenJphEncode(middle, w, h), decoded.data());
+  EXPECT_EQ(decoded, original) << "OpenJPH";
+  // The row of the table "Lossless ratios": | volume | TFAD (data alone) | CharLS | OpenJPEG | OpenJPH |
   ExpectStated("docs/Results.md", "| " + v.name + " | " + Fixed(twelveBit / double(tfadResult.CodedBytes()), 2) +
                                     " (" + Fixed(twelveBit / double(tfadResult.dataBytes), 2) + ") | " +
-                                    Fixed(charls, 2) + " | " + Fixed(openjpeg, 2) + " |");
+                                    Fixed(charls, 2) + " | " + Fixed(openjpeg, 2) + " | " + Fixed(openjph, 2) + " |");
 }
 
 INSTANTIATE_TEST_SUITE_P(Volumes, CodecFigures, ::testing::Values("philips-s2010", "philips-tilt-s3010", "abdomen"),

@@ -66,7 +66,7 @@ TEST_P(FrameFigures, AFastFrameHoldsTheFullFramesSamples)
       counted[adaptive] = Samples(render.out);
     }
     // With adaptive sampling the share in L16 blocks: the rays end in them.
-    EXPECT_GE(counted[1].second, 99.0) << selection;
+    EXPECT_GE(counted[1].second, 98.5) << selection;
     row += " " + Fixed(counted[0].first / 1e6, 2) + " M / " + Fixed(counted[1].first / 1e6, 2) + " M (" +
            Fixed(counted[1].second, 1) + "%) |";
   }

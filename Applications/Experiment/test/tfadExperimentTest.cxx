@@ -191,7 +191,7 @@ TEST(Experiment, EveryRunMeasuredAndReported)
         blocks += count;
       }
       EXPECT_EQ(run.residentBytes, 2 * samples + blocks * (sizeof(tfad::MultiresolutionVolume::Entry) +
-                                                           sizeof(tfad::MultiresolutionVolume::ValueRange) + 1))
+                                                           9 * sizeof(tfad::MultiresolutionVolume::ValueRange) + 1))
         << run.label;
       EXPECT_GT(run.interblockAdaptive.render.median, 0) << run.label;
       EXPECT_GT(run.interblockFixed.render.median, 0) << run.label;

@@ -345,10 +345,11 @@ TEST(CommandLine, ASidecarRendersFromItsBlocksAtTheirLevelsOrExpanded)
   ASSERT_EQ(interblock.exitCode, 0) << interblock.err;
   ASSERT_EQ(expand.exitCode, 0) << expand.err;
   // All blocks at L16: both hold the whole volume (64 x 64 x 48 x 2 bytes; the interblock
-  // volume 17^3 samples per block, its apron, and 21 bytes of index for each of the 48 blocks)
+  // volume 17^3 samples per block, its apron, and 53 bytes of index and value ranges for each of
+  // the 48 blocks)
   // and render alike.
   EXPECT_TRUE(Contains(expand.out, "resident  393216 bytes of volume (100.0% of the full volume's)")) << expand.out;
-  EXPECT_TRUE(Contains(interblock.out, "resident  472656 bytes")) << interblock.out;
+  EXPECT_TRUE(Contains(interblock.out, "resident  474192 bytes")) << interblock.out;
   const Result same = Tfad("diff " + (folder / "expand.exr").string() + " " + (folder / "interblock.exr").string());
   ASSERT_EQ(same.exitCode, 0) << same.err;
   EXPECT_TRUE(Contains(same.out, "ΔE_RMS 0.0000")) << same.out;

@@ -4,4 +4,4 @@ tfad_module(
 
 tfad_module_test(
   SOURCES test/tfadParallelTest.cxx test/tfadImageGeometryTest.cxx test/tfadAtomicFileTest.cxx test/tfadCrc32cTest.cxx test/tfadBlockGridTest.cxx test/tfadMemoryLimitTest.cxx
-          test/tfadLargeBufferAllocatorTest.cxx test/tfadReadableTextTest.cxx test/tfadRayGeometryTest.cxx test/tfadPrerequisiteTest.cxx)
+          test/tfadLargeBufferAllocatorTest.cxx test/tfadReadableTextTest.cxx test/tfadRayGeometryTest.cxx test/tfadPrerequisiteTest.cxx test/tfadMultiresolutionVolumeTest.cxx)

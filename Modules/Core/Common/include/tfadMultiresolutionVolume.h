@@ -5,6 +5,7 @@
 #include "tfadLargeBufferAllocator.h"
 #include "tfadLevel.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -21,8 +22,9 @@ namespace tfad
  * beyond the volume's blocks it repeats the block's own last voxel. Where a block after it is
  * at L2, L4 or L8 (whose values between its samples are not stored values) that part of the
  * apron repeats the block's own voxel too, and HasCompleteApron is false.
- * Memory: the resident samples x 2 bytes plus the index, two values per block (its range) and
- * whether its apron is complete (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume
+ * Memory: the resident samples x 2 bytes plus the index, two values per block (its range), two
+ * per octant of a block (what its points interpolate from) and whether its apron is complete
+ * (MemoryBytes). Filled and updated by UpdateMultiresolutionVolume
  * (LOD/LevelSelection).
  */
 class MultiresolutionVolume
@@ -50,6 +52,7 @@ public:
     : m_Grid(grid)
     , m_Index(grid.BlockCount())
     , m_Ranges(grid.BlockCount())
+    , m_OctantRanges(grid.BlockCount())
     , m_CompleteApron(grid.BlockCount(), 0)
   {}
 
@@ -63,6 +66,11 @@ public:
     return m_Index[block].level == Level::Discarded ? nullptr : m_Pool.data() + m_Index[block].offset;
   }
   const ValueRange &           RangeOf(std::size_t block) const { return m_Ranges[block]; }
+  /** \brief The values the block's own samples give a point of its octant `octant` (8^3 voxels,
+   *  bit 0, 1, 2: the upper half along x, y, z), faces included: the range of the samples
+   *  trilinear interpolation reads there (within its sample box, with the apron of an L16 block
+   *  whose apron is complete). Tighter than RangeOf for the renderer's 8^3 empty-space cells. */
+  const ValueRange &           OctantRange(std::size_t block, std::size_t octant) const { return m_OctantRanges[block][octant]; }
   /** Whether an L16 block's apron holds the values of every block after it (false for other levels). */
   bool                         HasCompleteApron(std::size_t block) const { return m_CompleteApron[block] != 0; }
   /** Every resident sample, block after block. */
@@ -70,7 +78,8 @@ public:
   std::size_t                  ResidentSamples() const { return m_Pool.size(); }
   std::size_t                  MemoryBytes() const
   {
-    return m_Pool.size() * sizeof(std::int16_t) + m_Index.size() * (sizeof(Entry) + sizeof(ValueRange) + sizeof(std::uint8_t));
+    return m_Pool.size() * sizeof(std::int16_t) +
+           m_Index.size() * (sizeof(Entry) + sizeof(ValueRange) + sizeof(OctantRanges) + sizeof(std::uint8_t));
   }
 
   /** Samples per row of a block at this level in the pool: Side(L), and 17 at L16 (its apron). */
@@ -92,11 +101,15 @@ private:
   BlockGrid                 m_Grid;
   std::vector<Entry>        m_Index;
   SamplePool                m_Pool;
+  using OctantRanges = std::array<ValueRange, 8>;
   std::vector<ValueRange>   m_Ranges;
+  std::vector<OctantRanges> m_OctantRanges;
   std::vector<std::uint8_t> m_CompleteApron;
 
   /** Fills block b's apron (an L16 block) from the blocks after it; whether they all hold stored values there. */
   bool FillApron(std::size_t block);
+  /** The block's range and its octants' ranges, after its apron is filled. */
+  void FindRanges(std::size_t block);
 };
 
 } // namespace tfad

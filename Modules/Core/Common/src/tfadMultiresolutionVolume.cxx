@@ -105,25 +105,67 @@ MultiresolutionVolume::Assign(std::vector<Entry> index, SamplePool pool)
       }
     }
   });
+  m_OctantRanges.assign(m_Index.size(), {});
   ParallelFor(0, (m_Index.size() + chunk - 1) / chunk, [&](std::size_t c) {
     for (std::size_t b = c * chunk; b < std::min(m_Index.size(), (c + 1) * chunk); ++b)
     {
-      const std::int16_t * samples = Samples(b);
-      if (!samples)
-      {
-        m_Ranges[b] = { m_Index[b].standIn, m_Index[b].standIn };
-        continue;
-      }
-      // Plain min and max (they vectorise; std::minmax_element, which finds positions, does not).
-      std::int16_t low = samples[0], high = samples[0];
-      for (std::size_t n = 1; n < HeldSamples(m_Index[b].level); ++n)
-      {
-        low = std::min(low, samples[n]);
-        high = std::max(high, samples[n]);
-      }
-      m_Ranges[b] = { low, high };
+      FindRanges(b);
     }
   });
+}
+
+namespace
+{
+/** The samples along an axis that points of half `half` of a block (its voxels 8 half to
+ *  8 half + 8) interpolate from, of `side` samples `spacing` voxels apart: those at and after
+ *  the floor of the first point, up to the one after the floor of the last, within the side. */
+std::array<std::size_t, 2>
+SamplesOfHalf(std::size_t side, std::size_t spacing, std::size_t half)
+{
+  const std::size_t halfSide = kBlockSide / 2;
+  return { std::min(halfSide * half / spacing, side - 1), std::min((halfSide * half + halfSide) / spacing + 1, side - 1) };
+}
+} // namespace
+
+void
+MultiresolutionVolume::FindRanges(std::size_t block)
+{
+  const std::int16_t * samples = Samples(block);
+  if (!samples)
+  {
+    m_Ranges[block] = { m_Index[block].standIn, m_Index[block].standIn };
+    m_OctantRanges[block].fill(m_Ranges[block]);
+    return;
+  }
+  const Level       level = m_Index[block].level;
+  const std::size_t row = RowLength(level), spacing = kBlockSide / Side(level);
+  const std::size_t side = m_CompleteApron[block] ? kBlockSide + 1 : Side(level); // what the sampler reads
+  // Plain min and max (they vectorise; std::minmax_element, which finds positions, does not).
+  ValueRange whole{ samples[0], samples[0] };
+  for (std::size_t n = 1; n < HeldSamples(level); ++n)
+  {
+    whole.low = std::min(whole.low, samples[n]);
+    whole.high = std::max(whole.high, samples[n]);
+  }
+  m_Ranges[block] = whole; // what the block holds, its apron included
+  for (std::size_t octant = 0; octant < 8; ++octant)
+  {
+    std::array<std::array<std::size_t, 2>, 3> box;
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      box[a] = SamplesOfHalf(side, spacing, (octant >> a) & 1);
+    }
+    ValueRange range{ samples[(box[2][0] * row + box[1][0]) * row + box[0][0]], 0 };
+    range.high = range.low;
+    for (std::size_t k = box[2][0]; k <= box[2][1]; ++k)
+      for (std::size_t j = box[1][0]; j <= box[1][1]; ++j)
+        for (std::size_t i = box[0][0]; i <= box[0][1]; ++i)
+        {
+          range.low = std::min(range.low, samples[(k * row + j) * row + i]);
+          range.high = std::max(range.high, samples[(k * row + j) * row + i]);
+        }
+    m_OctantRanges[block][octant] = range;
+  }
 }
 
 } // namespace tfad

@@ -76,7 +76,7 @@ ExpectResidentIsDecoded(const tfad::SidecarReader & reader, const tfad::Multires
   }
   EXPECT_EQ(volume.ResidentSamples(), samples);
   EXPECT_EQ(volume.MemoryBytes(), 2 * samples + reader.Grid().BlockCount() * (sizeof(tfad::MultiresolutionVolume::Entry) +
-                                                                              sizeof(tfad::MultiresolutionVolume::ValueRange) + 1));
+                                                                              9 * sizeof(tfad::MultiresolutionVolume::ValueRange) + 1));
 }
 } // namespace
 

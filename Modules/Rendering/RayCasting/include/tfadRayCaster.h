@@ -127,6 +127,10 @@ private:
   /** Where the ray leaves the empty space around an empty `cell`: its macro-cell if that is
    *  empty as a whole, else the cell itself. */
   double LeaveEmpty(const IndexRay & ray, const std::array<std::size_t, 3> & cell) const;
+  /** The cell a point in index coordinates lies in (points outside go to the nearest cell). */
+  std::array<std::size_t, 3> CellOf(const glm::dvec3 & p) const;
+  /** True if the TF has no opacity anywhere the point classifier reads for values in [low, high]. */
+  bool TransparentBetween(float low, float high) const;
 
   struct CellContext; ///< what the one-ray march knows of the cell a sample lies in (tfadRayCaster.cxx)
   /** The cell and block of a point `p` on `ray`, and where the ray leaves them (`blocks`: the
@@ -139,7 +143,9 @@ private:
   template <typename TSampler, typename TClassifier>
   void March(const TSampler & sampler, const Ray & ray, const TClassifier & classify, float * pixel) const;
   /** MIP or MinIP: the largest or smallest sample on the ray's lattice, then the TF there (its
-   *  opacity per unit distance, 1 mm, as VTK's). */
+   *  opacity per unit distance, 1 mm, as VTK's). With empty-space skipping on, a cell whose
+   *  values cannot pass the extreme found so far, or can pass it only through values without
+   *  opacity, is crossed unsampled: the same pixel. */
   template <typename TSampler>
   void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
   /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
@@ -157,6 +163,8 @@ private:
   PreIntegratedClassifier       m_PreIntegrated;
   std::array<std::size_t, 3>    m_Cells{};
   std::vector<std::uint8_t>     m_EmptyCell;
+  std::vector<ValueRange>       m_CellRange; ///< the values a sample inside each cell can take
+  std::vector<std::uint32_t>    m_OpaqueBefore; ///< TF entries with opacity before each entry
   std::array<std::size_t, 3>    m_Macros{};
   std::vector<std::uint8_t>     m_EmptyMacro;
   bool                          m_PacketIndexFits = false; ///< voxel (or pool) indices fit the packets' int32 lanes

@@ -61,10 +61,11 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
   , m_Interblock(std::in_place, volume, geometry.size)
 {
   m_PacketIndexFits = volume.Pool().size() < kLargestPacketIndex && volume.Grid().BlockCount() < kLargestPacketIndex;
-  // A point of a cell takes values from its block and, along each axis where the cell reaches
-  // past the point up to which its block is alone, from the blocks after it: their values
-  // clamped into their sample boxes from before, so those on their first sample plane along an
-  // axis it reaches them by (their first faces' ranges, tighter than the blocks' ranges).
+  // A point of a cell (an octant of its block) takes values from its block's samples there
+  // (OctantRange) and, along each axis where the cell reaches past the point up to which its
+  // block is alone, from the blocks after it: their values clamped into their sample boxes from
+  // before, so those on their first sample plane along an axis it reaches them by (their first
+  // faces' ranges, tighter than the blocks' ranges).
   const auto &                                 counts = volume.Grid().BlockCounts();
   std::vector<std::array<ValueRange, 3>>       firstFaces(volume.Grid().BlockCount());
   ParallelFor(0, firstFaces.size(), [&](std::size_t b) {
@@ -98,7 +99,7 @@ RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry &
       const bool blends = double((cell[a] + 1) * kCell) > double(m_Interblock->AloneUpTo(own, a));
       reach[a] = blends && block[a] + 1 < counts[a] ? 1 : 0;
     }
-    const auto & r = volume.RangeOf(own);
+    const auto & r = volume.OctantRange(own, (cell[0] % 2) | (cell[1] % 2) << 1 | (cell[2] % 2) << 2);
     ValueRange   range;
     range.Add(r.low);
     range.Add(r.high);
@@ -126,8 +127,9 @@ RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
     throw std::invalid_argument("the sampling step must be positive");
   }
   // Cells with no opacity anywhere in the values a sample inside them can take.
-  const auto &               entries = m_Table.Entries();
-  std::vector<std::uint32_t> opaqueBefore(entries.size() + 1, 0);
+  const auto &                 entries = m_Table.Entries();
+  std::vector<std::uint32_t> & opaqueBefore = m_OpaqueBefore;
+  opaqueBefore.assign(entries.size() + 1, 0);
   for (std::size_t n = 0; n < entries.size(); ++n)
   {
     opaqueBefore[n + 1] = opaqueBefore[n] + (entries[n].tau > 0 ? 1 : 0);
@@ -137,10 +139,12 @@ RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
     m_Cells[a] = (m_Geometry.size[a] + kCell - 1) / kCell;
   }
   m_EmptyCell.assign(m_Cells[0] * m_Cells[1] * m_Cells[2], 0);
+  m_CellRange.assign(m_EmptyCell.size(), ValueRange{});
   ParallelFor(0, m_Cells[2] * m_Cells[1], [&](std::size_t slab) {
     for (std::size_t cx = 0; cx < m_Cells[0]; ++cx)
     {
       const ValueRange range = rangeOfCell({ cx, slab % m_Cells[1], slab / m_Cells[1] });
+      m_CellRange[slab * m_Cells[0] + cx] = range;
       const int        low = std::clamp(range.low, m_Table.Low(), m_Table.High());
       const int        high = std::clamp(range.high, m_Table.Low(), m_Table.High());
       const std::uint32_t opaque =
@@ -232,21 +236,38 @@ RayCaster::Enter(const Ray & ray, IndexRay & indexRay, double & tEnter, double &
   return tEnter < tExit && tExit / m_Settings.step < kMostSteps;
 }
 
-template <typename TSampler>
-RayCaster::CellContext
-RayCaster::Locate(const TSampler & sampler, const IndexRay & ray, const std::array<std::size_t, 3> & blocks,
-                  const glm::dvec3 & p) const
+bool
+RayCaster::TransparentBetween(float low, float high) const
 {
-  std::array<std::size_t, 3> cell{}, block{};
+  // PointClassifier::At reads the entries at and after a value's floor.
+  const auto   last = static_cast<long>(m_Table.Entries().size()) - 1;
+  const auto   entry = [&](float value) { return std::clamp(long(std::floor(value)) - long(m_Table.Low()), 0L, last); };
+  const long   first = entry(low), past = std::min(entry(high) + 1, last);
+  return m_OpaqueBefore[std::size_t(past + 1)] == m_OpaqueBefore[std::size_t(first)];
+}
+
+std::array<std::size_t, 3>
+RayCaster::CellOf(const glm::dvec3 & p) const
+{
+  std::array<std::size_t, 3> cell{};
   for (int axis = 0; axis < 3; ++axis)
   {
     const auto   c = std::size_t(axis);
     // Truncation is the floor here: a point below 0 lies in the first voxel's outer half.
     const double voxel = std::min(std::max(p[axis], 0.0), double(m_Geometry.size[c] - 1));
     cell[c] = std::size_t(voxel) / kCell;
-    block[c] = cell[c] / 2;
   }
-  CellContext context;
+  return cell;
+}
+
+template <typename TSampler>
+RayCaster::CellContext
+RayCaster::Locate(const TSampler & sampler, const IndexRay & ray, const std::array<std::size_t, 3> & blocks,
+                  const glm::dvec3 & p) const
+{
+  const std::array<std::size_t, 3> cell = CellOf(p);
+  const std::array<std::size_t, 3> block{ cell[0] / 2, cell[1] / 2, cell[2] / 2 };
+  CellContext                      context;
   context.cellLeave = ray.Leave(cell, kCell, m_Cells);
   context.blockLeave = ray.Leave(block, kBlockSide, blocks);
   context.block = (block[2] * blocks[1] + block[1]) * blocks[0] + block[0];
@@ -347,17 +368,62 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
     return;
   }
   const bool    maximum = m_Settings.compositing == Compositing::Maximum;
-  const auto    at = [&](double t) {
-    const glm::dvec3 p = ray3.At(t);
-    return sampler(float(p[0]), float(p[1]), float(p[2]));
-  };
-  float         extreme = at(tEnter);
+  const auto    at = [&](const glm::dvec3 & p) { return sampler(float(p[0]), float(p[1]), float(p[2])); };
+  const double  step = m_Settings.step;
+  float         extreme = at(ray3.At(tEnter));
   std::uint64_t samples = 1;
-  for (auto k = LatticeBelow(tEnter, m_Settings.step) + 1;; ++k)
+  const auto    first = LatticeBelow(tEnter, step) + 1;
+  if (m_Settings.emptySpaceSkipping)
   {
-    const double t = std::min(double(k) * m_Settings.step, tExit);
-    const float  value = at(t);
-    extreme = maximum ? std::max(extreme, value) : std::min(extreme, value);
+    // Every kCoarse-th lattice point first: a subset of the samples, so its extreme is one the
+    // ray reaches, and near the ray's own it lets the full pass below skip most cells.
+    constexpr long long kCoarse = 32;
+    for (auto k = first; double(k) * step < tExit; k += kCoarse, ++samples)
+    {
+      const float value = at(ray3.At(double(k) * step));
+      extreme = maximum ? std::max(extreme, value) : std::min(extreme, value);
+    }
+  }
+  // Every sample inside a cell lies within the cell's range: once the extreme so far reaches
+  // past it, the cell's samples cannot change the pixel; nor can they if every value between the
+  // extreme and the far end of the range is transparent, as the pixel then stays transparent
+  // (or is decided by a later cell) whatever they are.
+  const auto beaten = [&](const ValueRange & range) {
+    return maximum ? float(range.high) <= extreme || TransparentBetween(extreme, float(range.high))
+                   : float(range.low) >= extreme || TransparentBetween(float(range.low), extreme);
+  };
+  const ValueRange * range = nullptr; // of the cell the samples lie in, with skipping
+  std::size_t        block = 0;       // and its block, which the sampler need not find again
+  double             cellLeave = -kInfinity;
+  bool               skip = false;
+  const std::array<std::size_t, 3> blocks{ (m_Cells[0] + 1) / 2, (m_Cells[1] + 1) / 2, (m_Cells[2] + 1) / 2 };
+  for (auto k = first;; ++k)
+  {
+    const double     t = std::min(double(k) * step, tExit);
+    const glm::dvec3 p = ray3.At(t);
+    if (m_Settings.emptySpaceSkipping && t >= cellLeave)
+    {
+      const std::array<std::size_t, 3> c = CellOf(p);
+      range = &m_CellRange[(c[2] * m_Cells[1] + c[1]) * m_Cells[0] + c[0]];
+      block = (c[2] / 2 * blocks[1] + c[1] / 2) * blocks[0] + c[0] / 2;
+      cellLeave = ray3.Leave(c, kCell, m_Cells);
+      skip = beaten(*range);
+    }
+    if (skip)
+    {
+      if (cellLeave >= tExit)
+      {
+        break;
+      }
+      k = std::max(k, LatticeBelow(cellLeave, step) - 1); // on to the lattice points at the cell's face
+      continue;
+    }
+    const float value = range ? sampler.At(block, float(p[0]), float(p[1]), float(p[2])) : at(p);
+    if (maximum ? value > extreme : value < extreme)
+    {
+      extreme = value;
+      skip = range && beaten(*range);
+    }
     ++samples;
     if (t >= tExit)
     {

@@ -453,6 +453,92 @@ TEST(InterblockRendering, ABlockBeforeAnotherSeesOnlyItsFirstFaceInTheEmptySpace
   }
 }
 
+namespace
+{
+struct Frame
+{
+  std::vector<float> pixels;
+  std::uint64_t      samples = 0;
+};
+
+/** The image and the samples it took, without and with empty-space skipping. */
+std::pair<Frame, Frame>
+WithoutAndWithSkipping(const tfad::MultiresolutionVolume & volume, const tfad::ImageGeometry & geometry,
+                       const tfad::TransferFunction & tf, tfad::RenderSettings settings, const tfad::Camera & camera)
+{
+  Frame frames[2];
+  for (const bool skipping : { false, true })
+  {
+    settings.emptySpaceSkipping = skipping;
+    const tfad::VolumeRenderer renderer(volume, geometry, tf, Unscaled(), settings);
+    frames[skipping].pixels = renderer.Render(camera).pixels;
+    frames[skipping].samples = renderer.Caster().Samples();
+  }
+  return { frames[0], frames[1] };
+}
+} // namespace
+
+TEST(InterblockRendering, AnOctantWithoutTissueIsEmptySpaceInABlockWithTissue)
+{
+  // One L16 block opaque in its first octant only (x, y, z < 8). Rays down z through the other
+  // octants cross empty cells: the block's range holds the opaque value, its octants' do not.
+  const std::array<std::size_t, 3> size{ 16, 16, 64 };
+  const auto volume = Make(size, std::vector<Level>(4, Level::L16),
+                           [](double x, double y, double z) { return x < 8 && y < 8 && z < 8 ? 1000 : 0; });
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 1, 1, 1 });
+  const tfad::TransferFunction tf("step", { { 0, 1, 0.5, 0.2 } }, { { 0, 0 }, { 450, 0 }, { 550, 1 } });
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 16;
+  settings.step = 0.5;
+  const tfad::Camera camera = tfad::Camera::Orbit(geometry, 0, -90, 0, 1); // up the z axis, from below
+  for (const bool packets : { false, true })
+  {
+    settings.rayPackets = packets;
+    const auto [without, with] = WithoutAndWithSkipping(volume, geometry, tf, settings, camera);
+    EXPECT_EQ(with.pixels, without.pixels) << "packets " << packets;
+    // 128 lattice points a ray without skipping; the rays that miss the octant (three quarters)
+    // now cross 64 voxels of empty cells and macro-cells in a few jumps.
+    EXPECT_LT(double(with.samples), 0.35 * double(without.samples)) << "packets " << packets;
+  }
+}
+
+TEST(InterblockRendering, ProjectionsSkipOnlyCellsThatCannotChangeThePixel)
+{
+  // Mixed levels over noise, a bright ball and a dark slab; transparent between them. A maximum
+  // (minimum) projection crosses cells whose values cannot pass the extreme found so far, or
+  // pass it only through transparent values, unsampled: the same pixels, fewer samples.
+  const std::array<std::size_t, 3> size{ 64, 48, 40 };
+  const auto volume = Make(size, MixedLevels(4 * 3 * 3, 5), [](double x, double y, double z) {
+    const double ball = (x - 40) * (x - 40) + (y - 20) * (y - 20) + (z - 20) * (z - 20) < 64 ? 900 : 0;
+    const double slab = z > 30 && z < 34 ? -400 : 0;
+    return 100 + ball + slab + 40 * std::sin(1.7 * x + 2.3 * y + 0.9 * z);
+  });
+  const tfad::ImageGeometry geometry = GeometryOf(size, { 0.7, 0.7, 1.5 });
+  const tfad::TransferFunction tf("two-sided", { { -1000, 0, 0, 1 }, { 1000, 1, 0, 0 } },
+                                  { { -1000, 0.8 }, { -200, 0.2 }, { -199, 0 }, { 299, 0 }, { 300, 0.2 }, { 1000, 0.8 } });
+  tfad::RenderSettings settings;
+  settings.width = settings.height = 32;
+  settings.step = 0.4;
+  for (const auto compositing : { tfad::Compositing::Maximum, tfad::Compositing::Minimum })
+  {
+    settings.compositing = compositing;
+    for (const double azimuth : { 0.0, 90.0, 37.0 })
+    {
+      const tfad::Camera              camera = tfad::Camera::Orbit(geometry, azimuth, 20, 0, 1);
+      const auto [without, with] = WithoutAndWithSkipping(volume, geometry, tf, settings, camera);
+      const std::string what = std::string(tfad::CompositingName(compositing)) + " azimuth " + std::to_string(azimuth);
+      EXPECT_EQ(with.pixels, without.pixels) << what;
+      EXPECT_LT(double(with.samples), 0.6 * double(without.samples)) << what;
+      std::size_t shown = 0;
+      for (std::size_t n = 3; n < without.pixels.size(); n += 4)
+      {
+        shown += without.pixels[n] > 0 ? 1 : 0;
+      }
+      EXPECT_GT(shown, 20u) << what; // the ball in the maximum, the slab in the minimum
+    }
+  }
+}
+
 TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
 {
   // Mixed levels, discarded blocks included, a TF with a sharp edge; each halving of the step,

@@ -396,9 +396,12 @@ TEST(RayCaster, MaximumAndMinimumIntensityShowTheTfAtTheExtremeValueOnTheRay)
       }
     }
     EXPECT_GT(hits, 150u);
-    // Shading and early termination are effects of emission: a projection ignores them.
+    // Shading and early termination are effects of emission: a projection ignores them. The
+    // cells it skips cannot change a pixel.
     settings.shading = true;
     settings.earlyTermination = 0.5;
+    EXPECT_EQ(Render(s, tf, camera, settings), image) << tfad::CompositingName(compositing);
+    settings.emptySpaceSkipping = false;
     EXPECT_EQ(Render(s, tf, camera, settings), image) << tfad::CompositingName(compositing);
   }
 }

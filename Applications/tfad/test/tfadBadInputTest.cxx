@@ -223,6 +223,35 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
     EXPECT_EQ(render.err, "tfad render: error: " + refusal) << offset;
     EXPECT_FALSE(fs::exists(folder / "f.png"));
   }
+  // A header announcing 4096^3 voxels (16.7 million blocks) is refused before the reader makes
+  // its per-block index and meta-data (4 GiB): above the memory limit by its size, below it by
+  // the binding, which the tables' CRC checks before the index is inflated.
+  std::string bytes;
+  {
+    std::ifstream in(folder / "v.tfad", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  for (const std::size_t axis : { 0, 1, 2 })
+  {
+    const std::uint32_t side = 4096;
+    const double        spacing = 1.0; // mm: an extent a CT can have
+    std::memcpy(bytes.data() + 16 + 4 * axis, &side, sizeof(side));
+    std::memcpy(bytes.data() + 28 + 8 * axis, &spacing, sizeof(spacing));
+  }
+  const std::uint32_t blocks = 256u * 256u * 256u, crc = 0;
+  std::memcpy(bytes.data() + 284, &blocks, sizeof(blocks));
+  std::memcpy(bytes.data() + tfad::sidecar::kHeaderSize - 4, &crc, sizeof(crc));
+  const std::uint32_t headerCrc = tfad::Crc32c(bytes.data(), tfad::sidecar::kHeaderSize - 4);
+  std::memcpy(bytes.data() + tfad::sidecar::kHeaderSize - 4, &headerCrc, sizeof(headerCrc));
+  std::ofstream(folder / "huge.tfad", std::ios::binary) << bytes;
+  const Result huge = Tfad("info " + (folder / "huge.tfad").string(), "TFAD_MEMORY_LIMIT=1G");
+  EXPECT_EQ(huge.exitCode, 1);
+  EXPECT_TRUE(Contains(huge.err, "huge.tfad: header: the block index and meta-data (16777216 blocks) needs ")) << huge.err;
+  EXPECT_TRUE(Contains(huge.err, "more than the memory limit of 1 GiB")) << huge.err;
+  EXPECT_TRUE(Contains(huge.err, "TFAD_MEMORY_LIMIT")) << huge.err;
+  const Result forged = Tfad("info " + (folder / "huge.tfad").string(), "TFAD_MEMORY_LIMIT=8G");
+  EXPECT_EQ(forged.err, "tfad info: error: " + (folder / "huge.tfad").string() +
+                          ": tables: checksum mismatch (the section, or the header fields it is bound to, changed)\n");
 }
 
 TEST(BadInput, MessagesHaveOneFormAndSayWhy)

@@ -164,6 +164,7 @@ private:
   std::array<std::size_t, 3>    m_Cells{};
   std::vector<std::uint8_t>     m_EmptyCell;
   std::vector<ValueRange>       m_CellRange; ///< the values a sample inside each cell can take
+  std::vector<ValueRange>       m_MacroRange; ///< the union of its cells' ranges
   std::vector<std::uint32_t>    m_OpaqueBefore; ///< TF entries with opacity before each entry
   std::array<std::size_t, 3>    m_Macros{};
   std::vector<std::uint8_t>     m_EmptyMacro;

@@ -157,14 +157,18 @@ RayCaster::MarkEmptyCells(TRangeOfCell rangeOfCell)
     m_Macros[a] = (m_Cells[a] + kMacroCells - 1) / kMacroCells;
   }
   m_EmptyMacro.assign(m_Macros[0] * m_Macros[1] * m_Macros[2], 1);
+  m_MacroRange.assign(m_EmptyMacro.size(), ValueRange{});
   for (std::size_t cz = 0, cell = 0; cz < m_Cells[2]; ++cz)
     for (std::size_t cy = 0; cy < m_Cells[1]; ++cy)
       for (std::size_t cx = 0; cx < m_Cells[0]; ++cx, ++cell)
       {
+        const std::size_t macro = ((cz / kMacroCells) * m_Macros[1] + cy / kMacroCells) * m_Macros[0] + cx / kMacroCells;
         if (!m_EmptyCell[cell])
         {
-          m_EmptyMacro[((cz / kMacroCells) * m_Macros[1] + cy / kMacroCells) * m_Macros[0] + cx / kMacroCells] = 0;
+          m_EmptyMacro[macro] = 0;
         }
+        m_MacroRange[macro].Add(m_CellRange[cell].low);
+        m_MacroRange[macro].Add(m_CellRange[cell].high);
       }
 }
 
@@ -357,6 +361,26 @@ RayCaster::March(const TSampler & sampler, const Ray & ray, const TClassifier & 
   pixel[3] = alpha;
 }
 
+namespace
+{
+/** `extreme` and every 32nd lattice point from `first` on the ray before `tExit`, counted in
+ *  `samples`: a subset of a projection's samples, so its extreme is one the ray reaches, and
+ *  near the ray's own it lets the full pass skip most cells. */
+template <typename TAt>
+float
+CoarseExtreme(const TAt & at, const IndexRay & ray, long long first, double step, double tExit, bool maximum,
+              float extreme, std::uint64_t & samples)
+{
+  constexpr long long kCoarse = 32;
+  for (auto k = first; double(k) * step < tExit; k += kCoarse, ++samples)
+  {
+    const float value = at(ray.At(double(k) * step));
+    extreme = maximum ? std::max(extreme, value) : std::min(extreme, value);
+  }
+  return extreme;
+}
+} // namespace
+
 template <typename TSampler>
 void
 RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const
@@ -375,14 +399,7 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
   const auto    first = LatticeBelow(tEnter, step) + 1;
   if (m_Settings.emptySpaceSkipping)
   {
-    // Every kCoarse-th lattice point first: a subset of the samples, so its extreme is one the
-    // ray reaches, and near the ray's own it lets the full pass below skip most cells.
-    constexpr long long kCoarse = 32;
-    for (auto k = first; double(k) * step < tExit; k += kCoarse, ++samples)
-    {
-      const float value = at(ray3.At(double(k) * step));
-      extreme = maximum ? std::max(extreme, value) : std::min(extreme, value);
-    }
+    extreme = CoarseExtreme(at, ray3, first, step, tExit, maximum, extreme, samples);
   }
   // Every sample inside a cell lies within the cell's range: once the extreme so far reaches
   // past it, the cell's samples cannot change the pixel; nor can they if every value between the
@@ -411,6 +428,13 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
     }
     if (skip)
     {
+      // Across the whole macro-cell if none of its cells can change the pixel either.
+      const std::array<std::size_t, 3> c = CellOf(p);
+      const std::array<std::size_t, 3> macro{ c[0] / kMacroCells, c[1] / kMacroCells, c[2] / kMacroCells };
+      if (beaten(m_MacroRange[(macro[2] * m_Macros[1] + macro[1]) * m_Macros[0] + macro[0]]))
+      {
+        cellLeave = std::max(cellLeave, ray3.Leave(macro, kCell * kMacroCells, m_Macros));
+      }
       if (cellLeave >= tExit)
       {
         break;

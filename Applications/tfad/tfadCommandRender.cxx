@@ -54,6 +54,7 @@ struct RenderArguments
   std::string         interpolation = "interblock";
   bool                force = false;
   unsigned            threads = 0;
+  unsigned            packetLanes = 0; // 0: the widest the CPU has
 };
 
 /** The images a render writes: chosen by -o's extension before anything is rendered. */
@@ -163,6 +164,7 @@ ComposeScene(const RenderArguments & args, const CLI::App & command)
     scene.settings.emptySpaceSkipping = OnOff(args.emptySpaceSkipping);
   if (!args.sampling.empty())
     scene.settings.adaptiveSampling = args.sampling == "adaptive";
+  scene.settings.packetLanes = args.packetLanes;
   if (!args.background.empty())
     scene.background = { args.background[0], args.background[1], args.background[2] };
   args.lod.Override(scene.lod, command);
@@ -322,6 +324,7 @@ RenderImage(const InputVolume & input, const Scene & scene, const Camera & camer
   filter->SetShading(scene.settings.shading);
   filter->SetLighting(scene.settings.lighting);
   filter->SetCompositing(scene.settings.compositing);
+  filter->SetPacketLanes(scene.settings.packetLanes);
   filter->SetNumberOfWorkUnits(threads);
   ProgressBar progress("rendering");
   ShowProgress(*filter, progress);
@@ -456,6 +459,9 @@ RegisterRenderCommand(CLI::App & app)
                       "For .tfad input: interblock (each block held and sampled at its own level) or expand (every block decoded back to 16^3)")
     ->check(CLI::IsMember({ "interblock", "expand" }))
     ->capture_default_str();
+  command->add_option("--packet-lanes", args->packetLanes,
+                      "Rays per packet: 16 (AVX-512) or 8 (AVX2); default: the widest the CPU has")
+    ->check(CLI::IsMember({ 8u, 16u }));
   AddThreadsOption(*command, args->threads);
   command->callback([args, command] { RunRender(*args, *command); });
 }

@@ -42,7 +42,7 @@ TEST_P(FrameFigures, AFastFrameHoldsTheFullFramesSamples)
 #ifdef TFAD_SANITIZED
   GTEST_SKIP() << "seconds of rendering at 512²: the Release run has it";
 #endif
-  if (!tfad::RayCaster::PacketsAvailable())
+  if (tfad::RayCaster::PacketLanes() == 0)
   {
     TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: the figures are the packets' counts");
   }
@@ -54,6 +54,8 @@ TEST_P(FrameFigures, AFastFrameHoldsTheFullFramesSamples)
     TFAD_PREREQUISITE_MISSING(std::string("the shared real CT (") + TFAD_SHARED_DATA_DIR + "/dcm_qa_ct/" + d.series + ") is absent");
   }
   std::string row = "| " + std::string(d.name) + " |";
+  // In packets of eight rays, which every CPU with AVX2 runs: a packet skips empty space when all
+  // its lanes lie in it, so the fixed lattice's count depends on the packet's shape.
   for (const std::string selection : { "--scheme full", "--scheme fast --ratio 15", "--scheme fast --ratio 30" })
   {
     std::pair<double, double> counted[2];
@@ -61,7 +63,7 @@ TEST_P(FrameFigures, AFastFrameHoldsTheFullFramesSamples)
     {
       const Result render = Tfad("render " + sidecar->string() + " --tf " + TFAD_SOURCE_DIR + "/ExampleData/TransferFunctions/" + d.tf +
                                  " " + selection + " --sampling " + (adaptive ? "adaptive" : "fixed") +
-                                 " --width 512 --height 512 --step 0.5 -o " + (folder / "frame.exr").string() + " --force");
+                                 " --width 512 --height 512 --step 0.5 --packet-lanes 8 -o " + (folder / "frame.exr").string() + " --force");
       ASSERT_EQ(render.exitCode, 0) << render.err;
       counted[adaptive] = Samples(render.out);
     }

@@ -100,6 +100,9 @@ public:
   /** Emission (default), MIP or MinIP. */
   itkSetEnumMacro(Compositing, Compositing);
   itkGetEnumMacro(Compositing, Compositing);
+  /** Rays per packet: 16 (AVX-512) or 8 (AVX2); 0 (default): the widest the CPU has. */
+  itkSetMacro(PacketLanes, unsigned);
+  itkGetConstMacro(PacketLanes, unsigned);
 
 protected:
   RayCastImageFilter();
@@ -129,6 +132,7 @@ private:
   bool                                m_Shading = RenderSettings{}.shading;
   Lighting                            m_Lighting;
   Compositing                         m_Compositing = Compositing::Emission;
+  unsigned                            m_PacketLanes = RenderSettings{}.packetLanes;
   Camera                              m_Camera; ///< of the members above, for the update in progress
   std::unique_ptr<VolumeRenderer>     m_Renderer;
   std::unique_ptr<SharedProgress>     m_Progress;

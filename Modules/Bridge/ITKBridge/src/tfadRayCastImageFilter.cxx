@@ -95,6 +95,7 @@ RayCastImageFilter::BeforeThreadedGenerateData()
   settings.shading = m_Shading;
   settings.lighting = m_Lighting;
   settings.compositing = m_Compositing;
+  settings.packetLanes = m_PacketLanes;
   const StoredValueEncoding encoding = m_Encoding.value_or(EncodingOf(input->GetMetaDataDictionary()));
   m_PixelsDone = 0;
   m_Progress = std::make_unique<SharedProgress>(this);
@@ -152,7 +153,8 @@ RayCastImageFilter::PrintSelf(std::ostream & os, itk::Indent indent) const
      << indent << "EmptySpaceSkipping: " << m_EmptySpaceSkipping << '\n'
      << indent << "Shading: " << m_Shading << " (ambient " << m_Lighting.ambient << ", diffuse " << m_Lighting.diffuse
      << ", specular " << m_Lighting.specular << ", specular power " << m_Lighting.specularPower << ")\n"
-     << indent << "Compositing: " << CompositingName(m_Compositing) << '\n';
+     << indent << "Compositing: " << CompositingName(m_Compositing) << '\n'
+     << indent << "PacketLanes: " << m_PacketLanes << '\n';
 }
 
 } // namespace tfad

@@ -19,6 +19,20 @@
 
 namespace tfad
 {
+class RayCaster;
+namespace avx2
+{
+template <typename TLanes, bool kAdaptive>
+class PacketMarch;
+void MarchPacket(const RayCaster & caster, const Ray * rays, std::size_t count, float * const * pixels);
+} // namespace avx2
+namespace avx512
+{
+template <typename TLanes, bool kAdaptive>
+class PacketMarch;
+void MarchPacket(const RayCaster & caster, const Ray * rays, std::size_t count, float * const * pixels);
+} // namespace avx512
+
 /** What a render computes: each effect costs only when asked for. */
 struct RenderSettings
 {
@@ -40,10 +54,13 @@ struct RenderSettings
    *  1-7% of the samples and the packets' lanes, apart in their lattices, take longer: a
    *  choice, not the default. */
   bool        adaptiveSampling = false;
-  /** Eight rays at a time in AVX2 registers where the CPU has it and the render is
+  /** Rays marched in packets, in vector registers, where the CPU has AVX2 and the render is
    *  pre-integrated: the same image as one ray at a time within 5e-4 per channel (2e-3
    *  shaded: float positions; tested, fixed and adaptive), about twice as fast. */
   bool        rayPackets = true;
+  /** Rays per packet: 16 (AVX-512) or 8 (AVX2); 0, the default, takes the widest the CPU has.
+   *  Where the CPU lacks AVX-512, 16 falls back to 8. */
+  unsigned    packetLanes = 0;
 };
 
 /** A rectangle of image pixels: columns [x0, x1), rows [y0, y1). */
@@ -111,8 +128,9 @@ public:
    *  CT (its noise alone is ~10 per mm), above the float rounding of interpolated values
    *  (~1e-4), which would otherwise shade flat regions with random normals. */
   static constexpr double kFlatGradient = 1e-2;
-  /** Whether this CPU runs the eight-ray packets (AVX2 and FMA). */
-  static bool PacketsAvailable();
+  /** The rays per packet this CPU runs for `requested` lanes (RenderSettings::packetLanes):
+   *  16 with AVX-512 where asked for or by default, 8 with AVX2 and FMA, 0 without them. */
+  static unsigned PacketLanes(unsigned requested = 0);
 
 private:
   struct ValueRange
@@ -148,10 +166,13 @@ private:
    *  opacity, is crossed unsampled: the same pixel. */
   template <typename TSampler>
   void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
-  /** Up to eight rays of the pre-integrated, fixed-step march at once (tfadRayCasterPackets.cxx). */
-  void MarchPacket(const Ray * rays, std::size_t count, float * const * pixels) const;
+  // The packet march in each lane set (tfadPacketMarch.hxx).
   template <typename TLanes, bool kAdaptive>
-  friend class PacketMarch; ///< MarchPacket's march, defined in tfadRayCasterPackets.cxx
+  friend class avx2::PacketMarch;
+  template <typename TLanes, bool kAdaptive>
+  friend class avx512::PacketMarch;
+  friend void avx2::MarchPacket(const RayCaster &, const Ray *, std::size_t, float * const *);
+  friend void avx512::MarchPacket(const RayCaster &, const Ray *, std::size_t, float * const *);
   template <typename TSampler>
   void RenderWith(const TSampler & sampler, const Camera & camera, const PixelRegion & region, float * rgba,
                   std::size_t rowPitch) const;

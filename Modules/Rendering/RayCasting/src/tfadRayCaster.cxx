@@ -51,6 +51,15 @@ RayCaster::RayCaster(const std::int16_t * volume, const ImageGeometry & geometry
   });
 }
 
+unsigned
+RayCaster::PacketLanes(unsigned requested)
+{
+  static const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  static const bool avx512 = avx2 && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                             __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw");
+  return !avx2 ? 0u : avx512 && requested != 8 ? 16u : 8u;
+}
+
 RayCaster::RayCaster(const MultiresolutionVolume & volume, const ImageGeometry & geometry,
                      const TransferFunctionTable & table, const RenderSettings & settings)
   : m_Geometry(geometry)
@@ -469,28 +478,38 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
                       std::size_t rowPitch) const
 {
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
-  // Eight rays at a time where the CPU and the effects allow (MarchPacket reads the volume itself).
+  // Packets of rays where the CPU and the effects allow (the packets read the volume themselves).
   // (The packets raise the specular cosine to whole powers only.)
-  const bool packets = m_Settings.rayPackets && m_Settings.preIntegration && PacketsAvailable() &&
-                       m_Settings.compositing == Compositing::Emission &&
-                       m_Settings.lighting.specularPower == std::round(m_Settings.lighting.specularPower) &&
-                       m_PacketIndexFits;
-  if (packets)
+  const unsigned lanes = m_Settings.rayPackets && m_Settings.preIntegration &&
+                             m_Settings.compositing == Compositing::Emission &&
+                             m_Settings.lighting.specularPower == std::round(m_Settings.lighting.specularPower) &&
+                             m_PacketIndexFits
+                           ? PacketLanes(m_Settings.packetLanes)
+                           : 0;
+  if (lanes > 0)
   {
-    for (std::size_t j = region.y0; j < region.y1; ++j)
+    // From the blocks a packet takes a tile of 4 x 2 or 4 x 4 rays, which stay in the same
+    // blocks, and cells, longer than a row of as many (0.70-0.80x its time at 16 lanes); from
+    // the full-resolution volume, stored row by row, a row (a tile of 4 x 4 takes 1.2-1.6x).
+    const auto        march = lanes == 16 ? avx512::MarchPacket : avx2::MarchPacket;
+    const std::size_t tileWidth = m_Interblock ? 4 : lanes, tileHeight = lanes / tileWidth;
+    for (std::size_t j = region.y0; j < region.y1; j += tileHeight)
     {
-      for (std::size_t i = region.x0; i < region.x1; i += 8)
+      for (std::size_t i = region.x0; i < region.x1; i += tileWidth)
       {
-        const std::size_t count = std::min<std::size_t>(8, region.x1 - i);
-        Ray               packet[8];
-        float *           pixels[8];
-        for (std::size_t lane = 0; lane < count; ++lane)
+        Ray         packet[16];
+        float *     pixels[16];
+        std::size_t count = 0;
+        for (std::size_t y = j; y < std::min(j + tileHeight, region.y1); ++y)
         {
-          packet[lane] = rays(double(i + lane), double(j));
-          pixels[lane] = rgba + (j - region.y0) * rowPitch + 4 * (i + lane - region.x0);
-          std::fill(pixels[lane], pixels[lane] + 4, 0.0f);
+          for (std::size_t x = i; x < std::min(i + tileWidth, region.x1); ++x, ++count)
+          {
+            packet[count] = rays(double(x), double(y));
+            pixels[count] = rgba + (y - region.y0) * rowPitch + 4 * (x - region.x0);
+            std::fill(pixels[count], pixels[count] + 4, 0.0f);
+          }
         }
-        MarchPacket(packet, count, pixels);
+        march(*this, packet, count, pixels);
       }
     }
     return;

@@ -1,5 +1,6 @@
 #include "tfadPrerequisite.h"
 #include "tfadInterblockSampler.h"
+#include "tfadPacketTesting.h"
 #include "tfadVolumeRenderer.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,10 @@
 
 namespace
 {
+using tfad::testing::LargestAlpha;
+using tfad::testing::LargestDifference;
+using tfad::testing::PacketWidths;
+
 using tfad::Level;
 using Field = std::function<double(double, double, double)>;
 
@@ -588,16 +593,17 @@ TEST(InterblockRendering, HalvingTheStepConvergesMonotonically)
   }
 }
 
-TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
+TEST(InterblockRendering, RayPacketsRenderTheSameImageAsOneRayAtATime)
 {
-  if (!tfad::RayCaster::PacketsAvailable())
+  if (tfad::RayCaster::PacketLanes() == 0)
   {
     TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: packets are not used");
   }
   // Every level beside every other, discarded blocks, an L1 block last in the pool (its one
   // sample is the pool's last), random mixes where L16 blocks with complete aprons border
   // coarse ones (a neighbour's apron read into a blend shows here at 97^2, not at 59^2), and a
-  // volume of discarded blocks only (an empty pool).
+  // volume of discarded blocks only (an empty pool); in packets of eight and, where the CPU has
+  // AVX-512, sixteen rays, which give the same image as eight.
   const std::array<std::size_t, 3> size{ 45, 38, 29 };
   const auto field = [](double x, double y, double z) { return 600 + 450 * std::sin(0.23 * x) * std::cos(0.19 * y + 0.1 * z); };
   std::vector<Level> mixed(3 * 3 * 2);
@@ -625,32 +631,35 @@ TEST(InterblockRendering, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
         one.step = 0.41;
         one.rayPackets = false;
         one.adaptiveSampling = adaptive;
-        tfad::RenderSettings packets = one;
-        packets.rayPackets = true;
-        const tfad::VolumeRenderer byRay(volume, geometry, tf, identity, one), byPacket(volume, geometry, tf, identity, packets);
-        const auto a = byRay.Render(camera).pixels;
-        const auto b = byPacket.Render(camera).pixels;
-        float      largest = 0, opaque = 0;
-        for (std::size_t n = 0; n < a.size(); ++n)
-        {
-          largest = std::max(largest, std::abs(a[n] - b[n]));
-          opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
-        }
+        const tfad::VolumeRenderer byRay(volume, geometry, tf, identity, one);
+        const auto                 a = byRay.Render(camera).pixels;
         const std::string what = std::string(levels[0] == Level::Discarded ? "all discarded" : "mixed") +
                                  (adaptive ? ", adaptive" : ", fixed") + (shaded ? ", shaded" : "");
-        // Shaded, the specular's 40th power of the gradient's angle magnifies float rounding.
-        EXPECT_LT(largest, shaded ? 2e-3f : 5e-4f) << what;
-        EXPECT_GT(opaque, 0.3f) << what; // the stand-in 700 is opaque: every view shows something
-        // Adaptive, coarse blocks take fewer samples, the packets' lanes the same lattice
-        // points as one ray (to a point where a float position and a double one fall on either
-        // side of a face).
-        if (adaptive && levels[0] != Level::Discarded)
+        EXPECT_GT(LargestAlpha(a), 0.3f) << what; // the stand-in 700 is opaque: every view shows something
+        std::vector<float> eight;
+        for (const unsigned lanes : PacketWidths())
         {
-          EXPECT_LT(byPacket.Caster().Samples(), fixedSamples) << what;
-          EXPECT_NEAR(double(byPacket.Caster().Samples()), double(byRay.Caster().Samples()), 1e-3 * double(byRay.Caster().Samples()))
-            << what;
+          tfad::RenderSettings packets = one;
+          packets.rayPackets = true;
+          packets.packetLanes = lanes;
+          const tfad::VolumeRenderer byPacket(volume, geometry, tf, identity, packets);
+          const auto                 b = byPacket.Render(camera).pixels;
+          // Shaded, the specular's 40th power of the gradient's angle magnifies float rounding.
+          EXPECT_LT(LargestDifference(a, b), shaded ? 2e-3f : 5e-4f) << what << ", " << lanes << " lanes";
+          EXPECT_LE(LargestDifference(eight.empty() ? b : eight, b), 1e-6f) << what << ", " << lanes << " lanes against 8";
+          eight = eight.empty() ? b : eight;
+          // Adaptive, coarse blocks take fewer samples, the packets' lanes the same lattice
+          // points as one ray (to a point where a float position and a double one fall on either
+          // side of a face).
+          if (adaptive && levels[0] != Level::Discarded)
+          {
+            EXPECT_LT(byPacket.Caster().Samples(), fixedSamples) << what;
+            EXPECT_NEAR(double(byPacket.Caster().Samples()), double(byRay.Caster().Samples()),
+                        1e-3 * double(byRay.Caster().Samples()))
+              << what << ", " << lanes << " lanes";
+          }
         }
-        fixedSamples = byPacket.Caster().Samples();
+        fixedSamples = byRay.Caster().Samples();
       }
     }
   }

@@ -1,6 +1,7 @@
 #include "tfadPrerequisite.h"
 #include "tfadImageDifference.h"
 #include "tfadDisplayColor.h"
+#include "tfadPacketTesting.h"
 #include "tfadRayCaster.h"
 #include "tfadVolumeRenderer.h"
 
@@ -10,6 +11,10 @@
 
 namespace
 {
+using tfad::testing::LargestAlpha;
+using tfad::testing::LargestDifference;
+using tfad::testing::PacketWidths;
+
 /** Stored values = HU (slope 1, intercept 0). */
 tfad::StoredValueEncoding
 Identity()
@@ -244,15 +249,17 @@ TEST(RayCaster, MarkerInACornerShowsInTheExpectedQuadrant)
   }
 }
 
-TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
+TEST(RayCaster, RayPacketsRenderTheSameImageAsOneRayAtATime)
 {
-  if (!tfad::RayCaster::PacketsAvailable())
+  if (tfad::RayCaster::PacketLanes() == 0)
   {
     TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: packets are not used");
   }
   // Odd sizes (cells and packets cut at the edges), a one-voxel slab, noise across a TF
-  // threshold, views along axes, oblique and from inside, in images whose width is not a
-  // multiple of eight; with and without empty-space skipping, and shaded.
+  // threshold, views along axes, oblique and from inside, in images whose sides are not
+  // multiples of four; with and without empty-space skipping, and shaded; in packets of eight
+  // (AVX2) and, where the CPU has AVX-512, sixteen rays, which give the same image as eight.
+  const std::vector<unsigned> widths = PacketWidths();
   const auto noisy = [](auto x, auto y, auto z) {
     const double r = std::hypot(double(x) - 18, double(y) - 14);
     const auto   hash = (std::uint32_t(x) * 73856093u ^ std::uint32_t(y) * 19349663u ^ std::uint32_t(z) * 83492791u) % 97u;
@@ -281,18 +288,20 @@ TEST(RayCaster, EightRayPacketsRenderTheSameImageAsOneRayAtATime)
         one.lighting = preset ? tfad::Lighting{ 0.1, 0.9, 0.2, 10 } : tfad::Lighting{};
         one.step = 0.37;
         one.rayPackets = false;
-        tfad::RenderSettings packets = one;
-        packets.rayPackets = true;
         const auto a = Render(s, tf, camera, one);
-        const auto b = Render(s, tf, camera, packets);
-        float      largest = 0, opaque = 0;
-        for (std::size_t n = 0; n < a.size(); ++n)
+        std::vector<float> eight;
+        for (const unsigned lanes : widths)
         {
-          largest = std::max(largest, std::abs(a[n] - b[n]));
-          opaque = n % 4 == 3 ? std::max(opaque, a[n]) : opaque;
+          tfad::RenderSettings packets = one;
+          packets.rayPackets = true;
+          packets.packetLanes = lanes;
+          const auto b = Render(s, tf, camera, packets);
+          EXPECT_LT(LargestDifference(a, b), shading ? 2e-3f : 5e-4f)
+            << "slab " << s.geometry.size[2] << ", skipping " << skipping << ", " << lanes << " lanes";
+          EXPECT_LE(LargestDifference(eight.empty() ? b : eight, b), 1e-6f) << lanes << " lanes against 8";
+          eight = eight.empty() ? b : eight;
         }
-        EXPECT_LT(largest, shading ? 2e-3f : 5e-4f) << "slab " << s.geometry.size[2] << ", skipping " << skipping;
-        EXPECT_GT(opaque, 0.3f); // every view shows something
+        EXPECT_GT(LargestAlpha(a), 0.3f); // every view shows something
       }
     }
   }

@@ -166,6 +166,8 @@ private:
    *  opacity, is crossed unsampled: the same pixel. */
   template <typename TSampler>
   void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
+  /** A projection's pixel: the TF at its extreme value, opacity per unit distance (1 mm). */
+  void ProjectionPixel(float extreme, float * pixel) const;
   // The packet march in each lane set (tfadPacketMarch.hxx).
   template <typename TLanes, bool kAdaptive>
   friend class avx2::PacketMarch;

@@ -75,6 +75,12 @@ TFAD_PACKET_TARGET inline Mask     AndNot(Mask a, Mask b) { return _mm256_andnot
 /** Lane n's mask in bit n. */
 TFAD_PACKET_TARGET inline unsigned Bits(Mask m) { return unsigned(_mm256_movemask_ps(m)); }
 TFAD_PACKET_TARGET inline unsigned Count(Mask m) { return unsigned(__builtin_popcount(Bits(m))); }
+/** The mask whose lane n is bit n. */
+TFAD_PACKET_TARGET inline Mask FromBits(unsigned bits)
+{
+  const Ints lane = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  return _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(int(bits)), lane), lane));
+}
 TFAD_PACKET_TARGET inline Floats   IfThenElse(Mask m, Floats yes, Floats no) { return _mm256_blendv_ps(no, yes, m); }
 TFAD_PACKET_TARGET inline Ints     IfThenElse(Mask m, Ints yes, Ints no) { return _mm256_blendv_epi8(no, yes, _mm256_castps_si256(m)); }
 TFAD_PACKET_TARGET inline Floats   IfThenElseZero(Mask m, Floats yes) { return _mm256_and_ps(m, yes); }

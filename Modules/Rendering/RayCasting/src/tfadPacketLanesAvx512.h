@@ -80,6 +80,8 @@ TFAD_PACKET_TARGET inline Mask     Or(Mask a, Mask b) { return { __mmask16(a.bit
 TFAD_PACKET_TARGET inline Mask     AndNot(Mask a, Mask b) { return { __mmask16(~a.bits & b.bits) }; }
 TFAD_PACKET_TARGET inline unsigned Bits(Mask m) { return m.bits; }
 TFAD_PACKET_TARGET inline unsigned Count(Mask m) { return unsigned(__builtin_popcount(m.bits)); }
+/** The mask whose lane n is bit n. */
+TFAD_PACKET_TARGET inline Mask FromBits(unsigned bits) { return { __mmask16(bits) }; }
 TFAD_PACKET_TARGET inline Floats   IfThenElse(Mask m, Floats yes, Floats no) { return _mm512_mask_blend_ps(m.bits, no, yes); }
 TFAD_PACKET_TARGET inline Ints     IfThenElse(Mask m, Ints yes, Ints no) { return _mm512_mask_blend_epi32(m.bits, no, yes); }
 TFAD_PACKET_TARGET inline Floats   IfThenElseZero(Mask m, Floats yes) { return _mm512_maskz_mov_ps(m.bits, yes); }

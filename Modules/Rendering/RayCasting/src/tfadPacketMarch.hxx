@@ -38,6 +38,9 @@ public:
 
   /** Marches every lane to its exit or to opacity and writes the pixels (premultiplied RGBA). */
   TFAD_PACKET_TARGET void Run(float * const * pixels);
+  /** MIP or MinIP (RayCaster::MarchExtremum in the lanes): the extreme sample of each lane on its
+   *  lattice, crossing the cells that cannot change any running lane's pixel together. */
+  TFAD_PACKET_TARGET void RunExtremum(float * const * pixels);
 
 private:
   /** A sample of the volume: its value, where it lies and the empty-space cell it lies in. */
@@ -114,6 +117,16 @@ private:
   }
   /** The next lattice point any lane not `finished` samples (adaptive sampling; else k + 1). */
   TFAD_PACKET_TARGET long long NextK(long long k, Mask finished) const;
+  /** `extreme` and every 32nd lattice point of each lane not `finished` (CoarseExtreme). */
+  TFAD_PACKET_TARGET Floats CoarseExtremes(Floats extreme, Mask finished, bool maximum, std::uint64_t & samples) const;
+  /** The lanes whose samples in the cells `cell` cannot change their pixels, given their
+   *  extremes so far (MarchExtremum's `beaten`). */
+  TFAD_PACKET_TARGET Mask Beaten(const int * cell, Floats extreme, bool maximum) const;
+  /** The last lattice point every lane of `running` may jump to through its beaten cell, or its
+   *  macro-cell if that is beaten as a whole (and before any waiting lane's start); marks the
+   *  lanes that end there finished. Below `k` when there is none. */
+  TFAD_PACKET_TARGET long long BeatenUntil(const Fetched & sample, unsigned running, Floats extreme, bool maximum,
+                                           long long k, unsigned & ending) const;
 
   const RayCaster &            m_Caster;
   const RenderSettings &       m_Settings;
@@ -515,13 +528,155 @@ PacketMarch<TLanes, kAdaptive>::EmptyUntil(const Fetched & sample, unsigned runn
   return target;
 }
 
+template <typename TLanes, bool kAdaptive>
+TFAD_PACKET_TARGET void
+PacketMarch<TLanes, kAdaptive>::RunExtremum(float * const * pixels)
+{
+  if (m_FirstK == std::numeric_limits<long long>::max())
+  {
+    return;
+  }
+  const bool maximum = m_Settings.compositing == Compositing::Maximum;
+  Mask       finished = NonZero(LoadInts(m_Done));
+  Fetched    sample;
+  Fetch(m_Enter, sample);
+  Floats        extreme = sample.value;
+  std::uint64_t samples = kLanes - Count(finished);
+  if (m_Settings.emptySpaceSkipping)
+  {
+    extreme = CoarseExtremes(extreme, finished, maximum, samples);
+  }
+  for (long long k = m_FirstK; Bits(finished) != kAllLanes; ++k)
+  {
+    const Mask   active = AndNot(finished, Le(m_First, Set(float(k))));
+    const Floats t = Lattice(k);
+    Fetch(t, sample);
+    if (m_Settings.emptySpaceSkipping && Bits(active) != 0 && Bits(AndNot(Beaten(sample.cell, extreme, maximum), active)) == 0)
+    {
+      unsigned        ending = 0;
+      const long long target = BeatenUntil(sample, Bits(active), extreme, maximum, k, ending);
+      if (target >= k)
+      {
+        finished = Or(finished, FromBits(ending));
+        k = target; // on to the lattice point after it
+        continue;
+      }
+    }
+    extreme = IfThenElse(active, maximum ? Max(extreme, sample.value) : Min(extreme, sample.value), extreme);
+    samples += Count(active);
+    finished = Or(finished, And(active, Ge(t, m_Exit)));
+  }
+  m_Caster.m_Samples += samples;
+  alignas(kAlign) float extremes[kLanes];
+  Store(extreme, extremes);
+  for (std::size_t lane = 0; lane < m_Count; ++lane)
+  {
+    if (!m_Done[lane])
+    {
+      m_Caster.ProjectionPixel(extremes[lane], pixels[lane]);
+    }
+  }
+}
+
+template <typename TLanes, bool kAdaptive>
+TFAD_PACKET_TARGET Floats
+PacketMarch<TLanes, kAdaptive>::CoarseExtremes(Floats extreme, Mask finished, bool maximum, std::uint64_t & samples) const
+{
+  constexpr long long kCoarse = 32; // as CoarseExtreme
+  Fetched             sample;
+  for (long long k = m_FirstK;; k += kCoarse)
+  {
+    const Floats t = Set(float(double(k) * m_Step));
+    const Mask   before = AndNot(finished, Lt(t, m_Exit));
+    if (Bits(before) == 0)
+    {
+      return extreme;
+    }
+    const Mask on = And(before, Le(m_First, Set(float(k))));
+    Fetch(Min(t, m_Exit), sample);
+    extreme = IfThenElse(on, maximum ? Max(extreme, sample.value) : Min(extreme, sample.value), extreme);
+    samples += Count(on);
+  }
+}
+
+template <typename TLanes, bool kAdaptive>
+TFAD_PACKET_TARGET Mask
+PacketMarch<TLanes, kAdaptive>::Beaten(const int * cell, Floats extreme, bool maximum) const
+{
+  // A cell's range as two ints (ValueRange: low, high); the far end is the one past the extreme.
+  static_assert(sizeof(RayCaster::ValueRange) == 2 * sizeof(int), "ranges are gathered as pairs of ints");
+  const Ints   c = LoadInts(cell);
+  const auto * ranges = reinterpret_cast<const int *>(m_Caster.m_CellRange.data());
+  const Floats far = ToFloats(Gather(ranges, Add(Add(c, c), SetInts(maximum ? 1 : 0))));
+  const Mask   byValue = maximum ? Le(far, extreme) : Ge(far, extreme);
+  // RayCaster::TransparentBetween in the lanes: no opaque TF entry from the low value's to the high one's.
+  const Floats low = maximum ? extreme : far, high = maximum ? far : extreme;
+  const Floats tableLow = Set(float(m_Caster.m_Table.Low()));
+  const Ints   last = SetInts(int(m_Caster.m_Table.Entries().size()) - 1);
+  const auto   entry = [&](Floats value) TFAD_PACKET_TARGET { return Min(Truncate(Max(Sub(value, tableLow), Zero())), last); };
+  const auto * opaqueBefore = reinterpret_cast<const int *>(m_Caster.m_OpaqueBefore.data());
+  const Ints   past = Min(Add(entry(high), SetInts(1)), last);
+  return Or(byValue, Eq(Gather(opaqueBefore, Add(past, SetInts(1))), Gather(opaqueBefore, entry(low))));
+}
+
+template <typename TLanes, bool kAdaptive>
+TFAD_PACKET_TARGET long long
+PacketMarch<TLanes, kAdaptive>::BeatenUntil(const Fetched & sample, unsigned running, Floats extreme, bool maximum,
+                                            long long k, unsigned & ending) const
+{
+  alignas(kAlign) float extremes[kLanes];
+  Store(extreme, extremes);
+  const auto & cells = m_Caster.m_Cells;
+  const auto & macros = m_Caster.m_Macros;
+  long long    target = std::numeric_limits<long long>::max();
+  double       leaves[kLanes] = {};
+  for (int lane = 0; lane < kLanes; ++lane)
+  {
+    if (!(running >> lane & 1u))
+    {
+      if (!m_Done[lane] && m_FirstLattice[lane] > float(k))
+      {
+        target = std::min(target, static_cast<long long>(m_FirstLattice[lane]) - 1); // waiting to start
+      }
+      continue;
+    }
+    const auto                       cell = std::size_t(sample.cell[lane]);
+    const std::array<std::size_t, 3> c{ cell % cells[0], (cell / cells[0]) % cells[1], cell / (cells[0] * cells[1]) };
+    const IndexRay &                 ray = m_IndexRays[std::size_t(lane)];
+    double                           leave = ray.Leave(c, RayCaster::kCellSide, cells);
+    const std::array<std::size_t, 3> macro{ c[0] / RayCaster::kMacroCells, c[1] / RayCaster::kMacroCells,
+                                            c[2] / RayCaster::kMacroCells };
+    const RayCaster::ValueRange &    range = m_Caster.m_MacroRange[(macro[2] * macros[1] + macro[1]) * macros[0] + macro[0]];
+    const float                      e = extremes[lane];
+    if (maximum ? float(range.high) <= e || m_Caster.TransparentBetween(e, float(range.high))
+                : float(range.low) >= e || m_Caster.TransparentBetween(float(range.low), e))
+    {
+      leave = std::max(leave, ray.Leave(macro, RayCaster::kCellSide * RayCaster::kMacroCells, macros));
+    }
+    leaves[lane] = leave;
+    target = std::min(target, LatticeBelow(std::min(leave, double(m_TExit[lane])), m_Step));
+  }
+  // A lane whose exit lies in its beaten space ends there, if the jump reaches its exit.
+  for (unsigned lanes = running; lanes != 0; lanes &= lanes - 1)
+  {
+    const int lane = __builtin_ctz(lanes);
+    const double exit = double(m_TExit[lane]);
+    ending |= (leaves[lane] >= exit && double(target + 1) * m_Step >= exit ? 1u : 0u) << lane;
+  }
+  return target;
+}
+
 TFAD_PACKET_TARGET void
 MarchPacket(const RayCaster & caster, const Ray * rays, std::size_t count, float * const * pixels)
 {
   if (caster.m_Interblock)
   {
     const PacketBlocks volume(*caster.m_Interblock, caster.m_Cells);
-    if (caster.m_Settings.adaptiveSampling)
+    if (caster.m_Settings.compositing != Compositing::Emission)
+    {
+      PacketMarch<PacketBlocks, false>(caster, volume, rays, count).RunExtremum(pixels);
+    }
+    else if (caster.m_Settings.adaptiveSampling)
     {
       PacketMarch<PacketBlocks, true>(caster, volume, rays, count).Run(pixels);
     }
@@ -533,7 +688,15 @@ MarchPacket(const RayCaster & caster, const Ray * rays, std::size_t count, float
   else
   {
     const PacketVolume volume(*caster.m_Trilinear, caster.m_Geometry.size, caster.m_Cells);
-    PacketMarch<PacketVolume, false>(caster, volume, rays, count).Run(pixels); // one lattice at full resolution
+    PacketMarch<PacketVolume, false> march(caster, volume, rays, count); // one lattice at full resolution
+    if (caster.m_Settings.compositing != Compositing::Emission)
+    {
+      march.RunExtremum(pixels);
+    }
+    else
+    {
+      march.Run(pixels);
+    }
   }
 }
 

@@ -464,6 +464,12 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
     }
   }
   m_Samples += samples;
+  ProjectionPixel(extreme, pixel);
+}
+
+void
+RayCaster::ProjectionPixel(float extreme, float * pixel) const
+{
   const TransferFunctionTable::Entry e = m_Point.At(extreme);
   const float                        a = 1.0f - std::exp(-e.tau);
   pixel[0] = e.r * a;
@@ -480,12 +486,10 @@ RayCaster::RenderWith(const TSampler & sampler, const Camera & camera, const Pix
   const PixelRays rays(camera, m_Settings.width, m_Settings.height);
   // Packets of rays where the CPU and the effects allow (the packets read the volume themselves).
   // (The packets raise the specular cosine to whole powers only.)
-  const unsigned lanes = m_Settings.rayPackets && m_Settings.preIntegration &&
-                             m_Settings.compositing == Compositing::Emission &&
-                             m_Settings.lighting.specularPower == std::round(m_Settings.lighting.specularPower) &&
-                             m_PacketIndexFits
-                           ? PacketLanes(m_Settings.packetLanes)
-                           : 0;
+  const bool     composited = m_Settings.compositing == Compositing::Emission;
+  const bool     inPackets = !composited || (m_Settings.preIntegration && m_Settings.lighting.specularPower ==
+                                                                         std::round(m_Settings.lighting.specularPower));
+  const unsigned lanes = m_Settings.rayPackets && inPackets && m_PacketIndexFits ? PacketLanes(m_Settings.packetLanes) : 0;
   if (lanes > 0)
   {
     // From the blocks a packet takes a tile of 4 x 2 or 4 x 4 rays, which stay in the same

@@ -511,7 +511,9 @@ TEST(InterblockRendering, ProjectionsSkipOnlyCellsThatCannotChangeThePixel)
 {
   // Mixed levels over noise, a bright ball and a dark slab; transparent between them. A maximum
   // (minimum) projection crosses cells whose values cannot pass the extreme found so far, or
-  // pass it only through transparent values, unsampled: the same pixels, fewer samples.
+  // pass it only through transparent values, unsampled: the same pixels, fewer samples; one ray
+  // at a time, and in packets, where the cells are crossed when no running lane's cell can
+  // change its pixel (the images of one ray at a time within float positions' rounding).
   const std::array<std::size_t, 3> size{ 64, 48, 40 };
   const auto volume = Make(size, MixedLevels(4 * 3 * 3, 5), [](double x, double y, double z) {
     const double ball = (x - 40) * (x - 40) + (y - 20) * (y - 20) + (z - 20) * (z - 20) < 64 ? 900 : 0;
@@ -529,17 +531,28 @@ TEST(InterblockRendering, ProjectionsSkipOnlyCellsThatCannotChangeThePixel)
     settings.compositing = compositing;
     for (const double azimuth : { 0.0, 90.0, 37.0 })
     {
-      const tfad::Camera              camera = tfad::Camera::Orbit(geometry, azimuth, 20, 0, 1);
-      const auto [without, with] = WithoutAndWithSkipping(volume, geometry, tf, settings, camera);
-      const std::string what = std::string(tfad::CompositingName(compositing)) + " azimuth " + std::to_string(azimuth);
-      EXPECT_EQ(with.pixels, without.pixels) << what;
-      EXPECT_LT(double(with.samples), 0.6 * double(without.samples)) << what;
-      std::size_t shown = 0;
-      for (std::size_t n = 3; n < without.pixels.size(); n += 4)
+      const tfad::Camera camera = tfad::Camera::Orbit(geometry, azimuth, 20, 0, 1);
+      std::vector<float> oneRay;
+      for (const unsigned lanes : { 0u, 8u, 16u })
       {
-        shown += without.pixels[n] > 0 ? 1 : 0;
+        settings.rayPackets = lanes > 0;
+        settings.packetLanes = lanes;
+        const auto [without, with] = WithoutAndWithSkipping(volume, geometry, tf, settings, camera);
+        const std::string what = std::string(tfad::CompositingName(compositing)) + " azimuth " + std::to_string(azimuth) +
+                                 ", " + std::to_string(lanes) + " lanes";
+        EXPECT_EQ(with.pixels, without.pixels) << what;
+        // Packets of 4 x 2 and 4 x 4 rays over 32 x 32 pixels: a packet crosses a cell when
+        // all its lanes may, less often than one ray.
+        EXPECT_LT(double(with.samples), (lanes == 0 ? 0.6 : lanes == 8 ? 0.65 : 0.7) * double(without.samples)) << what;
+        EXPECT_LT(LargestDifference(oneRay.empty() ? with.pixels : oneRay, with.pixels), 5e-4f) << what;
+        oneRay = oneRay.empty() ? with.pixels : oneRay;
+        std::size_t shown = 0;
+        for (std::size_t n = 3; n < without.pixels.size(); n += 4)
+        {
+          shown += without.pixels[n] > 0 ? 1 : 0;
+        }
+        EXPECT_GT(shown, 20u) << what; // the ball in the maximum, the slab in the minimum
       }
-      EXPECT_GT(shown, 20u) << what; // the ball in the maximum, the slab in the minimum
     }
   }
 }

@@ -307,6 +307,43 @@ TEST(RayCaster, RayPacketsRenderTheSameImageAsOneRayAtATime)
   }
 }
 
+TEST(RayCaster, ProjectionsInPacketsRenderTheImagesOfOneRayAtATime)
+{
+  if (tfad::RayCaster::PacketLanes() == 0)
+  {
+    TFAD_PREREQUISITE_MISSING("this CPU has no AVX2: packets are not used");
+  }
+  // A bright core in a dim cylinder over noise, at odd sizes; the TF transparent between 60 and
+  // 300: MIP and MinIP cross cells unsampled in packets too, with the same pixels.
+  const Scene s = MakeScene({ 37, 29, 23 }, { 0.7, 0.7, 1.3 }, [](auto x, auto y, auto z) {
+    const double r = std::hypot(double(x) - 18, double(y) - 14);
+    return (r < 11 ? 320 : 20) + (r < 4 ? 600 : 0) + int((std::uint32_t(x) * 73856093u ^ std::uint32_t(z) * 83492791u) % 41u);
+  });
+  const tfad::TransferFunction tf("two-sided", { { 0, 0.2, 0.4, 0.9 }, { 900, 1, 1, 1 } },
+                                  { { 0, 0.3 }, { 60, 0 }, { 300, 0 }, { 900, 0.9 } });
+  for (const auto compositing : { tfad::Compositing::Maximum, tfad::Compositing::Minimum })
+  {
+    for (const tfad::Camera & camera : { tfad::Camera::Orbit(s.geometry, 0, 0, 0, 1), tfad::Camera::Orbit(s.geometry, 33, 21, 7, 1.2) })
+    {
+      tfad::RenderSettings one = Small(61);
+      one.compositing = compositing;
+      one.rayPackets = false;
+      const auto a = Render(s, tf, camera, one);
+      EXPECT_GT(LargestAlpha(a), 0.15f); // the core in the maximum, the noise in the minimum
+      for (const unsigned lanes : PacketWidths())
+      {
+        tfad::RenderSettings packets = one;
+        packets.rayPackets = true;
+        packets.packetLanes = lanes;
+        const auto skipped = Render(s, tf, camera, packets);
+        packets.emptySpaceSkipping = false;
+        EXPECT_EQ(Render(s, tf, camera, packets), skipped) << tfad::CompositingName(compositing) << ", " << lanes << " lanes";
+        EXPECT_LT(LargestDifference(a, skipped), 5e-4f) << tfad::CompositingName(compositing) << ", " << lanes << " lanes";
+      }
+    }
+  }
+}
+
 TEST(RayCaster, LightingCoefficientsAreThoseOfTheSettings)
 {
   const Scene s = MakeScene({ 32, 32, 32 }, { 1, 1, 1 }, [](auto x, auto, auto) { return x > 16 ? 1000 : 0; });

@@ -45,7 +45,8 @@ struct RenderSettings
   bool        shading = false;
   Lighting    lighting;    ///< the coefficients of `shading`
   /** Emission (front to back) or the TF at the ray's largest (MIP) or smallest value (MinIP);
-   *  MIP and MinIP take no shading, early termination or empty-space skipping, as in VTK. */
+   *  MIP and MinIP take no shading or early termination, as in VTK; with empty-space skipping
+   *  they cross unsampled the cells that cannot change the pixel. */
   Compositing compositing = Compositing::Emission;
   /** A multiresolution volume's blocks sampled at their own spacing (step x 16 / side), the
    *  opacity corrected for each segment's length; off (the default): every block at `step`.
@@ -55,8 +56,8 @@ struct RenderSettings
    *  choice, not the default. */
   bool        adaptiveSampling = false;
   /** Rays marched in packets, in vector registers, where the CPU has AVX2 and the render is
-   *  pre-integrated: the same image as one ray at a time within 5e-4 per channel (2e-3
-   *  shaded: float positions; tested, fixed and adaptive), about twice as fast. */
+   *  pre-integrated or a projection: the same image as one ray at a time within 5e-4 per channel
+   *  (2e-3 shaded: float positions; tested, fixed and adaptive), two to four times as fast. */
   bool        rayPackets = true;
   /** Rays per packet: 16 (AVX-512) or 8 (AVX2); 0, the default, takes the widest the CPU has.
    *  Where the CPU lacks AVX-512, 16 falls back to 8. */

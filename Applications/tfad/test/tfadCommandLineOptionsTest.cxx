@@ -98,6 +98,14 @@ TEST_F(CommandLineOptions, TheRenderOptionsDoWhatTheySayAndNoMore)
   EXPECT_EQ(DeltaE("adaptive"), 0.0);
   const Result fixed = Render("fixed", "--sampling fixed");
   EXPECT_TRUE(Contains(fixed.out, "sampling fixed")) << fixed.out;
+  // Packets of 8 and 16 rays (16 falls back to 8 without AVX-512) give the same image.
+  Render("eight-lanes", "--packet-lanes 8");
+  Render("sixteen-lanes", "--packet-lanes 16");
+  EXPECT_LT(DeltaE("eight-lanes", "sixteen-lanes"), 1e-4);
+  const Result four = Tfad("render " + Path("v.tfad") + " --tf " + kTf + " --packet-lanes 4 -o " + Path("four.exr"));
+  EXPECT_EQ(four.exitCode, 2);
+  EXPECT_TRUE(Contains(four.err, "--packet-lanes: 4 not in {8,16}")) << four.err;
+  EXPECT_FALSE(fs::exists(Path("four.exr")));
   // The background is the PNG's, not the linear image's.
   Render("red", "--background 1 0 0");
   EXPECT_EQ(DeltaE("red"), 0.0);

@@ -36,7 +36,7 @@ TEST(MainJobFigures, AreTheOnesTheReadmeAndResultsQuote)
   ExpectStated("README.md", "for ΔE_RMS " + Fixed(hq.deltaE, 2) + ";");
   ExpectStated("README.md", "virtually lossless reaches " + Fixed(lossless.ratio, 0) + ":1 at ΔE_RMS " + Fixed(lossless.deltaE, 2));
   ExpectStated("docs/Results.md", "Reading everything (" + Fixed(full.ratio, 1) + ":1, lossless)");
-  ExpectStated("docs/Results.md", "at ΔE_RMS " + Fixed(fast.deltaE, 2) + "; HQ at 15:1");
+  ExpectStated("docs/Results.md", "at ΔE_RMS " + Fixed(fast.deltaE, 2) + " (from its blocks");
   ExpectStated("docs/Results.md", "for ΔE_RMS " + Fixed(hq.deltaE, 2) + ". Virtually lossless, " +
                                     Fixed(lossless.ratio, 0) + ":1 at ΔE_RMS " + Fixed(lossless.deltaE, 2));
   ExpectStated("docs/Results.md", "(" + std::to_string(runs.size()) + " runs)");

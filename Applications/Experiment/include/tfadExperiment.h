@@ -88,6 +88,9 @@ struct RunRecord
   MultiresolutionRender interblockAdaptive; ///< each block sampled at its own spacing
   MultiresolutionRender interblockFixed;    ///< every block at the render step
   std::uint64_t         residentBytes = 0;  ///< of the multiresolution volume (the expanded one is the whole volume)
+  /** The decode into the multiresolution volume, and select + that decode + the fixed
+   *  interblock render round by round: the first image as `tfad render X.tfad` makes it. */
+  Timing                residentDecode, fromBlocks;
 };
 
 /** A square crop of the rendered image, in pixels, for the zoomed image panels. */

@@ -414,6 +414,7 @@ namespace
 struct Rounds
 {
   std::vector<double> select, decode, render, adaptive, fixed, total;
+  std::vector<double> resident, fromBlocks; ///< the decode into the multiresolution volume, and its first image
 };
 
 SelectionRequest
@@ -633,13 +634,14 @@ ExperimentRunner::VisitSelection(std::size_t k, bool measure)
   const RgbaImage image = m_Renderer.Render(m_Decoded, m_Settings.render, t.render);
   t.total.push_back(t.select.back() + t.decode.back() + t.render.back());
   MultiresolutionVolume resident;
-  UpdateMultiresolutionVolume(reader, outcome.selection, resident);
+  t.resident.push_back(Milliseconds([&] { UpdateMultiresolutionVolume(reader, outcome.selection, resident); }));
   RenderSettings fixed = m_Settings.render, adaptive = m_Settings.render;
   fixed.adaptiveSampling = false;
   adaptive.adaptiveSampling = true;
   RunRecord & run = m_Runs[k];
   const RgbaImage interblockAdaptive = m_Renderer.Render(resident, adaptive, t.adaptive, &run.interblockAdaptive);
   const RgbaImage interblockFixed = m_Renderer.Render(resident, fixed, t.fixed, &run.interblockFixed);
+  t.fromBlocks.push_back(t.select.back() + t.resident.back() + t.fixed.back());
   if (measure)
   {
     run.residentBytes = resident.MemoryBytes();
@@ -727,6 +729,8 @@ ExperimentRunner::Run()
     run.total = Timing::Of(m_Times[k].total);
     run.interblockAdaptive.render = Timing::Of(m_Times[k].adaptive);
     run.interblockFixed.render = Timing::Of(m_Times[k].fixed);
+    run.residentDecode = Timing::Of(m_Times[k].resident);
+    run.fromBlocks = Timing::Of(m_Times[k].fromBlocks);
   }
   m_Result.runs = std::move(m_Runs);
   return std::move(m_Result);

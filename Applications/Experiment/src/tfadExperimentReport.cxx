@@ -144,7 +144,7 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
          "total_ms_max,rounds,threads,step_mm,"
          "pre_integration,resident_bytes,interblock_dE_rms,interblock_dE6,interblock_max_dE,interblock_render_ms,"
          "interblock_samples,interblock_samples_in_l16,interblock_fixed_dE_rms,interblock_fixed_dE6,interblock_fixed_max_dE,"
-         "interblock_fixed_render_ms,interblock_fixed_samples,image,note\n";
+         "interblock_fixed_render_ms,interblock_fixed_samples,resident_decode_ms,from_blocks_ms,image,note\n";
   out << std::setprecision(10);
   for (const RunRecord & r : result.runs)
   {
@@ -169,6 +169,7 @@ WriteResultsCsv(const ExperimentResult & result, const std::string & path)
     multiresolution(r.interblockAdaptive);
     out << ',' << r.interblockAdaptive.samplesInL16; // counted with adaptive sampling only
     multiresolution(r.interblockFixed);
+    out << ',' << r.residentDecode.median << ',' << r.fromBlocks.median;
     out << ',' << r.label << ".png," << CsvField(r.note) << '\n';
   }
   out.close();

@@ -48,7 +48,14 @@ Answer(const ExperimentResult & result)
   {
     text << "Fast at " << RatioText(fast->achievedRatio) << " shows it in " << Duration(fast->total.median) << ", "
          << Fixed(fast->total.median / full->total.median, 2) << "&times; the full read, at &Delta;E<sub>RMS</sub> "
-         << Fixed(fast->deltaERms, 2) << "; ";
+         << Fixed(fast->deltaERms, 2);
+    if (fast->fromBlocks.median > 0 && full->fromBlocks.median > 0)
+    {
+      text << " (from its blocks, as <code>tfad render</code> reads it: " << Duration(fast->fromBlocks.median)
+           << " against " << Duration(full->fromBlocks.median) << ", "
+           << Fixed(fast->fromBlocks.median / full->fromBlocks.median, 2) << "&times;)";
+    }
+    text << "; ";
   }
   if (hq)
   {

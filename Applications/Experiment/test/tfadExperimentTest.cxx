@@ -180,6 +180,11 @@ TEST(Experiment, EveryRunMeasuredAndReported)
     EXPECT_GT(run.render.median, 0) << run.label;
     if (run.scheme != "render")
     {
+      // The first image from the blocks: select, decode into the multiresolution volume, render.
+      EXPECT_GT(run.residentDecode.median, 0) << run.label;
+      EXPECT_NEAR(run.fromBlocks.median, run.select.median + run.residentDecode.median + run.interblockFixed.render.median,
+                  0.5 * run.fromBlocks.median)
+        << run.label;
       // The multiresolution volume holds exactly the selected samples (with the L16 blocks' aprons) and the index.
       std::size_t samples = 0, blocks = 0;
       for (std::size_t n = 0; n < 5; ++n)
@@ -421,6 +426,8 @@ TEST(Experiment, TheReportAnswersWhatAccuracyCostsInTimeInItsFirstWords)
                   HandRun("fast-15", "fast", 15, 15, 0.1, 8, 142, 150, true),
                   HandRun("fast-30", "fast", 30, 30, 0.5, 8, 100, 150, true),
                   HandRun("rece-15", "rece", 15, 15, 2, 2300, 150, 150) };
+  result.runs[0].fromBlocks.median = 1200; // the first image from the blocks, as tfad render makes it
+  result.runs[3].fromBlocks.median = 276;
   const std::filesystem::path folder = tfad::test::FreshTestFolder();
   tfad::WriteReportHtml(result, (folder / "index.html").string());
   std::ifstream     in(folder / "index.html");
@@ -430,7 +437,8 @@ TEST(Experiment, TheReportAnswersWhatAccuracyCostsInTimeInItsFirstWords)
   const std::string text = html.substr(answer, html.find("</p>", answer) - answer);
   // Full: 1000.2 ms; Fast 15:1: 300 ms, 0.30 of it; HQ: 2.50 s of selection, 2.80 s in all.
   for (const char * part : { "Reading everything (2.1:1, lossless) takes 1.00 s to the first image.",
-                             "Fast at 15:1 shows it in 300 ms, 0.30&times; the full read, at &Delta;E<sub>RMS</sub> 0.10;",
+                             "Fast at 15:1 shows it in 300 ms, 0.30&times; the full read, at &Delta;E<sub>RMS</sub> 0.10 "
+                             "(from its blocks, as <code>tfad render</code> reads it: 276 ms against 1.20 s, 0.23&times;);",
                              "HQ at 15:1 needs 2.50 s of selection (2.80 s in all) for &Delta;E<sub>RMS</sub> 0.03.",
                              "Virtually lossless, 14:1 at &Delta;E<sub>RMS</sub> 0.09, takes 6.40 s" })
   {

@@ -167,6 +167,9 @@ private:
    *  opacity, is crossed unsampled: the same pixel. */
   template <typename TSampler>
   void MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixel) const;
+  /** True if the samples of a cell with this range cannot change a projection's pixel, given
+   *  the ray's extreme so far (MIP: `maximum`; MinIP). */
+  bool Beaten(const ValueRange & range, float extreme, bool maximum) const;
   /** A projection's pixel: the TF at its extreme value, opacity per unit distance (1 mm). */
   void ProjectionPixel(float extreme, float * pixel) const;
   // The packet march in each lane set (tfadPacketMarch.hxx).

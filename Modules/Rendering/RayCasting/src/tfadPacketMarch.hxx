@@ -646,10 +646,8 @@ PacketMarch<TLanes, kAdaptive>::BeatenUntil(const Fetched & sample, unsigned run
     double                           leave = ray.Leave(c, RayCaster::kCellSide, cells);
     const std::array<std::size_t, 3> macro{ c[0] / RayCaster::kMacroCells, c[1] / RayCaster::kMacroCells,
                                             c[2] / RayCaster::kMacroCells };
-    const RayCaster::ValueRange &    range = m_Caster.m_MacroRange[(macro[2] * macros[1] + macro[1]) * macros[0] + macro[0]];
-    const float                      e = extremes[lane];
-    if (maximum ? float(range.high) <= e || m_Caster.TransparentBetween(e, float(range.high))
-                : float(range.low) >= e || m_Caster.TransparentBetween(float(range.low), e))
+    if (m_Caster.Beaten(m_Caster.m_MacroRange[(macro[2] * macros[1] + macro[1]) * macros[0] + macro[0]], extremes[lane],
+                        maximum))
     {
       leave = std::max(leave, ray.Leave(macro, RayCaster::kCellSide * RayCaster::kMacroCells, macros));
     }

@@ -410,14 +410,7 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
   {
     extreme = CoarseExtreme(at, ray3, first, step, tExit, maximum, extreme, samples);
   }
-  // Every sample inside a cell lies within the cell's range: once the extreme so far reaches
-  // past it, the cell's samples cannot change the pixel; nor can they if every value between the
-  // extreme and the far end of the range is transparent, as the pixel then stays transparent
-  // (or is decided by a later cell) whatever they are.
-  const auto beaten = [&](const ValueRange & range) {
-    return maximum ? float(range.high) <= extreme || TransparentBetween(extreme, float(range.high))
-                   : float(range.low) >= extreme || TransparentBetween(float(range.low), extreme);
-  };
+  const auto beaten = [&](const ValueRange & range) { return Beaten(range, extreme, maximum); };
   const ValueRange * range = nullptr; // of the cell the samples lie in, with skipping
   std::size_t        block = 0;       // and its block, which the sampler need not find again
   double             cellLeave = -kInfinity;
@@ -465,6 +458,17 @@ RayCaster::MarchExtremum(const TSampler & sampler, const Ray & ray, float * pixe
   }
   m_Samples += samples;
   ProjectionPixel(extreme, pixel);
+}
+
+bool
+RayCaster::Beaten(const ValueRange & range, float extreme, bool maximum) const
+{
+  // Every sample inside a cell lies within the cell's range: once the extreme so far reaches
+  // past it, the cell's samples cannot change the pixel; nor can they if every value between the
+  // extreme and the far end of the range is transparent, as the pixel then stays transparent
+  // (or is decided by a later cell) whatever they are.
+  return maximum ? float(range.high) <= extreme || TransparentBetween(extreme, float(range.high))
+                 : float(range.low) >= extreme || TransparentBetween(float(range.low), extreme);
 }
 
 void

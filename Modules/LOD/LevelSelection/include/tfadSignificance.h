@@ -76,6 +76,26 @@ Significance HighQualitySignificance(const BlockStates & states, const std::arra
                                      const TransferFunctionContent & content, const NeighbourFaces & neighbours = {},
                                      Significance * peak = nullptr);
 
+/** \brief HighQualitySignificance in steps, for a selection that cannot keep every block's
+ *  states until its neighbours are decoded: the voxels first, then face by face, 0 to 5, which
+ *  sums in the same order and so gives the same figures. */
+struct HighQualitySums
+{
+  Significance sum{};
+  Significance peak{};
+};
+/** The faces of every state but the full one (FacesOf each). */
+using StateFaces = std::array<BlockFaces, kFullState>;
+StateFaces StateFacesOf(const BlockStates & states);
+/** Adds the block's voxels inside the volume. */
+void AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & valid,
+                    const TransferFunctionContent & content, HighQualitySums & sums);
+/** Adds face f's pairs with the neighbour's face across it (`beside`), given the block's own
+ *  faces at every state (`states`) and exact (`exact`). */
+void AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
+                   const std::array<std::size_t, 3> & valid, const TransferFunctionContent & content,
+                   HighQualitySums & sums);
+
 /** RecE, TF-blind: the RMS difference of stored values between each state and L16 exact. */
 Significance ReconstructionErrorSignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid);
 

@@ -5,6 +5,7 @@
 #include "tfadTransferFunction.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -34,6 +35,9 @@ public:
   /** ΔE between the TF content of two (fractional) stored values. */
   double     DeltaE(double a, double b) const;
   const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
+  /** out[i] = tfad::DeltaE(ContentAt(a[i]), ContentAt(b[i])) for i < count, the same doubles,
+   *  in the widest vector registers the CPU has: HQ's significance takes it per voxel. */
+  void        DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const;
   /** The content of a fractional stored value (the TF interpolated, then converted). */
   Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */
@@ -58,6 +62,7 @@ private:
   int                        m_High;
   std::vector<ColorOpacity>  m_Samples;
   std::vector<Luv>           m_Luv;
+  std::array<std::vector<double>, 3> m_LuvPlanes; ///< m_Luv's L*, u* and v*, for DeltaEAt
   std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
   std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
   std::vector<int>           m_OpaqueAtOrAbove; ///< the lowest opaque value at or above each entry; High()+1 if none

@@ -349,39 +349,76 @@ LodSelector::FastSignificanceOfReadBlocks()
 void
 LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
 {
-  // The exact faces of every block read, for its neighbours' interpolation across borders; and
-  // the voxels' opacities for occlusion if this request asks for it (a later one that does
-  // decodes them then).
+  // Each block read is decoded once, at every state. Its faces towards neighbours need their
+  // exact faces, so the blocks go slab by slab along z: a slab's blocks add their voxels and
+  // faces 0 to 4 (their x and y neighbours in the slab, their -z ones in the slab before), and
+  // face 5 once the next slab is decoded. Only two slabs' state faces are kept, not every block's
+  // states. The voxels' opacities for occlusion are taken on the way if this request asks for
+  // it (a later one that does decodes them then).
   Cache &                         c = *m_Cache;
   const TransferFunctionContent & content = *c.content;
+  const BlockGrid &               grid = m_Reader.Grid();
   const std::size_t               blocks = m_Metadata->size();
   const bool occlusion = r.scheme == LodScheme::HighQuality && Applies(r.occlusion, content, r.compositing);
   c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
-  const StepOpacityTable  stepOpacity(content, r.renderStep);
-  std::vector<BlockFaces> faces(blocks);
-  DecodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
-    faces[b] = FacesOf(exact);
-    if (occlusion)
+  const StepOpacityTable stepOpacity(content, r.renderStep);
+  m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
+
+  struct Pending
+  {
+    HighQualitySums sums;
+    StateFaces      faces;
+  };
+  // Not value-initialised: only blocks read are written and read, and zeroing tens of megabytes
+  // took a twentieth of the selection.
+  const std::size_t slab = grid.BlockCounts()[0] * grid.BlockCounts()[1];
+  const std::unique_ptr<BlockFaces[]> exact(new BlockFaces[blocks]);
+  std::unique_ptr<Pending[]>          previous(new Pending[slab]), current(new Pending[slab]);
+  const auto                          addFace = [&](std::size_t b, const Pending & p, std::size_t f, Pending & into) {
+    const auto n = FaceNeighbour(grid, b, f);
+    if (n && MayRead(*n))
     {
-      stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
+      AddFaceDeltaE(p.faces, exact[b][f], f, exact[*n][f ^ 1], grid.ValidExtent(b), content, into.sums);
     }
-  });
-  const BlockGrid & grid = m_Reader.Grid();
-  ParallelFor(0, blocks, [&](std::size_t b) {
-    if (!MayRead(b))
-    {
-      return;
-    }
-    NeighbourFaces neighbours{};
-    for (std::size_t f = 0; f < 6; ++f)
-    {
-      const auto n = FaceNeighbour(grid, b, f);
-      neighbours[f] = n && MayRead(*n) ? &faces[*n][f ^ 1] : nullptr;
-    }
-    BlockStates states;
-    m_Reader.DecodeBlockStates(b, states);
-    c.significance[b] = HighQualitySignificance(states, grid.ValidExtent(b), content, neighbours, &c.peak[b]);
-  });
+  };
+  for (std::size_t first = 0; first <= blocks; first += slab)
+  {
+    const bool decoding = first < blocks; // else only the last slab's face 5 is left
+    ParallelFor(0, decoding ? slab : 0, [&](std::size_t i) {
+      const std::size_t b = first + i;
+      if (!MayRead(b))
+      {
+        return;
+      }
+      BlockStates states;
+      m_Reader.DecodeBlockStates(b, states);
+      exact[b] = FacesOf(states[kFullState].data());
+      if (occlusion)
+      {
+        stepOpacity.Apply(states[kFullState].data(), c.stepOpacity.data() + b * kBlockVoxels);
+      }
+      current[i].sums = {};
+      AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[i].sums);
+      current[i].faces = StateFacesOf(states);
+    });
+    ParallelFor(0, slab, [&](std::size_t i) {
+      if (first >= slab && MayRead(first - slab + i))
+      {
+        const std::size_t b = first - slab + i;
+        addFace(b, previous[i], 5, previous[i]);
+        c.significance[b] = previous[i].sums.sum;
+        c.peak[b] = previous[i].sums.peak;
+      }
+      if (decoding && MayRead(first + i))
+      {
+        for (std::size_t f = 0; f < 5; ++f)
+        {
+          addFace(first + i, current[i], f, current[i]);
+        }
+      }
+    });
+    std::swap(previous, current);
+  }
 }
 
 double

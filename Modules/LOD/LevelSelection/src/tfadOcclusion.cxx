@@ -254,7 +254,12 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
       std::array<std::size_t, 3> voxel{};
       for (std::size_t axis = 0; axis < 3; ++axis)
       {
-        voxel[axis] = std::size_t(std::clamp<long>(std::lround(p[int(axis)]), 0, long(geometry.size[axis]) - 1));
+        // std::lround, which is a library call, for what the clamp keeps: halves away from zero
+        // for p >= 0 (p - its truncation is exact there); every p < 0 clamps to 0 either way.
+        const double x = p[int(axis)];
+        const long   truncated = long(x);
+        const long   nearest = truncated + long(x - double(truncated) >= 0.5);
+        voxel[axis] = std::size_t(std::clamp<long>(nearest, 0, long(geometry.size[axis]) - 1));
       }
       const std::size_t block =
         ((voxel[2] / kBlockSide) * counts[1] + voxel[1] / kBlockSide) * counts[0] + voxel[0] / kBlockSide;

@@ -110,55 +110,111 @@ FacesOf(const std::int16_t * block)
 {
   BlockFaces faces;
   for (std::size_t f = 0; f < 6; ++f)
+  {
+    // FaceVoxel(f, i, j) = origin + i * along + j * across, without its per-voxel arithmetic.
+    const std::size_t origin = FaceVoxel(f, 0, 0), along = FaceVoxel(f, 1, 0) - origin,
+                      across = FaceVoxel(f, 0, 1) - origin;
     for (std::size_t j = 0; j < kBlockSide; ++j)
       for (std::size_t i = 0; i < kBlockSide; ++i)
-        faces[f][j * kBlockSide + i] = block[FaceVoxel(f, i, j)];
+        faces[f][j * kBlockSide + i] = block[origin + i * along + j * across];
+  }
   return faces;
+}
+
+namespace
+{
+/** Adds a row of distances of each state to its sum and peak. The states take turns per voxel,
+ *  so that their sums (each in voxel order, as one loop would add them) run side by side. */
+void
+AddRows(const std::array<std::array<double, kBlockSide>, kFullState> & rows, std::size_t count, HighQualitySums & sums)
+{
+  for (std::size_t x = 0; x < count; ++x)
+  {
+    for (std::size_t n = 0; n < kFullState; ++n)
+    {
+      sums.sum[n] += rows[n][x];
+      sums.peak[n] = std::max(sums.peak[n], rows[n][x]);
+    }
+  }
+}
+} // namespace
+
+StateFaces
+StateFacesOf(const BlockStates & states)
+{
+  StateFaces faces;
+  for (std::size_t n = 0; n < kFullState; ++n)
+  {
+    faces[n] = FacesOf(states[n].data());
+  }
+  return faces;
+}
+
+// Every voxel is added, equal ones with their distance of exactly 0: that leaves sums and peaks
+// as they are and spares a branch that noise makes unpredictable.
+void
+AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & valid,
+               const TransferFunctionContent & content, HighQualitySums & sums)
+{
+  std::array<std::array<double, kBlockSide>, kFullState> rows;
+  for (std::size_t z = 0; z < valid[2]; ++z)
+    for (std::size_t y = 0; y < valid[1]; ++y)
+    {
+      const std::size_t row = (z * kBlockSide + y) * kBlockSide;
+      for (std::size_t n = 0; n < kFullState; ++n)
+      {
+        content.DeltaEAt(states[n].data() + row, states[kFullState].data() + row, valid[0], rows[n].data());
+      }
+      AddRows(rows, valid[0], sums);
+    }
+}
+
+void
+AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
+              const std::array<std::size_t, 3> & valid, const TransferFunctionContent & content, HighQualitySums & sums)
+{
+  const auto extent = FaceExtent(f, valid);
+  std::array<std::array<double, kBlockSide>, kFullState> rows;
+  std::array<std::int16_t, kBlockSide>                   stateMiddle, exactMiddle;
+  for (std::size_t j = 0; j < extent[1]; ++j)
+  {
+    const std::size_t row = j * kBlockSide;
+    for (std::size_t i = 0; i < extent[0]; ++i)
+    {
+      exactMiddle[i] = std::int16_t((exact[row + i] + beside[row + i]) / 2);
+    }
+    for (std::size_t n = 0; n < kFullState; ++n)
+    {
+      for (std::size_t i = 0; i < extent[0]; ++i)
+      {
+        stateMiddle[i] = std::int16_t((states[n][f][row + i] + beside[row + i]) / 2);
+      }
+      content.DeltaEAt(stateMiddle.data(), exactMiddle.data(), extent[0], rows[n].data());
+    }
+    AddRows(rows, extent[0], sums);
+  }
 }
 
 Significance
 HighQualitySignificance(const BlockStates & states, const std::array<std::size_t, 3> & valid,
                         const TransferFunctionContent & content, const NeighbourFaces & neighbours, Significance * peak)
 {
-  Significance s{}, largest{};
-  const auto   add = [&](std::size_t n, const Luv & a, const Luv & b) {
-    const double d = DeltaE(a, b);
-    s[n] += d;
-    largest[n] = std::max(largest[n], d);
-  };
-  const auto & exact = states[kFullState];
-  for (std::size_t n = 0; n < kFullState; ++n)
+  HighQualitySums sums;
+  AddVoxelDeltaE(states, valid, content, sums);
+  const StateFaces stateFaces = StateFacesOf(states);
+  const BlockFaces exact = FacesOf(states[kFullState].data());
+  for (std::size_t f = 0; f < 6; ++f)
   {
-    ForValidVoxels(valid, [&](std::size_t v) {
-      if (states[n][v] != exact[v])
-      {
-        add(n, content.ContentAt(states[n][v]), content.ContentAt(exact[v]));
-      }
-    });
-    for (std::size_t f = 0; f < 6; ++f)
+    if (neighbours[f])
     {
-      if (!neighbours[f])
-      {
-        continue;
-      }
-      const auto extent = FaceExtent(f, valid);
-      for (std::size_t j = 0; j < extent[1]; ++j)
-        for (std::size_t i = 0; i < extent[0]; ++i)
-        {
-          const std::size_t v = FaceVoxel(f, i, j);
-          const int         u = (*neighbours[f])[j * kBlockSide + i];
-          if (states[n][v] != exact[v])
-          {
-            add(n, content.ContentAt((states[n][v] + u) / 2), content.ContentAt((exact[v] + u) / 2));
-          }
-        }
+      AddFaceDeltaE(stateFaces, exact[f], f, *neighbours[f], valid, content, sums);
     }
   }
   if (peak)
   {
-    *peak = largest;
+    *peak = sums.peak;
   }
-  return s;
+  return sums.sum;
 }
 
 Significance

@@ -25,6 +25,10 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
     // The colour as the image shows it: display colours are decoded once a ray is done.
     const auto linear = [&](float v) { return tf.DisplayColors() ? SrgbDecode(v) : double(v); };
     m_Luv[n] = LinearRgbToLuv(double(c.alpha) * linear(c.r), double(c.alpha) * linear(c.g), double(c.alpha) * linear(c.b));
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      m_LuvPlanes[k].push_back((&m_Luv[n].L)[k]);
+    }
     m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
     m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
   }
@@ -78,6 +82,30 @@ TransferFunctionContent::ContentAtValue(double stored) const
   const ColorOpacity & q = m_Samples[Index(i + 1)];
   const double         alpha = p.alpha + f * (q.alpha - p.alpha);
   return LinearRgbToLuv(alpha * (p.r + f * (q.r - p.r)), alpha * (p.g + f * (q.g - p.g)), alpha * (p.b + f * (q.b - p.b)));
+}
+
+namespace
+{
+// No FMA in any clone: a fused multiply-add would round otherwise than the scalar DeltaE.
+// L*, u* and v* each in an array of their own, gathered into vector registers.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
+DeltaEOfPairs(const double * __restrict L, const double * __restrict u, const double * __restrict v, int low, int high,
+              const std::int16_t * __restrict a, const std::int16_t * __restrict b, std::size_t count,
+              double * __restrict out)
+{
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const int    p = std::clamp<int>(a[i], low, high) - low, q = std::clamp<int>(b[i], low, high) - low;
+    const double dL = L[p] - L[q], du = u[p] - u[q], dv = v[p] - v[q];
+    out[i] = std::sqrt(dL * dL + du * du + dv * dv); // as tfad::DeltaE, in the same order
+  }
+}
+} // namespace
+
+void
+TransferFunctionContent::DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const
+{
+  DeltaEOfPairs(m_LuvPlanes[0].data(), m_LuvPlanes[1].data(), m_LuvPlanes[2].data(), m_Low, m_High, a, b, count, out);
 }
 
 double

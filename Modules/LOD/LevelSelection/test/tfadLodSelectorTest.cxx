@@ -1,6 +1,8 @@
 #include "tfadCoreInTissueSidecar.h"
 #include "tfadLodSelector.h"
 #include "tfadLodSelectorProbe.h"
+#include "tfadSignificance.h"
+#include "tfadTransferFunctionContent.h"
 #include "tfadThreadCountScope.h"
 
 #include <gtest/gtest.h>
@@ -286,4 +288,59 @@ TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
                    "of 50 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume
   EXPECT_NO_THROW(selector.Select(request));
+}
+
+TEST(LodSelector, HighQualitySignificanceIsEveryBlocksOwnWithItsNeighboursFaces)
+{
+  // The selector decodes each block once and adds its +z face a slab later; the figures must be
+  // those of HighQualitySignificance given every block's states and its neighbours' exact faces.
+  // Three slabs of partial blocks, and a TF with content at every value, so that every block is read.
+  const tfad::SidecarReader reader(SmallSidecar("hq.tfad", { 40, 36, 44 }));
+  const tfad::TransferFunction everywhere("everywhere", { { -1000, 0, 0, 1 }, { 1500, 1, 0.5, 0 } },
+                                          { { -1000, 0.05 }, { 1500, 0.9 } });
+  tfad::LodSelector      selector(reader);
+  tfad::SelectionRequest request;
+  request.scheme = tfad::LodScheme::HighQuality;
+  request.transferFunction = everywhere;
+  selector.Select(request);
+  const auto & significance = tfad::LodSelectorProbe::SignificanceOf(selector);
+
+  const tfad::BlockGrid & grid = reader.Grid();
+  const std::size_t       blocks = grid.BlockCount();
+  ASSERT_EQ(blocks, 27u);
+  int low = 32767, high = -32768;
+  for (const tfad::BlockMetadata & m : reader.Metadata())
+  {
+    low = std::min<int>(low, m.minimum);
+    high = std::max<int>(high, m.maximum);
+  }
+  const tfad::TransferFunctionContent content(everywhere, reader.Header().encoding, low, high);
+  std::vector<tfad::BlockStates>      states(blocks);
+  std::vector<tfad::BlockFaces>       exact(blocks);
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    ASSERT_NE(tfad::LodSelectorProbe::ClassesOf(selector)[b], tfad::BlockClass::NoContent) << b;
+    reader.DecodeBlockStates(b, states[b]);
+    exact[b] = tfad::FacesOf(states[b][tfad::kFullState].data());
+  }
+  const auto & counts = grid.BlockCounts();
+  for (std::size_t b = 0; b < blocks; ++b)
+  {
+    const auto            at = grid.BlockCoordinates(b);
+    tfad::NeighbourFaces neighbours{};
+    for (std::size_t f = 0; f < 6; ++f)
+    {
+      const std::size_t axis = f / 2, stride = axis == 0 ? 1 : axis == 1 ? counts[0] : counts[0] * counts[1];
+      if (f % 2 ? at[axis] + 1 < counts[axis] : at[axis] > 0)
+      {
+        neighbours[f] = &exact[f % 2 ? b + stride : b - stride][f ^ 1];
+      }
+    }
+    const tfad::Significance expected = tfad::HighQualitySignificance(states[b], grid.ValidExtent(b), content, neighbours);
+    EXPECT_GT(expected[0], 0.0) << b;
+    for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
+    {
+      EXPECT_EQ(significance[b][n], expected[n]) << "block " << b << ", state " << n; // the same sums, bit for bit
+    }
+  }
 }

@@ -248,6 +248,18 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
                                                       (double(column) * spacing) * v - radius * viewDirection);
     const auto [enter, exit] = Crossing(start, perMm, low, high);
     double transmittance = 1;
+    // The block's light and steps are summed here while the ray stays in it, and added to the
+    // shared sums when it leaves: a read-modify-write of memory per step chained step to step.
+    std::size_t   current = blocks;
+    std::uint64_t lightInBlock = 0;
+    std::uint32_t stepsInBlock = 0;
+    const auto    leave = [&] {
+      if (current != blocks)
+      {
+        light[current] += lightInBlock;
+        steps[current] += stepsInBlock;
+      }
+    };
     for (double t = std::ceil(enter / renderStep) * renderStep; t < exit; t += renderStep)
     {
       const glm::dvec3 p = start + t * perMm;
@@ -263,8 +275,15 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
       }
       const std::size_t block =
         ((voxel[2] / kBlockSide) * counts[1] + voxel[1] / kBlockSide) * counts[0] + voxel[0] / kBlockSide;
-      light[block] += std::uint64_t(transmittance * kLightUnit);
-      steps[block] += 1;
+      if (block != current)
+      {
+        leave();
+        current = block;
+        lightInBlock = 0;
+        stepsInBlock = 0;
+      }
+      lightInBlock += std::uint64_t(transmittance * kLightUnit);
+      stepsInBlock += 1;
       if (transmittance > 0)
       {
         const std::size_t inBlock =
@@ -273,6 +292,7 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
         transmittance = transmittance < 1e-6 ? 0.0 : transmittance;
       }
     }
+    leave();
   });
 }
 

@@ -7,5 +7,7 @@ tfad_module_test(
   SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx test/tfadOcclusionTest.cxx test/tfadProjectionVisibilityTest.cxx test/tfadLodSelectorTest.cxx
     test/tfadMultiresolutionVolumeTest.cxx test/tfadVirtuallyLosslessSearchTest.cxx test/tfadViewFrameTest.cxx)
 
-# DeltaEAt's sqrt vectorises only without errno (its argument, a sum of squares, is never negative).
-set_source_files_properties(src/tfadTransferFunctionContent.cxx PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# DeltaEAt's sqrt vectorises only without errno (its argument, a sum of squares, is never
+# negative); and its AVX-512 clone would fuse multiplies and adds (AVX-512F has FMA), rounding
+# otherwise than the scalar ΔE.
+set_source_files_properties(src/tfadTransferFunctionContent.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-ffp-contract=off")

@@ -139,6 +139,27 @@ AddRows(const std::array<std::array<double, kBlockSide>, kFullState> & rows, std
 }
 } // namespace
 
+namespace
+{
+/** The smallest and the largest of `count` values, folded into `range`. */
+void
+Extend(std::pair<int, int> & range, const std::int16_t * values, std::size_t count)
+{
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    range.first = std::min<int>(range.first, values[i]);
+    range.second = std::max<int>(range.second, values[i]);
+  }
+}
+
+/** False if the TF content is the same over the whole range: every ΔE in it is then exactly 0. */
+bool
+Varies(const TransferFunctionContent & content, const std::pair<int, int> & range)
+{
+  return content.Classify(range.first, range.second) == BlockClass::Varying;
+}
+} // namespace
+
 StateFaces
 StateFacesOf(const BlockStates & states)
 {
@@ -156,14 +177,28 @@ void
 AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & valid,
                const TransferFunctionContent & content, HighQualitySums & sums)
 {
-  std::array<std::array<double, kBlockSide>, kFullState> rows;
+  // A state whose values and the exact ones lie where the TF does not change adds only zeros
+  // (the whole block's values: a range at least as wide as the voxels inside the volume).
+  std::pair<int, int> exactRange{ 32767, -32768 };
+  Extend(exactRange, states[kFullState].data(), kBlockVoxels);
+  std::array<bool, kFullState>                           varies{};
+  std::array<std::array<double, kBlockSide>, kFullState> rows{};
+  for (std::size_t n = 0; n < kFullState; ++n)
+  {
+    std::pair<int, int> range = exactRange;
+    Extend(range, states[n].data(), kBlockVoxels);
+    varies[n] = Varies(content, range);
+  }
   for (std::size_t z = 0; z < valid[2]; ++z)
     for (std::size_t y = 0; y < valid[1]; ++y)
     {
       const std::size_t row = (z * kBlockSide + y) * kBlockSide;
       for (std::size_t n = 0; n < kFullState; ++n)
       {
-        content.DeltaEAt(states[n].data() + row, states[kFullState].data() + row, valid[0], rows[n].data());
+        if (varies[n])
+        {
+          content.DeltaEAt(states[n].data() + row, states[kFullState].data() + row, valid[0], rows[n].data());
+        }
       }
       AddRows(rows, valid[0], sums);
     }
@@ -174,7 +209,19 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
               const std::array<std::size_t, 3> & valid, const TransferFunctionContent & content, HighQualitySums & sums)
 {
   const auto extent = FaceExtent(f, valid);
-  std::array<std::array<double, kBlockSide>, kFullState> rows;
+  // A midpoint lies between its two values: as for the voxels, a state whose face, the exact
+  // face and the neighbour's lie where the TF does not change adds only zeros.
+  std::pair<int, int> outerRange{ 32767, -32768 };
+  Extend(outerRange, exact.data(), exact.size());
+  Extend(outerRange, beside.data(), beside.size());
+  std::array<bool, kFullState> varies{};
+  for (std::size_t n = 0; n < kFullState; ++n)
+  {
+    std::pair<int, int> range = outerRange;
+    Extend(range, states[n][f].data(), states[n][f].size());
+    varies[n] = Varies(content, range);
+  }
+  std::array<std::array<double, kBlockSide>, kFullState> rows{};
   std::array<std::int16_t, kBlockSide>                   stateMiddle, exactMiddle;
   for (std::size_t j = 0; j < extent[1]; ++j)
   {
@@ -185,6 +232,10 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
     }
     for (std::size_t n = 0; n < kFullState; ++n)
     {
+      if (!varies[n])
+      {
+        continue;
+      }
       for (std::size_t i = 0; i < extent[0]; ++i)
       {
         stateMiddle[i] = std::int16_t((states[n][f][row + i] + beside[row + i]) / 2);

@@ -86,7 +86,8 @@ TransferFunctionContent::ContentAtValue(double stored) const
 
 namespace
 {
-// No FMA in any clone: a fused multiply-add would round otherwise than the scalar DeltaE.
+// No FMA in any clone (-ffp-contract=off for this file): a fused multiply-add would round
+// otherwise than the scalar DeltaE.
 // L*, u* and v* each in an array of their own, gathered into vector registers.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void
 DeltaEOfPairs(const double * __restrict L, const double * __restrict u, const double * __restrict v, int low, int high,

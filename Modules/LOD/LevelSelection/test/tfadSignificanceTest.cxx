@@ -170,3 +170,71 @@ TEST(HighQualitySignificance, ATransparentBlockCountsWhereItsNeighbourInterpolat
   EXPECT_NEAR(tfad::HighQualitySignificance(states, { 16, 10, 3 }, content, neighbours)[0],
               30 * content.DeltaE(100, 125), 1e-6 * 30 * peak[0]);
 }
+
+TEST(HighQualitySignificance, IsTheSumOfEveryVoxelAndFacePairBitForBit)
+{
+  // The reference is the plain loop: every pair, ΔE of two table lookups, in voxel order. The
+  // vectorised sums and the states skipped where the TF does not change must give the same doubles.
+  // Values around the edge content's ramp (100-200), some states wholly in its transparent part
+  // or its plateau, partial blocks, and a neighbour on some faces.
+  const auto         content = EdgeContent();
+  std::uint32_t      seed = 12345;
+  const auto         next = [&seed](int low, int high) {
+    seed = seed * 1664525u + 1013904223u;
+    return low + int((seed >> 8) % std::uint32_t(high - low + 1));
+  };
+  for (const std::array<std::size_t, 3> & valid : { std::array<std::size_t, 3>{ 16, 16, 16 }, { 13, 16, 5 } })
+    for (const auto & [low, high] : { std::pair{ 60, 260 }, std::pair{ 0, 90 }, std::pair{ 320, 900 } })
+    {
+      tfad::BlockStates states;
+      for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
+        for (auto & v : states[n])
+          v = std::int16_t(n == 4 ? next(400, 500) : next(low, high)); // state 4 in the plateau
+      std::array<tfad::BlockFace, 6> beside;
+      tfad::NeighbourFaces           neighbours{};
+      for (std::size_t f = 0; f < 6; f += 2) // -x, -y and -z
+      {
+        for (auto & v : beside[f])
+          v = std::int16_t(next(50, 350));
+        neighbours[f] = &beside[f];
+      }
+      tfad::Significance expected{}, expectedPeak{};
+      const auto         add = [&](std::size_t n, int a, int b) {
+        const double d = tfad::DeltaE(content.ContentAt(a), content.ContentAt(b));
+        expected[n] += d;
+        expectedPeak[n] = std::max(expectedPeak[n], d);
+      };
+      const auto & exact = states[tfad::kFullState];
+      const auto   faces = tfad::StateFacesOf(states);
+      const auto   exactFaces = tfad::FacesOf(exact.data());
+      for (std::size_t n = 0; n < tfad::kFullState; ++n)
+      {
+        for (std::size_t z = 0; z < valid[2]; ++z)
+          for (std::size_t y = 0; y < valid[1]; ++y)
+            for (std::size_t x = 0; x < valid[0]; ++x)
+            {
+              const std::size_t v = (z * 16 + y) * 16 + x;
+              add(n, states[n][v], exact[v]);
+            }
+        for (std::size_t f = 0; f < 6; f += 2)
+        {
+          const std::size_t axis = f / 2;
+          const std::size_t along = valid[axis == 0 ? 1 : 0], across = valid[axis == 2 ? 1 : 2];
+          for (std::size_t j = 0; j < across; ++j)
+            for (std::size_t i = 0; i < along; ++i)
+            {
+              const int u = beside[f][j * 16 + i];
+              add(n, (faces[n][f][j * 16 + i] + u) / 2, (exactFaces[f][j * 16 + i] + u) / 2);
+            }
+        }
+      }
+      tfad::Significance peak;
+      const auto         s = tfad::HighQualitySignificance(states, valid, content, neighbours, &peak);
+      for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
+      {
+        EXPECT_EQ(s[n], expected[n]) << low << ".." << high << ", state " << n << ", " << valid[0] << " voxels wide";
+        EXPECT_EQ(peak[n], expectedPeak[n]) << low << ".." << high << ", state " << n;
+      }
+      EXPECT_GT(expected[0], low < 300 ? 100.0 : -1.0) << low << ".." << high; // the plateau may add nothing
+    }
+}

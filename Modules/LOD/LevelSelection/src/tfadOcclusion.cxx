@@ -211,6 +211,26 @@ StepOpacityTable::Apply(const std::int16_t * voxels, std::uint8_t * opacity) con
   }
 }
 
+namespace
+{
+/** The voxel nearest to a continuous index, clamped into the volume. */
+std::array<std::size_t, 3>
+NearestVoxel(const glm::dvec3 & p, const std::array<std::size_t, 3> & size)
+{
+  std::array<std::size_t, 3> voxel{};
+  for (std::size_t axis = 0; axis < 3; ++axis)
+  {
+    // std::lround, which is a library call, for what the clamp keeps: halves away from zero for
+    // p >= 0 (p - its truncation is exact there); every p < 0 clamps to 0 either way.
+    const double x = p[int(axis)];
+    const long   truncated = long(x);
+    const long   nearest = truncated + long(x - double(truncated) >= 0.5);
+    voxel[axis] = std::size_t(std::clamp<long>(nearest, 0, long(size[axis]) - 1));
+  }
+  return voxel;
+}
+} // namespace
+
 std::vector<float>
 DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<std::uint8_t> & stepOpacity,
                         const glm::dvec3 & viewDirection, double lightExponent, double renderStep,
@@ -262,17 +282,7 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
     };
     for (double t = std::ceil(enter / renderStep) * renderStep; t < exit; t += renderStep)
     {
-      const glm::dvec3 p = start + t * perMm;
-      std::array<std::size_t, 3> voxel{};
-      for (std::size_t axis = 0; axis < 3; ++axis)
-      {
-        // std::lround, which is a library call, for what the clamp keeps: halves away from zero
-        // for p >= 0 (p - its truncation is exact there); every p < 0 clamps to 0 either way.
-        const double x = p[int(axis)];
-        const long   truncated = long(x);
-        const long   nearest = truncated + long(x - double(truncated) >= 0.5);
-        voxel[axis] = std::size_t(std::clamp<long>(nearest, 0, long(geometry.size[axis]) - 1));
-      }
+      const std::array<std::size_t, 3> voxel = NearestVoxel(start + t * perMm, geometry.size);
       const std::size_t block =
         ((voxel[2] / kBlockSide) * counts[1] + voxel[1] / kBlockSide) * counts[0] + voxel[0] / kBlockSide;
       if (block != current)

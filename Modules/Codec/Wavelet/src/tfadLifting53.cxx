@@ -42,6 +42,26 @@ ForwardRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
   }
 }
 
+/** Forward lifting of one contiguous line of n values (x): ForwardRows with stride 1 and width 1,
+ *  over the line's even and odd samples so that its loops run in vector registers. */
+void
+ForwardLine(std::int32_t * line, std::size_t n)
+{
+  std::int32_t      s[kHalf], d[kHalf];
+  const std::size_t half = n / 2;
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t next = line[2 * i + 2 < n ? 2 * i + 2 : 2 * i]; // x[n] mirrors to x[n-2]
+    d[i] = line[2 * i + 1] - ((line[2 * i] + next) >> 1);
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    s[i] = line[2 * i] + ((d[i > 0 ? i - 1 : 0] + d[i] + 2) >> 2); // d[-1] mirrors to d[0]
+  }
+  std::copy(s, s + half, line);
+  std::copy(d, d + half, line + half);
+}
+
 /** Two's complement addition that wraps: the inverse runs on whatever a file decodes to, and a
  *  crafted file (valid checksums, absurd coefficients) must give garbage, not undefined behaviour. */
 inline std::int32_t
@@ -82,6 +102,32 @@ InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
   }
 }
 
+/** Inverse lifting of one contiguous line of n values (x): InverseRows with stride 1 and width 1,
+ *  written over the line's even and odd halves so that its loops run in vector registers. */
+void
+InverseLine(std::int32_t * line, std::size_t n)
+{
+  std::int32_t      even[kHalf], odd[kHalf];
+  const std::size_t half = n / 2;
+  const std::int32_t * s = line;
+  const std::int32_t * d = line + half;
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t left = d[i > 0 ? i - 1 : 0];
+    even[i] = Wrap(std::uint32_t(s[i]) - std::uint32_t(Wrap(std::uint32_t(left) + std::uint32_t(d[i]) + 2u) >> 2));
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t next = even[2 * i + 2 < n ? i + 1 : i];
+    odd[i] = Wrap(std::uint32_t(d[i]) + std::uint32_t(Wrap(std::uint32_t(even[i]) + std::uint32_t(next)) >> 1));
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    line[2 * i] = even[i];
+    line[2 * i + 1] = odd[i];
+  }
+}
+
 constexpr std::size_t kRow = kSide, kPlane = kSide * kSide;
 
 /** One decomposition level on the n^3 corner: x, then y, then z. */
@@ -92,8 +138,7 @@ ForwardLevel(std::int32_t * block, std::size_t n)
   {
     for (std::size_t y = 0; y < n; ++y)
     {
-      // Along x the n values of a row are the line; treat each as a row of width 1.
-      ForwardRows(block + z * kPlane + y * kRow, 1, n, 1);
+      ForwardLine(block + z * kPlane + y * kRow, n);
     }
     ForwardRows(block + z * kPlane, kRow, n, n);
   }
@@ -115,7 +160,7 @@ InverseLevel(std::int32_t * block, std::size_t n)
     InverseRows(block + z * kPlane, kRow, n, n);
     for (std::size_t y = 0; y < n; ++y)
     {
-      InverseRows(block + z * kPlane + y * kRow, 1, n, 1);
+      InverseLine(block + z * kPlane + y * kRow, n);
     }
   }
 }

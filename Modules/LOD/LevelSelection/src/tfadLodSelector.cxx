@@ -372,6 +372,8 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   // Not value-initialised: only blocks read are written and read, and zeroing tens of megabytes
   // took a twentieth of the selection.
   const std::size_t slab = grid.BlockCounts()[0] * grid.BlockCounts()[1];
+  RequireMemory({ blocks, sizeof(BlockFaces) }, "HQ's exact block faces");
+  RequireMemory({ 2, slab, sizeof(Pending) }, "HQ's faces of every state for two slabs of blocks");
   const std::unique_ptr<BlockFaces[]> exact(new BlockFaces[blocks]);
   std::unique_ptr<Pending[]>          previous(new Pending[slab]), current(new Pending[slab]);
   const auto                          addFace = [&](std::size_t b, const Pending & p, std::size_t f, Pending & into) {

@@ -137,10 +137,7 @@ AddRows(const std::array<std::array<double, kBlockSide>, kFullState> & rows, std
     }
   }
 }
-} // namespace
 
-namespace
-{
 /** The smallest and the largest of `count` values, folded into `range`. */
 void
 Extend(std::pair<int, int> & range, const std::int16_t * values, std::size_t count)

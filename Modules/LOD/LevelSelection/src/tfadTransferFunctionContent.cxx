@@ -25,10 +25,9 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
     // The colour as the image shows it: display colours are decoded once a ray is done.
     const auto linear = [&](float v) { return tf.DisplayColors() ? SrgbDecode(v) : double(v); };
     m_Luv[n] = LinearRgbToLuv(double(c.alpha) * linear(c.r), double(c.alpha) * linear(c.g), double(c.alpha) * linear(c.b));
-    for (std::size_t k = 0; k < 3; ++k)
-    {
-      m_LuvPlanes[k].push_back((&m_Luv[n].L)[k]);
-    }
+    m_LuvPlanes[0].push_back(m_Luv[n].L);
+    m_LuvPlanes[1].push_back(m_Luv[n].u);
+    m_LuvPlanes[2].push_back(m_Luv[n].v);
     m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
     m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
   }

@@ -4,16 +4,19 @@
 // positive. The fit is exp(-mean) over the data sets, each weighing the same; it prints the
 // table per data set with the standard deviation over its blocks (how well Fast tells them
 // apart, which no constant changes), Fast's bias as it is (with the constants in the code) and
-// the fit (docs/Lod.md).
+// the fit (docs/Lod.md). With --exact-metadata, Fast runs on the exact meta-data with the state
+// errors no file holds yet (DescribeBlocksExactly), and the fit is kFastStateErrorCalibration's.
 //
-//   tfadFastFit A.tfad:A-tf.json [B.tfad:B-tf.json ...]
+//   tfadFastFit [--exact-metadata] A.tfad:A-tf.json [B.tfad:B-tf.json ...]
 #include "tfadLodSelector.h"
 #include "tfadLodSelectorProbe.h"
 #include "tfadSidecarArgument.h"
+#include "tfadSidecarWriter.h"
 
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <string>
 
 namespace
 {
@@ -24,10 +27,10 @@ struct LogRatio
   std::array<double, tfad::kFullState> spread{}; ///< standard deviation over the blocks: how well Fast tells them apart
 };
 
-/** raw: Fast without its calibration. */
+/** raw: Fast without `calibration`. */
 LogRatio
 LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad::Significance> & hq,
-           const std::vector<tfad::BlockClass> & classes, bool raw)
+           const std::vector<tfad::BlockClass> & classes, const tfad::Significance * calibration)
 {
   std::array<double, tfad::kFullState> sum{}, squares{}, count{};
   for (std::size_t b = 0; b < classes.size(); ++b)
@@ -38,7 +41,7 @@ LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad:
     }
     for (std::size_t n = 0; n < tfad::kFullState; ++n)
     {
-      const double f = fast[b][n] / (raw ? tfad::kFastStateCalibration[n] : 1.0);
+      const double f = fast[b][n] / (calibration ? (*calibration)[n] : 1.0);
       if (f > 0 && hq[b][n] > 0)
       {
         const double d = std::log(f / hq[b][n]);
@@ -60,6 +63,19 @@ LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad:
   return ratio;
 }
 
+/** The meta-data of the whole decoded volume before a file rounds it, with the state errors. */
+std::vector<tfad::BlockMetadata>
+ExactMetadataOf(const tfad::SidecarReader & reader)
+{
+  const tfad::sidecar::Header & header = reader.Header();
+  std::vector<std::int16_t>     voxels(header.geometry.size[0] * header.geometry.size[1] * header.geometry.size[2]);
+  reader.DecodeVolume(tfad::Level::L16, voxels.data());
+  const tfad::VolumeDescription volume{ header.geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
+  tfad::CompressionOptions      options;
+  options.layerShifts = header.layerShifts;
+  return tfad::DescribeBlocksExactly(voxels.data(), volume, options);
+}
+
 std::string
 StateName(std::size_t n)
 {
@@ -71,7 +87,13 @@ StateName(std::size_t n)
 int
 main(int argc, char ** argv)
 {
-  return tfad::bench::RunOverDataSets(argc, argv, "tfadFastFit", [](const std::vector<tfad::bench::DataSetArgument> & dataSets) {
+  const bool exact = argc > 1 && std::string(argv[1]) == "--exact-metadata";
+  if (exact)
+  {
+    argv[1] = argv[0];
+  }
+  const tfad::Significance & calibration = exact ? tfad::kFastStateErrorCalibration : tfad::kFastStateCalibration;
+  return tfad::bench::RunOverDataSets(argc - (exact ? 1 : 0), argv + (exact ? 1 : 0), "tfadFastFit", [&](const std::vector<tfad::bench::DataSetArgument> & dataSets) {
     std::array<double, tfad::kFullState> raw{}, now{};
     std::cout << std::fixed << std::setprecision(3) << "mean log(s_Fast / s_HQ) over the blocks with varying content, Fast uncalibrated\n"
               << std::setw(28) << "";
@@ -83,7 +105,7 @@ main(int argc, char ** argv)
     for (const auto & [sidecar, tf] : dataSets)
     {
       const tfad::SidecarReader reader(sidecar);
-      tfad::LodSelector         selector(reader);
+      tfad::LodSelector         selector = exact ? tfad::LodSelector(reader, ExactMetadataOf(reader)) : tfad::LodSelector(reader);
       tfad::SelectionRequest    request;
       request.transferFunction = tfad::TransferFunction::Load(tf);
       request.scheme = tfad::LodScheme::HighQuality;
@@ -91,8 +113,8 @@ main(int argc, char ** argv)
       const std::vector<tfad::Significance> hq = tfad::LodSelectorProbe::SignificanceOf(selector);
       request.scheme = tfad::LodScheme::Fast;
       selector.Select(request);
-      const LogRatio bias = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), true);
-      const LogRatio calibrated = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), false);
+      const LogRatio bias = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), &calibration);
+      const LogRatio calibrated = LogRatioOf(tfad::LodSelectorProbe::SignificanceOf(selector), hq, tfad::LodSelectorProbe::ClassesOf(selector), nullptr);
       std::cout << std::setw(28) << sidecar.substr(0, 27);
       for (std::size_t n = 0; n < tfad::kFullState; ++n)
       {
@@ -117,7 +139,7 @@ main(int argc, char ** argv)
     {
       std::cout << std::setw(8) << b;
     }
-    std::cout << "\nfit (kFastStateCalibration, L16 exact 1):";
+    std::cout << "\nfit (" << (exact ? "kFastStateErrorCalibration" : "kFastStateCalibration") << ", L16 exact 1):";
     for (double b : raw)
     {
       std::cout << ' ' << std::exp(-b);

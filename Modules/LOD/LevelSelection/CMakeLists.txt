@@ -5,7 +5,8 @@ tfad_module(
 
 tfad_module_test(
   SOURCES test/tfadSignificanceTest.cxx test/tfadPrioritySchemeTest.cxx test/tfadOcclusionTest.cxx test/tfadProjectionVisibilityTest.cxx test/tfadLodSelectorTest.cxx
-    test/tfadMultiresolutionVolumeTest.cxx test/tfadVirtuallyLosslessSearchTest.cxx test/tfadViewFrameTest.cxx)
+    test/tfadMultiresolutionVolumeTest.cxx test/tfadVirtuallyLosslessSearchTest.cxx test/tfadViewFrameTest.cxx
+    test/tfadFastStateErrorsTest.cxx)
 
 # DeltaEAt's sqrt vectorises only without errno (its argument, a sum of squares, is never
 # negative); and its AVX-512 clone would fuse multiplies and adds (AVX-512F has FMA), rounding

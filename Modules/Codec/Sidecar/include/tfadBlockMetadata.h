@@ -41,6 +41,27 @@ struct BlockMetadata
   std::array<std::array<float, kExactPrecision>, 2> layerErrorRms{};
   std::uint8_t                                 segmentCount = 0;
   std::array<HistogramSegment, kSegments> segments{};
+  /** The mean stored value of each segment's voxels (EqualWidthHistogram's bins). */
+  std::array<float, kSegments> centroids{};
+
+  /** How the read states between L1 and L16 exact (kReadStates[1..kFullState - 1]) differ
+   *  from the block: for each group of four segments, over the voxels whose values lie in it,
+   *  the mean of (state - exact) stored values and their RMS about that mean. The mean of
+   *  (L8, p) is taken to be L8's and that of (L16, p) to be 0 (the midpoint rule), so a record
+   *  holds only their spreads. Fast's significance is made from it (docs/Lod.md, "Fast's
+   *  meta-data"). */
+  static constexpr std::size_t kErrorGroups = 3;
+  static constexpr std::size_t ErrorGroupOf(std::size_t segment) { return segment / (kSegments / kErrorGroups); }
+  static constexpr std::size_t kProfiledStates = kFullState - 1;
+  struct StateError
+  {
+    std::array<float, kErrorGroups> mean{};
+    std::array<float, kErrorGroups> spread{};
+  };
+  std::array<StateError, kProfiledStates> stateErrors{};
+  /** Whether centroids and stateErrors are filled in: only by DescribeBlocksExactly, no
+   *  format version stores them yet. */
+  bool hasStateErrors = false;
 
   bool IsConstant() const { return minimum == maximum; }
 };

@@ -52,9 +52,10 @@ struct CompressionResult
   std::size_t                  constantBlocks = 0;
 };
 
-/** \brief The meta-data of every block before a file rounds it: exact C_RMS, layer errors and
- *  average, and the paper's simplified histogram (format version 1's meta-data) instead of the
- *  file's equal-width one. For comparing selections on both (the experiment's fast-exact). */
+/** \brief The meta-data of every block before a file rounds it: exact C_RMS, layer errors,
+ *  average and bin counts, and what no format version holds yet, the bins' centroids and the
+ *  state errors (BlockMetadata). For measuring what Fast gains from meta-data a file would
+ *  store (the experiment's fast-exact, docs/Lod.md "Fast's meta-data"). */
 std::vector<BlockMetadata> DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & volume,
                                                  const CompressionOptions & options);
 

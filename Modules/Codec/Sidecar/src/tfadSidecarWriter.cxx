@@ -33,10 +33,92 @@ StepsOf(const CompressionOptions & options)
   return { 1, q[0], q[1], q[2], q[3] };
 }
 
+/** The stored values of the block at a read state, made from its quantised coefficients. */
+void
+ReconstructState(const BlockCoefficients & quantized, const QuantizationSteps & steps, const LayerShifts & shifts,
+                 BlockState state, std::array<std::int16_t, kBlockVoxels> & out)
+{
+  BlockCoefficients coefficients = quantized;
+  ApplyPrecision(coefficients, shifts, state.level, state.precision);
+  Dequantize(coefficients, steps, PartIndex(state.level));
+  wavelet::Inverse53(coefficients.data(), state.level);
+  for (std::size_t n = 0; n < kBlockVoxels; ++n)
+  {
+    out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));
+  }
+}
+
+/** The error of a state's voxels against L16 exact, summed per error group. */
+struct GroupSums
+{
+  std::array<double, BlockMetadata::kErrorGroups> count{}, sum{}, squares{};
+};
+
+/** The centroids and state errors of `metadata` (whose equal-width histogram is made), from
+ *  the voxels inside the volume (`inside`, in block order) and the quantised coefficients:
+ *  each state against L16 exact as a reader reconstructs them. */
+void
+ProfileStates(const BlockCoefficients & quantized, const QuantizationSteps & steps, const LayerShifts & shifts,
+              const std::array<std::size_t, 3> & valid, const std::int16_t * inside, BlockMetadata & metadata)
+{
+  const std::int32_t                           width = EqualWidthBinsOf(metadata.minimum, metadata.maximum).width;
+  std::array<std::uint8_t, kBlockVoxels>       binOf{};
+  std::array<double, BlockMetadata::kSegments> values{};
+  for (std::size_t v = 0; v < valid[0] * valid[1] * valid[2]; ++v)
+  {
+    binOf[v] = static_cast<std::uint8_t>((inside[v] - metadata.minimum) / width);
+    values[binOf[v]] += inside[v];
+  }
+  for (std::size_t k = 0; k < metadata.segmentCount; ++k)
+  {
+    const double count = metadata.segments[k].count;
+    metadata.centroids[k] = count > 0 ? static_cast<float>(values[k] / count) : 0.0f;
+  }
+  std::array<std::int16_t, kBlockVoxels> exact, state;
+  ReconstructState(quantized, steps, shifts, kReadStates[kFullState], exact);
+  std::array<GroupSums, BlockMetadata::kProfiledStates> sums;
+  for (std::size_t s = 0; s < BlockMetadata::kProfiledStates; ++s)
+  {
+    ReconstructState(quantized, steps, shifts, kReadStates[s + 1], state);
+    std::size_t v = 0;
+    for (std::size_t z = 0; z < valid[2]; ++z)
+      for (std::size_t y = 0; y < valid[1]; ++y)
+        for (std::size_t x = 0; x < valid[0]; ++x, ++v)
+        {
+          const std::size_t n = (z * kBlockSide + y) * kBlockSide + x, g = BlockMetadata::ErrorGroupOf(binOf[v]);
+          const double      error = double(state[n]) - double(exact[n]);
+          sums[s].count[g] += 1;
+          sums[s].sum[g] += error;
+          sums[s].squares[g] += error * error;
+        }
+  }
+  // Each state's mean is its own, L8's for (L8, p), 0 for (L16, p); its spread is the RMS
+  // about that mean: E[(e - m)^2] = E[e^2] - 2 m E[e] + m^2.
+  constexpr std::size_t kL8 = StateIndex({ Level::L8, kExactPrecision }) - 1;
+  for (std::size_t s = 0; s < BlockMetadata::kProfiledStates; ++s)
+  {
+    const Level level = kReadStates[s + 1].level;
+    for (std::size_t g = 0; g < BlockMetadata::kErrorGroups; ++g)
+    {
+      const double count = sums[s].count[g];
+      if (count == 0)
+      {
+        continue;
+      }
+      const double own = sums[s].sum[g] / count;
+      const double given = level == Level::L16 ? 0.0 : level == Level::L8 ? sums[kL8].sum[g] / count : own;
+      metadata.stateErrors[s].mean[g] = static_cast<float>(given);
+      metadata.stateErrors[s].spread[g] =
+        static_cast<float>(std::sqrt(std::max(0.0, sums[s].squares[g] / count - 2 * given * own + given * given)));
+    }
+  }
+  metadata.hasStateErrors = true;
+}
+
 /** Per block: the transformed, quantised coefficients, and its meta-data from the voxels. */
 BlockMetadata
 TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t block, const QuantizationSteps & steps, const LayerShifts & shifts,
-               HistogramKind histogram, BlockCoefficients & coefficients)
+               bool profileStates, BlockCoefficients & coefficients)
 {
   grid.Extract(voxels, block, coefficients.data());
   coefficients[kBlockVoxels] = 0;
@@ -47,7 +129,7 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
     for (std::size_t y = 0; y < valid[1]; ++y)
       for (std::size_t x = 0; x < valid[0]; ++x)
         inside[insideCount++] = static_cast<std::int16_t>(coefficients[(z * 16 + y) * 16 + x]);
-  BlockMetadata metadata = DescribeValues(inside.data(), insideCount, histogram);
+  BlockMetadata metadata = DescribeValues(inside.data(), insideCount, HistogramKind::EqualWidth);
 
   wavelet::Forward53(coefficients.data());
   Quantize(coefficients, steps);
@@ -78,6 +160,10 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
       const double step = steps[part];
       metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(step * step * double(squares) / count));
     }
+  }
+  if (profileStates && !metadata.IsConstant())
+  {
+    ProfileStates(coefficients, steps, shifts, valid, inside.data(), metadata);
   }
   return metadata;
 }
@@ -152,7 +238,7 @@ DescribeBlocksExactly(const std::int16_t * voxels, const VolumeDescription & vol
   std::vector<BlockMetadata> metadata(grid.BlockCount());
   ParallelFor(0, metadata.size(), [&](std::size_t b) {
     BlockCoefficients coefficients;
-    metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, HistogramKind::Simplified, coefficients);
+    metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, true, coefficients);
   });
   return metadata;
 }
@@ -206,7 +292,7 @@ DescribeAndCount(const BlockGrid & grid, const std::int16_t * voxels, const Quan
     BlockCoefficients coefficients;
     for (std::size_t b = chunk * kChunk; b < std::min(blocks, (chunk + 1) * kChunk); ++b)
     {
-      metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, HistogramKind::EqualWidth, coefficients);
+      metadata[b] = TransformBlock(grid, voxels, b, steps, options.layerShifts, false, coefficients);
       CountBlock(coefficients, options.layerShifts, *local);
       progress.BlockDone();
     }

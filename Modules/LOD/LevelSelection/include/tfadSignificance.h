@@ -47,6 +47,10 @@ struct NeighbourAverages
 constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.886, 1.367, 1.929, 2.485, 2.966,
                                                                      3.079, 1.168, 0.974, 1.0 };
 
+/** \brief kFastStateCalibration for meta-data with state errors, fitted the same way
+ *  (`tfadFastFit --exact-metadata`, docs/Lod.md "Fast's meta-data"). */
+constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.263, 1.148, 1.085, 1.016, 1.025, 1.027, 0.751, 0.736, 1.0 };
+
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *
  * s_F(1) = sum over the histogram, sampled at intervals of width 10 (midpoint x_i, the
@@ -59,6 +63,11 @@ constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.886, 1.36
  * As HQ's, s_F(1) also counts the render's interpolation across borders: for each neighbour
  * read, a face's share (1/16) of the histogram at the midpoints with the neighbour's average,
  * against the block's average at the midpoint.
+ *
+ * Meta-data with state errors (BlockMetadata::hasStateErrors) replace the law for the block's
+ * own voxels: each state's ΔE is summed over where the bins' voxels lie (their centroids) and
+ * where the state moves them (its error's mean and spread); the border term keeps the law, and
+ * the calibration is kFastStateErrorCalibration.
  */
 Significance FastSignificance(const BlockMetadata & metadata, const TransferFunctionContent & content,
                               const NeighbourAverages & neighbours = {});

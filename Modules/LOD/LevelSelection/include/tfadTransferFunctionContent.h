@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace tfad
@@ -38,6 +39,9 @@ public:
   /** out[i] = tfad::DeltaE(ContentAt(a[i]), ContentAt(b[i])) for i < count, the same doubles,
    *  in the widest vector registers the CPU has: HQ's significance takes it per voxel. */
   void        DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const;
+  /** The content table interpolated linearly between whole stored values: a fractional value
+   *  at the cost of two lookups (Fast's estimates; ContentAtValue converts the colour). */
+  Luv         ContentNear(double stored) const;
   /** The content of a fractional stored value (the TF interpolated, then converted). */
   Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */
@@ -56,6 +60,9 @@ public:
   int        High() const { return m_High; }
 
 private:
+  /** A stored value clamped to the table: the entry at or below it and the fraction towards
+   *  the next (0 at the table's top). */
+  std::pair<int, double> Between(double stored) const;
   std::size_t Index(int stored) const { return std::size_t(std::clamp(stored, m_Low, m_High) - m_Low); }
 
   int                        m_Low;

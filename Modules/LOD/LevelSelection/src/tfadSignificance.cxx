@@ -18,13 +18,114 @@ ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
       for (std::size_t x = 0; x < valid[0]; ++x)
         visit((z * kBlockSide + y) * kBlockSide + x);
 }
+
+/** θ of the density exp(θ t) on [0, 1] whose mean is `mean` (in (0, 1)): the density of most
+ *  entropy with that mean. Its mean 1 / (1 - e^-θ) - 1 / θ rises with θ; inverted by a table
+ *  over θ = sinh(s), s evenly spaced. */
+double
+ExponentialRateOfMean(double mean)
+{
+  constexpr std::size_t kEntries = 2049;
+  constexpr double      kLargest = 5000;
+  static const auto     table = [] {
+    std::array<std::array<double, 2>, kEntries> t{}; // (mean, θ), means rising
+    const double                                reach = std::asinh(kLargest);
+    for (std::size_t i = 0; i < kEntries; ++i)
+    {
+      const double theta = std::sinh(-reach + 2 * reach * double(i) / double(kEntries - 1));
+      t[i] = { std::abs(theta) < 1e-6 ? 0.5 + theta / 12 : 1 / (1 - std::exp(-theta)) - 1 / theta, theta };
+    }
+    return t;
+  }();
+  const auto upper = std::lower_bound(table.begin(), table.end(), mean, [](const auto & e, double m) { return e[0] < m; });
+  if (upper == table.begin() || upper == table.end())
+  {
+    return upper == table.begin() ? table.front()[1] : table.back()[1];
+  }
+  const auto & [m0, t0] = *(upper - 1);
+  const auto & [m1, t1] = *upper;
+  return t0 + (t1 - t0) * (mean - m0) / (m1 - m0);
+}
+
+/** Where a segment's voxels lie, for Fast: up to ten values evenly over the segment with
+ *  weights that sum to 1. Three quarters of the weight follow the density of most entropy whose
+ *  mean is the centroid, a quarter is even (kUniformShare): a bin often holds two tissues, and
+ *  the few voxels of one beyond a TF edge are what the TF shows (docs/Lod.md, "Fast's
+ *  meta-data"). */
+struct SegmentSamples
+{
+  std::array<double, 10> at{};
+  std::array<double, 10> weight{};
+  std::size_t            count = 0;
+};
+
+constexpr double kUniformShare = 0.25; // measured against 0 (docs/Lod.md); not tuned further
+
+SegmentSamples
+SamplesOf(const HistogramSegment & segment, double centroid)
+{
+  const double   width = segment.Width(), start = segment.low - 0.5;
+  const double   mean = std::clamp((centroid - start) / width, 0.5 / width, 1 - 0.5 / width);
+  const double   theta = ExponentialRateOfMean(mean);
+  SegmentSamples samples;
+  samples.count = std::clamp<std::size_t>(std::size_t(std::ceil(width / BlockMetadata::kSegmentWidth)), 1, 10);
+  const double heaviest = theta > 0 ? 1.0 : 0.0; // exp(θ (t - heaviest)) <= 1: no overflow
+  double       total = 0;
+  for (std::size_t i = 0; i < samples.count; ++i)
+  {
+    const double t = (double(i) + 0.5) / double(samples.count);
+    samples.at[i] = start + t * width;
+    samples.weight[i] = std::exp(theta * (t - heaviest));
+    total += samples.weight[i];
+  }
+  for (std::size_t i = 0; i < samples.count; ++i)
+  {
+    samples.weight[i] = (1 - kUniformShare) * samples.weight[i] / total + kUniformShare / double(samples.count);
+  }
+  return samples;
+}
+
+/** Fast's own term from the state errors: each segment's voxels where SamplesOf puts them, each
+ *  state's values at those plus the mean of its error in the segment's group, plus and minus
+ *  the error's spread; L1 at the block's average. */
+Significance
+OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content)
+{
+  Significance s{};
+  const Luv    average = content.ContentNear(m.average);
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    const HistogramSegment & segment = m.segments[k];
+    if (segment.count == 0)
+    {
+      continue;
+    }
+    const SegmentSamples samples = SamplesOf(segment, m.centroids[k]);
+    const double         count = segment.count;
+    for (std::size_t i = 0; i < samples.count; ++i)
+    {
+      const double at = samples.at[i], weight = count * samples.weight[i];
+      const Luv    exact = content.ContentNear(at);
+      s[0] += weight * DeltaE(exact, average);
+      for (std::size_t n = 1; n < kFullState; ++n)
+      {
+        const BlockMetadata::StateError & error = m.stateErrors[n - 1];
+        const double mean = error.mean[BlockMetadata::ErrorGroupOf(k)], deviation = error.spread[BlockMetadata::ErrorGroupOf(k)];
+        s[n] += weight * 0.5 *
+                (DeltaE(exact, content.ContentNear(at + mean - deviation)) + DeltaE(exact, content.ContentNear(at + mean + deviation)));
+      }
+    }
+  }
+  return s;
+}
+
 } // namespace
 
 Significance
 FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content, const NeighbourAverages & neighbours)
 {
   Significance  s{};
-  double        sF1 = 0;
+  double        sF1 = 0, border = 0;
   constexpr int w = BlockMetadata::kSegmentWidth;
   // T(x̄) once; the interval midpoints are taken at the nearest stored value, a table lookup.
   const Luv average = content.ContentAtValue(m.average);
@@ -50,7 +151,9 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
     for (std::size_t n = 0; n < neighbours.count; ++n)
     {
       const int middle = (segment.low + segment.high + 1) / 2;
-      sF1 += kFaceShare * double(segment.count) * DeltaE(content.ContentAt((middle + beside[n]) / 2), averageBeside[n]);
+      const double pairs = kFaceShare * double(segment.count) * DeltaE(content.ContentAt((middle + beside[n]) / 2), averageBeside[n]);
+      sF1 += pairs;
+      border += pairs;
     }
   }
   // C_acc sums the RMS of every detail a state leaves out: whole parts above its level, and
@@ -74,6 +177,15 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
   if (cAcc[0] <= 0)
   {
     return s; // nothing but the L1 coefficient: every state is exact
+  }
+  if (m.hasStateErrors)
+  {
+    const Significance own = OwnFromStateErrors(m, content);
+    for (std::size_t n = 0; n < kFullState; ++n)
+    {
+      s[n] = kFastStateErrorCalibration[n] * (own[n] + border * cAcc[n] / cAcc[0]);
+    }
+    return s;
   }
   for (std::size_t n = 0; n < kReadStateCount; ++n)
   {

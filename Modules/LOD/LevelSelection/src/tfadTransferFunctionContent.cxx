@@ -65,16 +65,34 @@ TransferFunctionContent::Classify(int minimum, int maximum) const
   return m_ChangesBefore[high + 1] == m_ChangesBefore[low + 1] ? BlockClass::Constant : BlockClass::Varying;
 }
 
-Luv
-TransferFunctionContent::ContentAtValue(double stored) const
+std::pair<int, double>
+TransferFunctionContent::Between(double stored) const
 {
   const double clamped = std::clamp(stored, double(m_Low), double(m_High));
   const auto   i = static_cast<int>(std::floor(clamped));
-  const double f = clamped - double(i);
-  const Luv &  a = ContentAt(i);
-  if (f == 0 || i >= m_High)
+  return { i, i >= m_High ? 0.0 : clamped - double(i) };
+}
+
+Luv
+TransferFunctionContent::ContentNear(double stored) const
+{
+  const auto [i, f] = Between(stored);
+  const Luv & a = ContentAt(i);
+  if (f == 0)
   {
     return a;
+  }
+  const Luv & b = ContentAt(i + 1);
+  return { a.L + f * (b.L - a.L), a.u + f * (b.u - a.u), a.v + f * (b.v - a.v) };
+}
+
+Luv
+TransferFunctionContent::ContentAtValue(double stored) const
+{
+  const auto [i, f] = Between(stored);
+  if (f == 0)
+  {
+    return ContentAt(i);
   }
   // Interpolate the TF sample, then convert: the content of the value itself.
   const ColorOpacity & p = m_Samples[Index(i)];

@@ -41,6 +41,28 @@ TEST(TransferFunctionContent, ClassifiesValueRanges)
   EXPECT_GT(content.DeltaE(150, 300), 1.0);
 }
 
+TEST(TransferFunctionContent, ContentNearInterpolatesTheTableLinearly)
+{
+  const auto        content = EdgeContent();
+  const tfad::Luv & a = content.ContentAt(150), & b = content.ContentAt(151);
+  const tfad::Luv   near = content.ContentNear(150.25);
+  EXPECT_DOUBLE_EQ(near.L, a.L + 0.25 * (b.L - a.L));
+  EXPECT_DOUBLE_EQ(near.u, a.u + 0.25 * (b.u - a.u));
+  EXPECT_DOUBLE_EQ(near.v, a.v + 0.25 * (b.v - a.v));
+  EXPECT_GT(b.L, a.L); // the ramp: the two entries differ
+  // Negative values round down, not towards zero (a ramp of opacity from -600 to -500).
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  const tfad::TransferFunctionContent falling(tfad::TransferFunction("falling", { { 0, 1, 1, 1 } }, { { -600, 0.5 }, { -500, 0 } }),
+                                              identity, -1024, 3071);
+  const tfad::Luv & below = falling.ContentAt(-551), & above = falling.ContentAt(-550);
+  EXPECT_GT(below.L, above.L);
+  EXPECT_DOUBLE_EQ(falling.ContentNear(-550.75).L, below.L + 0.25 * (above.L - below.L));
+  // Beyond the table, its ends.
+  EXPECT_EQ(content.ContentNear(-5000).L, content.ContentAt(-1024).L);
+  EXPECT_EQ(content.ContentNear(9000).v, content.ContentAt(3071).v);
+}
+
 TEST(TransferFunctionContent, StandInIsTheEndNearerToOpacity)
 {
   const tfad::TransferFunctionContent content = EdgeContent(); // opaque from 101 on

@@ -100,15 +100,33 @@ OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & cont
     {
       continue;
     }
+    // A state whose values, and the segment's, all lie where the TF does not change adds
+    // exactly 0 (its table entries are equal): it is left out. ContentNear(x) reads the
+    // entries floor(x) and floor(x) + 1; the samples lie within half a value of the segment.
+    const auto varies = [&](double from, double to) {
+      return content.Classify(int(std::floor(from)), int(std::floor(to)) + 1) == BlockClass::Varying;
+    };
     const SegmentSamples samples = SamplesOf(segment, m.centroids[k]);
     const double         count = segment.count;
+    std::array<bool, kFullState> counted{};
+    counted[0] = varies(std::min<double>(segment.low - 0.5, m.average), std::max<double>(segment.high + 0.5, m.average));
+    for (std::size_t n = 1; n < kFullState; ++n)
+    {
+      const BlockMetadata::StateError & error = m.stateErrors[n - 1];
+      const double reach = std::abs(error.mean[BlockMetadata::ErrorGroupOf(k)]) + error.spread[BlockMetadata::ErrorGroupOf(k)];
+      counted[n] = varies(segment.low - 0.5 - reach, segment.high + 0.5 + reach);
+    }
     for (std::size_t i = 0; i < samples.count; ++i)
     {
       const double at = samples.at[i], weight = count * samples.weight[i];
       const Luv    exact = content.ContentNear(at);
-      s[0] += weight * DeltaE(exact, average);
+      s[0] += counted[0] ? weight * DeltaE(exact, average) : 0.0;
       for (std::size_t n = 1; n < kFullState; ++n)
       {
+        if (!counted[n])
+        {
+          continue;
+        }
         const BlockMetadata::StateError & error = m.stateErrors[n - 1];
         const double mean = error.mean[BlockMetadata::ErrorGroupOf(k)], deviation = error.spread[BlockMetadata::ErrorGroupOf(k)];
         s[n] += weight * 0.5 *

@@ -27,7 +27,8 @@ struct LogRatio
   std::array<double, tfad::kFullState> spread{}; ///< standard deviation over the blocks: how well Fast tells them apart
 };
 
-/** raw: Fast without `calibration`. */
+/** `calibration`, if given, is divided out of Fast's figures (its uncalibrated law); null takes
+ *  them as they are. */
 LogRatio
 LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad::Significance> & hq,
            const std::vector<tfad::BlockClass> & classes, const tfad::Significance * calibration)

@@ -160,7 +160,8 @@ FastSignificance(const BlockMetadata & m, const TransferFunctionContent & conten
   for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
     const HistogramSegment & segment = m.segments[k];
-    for (int start = segment.low; start <= segment.high; start += w)
+    // The law's own term; meta-data with state errors make theirs in OwnFromStateErrors.
+    for (int start = segment.low; !m.hasStateErrors && start <= segment.high; start += w)
     {
       const int end = std::min(segment.high, start + w - 1);
       sF1 += DeltaE(content.ContentAt((start + end + 1) / 2), average) * segment.Height() * double(end - start + 1);

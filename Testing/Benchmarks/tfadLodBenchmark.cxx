@@ -1,6 +1,7 @@
 // LOD selection benchmark on the paper-sized phantoms (chest 512^3, abdomen 512x512x384) with
 // their example TFs: Fast selection with occlusion at ratio 15 from nothing cached, a
-// viewpoint-only update (with and without the image's frame; HQ's too), and HQ selection. Medians of 5
+// viewpoint-only update (with and without the image's frame; HQ's too), HQ selection, and Fast on
+// the state errors no file holds yet (exact meta-data, docs/Lod.md "Fast's meta-data"). Medians of 5
 // runs (HQ: 3).
 #include "tfadLodSelector.h"
 #include "tfadParallel.h"
@@ -20,6 +21,7 @@ struct LodVolume
   std::string                          name;
   std::shared_ptr<tfad::SidecarReader> reader;
   tfad::TransferFunction               tf;
+  std::vector<tfad::BlockMetadata>     exactMetadata; ///< with the state errors (DescribeBlocksExactly)
 };
 
 LodVolume
@@ -37,7 +39,8 @@ MakeVolume(const std::string & phantomName)
   tfad::CompressVolume(voxels.data(), volume, compression, path);
   LodVolume v{ phantomName, std::make_shared<tfad::SidecarReader>(path),
                tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/" +
-                                            phantomName + ".json") };
+                                            phantomName + ".json"),
+               tfad::DescribeBlocksExactly(voxels.data(), volume, compression) };
   std::filesystem::remove(path); // the open reader keeps the data
   return v;
 }
@@ -53,14 +56,14 @@ Request(const LodVolume & v, tfad::LodScheme scheme)
   return request;
 }
 
-/** A selection with nothing cached: every stage runs. */
+/** A selection with nothing cached: every stage runs; `exact`: on the exact meta-data. */
 void
-FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme scheme)
+FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme scheme, bool exact)
 {
   tfad::SelectionOutcome outcome;
   for (auto _ : state)
   {
-    tfad::LodSelector selector(*v->reader);
+    tfad::LodSelector selector = exact ? tfad::LodSelector(*v->reader, v->exactMetadata) : tfad::LodSelector(*v->reader);
     outcome = selector.Select(Request(*v, scheme));
   }
   state.counters["ratio"] = outcome.achievedRatio;
@@ -100,9 +103,12 @@ main(int argc, char ** argv)
   static const std::vector<LodVolume> volumes{ MakeVolume("chest"), MakeVolume("abdomen") };
   for (const LodVolume & v : volumes)
   {
-    benchmark::RegisterBenchmark(("lod_fast_occlusion_ratio15/" + v.name).c_str(), FromScratch, &v,
-                                 tfad::LodScheme::Fast)
-      ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    for (const bool exact : { false, true })
+    {
+      benchmark::RegisterBenchmark(((exact ? "lod_fast_state_errors_ratio15/" : "lod_fast_occlusion_ratio15/") + v.name).c_str(),
+                                   FromScratch, &v, tfad::LodScheme::Fast, exact)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(5)->ReportAggregatesOnly(true);
+    }
     for (const bool framed : { false, true })
     {
       benchmark::RegisterBenchmark(((framed ? "lod_viewpoint_update_framed/" : "lod_viewpoint_update/") + v.name).c_str(),
@@ -112,7 +118,7 @@ main(int argc, char ** argv)
     benchmark::RegisterBenchmark(("lod_hq_viewpoint_update/" + v.name).c_str(), ViewpointUpdate, &v,
                                  tfad::LodScheme::HighQuality, false)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3)->ReportAggregatesOnly(true);
-    benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), FromScratch, &v, tfad::LodScheme::HighQuality)
+    benchmark::RegisterBenchmark(("lod_hq_ratio15/" + v.name).c_str(), FromScratch, &v, tfad::LodScheme::HighQuality, false)
       ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
   }
   benchmark::RunSpecifiedBenchmarks();

@@ -42,6 +42,9 @@ public:
   /** The content table interpolated linearly between whole stored values: a fractional value
    *  at the cost of two lookups (Fast's estimates; ContentAtValue converts the colour). */
   Luv         ContentNear(double stored) const;
+  /** out[i] = tfad::DeltaE(ContentNear(a[i]), ContentNear(b[i])) for i < count, the same
+   *  doubles, in vector registers: Fast's estimate from the state errors takes it per sample. */
+  void        DeltaENear(const double * a, const double * b, std::size_t count, double * out) const;
   /** The content of a fractional stored value (the TF interpolated, then converted). */
   Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */
@@ -69,7 +72,7 @@ private:
   int                        m_High;
   std::vector<ColorOpacity>  m_Samples;
   std::vector<Luv>           m_Luv;
-  std::array<std::vector<double>, 3> m_LuvPlanes; ///< m_Luv's L*, u* and v*, each apart, for DeltaEAt
+  std::array<std::vector<double>, 3> m_LuvPlanes; ///< m_Luv's L*, u* and v*, each apart and High()'s twice, for DeltaEAt and DeltaENear
   std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
   std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
   std::vector<int>           m_OpaqueAtOrAbove; ///< the lowest opaque value at or above each entry; High()+1 if none

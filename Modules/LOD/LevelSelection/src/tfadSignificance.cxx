@@ -54,8 +54,8 @@ ExponentialRateOfMean(double mean)
  *  meta-data"). */
 struct SegmentSamples
 {
-  std::array<double, 10> at{};
-  std::array<double, 10> weight{};
+  std::array<double, 10> at;     ///< [0, count) set
+  std::array<double, 10> weight; ///< [0, count) set
   std::size_t            count = 0;
 };
 
@@ -85,54 +85,128 @@ SamplesOf(const HistogramSegment & segment, double centroid)
   return samples;
 }
 
-/** Fast's own term from the state errors: each segment's voxels where SamplesOf puts them, each
- *  state's values at those plus the mean of its error in the segment's group, plus and minus
- *  the error's spread; L1 at the block's average. */
-Significance
-OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content)
+/** The pairs of values whose ΔE OwnFromStateErrors sums, state by state (state n's are
+ *  [start[n], start[n + 1])), with their weights: at most ten samples of each segment, at L1
+ *  one pair and at every profiled state two. */
+struct StatePairs
 {
-  Significance s{};
-  const Luv    average = content.ContentNear(m.average);
+  static constexpr std::size_t kCapacity = BlockMetadata::kSegments * 10 * (1 + 2 * BlockMetadata::kProfiledStates);
+  std::array<double, kCapacity>           exact, read, weight;
+  std::array<std::size_t, kFullState + 1> start{};
+  std::size_t                             count = 0;
+
+  void Add(double at, double value, double w)
+  {
+    exact[count] = at;
+    read[count] = value;
+    weight[count++] = w;
+  }
+};
+
+/** Which states' pairs of each segment count: a state whose values, and the segment's, all lie
+ *  where the TF does not change adds exactly 0 (its table entries are equal). ContentNear(x)
+ *  reads the entries floor(x) and floor(x) + 1; the samples lie within half a value of the
+ *  segment. A segment where even the widest reach does not vary is settled in one test. */
+std::array<std::array<bool, kFullState>, BlockMetadata::kSegments>
+CountedStates(const BlockMetadata & m, const TransferFunctionContent & content)
+{
+  const auto varies = [&](double from, double to) {
+    return content.Classify(int(std::floor(from)), int(std::floor(to)) + 1) == BlockClass::Varying;
+  };
+  const auto reach = [&](std::size_t n, std::size_t group) -> double {
+    return std::abs(m.stateErrors[n - 1].mean[group]) + m.stateErrors[n - 1].spread[group];
+  };
+  std::array<std::array<bool, kFullState>, BlockMetadata::kSegments> counted{};
   for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
     const HistogramSegment & segment = m.segments[k];
-    if (segment.count == 0)
+    const std::size_t        group = BlockMetadata::ErrorGroupOf(k);
+    const double             low = segment.low - 0.5, high = segment.high + 0.5;
+    double                   widest = 0;
+    for (std::size_t n = 1; n < kFullState; ++n)
+    {
+      widest = std::max(widest, reach(n, group));
+    }
+    counted[k][0] = segment.count > 0 && varies(std::min<double>(low, m.average), std::max<double>(high, m.average));
+    if (segment.count == 0 || !varies(low - widest, high + widest))
     {
       continue;
     }
-    // A state whose values, and the segment's, all lie where the TF does not change adds
-    // exactly 0 (its table entries are equal): it is left out. ContentNear(x) reads the
-    // entries floor(x) and floor(x) + 1; the samples lie within half a value of the segment.
-    const auto varies = [&](double from, double to) {
-      return content.Classify(int(std::floor(from)), int(std::floor(to)) + 1) == BlockClass::Varying;
-    };
-    const SegmentSamples samples = SamplesOf(segment, m.centroids[k]);
-    const double         count = segment.count;
-    std::array<bool, kFullState> counted{};
-    counted[0] = varies(std::min<double>(segment.low - 0.5, m.average), std::max<double>(segment.high + 0.5, m.average));
     for (std::size_t n = 1; n < kFullState; ++n)
     {
-      const BlockMetadata::StateError & error = m.stateErrors[n - 1];
-      const double reach = std::abs(error.mean[BlockMetadata::ErrorGroupOf(k)]) + error.spread[BlockMetadata::ErrorGroupOf(k)];
-      counted[n] = varies(segment.low - 0.5 - reach, segment.high + 0.5 + reach);
+      counted[k][n] = varies(low - reach(n, group), high + reach(n, group));
     }
-    for (std::size_t i = 0; i < samples.count; ++i)
+  }
+  return counted;
+}
+
+/** The pairs of Fast's own term from the state errors: each segment's voxels where SamplesOf
+ *  puts them, L1 at the block's average, each profiled state at those values plus the mean of
+ *  its error in the segment's group, plus and minus the error's spread; only the states
+ *  CountedStates counts. */
+void
+PairsFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content, StatePairs & pairs)
+{
+  const auto counted = CountedStates(m, content);
+  std::array<SegmentSamples, BlockMetadata::kSegments> samples;
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
+  {
+    const bool any = std::find(counted[k].begin(), counted[k].end(), true) != counted[k].end();
+    if (any)
     {
-      const double at = samples.at[i], weight = count * samples.weight[i];
-      const Luv    exact = content.ContentNear(at);
-      s[0] += counted[0] ? weight * DeltaE(exact, average) : 0.0;
-      for (std::size_t n = 1; n < kFullState; ++n)
+      samples[k] = SamplesOf(m.segments[k], m.centroids[k]);
+    }
+  }
+  for (std::size_t n = 0; n < kFullState; ++n)
+  {
+    pairs.start[n] = pairs.count;
+    for (std::size_t k = 0; k < m.segmentCount; ++k)
+    {
+      const HistogramSegment & segment = m.segments[k];
+      const std::size_t        group = BlockMetadata::ErrorGroupOf(k);
+      const double mean = n == 0 ? 0.0 : m.stateErrors[n - 1].mean[group], deviation = n == 0 ? 0.0 : m.stateErrors[n - 1].spread[group];
+      for (std::size_t i = 0; counted[k][n] && i < samples[k].count; ++i)
       {
-        if (!counted[n])
+        const double at = samples[k].at[i], weight = double(segment.count) * samples[k].weight[i];
+        if (n == 0)
         {
+          pairs.Add(at, m.average, weight);
           continue;
         }
-        const BlockMetadata::StateError & error = m.stateErrors[n - 1];
-        const double mean = error.mean[BlockMetadata::ErrorGroupOf(k)], deviation = error.spread[BlockMetadata::ErrorGroupOf(k)];
-        s[n] += weight * 0.5 *
-                (DeltaE(exact, content.ContentNear(at + mean - deviation)) + DeltaE(exact, content.ContentNear(at + mean + deviation)));
+        pairs.Add(at, at + mean - deviation, 0.5 * weight);
+        pairs.Add(at, at + mean + deviation, 0.5 * weight);
       }
     }
+  }
+  pairs.start[kFullState] = pairs.count;
+}
+
+/** Fast's own term from the state errors: the weighted ΔE of PairsFromStateErrors' pairs. */
+Significance
+OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content)
+{
+  StatePairs pairs;
+  PairsFromStateErrors(m, content, pairs);
+  std::array<double, StatePairs::kCapacity> deltaE;
+  content.DeltaENear(pairs.exact.data(), pairs.read.data(), pairs.count, deltaE.data());
+  Significance s{};
+  for (std::size_t n = 0; n < kFullState; ++n)
+  {
+    // Four partial sums: one chain of additions would wait on each one's latency.
+    std::array<double, 4> sums{};
+    std::size_t           i = pairs.start[n];
+    for (; i + 4 <= pairs.start[n + 1]; i += 4)
+    {
+      for (std::size_t j = 0; j < 4; ++j)
+      {
+        sums[j] += pairs.weight[i + j] * deltaE[i + j];
+      }
+    }
+    for (; i < pairs.start[n + 1]; ++i)
+    {
+      sums[0] += pairs.weight[i] * deltaE[i];
+    }
+    s[n] = (sums[0] + sums[1]) + (sums[2] + sums[3]);
   }
   return s;
 }

@@ -31,6 +31,10 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
     m_OpaqueBefore[n + 1] = m_OpaqueBefore[n] + (c.alpha > 0 ? 1 : 0);
     m_ChangesBefore[n + 1] = m_ChangesBefore[n] + ((n > 0 && !(c == m_Samples[n - 1])) ? 1 : 0);
   }
+  for (auto & plane : m_LuvPlanes)
+  {
+    plane.push_back(plane.back()); // DeltaENear reads the entry after High() with a weight of 0
+  }
   m_OpaqueAtOrAbove.resize(count);
   m_OpaqueAtOrBelow.resize(count);
   for (std::size_t n = 0, k = count - 1; n < count; ++n, --k)
@@ -118,7 +122,40 @@ DeltaEOfPairs(const double * __restrict L, const double * __restrict u, const do
     out[i] = std::sqrt(dL * dL + du * du + dv * dv); // as tfad::DeltaE, in the same order
   }
 }
+
+/** ContentNear of each value in a[] and b[], in the same order of operations. The entry after
+ *  High() repeats it, so a value at High() reads it with a weight of exactly 0, as ContentNear
+ *  reads none. */
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
+DeltaEOfNearPairs(const double * __restrict L, const double * __restrict u, const double * __restrict v, int low,
+                  int high, const double * __restrict a, const double * __restrict b, std::size_t count,
+                  double * __restrict out)
+{
+  // Clamped by selects: std::clamp's references and fmin's NaN rules keep the loop from vectorising.
+  const double lowest = low, highest = high;
+  const auto   clamped = [lowest, highest](double x) {
+    x = x < lowest ? lowest : x;
+    return x > highest ? highest : x;
+  };
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double x = clamped(a[i]), y = clamped(b[i]);
+    const double fx = std::floor(x), fy = std::floor(y);
+    const int    p = int(fx) - low, q = int(fy) - low;
+    const double f = x - fx, g = y - fy;
+    const double dL = (L[p] + f * (L[p + 1] - L[p])) - (L[q] + g * (L[q + 1] - L[q]));
+    const double du = (u[p] + f * (u[p + 1] - u[p])) - (u[q] + g * (u[q + 1] - u[q]));
+    const double dv = (v[p] + f * (v[p + 1] - v[p])) - (v[q] + g * (v[q + 1] - v[q]));
+    out[i] = std::sqrt(dL * dL + du * du + dv * dv);
+  }
+}
 } // namespace
+
+void
+TransferFunctionContent::DeltaENear(const double * a, const double * b, std::size_t count, double * out) const
+{
+  DeltaEOfNearPairs(m_LuvPlanes[0].data(), m_LuvPlanes[1].data(), m_LuvPlanes[2].data(), m_Low, m_High, a, b, count, out);
+}
 
 void
 TransferFunctionContent::DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const

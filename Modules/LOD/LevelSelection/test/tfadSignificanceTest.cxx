@@ -63,6 +63,30 @@ TEST(TransferFunctionContent, ContentNearInterpolatesTheTableLinearly)
   EXPECT_EQ(content.ContentNear(9000).v, content.ContentAt(3071).v);
 }
 
+TEST(TransferFunctionContent, DeltaENearIsTheScalarDeltaEOfContentNear)
+{
+  // A ramp to the table's last entry, so that reading past High() would show.
+  tfad::StoredValueEncoding identity;
+  identity.rescaleIntercept = 0;
+  const tfad::TransferFunctionContent content(tfad::TransferFunction("rising", { { 0, 1, 0.5, 0.2 } }, { { 100, 0 }, { 300, 0.8 } }),
+                                              identity, -1024, 300);
+  std::vector<double> a{ -5000, -1024, -1023.5, 99.75, 150.25, 299.5, 300, 9000, -0.25 };
+  std::vector<double> b{ 300, 299.999, -500, 100.5, -1024, 300, 250.125, 101, 0.25 };
+  for (int n = 0; n < 37; ++n) // an odd count: the loop's scalar tail too
+  {
+    a.push_back(-1100 + 37.25 * n);
+    b.push_back(400 - 19.5 * n);
+  }
+  std::vector<double> out(a.size());
+  content.DeltaENear(a.data(), b.data(), a.size(), out.data());
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    EXPECT_EQ(out[i], tfad::DeltaE(content.ContentNear(a[i]), content.ContentNear(b[i]))) << a[i] << " " << b[i];
+  }
+  EXPECT_GT(out[4], 1.0); // the ramp against transparency
+  EXPECT_EQ(out[2], 0.0); // both transparent
+}
+
 TEST(TransferFunctionContent, StandInIsTheEndNearerToOpacity)
 {
   const tfad::TransferFunctionContent content = EdgeContent(); // opaque from 101 on

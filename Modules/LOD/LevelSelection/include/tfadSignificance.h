@@ -49,7 +49,7 @@ constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.886, 1.36
 
 /** \brief kFastStateCalibration for meta-data with state errors, fitted the same way
  *  (`tfadFastFit --exact-metadata`, docs/Lod.md "Fast's meta-data"). */
-constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.263, 1.148, 1.085, 1.016, 1.025, 1.027, 0.751, 0.736, 1.0 };
+constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.268, 1.150, 1.086, 1.016, 1.025, 1.027, 0.756, 0.751, 1.0 };
 
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *

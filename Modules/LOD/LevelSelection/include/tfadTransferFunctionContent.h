@@ -32,7 +32,16 @@ public:
   TransferFunctionContent(const TransferFunction & tf, const StoredValueEncoding & encoding, int lowStored,
                           int highStored);
 
-  BlockClass Classify(int minimum, int maximum) const;
+  BlockClass Classify(int minimum, int maximum) const // inline: Fast asks it per bin and state
+  {
+    const std::size_t low = Index(minimum), high = Index(maximum);
+    if (m_OpaqueBefore[high + 1] == m_OpaqueBefore[low])
+    {
+      return BlockClass::NoContent;
+    }
+    // Constant when no entry in (low, high] differs from the one before it.
+    return m_ChangesBefore[high + 1] == m_ChangesBefore[low + 1] ? BlockClass::Constant : BlockClass::Varying;
+  }
   /** ΔE between the TF content of two (fractional) stored values. */
   double     DeltaE(double a, double b) const;
   const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
@@ -42,9 +51,11 @@ public:
   /** The content table interpolated linearly between whole stored values: a fractional value
    *  at the cost of two lookups (Fast's estimates; ContentAtValue converts the colour). */
   Luv         ContentNear(double stored) const;
-  /** out[i] = tfad::DeltaE(ContentNear(a[i]), ContentNear(b[i])) for i < count, the same
-   *  doubles, in vector registers: Fast's estimate from the state errors takes it per sample. */
-  void        DeltaENear(const double * a, const double * b, std::size_t count, double * out) const;
+  /** sums[j] += weight[i · width + j] · tfad::DeltaE(ContentNear(exact[i]), ContentNear(read[i · width + j]))
+   *  for i < count and j < width, i rising; each ΔE the same double, in vector registers along
+   *  j: Fast's estimate from the state errors takes it with a row of a sample's states. */
+  void        AddWeightedDeltaENear(const double * exact, std::size_t count, std::size_t width, const double * read,
+                                    const double * weight, double * sums) const;
   /** The content of a fractional stored value (the TF interpolated, then converted). */
   Luv         ContentAtValue(double stored) const;
   /** The TF's opacity per millimetre at a stored value. */

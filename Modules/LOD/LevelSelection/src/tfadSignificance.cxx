@@ -21,11 +21,12 @@ ForValidVoxels(const std::array<std::size_t, 3> & valid, TVisit && visit)
 
 /** θ of the density exp(θ t) on [0, 1] whose mean is `mean` (in (0, 1)): the density of most
  *  entropy with that mean. Its mean 1 / (1 - e^-θ) - 1 / θ rises with θ; inverted by a table
- *  over θ = sinh(s), s evenly spaced. */
+ *  over θ = sinh(s), s evenly spaced, searched only between the entries that bound the mean's
+ *  1/1024 of [0, 1] and its neighbours (the same entry as a search of all, in fewer steps). */
 double
 ExponentialRateOfMean(double mean)
 {
-  constexpr std::size_t kEntries = 2049;
+  constexpr std::size_t kEntries = 2049, kBuckets = 1024;
   constexpr double      kLargest = 5000;
   static const auto     table = [] {
     std::array<std::array<double, 2>, kEntries> t{}; // (mean, θ), means rising
@@ -37,7 +38,18 @@ ExponentialRateOfMean(double mean)
     }
     return t;
   }();
-  const auto upper = std::lower_bound(table.begin(), table.end(), mean, [](const auto & e, double m) { return e[0] < m; });
+  const auto below = [](const auto & e, double m) { return e[0] < m; };
+  static const auto firstAtOrAbove = [&] { // of each bucket's lower end, and 1's
+    std::array<std::size_t, kBuckets + 1> first{};
+    for (std::size_t j = 0; j <= kBuckets; ++j)
+    {
+      first[j] = std::size_t(std::lower_bound(table.begin(), table.end(), double(j) / kBuckets, below) - table.begin());
+    }
+    return first;
+  }();
+  const std::size_t bucket = std::min(kBuckets - 1, std::size_t(std::clamp(mean, 0.0, 1.0) * kBuckets));
+  const auto        upper = std::lower_bound(table.begin() + firstAtOrAbove[bucket == 0 ? 0 : bucket - 1],
+                                             table.begin() + firstAtOrAbove[std::min(kBuckets, bucket + 2)], mean, below);
   if (upper == table.begin() || upper == table.end())
   {
     return upper == table.begin() ? table.front()[1] : table.back()[1];
@@ -47,16 +59,17 @@ ExponentialRateOfMean(double mean)
   return t0 + (t1 - t0) * (mean - m0) / (m1 - m0);
 }
 
-/** Where a segment's voxels lie, for Fast: up to ten values evenly over the segment with
+/** Where a segment's voxels lie, for Fast: up to five values evenly over the segment with
  *  weights that sum to 1. Three quarters of the weight follow the density of most entropy whose
  *  mean is the centroid, a quarter is even (kUniformShare): a bin often holds two tissues, and
  *  the few voxels of one beyond a TF edge are what the TF shows (docs/Lod.md, "Fast's
  *  meta-data"). */
 struct SegmentSamples
 {
-  std::array<double, 10> at;     ///< [0, count) set
-  std::array<double, 10> weight; ///< [0, count) set
-  std::size_t            count = 0;
+  static constexpr std::size_t kMost = 5; // as good as 10 (docs/Lod.md, "Fast's meta-data"), in half the time
+  std::array<double, kMost> at;     ///< [0, count) set
+  std::array<double, kMost> weight; ///< [0, count) set
+  std::size_t               count = 0;
 };
 
 constexpr double kUniformShare = 0.25; // measured against 0 (docs/Lod.md); not tuned further
@@ -68,7 +81,7 @@ SamplesOf(const HistogramSegment & segment, double centroid)
   const double   mean = std::clamp((centroid - start) / width, 0.5 / width, 1 - 0.5 / width);
   const double   theta = ExponentialRateOfMean(mean);
   SegmentSamples samples;
-  samples.count = std::clamp<std::size_t>(std::size_t(std::ceil(width / BlockMetadata::kSegmentWidth)), 1, 10);
+  samples.count = std::clamp<std::size_t>(std::size_t(std::ceil(width / BlockMetadata::kSegmentWidth)), 1, SegmentSamples::kMost);
   const double heaviest = theta > 0 ? 1.0 : 0.0; // exp(θ (t - heaviest)) <= 1: no overflow
   double       total = 0;
   for (std::size_t i = 0; i < samples.count; ++i)
@@ -85,25 +98,7 @@ SamplesOf(const HistogramSegment & segment, double centroid)
   return samples;
 }
 
-/** The pairs of values whose ΔE OwnFromStateErrors sums, state by state (state n's are
- *  [start[n], start[n + 1])), with their weights: at most ten samples of each segment, at L1
- *  one pair and at every profiled state two. */
-struct StatePairs
-{
-  static constexpr std::size_t kCapacity = BlockMetadata::kSegments * 10 * (1 + 2 * BlockMetadata::kProfiledStates);
-  std::array<double, kCapacity>           exact, read, weight;
-  std::array<std::size_t, kFullState + 1> start{};
-  std::size_t                             count = 0;
-
-  void Add(double at, double value, double w)
-  {
-    exact[count] = at;
-    read[count] = value;
-    weight[count++] = w;
-  }
-};
-
-/** Which states' pairs of each segment count: a state whose values, and the segment's, all lie
+/** Which states of each segment count: a state whose values, and the segment's, all lie
  *  where the TF does not change adds exactly 0 (its table entries are equal). ContentNear(x)
  *  reads the entries floor(x) and floor(x) + 1; the samples lie within half a value of the
  *  segment. A segment where even the widest reach does not vary is settled in one test. */
@@ -140,73 +135,53 @@ CountedStates(const BlockMetadata & m, const TransferFunctionContent & content)
   return counted;
 }
 
-/** The pairs of Fast's own term from the state errors: each segment's voxels where SamplesOf
- *  puts them, L1 at the block's average, each profiled state at those values plus the mean of
- *  its error in the segment's group, plus and minus the error's spread; only the states
- *  CountedStates counts. */
-void
-PairsFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content, StatePairs & pairs)
-{
-  const auto counted = CountedStates(m, content);
-  std::array<SegmentSamples, BlockMetadata::kSegments> samples;
-  for (std::size_t k = 0; k < m.segmentCount; ++k)
-  {
-    const bool any = std::find(counted[k].begin(), counted[k].end(), true) != counted[k].end();
-    if (any)
-    {
-      samples[k] = SamplesOf(m.segments[k], m.centroids[k]);
-    }
-  }
-  for (std::size_t n = 0; n < kFullState; ++n)
-  {
-    pairs.start[n] = pairs.count;
-    for (std::size_t k = 0; k < m.segmentCount; ++k)
-    {
-      const HistogramSegment & segment = m.segments[k];
-      const std::size_t        group = BlockMetadata::ErrorGroupOf(k);
-      const double mean = n == 0 ? 0.0 : m.stateErrors[n - 1].mean[group], deviation = n == 0 ? 0.0 : m.stateErrors[n - 1].spread[group];
-      for (std::size_t i = 0; counted[k][n] && i < samples[k].count; ++i)
-      {
-        const double at = samples[k].at[i], weight = double(segment.count) * samples[k].weight[i];
-        if (n == 0)
-        {
-          pairs.Add(at, m.average, weight);
-          continue;
-        }
-        pairs.Add(at, at + mean - deviation, 0.5 * weight);
-        pairs.Add(at, at + mean + deviation, 0.5 * weight);
-      }
-    }
-  }
-  pairs.start[kFullState] = pairs.count;
-}
-
-/** Fast's own term from the state errors: the weighted ΔE of PairsFromStateErrors' pairs. */
+/** Fast's own term from the state errors, sample by sample in slots: each segment's voxels
+ *  where SamplesOf puts them; slot 0 reads L1 (the block's average), slots 2n - 1 and 2n the
+ *  profiled state n at those values plus the mean of its error in the segment's group, minus
+ *  and plus the error's spread (half the weight each); slot 15 is padding. A state
+ *  CountedStates does not count has the weight 0. */
 Significance
 OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & content)
 {
-  StatePairs pairs;
-  PairsFromStateErrors(m, content, pairs);
-  std::array<double, StatePairs::kCapacity> deltaE;
-  content.DeltaENear(pairs.exact.data(), pairs.read.data(), pairs.count, deltaE.data());
-  Significance s{};
-  for (std::size_t n = 0; n < kFullState; ++n)
+  constexpr std::size_t kSlots = 16, kMostSamples = BlockMetadata::kSegments * SegmentSamples::kMost;
+  static_assert(1 + 2 * BlockMetadata::kProfiledStates < kSlots);
+  const auto                            counted = CountedStates(m, content);
+  std::array<double, kMostSamples>      exact;
+  std::array<double, kMostSamples * kSlots> read, weight;
+  std::size_t                           count = 0;
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
-    // Four partial sums: one chain of additions would wait on each one's latency.
-    std::array<double, 4> sums{};
-    std::size_t           i = pairs.start[n];
-    for (; i + 4 <= pairs.start[n + 1]; i += 4)
+    if (std::find(counted[k].begin(), counted[k].end(), true) == counted[k].end())
     {
-      for (std::size_t j = 0; j < 4; ++j)
+      continue;
+    }
+    const SegmentSamples samples = SamplesOf(m.segments[k], m.centroids[k]);
+    const std::size_t    group = BlockMetadata::ErrorGroupOf(k);
+    for (std::size_t i = 0; i < samples.count; ++i, ++count)
+    {
+      const double at = samples.at[i], w = double(m.segments[k].count) * samples.weight[i];
+      double *     r = &read[count * kSlots], * v = &weight[count * kSlots];
+      exact[count] = at;
+      r[0] = m.average;
+      v[0] = counted[k][0] ? w : 0.0;
+      for (std::size_t n = 1; n < kFullState; ++n)
       {
-        sums[j] += pairs.weight[i + j] * deltaE[i + j];
+        const BlockMetadata::StateError & e = m.stateErrors[n - 1];
+        r[2 * n - 1] = at + e.mean[group] - e.spread[group];
+        r[2 * n] = at + e.mean[group] + e.spread[group];
+        v[2 * n - 1] = v[2 * n] = counted[k][n] ? 0.5 * w : 0.0;
       }
+      r[kSlots - 1] = at;
+      v[kSlots - 1] = 0;
     }
-    for (; i < pairs.start[n + 1]; ++i)
-    {
-      sums[0] += pairs.weight[i] * deltaE[i];
-    }
-    s[n] = (sums[0] + sums[1]) + (sums[2] + sums[3]);
+  }
+  std::array<double, kSlots> sums{};
+  content.AddWeightedDeltaENear(exact.data(), count, kSlots, read.data(), weight.data(), sums.data());
+  Significance s{};
+  s[0] = sums[0];
+  for (std::size_t n = 1; n < kFullState; ++n)
+  {
+    s[n] = sums[2 * n - 1] + sums[2 * n];
   }
   return s;
 }

@@ -57,18 +57,6 @@ TransferFunctionContent::StandIn(int minimum, int maximum) const
 }
 
 
-BlockClass
-TransferFunctionContent::Classify(int minimum, int maximum) const
-{
-  const std::size_t low = Index(minimum), high = Index(maximum);
-  if (m_OpaqueBefore[high + 1] == m_OpaqueBefore[low])
-  {
-    return BlockClass::NoContent;
-  }
-  // Constant when no entry in (low, high] differs from the one before it.
-  return m_ChangesBefore[high + 1] == m_ChangesBefore[low + 1] ? BlockClass::Constant : BlockClass::Varying;
-}
-
 std::pair<int, double>
 TransferFunctionContent::Between(double stored) const
 {
@@ -123,38 +111,51 @@ DeltaEOfPairs(const double * __restrict L, const double * __restrict u, const do
   }
 }
 
-/** ContentNear of each value in a[] and b[], in the same order of operations. The entry after
+/** ContentNear's interpolation of the planes, in its order of operations. The entry after
  *  High() repeats it, so a value at High() reads it with a weight of exactly 0, as ContentNear
- *  reads none. */
-__attribute__((target_clones("avx512f", "avx2", "default"))) void
-DeltaEOfNearPairs(const double * __restrict L, const double * __restrict u, const double * __restrict v, int low,
-                  int high, const double * __restrict a, const double * __restrict b, std::size_t count,
-                  double * __restrict out)
+ *  reads none. Clamped by selects: std::clamp's references and fmin's NaN rules keep the loops
+ *  from vectorising. */
+struct NearPlanes
 {
-  // Clamped by selects: std::clamp's references and fmin's NaN rules keep the loop from vectorising.
-  const double lowest = low, highest = high;
-  const auto   clamped = [lowest, highest](double x) {
-    x = x < lowest ? lowest : x;
-    return x > highest ? highest : x;
-  };
+  const double * __restrict L;
+  const double * __restrict u;
+  const double * __restrict v;
+  double lowest, highest;
+
+  Luv operator()(double value) const
+  {
+    value = value < lowest ? lowest : value;
+    value = value > highest ? highest : value;
+    const double whole = std::floor(value), f = value - whole;
+    const int    p = int(whole - lowest);
+    return { L[p] + f * (L[p + 1] - L[p]), u[p] + f * (u[p + 1] - u[p]), v[p] + f * (v[p + 1] - v[p]) };
+  }
+};
+
+__attribute__((target_clones("avx512f", "avx2", "default"))) void
+AddWeightedDeltaEOfNear(const NearPlanes near, const double * __restrict exact, std::size_t count, std::size_t width,
+                        const double * __restrict read, const double * __restrict weight, double * __restrict sums)
+{
   for (std::size_t i = 0; i < count; ++i)
   {
-    const double x = clamped(a[i]), y = clamped(b[i]);
-    const double fx = std::floor(x), fy = std::floor(y);
-    const int    p = int(fx) - low, q = int(fy) - low;
-    const double f = x - fx, g = y - fy;
-    const double dL = (L[p] + f * (L[p + 1] - L[p])) - (L[q] + g * (L[q + 1] - L[q]));
-    const double du = (u[p] + f * (u[p + 1] - u[p])) - (u[q] + g * (u[q + 1] - u[q]));
-    const double dv = (v[p] + f * (v[p + 1] - v[p])) - (v[q] + g * (v[q + 1] - v[q]));
-    out[i] = std::sqrt(dL * dL + du * du + dv * dv);
+    const Luv      e = near(exact[i]);
+    const double * r = read + i * width, * w = weight + i * width;
+    for (std::size_t j = 0; j < width; ++j)
+    {
+      const Luv    c = near(r[j]);
+      const double dL = e.L - c.L, du = e.u - c.u, dv = e.v - c.v;
+      sums[j] += w[j] * std::sqrt(dL * dL + du * du + dv * dv); // as tfad::DeltaE, in the same order
+    }
   }
 }
 } // namespace
 
 void
-TransferFunctionContent::DeltaENear(const double * a, const double * b, std::size_t count, double * out) const
+TransferFunctionContent::AddWeightedDeltaENear(const double * exact, std::size_t count, std::size_t width,
+                                               const double * read, const double * weight, double * sums) const
 {
-  DeltaEOfNearPairs(m_LuvPlanes[0].data(), m_LuvPlanes[1].data(), m_LuvPlanes[2].data(), m_Low, m_High, a, b, count, out);
+  const NearPlanes near{ m_LuvPlanes[0].data(), m_LuvPlanes[1].data(), m_LuvPlanes[2].data(), double(m_Low), double(m_High) };
+  AddWeightedDeltaEOfNear(near, exact, count, width, read, weight, sums);
 }
 
 void

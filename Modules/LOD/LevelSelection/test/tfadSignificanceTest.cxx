@@ -63,28 +63,40 @@ TEST(TransferFunctionContent, ContentNearInterpolatesTheTableLinearly)
   EXPECT_EQ(content.ContentNear(9000).v, content.ContentAt(3071).v);
 }
 
-TEST(TransferFunctionContent, DeltaENearIsTheScalarDeltaEOfContentNear)
+TEST(TransferFunctionContent, AddWeightedDeltaENearSumsTheScalarDeltaEOfContentNear)
 {
   // A ramp to the table's last entry, so that reading past High() would show.
   tfad::StoredValueEncoding identity;
   identity.rescaleIntercept = 0;
   const tfad::TransferFunctionContent content(tfad::TransferFunction("rising", { { 0, 1, 0.5, 0.2 } }, { { 100, 0 }, { 300, 0.8 } }),
                                               identity, -1024, 300);
-  std::vector<double> a{ -5000, -1024, -1023.5, 99.75, 150.25, 299.5, 300, 9000, -0.25 };
-  std::vector<double> b{ 300, 299.999, -500, 100.5, -1024, 300, 250.125, 101, 0.25 };
-  for (int n = 0; n < 37; ++n) // an odd count: the loop's scalar tail too
+  const std::vector<double> exact{ -5000, 150.25, 299.5, 9000 };
+  constexpr std::size_t     kWidth = 11; // odd: the vector loop's tail too
+  std::vector<double>       read, weight;
+  for (std::size_t i = 0; i < exact.size(); ++i)
   {
-    a.push_back(-1100 + 37.25 * n);
-    b.push_back(400 - 19.5 * n);
+    for (std::size_t j = 0; j < kWidth; ++j)
+    {
+      const std::vector<double> values{ -5000, -1024, -1023.5, 99.75, 150.25, 299.5, 300, 9000, -0.25, 250.125, 101 };
+      read.push_back(values[j] + 0.5 * double(i));
+      weight.push_back(j == 3 ? 0.0 : 1.0 + double(i) + 0.25 * double(j));
+    }
   }
-  std::vector<double> out(a.size());
-  content.DeltaENear(a.data(), b.data(), a.size(), out.data());
-  for (std::size_t i = 0; i < a.size(); ++i)
+  std::vector<double> sums(kWidth, 1.5), expected(kWidth, 1.5);
+  content.AddWeightedDeltaENear(exact.data(), exact.size(), kWidth, read.data(), weight.data(), sums.data());
+  for (std::size_t i = 0; i < exact.size(); ++i)
   {
-    EXPECT_EQ(out[i], tfad::DeltaE(content.ContentNear(a[i]), content.ContentNear(b[i]))) << a[i] << " " << b[i];
+    for (std::size_t j = 0; j < kWidth; ++j)
+    {
+      expected[j] += weight[i * kWidth + j] * tfad::DeltaE(content.ContentNear(exact[i]), content.ContentNear(read[i * kWidth + j]));
+    }
   }
-  EXPECT_GT(out[4], 1.0); // the ramp against transparency
-  EXPECT_EQ(out[2], 0.0); // both transparent
+  for (std::size_t j = 0; j < kWidth; ++j)
+  {
+    EXPECT_EQ(sums[j], expected[j]) << j;
+  }
+  EXPECT_EQ(sums[3], 1.5);         // weight 0: nothing added
+  EXPECT_GT(sums[0], 1.5 + 100.0); // the ramp's top against transparency, weighted
 }
 
 TEST(TransferFunctionContent, StandInIsTheEndNearerToOpacity)

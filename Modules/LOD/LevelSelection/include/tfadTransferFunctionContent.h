@@ -83,7 +83,7 @@ private:
   int                        m_High;
   std::vector<ColorOpacity>  m_Samples;
   std::vector<Luv>           m_Luv;
-  std::array<std::vector<double>, 3> m_LuvPlanes; ///< m_Luv's L*, u* and v*, each apart and High()'s twice, for DeltaEAt and DeltaENear
+  std::array<std::vector<double>, 3> m_LuvPlanes; ///< m_Luv's L*, u* and v*, each apart and High()'s twice, for DeltaEAt and AddWeightedDeltaENear
   std::vector<std::uint32_t> m_OpaqueBefore;  ///< entries with opacity > 0 before each index
   std::vector<std::uint32_t> m_ChangesBefore; ///< entries differing from their predecessor before each index
   std::vector<int>           m_OpaqueAtOrAbove; ///< the lowest opaque value at or above each entry; High()+1 if none

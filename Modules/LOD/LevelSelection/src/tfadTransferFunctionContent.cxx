@@ -33,7 +33,7 @@ TransferFunctionContent::TransferFunctionContent(const TransferFunction & tf, co
   }
   for (auto & plane : m_LuvPlanes)
   {
-    plane.push_back(plane.back()); // DeltaENear reads the entry after High() with a weight of 0
+    plane.push_back(plane.back()); // AddWeightedDeltaENear reads the entry after High() with a weight of 0
   }
   m_OpaqueAtOrAbove.resize(count);
   m_OpaqueAtOrBelow.resize(count);

@@ -173,7 +173,7 @@ TEST(FastSignificance, SeesAFewVoxelsBeyondATfEdgeInsideABin)
   const auto content = StepContent(1140);
   const auto fast = tfad::FastSignificance(d.metadata[0], content);
   const auto hq = HighQualityOf(d, 0, content);
-  // HQ 1521, Fast 724: a quarter of each segment's voxels is spread evenly over it
+  // HQ 1521, Fast 1460: a quarter of each segment's voxels is spread evenly over it
   // (kUniformShare); with the density of most entropy alone Fast saw 5.
   EXPECT_GT(fast[0], 0.4 * hq[0]);
   EXPECT_LT(fast[0], 2.5 * hq[0]);

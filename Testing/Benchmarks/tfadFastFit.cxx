@@ -8,10 +8,10 @@
 // errors no file holds yet (DescribeBlocksExactly), and the fit is kFastStateErrorCalibration's.
 //
 //   tfadFastFit [--exact-metadata] A.tfad:A-tf.json [B.tfad:B-tf.json ...]
+#include "tfadExactMetadata.h"
 #include "tfadLodSelector.h"
 #include "tfadLodSelectorProbe.h"
 #include "tfadSidecarArgument.h"
-#include "tfadSidecarWriter.h"
 
 #include <cmath>
 #include <iomanip>
@@ -64,19 +64,6 @@ LogRatioOf(const std::vector<tfad::Significance> & fast, const std::vector<tfad:
   return ratio;
 }
 
-/** The meta-data of the whole decoded volume before a file rounds it, with the state errors. */
-std::vector<tfad::BlockMetadata>
-ExactMetadataOf(const tfad::SidecarReader & reader)
-{
-  const tfad::sidecar::Header & header = reader.Header();
-  std::vector<std::int16_t>     voxels(header.geometry.size[0] * header.geometry.size[1] * header.geometry.size[2]);
-  reader.DecodeVolume(tfad::Level::L16, voxels.data());
-  const tfad::VolumeDescription volume{ header.geometry, header.encoding, header.modality, header.seriesInstanceUID, header.resampled, {} };
-  tfad::CompressionOptions      options;
-  options.layerShifts = header.layerShifts;
-  return tfad::DescribeBlocksExactly(voxels.data(), volume, options);
-}
-
 std::string
 StateName(std::size_t n)
 {
@@ -106,7 +93,7 @@ main(int argc, char ** argv)
     for (const auto & [sidecar, tf] : dataSets)
     {
       const tfad::SidecarReader reader(sidecar);
-      tfad::LodSelector         selector = exact ? tfad::LodSelector(reader, ExactMetadataOf(reader)) : tfad::LodSelector(reader);
+      tfad::LodSelector         selector = exact ? tfad::LodSelector(reader, tfad::bench::ExactMetadataOf(reader)) : tfad::LodSelector(reader);
       tfad::SelectionRequest    request;
       request.transferFunction = tfad::TransferFunction::Load(tf);
       request.scheme = tfad::LodScheme::HighQuality;

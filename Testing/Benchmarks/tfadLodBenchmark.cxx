@@ -3,6 +3,7 @@
 // viewpoint-only update (with and without the image's frame; HQ's too), HQ selection, and Fast on
 // the state errors no file holds yet (exact meta-data, docs/Lod.md "Fast's meta-data"). Medians of 5
 // runs (HQ: 3).
+#include "tfadExactMetadata.h"
 #include "tfadLodSelector.h"
 #include "tfadParallel.h"
 #include "tfadPhantomSeriesWriter.h"
@@ -21,7 +22,7 @@ struct LodVolume
   std::string                          name;
   std::shared_ptr<tfad::SidecarReader> reader;
   tfad::TransferFunction               tf;
-  std::vector<tfad::BlockMetadata>     exactMetadata; ///< with the state errors (DescribeBlocksExactly)
+  mutable std::vector<tfad::BlockMetadata> exactMetadata; ///< with the state errors, made when first asked for
 };
 
 LodVolume
@@ -39,8 +40,7 @@ MakeVolume(const std::string & phantomName)
   tfad::CompressVolume(voxels.data(), volume, compression, path);
   LodVolume v{ phantomName, std::make_shared<tfad::SidecarReader>(path),
                tfad::TransferFunction::Load(std::string(TFAD_SOURCE_DIR) + "/ExampleData/TransferFunctions/" +
-                                            phantomName + ".json"),
-               tfad::DescribeBlocksExactly(voxels.data(), volume, compression) };
+                                            phantomName + ".json") };
   std::filesystem::remove(path); // the open reader keeps the data
   return v;
 }
@@ -60,6 +60,10 @@ Request(const LodVolume & v, tfad::LodScheme scheme)
 void
 FromScratch(benchmark::State & state, const LodVolume * v, tfad::LodScheme scheme, bool exact)
 {
+  if (exact && v->exactMetadata.empty())
+  {
+    v->exactMetadata = tfad::bench::ExactMetadataOf(*v->reader);
+  }
   tfad::SelectionOutcome outcome;
   for (auto _ : state)
   {

@@ -144,9 +144,10 @@ private:
   SelectionOutcome Queue(const SelectionRequest & request);
   /** What a selection may read: content, and the apron around it. */
   bool   MayRead(std::size_t block) const;
-  /** Every block a selection may read, decoded at L16 exact, to visit(block, voxels). */
+  /** Every block the TF does not leave transparent (not NoContent), decoded at L16 exact, to
+   *  visit(block, voxels). */
   template <typename TVisit>
-  void   DecodeEveryReadBlock(const TVisit & visit) const;
+  void   DecodeEveryBlockWithContent(const TVisit & visit) const;
 
   const SidecarReader &             m_Reader;
   std::vector<BlockMetadata>        m_OwnMetadata;

@@ -82,13 +82,40 @@ private:
   std::vector<std::uint8_t> m_ByValue;
 };
 
+/** \brief Every voxel's opacity per render step (StepOpacityTable), block after block, kept only
+ *  for the blocks that may hold some.
+ *
+ * A block whose values the TF leaves transparent (BlockClass::NoContent) passes all light: HQ's
+ * rays neither store nor read its voxels, which keeps the memory (and the caches) to the tissue.
+ */
+class StepOpacityVolume
+{
+public:
+  StepOpacityVolume() = default;
+  /** Room for the blocks b with `mayBeOpaque[b]`, their voxels transparent until written. */
+  explicit StepOpacityVolume(const std::vector<bool> & mayBeOpaque);
+
+  bool        Empty() const { return m_SlotOf.empty(); }
+  std::size_t BlockCount() const { return m_SlotOf.size(); }
+  /** Block b's kBlockVoxels opacities, or nullptr where the block is transparent. */
+  std::uint8_t *       Block(std::size_t b) { return m_SlotOf[b] == kTransparent ? nullptr : &m_Voxels[Offset(b)]; }
+  const std::uint8_t * Block(std::size_t b) const { return m_SlotOf[b] == kTransparent ? nullptr : &m_Voxels[Offset(b)]; }
+
+private:
+  static constexpr std::uint32_t kTransparent = ~std::uint32_t(0);
+  std::size_t Offset(std::size_t b) const { return std::size_t(m_SlotOf[b]) * kBlockVoxels; }
+
+  std::vector<std::uint32_t> m_SlotOf; ///< per block: its place in m_Voxels, or kTransparent
+  std::vector<std::uint8_t>  m_Voxels;
+};
+
 /** How far apart HQ's occlusion rays are, in units of the finest voxel spacing. */
 constexpr double kDecodedRaySpacing = 2.0;
 
 /** \brief HQ's occlusion: the light that reaches the decoded voxels, per block.
  *
  * HQ decodes every block it may read (content and apron) at L16 exact; `stepOpacity` holds
- * each voxel's opacity per render step (StepOpacityTable), block after block. Orthographic rays
+ * each voxel's opacity per render step (StepOpacityTable) where it may be opaque. Orthographic rays
  * along `viewDirection`, kDecodedRaySpacing apart in mm, march it at the render step (nearest
  * voxel), and a block's weight is the mean light that reaches its samples, raised to
  * `lightExponent`. Unlike eq. 7's I_in, a block's own opacity lowers it, which over-darkens an
@@ -97,7 +124,7 @@ constexpr double kDecodedRaySpacing = 2.0;
  * keep weight 1. The same weights for any number of threads.
  */
 std::vector<float> DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry,
-                                           const std::vector<std::uint8_t> & stepOpacity,
+                                           const StepOpacityVolume & stepOpacity,
                                            const glm::dvec3 & viewDirection, double lightExponent,
                                            double renderStep, OcclusionWorkspace * workspace = nullptr);
 

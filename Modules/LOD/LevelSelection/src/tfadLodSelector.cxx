@@ -205,7 +205,7 @@ struct LodSelector::Cache
   bool                      hullsChoice = true;
   std::unique_ptr<TransferFunctionContent> content;
   std::vector<BlockOpacity> opacity; ///< Fast's, made when occlusion first needs it
-  std::vector<std::uint8_t> stepOpacity; ///< HQ's, per voxel (StepOpacity), made when occlusion first needs it
+  StepOpacityVolume         stepOpacity; ///< HQ's, per voxel, made when occlusion first needs it
   // Occlusion stage
   std::string        occlusionKey;
   std::vector<float> weights; ///< empty: occlusion off
@@ -277,12 +277,19 @@ namespace
 /** The `auto` rule: occlusion matters once some value of the volume has this opacity per mm. */
 constexpr double kOpaqueAlphaPerMm = 0.25;
 
-/** HQ's voxel opacities for occlusion before any block is decoded: unread blocks are transparent. */
-std::vector<std::uint8_t>
-NoStepOpacity(std::size_t blocks)
+/** HQ's voxel opacities for occlusion before any block is decoded: room for the blocks the TF
+ *  does not leave transparent (NoContent), which are read; the others pass all light. */
+StepOpacityVolume
+NoStepOpacity(const std::vector<BlockClass> & classes)
 {
-  RequireMemory({ blocks, kBlockVoxels }, "HQ's occlusion (one byte per voxel)");
-  return std::vector<std::uint8_t>(blocks * kBlockVoxels, 0);
+  std::vector<bool> mayBeOpaque(classes.size());
+  for (std::size_t b = 0; b < classes.size(); ++b)
+  {
+    mayBeOpaque[b] = classes[b] != BlockClass::NoContent;
+  }
+  RequireMemory({ std::size_t(std::count(mayBeOpaque.begin(), mayBeOpaque.end(), true)), kBlockVoxels },
+                "HQ's occlusion (one byte per voxel)");
+  return StepOpacityVolume(mayBeOpaque);
 }
 
 bool
@@ -309,12 +316,13 @@ LodSelector::MayRead(std::size_t b) const
 
 template <typename TVisit>
 void
-LodSelector::DecodeEveryReadBlock(const TVisit & visit) const
+LodSelector::DecodeEveryBlockWithContent(const TVisit & visit) const
 {
   const std::size_t blocks = m_Metadata->size();
-  m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
+  const auto        withContent = [this](std::size_t b) { return m_Cache->classes[b] != BlockClass::NoContent; };
+  m_Reader.Prefetch(EveryReadBlockWhole(blocks, withContent));
   ParallelFor(0, blocks, [&](std::size_t b) {
-    if (MayRead(b))
+    if (withContent(b))
     {
       std::int16_t exact[kBlockVoxels];
       m_Reader.DecodeBlock(b, Level::L16, exact);
@@ -360,7 +368,7 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   const BlockGrid &               grid = m_Reader.Grid();
   const std::size_t               blocks = m_Metadata->size();
   const bool occlusion = r.scheme == LodScheme::HighQuality && Applies(r.occlusion, content, r.compositing);
-  c.stepOpacity = occlusion ? NoStepOpacity(blocks) : std::vector<std::uint8_t>{};
+  c.stepOpacity = occlusion ? NoStepOpacity(c.classes) : StepOpacityVolume{};
   const StepOpacityTable stepOpacity(content, r.renderStep);
   m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
 
@@ -395,9 +403,9 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       BlockStates states;
       m_Reader.DecodeBlockStates(b, states);
       exact[b] = FacesOf(states[kFullState].data());
-      if (occlusion)
+      if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(b) : nullptr)
       {
-        stepOpacity.Apply(states[kFullState].data(), c.stepOpacity.data() + b * kBlockVoxels);
+        stepOpacity.Apply(states[kFullState].data(), opacity);
       }
       current[i].sums = {};
       AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[i].sums);
@@ -448,7 +456,7 @@ LodSelector::UpdateSignificance(const SelectionRequest & r)
   }
   c.apron = InterpolationApron(m_Reader.Grid(), c.classes);
   c.hulls = {};
-  c.stepOpacity.clear();
+  c.stepOpacity = {};
   if (kind == SignificanceKind::Fast)
   {
     FastSignificanceOfReadBlocks();
@@ -496,13 +504,12 @@ LodSelector::UpdateViewWeights(const SelectionRequest & r, bool needsOcclusion, 
   if (needsOcclusion && SignificanceKindOf(r.scheme) == SignificanceKind::HighQuality)
   {
     // HQ has read every block it may select: its occlusion is the light of their decoded voxels.
-    if (c.stepOpacity.empty())
+    if (c.stepOpacity.Empty())
     {
-      c.stepOpacity = NoStepOpacity(m_Metadata->size());
+      c.stepOpacity = NoStepOpacity(c.classes);
       const StepOpacityTable stepOpacity(*c.content, r.renderStep);
-      DecodeEveryReadBlock([&](std::size_t b, const std::int16_t * exact) {
-        stepOpacity.Apply(exact, c.stepOpacity.data() + b * kBlockVoxels);
-      });
+      DecodeEveryBlockWithContent(
+        [&](std::size_t b, const std::int16_t * exact) { stepOpacity.Apply(exact, c.stepOpacity.Block(b)); });
     }
     c.weights = DecodedOcclusionWeights(m_Reader.Grid(), geometry, c.stepOpacity, direction,
                                         r.occlusionParameters.lightExponent, r.renderStep, &c.occlusionWorkspace);

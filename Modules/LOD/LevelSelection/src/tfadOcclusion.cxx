@@ -211,6 +211,20 @@ StepOpacityTable::Apply(const std::int16_t * voxels, std::uint8_t * opacity) con
   }
 }
 
+StepOpacityVolume::StepOpacityVolume(const std::vector<bool> & mayBeOpaque)
+  : m_SlotOf(mayBeOpaque.size(), kTransparent)
+{
+  std::uint32_t slots = 0;
+  for (std::size_t b = 0; b < mayBeOpaque.size(); ++b)
+  {
+    if (mayBeOpaque[b])
+    {
+      m_SlotOf[b] = slots++;
+    }
+  }
+  m_Voxels.assign(std::size_t(slots) * kBlockVoxels, 0);
+}
+
 namespace
 {
 /** The voxel nearest to a continuous index, clamped into the volume. */
@@ -229,10 +243,130 @@ NearestVoxel(const glm::dvec3 & p, const std::array<std::size_t, 3> & size)
   }
   return voxel;
 }
+
+/** \brief The steps of one of HQ's rays: step n is at start + (first + n step) perMm in
+ *  continuous index, n < Count(), in the voxel nearest to it.
+ *
+ * Where a ray's light does not change (a transparent block, or no light left) it needs only the
+ * number of its steps in the block; StepsInBlock finds it without visiting them.
+ */
+class RaySteps
+{
+public:
+  RaySteps(const glm::dvec3 & start, const glm::dvec3 & perMm, std::pair<double, double> span, double step,
+           const std::array<std::size_t, 3> & size, const std::array<std::size_t, 3> & blockCounts)
+    : m_Start(start)
+    , m_PerMm(perMm)
+    , m_First(std::ceil(span.first / step) * step)
+    , m_Step(step)
+    , m_Size(size)
+    , m_Counts(blockCounts)
+  {
+    // The steps with first + n step < exit; the estimate may be a rounding off.
+    const double estimate = std::ceil((span.second - m_First) / step);
+    m_Count = estimate > 0 ? std::size_t(estimate) : 0;
+    while (m_Count > 0 && T(m_Count - 1) >= span.second)
+      --m_Count;
+    while (T(m_Count) < span.second)
+      ++m_Count;
+  }
+
+  std::size_t                Count() const { return m_Count; }
+  std::array<std::size_t, 3> VoxelAt(std::size_t n) const { return NearestVoxel(m_Start + T(n) * m_PerMm, m_Size); }
+  std::size_t                BlockOf(const std::array<std::size_t, 3> & voxel) const
+  {
+    return ((voxel[2] / kBlockSide) * m_Counts[1] + voxel[1] / kBlockSide) * m_Counts[0] + voxel[0] / kBlockSide;
+  }
+
+  /** How many steps from n on (n included) lie in the block of step n's voxel, `voxel`. */
+  std::size_t StepsInBlock(std::size_t n, const std::array<std::size_t, 3> & voxel) const
+  {
+    // Where the ray crosses a face of the block towards a neighbour: voxels round to nearest,
+    // so the faces lie half a voxel before the next block's first voxel.
+    double leave = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a)
+    {
+      const std::size_t first = voxel[std::size_t(a)] / kBlockSide * kBlockSide;
+      if (m_PerMm[a] > 0 && first + kBlockSide < m_Size[std::size_t(a)])
+        leave = std::min(leave, (double(first + kBlockSide) - 0.5 - m_Start[a]) / m_PerMm[a]);
+      else if (m_PerMm[a] < 0 && first > 0)
+        leave = std::min(leave, (double(first) - 0.5 - m_Start[a]) / m_PerMm[a]);
+    }
+    const double estimate = std::ceil((leave - m_First) / m_Step);
+    std::size_t  end = estimate > double(n) && estimate < double(m_Count) ? std::size_t(estimate) : m_Count;
+    // The estimate may be a rounding off; a ray's blocks follow one another (its voxels are
+    // monotone along each axis), so checking the ends makes it exact.
+    const std::size_t block = BlockOf(voxel);
+    while (end > n + 1 && BlockOf(VoxelAt(end - 1)) != block)
+      --end;
+    while (end < m_Count && BlockOf(VoxelAt(end)) == block)
+      ++end;
+    return end - n;
+  }
+
+private:
+  double T(std::size_t n) const { return m_First + double(n) * m_Step; }
+
+  glm::dvec3                 m_Start, m_PerMm;
+  double                     m_First, m_Step;
+  std::array<std::size_t, 3> m_Size, m_Counts;
+  std::size_t                m_Count = 0;
+};
+/** Adds a ray's light and steps to the blocks it passes (in kLightUnit): each step adds the light
+ *  that reaches it, then the voxel's opacity attenuates it. */
+void
+MarchDecodedRay(const RaySteps & ray, const StepOpacityVolume & stepOpacity, const std::array<double, 256> & passes,
+                std::size_t blocks, std::uint64_t * light, std::uint32_t * steps)
+{
+  double               transmittance = 1;
+  // The block's light and steps are summed here while the ray stays in it, and added to the
+  // shared sums when it leaves: a read-modify-write of memory per step chained step to step.
+  std::size_t          current = blocks;
+  const std::uint8_t * opacity = nullptr; // the current block's, nullptr where transparent
+  std::uint64_t        lightInBlock = 0;
+  std::uint32_t        stepsInBlock = 0;
+  const auto           leave = [&] {
+    if (current != blocks)
+    {
+      light[current] += lightInBlock;
+      steps[current] += stepsInBlock;
+    }
+  };
+  for (std::size_t n = 0; n < ray.Count();)
+  {
+    const std::array<std::size_t, 3> voxel = ray.VoxelAt(n);
+    const std::size_t                block = ray.BlockOf(voxel);
+    if (block != current)
+    {
+      leave();
+      current = block;
+      opacity = stepOpacity.Block(block);
+      lightInBlock = 0;
+      stepsInBlock = 0;
+    }
+    const std::uint64_t stepLight = std::uint64_t(transmittance * kLightUnit);
+    if (transmittance == 0 || !opacity) // the light stays as it is to the block's end
+    {
+      const std::size_t rest = ray.StepsInBlock(n, voxel);
+      lightInBlock += stepLight * rest;
+      stepsInBlock += std::uint32_t(rest);
+      n += rest;
+      continue;
+    }
+    lightInBlock += stepLight;
+    stepsInBlock += 1;
+    const std::size_t inBlock =
+      ((voxel[2] % kBlockSide) * kBlockSide + voxel[1] % kBlockSide) * kBlockSide + voxel[0] % kBlockSide;
+    transmittance *= passes[opacity[inBlock]];
+    transmittance = transmittance < 1e-6 ? 0.0 : transmittance;
+    ++n;
+  }
+  leave();
+}
 } // namespace
 
 std::vector<float>
-DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const std::vector<std::uint8_t> & stepOpacity,
+DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, const StepOpacityVolume & stepOpacity,
                         const glm::dvec3 & viewDirection, double lightExponent, double renderStep,
                         OcclusionWorkspace * workspace)
 {
@@ -266,43 +400,8 @@ DecodedOcclusionWeights(const BlockGrid & grid, const ImageGeometry & geometry, 
                          [&](long row, long column, std::uint64_t * light, std::uint32_t * steps) {
     const glm::dvec3 start = geometry.ContinuousIndex(centre + (double(row) * spacing) * u +
                                                       (double(column) * spacing) * v - radius * viewDirection);
-    const auto [enter, exit] = Crossing(start, perMm, low, high);
-    double transmittance = 1;
-    // The block's light and steps are summed here while the ray stays in it, and added to the
-    // shared sums when it leaves: a read-modify-write of memory per step chained step to step.
-    std::size_t   current = blocks;
-    std::uint64_t lightInBlock = 0;
-    std::uint32_t stepsInBlock = 0;
-    const auto    leave = [&] {
-      if (current != blocks)
-      {
-        light[current] += lightInBlock;
-        steps[current] += stepsInBlock;
-      }
-    };
-    for (double t = std::ceil(enter / renderStep) * renderStep; t < exit; t += renderStep)
-    {
-      const std::array<std::size_t, 3> voxel = NearestVoxel(start + t * perMm, geometry.size);
-      const std::size_t block =
-        ((voxel[2] / kBlockSide) * counts[1] + voxel[1] / kBlockSide) * counts[0] + voxel[0] / kBlockSide;
-      if (block != current)
-      {
-        leave();
-        current = block;
-        lightInBlock = 0;
-        stepsInBlock = 0;
-      }
-      lightInBlock += std::uint64_t(transmittance * kLightUnit);
-      stepsInBlock += 1;
-      if (transmittance > 0)
-      {
-        const std::size_t inBlock =
-          ((voxel[2] % kBlockSide) * kBlockSide + voxel[1] % kBlockSide) * kBlockSide + voxel[0] % kBlockSide;
-        transmittance *= passes[stepOpacity[block * kBlockVoxels + inBlock]];
-        transmittance = transmittance < 1e-6 ? 0.0 : transmittance;
-      }
-    }
-    leave();
+    const RaySteps ray(start, perMm, Crossing(start, perMm, low, high), renderStep, geometry.size, counts);
+    MarchDecodedRay(ray, stepOpacity, passes, blocks, light, steps);
   });
 }
 

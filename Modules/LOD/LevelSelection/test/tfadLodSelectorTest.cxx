@@ -182,12 +182,12 @@ TEST(LodSelector, HQsOcclusionIsTheLightOfTheDecodedVoxels)
 
   const tfad::TransferFunctionContent content(request.transferFunction, reader.Header().encoding, 0, 4095);
   const tfad::StepOpacityTable        stepOpacity(content, request.renderStep);
-  std::vector<std::uint8_t>           opacity(grid.BlockCount() * tfad::kBlockVoxels);
+  tfad::StepOpacityVolume             opacity(std::vector<bool>(grid.BlockCount(), true));
   for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
     std::int16_t voxels[tfad::kBlockVoxels];
     reader.DecodeBlock(b, tfad::Level::L16, voxels);
-    stepOpacity.Apply(voxels, opacity.data() + b * tfad::kBlockVoxels);
+    stepOpacity.Apply(voxels, opacity.Block(b));
   }
   // The weights are those of the decoded voxels (DecodedOcclusionWeights, tested against the
   // light through slabs in tfadOcclusionTest), not eq. 7's estimate from the meta-data (Fast's).
@@ -273,7 +273,8 @@ TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
   request.scheme = tfad::LodScheme::HighQuality;
   request.transferFunction = Bone();
   request.occlusion = tfad::OcclusionMode::On;
-  ::setenv("TFAD_MEMORY_LIMIT", "50K", 1); // the 18 blocks' opacities need 72 KiB
+  // The opacities of the 2 blocks with bone need 8 KiB; the 16 the TF leaves transparent are not stored.
+  ::setenv("TFAD_MEMORY_LIMIT", "6K", 1);
   std::string error;
   try
   {
@@ -284,8 +285,8 @@ TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
     error = e.what();
   }
   ::unsetenv("TFAD_MEMORY_LIMIT");
-  EXPECT_EQ(error, "HQ's occlusion (one byte per voxel) needs 72 KiB (18 x 4096 bytes), more than the memory limit "
-                   "of 50 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
+  EXPECT_EQ(error, "HQ's occlusion (one byte per voxel) needs 8 KiB (2 x 4096 bytes), more than the memory limit "
+                   "of 6 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume
   EXPECT_NO_THROW(selector.Select(request));
 }

@@ -96,14 +96,16 @@ TEST(Occlusion, HQsWeightIsTheMeanLightOfTheDecodedSamples)
   tfad::ImageGeometry                 geometry;
   geometry.size = { 16, 16, 48 };
   const tfad::BlockGrid     grid(geometry.size);
-  std::vector<std::uint8_t> opacity(3 * tfad::kBlockVoxels);
+  // The clear blocks in front and behind are transparent: not stored.
+  tfad::StepOpacityVolume         opacity({ false, true, false });
   const std::vector<std::int16_t> clear(tfad::kBlockVoxels, 50), tissue(tfad::kBlockVoxels, 500);
-  const tfad::StepOpacityTable perMm(content, 1.0);
-  perMm.Apply(clear.data(), opacity.data());
-  perMm.Apply(tissue.data(), opacity.data() + tfad::kBlockVoxels);
-  perMm.Apply(clear.data(), opacity.data() + 2 * tfad::kBlockVoxels);
-  EXPECT_EQ(opacity[0], 0);
-  EXPECT_EQ(opacity[tfad::kBlockVoxels], 51); // 0.2 of 255
+  const tfad::StepOpacityTable    perMm(content, 1.0);
+  std::vector<std::uint8_t>       clearOpacity(tfad::kBlockVoxels);
+  perMm.Apply(clear.data(), clearOpacity.data());
+  EXPECT_EQ(clearOpacity[0], 0);
+  EXPECT_EQ(opacity.Block(0), nullptr);
+  perMm.Apply(tissue.data(), opacity.Block(1));
+  EXPECT_EQ(opacity.Block(1)[0], 51); // 0.2 of 255
   std::vector<std::uint8_t> halfStep(tfad::kBlockVoxels);
   tfad::StepOpacityTable(content, 0.5).Apply(tissue.data(), halfStep.data());
   EXPECT_EQ(halfStep[0], 27); // 1 - 0.8^0.5 = 0.1056 of 255
@@ -121,22 +123,36 @@ TEST(Occlusion, HQsWeightIsTheMeanLightOfTheDecodedSamples)
   EXPECT_NEAR(back[0], behind, 1e-6);
 }
 
-TEST(Occlusion, HQsWeightsAreTheSameForAnyThreadCount)
+TEST(Occlusion, HQsWeightsAreTheSameForAnyThreadCountAndWithTransparentBlocksStored)
 {
   tfad::ImageGeometry geometry;
   geometry.size = { 64, 48, 40 };
   geometry.spacing = { 0.7, 0.7, 2.5 };
-  const tfad::BlockGrid     grid(geometry.size);
-  std::vector<std::uint8_t> opacity(grid.BlockCount() * tfad::kBlockVoxels);
-  for (std::size_t v = 0; v < opacity.size(); ++v)
+  const tfad::BlockGrid grid(geometry.size);
+  // Every block whose pattern gives 0 is transparent, in `opacity` not stored, in `stored` kept.
+  const auto        opacityOf = [](std::size_t b, std::size_t v) { return std::uint8_t((b * 37 % 11) * (v * 7 % 5) * 4); };
+  std::vector<bool> mayBeOpaque(grid.BlockCount());
+  for (std::size_t b = 0; b < grid.BlockCount(); ++b)
   {
-    opacity[v] = std::uint8_t(((v / 4096) * 37 % 11) * (v * 7 % 5) * 4);
+    mayBeOpaque[b] = opacityOf(b, 1) != 0;
   }
+  tfad::StepOpacityVolume opacity(mayBeOpaque), stored(std::vector<bool>(grid.BlockCount(), true));
+  for (std::size_t b = 0; b < grid.BlockCount(); ++b)
+    for (std::size_t v = 0; v < tfad::kBlockVoxels; ++v)
+    {
+      stored.Block(b)[v] = opacityOf(b, v);
+      if (mayBeOpaque[b])
+      {
+        opacity.Block(b)[v] = opacityOf(b, v);
+      }
+    }
+  ASSERT_EQ(std::count(mayBeOpaque.begin(), mayBeOpaque.end(), false), 4); // blocks 0, 11, 22 and 33
   const glm::dvec3   view = glm::normalize(glm::dvec3{ 0.3, 0.8, -0.5 });
   std::vector<float> reference;
   {
     const tfad::test::ThreadCountScope scope(1);
     reference = tfad::DecodedOcclusionWeights(grid, geometry, opacity, view, 0.5, 0.5);
+    EXPECT_EQ(tfad::DecodedOcclusionWeights(grid, geometry, stored, view, 0.5, 0.5), reference);
   }
   EXPECT_LT(*std::min_element(reference.begin(), reference.end()), 0.5f);
   for (unsigned threads : { 2u, 3u, 8u })

@@ -145,13 +145,14 @@ private:
                        std::size_t precision, BlockCoefficients & coefficients) const;
   /** Undoes the file's quantisation up to a level; CodecError for a coefficient out of range. */
   void Dequantized(BlockCoefficients & coefficients, std::size_t block, Level level) const;
+  [[noreturn]] void ThrowBeyondTheCodersRange(std::size_t block) const;
   /** Decodes a block's segments, already in memory, into (dequantised) coefficients. */
   void DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                           std::size_t precision, BlockCoefficients & coefficients) const;
   /** Reads and decodes one block's coefficients; returns the bytes read. */
   std::uint64_t ReadCoefficients(std::size_t block, Level level, std::size_t precision,
                                  BlockCoefficients & coefficients) const;
-  /** Inverse transform at `level` (coefficients beyond it are zeroed) into clamped stored values. */
+  /** Inverse transform at `level` (coefficients beyond it taken as zero) into clamped stored values. */
   static void Reconstruct(BlockCoefficients & coefficients, Level level, std::int16_t * out);
 
   std::unique_ptr<ByteSource>  m_Source;

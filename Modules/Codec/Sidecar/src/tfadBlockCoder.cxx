@@ -3,6 +3,7 @@
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 
@@ -199,11 +200,39 @@ ApplyPrecision(BlockCoefficients & block, const LayerShifts & shifts, Level leve
   for (std::size_t part = 3; part < PartCount(level); ++part)
   {
     const unsigned shift = ShiftAfter(shifts, part, precision);
+    if (shift == 0)
+    {
+      continue; // held exactly: nothing to take away
+    }
     for (std::uint16_t position : wavelet::PartScan(part))
     {
       block[position] = FromLayer(coefficients::Shifted(block[position], shift), shift);
     }
   }
+}
+
+bool
+ReconstructState(const BlockCoefficients & quantized, const std::array<std::uint16_t, kReadLevelCount> & steps,
+                 const LayerShifts & shifts, BlockState state, std::int16_t * out)
+{
+  // Only the side^3 corner is copied: nothing after reads beyond it.
+  BlockCoefficients coefficients;
+  const std::size_t side = Side(state.level);
+  for (std::size_t z = 0; z < side; ++z)
+    for (std::size_t y = 0; y < side; ++y)
+    {
+      const std::size_t row = (z * kBlockSide + y) * kBlockSide;
+      std::copy(quantized.begin() + std::ptrdiff_t(row), quantized.begin() + std::ptrdiff_t(row + side),
+                coefficients.begin() + std::ptrdiff_t(row));
+    }
+  ApplyPrecision(coefficients, shifts, state.level, state.precision);
+  const bool inRange = Dequantize(coefficients, steps, PartIndex(state.level));
+  wavelet::Inverse53(coefficients.data(), state.level);
+  for (std::size_t n = 0; n < kBlockVoxels; ++n)
+  {
+    out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));
+  }
+  return inRange;
 }
 
 namespace

@@ -56,6 +56,13 @@ void Quantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLe
  *  if a coefficient would leave the coder's range. */
 bool Dequantize(BlockCoefficients & block, const std::array<std::uint16_t, kReadLevelCount> & steps, std::size_t lastPart);
 
+/** \brief The stored values of a block at a read state, from its quantised coefficients at L16
+ *  exact (as DecodeSegments gives them): the state's precision applied, dequantised, inverse
+ *  transformed and clamped. Reads only the coefficients up to the state's level. False, for
+ *  corrupt data, if Dequantize fails (`out` is then written all the same). */
+bool ReconstructState(const BlockCoefficients & quantized, const std::array<std::uint16_t, kReadLevelCount> & steps,
+                      const LayerShifts & shifts, BlockState state, std::int16_t * out);
+
 /** Adds the symbols of a block's segments to the histograms (quantised coefficients in). */
 void CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentHistograms & histograms);
 

@@ -341,9 +341,15 @@ SidecarReader::Dequantized(BlockCoefficients & coefficients, std::size_t block, 
 {
   if (!Dequantize(coefficients, m_Header.quantization, PartIndex(level)))
   {
-    throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
-                     "block " + std::to_string(block) + ": a coefficient beyond the coder's range");
+    ThrowBeyondTheCodersRange(block);
   }
+}
+
+void
+SidecarReader::ThrowBeyondTheCodersRange(std::size_t block) const
+{
+  throw CodecError(CodecErrorCode::Corrupt, m_Path, "data",
+                   "block " + std::to_string(block) + ": a coefficient beyond the coder's range");
 }
 
 void
@@ -394,11 +400,10 @@ SidecarReader::DecodeBlockStates(std::size_t block,
   DecodeQuantized(buffer.data(), placement, block, Level::L16, kExactPrecision, all);
   for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
-    const BlockState  state = kReadStates[n];
-    BlockCoefficients coefficients = all; // Reconstruct zeroes what lies beyond the level
-    ApplyPrecision(coefficients, m_Header.layerShifts, state.level, state.precision);
-    Dequantized(coefficients, block, state.level);
-    Reconstruct(coefficients, state.level, out[n].data());
+    if (!ReconstructState(all, m_Header.quantization, m_Header.layerShifts, kReadStates[n], out[n].data()))
+    {
+      ThrowBeyondTheCodersRange(block);
+    }
   }
 }
 

@@ -33,21 +33,6 @@ StepsOf(const CompressionOptions & options)
   return { 1, q[0], q[1], q[2], q[3] };
 }
 
-/** The stored values of the block at a read state, made from its quantised coefficients. */
-void
-ReconstructState(const BlockCoefficients & quantized, const QuantizationSteps & steps, const LayerShifts & shifts,
-                 BlockState state, std::array<std::int16_t, kBlockVoxels> & out)
-{
-  BlockCoefficients coefficients = quantized;
-  ApplyPrecision(coefficients, shifts, state.level, state.precision);
-  Dequantize(coefficients, steps, PartIndex(state.level));
-  wavelet::Inverse53(coefficients.data(), state.level);
-  for (std::size_t n = 0; n < kBlockVoxels; ++n)
-  {
-    out[n] = static_cast<std::int16_t>(std::clamp(coefficients[n], -32768, 32767));
-  }
-}
-
 /** The error of a state's voxels against L16 exact, summed per error group. */
 struct GroupSums
 {
@@ -75,11 +60,11 @@ ProfileStates(const BlockCoefficients & quantized, const QuantizationSteps & ste
     metadata.centroids[k] = count > 0 ? static_cast<float>(values[k] / count) : 0.0f;
   }
   std::array<std::int16_t, kBlockVoxels> exact, state;
-  ReconstructState(quantized, steps, shifts, kReadStates[kFullState], exact);
+  ReconstructState(quantized, steps, shifts, kReadStates[kFullState], exact.data());
   std::array<GroupSums, BlockMetadata::kProfiledStates> sums;
   for (std::size_t s = 0; s < BlockMetadata::kProfiledStates; ++s)
   {
-    ReconstructState(quantized, steps, shifts, kReadStates[s + 1], state);
+    ReconstructState(quantized, steps, shifts, kReadStates[s + 1], state.data());
     std::size_t v = 0;
     for (std::size_t z = 0; z < valid[2]; ++z)
       for (std::size_t y = 0; y < valid[1]; ++y)

@@ -24,8 +24,8 @@ void Forward53(std::int32_t * block);
 
 /** \brief Inverse transform in place, reconstructing a read level at 16^3.
  *
- * Coefficients outside the level^3 corner are taken as zero (and set to zero), which makes
- * the finer levels interpolate linearly inside the block and repeat at its border.
+ * Coefficients outside the level^3 corner are taken as zero (and not read), which makes the
+ * finer levels interpolate linearly inside the block and repeat at its border.
  */
 void Inverse53(std::int32_t * block, Level level = Level::L16);
 

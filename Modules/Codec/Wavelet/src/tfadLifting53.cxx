@@ -128,6 +128,44 @@ InverseLine(std::int32_t * line, std::size_t n)
   }
 }
 
+/** InverseRows where every detail is zero, from the n / 2 rows at the start: the lifting steps
+ *  then leave the smooth samples as they are and make each odd sample the mean of its even
+ *  neighbours, so that is all this computes. The details are not read. */
+void
+UpsampleRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+{
+  const std::size_t half = n / 2;
+  for (std::size_t i = half; i-- > 1;) // from the top: row 2i lies above the rows still to move
+  {
+    std::copy(p + i * stride, p + i * stride + width, p + 2 * i * stride);
+  }
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t * even = p + 2 * i * stride;
+    const std::int32_t * next = (2 * i + 2 < n) ? even + 2 * stride : even;
+    std::int32_t *       odd = p + (2 * i + 1) * stride;
+    for (std::size_t w = 0; w < width; ++w)
+    {
+      odd[w] = Wrap(std::uint32_t(even[w]) + std::uint32_t(next[w])) >> 1;
+    }
+  }
+}
+
+/** InverseLine where every detail is zero (UpsampleRows along x). */
+void
+UpsampleLine(std::int32_t * line, std::size_t n)
+{
+  std::int32_t      even[kHalf];
+  const std::size_t half = n / 2;
+  std::copy(line, line + half, even);
+  for (std::size_t i = 0; i < half; ++i)
+  {
+    const std::int32_t next = even[2 * i + 2 < n ? i + 1 : i];
+    line[2 * i] = even[i];
+    line[2 * i + 1] = Wrap(std::uint32_t(even[i]) + std::uint32_t(next)) >> 1;
+  }
+}
+
 constexpr std::size_t kRow = kSide, kPlane = kSide * kSide;
 
 /** One decomposition level on the n^3 corner: x, then y, then z. */
@@ -161,6 +199,26 @@ InverseLevel(std::int32_t * block, std::size_t n)
     for (std::size_t y = 0; y < n; ++y)
     {
       InverseLine(block + z * kPlane + y * kRow, n);
+    }
+  }
+}
+
+/** InverseLevel where every detail is zero: from the (n / 2)^3 corner to the n^3 corner, along
+ *  each axis only where the smooth samples lie (the rest would be zeros). */
+void
+UpsampleLevel(std::int32_t * block, std::size_t n)
+{
+  const std::size_t half = n / 2;
+  for (std::size_t y = 0; y < half; ++y)
+  {
+    UpsampleRows(block + y * kRow, kPlane, n, half);
+  }
+  for (std::size_t z = 0; z < n; ++z)
+  {
+    UpsampleRows(block + z * kPlane, kRow, n, half);
+    for (std::size_t y = 0; y < n; ++y)
+    {
+      UpsampleLine(block + z * kPlane + y * kRow, n);
     }
   }
 }
@@ -208,19 +266,11 @@ Inverse53(std::int32_t * block, Level level)
   {
     throw std::invalid_argument("a discarded block has no reconstruction");
   }
-  const std::size_t side = Side(level);
-  if (side < kSide)
+  InverseToSamples(block, level);
+  for (std::size_t n = 2 * Side(level); n <= kSide; n *= 2)
   {
-    for (std::size_t z = 0; z < kSide; ++z)
-    {
-      for (std::size_t y = 0; y < kSide; ++y)
-      {
-        std::int32_t * row = block + z * kPlane + y * kRow;
-        std::fill(row + ((z < side && y < side) ? side : 0), row + kSide, 0);
-      }
-    }
+    UpsampleLevel(block, n);
   }
-  InverseToSamples(block, Level::L16);
 }
 
 void

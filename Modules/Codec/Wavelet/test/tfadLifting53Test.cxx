@@ -65,6 +65,32 @@ TEST(Lifting53, ConstantBlockIsItsL1CoefficientAlone)
   EXPECT_TRUE(std::all_of(block.begin(), block.end(), [](std::int32_t v) { return v == -873; }));
 }
 
+TEST(Lifting53, InverseAtALevelIsTheFullInverseWithTheFinerCoefficientsZero)
+{
+  // Inverse53 below L16 interpolates without reading the finer coefficients; it must give what
+  // the full inverse gives with them set to zero, bit for bit, also where sums wrap.
+  for (std::uint32_t seed = 0; seed < 8; ++seed)
+  {
+    const auto coefficients = RandomBlock(seed, seed < 6 ? -40000 : -2147483647, seed < 6 ? 40000 : 2147483647);
+    for (const tfad::Level level : { tfad::Level::L1, tfad::Level::L2, tfad::Level::L4, tfad::Level::L8 })
+    {
+      const std::size_t side = tfad::Side(level);
+      auto              zeroed = coefficients;
+      for (std::size_t n = 0; n < zeroed.size(); ++n)
+      {
+        if (n % 16 >= side || n / 16 % 16 >= side || n / 256 >= side)
+        {
+          zeroed[n] = 0;
+        }
+      }
+      w::Inverse53(zeroed.data(), tfad::Level::L16);
+      auto block = coefficients;
+      w::Inverse53(block.data(), level);
+      ASSERT_EQ(block, zeroed) << "seed " << seed << " at " << tfad::LevelName(level);
+    }
+  }
+}
+
 TEST(Lifting53, ZeroDetailExpansionOfARampIsTheRampInside)
 {
   // A linear ramp: inside the block every detail coefficient is zero, so dropping them

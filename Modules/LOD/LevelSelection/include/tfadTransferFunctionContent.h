@@ -20,6 +20,14 @@ enum class BlockClass : std::uint8_t
   Varying    ///< ranked by significance
 };
 
+/** The TF content of a row of up to kMost stored values, L*, u* and v* apart: the side that
+ *  the rows of a block's states share when DeltaEAt compares each with the exact row. */
+struct ContentRow
+{
+  static constexpr std::size_t kMost = 16;
+  std::array<double, kMost>    L, u, v;
+};
+
 /** \brief The TF content of stored values: classification of value ranges and colour distances.
  *
  * Two TF samples are compared as their opacity-weighted colours (alpha r, alpha g, alpha b)
@@ -45,9 +53,12 @@ public:
   /** ΔE between the TF content of two (fractional) stored values. */
   double     DeltaE(double a, double b) const;
   const Luv & ContentAt(int stored) const { return m_Luv[Index(stored)]; }
-  /** out[i] = tfad::DeltaE(ContentAt(a[i]), ContentAt(b[i])) for i < count, the same doubles,
-   *  in the widest vector registers the CPU has: HQ's significance takes it per voxel. */
-  void        DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const;
+  /** ContentAt(values[i]) for i < count <= ContentRow::kMost, into `row`. */
+  void        ContentRowAt(const std::int16_t * values, std::size_t count, ContentRow & row) const;
+  /** out[i] = tfad::DeltaE(ContentAt(a[i]), b's i-th) for i < count (b from ContentRowAt), the
+   *  same doubles, in the widest vector registers the CPU has: HQ's significance takes it per
+   *  voxel and state. */
+  void        DeltaEAt(const std::int16_t * a, const ContentRow & b, std::size_t count, double * out) const;
   /** The content table interpolated linearly between whole stored values: a fractional value
    *  at the cost of two lookups (Fast's estimates; ContentAtValue converts the colour). */
   Luv         ContentNear(double stored) const;

@@ -348,6 +348,8 @@ StateFacesOf(const BlockStates & states)
   return faces;
 }
 
+static_assert(ContentRow::kMost >= kBlockSide, "a ContentRow holds a row of a block");
+
 // Every voxel is added, equal ones with their distance of exactly 0: that leaves sums and peaks
 // as they are and spares a branch that noise makes unpredictable.
 void
@@ -366,15 +368,17 @@ AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & va
     Extend(range, states[n].data(), kBlockVoxels);
     varies[n] = Varies(content, range);
   }
+  ContentRow exactRow;
   for (std::size_t z = 0; z < valid[2]; ++z)
     for (std::size_t y = 0; y < valid[1]; ++y)
     {
       const std::size_t row = (z * kBlockSide + y) * kBlockSide;
+      content.ContentRowAt(states[kFullState].data() + row, valid[0], exactRow);
       for (std::size_t n = 0; n < kFullState; ++n)
       {
         if (varies[n])
         {
-          content.DeltaEAt(states[n].data() + row, states[kFullState].data() + row, valid[0], rows[n].data());
+          content.DeltaEAt(states[n].data() + row, exactRow, valid[0], rows[n].data());
         }
       }
       AddRows(rows, valid[0], sums);
@@ -400,6 +404,7 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
   }
   std::array<std::array<double, kBlockSide>, kFullState> rows{};
   std::array<std::int16_t, kBlockSide>                   stateMiddle, exactMiddle;
+  ContentRow                                             exactRow;
   for (std::size_t j = 0; j < extent[1]; ++j)
   {
     const std::size_t row = j * kBlockSide;
@@ -407,6 +412,7 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
     {
       exactMiddle[i] = std::int16_t((exact[row + i] + beside[row + i]) / 2);
     }
+    content.ContentRowAt(exactMiddle.data(), extent[0], exactRow);
     for (std::size_t n = 0; n < kFullState; ++n)
     {
       if (!varies[n])
@@ -417,7 +423,7 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
       {
         stateMiddle[i] = std::int16_t((states[n][f][row + i] + beside[row + i]) / 2);
       }
-      content.DeltaEAt(stateMiddle.data(), exactMiddle.data(), extent[0], rows[n].data());
+      content.DeltaEAt(stateMiddle.data(), exactRow, extent[0], rows[n].data());
     }
     AddRows(rows, extent[0], sums);
   }

@@ -100,13 +100,13 @@ namespace
 // L*, u* and v* each in an array of their own, gathered into vector registers.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void
 DeltaEOfPairs(const double * __restrict L, const double * __restrict u, const double * __restrict v, int low, int high,
-              const std::int16_t * __restrict a, const std::int16_t * __restrict b, std::size_t count,
+              const std::int16_t * __restrict a, const ContentRow & __restrict b, std::size_t count,
               double * __restrict out)
 {
   for (std::size_t i = 0; i < count; ++i)
   {
-    const int    p = std::clamp<int>(a[i], low, high) - low, q = std::clamp<int>(b[i], low, high) - low;
-    const double dL = L[p] - L[q], du = u[p] - u[q], dv = v[p] - v[q];
+    const int    p = std::clamp<int>(a[i], low, high) - low;
+    const double dL = L[p] - b.L[i], du = u[p] - b.u[i], dv = v[p] - b.v[i];
     out[i] = std::sqrt(dL * dL + du * du + dv * dv); // as tfad::DeltaE, in the same order
   }
 }
@@ -159,7 +159,19 @@ TransferFunctionContent::AddWeightedDeltaENear(const double * exact, std::size_t
 }
 
 void
-TransferFunctionContent::DeltaEAt(const std::int16_t * a, const std::int16_t * b, std::size_t count, double * out) const
+TransferFunctionContent::ContentRowAt(const std::int16_t * values, std::size_t count, ContentRow & row) const
+{
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const std::size_t p = Index(values[i]);
+    row.L[i] = m_LuvPlanes[0][p];
+    row.u[i] = m_LuvPlanes[1][p];
+    row.v[i] = m_LuvPlanes[2][p];
+  }
+}
+
+void
+TransferFunctionContent::DeltaEAt(const std::int16_t * a, const ContentRow & b, std::size_t count, double * out) const
 {
   DeltaEOfPairs(m_LuvPlanes[0].data(), m_LuvPlanes[1].data(), m_LuvPlanes[2].data(), m_Low, m_High, a, b, count, out);
 }

@@ -204,10 +204,17 @@ ApplyPrecision(BlockCoefficients & block, const LayerShifts & shifts, Level leve
     {
       continue; // held exactly: nothing to take away
     }
-    for (std::uint16_t position : wavelet::PartScan(part))
-    {
-      block[position] = FromLayer(coefficients::Shifted(block[position], shift), shift);
-    }
+    // The part's positions (PartScan's) row by row: runs along x that vectorise.
+    const std::size_t side = Side(LevelOfPart(part)), inner = side / 2;
+    for (std::size_t z = 0; z < side; ++z)
+      for (std::size_t y = 0; y < side; ++y)
+      {
+        std::int32_t * row = block.data() + (z * kBlockSide + y) * kBlockSide;
+        for (std::size_t x = (z < inner && y < inner) ? inner : 0; x < side; ++x)
+        {
+          row[x] = FromLayer(coefficients::Shifted(row[x], shift), shift);
+        }
+      }
   }
 }
 
@@ -222,8 +229,10 @@ ReconstructState(const BlockCoefficients & quantized, const std::array<std::uint
     for (std::size_t y = 0; y < side; ++y)
     {
       const std::size_t row = (z * kBlockSide + y) * kBlockSide;
-      std::copy(quantized.begin() + std::ptrdiff_t(row), quantized.begin() + std::ptrdiff_t(row + side),
-                coefficients.begin() + std::ptrdiff_t(row));
+      for (std::size_t x = 0; x < side; ++x) // short rows: a loop, not a call of memmove
+      {
+        coefficients[row + x] = quantized[row + x];
+      }
     }
   ApplyPrecision(coefficients, shifts, state.level, state.precision);
   const bool inRange = Dequantize(coefficients, steps, PartIndex(state.level));

@@ -3,7 +3,9 @@
 
 #include <cstddef>
 #include <cstdlib>
+#include <memory>
 #include <new>
+#include <utility>
 
 #if defined(__linux__)
 #  include <sys/mman.h>
@@ -74,6 +76,47 @@ struct LargeBufferAllocator
   {
     return false;
   }
+};
+
+/** \brief `count` default-initialised T in LargeBufferAllocator's memory: a scratch buffer of
+ *  many megabytes whose elements are written before they are read, so nothing zeroes it. */
+template <typename T>
+class LargeArray
+{
+public:
+  explicit LargeArray(std::size_t count)
+    : m_Count(count)
+    , m_Data(LargeBufferAllocator<T>().allocate(count))
+  {
+    std::uninitialized_default_construct_n(m_Data, count);
+  }
+  ~LargeArray()
+  {
+    if (m_Data)
+    {
+      std::destroy_n(m_Data, m_Count);
+      LargeBufferAllocator<T>().deallocate(m_Data, m_Count);
+    }
+  }
+  LargeArray(LargeArray && other) noexcept
+    : m_Count(std::exchange(other.m_Count, 0))
+    , m_Data(std::exchange(other.m_Data, nullptr))
+  {}
+  LargeArray & operator=(LargeArray && other) noexcept
+  {
+    std::swap(m_Count, other.m_Count);
+    std::swap(m_Data, other.m_Data);
+    return *this;
+  }
+  LargeArray(const LargeArray &) = delete;
+  LargeArray & operator=(const LargeArray &) = delete;
+
+  T &       operator[](std::size_t i) { return m_Data[i]; }
+  const T & operator[](std::size_t i) const { return m_Data[i]; }
+
+private:
+  std::size_t m_Count;
+  T *         m_Data;
 };
 
 } // namespace tfad

@@ -23,3 +23,32 @@ TEST(LargeBufferAllocator, LargeBuffersAreAlignedToHugePagesAndValueInitialisedL
     EXPECT_EQ(moved.size(), count + 5);
   }
 }
+
+namespace
+{
+/** Counts its constructions and destructions. */
+struct Counted
+{
+  static inline int alive = 0;
+  int               value = 5; // a default member initialiser: default-initialisation runs it
+  Counted() { ++alive; }
+  ~Counted() { --alive; }
+};
+} // namespace
+
+TEST(LargeBufferAllocator, ALargeArrayConstructsDestroysAndMovesItsElements)
+{
+  const std::size_t count = (std::size_t(3) << 20) / sizeof(Counted); // beyond a huge page
+  {
+    tfad::LargeArray<Counted> first(count), second(2);
+    EXPECT_EQ(Counted::alive, int(count) + 2);
+    EXPECT_EQ(first[count - 1].value, 5);
+    first[0].value = 9;
+    std::swap(first, second);
+    EXPECT_EQ(second[0].value, 9);
+    EXPECT_EQ(Counted::alive, int(count) + 2);
+    tfad::LargeArray<Counted> third(std::move(second));
+    EXPECT_EQ(third[0].value, 9);
+  }
+  EXPECT_EQ(Counted::alive, 0);
+}

@@ -4,6 +4,7 @@
 #include "tfadBlockGrid.h"
 #include "tfadBlockMetadata.h"
 #include "tfadImageGeometry.h"
+#include "tfadLargeBufferAllocator.h"
 #include "tfadTransferFunctionContent.h"
 
 #include <cstdint>
@@ -105,8 +106,8 @@ private:
   static constexpr std::uint32_t kTransparent = ~std::uint32_t(0);
   std::size_t Offset(std::size_t b) const { return std::size_t(m_SlotOf[b]) * kBlockVoxels; }
 
-  std::vector<std::uint32_t> m_SlotOf; ///< per block: its place in m_Voxels, or kTransparent
-  std::vector<std::uint8_t>  m_Voxels;
+  std::vector<std::uint32_t>                                    m_SlotOf; ///< per block: its place in m_Voxels, or kTransparent
+  std::vector<std::uint8_t, LargeBufferAllocator<std::uint8_t>> m_Voxels;
 };
 
 /** How far apart HQ's occlusion rays are, in units of the finest voxel spacing. */

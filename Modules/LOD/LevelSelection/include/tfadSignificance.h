@@ -21,8 +21,9 @@ using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStat
 using BlockFace = std::array<std::int16_t, kBlockSide * kBlockSide>;
 /** A block's faces towards -x, +x, -y, +y, -z, +z (face f lies on axis f / 2). */
 using BlockFaces = std::array<BlockFace, 6>;
-/** The faces of a block of 16^3 stored values. */
-BlockFaces FacesOf(const std::int16_t * block);
+/** The faces of a block of 16^3 stored values, into `faces` (written in place: HQ keeps tens of
+ *  thousands, and a copy of each cost more than making it). */
+void FacesOf(const std::int16_t * block, BlockFaces & faces);
 /** For each face f of a block, the face (f ^ 1) of the neighbour across it, exact; null at the
  *  volume's edge and beside a block no selection reads (its stand-in is what borders then). */
 using NeighbourFaces = std::array<const BlockFace *, 6>;
@@ -95,7 +96,7 @@ struct HighQualitySums
 };
 /** The faces of every state but the full one (FacesOf each). */
 using StateFaces = std::array<BlockFaces, kFullState>;
-StateFaces StateFacesOf(const BlockStates & states);
+void StateFacesOf(const BlockStates & states, StateFaces & faces);
 /** Adds the block's voxels inside the volume. */
 void AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & valid,
                     const TransferFunctionContent & content, HighQualitySums & sums);

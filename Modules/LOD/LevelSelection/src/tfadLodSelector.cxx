@@ -1,6 +1,7 @@
 #include "tfadLodSelector.h"
 #include "tfadLodSelectorProbe.h"
 
+#include "tfadLargeBufferAllocator.h"
 #include "tfadMemoryLimit.h"
 #include "tfadParallel.h"
 #include "tfadProjectionVisibility.h"
@@ -378,13 +379,13 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
     StateFaces      faces;
   };
   // Not value-initialised: only blocks read are written and read, and zeroing tens of megabytes
-  // took a twentieth of the selection.
+  // took a twentieth of the selection. In huge pages: in 4 KiB ones, faulting them in took another.
   const std::size_t slab = grid.BlockCounts()[0] * grid.BlockCounts()[1];
   RequireMemory({ blocks, sizeof(BlockFaces) }, "HQ's exact block faces");
   RequireMemory({ 2, slab, sizeof(Pending) }, "HQ's faces of every state for two slabs of blocks");
-  const std::unique_ptr<BlockFaces[]> exact(new BlockFaces[blocks]);
-  std::unique_ptr<Pending[]>          previous(new Pending[slab]), current(new Pending[slab]);
-  const auto                          addFace = [&](std::size_t b, const Pending & p, std::size_t f, Pending & into) {
+  LargeArray<BlockFaces>       exact(blocks);
+  LargeArray<Pending>          previous(slab), current(slab);
+  const auto                   addFace = [&](std::size_t b, const Pending & p, std::size_t f, Pending & into) {
     const auto n = FaceNeighbour(grid, b, f);
     if (n && MayRead(*n))
     {
@@ -402,14 +403,14 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       }
       BlockStates states;
       m_Reader.DecodeBlockStates(b, states);
-      exact[b] = FacesOf(states[kFullState].data());
+      FacesOf(states[kFullState].data(), exact[b]);
       if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(b) : nullptr)
       {
         stepOpacity.Apply(states[kFullState].data(), opacity);
       }
       current[i].sums = {};
       AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[i].sums);
-      current[i].faces = StateFacesOf(states);
+      StateFacesOf(states, current[i].faces);
     });
     ParallelFor(0, slab, [&](std::size_t i) {
       if (first >= slab && MayRead(first - slab + i))

@@ -285,10 +285,9 @@ FaceExtent(std::size_t face, const std::array<std::size_t, 3> & valid)
 }
 } // namespace
 
-BlockFaces
-FacesOf(const std::int16_t * block)
+void
+FacesOf(const std::int16_t * block, BlockFaces & faces)
 {
-  BlockFaces faces;
   for (std::size_t f = 0; f < 6; ++f)
   {
     // FaceVoxel(f, i, j) = origin + i * along + j * across, without its per-voxel arithmetic.
@@ -298,7 +297,6 @@ FacesOf(const std::int16_t * block)
       for (std::size_t i = 0; i < kBlockSide; ++i)
         faces[f][j * kBlockSide + i] = block[origin + i * along + j * across];
   }
-  return faces;
 }
 
 namespace
@@ -337,15 +335,13 @@ Varies(const TransferFunctionContent & content, const std::pair<int, int> & rang
 }
 } // namespace
 
-StateFaces
-StateFacesOf(const BlockStates & states)
+void
+StateFacesOf(const BlockStates & states, StateFaces & faces)
 {
-  StateFaces faces;
   for (std::size_t n = 0; n < kFullState; ++n)
   {
-    faces[n] = FacesOf(states[n].data());
+    FacesOf(states[n].data(), faces[n]);
   }
-  return faces;
 }
 
 static_assert(ContentRow::kMost >= kBlockSide, "a ContentRow holds a row of a block");
@@ -435,8 +431,10 @@ HighQualitySignificance(const BlockStates & states, const std::array<std::size_t
 {
   HighQualitySums sums;
   AddVoxelDeltaE(states, valid, content, sums);
-  const StateFaces stateFaces = StateFacesOf(states);
-  const BlockFaces exact = FacesOf(states[kFullState].data());
+  StateFaces stateFaces;
+  StateFacesOf(states, stateFaces);
+  BlockFaces exact;
+  FacesOf(states[kFullState].data(), exact);
   for (std::size_t f = 0; f < 6; ++f)
   {
     if (neighbours[f])

@@ -322,7 +322,7 @@ TEST(LodSelector, HighQualitySignificanceIsEveryBlocksOwnWithItsNeighboursFaces)
   {
     ASSERT_NE(tfad::LodSelectorProbe::ClassesOf(selector)[b], tfad::BlockClass::NoContent) << b;
     reader.DecodeBlockStates(b, states[b]);
-    exact[b] = tfad::FacesOf(states[b][tfad::kFullState].data());
+    tfad::FacesOf(states[b][tfad::kFullState].data(), exact[b]);
   }
   const auto & counts = grid.BlockCounts();
   for (std::size_t b = 0; b < blocks; ++b)

@@ -190,7 +190,8 @@ TEST(HighQualitySignificance, FacesAreTheOutermostLayers)
   {
     block[n] = static_cast<std::int16_t>(n);
   }
-  const tfad::BlockFaces faces = tfad::FacesOf(block.data());
+  tfad::BlockFaces faces;
+  tfad::FacesOf(block.data(), faces);
   const auto             at = [](std::size_t x, std::size_t y, std::size_t z) { return std::int16_t((z * 16 + y) * 16 + x); };
   EXPECT_EQ(faces[0][3 * 16 + 2], at(0, 2, 3));   // -x: (y, z)
   EXPECT_EQ(faces[1][3 * 16 + 2], at(15, 2, 3));  // +x
@@ -263,8 +264,10 @@ TEST(HighQualitySignificance, IsTheSumOfEveryVoxelAndFacePairBitForBit)
         expectedPeak[n] = std::max(expectedPeak[n], d);
       };
       const auto & exact = states[tfad::kFullState];
-      const auto   faces = tfad::StateFacesOf(states);
-      const auto   exactFaces = tfad::FacesOf(exact.data());
+      tfad::StateFaces faces;
+      tfad::StateFacesOf(states, faces);
+      tfad::BlockFaces exactFaces;
+      tfad::FacesOf(exact.data(), exactFaces);
       for (std::size_t n = 0; n < tfad::kFullState; ++n)
       {
         for (std::size_t z = 0; z < valid[2]; ++z)

@@ -392,16 +392,18 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       AddFaceDeltaE(p.faces, exact[b][f], f, exact[*n][f ^ 1], grid.ValidExtent(b), content, into.sums);
     }
   };
+  // The loops go over the blocks read only: spread over the threads in chunks, the blocks not
+  // read would leave some chunks empty and others full.
+  std::vector<std::size_t> read, previousRead; // of the slab's blocks, their places i in it
   for (std::size_t first = 0; first <= blocks; first += slab)
   {
-    const bool decoding = first < blocks; // else only the last slab's face 5 is left
-    ParallelFor(0, decoding ? slab : 0, [&](std::size_t i) {
-      const std::size_t b = first + i;
-      if (!MayRead(b))
-      {
-        return;
-      }
-      BlockStates states;
+    read.clear();
+    for (std::size_t i = 0; first < blocks && i < slab; ++i) // none past the last slab: its face 5 is left
+      if (MayRead(first + i))
+        read.push_back(i);
+    ParallelFor(0, read.size(), [&](std::size_t k) {
+      const std::size_t i = read[k], b = first + i;
+      BlockStates       states;
       m_Reader.DecodeBlockStates(b, states);
       FacesOf(states[kFullState].data(), exact[b]);
       if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(b) : nullptr)
@@ -412,23 +414,23 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[i].sums);
       StateFacesOf(states, current[i].faces);
     });
-    ParallelFor(0, slab, [&](std::size_t i) {
-      if (first >= slab && MayRead(first - slab + i))
+    ParallelFor(0, previousRead.size() + read.size(), [&](std::size_t k) {
+      if (k < previousRead.size())
       {
-        const std::size_t b = first - slab + i;
+        const std::size_t i = previousRead[k], b = first - slab + i;
         addFace(b, previous[i], 5, previous[i]);
         c.significance[b] = previous[i].sums.sum;
         c.peak[b] = previous[i].sums.peak;
+        return;
       }
-      if (decoding && MayRead(first + i))
+      const std::size_t i = read[k - previousRead.size()];
+      for (std::size_t f = 0; f < 5; ++f)
       {
-        for (std::size_t f = 0; f < 5; ++f)
-        {
-          addFace(first + i, current[i], f, current[i]);
-        }
+        addFace(first + i, current[i], f, current[i]);
       }
     });
     std::swap(previous, current);
+    std::swap(previousRead, read);
   }
 }
 

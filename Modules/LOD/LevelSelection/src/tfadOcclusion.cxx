@@ -26,16 +26,17 @@ StepAlpha(double alphaPerMm, double renderStep)
 /** \brief The weights of a sweep of rays: for each ray (i, j), i and j in [-count, count],
  *  `march(i, j, light, steps)` adds each step's light (in kLightUnit) and count to its block.
  *
- * Rays go in bands of rows, one per thread, each with sums of its own per block: the light in
- * fixed point and the steps, integers, so their total is the same in any order and the weights
- * the same for any thread count. A block's weight is its light over its steps, raised to
+ * Rays go in bands of rows, four per thread (rows through tissue take longer than rows through
+ * air, so one band per thread left one thread waiting), each with sums of its own per block: the
+ * light in fixed point and the steps, integers, so their total is the same in any order and the
+ * weights the same for any thread count. A block's weight is its light over its steps, raised to
  * `exponent`; 1 where no ray stepped.
  */
 template <typename TMarch>
 std::vector<float>
 MeanLightOfRays(std::size_t blocks, long count, OcclusionWorkspace * workspace, double exponent, const TMarch & march)
 {
-  const std::size_t    bands = std::min<std::size_t>(ThreadCount(), 8);
+  const std::size_t    bands = std::min<std::size_t>(4 * ThreadCount(), 32);
   OcclusionWorkspace   local;
   OcclusionWorkspace & work = workspace ? *workspace : local;
   work.light.assign(bands * blocks, 0); // reuses the workspace's pages: a viewpoint change faults none

@@ -94,15 +94,17 @@ struct HighQualitySums
   Significance sum{};
   Significance peak{};
 };
-/** The faces of every state but the full one (FacesOf each). */
-using StateFaces = std::array<BlockFaces, kFullState>;
+/** One face of a block at every state but the full one. */
+using FaceStates = std::array<BlockFace, kFullState>;
+/** Every face of a block at every state but the full one: [face][state]. */
+using StateFaces = std::array<FaceStates, 6>;
 void StateFacesOf(const BlockStates & states, StateFaces & faces);
 /** Adds the block's voxels inside the volume. */
 void AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & valid,
                     const TransferFunctionContent & content, HighQualitySums & sums);
 /** Adds face f's pairs with the neighbour's face across it (`beside`), given the block's own
- *  faces at every state (`states`) and exact (`exact`). */
-void AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
+ *  face f at every state (`states`) and exact (`exact`). */
+void AddFaceDeltaE(const FaceStates & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
                    const std::array<std::size_t, 3> & valid, const TransferFunctionContent & content,
                    HighQualitySums & sums);
 

@@ -355,14 +355,46 @@ LodSelector::FastSignificanceOfReadBlocks()
   });
 }
 
+namespace
+{
+struct PendingBlock // HQ: a block of the slab being decoded
+{
+  HighQualitySums sums;
+  StateFaces      faces;
+};
+struct WaitingBlock // HQ: a block of the slab before, whose +z face waits for this slab
+{
+  HighQualitySums sums;
+  FaceStates      top;
+};
+
+/** The places i < count of a slab's blocks (from `first`) that `mayRead`, in order, into `read`;
+ *  placeOf[i] = where in `read` the block's place is. */
+template <typename TMayRead>
+void
+ReadPlaces(std::size_t first, std::size_t count, const TMayRead & mayRead, std::vector<std::size_t> & read,
+           std::uint32_t * placeOf)
+{
+  read.clear();
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (mayRead(first + i))
+    {
+      placeOf[i] = std::uint32_t(read.size());
+      read.push_back(i);
+    }
+  }
+}
+} // namespace
+
 void
 LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
 {
   // Each block read is decoded once, at every state. Its faces towards neighbours need their
   // exact faces, so the blocks go slab by slab along z: a slab's blocks add their voxels and
   // faces 0 to 4 (their x and y neighbours in the slab, their -z ones in the slab before), and
-  // face 5 once the next slab is decoded. Only two slabs' state faces are kept, not every block's
-  // states. The voxels' opacities for occlusion are taken on the way if this request asks for
+  // face 5 once the next slab is decoded. Only a slab's state faces, the +z ones of the slab
+  // before and two slabs' exact faces are kept, not every block's states. The voxels' opacities for occlusion are taken on the way if this request asks for
   // it (a later one that does decodes them then).
   Cache &                         c = *m_Cache;
   const TransferFunctionContent & content = *c.content;
@@ -373,23 +405,25 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   const StepOpacityTable stepOpacity(content, r.renderStep);
   m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
 
-  struct Pending
-  {
-    HighQualitySums sums;
-    StateFaces      faces;
-  };
-  // Not value-initialised: only blocks read are written and read, and zeroing tens of megabytes
-  // took a twentieth of the selection. In huge pages: in 4 KiB ones, faulting them in took another.
+  // Dense: the k-th block read of a slab takes place k, so that only as many entries are touched
+  // as blocks are read (huge pages are cleared whole when first touched; in 4 KiB pages faulting
+  // them in cost more). Not value-initialised: every entry is written before it is read.
   const std::size_t slab = grid.BlockCounts()[0] * grid.BlockCounts()[1];
-  RequireMemory({ blocks, sizeof(BlockFaces) }, "HQ's exact block faces");
-  RequireMemory({ 2, slab, sizeof(Pending) }, "HQ's faces of every state for two slabs of blocks");
-  LargeArray<BlockFaces>       exact(blocks);
-  LargeArray<Pending>          previous(slab), current(slab);
-  const auto                   addFace = [&](std::size_t b, const Pending & p, std::size_t f, Pending & into) {
+  RequireMemory({ 2, slab, sizeof(BlockFaces) }, "HQ's exact block faces for two slabs");
+  RequireMemory({ slab, sizeof(PendingBlock) + sizeof(WaitingBlock) }, "HQ's faces of every state for a slab of blocks");
+  LargeArray<BlockFaces>     exact(2 * slab); // [parity * slab + k], the slab's parity along z
+  LargeArray<PendingBlock>   current(slab);
+  LargeArray<WaitingBlock>   waiting(slab);
+  std::vector<std::uint32_t> placeOf(2 * slab); // [parity * slab + i] = k, for the i-th block of a slab read
+  const auto                 exactOf = [&](std::size_t b) -> const BlockFaces & {
+    const std::size_t parity = b / slab % 2 * slab;
+    return exact[parity + placeOf[parity + b % slab]];
+  };
+  const auto addFace = [&](std::size_t b, const FaceStates & states, std::size_t f, HighQualitySums & into) {
     const auto n = FaceNeighbour(grid, b, f);
     if (n && MayRead(*n))
     {
-      AddFaceDeltaE(p.faces, exact[b][f], f, exact[*n][f ^ 1], grid.ValidExtent(b), content, into.sums);
+      AddFaceDeltaE(states, exactOf(b)[f], f, exactOf(*n)[f ^ 1], grid.ValidExtent(b), content, into);
     }
   };
   // The loops go over the blocks read only: spread over the threads in chunks, the blocks not
@@ -397,39 +431,40 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   std::vector<std::size_t> read, previousRead; // of the slab's blocks, their places i in it
   for (std::size_t first = 0; first <= blocks; first += slab)
   {
-    read.clear();
-    for (std::size_t i = 0; first < blocks && i < slab; ++i) // none past the last slab: its face 5 is left
-      if (MayRead(first + i))
-        read.push_back(i);
+    const std::size_t parity = first / slab % 2 * slab; // past the last slab, only its face 5 is left:
+    ReadPlaces(first, first < blocks ? slab : 0, [this](std::size_t b) { return MayRead(b); }, read, &placeOf[parity]);
     ParallelFor(0, read.size(), [&](std::size_t k) {
-      const std::size_t i = read[k], b = first + i;
+      const std::size_t b = first + read[k];
       BlockStates       states;
       m_Reader.DecodeBlockStates(b, states);
-      FacesOf(states[kFullState].data(), exact[b]);
+      FacesOf(states[kFullState].data(), exact[parity + k]);
       if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(b) : nullptr)
       {
         stepOpacity.Apply(states[kFullState].data(), opacity);
       }
-      current[i].sums = {};
-      AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[i].sums);
-      StateFacesOf(states, current[i].faces);
+      current[k].sums = {};
+      AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[k].sums);
+      StateFacesOf(states, current[k].faces);
     });
-    ParallelFor(0, previousRead.size() + read.size(), [&](std::size_t k) {
-      if (k < previousRead.size())
+    ParallelFor(0, previousRead.size() + read.size(), [&](std::size_t j) {
+      if (j < previousRead.size())
       {
-        const std::size_t i = previousRead[k], b = first - slab + i;
-        addFace(b, previous[i], 5, previous[i]);
-        c.significance[b] = previous[i].sums.sum;
-        c.peak[b] = previous[i].sums.peak;
+        const std::size_t b = first - slab + previousRead[j];
+        addFace(b, waiting[j].top, 5, waiting[j].sums);
+        c.significance[b] = waiting[j].sums.sum;
+        c.peak[b] = waiting[j].sums.peak;
         return;
       }
-      const std::size_t i = read[k - previousRead.size()];
+      const std::size_t k = j - previousRead.size();
       for (std::size_t f = 0; f < 5; ++f)
       {
-        addFace(first + i, current[i], f, current[i]);
+        addFace(first + read[k], current[k].faces[f], f, current[k].sums);
       }
     });
-    std::swap(previous, current);
+    for (std::size_t k = 0; k < read.size(); ++k)
+    {
+      waiting[k] = { current[k].sums, current[k].faces[5] };
+    }
     std::swap(previousRead, read);
   }
 }

@@ -283,6 +283,17 @@ FaceExtent(std::size_t face, const std::array<std::size_t, 3> & valid)
   const std::size_t axis = face / 2;
   return { valid[axis == 0 ? 1 : 0], valid[axis == 2 ? 1 : 2] };
 }
+
+void
+FaceOf(const std::int16_t * block, std::size_t f, BlockFace & face)
+{
+  // FaceVoxel(f, i, j) = origin + i * along + j * across, without its per-voxel arithmetic.
+  const std::size_t origin = FaceVoxel(f, 0, 0), along = FaceVoxel(f, 1, 0) - origin,
+                    across = FaceVoxel(f, 0, 1) - origin;
+  for (std::size_t j = 0; j < kBlockSide; ++j)
+    for (std::size_t i = 0; i < kBlockSide; ++i)
+      face[j * kBlockSide + i] = block[origin + i * along + j * across];
+}
 } // namespace
 
 void
@@ -290,12 +301,7 @@ FacesOf(const std::int16_t * block, BlockFaces & faces)
 {
   for (std::size_t f = 0; f < 6; ++f)
   {
-    // FaceVoxel(f, i, j) = origin + i * along + j * across, without its per-voxel arithmetic.
-    const std::size_t origin = FaceVoxel(f, 0, 0), along = FaceVoxel(f, 1, 0) - origin,
-                      across = FaceVoxel(f, 0, 1) - origin;
-    for (std::size_t j = 0; j < kBlockSide; ++j)
-      for (std::size_t i = 0; i < kBlockSide; ++i)
-        faces[f][j * kBlockSide + i] = block[origin + i * along + j * across];
+    FaceOf(block, f, faces[f]);
   }
 }
 
@@ -338,10 +344,9 @@ Varies(const TransferFunctionContent & content, const std::pair<int, int> & rang
 void
 StateFacesOf(const BlockStates & states, StateFaces & faces)
 {
-  for (std::size_t n = 0; n < kFullState; ++n)
-  {
-    FacesOf(states[n].data(), faces[n]);
-  }
+  for (std::size_t f = 0; f < 6; ++f)
+    for (std::size_t n = 0; n < kFullState; ++n)
+      FaceOf(states[n].data(), f, faces[f][n]);
 }
 
 static_assert(ContentRow::kMost >= kBlockSide, "a ContentRow holds a row of a block");
@@ -382,7 +387,7 @@ AddVoxelDeltaE(const BlockStates & states, const std::array<std::size_t, 3> & va
 }
 
 void
-AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
+AddFaceDeltaE(const FaceStates & states, const BlockFace & exact, std::size_t f, const BlockFace & beside,
               const std::array<std::size_t, 3> & valid, const TransferFunctionContent & content, HighQualitySums & sums)
 {
   const auto extent = FaceExtent(f, valid);
@@ -395,7 +400,7 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
   for (std::size_t n = 0; n < kFullState; ++n)
   {
     std::pair<int, int> range = outerRange;
-    Extend(range, states[n][f].data(), states[n][f].size());
+    Extend(range, states[n].data(), states[n].size());
     varies[n] = Varies(content, range);
   }
   std::array<std::array<double, kBlockSide>, kFullState> rows{};
@@ -417,7 +422,7 @@ AddFaceDeltaE(const StateFaces & states, const BlockFace & exact, std::size_t f,
       }
       for (std::size_t i = 0; i < extent[0]; ++i)
       {
-        stateMiddle[i] = std::int16_t((states[n][f][row + i] + beside[row + i]) / 2);
+        stateMiddle[i] = std::int16_t((states[n][row + i] + beside[row + i]) / 2);
       }
       content.DeltaEAt(stateMiddle.data(), exactRow, extent[0], rows[n].data());
     }
@@ -439,7 +444,7 @@ HighQualitySignificance(const BlockStates & states, const std::array<std::size_t
   {
     if (neighbours[f])
     {
-      AddFaceDeltaE(stateFaces, exact[f], f, *neighbours[f], valid, content, sums);
+      AddFaceDeltaE(stateFaces[f], exact[f], f, *neighbours[f], valid, content, sums);
     }
   }
   if (peak)

@@ -265,7 +265,7 @@ TEST(LodSelector, HQBehindAnOpaqueLayerReadsOnlyTheLayer)
   EXPECT_GT(aboveL1, 4u);
 }
 
-TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
+TEST(LodSelector, HQRefusesAVolumeBeyondTheMemoryLimit)
 {
   const tfad::SidecarReader reader(SmallSidecar("hq-occlusion-limit.tfad"));
   tfad::LodSelector         selector(reader);
@@ -273,21 +273,25 @@ TEST(LodSelector, HQsOcclusionRefusesAVolumeBeyondTheMemoryLimit)
   request.scheme = tfad::LodScheme::HighQuality;
   request.transferFunction = Bone();
   request.occlusion = tfad::OcclusionMode::On;
+  const auto errorOf = [&] {
+    try
+    {
+      selector.Select(request);
+    }
+    catch (const std::runtime_error & e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
   // The opacities of the 2 blocks with bone need 8 KiB; the 16 the TF leaves transparent are not stored.
   ::setenv("TFAD_MEMORY_LIMIT", "6K", 1);
-  std::string error;
-  try
-  {
-    selector.Select(request);
-  }
-  catch (const std::runtime_error & e)
-  {
-    error = e.what();
-  }
+  EXPECT_EQ(errorOf(), "HQ's occlusion (one byte per voxel) needs 8 KiB (2 x 4096 bytes), more than the memory "
+                       "limit of 6 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
+  request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume, but its faces
+  EXPECT_EQ(errorOf(), "HQ's exact block faces for two slabs needs 54 KiB (2 x 9 x 3072 bytes), more than the "
+                       "memory limit of 6 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
   ::unsetenv("TFAD_MEMORY_LIMIT");
-  EXPECT_EQ(error, "HQ's occlusion (one byte per voxel) needs 8 KiB (2 x 4096 bytes), more than the memory limit "
-                   "of 6 KiB (the machine's memory or address-space limit, or TFAD_MEMORY_LIMIT)");
-  request.occlusion = tfad::OcclusionMode::Off; // without occlusion HQ needs no such volume
   EXPECT_NO_THROW(selector.Select(request));
 }
 

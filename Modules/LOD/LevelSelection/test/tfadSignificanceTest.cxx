@@ -285,7 +285,7 @@ TEST(HighQualitySignificance, IsTheSumOfEveryVoxelAndFacePairBitForBit)
             for (std::size_t i = 0; i < along; ++i)
             {
               const int u = beside[f][j * 16 + i];
-              add(n, (faces[n][f][j * 16 + i] + u) / 2, (exactFaces[f][j * 16 + i] + u) / 2);
+              add(n, (faces[f][n][j * 16 + i] + u) / 2, (exactFaces[f][j * 16 + i] + u) / 2);
             }
         }
       }

@@ -186,21 +186,30 @@ ForwardLevel(std::int32_t * block, std::size_t n)
   }
 }
 
+/** One inverse level to the n^3 corner: along z, then y (`rows`, over `extent` rows of `extent`
+ *  values), then x (`line`). */
+template <typename TRows, typename TLine>
 void
-InverseLevel(std::int32_t * block, std::size_t n)
+InverseLevelBy(std::int32_t * block, std::size_t n, std::size_t extent, TRows rows, TLine line)
 {
-  for (std::size_t y = 0; y < n; ++y)
+  for (std::size_t y = 0; y < extent; ++y)
   {
-    InverseRows(block + y * kRow, kPlane, n, n);
+    rows(block + y * kRow, kPlane, n, extent);
   }
   for (std::size_t z = 0; z < n; ++z)
   {
-    InverseRows(block + z * kPlane, kRow, n, n);
+    rows(block + z * kPlane, kRow, n, extent);
     for (std::size_t y = 0; y < n; ++y)
     {
-      InverseLine(block + z * kPlane + y * kRow, n);
+      line(block + z * kPlane + y * kRow, n);
     }
   }
+}
+
+void
+InverseLevel(std::int32_t * block, std::size_t n)
+{
+  InverseLevelBy(block, n, n, InverseRows, InverseLine);
 }
 
 /** InverseLevel where every detail is zero: from the (n / 2)^3 corner to the n^3 corner, along
@@ -208,19 +217,7 @@ InverseLevel(std::int32_t * block, std::size_t n)
 void
 UpsampleLevel(std::int32_t * block, std::size_t n)
 {
-  const std::size_t half = n / 2;
-  for (std::size_t y = 0; y < half; ++y)
-  {
-    UpsampleRows(block + y * kRow, kPlane, n, half);
-  }
-  for (std::size_t z = 0; z < n; ++z)
-  {
-    UpsampleRows(block + z * kPlane, kRow, n, half);
-    for (std::size_t y = 0; y < n; ++y)
-    {
-      UpsampleLine(block + z * kPlane + y * kRow, n);
-    }
-  }
+  InverseLevelBy(block, n, n / 2, UpsampleRows, UpsampleLine);
 }
 
 std::vector<std::uint16_t>

@@ -188,9 +188,9 @@ ForwardLevel(std::int32_t * block, std::size_t n)
 
 /** One inverse level to the n^3 corner: along z, then y (`rows`, over `extent` rows of `extent`
  *  values), then x (`line`). */
-template <typename TRows, typename TLine>
+template <void (*rows)(std::int32_t *, std::size_t, std::size_t, std::size_t), void (*line)(std::int32_t *, std::size_t)>
 void
-InverseLevelBy(std::int32_t * block, std::size_t n, std::size_t extent, TRows rows, TLine line)
+InverseLevelBy(std::int32_t * block, std::size_t n, std::size_t extent)
 {
   for (std::size_t y = 0; y < extent; ++y)
   {
@@ -209,7 +209,7 @@ InverseLevelBy(std::int32_t * block, std::size_t n, std::size_t extent, TRows ro
 void
 InverseLevel(std::int32_t * block, std::size_t n)
 {
-  InverseLevelBy(block, n, n, InverseRows, InverseLine);
+  InverseLevelBy<InverseRows, InverseLine>(block, n, n);
 }
 
 /** InverseLevel where every detail is zero: from the (n / 2)^3 corner to the n^3 corner, along
@@ -217,7 +217,7 @@ InverseLevel(std::int32_t * block, std::size_t n)
 void
 UpsampleLevel(std::int32_t * block, std::size_t n)
 {
-  InverseLevelBy(block, n, n / 2, UpsampleRows, UpsampleLine);
+  InverseLevelBy<UpsampleRows, UpsampleLine>(block, n, n / 2);
 }
 
 std::vector<std::uint16_t>

@@ -393,9 +393,9 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   // Each block read is decoded once, at every state. Its faces towards neighbours need their
   // exact faces, so the blocks go slab by slab along z: a slab's blocks add their voxels and
   // faces 0 to 4 (their x and y neighbours in the slab, their -z ones in the slab before), and
-  // face 5 once the next slab is decoded. Only a slab's state faces, the +z ones of the slab
-  // before and two slabs' exact faces are kept, not every block's states. The voxels' opacities for occlusion are taken on the way if this request asks for
-  // it (a later one that does decodes them then).
+  // face 5 once the next slab is decoded: a slab's state faces, the +z ones of the slab before
+  // and two slabs' exact faces are kept, not every block's states. The voxels' opacities are
+  // taken on the way if this request asks for occlusion (a later one decodes them then).
   Cache &                         c = *m_Cache;
   const TransferFunctionContent & content = *c.content;
   const BlockGrid &               grid = m_Reader.Grid();

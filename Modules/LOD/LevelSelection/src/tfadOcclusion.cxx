@@ -287,14 +287,16 @@ public:
     double leave = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a)
     {
-      const std::size_t first = voxel[std::size_t(a)] / kBlockSide * kBlockSide;
-      if (m_PerMm[a] > 0 && first + kBlockSide < m_Size[std::size_t(a)])
-        leave = std::min(leave, (double(first + kBlockSide) - 0.5 - m_Start[a]) / m_PerMm[a]);
-      else if (m_PerMm[a] < 0 && first > 0)
-        leave = std::min(leave, (double(first) - 0.5 - m_Start[a]) / m_PerMm[a]);
+      const std::size_t low = voxel[std::size_t(a)] / kBlockSide * kBlockSide; // the block's first voxel
+      if (m_PerMm[a] > 0 && low + kBlockSide < m_Size[std::size_t(a)])
+        leave = std::min(leave, (double(low + kBlockSide) - 0.5 - m_Start[a]) / m_PerMm[a]);
+      else if (m_PerMm[a] < 0 && low > 0)
+        leave = std::min(leave, (double(low) - 0.5 - m_Start[a]) / m_PerMm[a]);
     }
     const double estimate = std::ceil((leave - m_First) / m_Step);
-    std::size_t  end = estimate > double(n) && estimate < double(m_Count) ? std::size_t(estimate) : m_Count;
+    std::size_t  end = estimate <= double(n)       ? n + 1
+                       : estimate < double(m_Count) ? std::size_t(estimate)
+                                                    : m_Count;
     // The estimate may be a rounding off; a ray's blocks follow one another (its voxels are
     // monotone along each axis), so checking the ends makes it exact.
     const std::size_t block = BlockOf(voxel);

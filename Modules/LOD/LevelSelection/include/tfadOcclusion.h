@@ -96,8 +96,7 @@ public:
   /** Room for the blocks b with `mayBeOpaque[b]`, their voxels transparent until written. */
   explicit StepOpacityVolume(const std::vector<bool> & mayBeOpaque);
 
-  bool        Empty() const { return m_SlotOf.empty(); }
-  std::size_t BlockCount() const { return m_SlotOf.size(); }
+  bool Empty() const { return m_SlotOf.empty(); }
   /** Block b's kBlockVoxels opacities, or nullptr where the block is transparent. */
   std::uint8_t *       Block(std::size_t b) { return m_SlotOf[b] == kTransparent ? nullptr : &m_Voxels[Offset(b)]; }
   const std::uint8_t * Block(std::size_t b) const { return m_SlotOf[b] == kTransparent ? nullptr : &m_Voxels[Offset(b)]; }

@@ -21,8 +21,8 @@ using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStat
 using BlockFace = std::array<std::int16_t, kBlockSide * kBlockSide>;
 /** A block's faces towards -x, +x, -y, +y, -z, +z (face f lies on axis f / 2). */
 using BlockFaces = std::array<BlockFace, 6>;
-/** The faces of a block of 16^3 stored values, into `faces` (written in place: HQ keeps tens of
- *  thousands, and a copy of each cost more than making it). */
+/** The faces of a block of 16^3 stored values, into `faces` (in place: HQ writes them straight
+ *  into its slabs, where a copy of each cost more than making it). */
 void FacesOf(const std::int16_t * block, BlockFaces & faces);
 /** For each face f of a block, the face (f ^ 1) of the neighbour across it, exact; null at the
  *  volume's edge and beside a block no selection reads (its stand-in is what borders then). */

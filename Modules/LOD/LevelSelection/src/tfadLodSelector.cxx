@@ -342,13 +342,13 @@ LodSelector::FastSignificanceOfReadBlocks()
     {
       return;
     }
-    NeighbourAverages neighbours;
+    NeighbourMetadata neighbours;
     for (std::size_t f = 0; f < 6; ++f)
     {
       const auto n = FaceNeighbour(m_Reader.Grid(), b, f);
       if (n && MayRead(*n))
       {
-        neighbours.averages[neighbours.count++] = metadata[*n].average;
+        neighbours.blocks[neighbours.count++] = &metadata[*n];
       }
     }
     c.significance[b] = FastSignificance(metadata[b], *c.content, neighbours);

@@ -28,11 +28,11 @@ void FacesOf(const std::int16_t * block, BlockFaces & faces);
  *  volume's edge and beside a block no selection reads (its stand-in is what borders then). */
 using NeighbourFaces = std::array<const BlockFace *, 6>;
 
-/** The meta-data of a block's face neighbours that a selection reads (at most six). */
-struct NeighbourMetadata
+/** The averages of a block's face neighbours that a selection reads (at most six). */
+struct NeighbourAverages
 {
-  std::array<const BlockMetadata *, 6> blocks{};
-  std::size_t                          count = 0;
+  std::array<double, 6> averages{};
+  std::size_t           count = 0;
 };
 
 /** \brief Fast's estimate of each read state times this matches HQ's on average.
@@ -45,12 +45,12 @@ struct NeighbourMetadata
  * set weighing the same: `Testing/Benchmarks/tfadFastFit` measures them (docs/Lod.md). L16
  * exact has s = 0.
  */
-constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.843, 1.302, 1.837, 2.369, 2.828,
-                                                                     2.936, 1.114, 0.929, 1.0 };
+constexpr std::array<double, kReadStateCount> kFastStateCalibration{ 0.886, 1.367, 1.929, 2.485, 2.966,
+                                                                     3.079, 1.168, 0.974, 1.0 };
 
 /** \brief kFastStateCalibration for meta-data with state errors, fitted the same way
  *  (`tfadFastFit --exact-metadata`, docs/Lod.md "Fast's meta-data"). */
-constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.172, 1.095, 1.053, 0.995, 1.006, 1.009, 0.737, 0.724, 1.0 };
+constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.268, 1.150, 1.086, 1.016, 1.025, 1.027, 0.756, 0.751, 1.0 };
 
 /** \brief Fast significance (eq. 2-4) from the meta-data alone.
  *
@@ -62,11 +62,8 @@ constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.172,
  * detail at all): every state shows the block exactly, s = 0.
  *
  * As HQ's, s_F(1) also counts the render's interpolation across borders: for each neighbour
- * read, a face's share (1/16) of the histogram paired with the neighbour's two sides (the mean
- * of its voxels below its average and that of those above, each weighed by its share), the ΔE
- * at each pair's midpoint against the midpoint of the block's average with the same side.
- * Pairing with the neighbour's average instead left a transparent block beside tissue at
- * s = 0, where HQ's face pairs are not (docs/Lod.md, "Fast's border").
+ * read, a face's share (1/16) of the histogram at the midpoints with the neighbour's average,
+ * against the block's average at the midpoint.
  *
  * Meta-data with state errors (BlockMetadata::hasStateErrors) replace the law for the block's
  * own voxels: each state's ΔE is summed over where the bins' voxels lie (their centroids) and
@@ -74,7 +71,7 @@ constexpr std::array<double, kReadStateCount> kFastStateErrorCalibration{ 1.172,
  * the calibration is kFastStateErrorCalibration.
  */
 Significance FastSignificance(const BlockMetadata & metadata, const TransferFunctionContent & content,
-                              const NeighbourMetadata & neighbours = {});
+                              const NeighbourAverages & neighbours = {});
 
 /** \brief High-quality significance (eq. 1) and what the render's interpolation adds to it.
  *

@@ -342,13 +342,13 @@ LodSelector::FastSignificanceOfReadBlocks()
     {
       return;
     }
-    NeighbourMetadata neighbours;
+    NeighbourAverages neighbours;
     for (std::size_t f = 0; f < 6; ++f)
     {
       const auto n = FaceNeighbour(m_Reader.Grid(), b, f);
       if (n && MayRead(*n))
       {
-        neighbours.blocks[neighbours.count++] = &metadata[*n];
+        neighbours.averages[neighbours.count++] = metadata[*n].average;
       }
     }
     c.significance[b] = FastSignificance(metadata[b], *c.content, neighbours);

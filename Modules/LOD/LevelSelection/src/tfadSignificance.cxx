@@ -186,89 +186,44 @@ OwnFromStateErrors(const BlockMetadata & m, const TransferFunctionContent & cont
   return s;
 }
 
-/** Fast's border term with one neighbour: a face's share (1/16) of the block's histogram, each
- *  bin at its middle (the midpoints halve its width anyway), paired with the neighbour's two
- *  sides, the mean of its voxels below its average and that of those above, each by its share
- *  of the voxels; against the block's average paired with the same side; at whole stored
- *  values. Pairing with the neighbour's average alone left a transparent block beside tissue
- *  at s = 0 where HQ's face pairs are not: a neighbour half air, half tissue can average where
- *  the TF is transparent. Every bin of the neighbour instead of two sides lowered tilt's floor
- *  a little more, for 2.4-3.5 times Fast's significance (docs/Lod.md, "Fast's border"). */
-double
-BorderPairs(const BlockMetadata & m, const BlockMetadata & beside, const TransferFunctionContent & content)
-{
-  const int average = int(std::lround(m.average));
-  const int lowest = std::min<int>(m.minimum, average), highest = std::max<int>(m.maximum, average);
-  // Only where midpoints can differ: every midpoint of the block's values (and its average)
-  // with values in [low, high] lies in [(lowest + low) >> 1, (highest + high + 1) >> 1] (>> 1
-  // rounds down), and where the TF does not vary there, each pair adds 0.
-  const auto varies = [&](int low, int high) {
-    return content.Classify((lowest + low) >> 1, (highest + high + 1) >> 1) == BlockClass::Varying;
-  };
-  if (!varies(beside.minimum, beside.maximum))
-  {
-    return 0;
-  }
-  // For air beside tissue, the two sides are the air and the tissue.
-  std::array<double, 2> sum{}, voxels{};
-  for (std::size_t j = 0; j < beside.segmentCount; ++j)
-  {
-    const HistogramSegment & bin = beside.segments[j];
-    const double             middle = 0.5 * (bin.low + bin.high);
-    const std::size_t        side = middle < beside.average ? 0 : 1;
-    sum[side] += middle * bin.count;
-    voxels[side] += bin.count;
-  }
-  double pairs = 0;
-  for (std::size_t side = 0; side < 2; ++side)
-  {
-    if (voxels[side] == 0)
-    {
-      continue;
-    }
-    const int value = int(std::lround(sum[side] / voxels[side]));
-    if (!varies(value, value))
-    {
-      continue;
-    }
-    const Luv & withAverage = content.ContentAt((average + value) / 2);
-    double      perVoxel = 0;
-    for (std::size_t k = 0; k < m.segmentCount; ++k)
-    {
-      const int middle = (m.segments[k].low + m.segments[k].high + 1) / 2;
-      perVoxel += double(m.segments[k].count) * DeltaE(content.ContentAt((middle + value) / 2), withAverage);
-    }
-    pairs += voxels[side] / (voxels[0] + voxels[1]) * perVoxel;
-  }
-  constexpr double kFaceShare = 1.0 / kBlockSide;
-  return kFaceShare * pairs;
-}
-
 } // namespace
 
 Significance
-FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content, const NeighbourMetadata & neighbours)
+FastSignificance(const BlockMetadata & m, const TransferFunctionContent & content, const NeighbourAverages & neighbours)
 {
   Significance  s{};
   double        sF1 = 0, border = 0;
   constexpr int w = BlockMetadata::kSegmentWidth;
   // T(x̄) once; the interval midpoints are taken at the nearest stored value, a table lookup.
   const Luv average = content.ContentAtValue(m.average);
-  // The law's own term; meta-data with state errors make theirs in OwnFromStateErrors.
-  for (std::size_t k = 0; !m.hasStateErrors && k < m.segmentCount; ++k)
+  // A face holds 1/16 of the block's voxels, taken with the block's histogram; midpoints at
+  // whole stored values, table lookups like the rest.
+  constexpr double                kFaceShare = 1.0 / kBlockSide;
+  std::array<int, 6>              beside{};
+  std::array<Luv, 6>              averageBeside{};
+  for (std::size_t n = 0; n < neighbours.count; ++n)
+  {
+    beside[n] = int(std::lround(neighbours.averages[n]));
+    averageBeside[n] = content.ContentAt((int(std::lround(m.average)) + beside[n]) / 2);
+  }
+  for (std::size_t k = 0; k < m.segmentCount; ++k)
   {
     const HistogramSegment & segment = m.segments[k];
-    for (int start = segment.low; start <= segment.high; start += w)
+    // The law's own term; meta-data with state errors make theirs in OwnFromStateErrors.
+    for (int start = segment.low; !m.hasStateErrors && start <= segment.high; start += w)
     {
       const int end = std::min(segment.high, start + w - 1);
       sF1 += DeltaE(content.ContentAt((start + end + 1) / 2), average) * segment.Height() * double(end - start + 1);
     }
+    // The border, coarser: each bin at its middle (the midpoints halve its width anyway).
+    for (std::size_t n = 0; n < neighbours.count; ++n)
+    {
+      const int middle = (segment.low + segment.high + 1) / 2;
+      const double pairs = kFaceShare * double(segment.count) * DeltaE(content.ContentAt((middle + beside[n]) / 2), averageBeside[n]);
+      sF1 += pairs;
+      border += pairs;
+    }
   }
-  for (std::size_t n = 0; n < neighbours.count; ++n)
-  {
-    border += BorderPairs(m, *neighbours.blocks[n], content);
-  }
-  sF1 += border;
   // C_acc sums the RMS of every detail a state leaves out: whole parts above its level, and
   // what its precision drops of L8's and L16's (rms[part] raises the level below to part's).
   const auto left = [&](std::size_t layered, std::size_t precision) {

@@ -153,48 +153,6 @@ TEST(FastSignificance, APrecisionCountsWhatItsLayersLeaveOut)
   EXPECT_EQ(at(tfad::Level::L16, 2), 0.0);
 }
 
-TEST(FastSignificance, ATransparentBlockPairsWithBothSidesOfTheTissueBesideIt)
-{
-  const auto content = EdgeContent(); // transparent below 100
-  const auto air = Uniform(-20, 20);  // average 0: no content of its own
-  ASSERT_EQ(content.Classify(air.minimum, air.maximum), tfad::BlockClass::NoContent);
-  // Beside it, three quarters air at 0 and a quarter tissue at 400: the average, 100, makes
-  // every midpoint with the air transparent, the tissue's do not (190 to 210, on the ramp).
-  std::vector<std::int16_t> values(4096, 0);
-  std::fill(values.begin(), values.begin() + 1024, std::int16_t(400));
-  const tfad::BlockMetadata skin = tfad::DescribeValues(values.data(), values.size());
-  ASSERT_EQ(skin.average, 100.0f);
-  const tfad::BlockMetadata likeItsAverage = tfad::DescribeValues(std::vector<std::int16_t>(4096, 100).data(), 4096);
-  const auto                beside = [](const tfad::BlockMetadata & n) {
-    tfad::NeighbourMetadata neighbours;
-    neighbours.blocks[neighbours.count++] = &n;
-    return neighbours;
-  };
-  EXPECT_EQ(tfad::FastSignificance(air, content, beside(likeItsAverage)), tfad::Significance{});
-  // A face's share (1/16) of the air's bins, each paired with the neighbour's side above its
-  // average (the tissue, a quarter of its voxels), against the air's average paired with it;
-  // the side below, the air, adds nothing.
-  double expected = 0;
-  for (std::size_t k = 0; k < air.segmentCount; ++k)
-  {
-    const int middle = (air.segments[k].low + air.segments[k].high + 1) / 2;
-    expected += air.segments[k].count / 16.0 * 0.25 * tfad::DeltaE(content.ContentAt((middle + 400) / 2), content.ContentAt(200));
-  }
-  const auto s = tfad::FastSignificance(air, content, beside(skin));
-  EXPECT_GT(expected, 50.0);
-  EXPECT_NEAR(s[0], tfad::kFastStateCalibration[0] * expected, 1e-9 * expected);
-  EXPECT_NEAR(s[1], tfad::kFastStateCalibration[1] * expected * 14 / 15, 1e-9 * expected);
-  // A block with content pairs the same way: with the skin's two sides, most of its midpoints
-  // fall below the ramp (with the air) or above it (with the tissue), unlike those with 100.
-  const auto tissue = Uniform(90, 210);
-  const auto alone = tfad::FastSignificance(tissue, content);
-  EXPECT_LT(tfad::FastSignificance(tissue, content, beside(skin))[0] - alone[0],
-            0.5 * (tfad::FastSignificance(tissue, content, beside(likeItsAverage))[0] - alone[0]));
-  EXPECT_GT(tfad::FastSignificance(tissue, content, beside(skin))[0], alone[0]);
-  // A neighbour whose midpoints with it all lie where the TF is constant (from 200 on) adds nothing.
-  EXPECT_EQ(tfad::FastSignificance(tissue, content, beside(Uniform(500, 520))), alone);
-}
-
 TEST(FastSignificance, NoDetailAtAllMeansNoDistortion)
 {
   auto m = Uniform(90, 210);

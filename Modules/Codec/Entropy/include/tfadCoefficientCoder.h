@@ -98,8 +98,8 @@ Shifted(std::int32_t c, unsigned t)
   return std::int32_t((((std::uint32_t(c) ^ sign) - sign) >> t ^ sign) - sign);
 }
 
-/** \brief A refinement layer: the part's coefficients in `block`, at shift `from`, go to shift
- *  `to` (1 <= from - to <= kMaxRefinementBits), taking the bits from `exact` (unshifted). */
+/** \brief A refinement layer: the part's coefficients go from shift `from` to shift `to`
+ *  (1 <= from - to <= kMaxRefinementBits). */
 struct Refinement
 {
   const ScanEntry * scan;
@@ -108,17 +108,28 @@ struct Refinement
   unsigned          to;
 };
 
-/** True if every refined bit is zero: the layer then only rescales (Rescale) and is stored empty. */
-bool RefinementIsEmpty(const std::int32_t * block, const std::int32_t * exact, const Refinement & layer);
+/** True if every refined bit is zero, given the block before the layer and after it: the layer
+ *  then only rescales (Rescale) and is stored empty. */
+bool RefinementIsEmpty(const std::int32_t * before, const std::int32_t * after, const Refinement & layer);
 /** What an empty layer does: every coefficient of the part shifted left by from - to. Returns
  *  false, leaving the block as it is, if a coefficient would leave the coder's range (|c| < kLimit). */
 bool Rescale(std::int32_t * block, const Refinement & layer);
-/** Adds the layer's symbols to the histograms and refines `block`. */
-void CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                     ContextHistograms & histograms);
-/** Codes the layer and refines `block`. */
-void EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                      const rans::FrequencyTable * tables, rans::Encoder & out);
+/** Adds the layer's symbols to the histograms, given the block after the layer (`refined`: the
+ *  part at shift `to`, the other parts as the decoder holds them then). */
+void CountRefinement(const std::int32_t * refined, const Refinement & layer, ContextHistograms & histograms);
+
+/** A refinement layer to code: the block after it (as for CountRefinement), its tables, its encoder. */
+struct LayerCoding
+{
+  Refinement                   layer;
+  const std::int32_t *         refined;
+  const rans::FrequencyTable * tables;
+  rans::Encoder *              out;
+};
+constexpr std::size_t kMaxLayersCodedTogether = 2;
+/** Codes 1..kMaxLayersCodedTogether refinement layers of one part, each into its encoder, in one
+ *  loop: their rANS steps are chains of their own, which overlap. */
+void EncodeRefinements(const LayerCoding * layers, std::size_t count);
 /** Decodes the layer, refining `block`; false on a symbol that cannot occur or a coefficient
  *  leaving the coder's range. */
 bool DecodeRefinement(rans::Decoder & in, const rans::FrequencyTable * tables, const Refinement & layer,

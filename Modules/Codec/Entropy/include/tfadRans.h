@@ -49,23 +49,73 @@ private:
   std::array<std::uint8_t, kScale>       m_Symbol{};
 };
 
-/** ceil(2^kReciprocalShift / d): for every 32-bit x, x / d = (x * ReciprocalOf(d)) >> kReciprocalShift
- *  (Granlund and Montgomery 1994: d <= 2^11 = 2^(kReciprocalShift - 32)). */
-constexpr unsigned kReciprocalShift = 32 + kScaleBits;
+/** ceil(2^63 / d): for every 32-bit x and d <= 2^31, x / d = (2x * ReciprocalOf(d)) >> 64, since
+ *  the error, below x / 2^63 <= 2^-31, stays under 1 / d (Granlund and Montgomery 1994). */
 constexpr std::uint64_t
 ReciprocalOf(std::uint32_t d)
 {
-  return ((std::uint64_t(1) << kReciprocalShift) + d - 1) / d;
+  return ((std::uint64_t(1) << 63) + d - 1) / d;
 }
-/** x / d, given ReciprocalOf(d): one multiplication instead of a division. */
+/** x / d, given ReciprocalOf(d): the high word of one multiplication, no shift after it (the
+ *  encoder's chain of steps runs through it). */
 inline std::uint32_t
 DivideByReciprocal(std::uint32_t x, std::uint64_t reciprocal)
 {
-  __extension__ typedef unsigned __int128 Product; // the product takes 75 bits
-  return static_cast<std::uint32_t>((Product(x) * reciprocal) >> kReciprocalShift);
+  __extension__ typedef unsigned __int128 Product;
+  return static_cast<std::uint32_t>((Product(2 * std::uint64_t(x)) * reciprocal) >> 64);
 }
 
-/** \brief Collects symbols in coding order, then codes them backwards. */
+/** ReciprocalOf every frequency 0..kScale (0 is never coded). One table for all: the
+ *  frequency tables stay as compact as the decoder needs them. */
+struct Reciprocals
+{
+  constexpr Reciprocals()
+  {
+    for (std::uint32_t d = 1; d <= kScale; ++d)
+    {
+      of[d] = ReciprocalOf(d);
+    }
+  }
+  std::uint64_t of[kScale + 1] = {};
+};
+inline constexpr Reciprocals kReciprocals;
+
+/** \brief rANS coding of a stream's symbols given last first, straight into the state: for a
+ *  caller that can walk its symbols backwards (rANS codes backwards), with no buffer. A small
+ *  value that a loop keeps in registers; Encoder::StartBackward gives it, EndBackward takes it back. */
+class BackwardCoder
+{
+public:
+  /** A symbol of the table; it must have a non-zero frequency. */
+  void Put(const FrequencyTable & table, unsigned symbol) { Code(table.Start(symbol), table.Frequency(symbol), kScaleBits); }
+  /** `count` (1..kMaxRawBits) raw bits, the low bits of `value`. */
+  void PutBits(std::uint32_t value, unsigned count) { Code(value & ((1u << count) - 1), 1, count); }
+
+private:
+  friend class Encoder;
+  explicit BackwardCoder(std::uint16_t * words)
+    : m_Word(words)
+  {}
+  /** One coding step; a word goes out first when the state would overflow. */
+  void Code(std::uint32_t start, std::uint32_t frequency, std::uint32_t scaleBits)
+  {
+    const std::uint64_t limit = std::uint64_t((kLow >> scaleBits) << 16) * frequency; // 2^32 at probability 1
+    const bool          flush = m_State >= limit; // as random as the data: no branch
+    *m_Word = static_cast<std::uint16_t>(m_State);
+    m_Word += flush;
+    const std::uint32_t state = flush ? m_State >> 16 : m_State;
+    // (q << scaleBits) + (state - q * frequency) + start, with one step fewer after the division.
+    const std::uint32_t quotient = DivideByReciprocal(state, kReciprocals.of[frequency]);
+    m_State = (state + start) + quotient * ((1u << scaleBits) - frequency);
+  }
+
+  std::uint16_t * m_Word; ///< where the next word goes out
+  std::uint32_t   m_State = kLow;
+};
+
+/** \brief Codes streams: Put and PutBits take a stream's symbols in coding order and buffer them,
+ *  Finish codes them backwards; or StartBackward gives a BackwardCoder for symbols given last
+ *  first, EndBackward takes it back, and Finish ends that stream. */
 class Encoder
 {
 public:
@@ -79,6 +129,11 @@ public:
   {
     Append(std::uint16_t(value & ((1u << count) - 1)), 1, count);
   }
+
+  /** A stream of at most `symbols` symbols, given last first; nothing may be put before it. */
+  BackwardCoder StartBackward(std::size_t symbols);
+  void          EndBackward(const BackwardCoder & coder) { m_Backward = coder; }
+
   /** Codes everything put so far and appends the stream to `out`; the encoder is then empty
    *  and keeps its buffers for the next stream. */
   void Finish(std::vector<std::uint8_t> & out);
@@ -105,7 +160,8 @@ private:
 
   std::vector<Pending>       m_Pending; // the first m_Count are put
   std::size_t                m_Count = 0;
-  std::vector<std::uint16_t> m_Words; // Finish's output, last word first
+  std::vector<std::uint16_t> m_Words;   // the words pushed out, last word first
+  BackwardCoder              m_Backward{ nullptr }; // the stream's state once coded
 };
 
 /** \brief Decodes a stream of Encoder. Reading past its end yields zero words and marks it overrun. */

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace tfad::coefficients
 {
@@ -185,43 +186,14 @@ Decode(rans::Decoder & decoder, const rans::FrequencyTable * tables, const ScanE
   return i == count;
 }
 
-namespace
-{
-constexpr unsigned kRawBits = kContexts; ///< not a context: the bits go in raw
-
-/** Calls emit(context, symbol) per coefficient of the layer and refines `block` to the new shift. */
-template <typename TEmit>
-void
-SymbolizeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer, TEmit && emit)
-{
-  const unsigned bits = layer.from - layer.to;
-  for (std::size_t i = 0; i < layer.count; ++i)
-  {
-    const std::uint16_t position = layer.scan[i].position;
-    const std::int32_t  coarse = block[position];
-    const std::int32_t  fine = Shifted(exact[position], layer.to);
-    if (coarse != 0)
-    {
-      const std::int32_t added = std::abs(fine) - (std::abs(coarse) << bits);
-      emit(kRawBits, unsigned(added));
-    }
-    else
-    {
-      emit(Context(block, layer.scan[i]), unsigned(fine + kDirectMagnitude));
-    }
-    block[position] = fine;
-  }
-}
-} // namespace
-
 bool
-RefinementIsEmpty(const std::int32_t * block, const std::int32_t * exact, const Refinement & layer)
+RefinementIsEmpty(const std::int32_t * before, const std::int32_t * after, const Refinement & layer)
 {
   const unsigned bits = layer.from - layer.to;
   for (std::size_t i = 0; i < layer.count; ++i)
   {
     const std::uint16_t position = layer.scan[i].position;
-    if (std::abs(Shifted(exact[position], layer.to)) != (std::abs(block[position]) << bits))
+    if (after[position] != before[position] * (std::int32_t(1) << bits))
     {
       return false;
     }
@@ -248,32 +220,84 @@ Rescale(std::int32_t * block, const Refinement & layer)
 }
 
 void
-CountRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                ContextHistograms & histograms)
+CountRefinement(const std::int32_t * refined, const Refinement & layer, ContextHistograms & histograms)
 {
-  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
-    if (context != kRawBits)
-    {
-      ++histograms[context][symbol];
-    }
-  });
+  const std::uint32_t low = (1u << (layer.from - layer.to)) - 1;
+  for (std::size_t i = 0; i < layer.count; ++i)
+  {
+    // Without a branch on whether the coefficient was zero (as random as the data): its
+    // context is computed either way, and only a zero one adds its new value.
+    const ScanEntry &  entry = layer.scan[i];
+    const std::int32_t fine = refined[entry.position];
+    const bool         wasZero = static_cast<std::uint32_t>(std::abs(fine)) <= low;
+    histograms[Context(refined, entry)][wasZero ? unsigned(fine + kDirectMagnitude) : 0u] += wasZero;
+  }
 }
 
-void
-EncodeRefinement(std::int32_t * block, const std::int32_t * exact, const Refinement & layer,
-                 const rans::FrequencyTable * tables, rans::Encoder & out)
+namespace
 {
-  const unsigned bits = layer.from - layer.to;
-  SymbolizeRefinement(block, exact, layer, [&](unsigned context, unsigned symbol) {
-    if (context == kRawBits)
+template <std::size_t... K>
+std::array<rans::BackwardCoder, sizeof...(K)>
+StartBackward(const LayerCoding * layers, std::size_t count, std::index_sequence<K...>)
+{
+  return { layers[K].out->StartBackward(count)... };
+}
+
+/** A context reads only neighbours before the coefficient in the scan, which the decoder has
+ *  refined when it gets there: so with the block after the layer, the layer is coded last
+ *  coefficient first, straight into the rANS state, and N layers in one loop. */
+template <std::size_t N>
+void
+EncodeBackward(const LayerCoding * layers)
+{
+  const ScanEntry * scan = layers[0].layer.scan;
+  const std::size_t count = layers[0].layer.count;
+  auto                         coders = StartBackward(layers, count, std::make_index_sequence<N>());
+  std::array<unsigned, N>      bits;
+  std::array<std::uint32_t, N> low;
+  for (std::size_t k = 0; k < N; ++k)
+  {
+    bits[k] = layers[k].layer.from - layers[k].layer.to;
+    low[k] = (1u << bits[k]) - 1;
+  }
+  for (std::size_t i = count; i-- > 0;)
+  {
+    for (std::size_t k = 0; k < N; ++k)
     {
-      out.PutBits(symbol, bits);
+      const std::int32_t  fine = layers[k].refined[scan[i].position];
+      const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(fine));
+      if (magnitude > low[k]) // non-zero before the layer: its new bits go in raw
+      {
+        coders[k].PutBits(magnitude & low[k], bits[k]);
+      }
+      else
+      {
+        coders[k].Put(layers[k].tables[Context(layers[k].refined, scan[i])], unsigned(fine + kDirectMagnitude));
+      }
     }
-    else
-    {
-      out.Put(tables[context], symbol);
-    }
-  });
+  }
+  for (std::size_t k = 0; k < N; ++k)
+  {
+    layers[k].out->EndBackward(coders[k]);
+  }
+}
+} // namespace
+
+void
+EncodeRefinements(const LayerCoding * layers, std::size_t count)
+{
+  if (count == 1)
+  {
+    EncodeBackward<1>(layers);
+  }
+  else if (count == 2)
+  {
+    EncodeBackward<2>(layers);
+  }
+  else
+  {
+    throw std::invalid_argument("1 to 2 refinement layers are coded together");
+  }
 }
 
 bool

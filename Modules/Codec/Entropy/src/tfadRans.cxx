@@ -5,24 +5,6 @@
 
 namespace tfad::rans
 {
-namespace
-{
-/** ReciprocalOf every frequency 0..kScale (0 is never coded). One table for all: the
- *  frequency tables stay as compact as the decoder needs them. */
-struct Reciprocals
-{
-  constexpr Reciprocals()
-  {
-    for (std::uint32_t d = 1; d <= kScale; ++d)
-    {
-      of[d] = ReciprocalOf(d);
-    }
-  }
-  std::uint64_t of[kScale + 1] = {};
-};
-constexpr Reciprocals kReciprocals;
-} // namespace
-
 FrequencyTable::FrequencyTable(const std::vector<std::uint16_t> & frequencies, unsigned fallback)
 {
   if (!IsValid(frequencies) || fallback >= kMaxSymbols)
@@ -109,25 +91,32 @@ FrequencyTable::Normalize(const std::vector<std::uint64_t> & counts)
   return frequencies;
 }
 
+BackwardCoder
+Encoder::StartBackward(std::size_t symbols)
+{
+  if (m_Words.size() < symbols + 3) // a symbol pushes at most one word, Code writes one ahead, the state two
+  {
+    m_Words.resize(symbols + 3);
+  }
+  m_Backward = BackwardCoder(m_Words.data());
+  return m_Backward;
+}
+
 void
 Encoder::Finish(std::vector<std::uint8_t> & out)
 {
-  m_Words.resize(m_Count + 2); // a symbol emits at most one word
-  std::uint16_t * word = m_Words.data();
-  std::uint32_t   state = kLow;
-  for (const Pending * p = m_Pending.data() + m_Count; p-- != m_Pending.data();)
+  if (m_Backward.m_Word == nullptr) // the symbols were put in coding order (or none at all)
   {
-    const std::uint64_t limit = std::uint64_t((kLow >> p->scaleBits) << 16) * p->frequency; // 2^32 at probability 1
-    if (state >= limit)
+    BackwardCoder coder = StartBackward(m_Count);
+    for (const Pending * p = m_Pending.data() + m_Count; p-- != m_Pending.data();)
     {
-      *word++ = static_cast<std::uint16_t>(state);
-      state >>= 16;
+      coder.Code(p->start, p->frequency, p->scaleBits);
     }
-    const std::uint32_t quotient = DivideByReciprocal(state, kReciprocals.of[p->frequency]);
-    state = (quotient << p->scaleBits) + (state - quotient * p->frequency) + p->start;
+    m_Backward = coder;
   }
-  *word++ = static_cast<std::uint16_t>(state);
-  *word++ = static_cast<std::uint16_t>(state >> 16);
+  std::uint16_t * word = m_Backward.m_Word;
+  *word++ = static_cast<std::uint16_t>(m_Backward.m_State);
+  *word++ = static_cast<std::uint16_t>(m_Backward.m_State >> 16);
   const std::size_t start = out.size();
   out.resize(start + 2 * std::size_t(word - m_Words.data()));
   for (std::uint8_t * byte = out.data() + start; word != m_Words.data(); byte += 2)
@@ -137,6 +126,7 @@ Encoder::Finish(std::vector<std::uint8_t> & out)
     byte[1] = static_cast<std::uint8_t>(*word >> 8);
   }
   m_Count = 0;
+  m_Backward = BackwardCoder(nullptr);
 }
 
 } // namespace tfad::rans

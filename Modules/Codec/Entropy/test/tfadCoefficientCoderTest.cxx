@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <numeric>
 #include <random>
 
@@ -168,19 +169,37 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
     streams.emplace_back();
     encoder.Finish(streams.back());
   }
-  std::vector<std::int32_t> work = coarse;
+  std::vector<std::vector<std::int32_t>> refined{ coarse }; // the block after each layer
+  std::vector<c::Refinement>             refinements{ {} };
   for (std::size_t layer = 1; layer < shifts.size(); ++layer)
   {
-    const c::Refinement  refinement{ scan.data(), scan.size(), shifts[layer - 1], shifts[layer] };
+    refined.push_back(full);
+    for (std::size_t i = 0; i < exact.size(); ++i)
+    {
+      refined.back()[i] = c::Shifted(exact[i], shifts[layer]);
+    }
+    refinements.push_back({ scan.data(), scan.size(), shifts[layer - 1], shifts[layer] });
     c::ContextHistograms histograms{};
-    std::vector<std::int32_t> counted = work;
-    c::CountRefinement(counted.data(), full.data(), refinement, histograms);
+    c::CountRefinement(refined.back().data(), refinements.back(), histograms);
     tables.push_back(Tables(histograms));
-    tfad::rans::Encoder encoder;
-    c::EncodeRefinement(work.data(), full.data(), refinement, tables.back().data(), encoder);
-    EXPECT_EQ(work, counted);
+    tfad::rans::Encoder     encoder;
+    const c::LayerCoding coding{ refinements.back(), refined.back().data(), tables.back().data(), &encoder };
+    c::EncodeRefinements(&coding, 1);
     streams.emplace_back();
     encoder.Finish(streams.back());
+  }
+  // Two layers coded in one loop give the bytes of each coded alone.
+  for (std::size_t layer = 1; layer + 1 < shifts.size(); ++layer)
+  {
+    std::array<tfad::rans::Encoder, 2>        encoders;
+    const std::array<c::LayerCoding, 2>       pair{ { { refinements[layer], refined[layer].data(), tables[layer].data(), &encoders[0] },
+                                                      { refinements[layer + 1], refined[layer + 1].data(), tables[layer + 1].data(), &encoders[1] } } };
+    c::EncodeRefinements(pair.data(), 2);
+    std::array<std::vector<std::uint8_t>, 2> bytes;
+    encoders[0].Finish(bytes[0]);
+    encoders[1].Finish(bytes[1]);
+    EXPECT_EQ(bytes[0], streams[layer]) << "layer " << layer;
+    EXPECT_EQ(bytes[1], streams[layer + 1]) << "layer " << layer + 1;
   }
   // Decoder: every prefix of the layers gives the coefficients at that layer's shift.
   std::vector<std::int32_t> decoded(c::kNoNeighbour + 1, 0);

@@ -62,6 +62,21 @@ FromLayer(std::int32_t v, unsigned shift)
   return v * (std::int32_t(1) << shift) + (((middle ^ sign) - sign) & -std::int32_t(v != 0));
 }
 
+/** Calls visit(first, end) for each run along x of the part's positions in the block array
+ *  (the set PartScan lists), row by row: loops over a run vectorise, PartScan's order does not. */
+template <typename TVisit>
+void
+ForEachRunOfPart(std::size_t part, TVisit && visit)
+{
+  const std::size_t side = Side(LevelOfPart(part)), inner = side / 2;
+  for (std::size_t z = 0; z < side; ++z)
+    for (std::size_t y = 0; y < side; ++y)
+    {
+      const std::size_t row = (z * kBlockSide + y) * kBlockSide;
+      visit(row + ((z < inner && y < inner) ? inner : 0), row + side);
+    }
+}
+
 /** Empty if the shifts are valid, else what is wrong. */
 std::string CheckLayerShifts(const LayerShifts & shifts);
 

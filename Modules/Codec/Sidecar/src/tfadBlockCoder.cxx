@@ -204,17 +204,12 @@ ApplyPrecision(BlockCoefficients & block, const LayerShifts & shifts, Level leve
     {
       continue; // held exactly: nothing to take away
     }
-    // The part's positions (PartScan's) row by row: runs along x that vectorise.
-    const std::size_t side = Side(LevelOfPart(part)), inner = side / 2;
-    for (std::size_t z = 0; z < side; ++z)
-      for (std::size_t y = 0; y < side; ++y)
+    ForEachRunOfPart(part, [&](std::size_t first, std::size_t end) {
+      for (std::size_t n = first; n < end; ++n)
       {
-        std::int32_t * row = block.data() + (z * kBlockSide + y) * kBlockSide;
-        for (std::size_t x = (z < inner && y < inner) ? inner : 0; x < side; ++x)
-        {
-          row[x] = FromLayer(coefficients::Shifted(row[x], shift), shift);
-        }
+        block[n] = FromLayer(coefficients::Shifted(block[n], shift), shift);
       }
+    });
   }
 }
 
@@ -256,51 +251,76 @@ RefinementOf(std::size_t s, const LayerShifts & shifts)
            ShiftAfter(shifts, segment.part, segment.layer) };
 }
 
-/** \brief Walks a block's segments in order as the decoder will see them: visit.Values(s, work)
- *  for a non-empty layer-0 segment, visit.Refine(s, work, layer) for a non-empty refinement
- *  (which must refine `work`); empty ones are noted with visit.Empty(s). */
-template <typename TVisitor>
-void
-WalkSegments(const BlockCoefficients & exact, const LayerShifts & shifts, TVisitor && visit)
+/** \brief The block as the decoder holds it after each precision layer: L8's and L16's
+ *  coefficients at that layer's shift, the other parts exact. The last layer restores every bit
+ *  (shift 0), so after it the block is `exact`. Throws if a coefficient is beyond the coder's range. */
+class LayerStates
 {
-  BlockCoefficients work = exact;
-  for (std::size_t part = 3; part < kReadLevelCount; ++part)
+public:
+  LayerStates(const BlockCoefficients & exact, const LayerShifts & shifts)
+    : m_Exact(exact)
   {
-    for (std::uint16_t position : wavelet::PartScan(part))
+    for (std::int32_t c : exact)
     {
-      work[position] = coefficients::Shifted(exact[position], ShiftAfter(shifts, part, 0));
+      if (c >= coefficients::kLimit || c <= -coefficients::kLimit)
+      {
+        throw std::out_of_range("a wavelet coefficient is beyond the coder's range");
+      }
+    }
+    for (std::size_t layer = 0; layer < kExactPrecision; ++layer)
+    {
+      m_Coarser[layer][kBlockVoxels] = 0;
+      for (std::size_t part = 0; part < kReadLevelCount; ++part) // shift 0 below L8: a copy
+      {
+        const unsigned shift = ShiftAfter(shifts, part, layer);
+        ForEachRunOfPart(part, [&](std::size_t first, std::size_t end) {
+          for (std::size_t n = first; n < end; ++n)
+          {
+            m_Coarser[layer][n] = coefficients::Shifted(exact[n], shift);
+          }
+        });
+      }
     }
   }
+  const BlockCoefficients & After(std::size_t layer) const { return layer < kExactPrecision ? m_Coarser[layer] : m_Exact; }
+
+private:
+  const BlockCoefficients &                        m_Exact;
+  std::array<BlockCoefficients, kExactPrecision> m_Coarser;
+};
+
+/** \brief Walks a block's segments in order: visit.Values(s, block) for a non-empty layer-0
+ *  segment, visit.Refine(s, layer, refined) for a non-empty refinement (`refined`: the block after
+ *  it); empty ones are noted with visit.Empty(s). */
+template <typename TVisitor>
+void
+WalkSegments(const LayerStates & states, const LayerShifts & shifts, TVisitor && visit)
+{
   for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    if (kSegments[s].layer == 0)
+    const Segment & segment = kSegments[s];
+    if (segment.layer == 0)
     {
-      if (PartIsZero(work, kSegments[s].part))
+      if (PartIsZero(states.After(0), segment.part))
       {
         visit.Empty(s);
       }
       else
       {
-        visit.Values(s, work);
+        visit.Values(s, states.After(0));
       }
       continue;
     }
     const coefficients::Refinement layer = RefinementOf(s, shifts);
-    if (layer.from == layer.to)
+    const BlockCoefficients &      refined = states.After(segment.layer);
+    if (layer.from == layer.to ||
+        coefficients::RefinementIsEmpty(states.After(segment.layer - 1).data(), refined.data(), layer))
     {
-      visit.Empty(s);
-    }
-    else if (coefficients::RefinementIsEmpty(work.data(), exact.data(), layer))
-    {
-      if (!coefficients::Rescale(work.data(), layer))
-      {
-        throw std::out_of_range("a wavelet coefficient is beyond the coder's range");
-      }
       visit.Empty(s);
     }
     else
     {
-      visit.Refine(s, work, layer);
+      visit.Refine(s, layer, refined);
     }
   }
 }
@@ -321,57 +341,71 @@ CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentH
 {
   struct Counter
   {
-    const BlockCoefficients & exact;
-    SegmentHistograms &       histograms;
-    void                      Empty(std::size_t) {}
-    void                      Values(std::size_t s, const BlockCoefficients & work)
+    SegmentHistograms & histograms;
+    void                Empty(std::size_t) {}
+    void                Values(std::size_t s, const BlockCoefficients & coarse)
     {
       const auto & scan = PartCodingScan(kSegments[s].part);
-      coefficients::CountSymbols(work.data(), scan.data(), scan.size(), histograms[s]);
+      coefficients::CountSymbols(coarse.data(), scan.data(), scan.size(), histograms[s]);
     }
-    void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
+    void Refine(std::size_t s, const coefficients::Refinement & layer, const BlockCoefficients & refined)
     {
-      coefficients::CountRefinement(work.data(), exact.data(), layer, histograms[s]);
+      coefficients::CountRefinement(refined.data(), layer, histograms[s]);
     }
   };
-  WalkSegments(block, shifts, Counter{ block, histograms });
+  WalkSegments(LayerStates(block, shifts), shifts, Counter{ histograms });
 }
 
 void
 EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
             std::vector<std::uint8_t> & out, std::array<std::uint16_t, kSegmentCount> & lengths)
 {
+  /** Codes the values segments at once and gathers each part's refinements, to code together. */
   struct Coder
   {
-    const BlockCoefficients &                  exact;
-    const CodeBook &                           book;
-    std::uint32_t                              binding;
-    std::vector<std::uint8_t> &                out;
-    std::array<std::uint16_t, kSegmentCount> & lengths;
-    rans::Encoder &                            encoder;
+    const CodeBook &                                  book;
+    std::array<rans::Encoder, kSegmentCount> &        encoders;
+    std::array<bool, kSegmentCount>                   coded{};
+    std::array<std::array<coefficients::LayerCoding, coefficients::kMaxLayersCodedTogether>, kReadLevelCount>
+                                                      refinements{};
+    std::array<std::size_t, kReadLevelCount>          refinementCount{};
 
-    void Empty(std::size_t s) { lengths[s] = 0; }
-    void Values(std::size_t s, const BlockCoefficients & work)
+    void Empty(std::size_t) {}
+    void Values(std::size_t s, const BlockCoefficients & coarse)
     {
       const auto & scan = PartCodingScan(kSegments[s].part);
-      coefficients::Encode(work.data(), scan.data(), scan.size(), book.Tables(s), encoder);
-      Store(s);
+      coefficients::Encode(coarse.data(), scan.data(), scan.size(), book.Tables(s), encoders[s]);
+      coded[s] = true;
     }
-    void Refine(std::size_t s, BlockCoefficients & work, const coefficients::Refinement & layer)
+    void Refine(std::size_t s, const coefficients::Refinement & layer, const BlockCoefficients & refined)
     {
-      coefficients::EncodeRefinement(work.data(), exact.data(), layer, book.Tables(s), encoder);
-      Store(s);
+      const std::size_t part = kSegments[s].part;
+      refinements[part][refinementCount[part]++] = { layer, refined.data(), book.Tables(s), &encoders[s] };
+      coded[s] = true;
     }
-    void Store(std::size_t s)
+  };
+  thread_local std::array<rans::Encoder, kSegmentCount> encoders; // their buffers outlive the block
+  const LayerStates                                     states(block, shifts);
+  Coder                                                 coder{ book, encoders };
+  WalkSegments(states, shifts, coder);
+  for (std::size_t part = 0; part < kReadLevelCount; ++part)
+  {
+    if (coder.refinementCount[part] > 0)
+    {
+      coefficients::EncodeRefinements(coder.refinements[part].data(), coder.refinementCount[part]);
+    }
+  }
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    lengths[s] = 0;
+    if (coder.coded[s])
     {
       const std::size_t start = out.size();
-      encoder.Finish(out);
+      encoders[s].Finish(out);
       AppendCrc(out, start, binding);
       lengths[s] = static_cast<std::uint16_t>(out.size() - start);
     }
-  };
-  thread_local rans::Encoder encoder; // its buffers outlive the block
-  WalkSegments(block, shifts, Coder{ block, book, binding, out, lengths, encoder });
+  }
 }
 
 PartProblem

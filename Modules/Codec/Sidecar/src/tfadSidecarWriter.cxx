@@ -119,31 +119,37 @@ TransformBlock(const BlockGrid & grid, const std::int16_t * voxels, std::size_t 
   wavelet::Forward53(coefficients.data());
   Quantize(coefficients, steps);
   // C_RMS of what the decoder will reproduce: the dequantised coefficients; the layer errors
-  // likewise, between exact and each lower precision (integer sums of squares: the
-  // differences are below 2^15, so exact).
+  // likewise, between exact and each lower precision. Integer sums of squares, so exact in any
+  // order (|restored| < 2^24, kLimit): the loops run row by row, where they vectorise.
   BlockCoefficients restored = coefficients;
   Dequantize(restored, steps, kReadLevelCount - 1);
   for (std::size_t part = 1; part < kReadLevelCount; ++part)
   {
-    const auto & scan = wavelet::PartScan(part);
-    double       sum = 0;
-    for (std::uint16_t position : scan)
-    {
-      sum += double(restored[position]) * double(restored[position]);
-    }
-    const double count = double(scan.size());
-    metadata.rms[part] = static_cast<float>(std::sqrt(sum / count));
+    std::int64_t                                    sum = 0;
+    std::array<std::int64_t, kExactPrecision>       squares{};
+    const std::array<unsigned, kExactPrecision>     shift{ ShiftAfter(shifts, part, 0), ShiftAfter(shifts, part, 1) };
+    ForEachRunOfPart(part, [&](std::size_t first, std::size_t end) {
+      for (std::size_t n = first; n < end; ++n)
+      {
+        sum += std::int64_t(restored[n]) * restored[n];
+      }
+      for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
+      {
+        std::int32_t rowSquares = 0; // a difference is below 2^shift <= 2^8: a row's sum fits in 32 bits
+        for (std::size_t n = first; n < end; ++n)
+        {
+          const std::int32_t difference = coefficients[n] - FromLayer(coefficients::Shifted(coefficients[n], shift[precision]), shift[precision]);
+          rowSquares += difference * difference;
+        }
+        squares[precision] += rowSquares;
+      }
+    });
+    const double count = double(wavelet::PartScan(part).size());
+    metadata.rms[part] = static_cast<float>(std::sqrt(double(sum) / count));
     for (std::size_t precision = 0; IsLayered(part) && precision < kExactPrecision; ++precision)
     {
-      const unsigned shift = ShiftAfter(shifts, part, precision);
-      std::int64_t   squares = 0;
-      for (std::uint16_t position : scan)
-      {
-        const std::int64_t difference = coefficients[position] - FromLayer(coefficients::Shifted(coefficients[position], shift), shift);
-        squares += difference * difference;
-      }
       const double step = steps[part];
-      metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(step * step * double(squares) / count));
+      metadata.layerErrorRms[part - 3][precision] = static_cast<float>(std::sqrt(step * step * double(squares[precision]) / count));
     }
   }
   if (profileStates && !metadata.IsConstant())

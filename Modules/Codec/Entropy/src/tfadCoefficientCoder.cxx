@@ -300,35 +300,63 @@ EncodeRefinements(const LayerCoding * layers, std::size_t count)
   }
 }
 
+namespace
+{
+/** A coefficient of a refinement layer from its value before the layer (`coarse`): its new
+ *  bits, raw, if it was non-zero, else its new value in the context `block` gives it. `ok`
+ *  turns false on a value that cannot occur. */
+inline std::int32_t
+Refine(rans::Decoder & in, const rans::FrequencyTable * tables, const std::int32_t * block, const ScanEntry & entry,
+       std::int32_t coarse, unsigned bits, bool & ok)
+{
+  if (coarse != 0)
+  {
+    const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(coarse));
+    const auto          refined = static_cast<std::int32_t>((magnitude << bits) + in.Bits(bits));
+    ok &= magnitude < std::uint32_t(kLimit >> bits);
+    return coarse < 0 ? -refined : refined;
+  }
+  const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
+  const std::int32_t fresh = static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
+  ok &= (fresh >= -limit) & (fresh <= limit);
+  return fresh;
+}
+} // namespace
+
 bool
 DecodeRefinement(rans::Decoder & decoder, const rans::FrequencyTable * tables, const Refinement & layer,
                  std::int32_t * block)
 {
   LocalDecoder    local(decoder);
   rans::Decoder & in = local.copy;
-  const unsigned     bits = layer.from - layer.to;
-  const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
-  bool               ok = true;
+  const unsigned  bits = layer.from - layer.to;
+  bool            ok = true;
   for (std::size_t i = 0; i < layer.count; ++i)
   {
-    const ScanEntry &  entry = layer.scan[i];
-    const std::int32_t coarse = block[entry.position];
-    if (coarse != 0)
-    {
-      const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(coarse));
-      const auto          refined = static_cast<std::int32_t>((magnitude << bits) + in.Bits(bits));
-      block[entry.position] = coarse < 0 ? -refined : refined;
-      ok &= magnitude < std::uint32_t(kLimit >> bits);
-    }
-    else
-    {
-      const std::int32_t fresh =
-        static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
-      block[entry.position] = fresh;
-      ok &= (fresh >= -limit) & (fresh <= limit);
-    }
+    const ScanEntry & entry = layer.scan[i];
+    block[entry.position] = Refine(in, tables, block, entry, block[entry.position], bits, ok);
   }
   return ok;
+}
+
+bool
+DecodeRefinements(rans::Decoder & firstDecoder, const rans::FrequencyTable * firstTables, const Refinement & first,
+                  rans::Decoder & secondDecoder, const rans::FrequencyTable * secondTables, const Refinement & second,
+                  std::int32_t * afterFirst, std::int32_t * block, bool & firstOk, bool & secondOk)
+{
+  LocalDecoder    firstLocal(firstDecoder), secondLocal(secondDecoder);
+  rans::Decoder & firstIn = firstLocal.copy;
+  rans::Decoder & secondIn = secondLocal.copy;
+  const unsigned  firstBits = first.from - first.to, secondBits = second.from - second.to;
+  firstOk = secondOk = true;
+  for (std::size_t i = 0; i < first.count; ++i)
+  {
+    const ScanEntry &  entry = first.scan[i];
+    const std::int32_t middle = Refine(firstIn, firstTables, afterFirst, entry, afterFirst[entry.position], firstBits, firstOk);
+    afterFirst[entry.position] = middle;
+    block[entry.position] = Refine(secondIn, secondTables, block, entry, middle, secondBits, secondOk);
+  }
+  return firstOk && secondOk;
 }
 
 } // namespace tfad::coefficients

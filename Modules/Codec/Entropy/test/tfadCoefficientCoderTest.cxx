@@ -220,6 +220,20 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
       ASSERT_EQ(decoded[i], c::Shifted(exact[i], shifts[layer])) << "coefficient " << i << " layer " << layer;
     }
   }
+  // Two layers decoded in one loop, from the block before them, give each layer's coefficients.
+  for (std::size_t layer = 1; layer + 1 < shifts.size(); ++layer)
+  {
+    std::vector<std::int32_t> before = refined[layer - 1], afterFirst = before;
+    tfad::rans::Decoder       firstIn(streams[layer].data(), streams[layer].size());
+    tfad::rans::Decoder       secondIn(streams[layer + 1].data(), streams[layer + 1].size());
+    bool                      firstOk = false, secondOk = false;
+    ASSERT_TRUE(c::DecodeRefinements(firstIn, tables[layer].data(), refinements[layer], secondIn,
+                                     tables[layer + 1].data(), refinements[layer + 1], afterFirst.data(), before.data(),
+                                     firstOk, secondOk));
+    EXPECT_TRUE(firstOk && secondOk && firstIn.Finished() && secondIn.Finished()) << "layer " << layer;
+    EXPECT_EQ(afterFirst, refined[layer]) << "layer " << layer;
+    EXPECT_EQ(before, refined[layer + 1]) << "layer " << layer + 1;
+  }
 }
 } // namespace
 

@@ -96,6 +96,22 @@ TEST(Rans, RoundTripsSymbolsAndRawBitsNearTheEntropy)
     }
   }
   EXPECT_TRUE(decoder.Finished());
+
+  // The same stream given last first to a BackwardCoder is the same bytes.
+  r::Encoder          backward;
+  r::BackwardCoder    coder = backward.StartBackward(symbols.size() + symbols.size() / 100 + 1);
+  for (std::size_t i = symbols.size(); i-- > 0;)
+  {
+    if (i % 100 == 0)
+    {
+      coder.PutBits(std::uint32_t(i), 1 + unsigned(i / 100) % r::kMaxRawBits);
+    }
+    coder.Put(table, symbols[i]);
+  }
+  backward.EndBackward(coder);
+  std::vector<std::uint8_t> backwardBytes;
+  backward.Finish(backwardBytes);
+  EXPECT_EQ(backwardBytes, bytes);
 }
 
 TEST(Rans, TruncatedOrCorruptStreamsAreNoticedAndStayBounded)

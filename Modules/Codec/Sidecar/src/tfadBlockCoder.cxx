@@ -408,6 +408,99 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
   }
 }
 
+namespace
+{
+/** The rANS stream of a stored segment once its length and CRC are checked; a problem if not. */
+PartProblem
+OpenSegment(const std::uint8_t * bytes, std::uint32_t length, std::uint32_t binding, rans::Decoder & stream)
+{
+  if (length < 8) // a rANS stream is at least its 4-byte state
+  {
+    return { CodecErrorCode::Corrupt, "too short" };
+  }
+  const std::uint32_t stored = std::uint32_t(bytes[length - 4]) | (std::uint32_t(bytes[length - 3]) << 8) |
+                               (std::uint32_t(bytes[length - 2]) << 16) | (std::uint32_t(bytes[length - 1]) << 24);
+  if (Crc32c(bytes, length - 4, binding) != stored)
+  {
+    return { CodecErrorCode::Checksum, "checksum mismatch" };
+  }
+  stream = rans::Decoder(bytes, length - 4);
+  return {};
+}
+
+const PartProblem kInvalidData{ CodecErrorCode::Corrupt, "invalid entropy-coded data" };
+
+/** The segment of a part's layer in kSegments. */
+constexpr std::size_t
+SegmentOf(std::size_t part, std::size_t layer)
+{
+  std::size_t s = 0;
+  while (kSegments[s].part != part || kSegments[s].layer != layer)
+  {
+    ++s;
+  }
+  return s;
+}
+
+/** True if a read at (level, precision) takes both refinements of L8 (and of L16 at L16) and
+ *  none is empty: DecodeRefinementPairs can then decode each part's two in one loop. */
+bool
+TakesRefinementPairs(const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
+                     const LayerShifts & shifts)
+{
+  static_assert(kPrecisionCount == 3, "a pair is a part's two refinement layers");
+  if (precision != kExactPrecision || PartCount(level) <= 3)
+  {
+    return false;
+  }
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    const coefficients::Refinement layer = kSegments[s].layer > 0 ? RefinementOf(s, shifts) : coefficients::Refinement{};
+    if (kSegments[s].layer > 0 && Reads(kSegments[s], level, precision) && (lengths[s] == 0 || layer.from == layer.to))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/** The refinements of L8 (and L16), each part's two decoded in one loop (DecodeRefinements). */
+PartProblem
+DecodeRefinementPairs(const std::array<const std::uint8_t *, kSegmentCount> & segments,
+                      const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, const LayerShifts & shifts,
+                      const CodeBook & book, std::uint32_t binding, BlockCoefficients & block, std::size_t * failedSegment)
+{
+  BlockCoefficients afterFirst = block; // the block as the first layers leave it, for their contexts
+  for (std::size_t part = 3; part < PartCount(level); ++part)
+  {
+    const std::size_t first = SegmentOf(part, 1), second = SegmentOf(part, 2);
+    rans::Decoder     firstIn(nullptr, 0), secondIn(nullptr, 0);
+    const auto        open = [&](std::size_t s, rans::Decoder & stream) {
+      *failedSegment = s;
+      return OpenSegment(segments[s], lengths[s], binding, stream);
+    };
+    if (PartProblem problem = open(first, firstIn); !problem.text.empty())
+    {
+      return problem;
+    }
+    if (PartProblem problem = open(second, secondIn); !problem.text.empty())
+    {
+      return problem;
+    }
+    bool firstOk, secondOk;
+    coefficients::DecodeRefinements(firstIn, book.Tables(first), RefinementOf(first, shifts), secondIn,
+                                    book.Tables(second), RefinementOf(second, shifts), afterFirst.data(), block.data(),
+                                    firstOk, secondOk);
+    *failedSegment = !firstOk || !firstIn.Finished() ? first : second;
+    if (!firstOk || !firstIn.Finished() || !secondOk || !secondIn.Finished())
+    {
+      return kInvalidData;
+    }
+  }
+  return {};
+}
+} // namespace
+
 PartProblem
 DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
             const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
@@ -415,11 +508,21 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
             std::size_t * failedSegment)
 {
   block.fill(0);
+  const bool pairs = TakesRefinementPairs(lengths, level, precision, shifts);
   for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
     if (!Reads(kSegments[s], level, precision))
     {
       continue;
+    }
+    if (pairs && kSegments[s].layer > 0)
+    {
+      if (PartProblem problem = DecodeRefinementPairs(segments, lengths, level, shifts, book, binding, block, failedSegment);
+          !problem.text.empty())
+      {
+        return problem;
+      }
+      break; // every refinement is decoded
     }
     *failedSegment = s;
     const std::uint32_t length = lengths[s];
@@ -431,19 +534,12 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
       }
       continue;
     }
-    if (length < 8) // a rANS stream is at least its 4-byte state
+    rans::Decoder decoder(nullptr, 0);
+    if (PartProblem problem = OpenSegment(segments[s], length, binding, decoder); !problem.text.empty())
     {
-      return { CodecErrorCode::Corrupt, "too short" };
+      return problem;
     }
-    const std::uint8_t * bytes = segments[s];
-    const std::uint32_t  stored = std::uint32_t(bytes[length - 4]) | (std::uint32_t(bytes[length - 3]) << 8) |
-                                 (std::uint32_t(bytes[length - 2]) << 16) | (std::uint32_t(bytes[length - 1]) << 24);
-    if (Crc32c(bytes, length - 4, binding) != stored)
-    {
-      return { CodecErrorCode::Checksum, "checksum mismatch" };
-    }
-    rans::Decoder decoder(bytes, length - 4);
-    bool          ok;
+    bool ok;
     if (kSegments[s].layer == 0)
     {
       const auto & scan = PartCodingScan(kSegments[s].part);
@@ -456,7 +552,7 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
     }
     if (!ok || !decoder.Finished())
     {
-      return { CodecErrorCode::Corrupt, "invalid entropy-coded data" };
+      return kInvalidData;
     }
   }
   // What the layers left out: the midpoint of the dropped bits (a dead zone at 0, as WQ).

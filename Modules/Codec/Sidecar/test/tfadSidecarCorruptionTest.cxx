@@ -151,6 +151,19 @@ TEST_F(SidecarCorruption, AFlippedBitInEachSectionIsCaught)
   EXPECT_EQ(flipped(data), file + ": data: block 0 part L1: checksum mismatch");
   EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 0 part L2: checksum mismatch");
   EXPECT_EQ(flipped(bytes.size() - 1), file + ": data: block 11 part L16 layer 2: checksum mismatch");
+  // A full read decodes each part's two refinements in one loop (L8's, then L16's); each still
+  // names its own segment. The last block's segments end the file: L8 1, L16 1, L8 2, L16 2.
+  const tfad::SidecarReader reader(original.string());
+  std::array<std::uint64_t, tfad::kSegmentCount> length{};
+  for (std::size_t s = 5; s < tfad::kSegmentCount; ++s)
+  {
+    length[s] = reader.SegmentLength(11, s);
+    ASSERT_GT(length[s], 0u) << "segment " << s;
+  }
+  EXPECT_EQ(flipped(bytes.size() - length[8] - 1), file + ": data: block 11 part L8 layer 2: checksum mismatch");
+  EXPECT_EQ(flipped(bytes.size() - length[8] - length[7] - 1), file + ": data: block 11 part L16 layer 1: checksum mismatch");
+  EXPECT_EQ(flipped(bytes.size() - length[8] - length[7] - length[6] - 1),
+            file + ": data: block 11 part L8 layer 1: checksum mismatch");
 }
 
 TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)

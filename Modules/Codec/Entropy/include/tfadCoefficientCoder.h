@@ -137,9 +137,9 @@ bool DecodeRefinement(rans::Decoder & in, const rans::FrequencyTable * tables, c
 /** \brief Decodes two successive refinement layers of one part in one loop, their rANS chains
  *  side by side: as DecodeRefinement of `first` into `afterFirst`, then of `second` into `block`,
  *  where both hold the block before `first` on entry (so each layer's contexts see the block as
- *  it was at that layer). `firstOk` and `secondOk` say which layer held a value that cannot
- *  occur; returns both and-ed. */
-bool DecodeRefinements(rans::Decoder & firstIn, const rans::FrequencyTable * firstTables, const Refinement & first,
+ *  it was at that layer). `firstOk` and `secondOk` are set to whether each layer held only
+ *  values that can occur (DecodeRefinement's result). */
+void DecodeRefinements(rans::Decoder & firstIn, const rans::FrequencyTable * firstTables, const Refinement & first,
                        rans::Decoder & secondIn, const rans::FrequencyTable * secondTables, const Refinement & second,
                        std::int32_t * afterFirst, std::int32_t * block, bool & firstOk, bool & secondOk);
 

@@ -250,11 +250,11 @@ template <std::size_t N>
 void
 EncodeBackward(const LayerCoding * layers)
 {
-  const ScanEntry * scan = layers[0].layer.scan;
-  const std::size_t count = layers[0].layer.count;
-  auto                         coders = StartBackward(layers, count, std::make_index_sequence<N>());
-  std::array<unsigned, N>      bits;
-  std::array<std::uint32_t, N> low;
+  const ScanEntry *             scan = layers[0].layer.scan;
+  const std::size_t             count = layers[0].layer.count;
+  auto                          coders = StartBackward(layers, count, std::make_index_sequence<N>());
+  std::array<unsigned, N>       bits;
+  std::array<std::uint32_t, N>  low;
   for (std::size_t k = 0; k < N; ++k)
   {
     bits[k] = layers[k].layer.from - layers[k].layer.to;
@@ -339,7 +339,7 @@ DecodeRefinement(rans::Decoder & decoder, const rans::FrequencyTable * tables, c
   return ok;
 }
 
-bool
+void
 DecodeRefinements(rans::Decoder & firstDecoder, const rans::FrequencyTable * firstTables, const Refinement & first,
                   rans::Decoder & secondDecoder, const rans::FrequencyTable * secondTables, const Refinement & second,
                   std::int32_t * afterFirst, std::int32_t * block, bool & firstOk, bool & secondOk)
@@ -356,7 +356,6 @@ DecodeRefinements(rans::Decoder & firstDecoder, const rans::FrequencyTable * fir
     afterFirst[entry.position] = middle;
     block[entry.position] = Refine(secondIn, secondTables, block, entry, middle, secondBits, secondOk);
   }
-  return firstOk && secondOk;
 }
 
 } // namespace tfad::coefficients

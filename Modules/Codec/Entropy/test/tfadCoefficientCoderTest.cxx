@@ -227,9 +227,8 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
     tfad::rans::Decoder       firstIn(streams[layer].data(), streams[layer].size());
     tfad::rans::Decoder       secondIn(streams[layer + 1].data(), streams[layer + 1].size());
     bool                      firstOk = false, secondOk = false;
-    ASSERT_TRUE(c::DecodeRefinements(firstIn, tables[layer].data(), refinements[layer], secondIn,
-                                     tables[layer + 1].data(), refinements[layer + 1], afterFirst.data(), before.data(),
-                                     firstOk, secondOk));
+    c::DecodeRefinements(firstIn, tables[layer].data(), refinements[layer], secondIn, tables[layer + 1].data(),
+                         refinements[layer + 1], afterFirst.data(), before.data(), firstOk, secondOk);
     EXPECT_TRUE(firstOk && secondOk && firstIn.Finished() && secondIn.Finished()) << "layer " << layer;
     EXPECT_EQ(afterFirst, refined[layer]) << "layer " << layer;
     EXPECT_EQ(before, refined[layer + 1]) << "layer " << layer + 1;

@@ -455,8 +455,12 @@ TakesRefinementPairs(const std::array<std::uint32_t, kSegmentCount> & lengths, L
   }
   for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    const coefficients::Refinement layer = kSegments[s].layer > 0 ? RefinementOf(s, shifts) : coefficients::Refinement{};
-    if (kSegments[s].layer > 0 && Reads(kSegments[s], level, precision) && (lengths[s] == 0 || layer.from == layer.to))
+    if (kSegments[s].layer == 0 || !Reads(kSegments[s], level, precision))
+    {
+      continue;
+    }
+    const coefficients::Refinement layer = RefinementOf(s, shifts);
+    if (lengths[s] == 0 || layer.from == layer.to)
     {
       return false;
     }

@@ -1,9 +1,11 @@
 // Codec benchmark: TFAD's lossless ratio and encode/decode speed against CharLS (JPEG-LS) and
 // OpenJPEG (JPEG 2000, reversible 5/3) on the same volumes in the same process; partial
-// decodes against the bytes they select; peak memory of a full decode. Medians of 5 runs.
+// decodes against the bytes they select; peak memory of a full decode; the 5/3 transform of a
+// block alone, forward and inverse. Medians of 5 runs.
 //
 //   tfadCodecBenchmark [--volumes=philips-s2010,philips-tilt-s3010,abdomen,chest,heart] [google benchmark flags]
 #include "tfadBenchmarkVolumes.h"
+#include "tfadLifting53.h"
 #include "tfadParallel.h"
 #include "tfadReferenceCodecs.h"
 #include "tfadSidecarReader.h"
@@ -12,10 +14,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <thread>
 
 namespace
@@ -79,6 +83,41 @@ TfadDecode(benchmark::State & state, const TestVolume * v, unsigned threads, dou
   state.counters["bytes_read"] = double(bytes);
   state.counters["ns_per_byte_read"] =
     benchmark::Counter(double(bytes) * double(state.iterations()), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+/** The 5/3 transform of 1024 blocks of 12-bit noise (its loops do not depend on the data),
+ *  forward to L1 or inverse from L1 to the samples at L16; time per 1024 blocks. */
+void
+Transform(benchmark::State & state, bool inverse)
+{
+  constexpr std::size_t     kBlocks = 1024;
+  std::vector<std::int32_t> noise(kBlocks * tfad::kBlockVoxels);
+  std::mt19937              random(3);
+  for (auto & v : noise)
+  {
+    v = std::int32_t(random() % 4096);
+  }
+  std::vector<std::int32_t> blocks(noise.size());
+  for (auto _ : state)
+  {
+    state.PauseTiming(); // every round from the noise: transforms of transforms would grow without bound
+    std::copy(noise.begin(), noise.end(), blocks.begin());
+    state.ResumeTiming();
+    for (std::size_t b = 0; b < kBlocks; ++b)
+    {
+      std::int32_t * block = blocks.data() + b * tfad::kBlockVoxels;
+      if (inverse)
+      {
+        tfad::wavelet::InverseToSamples(block, tfad::Level::L16);
+      }
+      else
+      {
+        tfad::wavelet::Forward53(block);
+      }
+    }
+    benchmark::DoNotOptimize(blocks.data());
+  }
+  state.SetItemsProcessed(std::int64_t(state.iterations() * kBlocks));
 }
 
 /** A reference codec, slice by slice: every slice coded once for the ratio, then the whole volume
@@ -162,6 +201,14 @@ main(int argc, char ** argv)
   benchmark::Initialize(&argc, argv);
   static const std::vector<TestVolume> volumes = tfad::benchmarks::LoadBenchmarkVolumes(names, TFAD_SHARED_DATA_DIR);
   const unsigned                       all = std::max(1u, std::thread::hardware_concurrency());
+  for (const bool inverse : { false, true })
+  {
+    benchmark::RegisterBenchmark(inverse ? "tfad_transform/inverse" : "tfad_transform/forward", Transform, inverse)
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime()
+      ->Repetitions(5)
+      ->ReportAggregatesOnly(true);
+  }
   for (const TestVolume & v : volumes)
   {
     tfad::CompressVolume(v.voxels.data(), Describe(v), {}, SidecarPath(v)); // for the decode benchmarks

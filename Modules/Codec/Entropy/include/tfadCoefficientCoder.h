@@ -77,12 +77,26 @@ Context(const std::int32_t * block, const ScanEntry & entry)
   return entry.contextBase + (length < kMagnitudeContexts ? length : kMagnitudeContexts - 1);
 }
 
-/** Adds the symbols that code the part's coefficients (block[scan[i].position]) to the histograms. */
-void CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, ContextHistograms & histograms);
+/** \brief Rows of a part's scan that RowContexts serves: `length` (4 or 8) successive entries
+ *  starting at a multiple of it lie side by side along x in the block, and so do their
+ *  neighbours above, behind and in the parent (each parent twice), or none for the whole row;
+ *  the first entry has no up-left neighbour, the last no up-right one, and the block array holds
+ *  a coefficient before and after the up row; one context base. */
+bool IsRowScan(const ScanEntry * scan, std::size_t count, std::size_t length);
 
-/** Codes the part; every symbol must have a non-zero frequency in its context's table (tables[context]). */
-void Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const rans::FrequencyTable * tables,
-            rans::Encoder & out);
+/** The contexts (as Context gives them) of the row of a row scan that starts at `first`: from
+ *  contiguous loads, which vectorise, as no neighbour lies in the row itself. */
+void RowContexts(const std::int32_t * block, const ScanEntry & first, std::size_t length, std::uint8_t * contexts);
+
+/** Adds the symbols that code the part's coefficients (block[scan[i].position]) to the
+ *  histograms; `rowLength` is 4 or 8 for a row scan of that length (IsRowScan), else 1. */
+void CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength,
+                  ContextHistograms & histograms);
+
+/** Codes the part (`rowLength` as for CountSymbols); every symbol must have a non-zero frequency
+ *  in its context's table (tables[context]). */
+void Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength,
+            const rans::FrequencyTable * tables, rans::Encoder & out);
 
 /** \brief Decodes the part into block[scan[i].position]; the block must be zero there beforehand.
  *  Returns false on a symbol that cannot occur or a run past the end of the part. */
@@ -106,6 +120,7 @@ struct Refinement
   std::size_t       count;
   unsigned          from;
   unsigned          to;
+  std::size_t       rowLength = 1; ///< 4 or 8 if the scan is a row scan of that length (IsRowScan)
 };
 
 /** True if every refined bit is zero, given the block before the layer and after it: the layer

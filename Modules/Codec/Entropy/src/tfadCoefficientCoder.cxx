@@ -1,9 +1,14 @@
 #include "tfadCoefficientCoder.h"
 
+#include "tfadInt32x4.h"
+
 #include <algorithm>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 namespace tfad::coefficients
 {
@@ -15,11 +20,87 @@ BitLength(std::uint32_t magnitude)
   return 32u - static_cast<unsigned>(__builtin_clz(magnitude));
 }
 
+/** The contexts of W coefficients from `row` on: of a row of a row scan for W = 4 or 8, with
+ *  every neighbour row loaded whole (the edge lanes masked), of one coefficient for W = 1. */
+template <std::size_t W>
+inline void
+ContextsAt(const std::int32_t * block, const ScanEntry * row, std::uint8_t * contexts)
+{
+  if constexpr (W == 1)
+  {
+    contexts[0] = static_cast<std::uint8_t>(Context(block, row[0]));
+  }
+  else
+  {
+    // A missing row reads zeros; the up row is read from one before to one after the row.
+    static constexpr std::int32_t kZeros[W + 2] = {};
+    const ScanEntry &    first = row[0];
+    const std::int32_t * up = first.up == kNoNeighbour ? kZeros + 1 : block + first.up;
+    const std::int32_t * back = first.back == kNoNeighbour ? kZeros : block + first.back;
+    const std::int32_t * parent = first.parent == kNoNeighbour ? kZeros : block + first.parent;
+    using Lanes = simd::Int32x4;
+    constexpr std::size_t kVectors = W / 4;
+    for (std::size_t v = 0; v < kVectors; ++v)
+    {
+      const std::size_t x = 4 * v;
+      Lanes upLeft = simd::Abs(simd::Load(up + x - 1)), upRight = simd::Abs(simd::Load(up + x + 1));
+      if (v == 0)
+      {
+        upLeft = simd::ClearLane<0>(upLeft); // the row's first coefficient has no up-left neighbour
+      }
+      if (v + 1 == kVectors)
+      {
+        upRight = simd::ClearLane<3>(upRight); // nor its last an up-right one
+      }
+      const Lanes parents = simd::Abs(simd::LoadPairsTwice(parent + x / 2));
+      const Lanes sum = ((simd::Abs(simd::Load(up + x)) + simd::Abs(simd::Load(back + x))) << 1) + upLeft + upRight + parents;
+      const Lanes length = simd::CappedBitLength(sum, kMagnitudeContexts - 1);
+      for (std::size_t lane = 0; lane < 4; ++lane)
+      {
+        contexts[x + lane] = static_cast<std::uint8_t>(first.contextBase + length[lane]);
+      }
+    }
+  }
+}
+
+/** Calls f(std::integral_constant<std::size_t, W>) with the row length W of a layer: 4, 8 or 1
+ *  (contexts one coefficient at a time). */
+template <typename F>
+decltype(auto)
+WithRowLength(std::size_t rowLength, F && f)
+{
+  switch (rowLength)
+  {
+    case 4:
+      return f(std::integral_constant<std::size_t, 4>());
+    case 8:
+      return f(std::integral_constant<std::size_t, 8>());
+    default:
+      return f(std::integral_constant<std::size_t, 1>());
+  }
+}
+
+/** The context of every coefficient of a part, for a block the encoder holds whole. */
+const std::uint8_t *
+PartContexts(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength)
+{
+  thread_local std::vector<std::uint8_t> contexts;
+  contexts.resize(count);
+  WithRowLength(rowLength, [&](auto w) {
+    for (std::size_t row = 0; row < count; row += w())
+    {
+      ContextsAt<w()>(block, scan + row, contexts.data() + row);
+    }
+  });
+  return contexts.data();
+}
+
 /** Calls emit(context, symbol, extraBits, extraCount) for the symbol stream of a part. */
 template <typename TEmit>
 void
-Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count, TEmit && emit)
+Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength, TEmit && emit)
 {
+  const std::uint8_t * contexts = PartContexts(block, scan, count, rowLength);
   std::size_t last = count; // one past the last non-zero value
   while (last > 0 && block[scan[last - 1].position] == 0)
   {
@@ -38,7 +119,7 @@ Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count,
       // The run's symbols take the context where each starts, as the decoder will see it.
       while (run > 0)
       {
-        const unsigned here = Context(block, scan[i]);
+        const unsigned here = contexts[i];
         const unsigned step = run >= 7 ? 7 : run >= 4 ? 4 : run >= 2 ? 2 : 1;
         emit(here, step == 7 ? kZeroRun7 : step == 4 ? kZeroRun4 : step == 2 ? kZeroRun2 : unsigned(kDirectMagnitude),
              0u, 0u);
@@ -47,7 +128,7 @@ Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count,
       }
       continue;
     }
-    const unsigned     context = Context(block, scan[i]);
+    const unsigned     context = contexts[i];
     const std::int32_t v = block[scan[i++].position];
     if (v >= -kDirectMagnitude && v <= kDirectMagnitude)
     {
@@ -65,23 +146,65 @@ Symbolize(const std::int32_t * block, const ScanEntry * scan, std::size_t count,
   }
   if (last < count)
   {
-    emit(Context(block, scan[last]), kEndOfPart, 0u, 0u);
+    emit(contexts[last], kEndOfPart, 0u, 0u);
   }
 }
 } // namespace
 
-void
-CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, ContextHistograms & histograms)
+bool
+IsRowScan(const ScanEntry * scan, std::size_t count, std::size_t length)
 {
-  Symbolize(block, scan, count,
+  if ((length != 4 && length != 8) || count % length != 0)
+  {
+    return false;
+  }
+  // A neighbour of lane x: none for the row, or the first lane's plus the offset.
+  const auto follows = [](std::uint16_t neighbour, std::uint16_t firstNeighbour, std::size_t offset) {
+    return firstNeighbour == kNoNeighbour ? neighbour == kNoNeighbour
+                                          : std::size_t(neighbour) == firstNeighbour + offset;
+  };
+  for (std::size_t row = 0; row < count; row += length)
+  {
+    const ScanEntry & first = scan[row];
+    if (first.up != kNoNeighbour && (first.up == 0 || first.up + length > kNoNeighbour))
+    {
+      return false; // RowContexts reads the up row from one before to one after it
+    }
+    for (std::size_t x = 0; x < length; ++x)
+    {
+      const ScanEntry & entry = scan[row + x];
+      const bool        sameUpRow = follows(entry.up, first.up, x) &&
+                             (x == 0 ? entry.upLeft == kNoNeighbour : follows(entry.upLeft, first.up, x - 1)) &&
+                             (x + 1 == length ? entry.upRight == kNoNeighbour : follows(entry.upRight, first.up, x + 1));
+      if (entry.position != first.position + x || !sameUpRow || !follows(entry.back, first.back, x) ||
+          !follows(entry.parent, first.parent, x / 2) || entry.contextBase != first.contextBase)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+void
+RowContexts(const std::int32_t * block, const ScanEntry & first, std::size_t length, std::uint8_t * contexts)
+{
+  WithRowLength(length, [&](auto w) { ContextsAt<w()>(block, &first, contexts); });
+}
+
+void
+CountSymbols(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength,
+             ContextHistograms & histograms)
+{
+  Symbolize(block, scan, count, rowLength,
             [&](unsigned context, unsigned symbol, std::uint32_t, unsigned) { ++histograms[context][symbol]; });
 }
 
 void
-Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, const rans::FrequencyTable * tables,
-       rans::Encoder & out)
+Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t count, std::size_t rowLength,
+       const rans::FrequencyTable * tables, rans::Encoder & out)
 {
-  Symbolize(block, scan, count, [&](unsigned context, unsigned symbol, std::uint32_t bits, unsigned extra) {
+  Symbolize(block, scan, count, rowLength, [&](unsigned context, unsigned symbol, std::uint32_t bits, unsigned extra) {
     out.Put(tables[context], symbol);
     if (extra > rans::kMaxRawBits) // the high bits first, as the decoder reads them
     {
@@ -223,15 +346,22 @@ void
 CountRefinement(const std::int32_t * refined, const Refinement & layer, ContextHistograms & histograms)
 {
   const std::uint32_t low = (1u << (layer.from - layer.to)) - 1;
-  for (std::size_t i = 0; i < layer.count; ++i)
-  {
-    // Without a branch on whether the coefficient was zero (as random as the data): its
-    // context is computed either way, and only a zero one adds its new value.
-    const ScanEntry &  entry = layer.scan[i];
-    const std::int32_t fine = refined[entry.position];
-    const bool         wasZero = static_cast<std::uint32_t>(std::abs(fine)) <= low;
-    histograms[Context(refined, entry)][wasZero ? unsigned(fine + kDirectMagnitude) : 0u] += wasZero;
-  }
+  WithRowLength(layer.rowLength, [&](auto w) {
+    for (std::size_t row = 0; row < layer.count; row += w())
+    {
+      std::uint8_t contexts[w()];
+      ContextsAt<w()>(refined, layer.scan + row, contexts);
+      const std::int32_t * fines = refined + layer.scan[row].position; // a row lies side by side
+      for (std::size_t x = 0; x < w(); ++x)
+      {
+        // Without a branch on whether the coefficient was zero (as random as the data): its
+        // context is computed either way, and only a zero one adds its new value.
+        const std::int32_t fine = fines[x];
+        const bool         wasZero = static_cast<std::uint32_t>(std::abs(fine)) <= low;
+        histograms[contexts[x]][wasZero ? unsigned(fine + kDirectMagnitude) : 0u] += wasZero;
+      }
+    }
+  });
 }
 
 namespace
@@ -246,7 +376,7 @@ StartBackward(const LayerCoding * layers, std::size_t count, std::index_sequence
 /** A context reads only neighbours before the coefficient in the scan, which the decoder has
  *  refined when it gets there: so with the block after the layer, the layer is coded last
  *  coefficient first, straight into the rANS state, and N layers in one loop. */
-template <std::size_t N>
+template <std::size_t N, std::size_t W>
 void
 EncodeBackward(const LayerCoding * layers)
 {
@@ -260,19 +390,29 @@ EncodeBackward(const LayerCoding * layers)
     bits[k] = layers[k].layer.from - layers[k].layer.to;
     low[k] = (1u << bits[k]) - 1;
   }
-  for (std::size_t i = count; i-- > 0;)
+  for (std::size_t row = count; row > 0;)
   {
+    row -= W;
+    std::uint8_t contexts[N][W];
     for (std::size_t k = 0; k < N; ++k)
     {
-      const std::int32_t  fine = layers[k].refined[scan[i].position];
-      const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(fine));
-      if (magnitude > low[k]) // non-zero before the layer: its new bits go in raw
+      ContextsAt<W>(layers[k].refined, scan + row, contexts[k]);
+    }
+    const std::uint16_t start = scan[row].position; // a row lies side by side
+    for (std::size_t x = W; x-- > 0;)
+    {
+      for (std::size_t k = 0; k < N; ++k)
       {
-        coders[k].PutBits(magnitude & low[k], bits[k]);
-      }
-      else
-      {
-        coders[k].Put(layers[k].tables[Context(layers[k].refined, scan[i])], unsigned(fine + kDirectMagnitude));
+        const std::int32_t  fine = layers[k].refined[start + x];
+        const std::uint32_t magnitude = static_cast<std::uint32_t>(std::abs(fine));
+        if (magnitude > low[k]) // non-zero before the layer: its new bits go in raw
+        {
+          coders[k].PutBits(magnitude & low[k], bits[k]);
+        }
+        else
+        {
+          coders[k].Put(layers[k].tables[contexts[k][x]], unsigned(fine + kDirectMagnitude));
+        }
       }
     }
   }
@@ -286,28 +426,29 @@ EncodeBackward(const LayerCoding * layers)
 void
 EncodeRefinements(const LayerCoding * layers, std::size_t count)
 {
-  if (count == 1)
-  {
-    EncodeBackward<1>(layers);
-  }
-  else if (count == 2)
-  {
-    EncodeBackward<2>(layers);
-  }
-  else
+  if (count < 1 || count > kMaxLayersCodedTogether)
   {
     throw std::invalid_argument("1 to 2 refinement layers are coded together");
   }
+  WithRowLength(layers[0].layer.rowLength, [&](auto w) {
+    if (count == 1)
+    {
+      EncodeBackward<1, w()>(layers);
+    }
+    else
+    {
+      EncodeBackward<2, w()>(layers);
+    }
+  });
 }
 
 namespace
 {
 /** A coefficient of a refinement layer from its value before the layer (`coarse`): its new
- *  bits, raw, if it was non-zero, else its new value in the context `block` gives it. `ok`
- *  turns false on a value that cannot occur. */
+ *  bits, raw, if it was non-zero, else its new value from `table`, its context's. `ok` turns
+ *  false on a value that cannot occur. */
 inline std::int32_t
-Refine(rans::Decoder & in, const rans::FrequencyTable * tables, const std::int32_t * block, const ScanEntry & entry,
-       std::int32_t coarse, unsigned bits, bool & ok)
+Refine(rans::Decoder & in, const rans::FrequencyTable & table, std::int32_t coarse, unsigned bits, bool & ok)
 {
   if (coarse != 0)
   {
@@ -317,7 +458,7 @@ Refine(rans::Decoder & in, const rans::FrequencyTable * tables, const std::int32
     return coarse < 0 ? -refined : refined;
   }
   const std::int32_t limit = (std::int32_t(1) << bits) - 1; // |a new value|
-  const std::int32_t fresh = static_cast<std::int32_t>(in.Symbol(tables[Context(block, entry)])) - kDirectMagnitude;
+  const std::int32_t fresh = static_cast<std::int32_t>(in.Symbol(table)) - kDirectMagnitude;
   ok &= (fresh >= -limit) & (fresh <= limit);
   return fresh;
 }
@@ -331,11 +472,18 @@ DecodeRefinement(rans::Decoder & decoder, const rans::FrequencyTable * tables, c
   rans::Decoder & in = local.copy;
   const unsigned  bits = layer.from - layer.to;
   bool            ok = true;
-  for (std::size_t i = 0; i < layer.count; ++i)
-  {
-    const ScanEntry & entry = layer.scan[i];
-    block[entry.position] = Refine(in, tables, block, entry, block[entry.position], bits, ok);
-  }
+  WithRowLength(layer.rowLength, [&](auto w) {
+    for (std::size_t row = 0; row < layer.count; row += w())
+    {
+      std::uint8_t contexts[w()];
+      ContextsAt<w()>(block, layer.scan + row, contexts);
+      std::int32_t * coefficients = block + layer.scan[row].position; // a row lies side by side
+      for (std::size_t x = 0; x < w(); ++x)
+      {
+        coefficients[x] = Refine(in, tables[contexts[x]], coefficients[x], bits, ok);
+      }
+    }
+  });
   return ok;
 }
 
@@ -349,13 +497,22 @@ DecodeRefinements(rans::Decoder & firstDecoder, const rans::FrequencyTable * fir
   rans::Decoder & secondIn = secondLocal.copy;
   const unsigned  firstBits = first.from - first.to, secondBits = second.from - second.to;
   firstOk = secondOk = true;
-  for (std::size_t i = 0; i < first.count; ++i)
-  {
-    const ScanEntry &  entry = first.scan[i];
-    const std::int32_t middle = Refine(firstIn, firstTables, afterFirst, entry, afterFirst[entry.position], firstBits, firstOk);
-    afterFirst[entry.position] = middle;
-    block[entry.position] = Refine(secondIn, secondTables, block, entry, middle, secondBits, secondOk);
-  }
+  WithRowLength(first.rowLength, [&](auto w) {
+    for (std::size_t row = 0; row < first.count; row += w())
+    {
+      std::uint8_t firstContexts[w()], secondContexts[w()];
+      ContextsAt<w()>(afterFirst, first.scan + row, firstContexts);
+      ContextsAt<w()>(block, first.scan + row, secondContexts);
+      const std::uint16_t start = first.scan[row].position; // a row lies side by side
+      for (std::size_t x = 0; x < w(); ++x)
+      {
+        const std::size_t  position = start + x;
+        const std::int32_t middle = Refine(firstIn, firstTables[firstContexts[x]], afterFirst[position], firstBits, firstOk);
+        afterFirst[position] = middle;
+        block[position] = Refine(secondIn, secondTables[secondContexts[x]], middle, secondBits, secondOk);
+      }
+    }
+  });
 }
 
 } // namespace tfad::coefficients

@@ -52,11 +52,11 @@ RoundTrip(const std::vector<std::int32_t> & values, std::size_t * bytesOut = nul
   const auto           scan = Line(values.size());
   const auto           block = Block(values);
   c::ContextHistograms histograms{};
-  c::CountSymbols(block.data(), scan.data(), scan.size(), histograms);
+  c::CountSymbols(block.data(), scan.data(), scan.size(), 1, histograms);
   const auto                tables = Tables(histograms);
   std::vector<std::uint8_t> bytes;
   tfad::rans::Encoder       encoder;
-  c::Encode(block.data(), scan.data(), scan.size(), tables.data(), encoder);
+  c::Encode(block.data(), scan.data(), scan.size(), 1, tables.data(), encoder);
   encoder.Finish(bytes);
   if (bytesOut)
   {
@@ -112,7 +112,7 @@ TEST(CoefficientCoder, AllZeroPartIsOneSymbolAndRunsCompress)
   const std::vector<std::int32_t> runs{ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 3 }; // 14 zeros: two runs of 7
   const auto                      block = Block(runs);
   const auto                      scan = Line(runs.size());
-  c::CountSymbols(block.data(), scan.data(), scan.size(), histograms);
+  c::CountSymbols(block.data(), scan.data(), scan.size(), 1, histograms);
   EXPECT_EQ(histograms[0][c::kZeroRun7], 2u);
   EXPECT_EQ(histograms[0][3 + c::kDirectMagnitude], 1u);
   std::uint32_t total = 0;
@@ -128,7 +128,7 @@ TEST(CoefficientCoder, OutOfRangeCoefficientIsRefused)
   const auto           block = Block({ 1 << 24 });
   const auto           scan = Line(1);
   c::ContextHistograms histograms{};
-  EXPECT_THROW(c::CountSymbols(block.data(), scan.data(), 1, histograms), std::out_of_range);
+  EXPECT_THROW(c::CountSymbols(block.data(), scan.data(), 1, 1, histograms), std::out_of_range);
 }
 
 TEST(CoefficientCoder, RunPastThePartIsCorruption)
@@ -162,10 +162,10 @@ CheckLayers(const std::vector<std::int32_t> & exact, const std::vector<unsigned>
   std::vector<std::vector<tfad::rans::FrequencyTable>> tables;
   {
     c::ContextHistograms histograms{};
-    c::CountSymbols(coarse.data(), scan.data(), scan.size(), histograms);
+    c::CountSymbols(coarse.data(), scan.data(), scan.size(), 1, histograms);
     tables.push_back(Tables(histograms));
     tfad::rans::Encoder encoder;
-    c::Encode(coarse.data(), scan.data(), scan.size(), tables.back().data(), encoder);
+    c::Encode(coarse.data(), scan.data(), scan.size(), 1, tables.back().data(), encoder);
     streams.emplace_back();
     encoder.Finish(streams.back());
   }

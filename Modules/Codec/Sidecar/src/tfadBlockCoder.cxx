@@ -139,6 +139,22 @@ PartCodingScan(std::size_t part)
   return scans.at(part);
 }
 
+std::size_t
+PartCodingRowLength(std::size_t part)
+{
+  static const std::array<std::size_t, kReadLevelCount> lengths = [] {
+    std::array<std::size_t, kReadLevelCount> rowLengths{};
+    for (std::size_t p = 0; p < kReadLevelCount; ++p)
+    {
+      const std::size_t subbandSide = Side(LevelOfPart(p)) / 2;
+      const auto &      scan = PartCodingScan(p);
+      rowLengths[p] = coefficients::IsRowScan(scan.data(), scan.size(), subbandSide) ? subbandSide : 1;
+    }
+    return rowLengths;
+  }();
+  return lengths.at(part);
+}
+
 bool
 PartIsZero(const BlockCoefficients & block, std::size_t part)
 {
@@ -248,7 +264,7 @@ RefinementOf(std::size_t s, const LayerShifts & shifts)
   const Segment & segment = kSegments[s];
   const auto &    scan = PartCodingScan(segment.part);
   return { scan.data(), scan.size(), ShiftAfter(shifts, segment.part, segment.layer - 1),
-           ShiftAfter(shifts, segment.part, segment.layer) };
+           ShiftAfter(shifts, segment.part, segment.layer), PartCodingRowLength(segment.part) };
 }
 
 /** \brief The block as the decoder holds it after each precision layer: L8's and L16's
@@ -346,7 +362,8 @@ CountBlock(const BlockCoefficients & block, const LayerShifts & shifts, SegmentH
     void                Values(std::size_t s, const BlockCoefficients & coarse)
     {
       const auto & scan = PartCodingScan(kSegments[s].part);
-      coefficients::CountSymbols(coarse.data(), scan.data(), scan.size(), histograms[s]);
+      coefficients::CountSymbols(coarse.data(), scan.data(), scan.size(), PartCodingRowLength(kSegments[s].part),
+                                 histograms[s]);
     }
     void Refine(std::size_t s, const coefficients::Refinement & layer, const BlockCoefficients & refined)
     {
@@ -374,7 +391,8 @@ EncodeBlock(const BlockCoefficients & block, const LayerShifts & shifts, const C
     void Values(std::size_t s, const BlockCoefficients & coarse)
     {
       const auto & scan = PartCodingScan(kSegments[s].part);
-      coefficients::Encode(coarse.data(), scan.data(), scan.size(), book.Tables(s), encoders[s]);
+      coefficients::Encode(coarse.data(), scan.data(), scan.size(), PartCodingRowLength(kSegments[s].part),
+                           book.Tables(s), encoders[s]);
       coded[s] = true;
     }
     void Refine(std::size_t s, const coefficients::Refinement & layer, const BlockCoefficients & refined)

@@ -46,6 +46,9 @@ using SegmentHistograms = std::array<coefficients::ContextHistograms, kSegmentCo
 
 /** The coding order of a part with each coefficient's causal neighbours in its subband. */
 const std::vector<coefficients::ScanEntry> & PartCodingScan(std::size_t part);
+/** The row length of the part's coding scan if it is a row scan (coefficients::IsRowScan): the
+ *  subband side for L8 and L16; else 1. */
+std::size_t PartCodingRowLength(std::size_t part);
 
 /** True if every coefficient of the part is zero (the part is then stored as nothing). */
 bool PartIsZero(const BlockCoefficients & block, std::size_t part);

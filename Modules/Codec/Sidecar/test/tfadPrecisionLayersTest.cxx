@@ -222,7 +222,7 @@ TEST(PrecisionLayers, ACraftedCoefficientBeyondTheRangeIsCorruptionNotOverflow)
   coarse[tfad::kBlockVoxels - 1] = (1 << 24) - 1;
   const auto &                       scan = tfad::PartCodingScan(4);
   tfad::coefficients::ContextHistograms histograms{};
-  tfad::coefficients::CountSymbols(coarse.data(), scan.data(), scan.size(), histograms);
+  tfad::coefficients::CountSymbols(coarse.data(), scan.data(), scan.size(), tfad::PartCodingRowLength(4), histograms);
   std::vector<std::vector<std::uint16_t>> frequencies(tfad::CodeBook::kTableCount,
                                                       std::vector<std::uint16_t>(tfad::coefficients::kSymbolCount));
   for (unsigned c = 0; c < tfad::coefficients::kContexts; ++c)
@@ -232,7 +232,7 @@ TEST(PrecisionLayers, ACraftedCoefficientBeyondTheRangeIsCorruptionNotOverflow)
   }
   const tfad::CodeBook book(std::move(frequencies));
   tfad::rans::Encoder  encoder;
-  tfad::coefficients::Encode(coarse.data(), scan.data(), scan.size(), book.Tables(4), encoder);
+  tfad::coefficients::Encode(coarse.data(), scan.data(), scan.size(), tfad::PartCodingRowLength(4), book.Tables(4), encoder);
   std::vector<std::uint8_t> bytes;
   encoder.Finish(bytes);
   const std::uint32_t crc = tfad::Crc32c(bytes.data(), bytes.size());
@@ -259,4 +259,53 @@ TEST(PrecisionLayers, ACraftedCoefficientBeyondTheRangeIsCorruptionNotOverflow)
   exact[tfad::kBlockVoxels - 1] = ((1 << 24) - 1) * 16;
   tfad::SegmentHistograms all{};
   EXPECT_THROW(tfad::CountBlock(exact, tfad::kDefaultLayerShifts, all), std::out_of_range);
+}
+
+TEST(PrecisionLayers, RowContextsAreTheContextsOfEachCoefficient)
+{
+  // The coding scans of L8 and L16 are row scans; every row's contexts, computed in vectors, are
+  // what Context gives each coefficient, on random blocks from zero to the coder's range.
+  EXPECT_EQ(tfad::PartCodingRowLength(3), 4u);
+  EXPECT_EQ(tfad::PartCodingRowLength(4), 8u);
+  EXPECT_EQ(tfad::PartCodingRowLength(2), 1u); // rows of 2: one context at a time
+  std::mt19937 random(11);
+  for (const int magnitudeBits : { 1, 4, 9, 12, 23 })
+  {
+    std::uniform_int_distribution<std::int32_t> value(-((1 << magnitudeBits) - 1), (1 << magnitudeBits) - 1);
+    std::vector<std::int32_t>                   block(tfad::coefficients::kNoNeighbour + 1, 0);
+    std::generate(block.begin(), block.end() - 1, [&] { return random() % 3 == 0 ? 0 : value(random); });
+    for (const std::size_t part : { 3, 4 })
+    {
+      const auto &      scan = tfad::PartCodingScan(part);
+      const std::size_t length = tfad::PartCodingRowLength(part);
+      for (std::size_t row = 0; row < scan.size(); row += length)
+      {
+        std::uint8_t contexts[8];
+        tfad::coefficients::RowContexts(block.data(), scan[row], length, contexts);
+        for (std::size_t x = 0; x < length; ++x)
+        {
+          ASSERT_EQ(contexts[x], tfad::coefficients::Context(block.data(), scan[row + x]))
+            << "part " << part << " entry " << row + x << " magnitudes below 2^" << magnitudeBits;
+        }
+      }
+    }
+  }
+}
+
+TEST(PrecisionLayers, AScanWhoseRowsAreNotSideBySideIsNoRowScan)
+{
+  const auto &                                 l16 = tfad::PartCodingScan(4);
+  std::vector<tfad::coefficients::ScanEntry> scan(l16.begin(), l16.end());
+  EXPECT_TRUE(tfad::coefficients::IsRowScan(scan.data(), scan.size(), 8));
+  EXPECT_FALSE(tfad::coefficients::IsRowScan(scan.data(), scan.size(), 4)); // a row of 4 has an up-right neighbour
+  EXPECT_FALSE(tfad::coefficients::IsRowScan(scan.data(), scan.size() - 1, 8));
+  auto moved = scan;
+  moved[13].parent += 1; // lane 5's parent is lane 4's
+  EXPECT_FALSE(tfad::coefficients::IsRowScan(moved.data(), moved.size(), 8));
+  moved = scan;
+  moved[8 * 9].upLeft = moved[8 * 9].up - 1; // a row's first coefficient reads no up-left neighbour
+  EXPECT_FALSE(tfad::coefficients::IsRowScan(moved.data(), moved.size(), 8));
+  moved = scan;
+  moved[8 * 70 + 3].contextBase += 12;
+  EXPECT_FALSE(tfad::coefficients::IsRowScan(moved.data(), moved.size(), 8));
 }

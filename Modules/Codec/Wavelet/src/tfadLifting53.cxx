@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 namespace tfad::wavelet
 {
@@ -10,12 +11,16 @@ namespace
 constexpr std::size_t kSide = kBlockSide;
 constexpr std::size_t kHalf = kSide / 2;
 
+// Every function below takes its sizes as template arguments: with fixed trip counts the
+// loops vectorise whole, and a block's 16^3 level, most of a transform's work, has no remainders.
+
 /** Forward lifting of `n` rows, `stride` apart, each `width` contiguous values (vectorisable). */
+template <std::size_t n, std::size_t width>
 void
-ForwardRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+ForwardRows(std::int32_t * p, std::size_t stride)
 {
   std::int32_t      s[kHalf][kSide], d[kHalf][kSide];
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   for (std::size_t i = 0; i < half; ++i)
   {
     const std::int32_t * even = p + 2 * i * stride;
@@ -44,11 +49,12 @@ ForwardRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
 
 /** Forward lifting of one contiguous line of n values (x): ForwardRows with stride 1 and width 1,
  *  over the line's even and odd samples so that its loops run in vector registers. */
+template <std::size_t n>
 void
-ForwardLine(std::int32_t * line, std::size_t n)
+ForwardLine(std::int32_t * line)
 {
   std::int32_t      s[kHalf], d[kHalf];
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   for (std::size_t i = 0; i < half; ++i)
   {
     const std::int32_t next = line[2 * i + 2 < n ? 2 * i + 2 : 2 * i]; // x[n] mirrors to x[n-2]
@@ -71,11 +77,12 @@ Wrap(std::uint32_t value)
 }
 
 /** Inverse of ForwardRows. */
+template <std::size_t n, std::size_t width>
 void
-InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+InverseRows(std::int32_t * p, std::size_t stride)
 {
   std::int32_t      s[kHalf][kSide], d[kHalf][kSide];
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   for (std::size_t i = 0; i < half; ++i)
   {
     std::copy(p + i * stride, p + i * stride + width, s[i]);
@@ -104,11 +111,12 @@ InverseRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wid
 
 /** Inverse lifting of one contiguous line of n values (x): InverseRows with stride 1 and width 1,
  *  written over the line's even and odd halves so that its loops run in vector registers. */
+template <std::size_t n>
 void
-InverseLine(std::int32_t * line, std::size_t n)
+InverseLine(std::int32_t * line)
 {
   std::int32_t      even[kHalf], odd[kHalf];
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   const std::int32_t * s = line;
   const std::int32_t * d = line + half;
   for (std::size_t i = 0; i < half; ++i)
@@ -131,10 +139,11 @@ InverseLine(std::int32_t * line, std::size_t n)
 /** InverseRows where every detail is zero, from the n / 2 rows at the start: the lifting steps
  *  then leave the smooth samples as they are and make each odd sample the mean of its even
  *  neighbours, so that is all this computes. The details are not read. */
+template <std::size_t n, std::size_t width>
 void
-UpsampleRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t width)
+UpsampleRows(std::int32_t * p, std::size_t stride)
 {
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   for (std::size_t i = half; i-- > 1;) // from the top: row 2i lies above the rows still to move
   {
     std::copy(p + i * stride, p + i * stride + width, p + 2 * i * stride);
@@ -152,11 +161,12 @@ UpsampleRows(std::int32_t * p, std::size_t stride, std::size_t n, std::size_t wi
 }
 
 /** InverseLine where every detail is zero (UpsampleRows along x). */
+template <std::size_t n>
 void
-UpsampleLine(std::int32_t * line, std::size_t n)
+UpsampleLine(std::int32_t * line)
 {
   std::int32_t      even[kHalf];
-  const std::size_t half = n / 2;
+  constexpr std::size_t half = n / 2;
   std::copy(line, line + half, even);
   for (std::size_t i = 0; i < half; ++i)
   {
@@ -168,56 +178,80 @@ UpsampleLine(std::int32_t * line, std::size_t n)
 
 constexpr std::size_t kRow = kSide, kPlane = kSide * kSide;
 
+/** Calls f(std::integral_constant<std::size_t, n>) for a level's side n: 16, 8, 4 or 2. */
+template <typename F>
+void
+WithSide(std::size_t n, F && f)
+{
+  switch (n)
+  {
+    case 16:
+      return f(std::integral_constant<std::size_t, 16>());
+    case 8:
+      return f(std::integral_constant<std::size_t, 8>());
+    case 4:
+      return f(std::integral_constant<std::size_t, 4>());
+    case 2:
+      return f(std::integral_constant<std::size_t, 2>());
+    default:
+      throw std::invalid_argument("a level's side is 2, 4, 8 or 16");
+  }
+}
+
 /** One decomposition level on the n^3 corner: x, then y, then z. */
 void
-ForwardLevel(std::int32_t * block, std::size_t n)
+ForwardLevel(std::int32_t * block, std::size_t side)
 {
-  for (std::size_t z = 0; z < n; ++z)
-  {
+  WithSide(side, [block](auto n) {
+    for (std::size_t z = 0; z < n; ++z)
+    {
+      for (std::size_t y = 0; y < n; ++y)
+      {
+        ForwardLine<n()>(block + z * kPlane + y * kRow);
+      }
+      ForwardRows<n(), n()>(block + z * kPlane, kRow);
+    }
     for (std::size_t y = 0; y < n; ++y)
     {
-      ForwardLine(block + z * kPlane + y * kRow, n);
+      ForwardRows<n(), n()>(block + y * kRow, kPlane);
     }
-    ForwardRows(block + z * kPlane, kRow, n, n);
-  }
-  for (std::size_t y = 0; y < n; ++y)
-  {
-    ForwardRows(block + y * kRow, kPlane, n, n);
-  }
+  });
 }
 
 /** One inverse level to the n^3 corner: along z, then y (`rows`, over `extent` rows of `extent`
  *  values), then x (`line`). */
-template <void (*rows)(std::int32_t *, std::size_t, std::size_t, std::size_t), void (*line)(std::int32_t *, std::size_t)>
+template <std::size_t n, std::size_t extent, void (*rows)(std::int32_t *, std::size_t), void (*line)(std::int32_t *)>
 void
-InverseLevelBy(std::int32_t * block, std::size_t n, std::size_t extent)
+InverseLevelBy(std::int32_t * block)
 {
   for (std::size_t y = 0; y < extent; ++y)
   {
-    rows(block + y * kRow, kPlane, n, extent);
+    rows(block + y * kRow, kPlane);
   }
   for (std::size_t z = 0; z < n; ++z)
   {
-    rows(block + z * kPlane, kRow, n, extent);
+    rows(block + z * kPlane, kRow);
     for (std::size_t y = 0; y < n; ++y)
     {
-      line(block + z * kPlane + y * kRow, n);
+      line(block + z * kPlane + y * kRow);
     }
   }
 }
 
 void
-InverseLevel(std::int32_t * block, std::size_t n)
+InverseLevel(std::int32_t * block, std::size_t side)
 {
-  InverseLevelBy<InverseRows, InverseLine>(block, n, n);
+  WithSide(side, [block](auto n) { InverseLevelBy<n(), n(), InverseRows<n(), n()>, InverseLine<n()>>(block); });
 }
 
 /** InverseLevel where every detail is zero: from the (n / 2)^3 corner to the n^3 corner, along
  *  each axis only where the smooth samples lie (the rest would be zeros). */
 void
-UpsampleLevel(std::int32_t * block, std::size_t n)
+UpsampleLevel(std::int32_t * block, std::size_t side)
 {
-  InverseLevelBy<UpsampleRows, UpsampleLine>(block, n, n / 2);
+  WithSide(side, [block](auto n) {
+    InverseLevelBy<n(), n() / 2, UpsampleRows<n(), n() / 2>, UpsampleLine<n()>>(block);
+  });
 }
 
 std::vector<std::uint16_t>

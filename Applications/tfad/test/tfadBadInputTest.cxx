@@ -224,7 +224,7 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
     EXPECT_FALSE(fs::exists(folder / "f.png"));
   }
   // A header announcing 4096^3 voxels (16.7 million blocks) is refused before the reader makes
-  // its per-block index and meta-data (4 GiB): above the memory limit by its size, below it by
+  // its per-block index and meta-data (9 GiB): above the memory limit by its size, below it by
   // the binding, which the tables' CRC checks before the index is inflated.
   std::string bytes;
   {
@@ -249,7 +249,7 @@ TEST(BadInput, AlteredSidecarHeadersAndAbsurdSizesAreRefused)
   EXPECT_TRUE(Contains(huge.err, "huge.tfad: header: the block index and meta-data (16777216 blocks) needs ")) << huge.err;
   EXPECT_TRUE(Contains(huge.err, "more than the memory limit of 1 GiB")) << huge.err;
   EXPECT_TRUE(Contains(huge.err, "TFAD_MEMORY_LIMIT")) << huge.err;
-  const Result forged = Tfad("info " + (folder / "huge.tfad").string(), "TFAD_MEMORY_LIMIT=8G");
+  const Result forged = Tfad("info " + (folder / "huge.tfad").string(), "TFAD_MEMORY_LIMIT=16G");
   EXPECT_EQ(forged.err, "tfad info: error: " + (folder / "huge.tfad").string() +
                           ": tables: checksum mismatch (the section, or the header fields it is bound to, changed)\n");
 }

@@ -161,7 +161,7 @@ TEST(CommandLine, CompressInfoDecompressRestoresTheSeries)
 
   const Result info = Tfad("info " + (folder / "dicom.tfad").string());
   ASSERT_EQ(info.exitCode, 0) << info.err;
-  for (const char * line : { "TFAD sidecar, format version 4", "Dimensions:           17 x 33 x 5",
+  for (const char * line : { "TFAD sidecar, format version 5", "Dimensions:           17 x 33 x 5",
                              " bytes of patient, study and series attributes", "Grid:                 the source's slices as stored",
                              "Precision layers:     L8 drops 5, 2, 0 bits; L16 drops 6, 3, 0 bits (coarse, fine, exact)",
                              "Stored values:        int16, 16 bits stored, signed", "Padding value:        -2000 (stored)",

@@ -64,7 +64,7 @@ TEST(CommandLineUsage, VersionNamesTheBuildAndItsLibraries)
   {
     const Result version = Tfad(flag);
     EXPECT_EQ(version.exitCode, 0) << flag << version.err;
-    for (const char * part : { "tfad 0.1.0 (", " build, sidecar format 4)", "\nITK 5.2", "\nDCMTK 3.6", ", GDCM 3.",
+    for (const char * part : { "tfad 0.1.0 (", " build, sidecar format 5)", "\nITK 5.2", "\nDCMTK 3.6", ", GDCM 3.",
                                "\nOpenEXR 3.", ", libpng 1.6", ", zlib 1." })
     {
       EXPECT_TRUE(Contains(version.out, part)) << flag << " lacks " << part << ":\n" << version.out;
@@ -199,7 +199,7 @@ TEST(CommandLineUsage, InfoAndSelectSpeakJson)
   ASSERT_EQ(info.exitCode, 0) << info.err;
   const nlohmann::json sidecar = nlohmann::json::parse(info.out);
   EXPECT_EQ(sidecar["kind"], "sidecar");
-  EXPECT_EQ(sidecar["formatVersion"], 4);
+  EXPECT_EQ(sidecar["formatVersion"], 5);
   EXPECT_EQ(sidecar["lossless"], true);
   EXPECT_EQ(sidecar["blocks"]["count"], 3 * 3 * 2);
   EXPECT_EQ(sidecar["blocks"]["grid"], nlohmann::json::array({ 3, 3, 2 }));

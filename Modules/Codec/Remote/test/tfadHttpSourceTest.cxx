@@ -43,27 +43,23 @@ struct Served
   const tfad::HttpSource * source = nullptr;
 };
 
-/** The ranges every block at `level` (exact) reads, segment by segment, merged where one ends
+/** The ranges block b at levels[b] (exact) reads, in the file's order, merged where one ends
  *  where the next begins (a block of one value stores nothing beyond L1), and their bytes. */
 std::pair<std::size_t, std::uint64_t>
-SelectedRanges(const tfad::SidecarReader & reader, Level level)
+SelectedRanges(const tfad::SidecarReader & reader, const std::vector<Level> & levels)
 {
   std::size_t   ranges = 0;
   std::uint64_t end = 0, offset = reader.Header().sections[tfad::sidecar::Data].offset, bytes = 0;
-  for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
-  {
-    for (std::size_t s = 0; s < tfad::kSegmentCount; ++s)
+  tfad::sidecar::ForEachStoredSegment(0, levels.size(), reader.Header().BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    const std::uint64_t length = reader.SegmentLength(b, s);
+    if (length > 0 && tfad::Reads(tfad::kSegments[s], levels[b], tfad::kExactPrecision))
     {
-      const std::uint64_t length = reader.SegmentLength(b, s);
-      if (length > 0 && tfad::Reads(tfad::kSegments[s], level, tfad::kExactPrecision))
-      {
-        ranges += offset == end ? 0 : 1;
-        end = offset + length;
-        bytes += length;
-      }
-      offset += length;
+      ranges += offset == end ? 0 : 1;
+      end = offset + length;
+      bytes += length;
     }
-  }
+    offset += length;
+  });
   return { ranges, bytes };
 }
 } // namespace
@@ -174,12 +170,12 @@ TEST(HttpSource, ManyRangesGoInOneRequestOrOneByOneWhereTheServerTakesOne)
     SCOPED_TRACE(location);
     const auto         reader = served.Open(location);
     const std::size_t  blocks = reader->Grid().BlockCount();
-    std::vector<Level> levels(blocks, Level::L2); // one range per block: their prefixes are apart
-    const auto         before = served.source->Counts();
+    const std::vector<Level> levels = AlternatingL2AndL1(blocks);
+    const auto               before = served.source->Counts();
     tfad::MultiresolutionVolume volume(reader->Grid());
     tfad::UpdateMultiresolutionVolume(*reader, Selection(levels), volume);
     const auto after = served.source->Counts();
-    const auto [ranges, bytes] = SelectedRanges(*reader, Level::L2);
+    const auto [ranges, bytes] = SelectedRanges(*reader, levels);
     ASSERT_GT(ranges, 20u);
     ASSERT_LE(ranges, 200u);      // one request's worth
     ASSERT_LT(bytes, 64u * 1024); // and below the size at which requests are split
@@ -196,8 +192,27 @@ TEST(HttpSource, ManyRangesGoInOneRequestOrOneByOneWhereTheServerTakesOne)
     }
     EXPECT_EQ(after.bytesFetched - before.bytesFetched, bytes);
     EXPECT_LT(after.bodyBytes, size);
-    ExpectResidentAt(volume, tfad::SidecarReader((served.server.Root() / "x.tfad").string()), Level::L2);
+    ExpectResidentAt(volume, tfad::SidecarReader((served.server.Root() / "x.tfad").string()), levels);
   }
+}
+
+TEST(HttpSource, BlocksAtOneStateAreOneRangeOfTheFile)
+{
+  // Version 5 stores segment 0 of every block, then segment 1 of every block, ...: every block
+  // at L4 reads segments 0 to 2 of all blocks, one run of the file, in one range of one request.
+  Served                      served;
+  const auto                  reader = served.Open();
+  const std::vector<Level>    levels(reader->Grid().BlockCount(), Level::L4);
+  tfad::MultiresolutionVolume volume(reader->Grid());
+  const auto                  before = served.source->Counts();
+  tfad::UpdateMultiresolutionVolume(*reader, Selection(levels), volume);
+  const auto after = served.source->Counts();
+  const auto [ranges, bytes] = SelectedRanges(*reader, levels);
+  EXPECT_EQ(ranges, 1u);
+  EXPECT_EQ(after.requests - before.requests, 1u);
+  EXPECT_EQ(after.ranges - before.ranges, 1u);
+  EXPECT_EQ(after.bytesFetched - before.bytesFetched, bytes);
+  ExpectResidentAt(volume, tfad::SidecarReader((served.server.Root() / "x.tfad").string()), levels);
 }
 
 TEST(HttpSource, DefaultsCoalesceSmallGapsAndStayNearTheSelectedBytes)
@@ -208,7 +223,7 @@ TEST(HttpSource, DefaultsCoalesceSmallGapsAndStayNearTheSelectedBytes)
   const std::size_t           blocks = reader->Grid().BlockCount();
   tfad::MultiresolutionVolume volume(reader->Grid());
   const auto                  opened = served.source->Counts();
-  const auto [ranges, selected] = SelectedRanges(*reader, Level::L8);
+  const auto [ranges, selected] = SelectedRanges(*reader, std::vector<Level>(blocks, Level::L8));
   tfad::UpdateMultiresolutionVolume(*reader, Selection(std::vector<Level>(blocks, Level::L8)), volume);
   const auto fetched = served.source->Counts();
   // The gaps fetched cost little (the opening may already hold a few of the parts) ...
@@ -402,9 +417,10 @@ TEST(HttpSource, AServerAnsweringOneRangeOfManyIsAskedRangeByRange)
   const tfad::SidecarReader   reader(std::move(http));
   tfad::MultiresolutionVolume volume(reader.Grid());
   EXPECT_TRUE(source->MultiRange());
-  tfad::UpdateMultiresolutionVolume(reader, Selection(std::vector<Level>(reader.Grid().BlockCount(), Level::L2)), volume);
+  const std::vector<Level>    levels = AlternatingL2AndL1(reader.Grid().BlockCount());
+  tfad::UpdateMultiresolutionVolume(reader, Selection(levels), volume);
   EXPECT_FALSE(source->MultiRange());
-  ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), Level::L2);
+  ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), levels);
 }
 
 TEST(HttpSource, AHostileServerCannotHoldTheReaderOrItsMemory)

@@ -146,8 +146,9 @@ TEST(HttpStatus, AtMostTheConnectionsAskedForAreInFlight)
     options.connections = connections;
     const tfad::SidecarReader   reader(std::make_unique<tfad::HttpSource>(server.Url(), options));
     tfad::MultiresolutionVolume volume(reader.Grid());
-    tfad::UpdateMultiresolutionVolume(reader, Selection(std::vector<Level>(reader.Grid().BlockCount(), Level::L2)), volume);
-    ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), Level::L2);
+    const std::vector<Level>    levels = AlternatingL2AndL1(reader.Grid().BlockCount());
+    tfad::UpdateMultiresolutionVolume(reader, Selection(levels), volume);
+    ExpectResidentAt(volume, tfad::SidecarReader((folder / "x.tfad").string()), levels);
     EXPECT_GT(server.Requests(), 8);
     EXPECT_EQ(server.MostWaiting(), int(connections));
   }

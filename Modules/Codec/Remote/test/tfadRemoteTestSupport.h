@@ -116,17 +116,38 @@ Selection(std::vector<tfad::Level> levels)
   return selection;
 }
 
+/** Block b of `volume` holds what `local` decodes at levels[b]. */
+inline void
+ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::SidecarReader & local,
+                 const std::vector<tfad::Level> & levels)
+{
+  for (std::size_t b = 0; b < local.Grid().BlockCount(); ++b)
+  {
+    std::vector<std::int16_t> expected(tfad::SampleCount(levels[b])), held(expected.size());
+    local.DecodeBlockSamples(b, levels[b], expected.data());
+    tfad::MultiresolutionVolume::Load(levels[b], volume.Samples(b), held.data());
+    ASSERT_EQ(held, expected) << "block " << b;
+  }
+}
+
 /** Every block of `volume` holds what `local` decodes at `level`. */
 inline void
 ExpectResidentAt(const tfad::MultiresolutionVolume & volume, const tfad::SidecarReader & local, tfad::Level level)
 {
-  std::vector<std::int16_t> expected(tfad::SampleCount(level)), held(expected.size());
-  for (std::size_t b = 0; b < local.Grid().BlockCount(); ++b)
+  ExpectResidentAt(volume, local, std::vector<tfad::Level>(local.Grid().BlockCount(), level));
+}
+
+/** L2 and L1 block by block: the file stores segment 1 of every block side by side, so each L2
+ *  block's segment 1 is a range of its own (where the L1 block beside it stores one). */
+inline std::vector<tfad::Level>
+AlternatingL2AndL1(std::size_t blocks)
+{
+  std::vector<tfad::Level> levels(blocks, tfad::Level::L1);
+  for (std::size_t b = 0; b < blocks; b += 2)
   {
-    local.DecodeBlockSamples(b, level, expected.data());
-    tfad::MultiresolutionVolume::Load(level, volume.Samples(b), held.data());
-    ASSERT_EQ(held, expected) << "block " << b;
+    levels[b] = tfad::Level::L2;
   }
+  return levels;
 }
 
 /** A server that answers one range per request, each connection in a thread of its own, and

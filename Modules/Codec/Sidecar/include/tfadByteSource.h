@@ -45,6 +45,10 @@ public:
     static_cast<void>(ranges);
     return {};
   }
+  /** Gaps between wanted ranges that a reader had better read through than split a read at:
+   *  what a read call costs, in bytes copied (a local file's system call); 0 where every byte
+   *  read is a byte fetched. */
+  virtual std::uint64_t ReadThroughGap() const { return 0; }
 };
 
 /** A regular file, read with pread; throws CodecError (Io) if it cannot be opened. */

@@ -6,6 +6,7 @@
 #include "tfadImageGeometry.h"
 #include "tfadStoredValueEncoding.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -13,7 +14,7 @@
 
 namespace tfad
 {
-/** \brief The `.tfad` sidecar format, version 4: layout constants and (de)serialisation.
+/** \brief The `.tfad` sidecar format, version 5: layout constants and (de)serialisation.
  *
  * docs/SidecarFormat.md specifies every byte; this header is its implementation.
  * All integers and floats are little endian.
@@ -21,9 +22,10 @@ namespace tfad
 namespace sidecar
 {
 constexpr std::array<std::uint8_t, 8> kMagic{ 'T', 'F', 'A', 'D', '\r', '\n', 0x1A, '\n' };
-constexpr std::uint32_t               kVersion = 4;
+constexpr std::uint32_t               kVersion = 5;
 constexpr std::uint32_t               kOldestReadableVersion = 2; ///< version 2: no attributes, no flags
 constexpr std::uint32_t               kFirstBoundVersion = 4;     ///< the first whose CRCs continue the binding
+constexpr std::uint32_t               kFirstSegmentMajorVersion = 5; ///< the first storing the data segment by segment
 constexpr std::size_t                 kHeaderSize = 416;
 constexpr std::size_t                 kIndexRecordSize = 2 * kSegmentCount; ///< a u16 length per segment
 constexpr std::size_t                 kMetadataRecordSize = 19;
@@ -68,8 +70,32 @@ struct Header
    *  and 3 start their CRCs afresh: 0. */
   std::uint32_t                      binding = 0;
 
-  bool IsLossless() const;
+  bool        IsLossless() const;
+  /** The data section's groups (ForEachStoredSegment): from version 5 one group of every block,
+   *  before it one a block. */
+  std::size_t BlocksPerGroup() const;
 };
+
+/** \brief The data section's order: calls visit(block, segment) for each segment of the blocks
+ *  [first, end) in the order the file stores them.
+ *
+ * The blocks, in order, form groups of `blocksPerGroup` (the last one shorter), each group stored
+ * segment by segment: segment 0 of its blocks, then segment 1, ... With one block a group
+ * (versions 2 to 4) each block's segments lie together. */
+template <class Visit>
+void
+ForEachStoredSegment(std::size_t first, std::size_t end, std::size_t blocksPerGroup, Visit && visit)
+{
+  for (std::size_t group = first - first % blocksPerGroup; group < end; group += blocksPerGroup)
+  {
+    const std::size_t from = std::max(first, group), to = std::min(end, group + blocksPerGroup);
+    for (std::size_t segment = 0; segment < kSegmentCount; ++segment)
+      for (std::size_t block = from; block < to; ++block)
+      {
+        visit(block, segment);
+      }
+  }
+}
 
 /** The 416 header bytes, with their CRC. */
 std::vector<std::uint8_t> SerializeHeader(const Header & header);

@@ -64,6 +64,8 @@ public:
   /** The size of the file (or of what the source holds). */
   std::uint64_t FileBytes() const { return m_Source->Size(); }
   const ByteSource & Source() const { return *m_Source; }
+  /** The header, the sections and the segments read so far (not the gaps between segments a
+   *  local read reads through; ByteSource::ReadThroughGap). */
   std::uint64_t BytesRead() const { return m_BytesRead; }
 
   /** \brief Announces the block parts about to be read: block b at (levels[b], precisions[b]),
@@ -133,9 +135,20 @@ private:
   void ReadMetadata();
   /** A section's stored bytes, their checksum checked. */
   std::vector<std::uint8_t> ReadSection(const sidecar::SectionEntry & entry, const char * name) const;
-  void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const;
+  /** Reads from the source, CodecError naming `section` on failure; `counted`: adds to BytesRead. */
+  void ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section,
+              bool counted = true) const;
+  /** CodecError (InvalidArgument) unless the block exists and (level, precision) is a read state. */
+  void CheckState(std::size_t block, Level level, std::size_t precision) const;
+  /** Adds one segment to the plan if the block's state reads it and it stores something. */
+  void PlanSegment(std::size_t block, std::size_t segment, Level level, std::size_t precision, ReadPlan & plan,
+                   SegmentPlacement & placement) const;
   /** Checks the block and level, and adds the segments it reads to the plan. */
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
+  /** Checks the states of a row of blocks along x (Discarded: not read) and adds the segments
+   *  they read to the plan in the file's order; placements[i] for the row's block i. */
+  void PlanRow(std::size_t row, const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
+               ReadPlan & plan, std::vector<SegmentPlacement> & placements) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
   /** The source's Prefetch; CodecError naming `section` on failure. */
@@ -161,7 +174,7 @@ private:
   BlockGrid                    m_Grid;
   std::unique_ptr<const CodeBook> m_Book; ///< private to the codec (src/tfadBlockCoder.h)
   std::vector<std::uint16_t>   m_SegmentLengths;
-  std::vector<std::uint64_t>   m_BlockOffsets; ///< from the start of the file
+  std::vector<std::uint64_t>   m_SegmentOffsets; ///< per block and segment, from the start of the file
   std::vector<BlockMetadata>   m_Metadata;
   std::vector<std::uint8_t>    m_SourceAttributes;
   mutable std::atomic<std::uint64_t> m_BytesRead{ 0 };

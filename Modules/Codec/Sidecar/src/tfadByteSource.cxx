@@ -38,6 +38,8 @@ public:
 
   const std::string & Name() const override { return m_Path; }
   std::uint64_t       Size() const override { return m_Size; }
+  /** A pread from the page cache costs about what copying 4 KiB does. */
+  std::uint64_t       ReadThroughGap() const override { return 4096; }
   Failure             ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out) const override
   {
     std::size_t done = 0;

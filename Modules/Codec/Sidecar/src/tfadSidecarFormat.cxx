@@ -88,6 +88,12 @@ SectionName(std::size_t section)
   return section < SectionCount ? names[section] : "header";
 }
 
+std::size_t
+Header::BlocksPerGroup() const
+{
+  return version >= kFirstSegmentMajorVersion ? std::max<std::size_t>(1, blockCount) : 1;
+}
+
 bool
 Header::IsLossless() const
 {
@@ -332,7 +338,7 @@ HeaderParser::ParseCoding(Header & h) const
   h.blockCount = in.Get<std::uint32_t>(kBlockCountAt);
   if (const std::uint32_t segments = in.Get<std::uint32_t>(kSegmentCountAt); segments != kSegmentCount)
   {
-    Fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 to 4 have " +
+    Fail(CodecErrorCode::Corrupt, "segments per block " + std::to_string(segments) + " (versions 2 to 5 have " +
                                     std::to_string(kSegmentCount) + ")");
   }
   for (std::size_t part = 0; part < 2; ++part)

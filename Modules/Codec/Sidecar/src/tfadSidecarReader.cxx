@@ -69,7 +69,7 @@ SidecarReader::RequireMemoryForBlocks() const
   const std::size_t   blocks = m_Header.blockCount;
   // What this reader holds per block, with the inflated sections, before any of it is made.
   constexpr std::size_t perBlock = sidecar::kIndexRecordSize + sidecar::kMetadataRecordSize +
-                                   kSegmentCount * sizeof(std::uint16_t) + sizeof(std::uint64_t) + sizeof(BlockMetadata);
+                                   kSegmentCount * (sizeof(std::uint16_t) + sizeof(std::uint64_t)) + sizeof(BlockMetadata);
   try
   {
     RequireMemory({ blocks, perBlock }, "the block index and meta-data (" + std::to_string(blocks) + " blocks)");
@@ -137,11 +137,8 @@ SidecarReader::ReadIndex()
   const std::vector<std::uint8_t> index = sidecar::Inflate(indexDeflated.data(), indexDeflated.size(),
                                                            blocks * sidecar::kIndexRecordSize, path, "index");
   m_SegmentLengths.resize(blocks * kSegmentCount);
-  m_BlockOffsets.resize(blocks + 1);
-  std::uint64_t offset = m_Header.sections[sidecar::Data].offset;
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    m_BlockOffsets[b] = offset;
     for (std::size_t s = 0; s < kSegmentCount; ++s)
     {
       const std::uint8_t * at = index.data() + b * sidecar::kIndexRecordSize + 2 * s;
@@ -152,10 +149,14 @@ SidecarReader::ReadIndex()
                          "block " + std::to_string(b) + ": a segment shorter than its state and checksum");
       }
       m_SegmentLengths[b * kSegmentCount + s] = length;
-      offset += length;
     }
   }
-  m_BlockOffsets[blocks] = offset;
+  m_SegmentOffsets.resize(blocks * kSegmentCount);
+  std::uint64_t offset = m_Header.sections[sidecar::Data].offset;
+  sidecar::ForEachStoredSegment(0, blocks, m_Header.BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    m_SegmentOffsets[b * kSegmentCount + s] = offset;
+    offset += SegmentLength(b, s);
+  });
   if (offset != m_Header.sections[sidecar::Data].offset + m_Header.sections[sidecar::Data].storedLength)
   {
     throw CodecError(CodecErrorCode::Corrupt, path, "index", "part lengths do not add up to the data section");
@@ -182,40 +183,54 @@ SidecarReader::ReadMetadata()
 SidecarReader::~SidecarReader() = default;
 
 void
-SidecarReader::ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section) const
+SidecarReader::ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out, const char * section,
+                      bool counted) const
 {
   const ByteSource::Failure failure = m_Source->ReadAt(offset, length, out);
   if (!failure.text.empty())
   {
     throw CodecError(failure.code, m_Path, section, failure.text);
   }
-  m_BytesRead += length;
+  m_BytesRead += counted ? length : 0;
 }
 
-/** Ranges of the file to read, adjacent ones merged, and the bytes they add up to. */
+/** \brief Ranges of the file to read, added in ascending order, and the bytes they add up to.
+ *
+ * A range that starts where the last one ends extends it; so does one after a gap of at most
+ * `readThrough` bytes (ByteSource::ReadThroughGap), which is read with it and not used. */
 class SidecarReader::ReadPlan
 {
 public:
+  explicit ReadPlan(std::uint64_t readThrough = 0)
+    : m_ReadThrough(readThrough)
+  {}
   /** Adds a range; returns where it will lie in the buffer that Read fills. */
   std::uint64_t Add(std::uint64_t offset, std::uint64_t length)
   {
-    if (!m_Ranges.empty() && m_Ranges.back().first + m_Ranges.back().second == offset)
+    const std::uint64_t end = m_Ranges.empty() ? 0 : m_Ranges.back().first + m_Ranges.back().second;
+    if (!m_Ranges.empty() && offset >= end && offset - end <= m_ReadThrough)
     {
-      m_Ranges.back().second += length;
+      m_Ranges.back().second = offset + length - m_Ranges.back().first;
+      m_BufferBytes += offset - end;
     }
     else
     {
       m_Ranges.emplace_back(offset, length);
     }
     m_Bytes += length;
-    return m_Bytes - length;
+    m_BufferBytes += length;
+    return m_BufferBytes - length;
   }
-  std::uint64_t                                           Bytes() const { return m_Bytes; }
+  /** The bytes of the ranges added, without the gaps read through. */
+  std::uint64_t                                                Bytes() const { return m_Bytes; }
+  std::uint64_t                                                BufferBytes() const { return m_BufferBytes; }
   const std::vector<std::pair<std::uint64_t, std::uint64_t>> & Ranges() const { return m_Ranges; }
 
 private:
   std::vector<std::pair<std::uint64_t, std::uint64_t>> m_Ranges;
+  std::uint64_t                                        m_ReadThrough;
   std::uint64_t                                        m_Bytes = 0;
+  std::uint64_t                                        m_BufferBytes = 0;
 };
 
 std::uint64_t
@@ -240,8 +255,8 @@ SidecarReader::PrefixLength(std::size_t block, Level level, std::size_t precisio
   return length;
 }
 
-SidecarReader::SegmentPlacement
-SidecarReader::Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const
+void
+SidecarReader::CheckState(std::size_t block, Level level, std::size_t precision) const
 {
   if (block >= m_Header.blockCount || level == Level::Discarded || !IsLevel(unsigned(level)) ||
       precision > kExactPrecision)
@@ -250,30 +265,67 @@ SidecarReader::Plan(std::size_t block, Level level, std::size_t precision, ReadP
                      "no block " + std::to_string(block) + " at " + LevelName(level) + ", precision " +
                        std::to_string(precision));
   }
+}
+
+void
+SidecarReader::PlanSegment(std::size_t block, std::size_t segment, Level level, std::size_t precision,
+                           ReadPlan & plan, SegmentPlacement & placement) const
+{
+  const std::uint32_t length = SegmentLength(block, segment);
+  if (length > 0 && Reads(kSegments[segment], level, precision))
+  {
+    placement.position[segment] = plan.Add(m_SegmentOffsets[block * kSegmentCount + segment], length);
+  }
+}
+
+SidecarReader::SegmentPlacement
+SidecarReader::Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const
+{
+  CheckState(block, level, precision);
   SegmentPlacement placement;
-  std::uint64_t    offset = m_BlockOffsets[block];
   for (std::size_t s = 0; s < kSegmentCount; ++s)
   {
-    const std::uint32_t length = SegmentLength(block, s);
-    if (length > 0 && Reads(kSegments[s], level, precision))
-    {
-      placement.position[s] = plan.Add(offset, length);
-    }
-    offset += length;
+    PlanSegment(block, s, level, precision, plan, placement);
   }
   return placement;
+}
+
+void
+SidecarReader::PlanRow(std::size_t row, const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
+                       ReadPlan & plan, std::vector<SegmentPlacement> & placements) const
+{
+  const std::size_t first = row * m_Grid.BlockCounts()[0];
+  const auto precisionOf = [&](std::size_t b) -> std::size_t {
+    return precisions.empty() ? kExactPrecision : precisions[b];
+  };
+  placements.assign(m_Grid.BlockCounts()[0], {});
+  for (std::size_t b = first; b < first + placements.size(); ++b)
+  {
+    if (levels[b] != Level::Discarded)
+    {
+      CheckState(b, levels[b], precisionOf(b));
+    }
+  }
+  // In the file's order, so that segments stored side by side make one range.
+  sidecar::ForEachStoredSegment(first, first + placements.size(), m_Header.BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    if (levels[b] != Level::Discarded)
+    {
+      PlanSegment(b, s, levels[b], precisionOf(b), plan, placements[b - first]);
+    }
+  });
 }
 
 std::vector<std::uint8_t>
 SidecarReader::Read(const ReadPlan & plan) const
 {
-  std::vector<std::uint8_t> buffer(plan.Bytes());
+  std::vector<std::uint8_t> buffer(plan.BufferBytes());
   std::uint64_t             at = 0;
   for (const auto & [offset, length] : plan.Ranges())
   {
-    ReadAt(offset, length, buffer.data() + at, "data");
+    ReadAt(offset, length, buffer.data() + at, "data", false);
     at += length;
   }
+  m_BytesRead += plan.Bytes(); // the gaps read through are not what the blocks read
   return buffer;
 }
 
@@ -300,9 +352,17 @@ SidecarReader::Prefetch(const std::vector<Level> & levels, const std::vector<std
   {
     if (levels[b] != Level::Discarded)
     {
-      Plan(b, levels[b], precisions.empty() ? kExactPrecision : precisions[b], plan);
+      CheckState(b, levels[b], precisions.empty() ? kExactPrecision : precisions[b]);
     }
   }
+  // The whole file's order, not row by row: a remote source takes the ranges ascending.
+  SegmentPlacement unused;
+  sidecar::ForEachStoredSegment(0, levels.size(), m_Header.BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    if (levels[b] != Level::Discarded)
+    {
+      PlanSegment(b, s, levels[b], precisions.empty() ? kExactPrecision : precisions[b], plan, unused);
+    }
+  });
   std::vector<ByteRange> ranges;
   ranges.reserve(plan.Ranges().size());
   for (const auto & [offset, length] : plan.Ranges())
@@ -524,18 +584,12 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
   std::atomic<std::uint64_t> read{ 0 };
   std::atomic<std::size_t>   finished{ 0 };
   // A work item is a row of blocks along x, read with one call per run of adjacent segments
-  // (blocks read whole one after the other make one run).
+  // (blocks read at the same state side by side make one run).
   ParallelFor(0, rows, [&](std::size_t row) {
     const std::size_t             first = row * counts[0], end = first + counts[0];
-    ReadPlan                      plan;
-    std::vector<SegmentPlacement> placements(counts[0]);
-    for (std::size_t b = first; b < end; ++b)
-    {
-      if (levels[b] != Level::Discarded)
-      {
-        placements[b - first] = Plan(b, levels[b], precisionOf(b), plan);
-      }
-    }
+    ReadPlan                      plan(m_Source->ReadThroughGap());
+    std::vector<SegmentPlacement> placements;
+    PlanRow(row, levels, precisions, plan, placements);
     const std::vector<std::uint8_t> buffer = Read(plan);
     read += plan.Bytes();
     std::int16_t decoded[kBlockVoxels];

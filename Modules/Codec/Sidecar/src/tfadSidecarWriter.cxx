@@ -348,12 +348,30 @@ SerializeRecords(const std::vector<BlockMetadata> & metadata, const CodedBlocks 
   }
 }
 
+/** The data section in the file's order (sidecar::ForEachStoredSegment). */
+std::vector<std::uint8_t>
+StoredData(std::size_t blocksPerGroup, const CodedBlocks & coded, std::uint64_t dataBytes)
+{
+  std::vector<std::uint8_t> data;
+  data.reserve(dataBytes);
+  sidecar::ForEachStoredSegment(0, coded.bytes.size(), blocksPerGroup, [&](std::size_t b, std::size_t s) {
+    std::size_t start = 0;
+    for (std::size_t before = 0; before < s; ++before)
+    {
+      start += coded.lengths[b][before];
+    }
+    const std::uint8_t * segment = coded.bytes[b].data() + start;
+    data.insert(data.end(), segment, segment + coded.lengths[b][s]);
+  });
+  return data;
+}
+
 /** The file in order: header, the deflated sections with their CRCs, the source's attributes,
- *  the block data; with the section offsets in the header and the byte counts in `result`. */
+ *  the block data (StoredData); with the section offsets in the header and the byte counts in `result`. */
 EncodedSidecar
 Assemble(sidecar::Header header, const CodeBook & book, const std::vector<std::uint8_t> & index,
          const std::vector<std::uint8_t> & metadataBytes, const std::vector<std::uint8_t> & sourceAttributes,
-         CodedBlocks coded, CompressionResult result)
+         std::vector<std::uint8_t> data, CompressionResult result)
 {
   std::array<std::vector<std::uint8_t>, sidecar::SectionCount> sections;
   const std::vector<std::uint8_t> tables = book.Serialize();
@@ -380,17 +398,14 @@ Assemble(sidecar::Header header, const CodeBook & book, const std::vector<std::u
   result.fileBytes = offset + result.dataBytes;
 
   EncodedSidecar encoded{ result, {} };
-  encoded.pieces.reserve(2 + sidecar::Data + coded.bytes.size());
+  encoded.pieces.reserve(3 + sidecar::Data);
   encoded.pieces.push_back(sidecar::SerializeHeader(header));
   for (std::size_t s = 0; s < sidecar::Data; ++s)
   {
     encoded.pieces.push_back(std::move(sections[s]));
   }
   encoded.pieces.push_back(std::move(attributes));
-  for (auto & block : coded.bytes)
-  {
-    encoded.pieces.push_back(std::move(block));
-  }
+  encoded.pieces.push_back(std::move(data));
   return encoded;
 }
 
@@ -421,7 +436,9 @@ Encode(const std::int16_t * voxels, const VolumeDescription & volume, const Comp
   result.blockCount = grid.BlockCount();
   std::vector<std::uint8_t> metadataBytes, index;
   SerializeRecords(metadata, coded, metadataBytes, index, result);
-  return Assemble(header, book, index, metadataBytes, volume.sourceAttributes, std::move(coded), result);
+  std::vector<std::uint8_t> data = StoredData(header.BlocksPerGroup(), coded, result.dataBytes);
+  coded = {};
+  return Assemble(header, book, index, metadataBytes, volume.sourceAttributes, std::move(data), result);
 }
 } // namespace
 

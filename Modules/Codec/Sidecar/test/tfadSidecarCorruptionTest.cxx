@@ -147,23 +147,29 @@ TEST_F(SidecarCorruption, AFlippedBitInEachSectionIsCaught)
   EXPECT_EQ(flipped(header.sections[tfad::sidecar::Tables].offset + 7), file + ": tables" + bound);
   EXPECT_EQ(flipped(header.sections[tfad::sidecar::Index].offset + 3), file + ": index" + bound);
   EXPECT_EQ(flipped(header.sections[tfad::sidecar::Metadata].offset + 5), file + ": metadata" + bound);
+  // The data holds segment 0 of every block, then segment 1 of every block, ...
   const std::uint64_t data = header.sections[tfad::sidecar::Data].offset;
   EXPECT_EQ(flipped(data), file + ": data: block 0 part L1: checksum mismatch");
-  EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 0 part L2: checksum mismatch");
+  EXPECT_EQ(flipped(data + partLength + 2), file + ": data: block 1 part L1: checksum mismatch");
   EXPECT_EQ(flipped(bytes.size() - 1), file + ": data: block 11 part L16 layer 2: checksum mismatch");
-  // A full read decodes each part's two refinements in one loop (L8's, then L16's); each still
-  // names its own segment. The last block's segments end the file: L8 1, L16 1, L8 2, L16 2.
   const tfad::SidecarReader reader(original.string());
-  std::array<std::uint64_t, tfad::kSegmentCount> length{};
+  std::array<std::uint64_t, tfad::kSegmentCount> segmentEnd{};
+  std::uint64_t                                  at = data;
+  tfad::sidecar::ForEachStoredSegment(0, header.blockCount, header.BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    at += reader.SegmentLength(b, s);
+    segmentEnd[s] = b == 5 ? at : segmentEnd[s];
+  });
+  EXPECT_EQ(at, bytes.size());
+  // A full read decodes each part's two refinements in one loop (L8's, then L16's); each still
+  // names its own segment.
   for (std::size_t s = 5; s < tfad::kSegmentCount; ++s)
   {
-    length[s] = reader.SegmentLength(11, s);
-    ASSERT_GT(length[s], 0u) << "segment " << s;
+    ASSERT_GT(reader.SegmentLength(5, s), 0u) << "segment " << s;
   }
-  EXPECT_EQ(flipped(bytes.size() - length[8] - 1), file + ": data: block 11 part L8 layer 2: checksum mismatch");
-  EXPECT_EQ(flipped(bytes.size() - length[8] - length[7] - 1), file + ": data: block 11 part L16 layer 1: checksum mismatch");
-  EXPECT_EQ(flipped(bytes.size() - length[8] - length[7] - length[6] - 1),
-            file + ": data: block 11 part L8 layer 1: checksum mismatch");
+  EXPECT_EQ(flipped(segmentEnd[5] - 1), file + ": data: block 5 part L8 layer 1: checksum mismatch");
+  EXPECT_EQ(flipped(segmentEnd[6] - 1), file + ": data: block 5 part L16 layer 1: checksum mismatch");
+  EXPECT_EQ(flipped(segmentEnd[7] - 1), file + ": data: block 5 part L8 layer 2: checksum mismatch");
+  EXPECT_EQ(flipped(segmentEnd[8] - 1), file + ": data: block 5 part L16 layer 2: checksum mismatch");
 }
 
 TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
@@ -172,15 +178,15 @@ TEST_F(SidecarCorruption, WrongMagicFutureVersionAndAbsurdDimensions)
   Bytes             magic = bytes;
   magic[1] = 'X';
   EXPECT_EQ(With(magic), file + ": header: bad magic: not a .tfad file");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 5), file + ": header: format version 5 is newer than this reader's (4)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 6), file + ": header: format version 6 is newer than this reader's (5)");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 1),
-            file + ": header: format version 1 is older than this reader's (4); compress the series again");
+            file + ": header: format version 1 is older than this reader's (5); compress the series again");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(390, 2), file + ": header: unknown flags 2");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(16, 0), file + ": header: absurd dimensions 0x24x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(20, 4000000000u), file + ": header: absurd dimensions 40x4000000000x20");
   EXPECT_EQ(WithHeaderField<std::uint32_t>(24, 40), file + ": header: block count does not match the dimensions");
   EXPECT_EQ(WithHeaderField<double>(28, -1.0), file + ": header: geometry: spacing [-1, 0.8, 1.25] is not positive and finite");
-  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (versions 2 to 4 have 9)");
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(280, 0), file + ": header: segments per block 0 (versions 2 to 5 have 9)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(386, 1),
             file + ": header: layer shifts: the last layer must restore every bit (shift 0)");
   EXPECT_EQ(WithHeaderField<std::uint8_t>(384, 9), file + ": header: layer shifts: each layer must restore 0 to 4 bits");
@@ -237,6 +243,7 @@ TEST_F(SidecarCorruption, HeaderFieldsChangedConsistentlyNoLongerMatchTheSection
   EXPECT_EQ(WithHeaderField<double>(156, 2.0), altered);      // the rescale slope
   EXPECT_EQ(WithHeaderField<double>(28, 0.5), altered);       // the spacing
   EXPECT_EQ(WithHeaderField<std::uint32_t>(268, header.fingerprint ^ 1u), altered);
+  EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 4), altered); // version 4 would read the data block by block
   EXPECT_EQ(WithHeaderField<std::uint32_t>(8, 3), damaged.string() + ": tables: checksum mismatch"); // as version 3
   // A block read on its own is bound as well: its segments' CRCs continue from the binding.
   Bytes forged = bytes;
@@ -304,7 +311,7 @@ TEST_F(SidecarCorruption, EachKindOfDamageHasItsCode)
   EXPECT_EQ(codeOf(Bytes(bytes.begin(), bytes.begin() + 100)), tfad::CodecErrorCode::Truncated);
   EXPECT_EQ(codeOf(magic), tfad::CodecErrorCode::BadMagic);
   EXPECT_EQ(codeOf(flipped), tfad::CodecErrorCode::Checksum);
-  WithHeaderField<std::uint32_t>(8, 5);
+  WithHeaderField<std::uint32_t>(8, 6);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);
   WithHeaderField<std::uint32_t>(8, 1);
   EXPECT_EQ(codeOf(ReadFile(damaged)), tfad::CodecErrorCode::UnsupportedVersion);

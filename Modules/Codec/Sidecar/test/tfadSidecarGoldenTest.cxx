@@ -76,6 +76,7 @@ const std::pair<const char *, std::array<std::uint32_t, tfad::kPrecisionCount>> 
   { "golden-attributes.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } }, // the lossless file's voxels
   { "golden-lossless-v2.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
   { "golden-lossless-v3.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
+  { "golden-lossless-v4.tfad", { 0x10d36205, 0x595c0182, 0xdeff07a9 } },
 };
 } // namespace
 
@@ -155,15 +156,17 @@ TEST(SidecarGolden, AttributesAreNotCountedAsWhatASelectionReads)
             with.MetadataBytes() + with.Header().attributes.storedLength + with.DataBytes());
 }
 
-TEST(SidecarGolden, VersionTwoAndThreeFilesStillRead)
+TEST(SidecarGolden, VersionTwoToFourFilesStillRead)
 {
-  // As their writers made them: version 2 before attributes and flags, both before the binding.
-  for (const std::uint32_t version : { 2u, 3u })
+  // As their writers made them: version 2 before attributes and flags, 2 and 3 before the
+  // binding, all three with each block's segments side by side.
+  for (const std::uint32_t version : { 2u, 3u, 4u })
   {
     const std::string         name = "golden-lossless-v" + std::to_string(version) + ".tfad";
     const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / name).string());
     EXPECT_EQ(reader.Header().version, version);
-    EXPECT_EQ(reader.Header().binding, 0u) << name;
+    EXPECT_EQ(reader.Header().binding, version < 4 ? 0u : 0xc30daa81) << name;
+    EXPECT_EQ(reader.Header().BlocksPerGroup(), 1u) << name;
     EXPECT_TRUE(reader.SourceAttributes().empty());
     EXPECT_FALSE(reader.Header().resampled);
     std::vector<std::int16_t> decoded(20 * 18 * 3);
@@ -175,10 +178,10 @@ TEST(SidecarGolden, VersionTwoAndThreeFilesStillRead)
 TEST(SidecarGolden, EachFileIsBoundToItsHeader)
 {
   // The bindings docs/SidecarFormat.md publishes, from the header's bytes and from its fields.
-  const std::pair<const char *, std::uint32_t> bindings[] = { { "golden-lossless.tfad", 0xc30daa81 },
-                                                              { "golden-wq.tfad", 0xb0a69f6c },
-                                                              { "golden-voxel.tfad", 0x5a2ed0d2 },
-                                                              { "golden-attributes.tfad", 0x9f184435 } };
+  const std::pair<const char *, std::uint32_t> bindings[] = { { "golden-lossless.tfad", 0xca2e85a2 },
+                                                              { "golden-wq.tfad", 0xb985b04f },
+                                                              { "golden-voxel.tfad", 0x530dfff1 },
+                                                              { "golden-attributes.tfad", 0x963b6b16 } };
   for (const auto & [name, binding] : bindings)
   {
     const tfad::SidecarReader reader((fs::path(TFAD_GOLDEN_DIR) / name).string());

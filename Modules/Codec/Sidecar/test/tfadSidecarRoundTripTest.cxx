@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <atomic>
 #include <fstream>
 #include <limits>
+#include <memory>
 
 namespace
 {
@@ -34,6 +37,29 @@ ExpectLossless(const std::vector<std::int16_t> & voxels, const tfad::VolumeDescr
   EXPECT_EQ(DecodeAll(reader), voxels);
   EXPECT_TRUE(reader.Header().IsLossless());
 }
+
+/** A file read through a given ReadThroughGap, counting its reads. */
+class CountingSource final : public tfad::ByteSource
+{
+public:
+  CountingSource(const std::string & path, std::uint64_t readThrough)
+    : m_File(tfad::OpenFileSource(path))
+    , m_ReadThrough(readThrough)
+  {}
+  const std::string & Name() const override { return m_File->Name(); }
+  std::uint64_t       Size() const override { return m_File->Size(); }
+  std::uint64_t       ReadThroughGap() const override { return m_ReadThrough; }
+  Failure             ReadAt(std::uint64_t offset, std::size_t length, std::uint8_t * out) const override
+  {
+    ++reads;
+    return m_File->ReadAt(offset, length, out);
+  }
+  mutable std::atomic<std::size_t> reads{ 0 };
+
+private:
+  std::unique_ptr<tfad::ByteSource> m_File;
+  std::uint64_t                     m_ReadThrough;
+};
 } // namespace
 
 TEST(SidecarRoundTrip, OddSizedVolumeIsBitExactWithItsGeometry)
@@ -184,6 +210,48 @@ TEST(SidecarRoundTrip, LevelMapReadsExactlyTheSelectedPrefixes)
   EXPECT_THROW(reader.DecodeVolume(std::vector<tfad::Level>(blocks, tfad::Level(3)), out.data(), 0), tfad::CodecError);
   EXPECT_THROW(reader.DecodeVolume(std::vector<tfad::Level>(blocks + 1, tfad::Level::L16), out.data(), 0),
                tfad::CodecError);
+}
+
+TEST(SidecarRoundTrip, ALocalDecodeReadsThroughSmallGapsAndCountsOnlyTheSegments)
+{
+  // Blocks at alternating levels: in the file's order (segment by segment across the blocks)
+  // each segment of a row is many short runs; a file reads through the gaps between them.
+  const auto path = (FreshTestFolder() / "gaps.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 64, 48, 32 }, 4);
+  tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
+  std::vector<tfad::Level> levels;
+  std::vector<std::int16_t> expected;
+  std::uint64_t            prefixes = 0;
+  std::array<std::size_t, 2> reads{};
+  for (const std::uint64_t readThrough : { 0u, 4096u })
+  {
+    auto                      counting = std::make_unique<CountingSource>(path, readThrough);
+    const CountingSource &    source = *counting;
+    const tfad::SidecarReader reader(std::move(counting));
+    if (levels.empty())
+    {
+      for (std::size_t b = 0; b < reader.Grid().BlockCount(); ++b)
+      {
+        levels.push_back(b % 2 == 0 ? tfad::Level::L16 : tfad::Level::L2);
+        prefixes += reader.PrefixLength(b, levels.back());
+      }
+    }
+    std::vector<std::int16_t> out(voxels.size());
+    const std::uint64_t       before = reader.BytesRead();
+    const std::size_t         opened = source.reads;
+    EXPECT_EQ(reader.DecodeVolume(levels, out.data(), 0), prefixes);
+    EXPECT_EQ(reader.BytesRead() - before, prefixes);
+    reads[readThrough > 0] = source.reads - opened;
+    expected = expected.empty() ? out : expected;
+    EXPECT_EQ(out, expected);
+  }
+  // Six rows of four blocks, L16, L2, L16, L2, every segment stored (noise): without reading
+  // through, per row one run of segment 0, one of segment 1 (every block reads both) and two of
+  // each of segments 2 to 8 (the L16 blocks'); read through, at most one run per segment and row
+  // (an L2 block's segments between are far below 4 KiB), fewer where the other rows' segments
+  // between two of the row's are too.
+  EXPECT_EQ(reads[0], 6u * (1 + 1 + 7 * 2));
+  EXPECT_LE(reads[1], 6u * tfad::kSegmentCount);
 }
 
 TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)

@@ -29,7 +29,29 @@ class CodeBook;
  */
 class SidecarReader
 {
+  /** Where a block's segments lie in a buffer of read ranges. */
+  struct SegmentPlacement
+  {
+    std::array<std::uint64_t, kSegmentCount> position{};
+  };
+
 public:
+  /** Every read state of a block, expanded to 16^3 (out[n] at kReadStates[n]). */
+  using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount>;
+
+  /** Blocks read whole into memory (ReadBlocksWhole), to decode from there. */
+  class HeldBlocks
+  {
+  public:
+    std::size_t Count() const { return m_Blocks.size(); }
+
+  private:
+    friend class SidecarReader;
+    std::vector<std::size_t>      m_Blocks;
+    std::vector<SegmentPlacement> m_Placements;
+    std::vector<std::uint8_t>     m_Bytes;
+  };
+
   /** Opens a file. */
   explicit SidecarReader(const std::string & path);
   /** Reads from any byte source (memory, a server); errors name source->Name(). */
@@ -79,7 +101,13 @@ public:
   /** One block at a read level and precision, expanded to 16^3 stored values (clamped to int16). */
   void DecodeBlock(std::size_t block, Level level, std::int16_t * out, std::size_t precision = kExactPrecision) const;
   /** One block at every read state (out[n] at kReadStates[n]), expanded to 16^3, reading its data once. */
-  void DecodeBlockStates(std::size_t block, std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount> & out) const;
+  void DecodeBlockStates(std::size_t block, BlockStates & out) const;
+  /** \brief Blocks (ascending) read at L16 exact in as few reads as the file's order allows:
+   *  a block's segments lie apart (docs/SidecarFormat.md, "Data section"), but those of
+   *  neighbouring blocks together. For decoding many blocks one at a time. */
+  HeldBlocks ReadBlocksWhole(const std::vector<std::size_t> & blocks) const;
+  /** The k-th held block at every read state, as DecodeBlockStates(block, out). */
+  void DecodeBlockStates(const HeldBlocks & held, std::size_t k, BlockStates & out) const;
 
   /** One block's Side(level)^3 samples at a read level (x fastest; wavelet::InverseToSamples),
    *  clamped to int16. Returns the bytes read. */
@@ -119,11 +147,6 @@ public:
   }
 
 private:
-  /** Where a block's segments lie in a buffer of read ranges. */
-  struct SegmentPlacement
-  {
-    std::array<std::uint64_t, kSegmentCount> position{};
-  };
   class ReadPlan;
 
   // Opening, in the order of the file: refuses what the block count would take past the memory
@@ -159,6 +182,9 @@ private:
   /** Undoes the file's quantisation up to a level; CodecError for a coefficient out of range. */
   void Dequantized(BlockCoefficients & coefficients, std::size_t block, Level level) const;
   [[noreturn]] void ThrowBeyondTheCodersRange(std::size_t block) const;
+  /** Every read state of a block whose segments are in memory. */
+  void DecodeStates(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
+                    BlockStates & out) const;
   /** Decodes a block's segments, already in memory, into (dequantised) coefficients. */
   void DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                           std::size_t precision, BlockCoefficients & coefficients) const;

@@ -450,14 +450,11 @@ SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out, s
 }
 
 void
-SidecarReader::DecodeBlockStates(std::size_t block,
-                                 std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount> & out) const
+SidecarReader::DecodeStates(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
+                            BlockStates & out) const
 {
-  ReadPlan                        plan;
-  const SegmentPlacement          placement = Plan(block, Level::L16, kExactPrecision, plan);
-  const std::vector<std::uint8_t> buffer = Read(plan);
-  BlockCoefficients               all;
-  DecodeQuantized(buffer.data(), placement, block, Level::L16, kExactPrecision, all);
+  BlockCoefficients all;
+  DecodeQuantized(buffer, placement, block, Level::L16, kExactPrecision, all);
   for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
     if (!ReconstructState(all, m_Header.quantization, m_Header.layerShifts, kReadStates[n], out[n].data()))
@@ -465,6 +462,58 @@ SidecarReader::DecodeBlockStates(std::size_t block,
       ThrowBeyondTheCodersRange(block);
     }
   }
+}
+
+void
+SidecarReader::DecodeBlockStates(std::size_t block, BlockStates & out) const
+{
+  ReadPlan                        plan;
+  const SegmentPlacement          placement = Plan(block, Level::L16, kExactPrecision, plan);
+  const std::vector<std::uint8_t> buffer = Read(plan);
+  DecodeStates(buffer.data(), placement, block, out);
+}
+
+SidecarReader::HeldBlocks
+SidecarReader::ReadBlocksWhole(const std::vector<std::size_t> & blocks) const
+{
+  HeldBlocks held;
+  if (blocks.empty())
+  {
+    return held;
+  }
+  if (!std::is_sorted(blocks.begin(), blocks.end()) || std::adjacent_find(blocks.begin(), blocks.end()) != blocks.end())
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data", "the blocks to hold are not ascending");
+  }
+  const std::size_t          first = blocks.front(), end = blocks.back() + 1;
+  std::vector<std::uint32_t> placeOf(end - first, std::uint32_t(-1)); // [b - first]: k, for held block k
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+  {
+    CheckState(blocks[k], Level::L16, kExactPrecision);
+    placeOf[blocks[k] - first] = std::uint32_t(k);
+  }
+  held.m_Blocks = blocks;
+  held.m_Placements.resize(blocks.size());
+  ReadPlan plan(m_Source->ReadThroughGap());
+  sidecar::ForEachStoredSegment(first, end, m_Header.BlocksPerGroup(), [&](std::size_t b, std::size_t s) {
+    if (const std::uint32_t k = placeOf[b - first]; k != std::uint32_t(-1))
+    {
+      PlanSegment(b, s, Level::L16, kExactPrecision, plan, held.m_Placements[k]);
+    }
+  });
+  held.m_Bytes = Read(plan);
+  return held;
+}
+
+void
+SidecarReader::DecodeBlockStates(const HeldBlocks & held, std::size_t k, BlockStates & out) const
+{
+  if (k >= held.Count())
+  {
+    throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
+                     "no held block " + std::to_string(k) + " of " + std::to_string(held.Count()));
+  }
+  DecodeStates(held.m_Bytes.data(), held.m_Placements[k], held.m_Blocks[k], out);
 }
 
 std::uint64_t

@@ -254,6 +254,45 @@ TEST(SidecarRoundTrip, ALocalDecodeReadsThroughSmallGapsAndCountsOnlyTheSegments
   EXPECT_LE(reads[1], 6u * tfad::kSegmentCount);
 }
 
+TEST(SidecarRoundTrip, HeldBlocksDecodeAsBlocksReadOneByOne)
+{
+  const auto path = (FreshTestFolder() / "held.tfad").string();
+  const auto voxels = tfad::test::SmoothWithNoise({ 64, 48, 32 }, 6);
+  tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
+  auto                      counting = std::make_unique<CountingSource>(path, 4096);
+  const CountingSource &    source = *counting;
+  const tfad::SidecarReader reader(std::move(counting));
+  std::vector<std::size_t>  blocks;
+  for (std::size_t b = 1; b < reader.Grid().BlockCount(); b += 2)
+  {
+    blocks.push_back(b);
+  }
+  const std::size_t                       opened = source.reads;
+  const std::uint64_t                     before = reader.BytesRead();
+  const tfad::SidecarReader::HeldBlocks   held = reader.ReadBlocksWhole(blocks);
+  // Every other block of the volume, each segment of theirs a run through small gaps: one read a
+  // segment at most, where one by one each block takes one a segment.
+  EXPECT_LE(source.reads - opened, tfad::kSegmentCount);
+  std::uint64_t whole = 0;
+  for (const std::size_t b : blocks)
+  {
+    whole += reader.PrefixLength(b, tfad::Level::L16);
+  }
+  EXPECT_EQ(reader.BytesRead() - before, whole);
+  ASSERT_EQ(held.Count(), blocks.size());
+  auto one = std::make_unique<tfad::SidecarReader::BlockStates>(), many = std::make_unique<tfad::SidecarReader::BlockStates>();
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+  {
+    reader.DecodeBlockStates(blocks[k], *one);
+    reader.DecodeBlockStates(held, k, *many);
+    ASSERT_EQ(*many, *one) << "block " << blocks[k];
+  }
+  EXPECT_THROW(reader.DecodeBlockStates(held, blocks.size(), *many), tfad::CodecError);
+  EXPECT_THROW(reader.ReadBlocksWhole({ 3, 1 }), tfad::CodecError);
+  EXPECT_THROW(reader.ReadBlocksWhole({ reader.Grid().BlockCount() }), tfad::CodecError);
+  EXPECT_EQ(reader.ReadBlocksWhole({}).Count(), 0u);
+}
+
 TEST(SidecarRoundTrip, SameFileAndImageForAnyThreadCount)
 {
   const auto folder = FreshTestFolder();

@@ -368,8 +368,8 @@ struct WaitingBlock // HQ: a block of the slab before, whose +z face waits for t
   FaceStates      top;
 };
 
-/** The places i < count of a slab's blocks (from `first`) that `mayRead`, in order, into `read`;
- *  placeOf[i] = where in `read` the block's place is. */
+/** The blocks first + i, i < count, of a slab that `mayRead`, in order, into `read`;
+ *  placeOf[i] = where in `read` block first + i is. */
 template <typename TMayRead>
 void
 ReadPlaces(std::size_t first, std::size_t count, const TMayRead & mayRead, std::vector<std::size_t> & read,
@@ -381,7 +381,7 @@ ReadPlaces(std::size_t first, std::size_t count, const TMayRead & mayRead, std::
     if (mayRead(first + i))
     {
       placeOf[i] = std::uint32_t(read.size());
-      read.push_back(i);
+      read.push_back(first + i);
     }
   }
 }
@@ -390,12 +390,12 @@ ReadPlaces(std::size_t first, std::size_t count, const TMayRead & mayRead, std::
 void
 LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
 {
-  // Each block read is decoded once, at every state. Its faces towards neighbours need their
-  // exact faces, so the blocks go slab by slab along z: a slab's blocks add their voxels and
-  // faces 0 to 4 (their x and y neighbours in the slab, their -z ones in the slab before), and
-  // face 5 once the next slab is decoded: a slab's state faces, the +z ones of the slab before
-  // and two slabs' exact faces are kept, not every block's states. The voxels' opacities are
-  // taken on the way if this request asks for occlusion (a later one decodes them then).
+  // Each block read is decoded once, at every state, its slab's blocks read at once. Its faces
+  // towards neighbours need their exact faces, so the blocks go slab by slab along z: a slab's
+  // blocks add their voxels and faces 0 to 4 (x and y neighbours in the slab, -z ones in the slab
+  // before), and face 5 once the next slab is decoded: a slab's state faces, the +z ones of the
+  // slab before and two slabs' exact faces are kept, not every block's states. The voxels'
+  // opacities are taken on the way if this request asks for occlusion (a later one decodes them).
   Cache &                         c = *m_Cache;
   const TransferFunctionContent & content = *c.content;
   const BlockGrid &               grid = m_Reader.Grid();
@@ -428,28 +428,28 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   };
   // The loops go over the blocks read only: spread over the threads in chunks, the blocks not
   // read would leave some chunks empty and others full.
-  std::vector<std::size_t> read, previousRead; // of the slab's blocks, their places i in it
+  std::vector<std::size_t> read, previousRead; // the slab's blocks read
   for (std::size_t first = 0; first <= blocks; first += slab)
   {
     const std::size_t parity = first / slab % 2 * slab; // past the last slab, only its face 5 is left:
     ReadPlaces(first, first < blocks ? slab : 0, [this](std::size_t b) { return MayRead(b); }, read, &placeOf[parity]);
+    const SidecarReader::HeldBlocks held = m_Reader.ReadBlocksWhole(read);
     ParallelFor(0, read.size(), [&](std::size_t k) {
-      const std::size_t b = first + read[k];
-      BlockStates       states;
-      m_Reader.DecodeBlockStates(b, states);
+      BlockStates states;
+      m_Reader.DecodeBlockStates(held, k, states);
       FacesOf(states[kFullState].data(), exact[parity + k]);
-      if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(b) : nullptr)
+      if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(read[k]) : nullptr)
       {
         stepOpacity.Apply(states[kFullState].data(), opacity);
       }
       current[k].sums = {};
-      AddVoxelDeltaE(states, grid.ValidExtent(b), content, current[k].sums);
+      AddVoxelDeltaE(states, grid.ValidExtent(read[k]), content, current[k].sums);
       StateFacesOf(states, current[k].faces);
     });
     ParallelFor(0, previousRead.size() + read.size(), [&](std::size_t j) {
       if (j < previousRead.size())
       {
-        const std::size_t b = first - slab + previousRead[j];
+        const std::size_t b = previousRead[j];
         addFace(b, waiting[j].top, 5, waiting[j].sums);
         c.significance[b] = waiting[j].sums.sum;
         c.peak[b] = waiting[j].sums.peak;
@@ -458,7 +458,7 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       const std::size_t k = j - previousRead.size();
       for (std::size_t f = 0; f < 5; ++f)
       {
-        addFace(first + read[k], current[k].faces[f], f, current[k].sums);
+        addFace(read[k], current[k].faces[f], f, current[k].sums);
       }
     });
     for (std::size_t k = 0; k < read.size(); ++k)

@@ -36,9 +36,6 @@ class SidecarReader
   };
 
 public:
-  /** Every read state of a block, expanded to 16^3 (out[n] at kReadStates[n]). */
-  using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount>;
-
   /** Blocks read whole into memory (ReadBlocksWhole), to decode from there. */
   class HeldBlocks
   {

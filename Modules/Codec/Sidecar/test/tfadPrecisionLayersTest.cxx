@@ -62,7 +62,7 @@ ExpectEveryStateDecodes(const std::vector<std::int16_t> & voxels, const std::arr
   std::vector<std::int16_t>         expectedVolume(voxels.size());
   for (std::size_t b = 0; b < blocks; ++b)
   {
-    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadStateCount> states;
+    tfad::BlockStates states;
     reader.DecodeBlockStates(b, states);
     for (std::size_t n = 0; n < tfad::kReadStateCount; ++n)
     {

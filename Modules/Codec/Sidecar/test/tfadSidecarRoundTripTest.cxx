@@ -124,7 +124,7 @@ TEST(SidecarRoundTrip, EachLevelIsTheZeroDetailExpansion)
     tfad::wavelet::Inverse53(expected, level);
     std::int16_t decoded[tfad::kBlockVoxels];
     reader.DecodeBlock(1, level, decoded);
-    std::array<std::array<std::int16_t, tfad::kBlockVoxels>, tfad::kReadStateCount> all;
+    tfad::BlockStates all;
     reader.DecodeBlockStates(1, all);
     for (std::size_t n = 0; n < tfad::kBlockVoxels; ++n)
     {
@@ -280,7 +280,7 @@ TEST(SidecarRoundTrip, HeldBlocksDecodeAsBlocksReadOneByOne)
   }
   EXPECT_EQ(reader.BytesRead() - before, whole);
   ASSERT_EQ(held.Count(), blocks.size());
-  auto one = std::make_unique<tfad::SidecarReader::BlockStates>(), many = std::make_unique<tfad::SidecarReader::BlockStates>();
+  auto one = std::make_unique<tfad::BlockStates>(), many = std::make_unique<tfad::BlockStates>();
   for (std::size_t k = 0; k < blocks.size(); ++k)
   {
     reader.DecodeBlockStates(blocks[k], *one);

@@ -69,6 +69,8 @@ constexpr std::array<BlockState, kReadStateCount> kReadStates{ {
   { Level::L8, 0 }, { Level::L8, 1 }, { Level::L8, 2 }, { Level::L16, 0 }, { Level::L16, 1 }, { Level::L16, 2 } } };
 /** The read state holding everything: L16 exact. */
 constexpr std::size_t kFullState = kReadStateCount - 1;
+/** A block reconstructed at every read state, 16^3 stored values each, indexed as kReadStates. */
+using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount>;
 
 /** Samples along each side (0 for Discarded). */
 constexpr std::size_t Side(Level level) { return static_cast<std::size_t>(level); }

@@ -13,9 +13,6 @@ namespace tfad
 /** s of every read state, indexed as kReadStates; s(L16 exact) = 0. */
 using Significance = std::array<double, kReadStateCount>;
 
-/** A block reconstructed at every read state, 16^3 stored values each, indexed as kReadStates. */
-using BlockStates = std::array<std::array<std::int16_t, kBlockVoxels>, kReadStateCount>;
-
 /** One face of a block: its outermost 16 x 16 voxels towards a neighbour, the lower of the
  *  two other axes fastest. */
 using BlockFace = std::array<std::int16_t, kBlockSide * kBlockSide>;

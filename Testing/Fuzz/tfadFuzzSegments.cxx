@@ -2,7 +2,8 @@
 // valid CRCs added, decoded with the tables of a golden file at the level and precision the
 // first two bytes choose. DecodeSegments must return a result (ok or a problem) without a
 // crash or a sanitizer report: this reaches the rANS and coefficient decoders, which the
-// whole-file target rarely gets past the checksums to.
+// whole-file target rarely gets past the checksums to. The same block decoded in vector lanes
+// beside a valid neighbour (DecodeSegmentsSideBySide) must give what DecodeSegments gives.
 #include "tfadBlockCoder.h"
 #include "tfadCrc32c.h"
 #include "tfadSidecarFormat.h"
@@ -38,8 +39,7 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   const std::size_t precision = data[1] % tfad::kPrecisionCount;
   // Segment s takes data[2 + s] bytes (0: empty) of what follows, with its CRC appended.
   std::vector<std::vector<std::uint8_t>>                stored(tfad::kSegmentCount);
-  std::array<const std::uint8_t *, tfad::kSegmentCount> segments{};
-  std::array<std::uint32_t, tfad::kSegmentCount>        lengths{};
+  tfad::StoredSegments                                  fuzzed;
   std::size_t                                           at = 2 + tfad::kSegmentCount;
   for (std::size_t s = 0; s < tfad::kSegmentCount; ++s)
   {
@@ -54,11 +54,22 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
       }
     }
     at += take;
-    segments[s] = stored[s].data();
-    lengths[s] = static_cast<std::uint32_t>(stored[s].size());
+    fuzzed.segments[s] = stored[s].data();
+    fuzzed.lengths[s] = static_cast<std::uint32_t>(stored[s].size());
   }
   tfad::BlockCoefficients block;
   std::size_t             failed = 0;
-  tfad::DecodeSegments(segments, lengths, level, precision, tfad::kDefaultLayerShifts, book, 0, block, &failed);
+  const tfad::PartProblem alone =
+    tfad::DecodeSegments(fuzzed, level, precision, tfad::kDefaultLayerShifts, book, 0, block, &failed);
+  // Lanes 0 and 2 an empty (all-zero) block, lane 1 the fuzzed one.
+  const tfad::StoredSegments          blocks[3] = { {}, fuzzed, {} };
+  tfad::BlockCoefficients             side[3];
+  tfad::SegmentsDecoded               results[3];
+  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0, side, results);
+  if (results[1].problem.text != alone.text || (alone.text.empty() ? side[1] != block : results[1].failedSegment != failed) ||
+      !results[0].problem.text.empty() || !results[2].problem.text.empty())
+  {
+    __builtin_trap();
+  }
   return 0;
 }

@@ -43,10 +43,17 @@ public:
   std::uint16_t Start(unsigned symbol) const { return m_Start[symbol]; }
   unsigned      SymbolAt(std::uint32_t slot) const { return m_Symbol[slot]; }
 
+  /** Byte offsets of the slot symbols (u8) and of each symbol's frequency and start as one u32
+   *  (frequency | start << 16), for decoders that gather them in vector lanes
+   *  (tfadRefinementLanes.h): one gather for both. */
+  static constexpr std::size_t SymbolOffset() { return offsetof(FrequencyTable, m_Symbol); }
+  static constexpr std::size_t EntryOffset() { return offsetof(FrequencyTable, m_Entry); }
+
 private:
   std::array<std::uint16_t, kMaxSymbols> m_Frequency{};
   std::array<std::uint16_t, kMaxSymbols> m_Start{};
   std::array<std::uint8_t, kScale>       m_Symbol{};
+  std::array<std::uint32_t, kMaxSymbols> m_Entry{}; ///< m_Frequency | m_Start << 16
 };
 
 /** ceil(2^63 / d): for every 32-bit x and d <= 2^31, x / d = (2x * ReciprocalOf(d)) >> 64, since

@@ -25,6 +25,10 @@ FrequencyTable::FrequencyTable(const std::vector<std::uint16_t> & frequencies, u
     m_Start[fallback] = 0;
     m_Symbol.fill(static_cast<std::uint8_t>(fallback));
   }
+  for (std::size_t s = 0; s < kMaxSymbols; ++s)
+  {
+    m_Entry[s] = m_Frequency[s] | (std::uint32_t(m_Start[s]) << 16);
+  }
 }
 
 bool

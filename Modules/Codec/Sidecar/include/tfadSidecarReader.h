@@ -19,6 +19,8 @@
 namespace tfad
 {
 class CodeBook;
+struct StoredSegments;
+struct PartProblem;
 
 /** \brief Random access to a `.tfad` sidecar.
  *
@@ -103,8 +105,14 @@ public:
    *  a block's segments lie apart (docs/SidecarFormat.md, "Data section"), but those of
    *  neighbouring blocks together. For decoding many blocks one at a time. */
   HeldBlocks ReadBlocksWhole(const std::vector<std::size_t> & blocks) const;
-  /** The k-th held block at every read state, as DecodeBlockStates(block, out). */
-  void DecodeBlockStates(const HeldBlocks & held, std::size_t k, BlockStates & out) const;
+  /** Blocks decoded side by side at most (one a vector lane: docs/Codec.md, "Decoding blocks side by side"). */
+  static constexpr std::size_t kBlocksDecodedTogether = 32;
+  /** Blocks a work item of DecodeVolume takes at least (whole rows along x): a selection's blocks
+   *  at one state, a few in a row, then fill the groups decoded side by side. */
+  static constexpr std::size_t kBlocksPerWorkItem = 4 * kBlocksDecodedTogether;
+  /** Held blocks first .. first + count - 1 (count <= kBlocksDecodedTogether) at every read state,
+   *  out[i] as DecodeBlockStates(block, out[i]) gives it for held block first + i; decoded side by side. */
+  void DecodeBlockStates(const HeldBlocks & held, std::size_t first, std::size_t count, BlockStates * out) const;
 
   /** One block's Side(level)^3 samples at a read level (x fastest; wavelet::InverseToSamples),
    *  clamped to int16. Returns the bytes read. */
@@ -165,26 +173,36 @@ private:
                    SegmentPlacement & placement) const;
   /** Checks the block and level, and adds the segments it reads to the plan. */
   SegmentPlacement Plan(std::size_t block, Level level, std::size_t precision, ReadPlan & plan) const;
-  /** Checks the states of a row of blocks along x (Discarded: not read) and adds the segments
-   *  they read to the plan in the file's order; placements[i] for the row's block i. */
-  void PlanRow(std::size_t row, const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
-               ReadPlan & plan, std::vector<SegmentPlacement> & placements) const;
+  /** Checks the states of blocks first .. first + count - 1 (Discarded: not read) and adds the
+   *  segments they read to the plan in the file's order; placements[i] for block first + i. */
+  void PlanRows(std::size_t first, std::size_t count, const std::vector<Level> & levels,
+                const std::vector<std::uint8_t> & precisions, ReadPlan & plan,
+                std::vector<SegmentPlacement> & placements) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
   /** The source's Prefetch; CodecError naming `section` on failure. */
   void Prefetch(const std::vector<ByteRange> & ranges, const char * section) const;
+  /** A block's segments in a buffer of read ranges. */
+  StoredSegments Stored(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block) const;
+  /** CodecError for a block's segment that DecodeSegments found wrong. */
+  [[noreturn]] void ThrowSegmentProblem(std::size_t block, const PartProblem & problem, std::size_t segment) const;
   /** Decodes a block's segments, already in memory, into quantised coefficients at full scale. */
   void DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                        std::size_t precision, BlockCoefficients & coefficients) const;
   /** Undoes the file's quantisation up to a level; CodecError for a coefficient out of range. */
   void Dequantized(BlockCoefficients & coefficients, std::size_t block, Level level) const;
   [[noreturn]] void ThrowBeyondTheCodersRange(std::size_t block) const;
-  /** Every read state of a block whose segments are in memory. */
-  void DecodeStates(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
-                    BlockStates & out) const;
+  /** Every read state of a block from its quantised coefficients at L16 exact. */
+  void ReconstructStates(const BlockCoefficients & quantized, std::size_t block, BlockStates & out) const;
   /** Decodes a block's segments, already in memory, into (dequantised) coefficients. */
   void DecodeCoefficients(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block, Level level,
                           std::size_t precision, BlockCoefficients & coefficients) const;
+  /** Decodes blocks first .. first + placements.size() - 1, read into `buffer` (placements[i]
+   *  for block first + i), into the volume: blocks at one state side by side
+   *  (DecodeSegmentsSideBySide), in groups of up to kBlocksDecodedTogether. */
+  void DecodeRows(const std::uint8_t * buffer, const std::vector<SegmentPlacement> & placements, std::size_t first,
+                 const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions, std::int16_t * volume,
+                 std::int16_t fill) const;
   /** Reads and decodes one block's coefficients; returns the bytes read. */
   std::uint64_t ReadCoefficients(std::size_t block, Level level, std::size_t precision,
                                  BlockCoefficients & coefficients) const;

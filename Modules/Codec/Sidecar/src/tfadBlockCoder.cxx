@@ -2,6 +2,7 @@
 
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
+#include "tfadRefinementLanes.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -463,8 +464,7 @@ SegmentOf(std::size_t part, std::size_t layer)
 /** True if a read at (level, precision) takes both refinements of L8 (and of L16 at L16) and
  *  none is empty: DecodeRefinementPairs can then decode each part's two in one loop. */
 bool
-TakesRefinementPairs(const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
-                     const LayerShifts & shifts)
+TakesRefinementPairs(const StoredSegments & stored, Level level, std::size_t precision, const LayerShifts & shifts)
 {
   static_assert(kPrecisionCount == 3, "a pair is a part's two refinement layers");
   if (precision != kExactPrecision || PartCount(level) <= 3)
@@ -478,7 +478,7 @@ TakesRefinementPairs(const std::array<std::uint32_t, kSegmentCount> & lengths, L
       continue;
     }
     const coefficients::Refinement layer = RefinementOf(s, shifts);
-    if (lengths[s] == 0 || layer.from == layer.to)
+    if (stored.lengths[s] == 0 || layer.from == layer.to)
     {
       return false;
     }
@@ -488,9 +488,8 @@ TakesRefinementPairs(const std::array<std::uint32_t, kSegmentCount> & lengths, L
 
 /** The refinements of L8 (and L16), each part's two decoded in one loop (DecodeRefinements). */
 PartProblem
-DecodeRefinementPairs(const std::array<const std::uint8_t *, kSegmentCount> & segments,
-                      const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, const LayerShifts & shifts,
-                      const CodeBook & book, std::uint32_t binding, BlockCoefficients & block, std::size_t * failedSegment)
+DecodeRefinementPairs(const StoredSegments & stored, Level level, const LayerShifts & shifts, const CodeBook & book,
+                      std::uint32_t binding, BlockCoefficients & block, std::size_t * failedSegment)
 {
   BlockCoefficients afterFirst = block; // the block as the first layers leave it, for their contexts
   for (std::size_t part = 3; part < PartCount(level); ++part)
@@ -499,7 +498,7 @@ DecodeRefinementPairs(const std::array<const std::uint8_t *, kSegmentCount> & se
     rans::Decoder     firstIn(nullptr, 0), secondIn(nullptr, 0);
     const auto        open = [&](std::size_t s, rans::Decoder & stream) {
       *failedSegment = s;
-      return OpenSegment(segments[s], lengths[s], binding, stream);
+      return OpenSegment(stored.segments[s], stored.lengths[s], binding, stream);
     };
     if (PartProblem problem = open(first, firstIn); !problem.text.empty())
     {
@@ -521,63 +520,44 @@ DecodeRefinementPairs(const std::array<const std::uint8_t *, kSegmentCount> & se
   }
   return {};
 }
-} // namespace
 
+const PartProblem kBeyondRange{ CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
+
+/** Decodes stored segment s (of a block whose earlier segments are decoded) into the block. */
 PartProblem
-DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
-            const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
-            const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding, BlockCoefficients & block,
+DecodeSegment(const StoredSegments & stored, std::size_t s, const LayerShifts & shifts, const CodeBook & book,
+              std::uint32_t binding, BlockCoefficients & block)
+{
+  const std::uint32_t length = stored.lengths[s];
+  if (length == 0)
+  {
+    const bool inRange = kSegments[s].layer == 0 || coefficients::Rescale(block.data(), RefinementOf(s, shifts));
+    return inRange ? PartProblem{ {}, {} } : kBeyondRange;
+  }
+  rans::Decoder decoder(nullptr, 0);
+  if (PartProblem problem = OpenSegment(stored.segments[s], length, binding, decoder); !problem.text.empty())
+  {
+    return problem;
+  }
+  bool ok;
+  if (kSegments[s].layer == 0)
+  {
+    const auto & scan = PartCodingScan(kSegments[s].part);
+    ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data());
+  }
+  else
+  {
+    const coefficients::Refinement layer = RefinementOf(s, shifts);
+    ok = layer.from != layer.to && coefficients::DecodeRefinement(decoder, book.Tables(s), layer, block.data());
+  }
+  return ok && decoder.Finished() ? PartProblem{ {}, {} } : kInvalidData;
+}
+
+/** What the layers left out, put back: the midpoint of the dropped bits (a dead zone at 0, as WQ). */
+PartProblem
+ToMidpoints(Level level, std::size_t precision, const LayerShifts & shifts, BlockCoefficients & block,
             std::size_t * failedSegment)
 {
-  block.fill(0);
-  const bool pairs = TakesRefinementPairs(lengths, level, precision, shifts);
-  for (std::size_t s = 0; s < kSegmentCount; ++s)
-  {
-    if (!Reads(kSegments[s], level, precision))
-    {
-      continue;
-    }
-    if (pairs && kSegments[s].layer > 0)
-    {
-      if (PartProblem problem = DecodeRefinementPairs(segments, lengths, level, shifts, book, binding, block, failedSegment);
-          !problem.text.empty())
-      {
-        return problem;
-      }
-      break; // every refinement is decoded
-    }
-    *failedSegment = s;
-    const std::uint32_t length = lengths[s];
-    if (length == 0)
-    {
-      if (kSegments[s].layer > 0 && !coefficients::Rescale(block.data(), RefinementOf(s, shifts)))
-      {
-        return { CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
-      }
-      continue;
-    }
-    rans::Decoder decoder(nullptr, 0);
-    if (PartProblem problem = OpenSegment(segments[s], length, binding, decoder); !problem.text.empty())
-    {
-      return problem;
-    }
-    bool ok;
-    if (kSegments[s].layer == 0)
-    {
-      const auto & scan = PartCodingScan(kSegments[s].part);
-      ok = coefficients::Decode(decoder, book.Tables(s), scan.data(), scan.size(), block.data());
-    }
-    else
-    {
-      const coefficients::Refinement layer = RefinementOf(s, shifts);
-      ok = layer.from != layer.to && coefficients::DecodeRefinement(decoder, book.Tables(s), layer, block.data());
-    }
-    if (!ok || !decoder.Finished())
-    {
-      return kInvalidData;
-    }
-  }
-  // What the layers left out: the midpoint of the dropped bits (a dead zone at 0, as WQ).
   for (std::size_t part = 3; part < PartCount(level); ++part)
   {
     const unsigned shift = ShiftAfter(shifts, part, precision);
@@ -591,12 +571,124 @@ DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
       if (std::abs(v) >= (coefficients::kLimit >> shift))
       {
         *failedSegment = part; // the part's coarse segment: kSegments[part] is (part, 0) for L8 and L16
-        return { CodecErrorCode::Corrupt, "a coefficient beyond the coder's range" };
+        return kBeyondRange;
       }
       block[position] = FromLayer(v, shift);
     }
   }
   return {};
+}
+
+/** True if a read at (level, precision) takes a refinement layer. */
+bool
+ReadsRefinements(Level level, std::size_t precision)
+{
+  return PartCount(level) > 3 && precision > 0;
+}
+} // namespace
+
+PartProblem
+DecodeSegments(const StoredSegments & stored, Level level, std::size_t precision, const LayerShifts & shifts,
+               const CodeBook & book, std::uint32_t binding, BlockCoefficients & block, std::size_t * failedSegment)
+{
+  block.fill(0);
+  const bool pairs = TakesRefinementPairs(stored, level, precision, shifts);
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    if (!Reads(kSegments[s], level, precision))
+    {
+      continue;
+    }
+    if (pairs && kSegments[s].layer > 0)
+    {
+      if (PartProblem problem = DecodeRefinementPairs(stored, level, shifts, book, binding, block, failedSegment);
+          !problem.text.empty())
+      {
+        return problem;
+      }
+      break; // every refinement is decoded
+    }
+    *failedSegment = s;
+    if (PartProblem problem = DecodeSegment(stored, s, shifts, book, binding, block); !problem.text.empty())
+    {
+      return problem;
+    }
+  }
+  return ToMidpoints(level, precision, shifts, block, failedSegment);
+}
+
+namespace
+{
+using LaneMask = std::uint32_t;
+
+/** Refinement segment s of the blocks in `live`, side by side; returns the lanes that fail. */
+LaneMask
+RefineInLanes(const StoredSegments * stored, std::size_t count, LaneMask live, std::size_t s, const LayerShifts & shifts,
+              const CodeBook & book, std::uint32_t binding, std::int32_t * lanes)
+{
+  std::array<coefficients::LaneStream, coefficients::kLanes> streams{};
+  LaneMask                                                   failed = 0;
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    if ((live >> k & 1) && stored[k].lengths[s] != 0)
+    {
+      rans::Decoder unused(nullptr, 0);
+      if (!OpenSegment(stored[k].segments[s], stored[k].lengths[s], binding, unused).text.empty())
+      {
+        failed |= LaneMask(1) << k;
+        continue;
+      }
+      streams[k] = { stored[k].segments[s], stored[k].lengths[s] - 4u }; // the CRC cut off
+    }
+  }
+  return failed | coefficients::DecodeRefinementLanes(streams.data(), count, book.Tables(s), RefinementOf(s, shifts), lanes);
+}
+} // namespace
+
+void
+DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
+                         const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
+                         BlockCoefficients * blocks, SegmentsDecoded * results)
+{
+  LaneMask live = 0;
+  if (count >= 2 && count <= coefficients::kLanes && ReadsRefinements(level, precision) &&
+      coefficients::RefinementLanesAvailable())
+  {
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      blocks[k].fill(0);
+      bool ok = true;
+      for (std::size_t s = 0; s < kSegmentCount && ok; ++s)
+      {
+        ok = kSegments[s].layer > 0 || !Reads(kSegments[s], level, precision) ||
+             DecodeSegment(stored[k], s, shifts, book, binding, blocks[k]).text.empty();
+      }
+      live |= LaneMask(ok) << k;
+    }
+    std::array<std::int32_t *, coefficients::kLanes> arrays{};
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      arrays[k] = blocks[k].data();
+    }
+    thread_local std::vector<std::int32_t> lanes(coefficients::kLaneBlockValues);
+    coefficients::ToLanes(arrays.data(), count, lanes.data());
+    for (std::size_t s = 0; s < kSegmentCount && live != 0; ++s)
+    {
+      if (kSegments[s].layer > 0 && Reads(kSegments[s], level, precision))
+      {
+        live &= ~RefineInLanes(stored, count, live, s, shifts, book, binding, lanes.data());
+      }
+    }
+    coefficients::FromLanes(lanes.data(), live, arrays.data());
+  }
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    results[k].failedSegment = 0;
+    // A block the lanes could not decode is decoded alone, which names what is wrong with it.
+    results[k].problem = (live >> k & 1) ? ToMidpoints(level, precision, shifts, blocks[k], &results[k].failedSegment)
+                                         : DecodeSegments(stored[k], level, precision, shifts, book, binding, blocks[k],
+                                                          &results[k].failedSegment);
+  }
 }
 
 } // namespace tfad

@@ -83,14 +83,34 @@ struct PartProblem
   std::string    text;
 };
 
-/** \brief Decodes the segments a block at (level, precision) reads, given in kSegments order
- *  (segments[s] points at segment s's stored bytes, lengths[s] long; unread ones are ignored),
+/** A block's stored segments in kSegments order: segments[s] points at segment s's stored bytes,
+ *  lengths[s] long (0: nothing stored). */
+struct StoredSegments
+{
+  std::array<const std::uint8_t *, kSegmentCount> segments{};
+  std::array<std::uint32_t, kSegmentCount>        lengths{};
+};
+
+/** \brief Decodes the segments a block at (level, precision) reads (unread ones are ignored)
  *  into quantised coefficients at full scale: layers undone to the midpoint of what is left.
  *  Each segment's CRC continues from `binding`, as EncodeBlock wrote it. */
-PartProblem DecodeSegments(const std::array<const std::uint8_t *, kSegmentCount> & segments,
-                        const std::array<std::uint32_t, kSegmentCount> & lengths, Level level, std::size_t precision,
-                        const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
-                        BlockCoefficients & block, std::size_t * failedSegment);
+PartProblem DecodeSegments(const StoredSegments & stored, Level level, std::size_t precision, const LayerShifts & shifts,
+                           const CodeBook & book, std::uint32_t binding, BlockCoefficients & block,
+                           std::size_t * failedSegment);
+
+/** What DecodeSegments gives for a block. */
+struct SegmentsDecoded
+{
+  PartProblem problem;
+  std::size_t failedSegment = 0;
+};
+/** \brief DecodeSegments for `count` (up to coefficients::kLanes) blocks at one (level, precision):
+ *  the same coefficients and problems, block by block, but the refinement layers of all of them
+ *  decoded side by side, one block a vector lane (coefficients::DecodeRefinementLanes), where
+ *  the processor has the lanes. */
+void DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
+                              const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
+                              BlockCoefficients * blocks, SegmentsDecoded * results);
 
 } // namespace tfad
 

@@ -1,6 +1,7 @@
 #include "tfadSidecarReader.h"
 
 #include "tfadBlockCoder.h"
+#include "tfadRefinementLanes.h"
 
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
@@ -13,8 +14,18 @@
 
 namespace tfad
 {
+static_assert(SidecarReader::kBlocksDecodedTogether == coefficients::kLanes, "a block a lane");
+
 namespace
 {
+/** The thread's coefficients of the blocks it decodes side by side. */
+std::vector<BlockCoefficients> &
+LaneBlocks()
+{
+  thread_local std::vector<BlockCoefficients> blocks(SidecarReader::kBlocksDecodedTogether);
+  return blocks;
+}
+
 /** A section's bytes without their trailing CRC, after checking it (continuing from the header's binding). */
 std::vector<std::uint8_t>
 CheckedSection(std::vector<std::uint8_t> bytes, std::uint32_t binding, const std::string & file, const char * section)
@@ -291,14 +302,14 @@ SidecarReader::Plan(std::size_t block, Level level, std::size_t precision, ReadP
 }
 
 void
-SidecarReader::PlanRow(std::size_t row, const std::vector<Level> & levels, const std::vector<std::uint8_t> & precisions,
-                       ReadPlan & plan, std::vector<SegmentPlacement> & placements) const
+SidecarReader::PlanRows(std::size_t first, std::size_t count, const std::vector<Level> & levels,
+                        const std::vector<std::uint8_t> & precisions, ReadPlan & plan,
+                        std::vector<SegmentPlacement> & placements) const
 {
-  const std::size_t first = row * m_Grid.BlockCounts()[0];
   const auto precisionOf = [&](std::size_t b) -> std::size_t {
     return precisions.empty() ? kExactPrecision : precisions[b];
   };
-  placements.assign(m_Grid.BlockCounts()[0], {});
+  placements.assign(count, {});
   for (std::size_t b = first; b < first + placements.size(); ++b)
   {
     if (levels[b] != Level::Discarded)
@@ -372,27 +383,91 @@ SidecarReader::Prefetch(const std::vector<Level> & levels, const std::vector<std
   Prefetch(ranges, "data");
 }
 
+StoredSegments
+SidecarReader::Stored(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block) const
+{
+  StoredSegments stored;
+  for (std::size_t s = 0; s < kSegmentCount; ++s)
+  {
+    stored.segments[s] = buffer + placement.position[s];
+    stored.lengths[s] = SegmentLength(block, s);
+  }
+  return stored;
+}
+
+void
+SidecarReader::ThrowSegmentProblem(std::size_t block, const PartProblem & problem, std::size_t failed) const
+{
+  const Segment & segment = kSegments[failed];
+  throw CodecError(problem.code, m_Path, "data",
+                   "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(segment.part)) +
+                     (IsLayered(segment.part) ? " layer " + std::to_string(segment.layer) : std::string()) + ": " +
+                     problem.text);
+}
+
 void
 SidecarReader::DecodeQuantized(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
                                   Level level, std::size_t precision, BlockCoefficients & coefficients) const
 {
-  std::array<const std::uint8_t *, kSegmentCount> segments{};
-  std::array<std::uint32_t, kSegmentCount>        lengths{};
-  for (std::size_t s = 0; s < kSegmentCount; ++s)
-  {
-    segments[s] = buffer + placement.position[s];
-    lengths[s] = SegmentLength(block, s);
-  }
   std::size_t       failed = 0;
-  const PartProblem problem =
-    DecodeSegments(segments, lengths, level, precision, m_Header.layerShifts, *m_Book, m_Header.binding, coefficients, &failed);
+  const PartProblem problem = DecodeSegments(Stored(buffer, placement, block), level, precision, m_Header.layerShifts,
+                                             *m_Book, m_Header.binding, coefficients, &failed);
   if (!problem.text.empty())
   {
-    const Segment & segment = kSegments[failed];
-    throw CodecError(problem.code, m_Path, "data",
-                     "block " + std::to_string(block) + " part " + LevelName(LevelOfPart(segment.part)) +
-                       (IsLayered(segment.part) ? " layer " + std::to_string(segment.layer) : std::string()) + ": " +
-                       problem.text);
+    ThrowSegmentProblem(block, problem, failed);
+  }
+}
+
+void
+SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<SegmentPlacement> & placements,
+                         std::size_t first, const std::vector<Level> & levels,
+                         const std::vector<std::uint8_t> & precisions, std::int16_t * volume, std::int16_t fill) const
+{
+  constexpr std::size_t lanes = kBlocksDecodedTogether;
+  const auto            precisionOf = [&](std::size_t b) -> std::size_t {
+    return precisions.empty() ? kExactPrecision : precisions[b];
+  };
+  std::vector<BlockCoefficients> & coefficients = LaneBlocks();
+  std::vector<bool>                taken(placements.size(), false);
+  std::int16_t                                decoded[kBlockVoxels];
+  for (std::size_t i = 0; i < placements.size(); ++i)
+  {
+    const std::size_t b = first + i;
+    if (taken[i] || levels[b] == Level::Discarded)
+    {
+      if (!taken[i])
+      {
+        std::fill(decoded, decoded + kBlockVoxels, fill);
+        m_Grid.Insert(decoded, b, volume);
+      }
+      continue;
+    }
+    // This block and the row's next ones at its state, up to a lane each.
+    std::array<std::size_t, lanes>    group{};
+    std::array<StoredSegments, lanes> stored;
+    std::size_t                       count = 0;
+    for (std::size_t j = i; j < placements.size() && count < lanes; ++j)
+    {
+      if (!taken[j] && levels[first + j] == levels[b] && precisionOf(first + j) == precisionOf(b))
+      {
+        taken[j] = true;
+        stored[count] = Stored(buffer, placements[j], first + j);
+        group[count++] = first + j;
+      }
+    }
+    std::array<SegmentsDecoded, lanes> results;
+    DecodeSegmentsSideBySide(stored.data(), count, levels[b], precisionOf(b), m_Header.layerShifts, *m_Book,
+                             m_Header.binding, coefficients.data(), results.data());
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      if (!results[k].problem.text.empty())
+      {
+        ThrowSegmentProblem(group[k], results[k].problem, results[k].failedSegment);
+      }
+      Dequantized(coefficients[k], group[k], levels[b]);
+      Reconstruct(coefficients[k], levels[b], decoded);
+      m_Grid.Insert(decoded, group[k], volume);
+    }
   }
 }
 
@@ -450,14 +525,11 @@ SidecarReader::DecodeBlock(std::size_t block, Level level, std::int16_t * out, s
 }
 
 void
-SidecarReader::DecodeStates(const std::uint8_t * buffer, const SegmentPlacement & placement, std::size_t block,
-                            BlockStates & out) const
+SidecarReader::ReconstructStates(const BlockCoefficients & quantized, std::size_t block, BlockStates & out) const
 {
-  BlockCoefficients all;
-  DecodeQuantized(buffer, placement, block, Level::L16, kExactPrecision, all);
   for (std::size_t n = 0; n < kReadStateCount; ++n)
   {
-    if (!ReconstructState(all, m_Header.quantization, m_Header.layerShifts, kReadStates[n], out[n].data()))
+    if (!ReconstructState(quantized, m_Header.quantization, m_Header.layerShifts, kReadStates[n], out[n].data()))
     {
       ThrowBeyondTheCodersRange(block);
     }
@@ -470,7 +542,9 @@ SidecarReader::DecodeBlockStates(std::size_t block, BlockStates & out) const
   ReadPlan                        plan;
   const SegmentPlacement          placement = Plan(block, Level::L16, kExactPrecision, plan);
   const std::vector<std::uint8_t> buffer = Read(plan);
-  DecodeStates(buffer.data(), placement, block, out);
+  BlockCoefficients               quantized;
+  DecodeQuantized(buffer.data(), placement, block, Level::L16, kExactPrecision, quantized);
+  ReconstructStates(quantized, block, out);
 }
 
 SidecarReader::HeldBlocks
@@ -506,14 +580,32 @@ SidecarReader::ReadBlocksWhole(const std::vector<std::size_t> & blocks) const
 }
 
 void
-SidecarReader::DecodeBlockStates(const HeldBlocks & held, std::size_t k, BlockStates & out) const
+SidecarReader::DecodeBlockStates(const HeldBlocks & held, std::size_t first, std::size_t count, BlockStates * out) const
 {
-  if (k >= held.Count())
+  if (count > kBlocksDecodedTogether || first > held.Count() || count > held.Count() - first)
   {
     throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
-                     "no held block " + std::to_string(k) + " of " + std::to_string(held.Count()));
+                     "no held blocks " + std::to_string(first) + " to " + std::to_string(first + count) + " of " +
+                       std::to_string(held.Count()) + " (at most " + std::to_string(kBlocksDecodedTogether) +
+                       " at once)");
   }
-  DecodeStates(held.m_Bytes.data(), held.m_Placements[k], held.m_Blocks[k], out);
+  std::array<StoredSegments, kBlocksDecodedTogether>  stored;
+  std::array<SegmentsDecoded, kBlocksDecodedTogether> results;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    stored[i] = Stored(held.m_Bytes.data(), held.m_Placements[first + i], held.m_Blocks[first + i]);
+  }
+  std::vector<BlockCoefficients> & quantized = LaneBlocks();
+  DecodeSegmentsSideBySide(stored.data(), count, Level::L16, kExactPrecision, m_Header.layerShifts, *m_Book,
+                           m_Header.binding, quantized.data(), results.data());
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    if (!results[i].problem.text.empty())
+    {
+      ThrowSegmentProblem(held.m_Blocks[first + i], results[i].problem, results[i].failedSegment);
+    }
+    ReconstructStates(quantized[i], held.m_Blocks[first + i], out[i]);
+  }
 }
 
 std::uint64_t
@@ -616,9 +708,6 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
     throw CodecError(CodecErrorCode::InvalidArgument, m_Path, "data",
                      "the precision map does not have one precision per block");
   }
-  const auto precisionOf = [&](std::size_t b) -> std::size_t {
-    return precisions.empty() ? kExactPrecision : precisions[b];
-  };
   for (const Level level : levels)
   {
     if (!IsLevel(static_cast<unsigned>(level)))
@@ -628,37 +717,25 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
     }
   }
   Prefetch(levels, precisions);
-  const auto &               counts = m_Grid.BlockCounts();
-  const std::size_t          rows = counts[1] * counts[2];
+  // A work item is a run of rows of blocks along x, read with one call per run of adjacent
+  // segments (blocks read at the same state side by side make one run), enough blocks that those
+  // at one state fill the groups decoded side by side.
+  const std::size_t          row = m_Grid.BlockCounts()[0], blocks = levels.size();
+  const std::size_t          itemBlocks = row * ((kBlocksPerWorkItem + row - 1) / row);
+  const std::size_t          items = (blocks + itemBlocks - 1) / itemBlocks;
   std::atomic<std::uint64_t> read{ 0 };
   std::atomic<std::size_t>   finished{ 0 };
-  // A work item is a row of blocks along x, read with one call per run of adjacent segments
-  // (blocks read at the same state side by side make one run).
-  ParallelFor(0, rows, [&](std::size_t row) {
-    const std::size_t             first = row * counts[0], end = first + counts[0];
+  ParallelFor(0, items, [&](std::size_t item) {
+    const std::size_t             first = item * itemBlocks, count = std::min(itemBlocks, blocks - first);
     ReadPlan                      plan(m_Source->ReadThroughGap());
     std::vector<SegmentPlacement> placements;
-    PlanRow(row, levels, precisions, plan, placements);
+    PlanRows(first, count, levels, precisions, plan, placements);
     const std::vector<std::uint8_t> buffer = Read(plan);
     read += plan.Bytes();
-    std::int16_t decoded[kBlockVoxels];
-    for (std::size_t b = first; b < end; ++b)
-    {
-      if (levels[b] == Level::Discarded)
-      {
-        std::fill(decoded, decoded + kBlockVoxels, fill);
-      }
-      else
-      {
-        BlockCoefficients coefficients;
-        DecodeCoefficients(buffer.data(), placements[b - first], b, levels[b], precisionOf(b), coefficients);
-        Reconstruct(coefficients, levels[b], decoded);
-      }
-      m_Grid.Insert(decoded, b, volume);
-    }
+    DecodeRows(buffer.data(), placements, first, levels, precisions, volume, fill);
     if (progress)
     {
-      progress(double(++finished) / double(rows));
+      progress(double(++finished) / double(items));
     }
   });
   const bool whole = std::all_of(levels.begin(), levels.end(), [](Level l) { return l == Level::L16; }) &&

@@ -240,15 +240,14 @@ TEST(PrecisionLayers, ACraftedCoefficientBeyondTheRangeIsCorruptionNotOverflow)
   {
     bytes.push_back(static_cast<std::uint8_t>(crc >> (8 * n)));
   }
-  std::array<const std::uint8_t *, tfad::kSegmentCount> segments{};
-  std::array<std::uint32_t, tfad::kSegmentCount>        lengths{};
-  segments[4] = bytes.data();
-  lengths[4] = static_cast<std::uint32_t>(bytes.size());
+  tfad::StoredSegments stored;
+  stored.segments[4] = bytes.data();
+  stored.lengths[4] = static_cast<std::uint32_t>(bytes.size());
   for (std::size_t precision = 0; precision < tfad::kPrecisionCount; ++precision)
   {
     tfad::BlockCoefficients decoded;
     std::size_t             failed = 0;
-    const tfad::PartProblem problem = tfad::DecodeSegments(segments, lengths, tfad::Level::L16, precision,
+    const tfad::PartProblem problem = tfad::DecodeSegments(stored, tfad::Level::L16, precision,
                                                            tfad::kDefaultLayerShifts, book, 0, decoded, &failed);
     EXPECT_EQ(problem.code, tfad::CodecErrorCode::Corrupt) << precision;
     EXPECT_EQ(problem.text, "a coefficient beyond the coder's range") << precision;

@@ -245,20 +245,21 @@ TEST(SidecarRoundTrip, ALocalDecodeReadsThroughSmallGapsAndCountsOnlyTheSegments
     expected = expected.empty() ? out : expected;
     EXPECT_EQ(out, expected);
   }
-  // Six rows of four blocks, L16, L2, L16, L2, every segment stored (noise): without reading
-  // through, per row one run of segment 0, one of segment 1 (every block reads both) and two of
-  // each of segments 2 to 8 (the L16 blocks'); read through, at most one run per segment and row
-  // (an L2 block's segments between are far below 4 KiB), fewer where the other rows' segments
-  // between two of the row's are too.
-  EXPECT_EQ(reads[0], 6u * (1 + 1 + 7 * 2));
-  EXPECT_LE(reads[1], 6u * tfad::kSegmentCount);
+  // 24 blocks, L16, L2, L16, L2, ..., every segment stored (noise), fewer than a work item of
+  // DecodeVolume takes: without reading through, segments 0 and 1 of every block (every block
+  // reads both) and block 0's segment 2 are one run, then each L16 block's segment 2 to 8 one
+  // of its own; read through, at most one run per segment (an L2 block's segments between are
+  // far below 4 KiB).
+  ASSERT_LT(levels.size(), tfad::SidecarReader::kBlocksPerWorkItem);
+  EXPECT_EQ(reads[0], 1u + 11u + 6u * 12u);
+  EXPECT_LE(reads[1], tfad::kSegmentCount);
 }
 
 TEST(SidecarRoundTrip, HeldBlocksDecodeAsBlocksReadOneByOne)
 {
   const auto path = (FreshTestFolder() / "held.tfad").string();
-  const auto voxels = tfad::test::SmoothWithNoise({ 64, 48, 32 }, 6);
-  tfad::CompressVolume(voxels.data(), Describe(64, 48, 32), {}, path);
+  const auto voxels = tfad::test::SmoothWithNoise({ 160, 128, 64 }, 6);
+  tfad::CompressVolume(voxels.data(), Describe(160, 128, 64), {}, path);
   auto                      counting = std::make_unique<CountingSource>(path, 4096);
   const CountingSource &    source = *counting;
   const tfad::SidecarReader reader(std::move(counting));
@@ -280,14 +281,24 @@ TEST(SidecarRoundTrip, HeldBlocksDecodeAsBlocksReadOneByOne)
   }
   EXPECT_EQ(reader.BytesRead() - before, whole);
   ASSERT_EQ(held.Count(), blocks.size());
-  auto one = std::make_unique<tfad::BlockStates>(), many = std::make_unique<tfad::BlockStates>();
-  for (std::size_t k = 0; k < blocks.size(); ++k)
+  // Decoded side by side in groups of every size up to the most, each block as read alone.
+  constexpr std::size_t                most = tfad::SidecarReader::kBlocksDecodedTogether;
+  ASSERT_GT(blocks.size(), 2 * most);
+  auto                                 one = std::make_unique<tfad::BlockStates>();
+  std::vector<tfad::BlockStates>       group(most);
+  const std::size_t sizes[] = { most, 1, 17, 2, most - 1 };
+  for (std::size_t first = 0, n = 0; first < blocks.size(); first += sizes[n++ % 5])
   {
-    reader.DecodeBlockStates(blocks[k], *one);
-    reader.DecodeBlockStates(held, k, *many);
-    ASSERT_EQ(*many, *one) << "block " << blocks[k];
+    const std::size_t count = std::min(sizes[n % 5], blocks.size() - first);
+    reader.DecodeBlockStates(held, first, count, group.data());
+    for (std::size_t k = first; k < first + count; ++k)
+    {
+      reader.DecodeBlockStates(blocks[k], *one);
+      ASSERT_EQ(group[k - first], *one) << "block " << blocks[k] << " in a group of " << count;
+    }
   }
-  EXPECT_THROW(reader.DecodeBlockStates(held, blocks.size(), *many), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeBlockStates(held, blocks.size(), 1, group.data()), tfad::CodecError);
+  EXPECT_THROW(reader.DecodeBlockStates(held, 0, most + 1, group.data()), tfad::CodecError);
   EXPECT_THROW(reader.ReadBlocksWhole({ 3, 1 }), tfad::CodecError);
   EXPECT_THROW(reader.ReadBlocksWhole({ reader.Grid().BlockCount() }), tfad::CodecError);
   EXPECT_EQ(reader.ReadBlocksWhole({}).Count(), 0u);

@@ -135,6 +135,7 @@ private:
   double UpdateSignificance(const SelectionRequest & request);
   void   FastSignificanceOfReadBlocks();
   void   HighQualitySignificanceOfReadBlocks(const SelectionRequest & request);
+  void   ReconstructionErrorOfReadBlocks();
   /** The view's weights: occlusion for emission, a projection's for MIP and MinIP. */
   double UpdateViewWeights(const SelectionRequest & request, bool occlusion, bool projection);
   /** The blocks in the image's frame: depend on the camera and the image, not on the TF. */

@@ -368,6 +368,27 @@ struct WaitingBlock // HQ: a block of the slab before, whose +z face waits for t
   FaceStates      top;
 };
 
+/** Decodes held blocks at every state and calls measure(k, states) for held block k, on the
+ *  threads: in groups decoded side by side, SidecarReader::kBlocksDecodedTogether a group at
+ *  most, and fewer where that would leave a thread idle. */
+template <typename TMeasure>
+void
+DecodeHeldBlockStates(const SidecarReader & reader, const SidecarReader::HeldBlocks & held, const TMeasure & measure)
+{
+  const std::size_t blocks = held.Count();
+  const std::size_t size =
+    std::clamp<std::size_t>((blocks + ThreadCount() - 1) / ThreadCount(), 1, SidecarReader::kBlocksDecodedTogether);
+  ParallelFor(0, (blocks + size - 1) / size, [&](std::size_t g) {
+    thread_local std::vector<BlockStates> decoded(SidecarReader::kBlocksDecodedTogether);
+    const std::size_t                     begin = g * size, end = std::min(blocks, begin + size);
+    reader.DecodeBlockStates(held, begin, end - begin, decoded.data());
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      measure(k, decoded[k - begin]);
+    }
+  });
+}
+
 /** The blocks first + i, i < count, of a slab that `mayRead`, in order, into `read`;
  *  placeOf[i] = where in `read` block first + i is. */
 template <typename TMayRead>
@@ -433,10 +454,7 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
   {
     const std::size_t parity = first / slab % 2 * slab; // past the last slab, only its face 5 is left:
     ReadPlaces(first, first < blocks ? slab : 0, [this](std::size_t b) { return MayRead(b); }, read, &placeOf[parity]);
-    const SidecarReader::HeldBlocks held = m_Reader.ReadBlocksWhole(read);
-    ParallelFor(0, read.size(), [&](std::size_t k) {
-      BlockStates states;
-      m_Reader.DecodeBlockStates(held, k, states);
+    DecodeHeldBlockStates(m_Reader, m_Reader.ReadBlocksWhole(read), [&](std::size_t k, const BlockStates & states) {
       FacesOf(states[kFullState].data(), exact[parity + k]);
       if (std::uint8_t * opacity = occlusion ? c.stepOpacity.Block(read[k]) : nullptr)
       {
@@ -466,6 +484,29 @@ LodSelector::HighQualitySignificanceOfReadBlocks(const SelectionRequest & r)
       waiting[k] = { current[k].sums, current[k].faces[5] };
     }
     std::swap(previousRead, read);
+  }
+}
+
+void
+LodSelector::ReconstructionErrorOfReadBlocks()
+{
+  const std::size_t        blocks = m_Metadata->size();
+  const std::size_t        slab = m_Reader.Grid().BlockCounts()[0] * m_Reader.Grid().BlockCounts()[1];
+  std::vector<std::size_t> read; // a slab's blocks read, held at once
+  m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
+  for (std::size_t first = 0; first < blocks; first += slab)
+  {
+    read.clear();
+    for (std::size_t b = first; b < std::min(blocks, first + slab); ++b)
+    {
+      if (MayRead(b))
+      {
+        read.push_back(b);
+      }
+    }
+    DecodeHeldBlockStates(m_Reader, m_Reader.ReadBlocksWhole(read), [&](std::size_t k, const BlockStates & states) {
+      m_Cache->significance[read[k]] = ReconstructionErrorSignificance(states, m_Reader.Grid().ValidExtent(read[k]));
+    });
   }
 }
 
@@ -505,12 +546,7 @@ LodSelector::UpdateSignificance(const SelectionRequest & r)
   }
   else if (kind == SignificanceKind::ReconstructionError)
   {
-    m_Reader.Prefetch(EveryReadBlockWhole(blocks, [this](std::size_t b) { return MayRead(b); }));
-    ParallelFor(0, blocks, [&](std::size_t b) {
-      BlockStates states;
-      m_Reader.DecodeBlockStates(b, states);
-      c.significance[b] = ReconstructionErrorSignificance(states, m_Reader.Grid().ValidExtent(b));
-    });
+    ReconstructionErrorOfReadBlocks();
   }
   c.opacity.clear();
   c.significanceKey = key.str();

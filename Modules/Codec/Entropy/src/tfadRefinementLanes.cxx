@@ -148,36 +148,53 @@ Step(Chain & chain, const ScanEntry & entry, const LayerConstants & layer, std::
   chain.next = _mm512_mask_add_epi32(chain.next, reads, chain.next, two);
 }
 
-/** The layer through the first `Vectors` vectors of lanes, their chains side by side. */
+/** The layer through `Vectors` vectors of lanes (vectors[0..]), their chains side by side;
+ *  returns the lanes that fail. */
 template <std::size_t Vectors>
 TFAD_LANES_TARGET std::uint32_t
-DecodeLanes(const LaneDecoders & lanes, const LayerConstants & layer, const Refinement & refinement, std::int32_t * blocks)
+DecodeLanes(const LaneDecoders & lanes, const std::size_t * vectors, const LayerConstants & layer,
+            const Refinement & refinement, std::int32_t * blocks)
 {
   const std::uint32_t live = lanes.active & ~lanes.failed;
   Chain               chains[Vectors];
   for (std::size_t v = 0; v < Vectors; ++v)
   {
-    const __m512i   next = _mm512_load_si512(lanes.next + v * kVectorLanes), end = _mm512_load_si512(lanes.end + v * kVectorLanes);
-    const __mmask16 active = static_cast<__mmask16>(live >> (v * kVectorLanes));
-    chains[v] = { _mm512_load_si512(lanes.state + v * kVectorLanes), next, end, active, 0, 0 };
+    const std::size_t first = vectors[v] * kVectorLanes;
+    const __m512i     next = _mm512_load_si512(lanes.next + first), end = _mm512_load_si512(lanes.end + first);
+    chains[v] = { _mm512_load_si512(lanes.state + first), next, end, static_cast<__mmask16>(live >> first), 0, 0 };
   }
   for (std::size_t i = 0; i < refinement.count; ++i)
   {
     for (std::size_t v = 0; v < Vectors; ++v)
     {
-      Step(chains[v], refinement.scan[i], layer, blocks + v * kVectorLanes);
+      Step(chains[v], refinement.scan[i], layer, blocks + vectors[v] * kVectorLanes);
     }
   }
-  std::uint32_t failed = lanes.failed;
+  std::uint32_t failed = 0;
   for (std::size_t v = 0; v < Vectors; ++v)
   {
     // rans::Decoder::Finished: the stream consumed exactly, the state back at its start.
     const Chain &   chain = chains[v];
     const __mmask16 finished = _mm512_cmpeq_epi32_mask(chain.next, chain.end) &
                                _mm512_cmpeq_epi32_mask(chain.state, _mm512_set1_epi32(int(rans::kLow)));
-    failed |= std::uint32_t(chain.bad | chain.overrun | (chain.active & ~finished)) << (v * kVectorLanes);
+    failed |= std::uint32_t(chain.bad | chain.overrun | (chain.active & ~finished)) << (vectors[v] * kVectorLanes);
   }
   return failed;
+}
+
+/** A vector of lanes none of which has a stream: each lane as Rescale; returns the lanes that fail. */
+TFAD_LANES_TARGET __mmask16
+RescaleLanes(const LayerConstants & layer, const Refinement & refinement, std::int32_t * lanes)
+{
+  __mmask16 bad = 0;
+  for (std::size_t i = 0; i < refinement.count; ++i)
+  {
+    std::int32_t * at = lanes + LaneIndex(refinement.scan[i].position, 0);
+    const __m512i  value = _mm512_loadu_si512(at);
+    bad |= _mm512_cmpge_epu32_mask(_mm512_abs_epi32(value), layer.rangeLimit);
+    _mm512_storeu_si512(at, _mm512_sll_epi32(value, layer.shift));
+  }
+  return bad;
 }
 
 TFAD_LANES_TARGET std::uint32_t
@@ -187,9 +204,30 @@ DecodeLayer(const LaneDecoders & lanes, std::size_t count, const rans::Frequency
   const unsigned       bits = refinement.from - refinement.to;
   const LayerConstants layer{ tables, lanes.base, _mm_cvtsi32_si128(int(bits)), _mm512_set1_epi32((1 << bits) - 1),
                               _mm512_set1_epi32((1 << bits) - 1), _mm512_set1_epi32(kLimit >> bits) };
-  // A second vector of chains hides the first's gathers (each step waits on three in a row).
-  return count > kVectorLanes ? DecodeLanes<2>(lanes, layer, refinement, blocks)
-                              : DecodeLanes<1>(lanes, layer, refinement, blocks);
+  // A vector without a stream (air, smooth blocks) only rescales; with two that have streams,
+  // the second's chains hide the first's gathers (each step waits on three in a row).
+  std::uint32_t failed = lanes.failed;
+  std::size_t   withStreams[kLanes / kVectorLanes], streaming = 0;
+  for (std::size_t v = 0; v * kVectorLanes < count; ++v)
+  {
+    if ((lanes.active >> (v * kVectorLanes) & 0xFFFF) != 0)
+    {
+      withStreams[streaming++] = v;
+    }
+    else
+    {
+      failed |= std::uint32_t(RescaleLanes(layer, refinement, blocks + v * kVectorLanes)) << (v * kVectorLanes);
+    }
+  }
+  if (streaming == 2)
+  {
+    failed |= DecodeLanes<2>(lanes, withStreams, layer, refinement, blocks);
+  }
+  else if (streaming == 1)
+  {
+    failed |= DecodeLanes<1>(lanes, withStreams, layer, refinement, blocks);
+  }
+  return failed;
 }
 
 /** rows[0..15] transposed in place (16 x 16 int32): four stages, stage j swapping bit j of the

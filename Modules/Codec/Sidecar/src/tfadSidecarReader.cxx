@@ -329,15 +329,22 @@ SidecarReader::PlanRows(std::size_t first, std::size_t count, const std::vector<
 std::vector<std::uint8_t>
 SidecarReader::Read(const ReadPlan & plan) const
 {
-  std::vector<std::uint8_t> buffer(plan.BufferBytes());
-  std::uint64_t             at = 0;
+  std::vector<std::uint8_t> buffer;
+  Read(plan, buffer);
+  return buffer;
+}
+
+void
+SidecarReader::Read(const ReadPlan & plan, std::vector<std::uint8_t> & buffer) const
+{
+  buffer.resize(plan.BufferBytes());
+  std::uint64_t at = 0;
   for (const auto & [offset, length] : plan.Ranges())
   {
     ReadAt(offset, length, buffer.data() + at, "data", false);
     at += length;
   }
   m_BytesRead += plan.Bytes(); // the gaps read through are not what the blocks read
-  return buffer;
 }
 
 void
@@ -429,7 +436,7 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
   };
   std::vector<BlockCoefficients> & coefficients = LaneBlocks();
   std::vector<bool>                taken(placements.size(), false);
-  std::int16_t                                decoded[kBlockVoxels];
+  std::int16_t                     decoded[kBlockVoxels];
   for (std::size_t i = 0; i < placements.size(); ++i)
   {
     const std::size_t b = first + i;
@@ -437,8 +444,7 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
     {
       if (!taken[i])
       {
-        std::fill(decoded, decoded + kBlockVoxels, fill);
-        m_Grid.Insert(decoded, b, volume);
+        m_Grid.Fill(fill, b, volume);
       }
       continue;
     }
@@ -730,7 +736,8 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
     ReadPlan                      plan(m_Source->ReadThroughGap());
     std::vector<SegmentPlacement> placements;
     PlanRows(first, count, levels, precisions, plan, placements);
-    const std::vector<std::uint8_t> buffer = Read(plan);
+    thread_local std::vector<std::uint8_t> buffer; // kept: a fresh one would fault its pages in every time
+    Read(plan, buffer);
     read += plan.Bytes();
     DecodeRows(buffer.data(), placements, first, levels, precisions, volume, fill);
     if (progress)

@@ -3,6 +3,7 @@
 
 #include "tfadLevel.h"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -37,6 +38,9 @@ public:
   /** Writes the valid part of a 16^3 block into a volume. */
   template <typename TIn, typename TOut>
   void Insert(const TIn * blockValues, std::size_t block, TOut * volume) const;
+  /** Writes one value over the valid part of a block in a volume. */
+  template <typename TOut>
+  void Fill(TOut value, std::size_t block, TOut * volume) const;
 
 private:
   std::array<std::size_t, 3> m_VolumeSize{ 0, 0, 0 };
@@ -87,6 +91,22 @@ BlockGrid::Insert(const TIn * blockValues, std::size_t block, TOut * volume) con
       {
         row[x] = static_cast<TOut>(in[x]);
       }
+    }
+  }
+}
+
+template <typename TOut>
+void
+BlockGrid::Fill(TOut value, std::size_t block, TOut * volume) const
+{
+  const auto        c = BlockCoordinates(block);
+  const auto        valid = ValidExtent(block);
+  const std::size_t nx = m_VolumeSize[0], ny = m_VolumeSize[1];
+  for (std::size_t z = 0; z < valid[2]; ++z)
+  {
+    for (std::size_t y = 0; y < valid[1]; ++y)
+    {
+      std::fill_n(volume + ((c[2] * kBlockSide + z) * ny + c[1] * kBlockSide + y) * nx + c[0] * kBlockSide, valid[0], value);
     }
   }
 }

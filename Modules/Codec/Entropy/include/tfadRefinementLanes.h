@@ -29,7 +29,8 @@ LaneIndex(std::size_t position, std::size_t lane)
 }
 
 /** A lane's rANS stream of the layer (its CRC already checked and cut off); size 0: the layer is
- *  empty for that block and only rescales it (Rescale). */
+ *  empty for that block and only rescales it (Rescale). The lanes address their streams as 32-bit
+ *  offsets from the lowest: streams more than 2 GiB apart (not one read buffer) fail their lanes. */
 struct LaneStream
 {
   const std::uint8_t * bytes = nullptr;

@@ -125,17 +125,23 @@ DecodeAlone(const CodedLayer & coded, std::vector<std::vector<std::int32_t>> & b
   return failed;
 }
 
-/** The same in lanes; blocks of failed lanes are left as they were before the layer. */
+/** The same in lanes, the streams in one buffer as a reader holds them; blocks of failed lanes
+ *  are left as they were before the layer. */
 std::uint32_t
 DecodeInLanes(const CodedLayer & coded, std::vector<std::vector<std::int32_t>> & blocks)
 {
   blocks = coded.before;
-  std::array<std::int32_t *, c::kLanes>  arrays{};
-  std::array<c::LaneStream, c::kLanes>   streams{};
-  for (std::size_t k = 0; k < c::kLanes; ++k)
+  std::vector<std::uint8_t> buffer;
+  for (const auto & stream : coded.streams)
+  {
+    buffer.insert(buffer.end(), stream.begin(), stream.end());
+  }
+  std::array<std::int32_t *, c::kLanes> arrays{};
+  std::array<c::LaneStream, c::kLanes>  streams{};
+  for (std::size_t k = 0, at = 0; k < c::kLanes; at += coded.streams[k++].size())
   {
     arrays[k] = blocks[k].data();
-    streams[k] = { coded.streams[k].data(), coded.streams[k].size() };
+    streams[k] = { buffer.data() + at, coded.streams[k].size() };
   }
   std::vector<std::int32_t> lanes(c::kLaneBlockValues, -1);
   c::ToLanes(arrays.data(), c::kLanes, lanes.data());

@@ -95,8 +95,9 @@ struct LayerConstants
 {
   const rans::FrequencyTable * tables;
   const std::uint8_t *         base; ///< of the lanes' streams
-  __m128i                      shift; ///< the layer's bits
-  __m512i                      rawMask, newLimit, rangeLimit;
+  __m128i                      shift;      ///< the layer's bits
+  __m512i                      lowBits;    ///< (1 << bits) - 1: the raw bits' mask, the largest new magnitude
+  __m512i                      rangeLimit; ///< kLimit >> bits: a coefficient must stay below it
 };
 
 /** A vector of lanes' rANS chains through a layer. */
@@ -105,7 +106,6 @@ struct Chain
   __m512i   state, next, end;
   __mmask16 active, bad, overrun;
 };
-
 
 /** Coefficient `entry` of a layer in a vector of lanes (`lanes`: the first of them). */
 TFAD_LANES_TARGET inline void
@@ -127,14 +127,14 @@ Step(Chain & chain, const ScanEntry & entry, const LayerConstants & layer, std::
   const __m512i coding = _mm512_mask_i32gather_epi32(zero, symbolic, entryAt, layer.tables, 1);
   const __m512i frequency = _mm512_and_si512(coding, low16), start = _mm512_srli_epi32(coding, 16);
   const __m512i fresh = _mm512_sub_epi32(symbol, _mm512_set1_epi32(kDirectMagnitude));
-  chain.bad |= _mm512_mask_cmpgt_epi32_mask(symbolic, _mm512_abs_epi32(fresh), layer.newLimit);
+  chain.bad |= _mm512_mask_cmpgt_epi32_mask(symbolic, _mm512_abs_epi32(fresh), layer.lowBits);
   const __m512i scaled = _mm512_mullo_epi32(frequency, _mm512_srli_epi32(chain.state, rans::kScaleBits));
   chain.state = _mm512_mask_add_epi32(chain.state, symbolic, scaled, _mm512_sub_epi32(slot, start));
   // Already non-zero: its new bits, raw (rans::Decoder::Bits); without a stream, none (Rescale).
   const __m512i magnitude = _mm512_abs_epi32(coarse);
   chain.bad |= _mm512_mask_cmpge_epu32_mask(nonZero, magnitude, layer.rangeLimit);
   const __m512i refined =
-    _mm512_add_epi32(_mm512_sll_epi32(magnitude, layer.shift), _mm512_maskz_and_epi32(raw, chain.state, layer.rawMask));
+    _mm512_add_epi32(_mm512_sll_epi32(magnitude, layer.shift), _mm512_maskz_and_epi32(raw, chain.state, layer.lowBits));
   chain.state = _mm512_mask_srl_epi32(chain.state, raw, chain.state, layer.shift);
   const __m512i signedRefined = _mm512_mask_sub_epi32(refined, _mm512_cmplt_epi32_mask(coarse, zero), zero, refined);
   _mm512_storeu_si512(at, _mm512_mask_mov_epi32(_mm512_maskz_mov_epi32(symbolic, fresh), nonZero, signedRefined));
@@ -203,7 +203,7 @@ DecodeLayer(const LaneDecoders & lanes, std::size_t count, const rans::Frequency
 {
   const unsigned       bits = refinement.from - refinement.to;
   const LayerConstants layer{ tables, lanes.base, _mm_cvtsi32_si128(int(bits)), _mm512_set1_epi32((1 << bits) - 1),
-                              _mm512_set1_epi32((1 << bits) - 1), _mm512_set1_epi32(kLimit >> bits) };
+                              _mm512_set1_epi32(kLimit >> bits) };
   // A vector without a stream (air, smooth blocks) only rescales; with two that have streams,
   // the second's chains hide the first's gathers (each step waits on three in a row).
   std::uint32_t failed = lanes.failed;

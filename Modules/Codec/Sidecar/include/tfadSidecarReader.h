@@ -180,8 +180,6 @@ private:
                 std::vector<SegmentPlacement> & placements) const;
   /** Reads a plan's ranges into one buffer. */
   std::vector<std::uint8_t> Read(const ReadPlan & plan) const;
-  /** The same into `buffer`, which keeps its memory for the next read. */
-  void Read(const ReadPlan & plan, std::vector<std::uint8_t> & buffer) const;
   /** The source's Prefetch; CodecError naming `section` on failure. */
   void Prefetch(const std::vector<ByteRange> & ranges, const char * section) const;
   /** A block's segments in a buffer of read ranges. */

@@ -329,22 +329,15 @@ SidecarReader::PlanRows(std::size_t first, std::size_t count, const std::vector<
 std::vector<std::uint8_t>
 SidecarReader::Read(const ReadPlan & plan) const
 {
-  std::vector<std::uint8_t> buffer;
-  Read(plan, buffer);
-  return buffer;
-}
-
-void
-SidecarReader::Read(const ReadPlan & plan, std::vector<std::uint8_t> & buffer) const
-{
-  buffer.resize(plan.BufferBytes());
-  std::uint64_t at = 0;
+  std::vector<std::uint8_t> buffer(plan.BufferBytes());
+  std::uint64_t             at = 0;
   for (const auto & [offset, length] : plan.Ranges())
   {
     ReadAt(offset, length, buffer.data() + at, "data", false);
     at += length;
   }
   m_BytesRead += plan.Bytes(); // the gaps read through are not what the blocks read
+  return buffer;
 }
 
 void
@@ -448,7 +441,7 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
       }
       continue;
     }
-    // This block and the row's next ones at its state, up to a lane each.
+    // This block and the next ones of the work item at its state, up to a lane each.
     std::array<std::size_t, lanes>    group{};
     std::array<StoredSegments, lanes> stored;
     std::size_t                       count = 0;
@@ -736,8 +729,7 @@ SidecarReader::DecodeVolume(const std::vector<Level> & levels, const std::vector
     ReadPlan                      plan(m_Source->ReadThroughGap());
     std::vector<SegmentPlacement> placements;
     PlanRows(first, count, levels, precisions, plan, placements);
-    thread_local std::vector<std::uint8_t> buffer; // kept: a fresh one would fault its pages in every time
-    Read(plan, buffer);
+    const std::vector<std::uint8_t> buffer = Read(plan);
     read += plan.Bytes();
     DecodeRows(buffer.data(), placements, first, levels, precisions, volume, fill);
     if (progress)

@@ -43,17 +43,39 @@ public:
   std::uint16_t Start(unsigned symbol) const { return m_Start[symbol]; }
   unsigned      SymbolAt(std::uint32_t slot) const { return m_Symbol[slot]; }
 
-  /** Byte offsets of the slot symbols (u8) and of each symbol's frequency and start as one u32
-   *  (frequency | start << 16), for decoders that gather them in vector lanes
-   *  (tfadRefinementLanes.h): one gather for both. */
-  static constexpr std::size_t SymbolOffset() { return offsetof(FrequencyTable, m_Symbol); }
-  static constexpr std::size_t EntryOffset() { return offsetof(FrequencyTable, m_Entry); }
-
 private:
   std::array<std::uint16_t, kMaxSymbols> m_Frequency{};
   std::array<std::uint16_t, kMaxSymbols> m_Start{};
   std::array<std::uint8_t, kScale>       m_Symbol{};
-  std::array<std::uint32_t, kMaxSymbols> m_Entry{}; ///< m_Frequency | m_Start << 16
+};
+
+/** \brief A FrequencyTable as a decoding step needs it, slot by slot in one u32: the slot's symbol,
+ *  the symbol's frequency and the slot's distance from the symbol's start.
+ *
+ * For decoders that gather in vector lanes (tfadRefinementLanes.h): one gather a step instead of
+ * two dependent ones (the symbol, then its frequency and start). Four times the bytes of a
+ * FrequencyTable's symbols, so a scalar decoder, whose two loads hit the L1 cache, keeps to
+ * FrequencyTable (from slot entries the values segments decode 30% slower).
+ */
+class SlotTable
+{
+public:
+  static constexpr unsigned      kSymbolShift = 26; ///< the symbol: the top 6 bits
+  static constexpr unsigned      kOffsetShift = 12; ///< the distance: kScaleBits above the frequency
+  static constexpr std::uint32_t kFrequencyMask = 0xFFF, kOffsetMask = kScale - 1;
+
+  SlotTable() = default;
+  explicit SlotTable(const FrequencyTable & table);
+
+  std::uint32_t Entry(std::uint32_t slot) const { return m_Entry[slot]; }
+  /** Byte offset of the entries, for decoders that gather them. */
+  static constexpr std::size_t EntriesOffset() { return offsetof(SlotTable, m_Entry); }
+
+private:
+  static_assert(FrequencyTable::kMaxSymbols <= (1u << (32 - kSymbolShift)) && kScale <= kFrequencyMask &&
+                  kOffsetShift + kScaleBits <= kSymbolShift,
+                "a slot entry holds symbol, frequency and distance");
+  std::array<std::uint32_t, kScale> m_Entry{};
 };
 
 /** ceil(2^63 / d): for every 32-bit x and d <= 2^31, x / d = (2x * ReciprocalOf(d)) >> 64, since

@@ -54,7 +54,7 @@ void FromLanes(const std::int32_t * lanes, std::uint32_t which, std::int32_t * c
  *  fails: a value that cannot occur, a stream not consumed exactly (rans::Decoder::Finished), a
  *  coefficient leaving the coder's range; such a lane's values are then unspecified. The lanes
  *  past `count` are left unspecified too. Needs RefinementLanesAvailable(). */
-std::uint32_t DecodeRefinementLanes(const LaneStream * streams, std::size_t count, const rans::FrequencyTable * tables,
+std::uint32_t DecodeRefinementLanes(const LaneStream * streams, std::size_t count, const rans::SlotTable * tables,
                                     const Refinement & layer, std::int32_t * blocks);
 
 } // namespace tfad::coefficients

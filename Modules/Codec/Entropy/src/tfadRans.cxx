@@ -25,9 +25,14 @@ FrequencyTable::FrequencyTable(const std::vector<std::uint16_t> & frequencies, u
     m_Start[fallback] = 0;
     m_Symbol.fill(static_cast<std::uint8_t>(fallback));
   }
-  for (std::size_t s = 0; s < kMaxSymbols; ++s)
+}
+
+SlotTable::SlotTable(const FrequencyTable & table)
+{
+  for (std::uint32_t slot = 0; slot < kScale; ++slot)
   {
-    m_Entry[s] = m_Frequency[s] | (std::uint32_t(m_Start[s]) << 16);
+    const std::uint32_t symbol = table.SymbolAt(slot);
+    m_Entry[slot] = symbol << kSymbolShift | (slot - table.Start(symbol)) << kOffsetShift | table.Frequency(symbol);
   }
 }
 

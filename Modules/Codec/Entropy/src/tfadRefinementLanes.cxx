@@ -87,13 +87,13 @@ ContextTableOffsets(const std::int32_t * lanes, const ScanEntry & entry)
   const __m512i length = _mm512_sub_epi32(_mm512_set1_epi32(32), _mm512_lzcnt_epi32(sum));
   const __m512i context = _mm512_add_epi32(_mm512_min_epu32(length, _mm512_set1_epi32(kMagnitudeContexts - 1)),
                                            _mm512_set1_epi32(entry.contextBase));
-  return _mm512_mullo_epi32(context, _mm512_set1_epi32(sizeof(rans::FrequencyTable)));
+  return _mm512_mullo_epi32(context, _mm512_set1_epi32(sizeof(rans::SlotTable)));
 }
 
 /** What every step of a layer uses. */
 struct LayerConstants
 {
-  const rans::FrequencyTable * tables;
+  const rans::SlotTable * tables;
   const std::uint8_t *         base; ///< of the lanes' streams
   __m128i                      shift;      ///< the layer's bits
   __m512i                      lowBits;    ///< (1 << bits) - 1: the raw bits' mask, the largest new magnitude
@@ -111,25 +111,24 @@ struct Chain
 TFAD_LANES_TARGET inline void
 Step(Chain & chain, const ScanEntry & entry, const LayerConstants & layer, std::int32_t * lanes)
 {
-  const __m512i   zero = _mm512_setzero_si512(), low16 = _mm512_set1_epi32(0xFFFF), two = _mm512_set1_epi32(2);
+  const __m512i   zero = _mm512_setzero_si512(), two = _mm512_set1_epi32(2);
   std::int32_t *  at = lanes + LaneIndex(entry.position, 0);
   const __m512i   coarse = _mm512_loadu_si512(at);
   const __mmask16 nonZero = _mm512_test_epi32_mask(coarse, coarse);
   const __mmask16 symbolic = chain.active & ~nonZero, raw = chain.active & nonZero;
-  // Still zero: a table symbol in the context's table (rans::Decoder::Symbol); the slot's symbol
-  // is the top byte of the word that ends with it.
-  const __m512i tableAt = ContextTableOffsets(lanes, entry);
+  // Still zero: a table symbol in the context's table (rans::Decoder::Symbol), one slot entry.
+  using rans::SlotTable;
   const __m512i slot = _mm512_and_si512(chain.state, _mm512_set1_epi32(rans::kScale - 1));
-  const __m512i symbolWord = _mm512_add_epi32(tableAt, _mm512_add_epi32(slot, _mm512_set1_epi32(int(rans::FrequencyTable::SymbolOffset()) - 3)));
-  const __m512i symbol = _mm512_srli_epi32(_mm512_mask_i32gather_epi32(zero, symbolic, symbolWord, layer.tables, 1), 24);
-  const __m512i entryAt = _mm512_add_epi32(_mm512_add_epi32(tableAt, _mm512_slli_epi32(symbol, 2)),
-                                           _mm512_set1_epi32(int(rans::FrequencyTable::EntryOffset())));
+  const __m512i entryAt = _mm512_add_epi32(_mm512_add_epi32(ContextTableOffsets(lanes, entry), _mm512_slli_epi32(slot, 2)),
+                                           _mm512_set1_epi32(int(SlotTable::EntriesOffset())));
   const __m512i coding = _mm512_mask_i32gather_epi32(zero, symbolic, entryAt, layer.tables, 1);
-  const __m512i frequency = _mm512_and_si512(coding, low16), start = _mm512_srli_epi32(coding, 16);
-  const __m512i fresh = _mm512_sub_epi32(symbol, _mm512_set1_epi32(kDirectMagnitude));
+  const __m512i fresh = _mm512_sub_epi32(_mm512_srli_epi32(coding, SlotTable::kSymbolShift), _mm512_set1_epi32(kDirectMagnitude));
   chain.bad |= _mm512_mask_cmpgt_epi32_mask(symbolic, _mm512_abs_epi32(fresh), layer.lowBits);
+  const __m512i frequency = _mm512_and_si512(coding, _mm512_set1_epi32(SlotTable::kFrequencyMask));
+  const __m512i offset =
+    _mm512_and_si512(_mm512_srli_epi32(coding, SlotTable::kOffsetShift), _mm512_set1_epi32(SlotTable::kOffsetMask));
   const __m512i scaled = _mm512_mullo_epi32(frequency, _mm512_srli_epi32(chain.state, rans::kScaleBits));
-  chain.state = _mm512_mask_add_epi32(chain.state, symbolic, scaled, _mm512_sub_epi32(slot, start));
+  chain.state = _mm512_mask_add_epi32(chain.state, symbolic, scaled, offset);
   // Already non-zero: its new bits, raw (rans::Decoder::Bits); without a stream, none (Rescale).
   const __m512i magnitude = _mm512_abs_epi32(coarse);
   chain.bad |= _mm512_mask_cmpge_epu32_mask(nonZero, magnitude, layer.rangeLimit);
@@ -198,7 +197,7 @@ RescaleLanes(const LayerConstants & layer, const Refinement & refinement, std::i
 }
 
 TFAD_LANES_TARGET std::uint32_t
-DecodeLayer(const LaneDecoders & lanes, std::size_t count, const rans::FrequencyTable * tables,
+DecodeLayer(const LaneDecoders & lanes, std::size_t count, const rans::SlotTable * tables,
             const Refinement & refinement, std::int32_t * blocks)
 {
   const unsigned       bits = refinement.from - refinement.to;
@@ -328,7 +327,7 @@ FromLanes(const std::int32_t * lanes, std::uint32_t which, std::int32_t * const 
 }
 
 std::uint32_t
-DecodeRefinementLanes(const LaneStream * streams, std::size_t count, const rans::FrequencyTable * tables,
+DecodeRefinementLanes(const LaneStream * streams, std::size_t count, const rans::SlotTable * tables,
                       const Refinement & layer, std::int32_t * blocks)
 {
   const LaneDecoders lanes = OpenLanes(streams, count);
@@ -354,7 +353,7 @@ FromLanes(const std::int32_t *, std::uint32_t, std::int32_t * const *)
 {}
 
 std::uint32_t
-DecodeRefinementLanes(const LaneStream *, std::size_t, const rans::FrequencyTable *, const Refinement &, std::int32_t *)
+DecodeRefinementLanes(const LaneStream *, std::size_t, const rans::SlotTable *, const Refinement &, std::int32_t *)
 {
   return ~std::uint32_t(0);
 }

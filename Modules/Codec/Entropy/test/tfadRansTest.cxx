@@ -142,3 +142,26 @@ TEST(Rans, TruncatedOrCorruptStreamsAreNoticedAndStayBounded)
     EXPECT_EQ(decoder.Symbol(unused), 7u);
   }
 }
+
+TEST(Rans, SlotEntriesHoldEachSlotsSymbolFrequencyAndDistanceFromItsStart)
+{
+  // A table over the whole alphabet, a table of one symbol at probability 1, an unused table.
+  std::vector<std::uint64_t> counts(r::FrequencyTable::kMaxSymbols);
+  std::iota(counts.begin(), counts.end(), 1);
+  std::vector<std::uint16_t> single(r::FrequencyTable::kMaxSymbols, 0);
+  single.back() = r::kScale;
+  for (const r::FrequencyTable & table :
+       { r::FrequencyTable(r::FrequencyTable::Normalize(counts)), r::FrequencyTable(single),
+         r::FrequencyTable(std::vector<std::uint16_t>(8, 0), 5) })
+  {
+    const r::SlotTable slots(table);
+    for (std::uint32_t slot = 0; slot < r::kScale; ++slot)
+    {
+      const std::uint32_t entry = slots.Entry(slot);
+      const unsigned      symbol = table.SymbolAt(slot);
+      ASSERT_EQ(entry >> r::SlotTable::kSymbolShift, symbol) << slot;
+      ASSERT_EQ(entry & r::SlotTable::kFrequencyMask, table.Frequency(symbol)) << slot;
+      ASSERT_EQ(entry >> r::SlotTable::kOffsetShift & r::SlotTable::kOffsetMask, slot - table.Start(symbol)) << slot;
+    }
+  }
+}

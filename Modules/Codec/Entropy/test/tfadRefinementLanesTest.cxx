@@ -67,6 +67,7 @@ struct CodedLayer
   c::Refinement                             layer;
   std::vector<std::vector<std::int32_t>>    before;
   std::vector<tfad::rans::FrequencyTable>   tables;
+  std::vector<tfad::rans::SlotTable>        slotTables; ///< the same tables, for the lanes
   std::vector<std::vector<std::uint8_t>>    streams;
 };
 
@@ -86,6 +87,7 @@ Code(const std::vector<std::vector<std::int32_t>> & exact, unsigned from, unsign
   for (const auto & histogram : histograms)
   {
     coded.tables.emplace_back(tfad::rans::FrequencyTable::Normalize({ histogram.begin(), histogram.end() }));
+    coded.slotTables.emplace_back(coded.tables.back());
   }
   for (std::size_t k = 0; k < exact.size(); ++k)
   {
@@ -146,7 +148,7 @@ DecodeInLanes(const CodedLayer & coded, std::vector<std::vector<std::int32_t>> &
   std::vector<std::int32_t> lanes(c::kLaneBlockValues, -1);
   c::ToLanes(arrays.data(), c::kLanes, lanes.data());
   const std::uint32_t failed =
-    c::DecodeRefinementLanes(streams.data(), c::kLanes, coded.tables.data(), coded.layer, lanes.data());
+    c::DecodeRefinementLanes(streams.data(), c::kLanes, coded.slotTables.data(), coded.layer, lanes.data());
   c::FromLanes(lanes.data(), ~failed, arrays.data());
   return failed;
 }

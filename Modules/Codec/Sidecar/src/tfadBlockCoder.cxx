@@ -94,6 +94,11 @@ CodeBook::CodeBook(std::vector<std::vector<std::uint16_t>> frequencies, const st
       m_Tables.emplace_back(m_Frequencies[t], coefficients::kEndOfPart);
     }
   }
+  m_SlotTables.reserve(m_Tables.size());
+  for (const rans::FrequencyTable & table : m_Tables)
+  {
+    m_SlotTables.emplace_back(table);
+  }
 }
 
 std::vector<std::uint8_t>
@@ -641,7 +646,7 @@ RefineInLanes(const StoredSegments * stored, std::size_t count, LaneMask live, s
       streams[k] = { stored[k].segments[s], stored[k].lengths[s] - 4u }; // the CRC cut off
     }
   }
-  return failed | coefficients::DecodeRefinementLanes(streams.data(), count, book.Tables(s), RefinementOf(s, shifts), lanes);
+  return failed | coefficients::DecodeRefinementLanes(streams.data(), count, book.SlotTables(s), RefinementOf(s, shifts), lanes);
 }
 } // namespace
 

@@ -31,6 +31,11 @@ public:
   }
   /** The kContexts tables of a segment (segment 0: its single table, for every context). */
   const rans::FrequencyTable * Tables(std::size_t segment) const { return m_Tables.data() + segment * coefficients::kContexts; }
+  /** The same tables as slot entries, for the refinements decoded side by side. */
+  const rans::SlotTable * SlotTables(std::size_t segment) const
+  {
+    return m_SlotTables.data() + segment * coefficients::kContexts;
+  }
 
   /** Table section bytes before deflation: every table's frequencies as u16 (no CRC). */
   std::vector<std::uint8_t> Serialize() const;
@@ -39,6 +44,7 @@ public:
 private:
   std::vector<std::vector<std::uint16_t>> m_Frequencies;
   std::vector<rans::FrequencyTable>       m_Tables; ///< segment 0's table repeated kContexts times, then the rest
+  std::vector<rans::SlotTable>            m_SlotTables; ///< m_Tables' slot entries
 };
 
 /** Symbol histograms of every segment. */

@@ -6,6 +6,7 @@
 // beside a valid neighbour (DecodeSegmentsSideBySide) must give what DecodeSegments gives.
 #include "tfadBlockCoder.h"
 #include "tfadCrc32c.h"
+#include "tfadLifting53.h"
 #include "tfadSidecarFormat.h"
 
 #include <fstream>
@@ -65,9 +66,21 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   const tfad::StoredSegments          blocks[3] = { {}, fuzzed, {} };
   tfad::BlockCoefficients             side[3];
   tfad::SegmentsDecoded               results[3];
-  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0, side, results);
+  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0,
+                                 tfad::SideBySideResult::Coefficients, side, results);
   if (results[1].problem.text != alone.text || (alone.text.empty() ? side[1] != block : results[1].failedSegment != failed) ||
       !results[0].problem.text.empty() || !results[2].problem.text.empty())
+  {
+    __builtin_trap();
+  }
+  // With the samples asked for, a block the lanes inverted holds Inverse53 of its coefficients.
+  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0,
+                                 tfad::SideBySideResult::SamplesWherePossible, side, results);
+  if (results[1].inverted)
+  {
+    tfad::wavelet::Inverse53(block.data(), level);
+  }
+  if (results[1].problem.text != alone.text || (alone.text.empty() && side[1] != block))
   {
     __builtin_trap();
   }

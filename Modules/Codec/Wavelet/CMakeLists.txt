@@ -1,3 +1,3 @@
-tfad_module(SOURCES src/tfadLifting53.cxx)
+tfad_module(SOURCES src/tfadLifting53.cxx src/tfadLifting53SideBySide.cxx)
 
-tfad_module_test(SOURCES test/tfadLifting53Test.cxx)
+tfad_module_test(SOURCES test/tfadLifting53Test.cxx test/tfadLifting53SideBySideTest.cxx)

@@ -2,6 +2,7 @@
 
 #include "tfadCodecError.h"
 #include "tfadCrc32c.h"
+#include "tfadLifting53SideBySide.h"
 #include "tfadRefinementLanes.h"
 
 #include <algorithm>
@@ -653,9 +654,10 @@ RefineInLanes(const StoredSegments * stored, std::size_t count, LaneMask live, s
 void
 DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
                          const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
-                         BlockCoefficients * blocks, SegmentsDecoded * results)
+                         SideBySideResult result, BlockCoefficients * blocks, SegmentsDecoded * results)
 {
   LaneMask live = 0;
+  bool     inverted = false;
   if (count >= 2 && count <= coefficients::kLanes && ReadsRefinements(level, precision) &&
       coefficients::RefinementLanesAvailable())
   {
@@ -684,15 +686,24 @@ DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level
         live &= ~RefineInLanes(stored, count, live, s, shifts, book, binding, lanes.data());
       }
     }
+    // At the exact precision there are no midpoints to take (ToMidpoints has nothing to do).
+    inverted = result == SideBySideResult::SamplesWherePossible && precision == kExactPrecision &&
+               wavelet::SideBySideInverseAvailable();
+    if (inverted)
+    {
+      wavelet::Inverse53SideBySide(lanes.data(), coefficients::kLanes, level);
+    }
     coefficients::FromLanes(lanes.data(), live, arrays.data());
   }
   for (std::size_t k = 0; k < count; ++k)
   {
     results[k].failedSegment = 0;
+    results[k].inverted = inverted && (live >> k & 1);
     // A block the lanes could not decode is decoded alone, which names what is wrong with it.
-    results[k].problem = (live >> k & 1) ? ToMidpoints(level, precision, shifts, blocks[k], &results[k].failedSegment)
-                                         : DecodeSegments(stored[k], level, precision, shifts, book, binding, blocks[k],
-                                                          &results[k].failedSegment);
+    results[k].problem = results[k].inverted ? PartProblem{}
+                         : (live >> k & 1)   ? ToMidpoints(level, precision, shifts, blocks[k], &results[k].failedSegment)
+                                             : DecodeSegments(stored[k], level, precision, shifts, book, binding,
+                                                              blocks[k], &results[k].failedSegment);
   }
 }
 

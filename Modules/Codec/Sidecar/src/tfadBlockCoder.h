@@ -109,14 +109,24 @@ struct SegmentsDecoded
 {
   PartProblem problem;
   std::size_t failedSegment = 0;
+  bool        inverted = false; ///< the block holds its samples (Inverse53), not its coefficients
+};
+/** What DecodeSegmentsSideBySide gives back: the coefficients, or, for a file whose quantisation
+ *  steps are all 1 (nothing to dequantise), the samples wherever the lanes can invert them. */
+enum class SideBySideResult
+{
+  Coefficients,
+  SamplesWherePossible
 };
 /** \brief DecodeSegments for `count` (up to coefficients::kLanes) blocks at one (level, precision):
  *  the same coefficients and problems, block by block, but the refinement layers of all of them
  *  decoded side by side, one block a vector lane (coefficients::DecodeRefinementLanes), where
- *  the processor has the lanes. */
+ *  the processor has the lanes. With SamplesWherePossible, the blocks decoded in the lanes at the
+ *  exact precision are also inverse transformed there (wavelet::Inverse53SideBySide) and come
+ *  back `inverted`: Inverse53 of their coefficients. */
 void DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
                               const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
-                              BlockCoefficients * blocks, SegmentsDecoded * results);
+                              SideBySideResult result, BlockCoefficients * blocks, SegmentsDecoded * results);
 
 } // namespace tfad
 

@@ -428,8 +428,12 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
     return precisions.empty() ? kExactPrecision : precisions[b];
   };
   std::vector<BlockCoefficients> & coefficients = LaneBlocks();
+  // Nothing to dequantise: the lanes may invert the blocks too.
+  const SideBySideResult samples = std::all_of(m_Header.quantization.begin(), m_Header.quantization.end(),
+                                   [](std::uint16_t step) { return step == 1; })
+                         ? SideBySideResult::SamplesWherePossible
+                         : SideBySideResult::Coefficients;
   std::vector<bool>                taken(placements.size(), false);
-  std::int16_t                     decoded[kBlockVoxels];
   for (std::size_t i = 0; i < placements.size(); ++i)
   {
     const std::size_t b = first + i;
@@ -456,16 +460,19 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
     }
     std::array<SegmentsDecoded, lanes> results;
     DecodeSegmentsSideBySide(stored.data(), count, levels[b], precisionOf(b), m_Header.layerShifts, *m_Book,
-                             m_Header.binding, coefficients.data(), results.data());
+                             m_Header.binding, samples, coefficients.data(), results.data());
     for (std::size_t k = 0; k < count; ++k)
     {
       if (!results[k].problem.text.empty())
       {
         ThrowSegmentProblem(group[k], results[k].problem, results[k].failedSegment);
       }
-      Dequantized(coefficients[k], group[k], levels[b]);
-      Reconstruct(coefficients[k], levels[b], decoded);
-      m_Grid.Insert(decoded, group[k], volume);
+      if (!results[k].inverted)
+      {
+        Dequantized(coefficients[k], group[k], levels[b]);
+        wavelet::Inverse53(coefficients[k].data(), levels[b]);
+      }
+      m_Grid.InsertClamped(coefficients[k].data(), group[k], volume);
     }
   }
 }
@@ -596,7 +603,7 @@ SidecarReader::DecodeBlockStates(const HeldBlocks & held, std::size_t first, std
   }
   std::vector<BlockCoefficients> & quantized = LaneBlocks();
   DecodeSegmentsSideBySide(stored.data(), count, Level::L16, kExactPrecision, m_Header.layerShifts, *m_Book,
-                           m_Header.binding, quantized.data(), results.data());
+                           m_Header.binding, SideBySideResult::Coefficients, quantized.data(), results.data());
   for (std::size_t i = 0; i < count; ++i)
   {
     if (!results[i].problem.text.empty())

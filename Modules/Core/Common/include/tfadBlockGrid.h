@@ -38,6 +38,8 @@ public:
   /** Writes the valid part of a 16^3 block into a volume. */
   template <typename TIn, typename TOut>
   void Insert(const TIn * blockValues, std::size_t block, TOut * volume) const;
+  /** Insert of a block's int32 values (an inverse transform's), each clamped to int16. */
+  void InsertClamped(const std::int32_t * blockValues, std::size_t block, std::int16_t * volume) const;
   /** Writes one value over the valid part of a block in a volume. */
   template <typename TOut>
   void Fill(TOut value, std::size_t block, TOut * volume) const;

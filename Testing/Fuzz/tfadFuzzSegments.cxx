@@ -9,6 +9,8 @@
 #include "tfadLifting53.h"
 #include "tfadSidecarFormat.h"
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <iterator>
 
@@ -66,21 +68,34 @@ LLVMFuzzerTestOneInput(const std::uint8_t * data, std::size_t size)
   const tfad::StoredSegments          blocks[3] = { {}, fuzzed, {} };
   tfad::BlockCoefficients             side[3];
   tfad::SegmentsDecoded               results[3];
-  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0,
-                                 tfad::SideBySideResult::Coefficients, side, results);
+  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0, nullptr, side,
+                                 results);
   if (results[1].problem.text != alone.text || (alone.text.empty() ? side[1] != block : results[1].failedSegment != failed) ||
       !results[0].problem.text.empty() || !results[2].problem.text.empty())
   {
     __builtin_trap();
   }
-  // With the samples asked for, a block the lanes inverted holds Inverse53 of its coefficients.
-  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0,
-                                 tfad::SideBySideResult::SamplesWherePossible, side, results);
-  if (results[1].inverted)
+  // With the samples asked for, a block the lanes inverted holds Inverse53 of its coefficients,
+  // clamped; one that they did not, its coefficients.
+  std::array<std::int16_t, tfad::kBlockVoxels>     samples{};
+  std::array<tfad::coefficients::LaneDestination, 3> destinations{};
+  destinations[1] = { samples.data(), tfad::kBlockSide, tfad::kBlockSide, tfad::kBlockSide };
+  const tfad::SampleDestinations into{ destinations.data(), tfad::kBlockSide, tfad::kBlockSide * tfad::kBlockSide };
+  tfad::DecodeSegmentsSideBySide(blocks, 3, level, precision, tfad::kDefaultLayerShifts, book, 0, &into, side, results);
+  bool same = results[1].problem.text == alone.text;
+  if (same && alone.text.empty() && results[1].inverted)
   {
     tfad::wavelet::Inverse53(block.data(), level);
+    for (std::size_t n = 0; n < tfad::kBlockVoxels; ++n)
+    {
+      same = same && samples[n] == std::clamp(block[n], -32768, 32767);
+    }
   }
-  if (results[1].problem.text != alone.text || (alone.text.empty() && side[1] != block))
+  else if (same && alone.text.empty())
+  {
+    same = side[1] == block;
+  }
+  if (!same)
   {
     __builtin_trap();
   }

@@ -102,6 +102,12 @@ void Encode(const std::int32_t * block, const ScanEntry * scan, std::size_t coun
  *  Returns false on a symbol that cannot occur or a run past the end of the part. */
 bool Decode(rans::Decoder & in, const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count,
             std::int32_t * block);
+/** \brief Decode of one part of two blocks (the same tables and scan) in one loop, their rANS
+ *  chains side by side: as Decode of `firstIn` into `first` and of `secondIn` into `second`;
+ *  `firstOk` and `secondOk` are set to Decode's results. */
+void DecodeTwo(rans::Decoder & firstIn, std::int32_t * first, rans::Decoder & secondIn, std::int32_t * second,
+               const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count, bool & firstOk,
+               bool & secondOk);
 
 /** The coefficient at shift t: sign(c) * (|c| >> t). */
 inline std::int32_t

@@ -48,6 +48,18 @@ void ToLanes(const std::int32_t * const * blocks, std::size_t count, std::int32_
  *  last (zero) value. Needs RefinementLanesAvailable(). */
 void FromLanes(const std::int32_t * lanes, std::uint32_t which, std::int32_t * const * blocks);
 
+/** Where FromLanesClamped writes a lane's block: voxel (x, y, z), for x < columns, y < rows and
+ *  z < planes (each at most 16), at origin + z * planeStride + y * rowStride + x. */
+struct LaneDestination
+{
+  std::int16_t * origin = nullptr;
+  std::size_t    columns = 0, rows = 0, planes = 0;
+};
+/** FromLanes of the lanes in `which` straight into int16 destinations (a volume's blocks), each
+ *  value clamped to int16. Needs RefinementLanesAvailable(). */
+void FromLanesClamped(const std::int32_t * lanes, std::uint32_t which, const LaneDestination * destinations,
+                      std::size_t rowStride, std::size_t planeStride);
+
 /** \brief Refines the blocks in lanes 0 .. count - 1 of `blocks` (kLaneBlockValues values,
  *  LaneIndex; count <= kLanes) by one layer: each lane as DecodeRefinement of streams[lane] would
  *  refine that block, or as Rescale would for an empty stream. Returns a bit per lane that

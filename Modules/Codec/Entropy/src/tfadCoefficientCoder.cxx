@@ -268,6 +268,47 @@ MakeActions()
   return actions;
 }
 constexpr std::array<SymbolAction, kSymbolCount> kActions = MakeActions();
+
+/** Where a part's decoding stands after a symbol. */
+enum class PartState
+{
+  Running,
+  Ended, ///< every coefficient decoded, or the end-of-part symbol
+  Failed ///< a symbol that cannot occur, or a run past the end of the part
+};
+
+/** Decodes the symbol at scan index i (< count) of a part into the block. */
+inline PartState
+DecodeSymbol(rans::Decoder & in, const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count,
+             std::int32_t * block, std::size_t & i)
+{
+  const unsigned symbol = in.Symbol(tables[Context(block, scan[i])]);
+  if (symbol < kCategorySymbol) // the common case first: the branch predictor runs ahead on it
+  {
+    block[scan[i++].position] = std::int32_t(symbol) - kDirectMagnitude;
+    return i < count ? PartState::Running : PartState::Ended;
+  }
+  if (symbol >= kSymbolCount)
+  {
+    return PartState::Failed;
+  }
+  const SymbolAction & action = kActions[symbol];
+  if (action.high != 0)
+  {
+    std::uint32_t bits =
+      action.extra > rans::kMaxRawBits ? in.Bits(action.extra - rans::kMaxRawBits) << rans::kMaxRawBits : 0u;
+    bits |= in.Bits(std::min<unsigned>(action.extra, rans::kMaxRawBits));
+    const auto magnitude = static_cast<std::int32_t>(action.high | (bits & (action.high - 1)));
+    block[scan[i++].position] = (bits & action.high) ? -magnitude : magnitude;
+    return i < count ? PartState::Running : PartState::Ended;
+  }
+  if (action.advance == 0)
+  {
+    return PartState::Ended; // end of part: the rest is zero
+  }
+  i += action.advance;
+  return i < count ? PartState::Running : i == count ? PartState::Ended : PartState::Failed;
+}
 } // namespace
 
 bool
@@ -275,38 +316,38 @@ Decode(rans::Decoder & decoder, const rans::FrequencyTable * tables, const ScanE
        std::int32_t * block)
 {
   LocalDecoder local(decoder);
-  rans::Decoder & in = local.copy;
-  std::size_t i = 0;
-  while (i < count)
+  std::size_t  i = 0;
+  PartState    state = count > 0 ? PartState::Running : PartState::Ended;
+  while (state == PartState::Running)
   {
-    const unsigned symbol = in.Symbol(tables[Context(block, scan[i])]);
-    if (symbol < kCategorySymbol) // the common case first: the branch predictor runs ahead on it
-    {
-      block[scan[i++].position] = std::int32_t(symbol) - kDirectMagnitude;
-      continue;
-    }
-    if (symbol >= kSymbolCount)
-    {
-      return false;
-    }
-    const SymbolAction & action = kActions[symbol];
-    if (action.high != 0)
-    {
-      std::uint32_t bits = action.extra > rans::kMaxRawBits
-                             ? in.Bits(action.extra - rans::kMaxRawBits) << rans::kMaxRawBits
-                             : 0u;
-      bits |= in.Bits(std::min<unsigned>(action.extra, rans::kMaxRawBits));
-      const auto magnitude = static_cast<std::int32_t>(action.high | (bits & (action.high - 1)));
-      block[scan[i++].position] = (bits & action.high) ? -magnitude : magnitude;
-      continue;
-    }
-    if (action.advance == 0)
-    {
-      return true; // end of part: the rest is zero
-    }
-    i += action.advance;
+    state = DecodeSymbol(local.copy, tables, scan, count, block, i);
   }
-  return i == count;
+  return state == PartState::Ended;
+}
+
+void
+DecodeTwo(rans::Decoder & firstIn, std::int32_t * first, rans::Decoder & secondIn, std::int32_t * second,
+          const rans::FrequencyTable * tables, const ScanEntry * scan, std::size_t count, bool & firstOk,
+          bool & secondOk)
+{
+  LocalDecoder a(firstIn), b(secondIn);
+  std::size_t  i = 0, j = 0;
+  PartState    stateA = count > 0 ? PartState::Running : PartState::Ended, stateB = stateA;
+  while (stateA == PartState::Running && stateB == PartState::Running)
+  {
+    stateA = DecodeSymbol(a.copy, tables, scan, count, first, i);
+    stateB = DecodeSymbol(b.copy, tables, scan, count, second, j);
+  }
+  while (stateA == PartState::Running)
+  {
+    stateA = DecodeSymbol(a.copy, tables, scan, count, first, i);
+  }
+  while (stateB == PartState::Running)
+  {
+    stateB = DecodeSymbol(b.copy, tables, scan, count, second, j);
+  }
+  firstOk = stateA == PartState::Ended;
+  secondOk = stateB == PartState::Ended;
 }
 
 bool

@@ -20,6 +20,7 @@ namespace
 #  define TFAD_LANES_TARGET __attribute__((target("avx512f,avx512cd")))
 
 constexpr std::size_t kVectorLanes = 16; ///< int32 lanes of a vector; kLanes is two vectors
+constexpr std::size_t kSide = 16;        ///< of a block: position (z * kSide + y) * kSide + x
 
 /** The lanes' rANS decoders: state, next and end as byte offsets from a common base. */
 struct LaneDecoders
@@ -278,8 +279,11 @@ ToLanesAvx512(const std::int32_t * const * blocks, std::size_t count, std::int32
   }
 }
 
+/** The lanes in `which` out of a lane block set, 16 positions of 16 lanes at a time:
+ *  store(lane, first position, its 16 values) for each. */
+template <typename Store>
 TFAD_LANES_TARGET void
-FromLanesAvx512(const std::int32_t * lanes, std::uint32_t which, std::int32_t * const * blocks)
+FromLanesBy(const std::int32_t * lanes, std::uint32_t which, const Store & store)
 {
   for (std::size_t v = 0; v < kLanes / kVectorLanes; ++v)
   {
@@ -299,11 +303,50 @@ FromLanesAvx512(const std::int32_t * lanes, std::uint32_t which, std::int32_t * 
       {
         if (which >> (v * kVectorLanes + k) & 1)
         {
-          _mm512_storeu_si512(blocks[v * kVectorLanes + k] + n, rows[k]);
+          store(v * kVectorLanes + k, n, rows[k]);
         }
       }
     }
   }
+}
+
+struct StoreToBlocks
+{
+  std::int32_t * const * blocks;
+  TFAD_LANES_TARGET void operator()(std::size_t lane, std::size_t n, __m512i values) const
+  {
+    _mm512_storeu_si512(blocks[lane] + n, values);
+  }
+};
+
+/** A block's row of 16 positions (x = 0..15 at y, z) into its destination, if the row lies in it. */
+struct StoreClamped
+{
+  const LaneDestination * destinations;
+  std::size_t             rowStride, planeStride;
+  TFAD_LANES_TARGET void  operator()(std::size_t lane, std::size_t n, __m512i values) const
+  {
+    const LaneDestination & to = destinations[lane];
+    const std::size_t       y = n / kSide % kSide, z = n / (kSide * kSide);
+    if (y < to.rows && z < to.planes)
+    {
+      const auto columns = static_cast<__mmask16>((std::uint32_t(1) << to.columns) - 1);
+      _mm512_mask_cvtsepi32_storeu_epi16(to.origin + z * planeStride + y * rowStride, columns, values);
+    }
+  }
+};
+
+TFAD_LANES_TARGET void
+FromLanesAvx512(const std::int32_t * lanes, std::uint32_t which, std::int32_t * const * blocks)
+{
+  FromLanesBy(lanes, which, StoreToBlocks{ blocks });
+}
+
+TFAD_LANES_TARGET void
+FromLanesClampedAvx512(const std::int32_t * lanes, std::uint32_t which, const LaneDestination * destinations,
+                       std::size_t rowStride, std::size_t planeStride)
+{
+  FromLanesBy(lanes, which, StoreClamped{ destinations, rowStride, planeStride });
 }
 } // namespace
 
@@ -324,6 +367,13 @@ void
 FromLanes(const std::int32_t * lanes, std::uint32_t which, std::int32_t * const * blocks)
 {
   FromLanesAvx512(lanes, which, blocks);
+}
+
+void
+FromLanesClamped(const std::int32_t * lanes, std::uint32_t which, const LaneDestination * destinations,
+                 std::size_t rowStride, std::size_t planeStride)
+{
+  FromLanesClampedAvx512(lanes, which, destinations, rowStride, planeStride);
 }
 
 std::uint32_t
@@ -350,6 +400,10 @@ ToLanes(const std::int32_t * const *, std::size_t, std::int32_t *)
 
 void
 FromLanes(const std::int32_t *, std::uint32_t, std::int32_t * const *)
+{}
+
+void
+FromLanesClamped(const std::int32_t *, std::uint32_t, const LaneDestination *, std::size_t, std::size_t)
 {}
 
 std::uint32_t

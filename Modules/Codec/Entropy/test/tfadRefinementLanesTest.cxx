@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -254,4 +255,47 @@ TEST(RefinementLanes, ACoefficientThatWouldLeaveTheRangeFailsItsLane)
     coded.before[k][kCount - 1] = -(c::kLimit >> 3);
   }
   ExpectLanesDecodeAsBlocksAlone(coded, (1u << 10) | (1u << 12), "beyond the range");
+}
+
+TEST(RefinementLanes, ClampedOutOfTheLanesEachBlockFillsItsDestinationOnly)
+{
+  if (!c::RefinementLanesAvailable())
+  {
+    GTEST_SKIP() << "this processor has no AVX-512 (F and CD)";
+  }
+  // A volume 20 x 18 x 17 voxels with a block a lane at x = 0 (whole rows) and x = 16 (cut to
+  // four columns), y and z cut differently; lanes 5 and 30 are not taken and write nothing.
+  constexpr std::size_t nx = 20, ny = 18, nz = 17, side = 16;
+  std::vector<std::int16_t> volume(nx * ny * nz, 7);
+  std::vector<std::int32_t> lanes(c::kLaneBlockValues);
+  for (std::size_t n = 0; n < lanes.size(); ++n)
+  {
+    lanes[n] = static_cast<std::int32_t>(n % 7 == 0 ? 40000 + n : n % 7 == 1 ? -50000 - n : n % 20000) - 9000;
+  }
+  std::array<c::LaneDestination, c::kLanes> destinations{};
+  for (std::size_t k = 0; k < c::kLanes; ++k)
+  {
+    const std::size_t x0 = (k % 2) * side, columns = k % 2 ? nx - side : side;
+    const std::size_t rows = 1 + k % ny % side, planes = 1 + (k * 5) % side;
+    destinations[k] = { volume.data() + x0, columns, rows, planes };
+  }
+  const std::uint32_t which = ~((1u << 5) | (1u << 30));
+  // The lanes overlap in the volume, so each is checked alone over a fresh volume.
+  for (std::size_t k = 0; k < c::kLanes; ++k)
+  {
+    std::fill(volume.begin(), volume.end(), std::int16_t(7));
+    c::FromLanesClamped(lanes.data(), which & (1u << k), destinations.data(), nx, nx * ny);
+    const c::LaneDestination & to = destinations[k];
+    const std::size_t          x0 = static_cast<std::size_t>(to.origin - volume.data());
+    for (std::size_t z = 0; z < nz; ++z)
+      for (std::size_t y = 0; y < ny; ++y)
+        for (std::size_t x = 0; x < nx; ++x)
+        {
+          const bool         inside = (which >> k & 1) && x >= x0 && x < x0 + to.columns && y < to.rows && z < to.planes;
+          const std::int16_t expected =
+            inside ? static_cast<std::int16_t>(std::clamp(lanes[c::LaneIndex((z * side + y) * side + x - x0, k)], -32768, 32767))
+                   : std::int16_t(7);
+          ASSERT_EQ(volume[(z * ny + y) * nx + x], expected) << "lane " << k << " at " << x << ' ' << y << ' ' << z;
+        }
+  }
 }

@@ -627,6 +627,50 @@ namespace
 {
 using LaneMask = std::uint32_t;
 
+/** Values segment s of the blocks in `live` (zero beforehand), two at a time where both have it
+ *  stored (DecodeTwo); returns the blocks that fail. */
+LaneMask
+DecodeValuesInPairs(const StoredSegments * stored, std::size_t count, LaneMask live, std::size_t s,
+                    const CodeBook & book, std::uint32_t binding, BlockCoefficients * blocks)
+{
+  const auto &  scan = PartCodingScan(kSegments[s].part);
+  LaneMask      failed = 0;
+  std::size_t   waiting = count; // a block whose stream waits for a second
+  rans::Decoder waitingIn(nullptr, 0);
+  for (std::size_t k = 0; k < count; ++k)
+  {
+    rans::Decoder in(nullptr, 0);
+    if (!(live >> k & 1) || stored[k].lengths[s] == 0) // nothing stored: the part is zero
+    {
+      continue;
+    }
+    if (!OpenSegment(stored[k].segments[s], stored[k].lengths[s], binding, in).text.empty())
+    {
+      failed |= LaneMask(1) << k;
+    }
+    else if (waiting == count)
+    {
+      waiting = k;
+      waitingIn = in;
+    }
+    else
+    {
+      bool waitingOk, ok;
+      coefficients::DecodeTwo(waitingIn, blocks[waiting].data(), in, blocks[k].data(), book.Tables(s), scan.data(),
+                              scan.size(), waitingOk, ok);
+      failed |= LaneMask(!waitingOk || !waitingIn.Finished()) << waiting | LaneMask(!ok || !in.Finished()) << k;
+      waiting = count;
+    }
+  }
+  if (waiting != count &&
+      !(coefficients::Decode(waitingIn, book.Tables(s), scan.data(), scan.size(), blocks[waiting].data()) &&
+        waitingIn.Finished()))
+  {
+    failed |= LaneMask(1) << waiting;
+  }
+  return failed;
+}
+
 /** Refinement segment s of the blocks in `live`, side by side; returns the lanes that fail. */
 LaneMask
 RefineInLanes(const StoredSegments * stored, std::size_t count, LaneMask live, std::size_t s, const LayerShifts & shifts,
@@ -654,23 +698,24 @@ RefineInLanes(const StoredSegments * stored, std::size_t count, LaneMask live, s
 void
 DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
                          const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
-                         SideBySideResult result, BlockCoefficients * blocks, SegmentsDecoded * results)
+                         const SampleDestinations * samples, BlockCoefficients * blocks, SegmentsDecoded * results)
 {
   LaneMask live = 0;
   bool     inverted = false;
   if (count >= 2 && count <= coefficients::kLanes && ReadsRefinements(level, precision) &&
       coefficients::RefinementLanesAvailable())
   {
+    live = static_cast<LaneMask>((std::uint64_t(1) << count) - 1);
     for (std::size_t k = 0; k < count; ++k)
     {
       blocks[k].fill(0);
-      bool ok = true;
-      for (std::size_t s = 0; s < kSegmentCount && ok; ++s)
+    }
+    for (std::size_t s = 0; s < kSegmentCount; ++s)
+    {
+      if (kSegments[s].layer == 0 && Reads(kSegments[s], level, precision))
       {
-        ok = kSegments[s].layer > 0 || !Reads(kSegments[s], level, precision) ||
-             DecodeSegment(stored[k], s, shifts, book, binding, blocks[k]).text.empty();
+        live &= ~DecodeValuesInPairs(stored, count, live, s, book, binding, blocks);
       }
-      live |= LaneMask(ok) << k;
     }
     std::array<std::int32_t *, coefficients::kLanes> arrays{};
     for (std::size_t k = 0; k < count; ++k)
@@ -687,13 +732,16 @@ DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level
       }
     }
     // At the exact precision there are no midpoints to take (ToMidpoints has nothing to do).
-    inverted = result == SideBySideResult::SamplesWherePossible && precision == kExactPrecision &&
-               wavelet::SideBySideInverseAvailable();
+    inverted = samples != nullptr && precision == kExactPrecision && wavelet::SideBySideInverseAvailable();
     if (inverted)
     {
       wavelet::Inverse53SideBySide(lanes.data(), coefficients::kLanes, level);
+      coefficients::FromLanesClamped(lanes.data(), live, samples->blocks, samples->rowStride, samples->planeStride);
     }
-    coefficients::FromLanes(lanes.data(), live, arrays.data());
+    else
+    {
+      coefficients::FromLanes(lanes.data(), live, arrays.data());
+    }
   }
   for (std::size_t k = 0; k < count; ++k)
   {

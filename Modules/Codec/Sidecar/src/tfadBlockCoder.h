@@ -5,6 +5,7 @@
 
 #include "tfadCodecError.h"
 #include "tfadCoefficientCoder.h"
+#include "tfadRefinementLanes.h"
 #include "tfadSegments.h"
 
 #include <array>
@@ -109,24 +110,26 @@ struct SegmentsDecoded
 {
   PartProblem problem;
   std::size_t failedSegment = 0;
-  bool        inverted = false; ///< the block holds its samples (Inverse53), not its coefficients
+  bool        inverted = false; ///< its samples went to its SampleDestinations; not in the block
 };
-/** What DecodeSegmentsSideBySide gives back: the coefficients, or, for a file whose quantisation
- *  steps are all 1 (nothing to dequantise), the samples wherever the lanes can invert them. */
-enum class SideBySideResult
+/** \brief Where DecodeSegmentsSideBySide may write blocks as samples: block k, inverse transformed
+ *  (Inverse53) and clamped to int16, to blocks[k], in a volume of these strides. Only for a file
+ *  whose quantisation steps are all 1 (nothing to dequantise). */
+struct SampleDestinations
 {
-  Coefficients,
-  SamplesWherePossible
+  const coefficients::LaneDestination * blocks;
+  std::size_t                           rowStride, planeStride;
 };
 /** \brief DecodeSegments for `count` (up to coefficients::kLanes) blocks at one (level, precision):
  *  the same coefficients and problems, block by block, but the refinement layers of all of them
  *  decoded side by side, one block a vector lane (coefficients::DecodeRefinementLanes), where
- *  the processor has the lanes. With SamplesWherePossible, the blocks decoded in the lanes at the
- *  exact precision are also inverse transformed there (wavelet::Inverse53SideBySide) and come
- *  back `inverted`: Inverse53 of their coefficients. */
+ *  the processor has the lanes. Given `samples`, the blocks decoded in the lanes at the exact
+ *  precision are also inverse transformed there (wavelet::Inverse53SideBySide) and go straight to
+ *  their destinations (`inverted`). */
 void DecodeSegmentsSideBySide(const StoredSegments * stored, std::size_t count, Level level, std::size_t precision,
                               const LayerShifts & shifts, const CodeBook & book, std::uint32_t binding,
-                              SideBySideResult result, BlockCoefficients * blocks, SegmentsDecoded * results);
+                              const SampleDestinations * samples, BlockCoefficients * blocks,
+                              SegmentsDecoded * results);
 
 } // namespace tfad
 

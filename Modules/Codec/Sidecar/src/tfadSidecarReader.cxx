@@ -26,6 +26,17 @@ LaneBlocks()
   return blocks;
 }
 
+/** Where a block of the grid lies in a volume of `size`, for the lanes to write it. */
+coefficients::LaneDestination
+LaneDestinationOf(const BlockGrid & grid, const std::array<std::size_t, 3> & size, std::size_t block,
+                  std::int16_t * volume)
+{
+  const auto c = grid.BlockCoordinates(block);
+  const auto valid = grid.ValidExtent(block);
+  return { volume + ((c[2] * kBlockSide * size[1]) + c[1] * kBlockSide) * size[0] + c[0] * kBlockSide, valid[0],
+           valid[1], valid[2] };
+}
+
 /** A section's bytes without their trailing CRC, after checking it (continuing from the header's binding). */
 std::vector<std::uint8_t>
 CheckedSection(std::vector<std::uint8_t> bytes, std::uint32_t binding, const std::string & file, const char * section)
@@ -428,11 +439,12 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
     return precisions.empty() ? kExactPrecision : precisions[b];
   };
   std::vector<BlockCoefficients> & coefficients = LaneBlocks();
-  // Nothing to dequantise: the lanes may invert the blocks too.
-  const SideBySideResult samples = std::all_of(m_Header.quantization.begin(), m_Header.quantization.end(),
-                                   [](std::uint16_t step) { return step == 1; })
-                         ? SideBySideResult::SamplesWherePossible
-                         : SideBySideResult::Coefficients;
+  // Nothing to dequantise: the lanes may invert the blocks and write them into the volume.
+  const bool lossless = std::all_of(m_Header.quantization.begin(), m_Header.quantization.end(),
+                                    [](std::uint16_t step) { return step == 1; });
+  const auto & size = m_Header.geometry.size;
+  std::array<coefficients::LaneDestination, lanes> destinations;
+  const SampleDestinations                        samples{ destinations.data(), size[0], size[0] * size[1] };
   std::vector<bool>                taken(placements.size(), false);
   for (std::size_t i = 0; i < placements.size(); ++i)
   {
@@ -455,12 +467,13 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
       {
         taken[j] = true;
         stored[count] = Stored(buffer, placements[j], first + j);
+        destinations[count] = LaneDestinationOf(m_Grid, size, first + j, volume);
         group[count++] = first + j;
       }
     }
     std::array<SegmentsDecoded, lanes> results;
     DecodeSegmentsSideBySide(stored.data(), count, levels[b], precisionOf(b), m_Header.layerShifts, *m_Book,
-                             m_Header.binding, samples, coefficients.data(), results.data());
+                             m_Header.binding, lossless ? &samples : nullptr, coefficients.data(), results.data());
     for (std::size_t k = 0; k < count; ++k)
     {
       if (!results[k].problem.text.empty())
@@ -471,8 +484,8 @@ SidecarReader::DecodeRows(const std::uint8_t * buffer, const std::vector<Segment
       {
         Dequantized(coefficients[k], group[k], levels[b]);
         wavelet::Inverse53(coefficients[k].data(), levels[b]);
+        m_Grid.InsertClamped(coefficients[k].data(), group[k], volume);
       }
-      m_Grid.InsertClamped(coefficients[k].data(), group[k], volume);
     }
   }
 }
@@ -603,7 +616,7 @@ SidecarReader::DecodeBlockStates(const HeldBlocks & held, std::size_t first, std
   }
   std::vector<BlockCoefficients> & quantized = LaneBlocks();
   DecodeSegmentsSideBySide(stored.data(), count, Level::L16, kExactPrecision, m_Header.layerShifts, *m_Book,
-                           m_Header.binding, SideBySideResult::Coefficients, quantized.data(), results.data());
+                           m_Header.binding, nullptr, quantized.data(), results.data());
   for (std::size_t i = 0; i < count; ++i)
   {
     if (!results[i].problem.text.empty())

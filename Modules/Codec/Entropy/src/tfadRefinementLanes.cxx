@@ -328,10 +328,18 @@ struct StoreClamped
   {
     const LaneDestination & to = destinations[lane];
     const std::size_t       y = n / kSide % kSide, z = n / (kSide * kSide);
-    if (y < to.rows && z < to.planes)
+    if (y >= to.rows || z >= to.planes)
     {
-      const auto columns = static_cast<__mmask16>((std::uint32_t(1) << to.columns) - 1);
-      _mm512_mask_cvtsepi32_storeu_epi16(to.origin + z * planeStride + y * rowStride, columns, values);
+      return;
+    }
+    std::int16_t * row = to.origin + z * planeStride + y * rowStride;
+    if (to.columns == kSide) // the saturating pack to a register and a plain store: the masked
+    {                        // store form of vpmovsdw is several times slower on AMD Zen
+      _mm256_storeu_si256(reinterpret_cast<__m256i *>(row), _mm512_cvtsepi32_epi16(values));
+    }
+    else
+    {
+      _mm512_mask_cvtsepi32_storeu_epi16(row, static_cast<__mmask16>((std::uint32_t(1) << to.columns) - 1), values);
     }
   }
 };

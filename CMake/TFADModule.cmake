@@ -94,3 +94,12 @@ function(tfad_module_test)
   tfad_test_executable(${TFAD_MODULE_NAME}Tests SOURCES ${T_SOURCES}
                        DEPENDS ${TFAD_MODULE_NAME} ${TFAD_MODULE_PRIVATE_DEPENDS} ${TFAD_MODULE_TEST_DEPENDS} ${T_LIBRARIES})
 endfunction()
+
+# tfad_avx512_sources(SOURCES ...): sources whose functions are built for AVX-512 by a target
+# attribute. GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from (GCC
+# bug 105593); those two warnings are off for these files only.
+function(tfad_avx512_sources)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "-Wno-uninitialized;-Wno-maybe-uninitialized")
+  endif()
+endfunction()

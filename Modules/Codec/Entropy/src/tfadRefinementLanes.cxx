@@ -4,11 +4,6 @@
 #include <limits>
 
 #if defined(__x86_64__)
-// GCC 12 warns of the undefined vectors its own AVX-512 intrinsics start from (GCC bug 105593).
-#  if defined(__GNUC__) && !defined(__clang__)
-#    pragma GCC diagnostic ignored "-Wuninitialized"
-#    pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#  endif
 #  include <immintrin.h>
 #endif
 
